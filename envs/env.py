@@ -1,0 +1,104 @@
+"""The Gymnasium environment of every task (one generic class; the task supplies the physics).
+
+``import envs`` registers one id per task in the ``fuzzygym`` namespace, e.g.
+``gymnasium.make("fuzzygym/PendubotSwingup-v0")``; ``env.unwrapped.task.describe()`` (and the
+README) documents each one in the sections of Gymnasium's classic-control environments.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from envs.core import TaskSimulator
+from envs.render import render_links
+from envs.tasks import TaskSpec, configure
+
+
+def _spaces(sim: TaskSimulator) -> tuple[spaces.Box, spaces.Box]:
+    high = sim.obs_high.astype(np.float32)
+    observation_space = spaces.Box(-high, high, dtype=np.float32)
+    action_space = spaces.Box(-1.0, 1.0, (sim.plant.n_actuated,), dtype=np.float32)
+    return observation_space, action_space
+
+
+def _check_render_mode(render_mode: str | None, allowed: list[str]) -> str | None:
+    if render_mode is not None and render_mode not in allowed:
+        raise ValueError(f"render_mode = {render_mode!r}; allowed: {allowed} or None")
+    return render_mode
+
+
+class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
+    """One task of the benchmark as a Gymnasium environment.
+
+    Args:
+        task: task name or :class:`~envs.tasks.TaskSpec` (set by the registered id).
+        render_mode: ``None`` or ``"rgb_array"``.
+        **overrides: ``params`` (plant parameters), ``horizon``, ``control_period``,
+            ``substeps``, ``torque_limit``, ``initial_state``, ``initial_spread``.
+
+    ``step`` returns the observation (state and reference, float32), the reward, whether the
+    simulation diverged (``terminated``), whether the horizon was reached (``truncated``) and
+    ``info`` with the physical ``state`` (float64), the applied ``torque`` (plant units), the
+    ``time`` (s), ``diverged`` and ``in_goal``; at the end of an episode also ``is_success``.
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
+
+    def __init__(self, task: TaskSpec | str, render_mode: str | None = None, **overrides: Any):
+        self.task = configure(task, **overrides)
+        self.render_mode = _check_render_mode(render_mode, self.metadata["render_modes"])
+        self.sim = TaskSimulator(self.task, 1)
+        self.observation_space, self.action_space = _spaces(self.sim)
+        self.metadata = {**self.metadata, "render_fps": min(60, round(1 / self.task.control_period))}
+        self._action = np.zeros((1, self.sim.plant.n_actuated))
+        self._action_shape = (self.sim.plant.n_actuated,)
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        super().reset(seed=seed)
+        options = options or {}
+        unknown = sorted(set(options) - {"state"})
+        if unknown:
+            raise ValueError(f"unknown reset option(s) {unknown}; allowed: ['state']")
+        if "state" in options:
+            state = self.sim.check_state(options["state"])
+        else:
+            state = self.sim.sample_initial_state(self.np_random)
+        self.sim.set_state(0, state)
+        return self.sim.obs[0].copy(), self._info()
+
+    def step(self, action: np.ndarray):
+        try:
+            self._action[0] = action
+        except (TypeError, ValueError):
+            raise ValueError(
+                f"action {action!r} must be {self._action_shape} numbers in [-1, 1]"
+            ) from None
+        sim = self.sim
+        sim.step(self._action)
+        info = self._info()
+        terminated = bool(sim.diverged[0])
+        truncated = bool(sim.truncated[0])
+        if terminated or truncated:
+            info["is_success"] = bool(sim.success[0])
+        return sim.obs[0].copy(), float(sim.reward[0]), terminated, truncated, info
+
+    def _info(self) -> dict[str, Any]:
+        sim = self.sim
+        return {
+            "state": sim.state[0].copy(),
+            "torque": sim.torque[0].copy(),
+            "time": float(sim.time[0]),
+            "diverged": bool(sim.diverged[0]),
+            "in_goal": bool(sim.in_goal[0]),
+        }
+
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        sim = self.sim
+        goal = np.concatenate([sim.ref_offset, np.zeros_like(sim.ref_offset)])
+        return render_links(sim.plant, sim.plant_params, sim.state[0], goal)

@@ -1,0 +1,493 @@
+"""The task registry: every benchmark task as a named configuration (BENCHMARK.md).
+
+This is the only module that knows a specific task. A task fixes the plant and its parameters,
+the initial state (a nominal point and a uniform spread around it), the reference, the horizon,
+the control period, the actuator limit, the reward weights, the goal region that decides
+success, and the bounds past which a simulation counts as diverged. Adding a task is adding an
+entry to :data:`TASKS`; the Gymnasium id, its documentation and its batched version follow.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from envs.plants import Plant, PlantParams, get_plant
+
+PI = math.pi
+
+
+@dataclass(frozen=True)
+class Reference:
+    """Joint-position reference ``offset + amplitude * sin(2 pi frequency t + phase)`` (rad).
+
+    A step task has ``amplitude = 0``; its velocity reference is then zero.
+    """
+
+    offset: tuple[float, ...]
+    amplitude: tuple[float, ...] | None = None
+    frequency: float = 0.0
+    phase: tuple[float, ...] | None = None
+
+    def arrays(self) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
+        """``(offset, amplitude, omega, phase)`` as the simulator consumes them."""
+        n = len(self.offset)
+        amplitude = self.amplitude if self.amplitude is not None else (0.0,) * n
+        phase = self.phase if self.phase is not None else (0.0,) * n
+        return (
+            np.asarray(self.offset, dtype=np.float64),
+            np.asarray(amplitude, dtype=np.float64),
+            2.0 * PI * self.frequency,
+            np.asarray(phase, dtype=np.float64),
+        )
+
+    def at(self, t: float | np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Reference positions and velocities at time(s) ``t``; shapes ``(..., n_dof)``."""
+        offset, amplitude, omega, phase = self.arrays()
+        arg = omega * np.asarray(t, dtype=np.float64)[..., None] + phase
+        return offset + amplitude * np.sin(arg), amplitude * omega * np.cos(arg)
+
+
+@dataclass(frozen=True)
+class TaskSpec:
+    """One benchmark task. Angles in radians, times in seconds, torques in the plant's unit.
+
+    Attributes:
+        name: short name (``hpend-step``); ``env_id`` is its Gymnasium id.
+        description: what the task is and where it comes from.
+        plant: plant registry name; ``params`` overrides its nominal parameters.
+        initial_state: nominal start ``(positions, velocities)``; ``initial_spread`` half-widths
+            of the uniform distribution around it that ``reset`` draws from.
+        reference: the joint-position reference.
+        horizon, control_period, substeps: episode length, torque sample period, RK4 steps per
+            control period.
+        torque_limit: per actuated joint; the action ``[-1, 1]`` maps onto ``[-limit, limit]``.
+        wrap: per joint, whether the error to the reference is taken modulo 2 pi (revolute
+            joints that may turn over, as in swing-up).
+        position_weight, velocity_weight, action_weight: reward weights of the squared position
+            error, velocity error and normalised action.
+        goal_position_tolerance, goal_velocity_tolerance, hold_time: the goal region, and how
+            long an episode must end inside it to count as a success.
+        success_bonus: reward per second spent in the goal region.
+        divergence_penalty: the reward of the step on which the simulation diverges (negated),
+            so that ending an episode by blowing up never pays.
+        position_bound, velocity_bound: beyond these (or on a non-finite state) the simulation has
+            diverged and the episode terminates; they also bound the observation space.
+        tuning_metric: the metric a tuner minimises by default.
+    """
+
+    name: str
+    env_id: str
+    description: str
+    plant: str
+    initial_state: tuple[float, ...]
+    reference: Reference
+    horizon: float
+    control_period: float
+    torque_limit: tuple[float, ...]
+    goal_position_tolerance: tuple[float, ...]
+    goal_velocity_tolerance: tuple[float, ...]
+    hold_time: float
+    position_bound: tuple[float, ...]
+    velocity_bound: tuple[float, ...]
+    params: Mapping[str, Any] = field(default_factory=dict)
+    initial_spread: tuple[float, ...] | None = None
+    substeps: int = 1
+    wrap: tuple[bool, ...] | None = None
+    position_weight: tuple[float, ...] | None = None
+    velocity_weight: tuple[float, ...] | None = None
+    action_weight: tuple[float, ...] | None = None
+    success_bonus: float = 0.0
+    divergence_penalty: float = 100.0
+    tuning_metric: str = "itae"
+    source: str = ""
+
+    # --- derived ---------------------------------------------------------------------------
+
+    @property
+    def plant_model(self) -> Plant:
+        return get_plant(self.plant)
+
+    @property
+    def n_dof(self) -> int:
+        return self.plant_model.n_dof
+
+    @property
+    def horizon_steps(self) -> int:
+        return int(round(self.horizon / self.control_period))
+
+    def plant_params(self, overrides: Mapping[str, Any] | None = None) -> PlantParams:
+        return self.plant_model.params({**self.params, **(overrides or {})})
+
+    def per_joint(self, value: tuple | None, default: float) -> np.ndarray:
+        return np.asarray(value if value is not None else (default,) * self.n_dof, dtype=np.float64)
+
+    def observation_names(self) -> tuple[str, ...]:
+        joints = self.plant_model.joint_names
+        return (
+            self.plant_model.state_names
+            + tuple(f"{j}_ref" for j in joints)
+            + tuple(f"d{j}_ref" for j in joints)
+        )
+
+    def replace(self, **changes: Any) -> TaskSpec:
+        """A copy with ``changes`` applied (validated; used for keyword overrides)."""
+        task = dataclasses.replace(self, **changes)
+        task.validate()
+        return task
+
+    def validate(self) -> None:
+        """Raise ``ValueError`` naming the first setting that is outside its meaning."""
+        plant = self.plant_model
+        for name in ("horizon", "control_period", "hold_time"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ValueError(f"{name} = {value!r} must be a number of seconds")
+            if not math.isfinite(value) or value < 0 or (value == 0 and name != "hold_time"):
+                raise ValueError(f"{name} = {value!r} must be a finite number of seconds > 0")
+        if self.control_period > self.horizon:
+            raise ValueError(
+                f"control_period = {self.control_period} is longer than horizon = {self.horizon}"
+            )
+        if isinstance(self.substeps, bool) or not isinstance(self.substeps, int) or self.substeps < 1:
+            raise ValueError(f"substeps = {self.substeps!r} must be an integer >= 1")
+        lengths = {
+            "initial_state": plant.n_state,
+            "initial_spread": plant.n_state,
+            "torque_limit": plant.n_actuated,
+            "action_weight": plant.n_actuated,
+            "goal_position_tolerance": plant.n_dof,
+            "goal_velocity_tolerance": plant.n_dof,
+            "position_bound": plant.n_dof,
+            "velocity_bound": plant.n_dof,
+            "wrap": plant.n_dof,
+            "position_weight": plant.n_dof,
+            "velocity_weight": plant.n_dof,
+        }
+        for name, length in lengths.items():
+            value = getattr(self, name)
+            if value is None:
+                continue
+            array = np.asarray(value, dtype=np.float64) if not isinstance(value, str) else None
+            if array is None or array.shape != (length,):
+                raise ValueError(
+                    f"{name} = {value!r} must have {length} entries for plant {plant.name}"
+                )
+            if name != "initial_state" and name != "wrap" and (
+                not np.all(np.isfinite(array) | (array == np.inf)) or np.any(array < 0)
+            ):
+                raise ValueError(f"{name} = {value!r} must be non-negative")
+            if name == "initial_state" and not np.all(np.isfinite(array)):
+                raise ValueError(f"{name} = {value!r} must be finite")
+        if np.any(np.asarray(self.torque_limit) <= 0) or not np.all(
+            np.isfinite(np.asarray(self.torque_limit))
+        ):
+            raise ValueError(f"torque_limit = {self.torque_limit!r} must be finite and > 0")
+        if len(self.reference.offset) != plant.n_dof:
+            raise ValueError(
+                f"reference has {len(self.reference.offset)} joints; {plant.name} has {plant.n_dof}"
+            )
+        self.plant_params()
+
+    def describe(self) -> str:
+        """The task's documentation, in the sections of Gymnasium's classic-control docstrings."""
+        plant = self.plant_model
+        joints = ", ".join(plant.joint_names)
+        names = self.observation_names()
+        obs_lines = "\n".join(
+            f"    | {i} | {name} | ±{self._obs_bound(i):g} |" for i, name in enumerate(names)
+        )
+        act = ", ".join(
+            f"{plant.joint_names[j]}: ±{lim:g} {plant.torque_unit}"
+            for j, lim in zip(plant.actuated, self.torque_limit)
+        )
+        spread = self.initial_spread or (0.0,) * plant.n_state
+        return f"""{self.description}
+
+## Description
+Plant `{plant.name}` (joints {joints}); source: {self.source}.
+Reference: {self.reference}.
+
+## Action Space
+`Box(-1, 1, ({plant.n_actuated},), float32)`, scaled to the torque limits ({act}).
+Actions outside [-1, 1] are clipped; NaN or infinite actions raise `ValueError`.
+The torque is held for the control period of {self.control_period:g} s
+({self.substeps} RK4 substep(s)).
+
+## Observation Space
+`Box(float32)` of the physical state and the reference (angles in rad, velocities in rad/s;
+angles are not wrapped):
+
+    | index | name | bound |
+{obs_lines}
+
+## Rewards
+Per step, `-(sum w_p e^2 + sum w_v de^2 + sum w_a a^2) * dt + bonus * dt * in_goal`, where
+`e = position - reference`{" (modulo 2 pi on wrapped joints " + str(self.wrap) + ")" if self.wrap and any(self.wrap) else ""},
+`a` the normalised action; the step that diverges earns `-{self.divergence_penalty:g}`; w_p = {tuple(self.per_joint(self.position_weight, 1.0))},
+w_v = {tuple(self.per_joint(self.velocity_weight, 0.0))},
+w_a = {self.action_weight or (0.0,) * plant.n_actuated}, bonus = {self.success_bonus:g} per second.
+
+## Starting State
+{dict(zip(plant.state_names, self.initial_state))}, each plus a uniform draw in
+±{dict(zip(plant.state_names, spread))}. `reset(options={{"state": [...]}})` sets it exactly.
+
+## Episode End
+Truncated at the horizon of {self.horizon:g} s ({self.horizon_steps} steps). Terminated with
+`info["diverged"] = True` if the state turns non-finite or leaves |position| <=
+{self.position_bound}, |velocity| <= {self.velocity_bound}. Success (`info["is_success"]` at
+the end) means the last {self.hold_time:g} s were spent in the goal region |e| <=
+{self.goal_position_tolerance}, |de| <= {self.goal_velocity_tolerance}.
+
+## Arguments
+`gymnasium.make("{self.env_id}", params={{...}}, horizon=..., control_period=..., substeps=...,
+torque_limit=..., initial_state=..., initial_spread=..., render_mode="rgb_array")`.
+Plant parameters (`params`) and their defaults: {self.plant_params().as_dict()}.
+"""
+
+    def _obs_bound(self, index: int) -> float:
+        n = self.n_dof
+        block, joint = divmod(index, n)
+        return (self.position_bound if block in (0, 2) else self.velocity_bound)[joint]
+
+
+def _task(**kwargs: Any) -> TaskSpec:
+    task = TaskSpec(**kwargs)
+    task.validate()
+    return task
+
+
+TASKS: dict[str, TaskSpec] = {
+    task.name: task
+    for task in (
+        _task(
+            name="hpend-step",
+            env_id="fuzzygym/HorizontalPendulumStep-v0",
+            description="Unit step of the horizontal pendulum (no gravity), torque in in-oz.",
+            source="seed 000 §4.1 (Figs. 4.5-4.12)",
+            plant="horizontal-pendulum",
+            initial_state=(0.0, 0.0),
+            reference=Reference(offset=(1.0,)),
+            horizon=12.0,
+            control_period=0.05,
+            torque_limit=(150.0,),
+            position_weight=(1.0,),
+            action_weight=(0.01,),
+            goal_position_tolerance=(0.02,),
+            goal_velocity_tolerance=(0.1,),
+            hold_time=1.2,
+            position_bound=(100.0,),
+            velocity_bound=(500.0,),
+        ),
+        _task(
+            name="vpend-step",
+            env_id="fuzzygym/VerticalPendulumStep-v0",
+            description="Step of the vertical pendulum from hanging at rest to 1 rad, against gravity.",
+            source="seed 000 §4.2 (Figs. 4.13-4.16)",
+            plant="vertical-pendulum",
+            initial_state=(0.0, 0.0),
+            reference=Reference(offset=(1.0,)),
+            horizon=12.0,
+            control_period=0.01,
+            torque_limit=(20.0,),
+            position_weight=(1.0,),
+            action_weight=(0.01,),
+            goal_position_tolerance=(0.02,),
+            goal_velocity_tolerance=(0.1,),
+            hold_time=1.2,
+            position_bound=(100.0,),
+            velocity_bound=(200.0,),
+        ),
+        _task(
+            name="vpend-gerber",
+            env_id="fuzzygym/VerticalPendulumGerber-v0",
+            description=(
+                "Step of the vertical pendulum to 1.0 rad from the atypical start (2.0 rad, -1.0 rad/s);"
+                " params={'inertia_schedule': 'switch' | 'oscillate' | 'angle'} gives seed 001 Fig. 18."
+            ),
+            source="seed 001 ch. III (Figs. 12-19)",
+            plant="vertical-pendulum",
+            initial_state=(2.0, -1.0),
+            reference=Reference(offset=(1.0,)),
+            horizon=10.0,
+            control_period=0.01,
+            torque_limit=(20.0,),
+            position_weight=(1.0,),
+            action_weight=(0.01,),
+            goal_position_tolerance=(0.02,),
+            goal_velocity_tolerance=(0.1,),
+            hold_time=1.0,
+            position_bound=(100.0,),
+            velocity_bound=(200.0,),
+        ),
+        _task(
+            name="dr106-step",
+            env_id="fuzzygym/DR106Step-v0",
+            description="Steps of the DR-106 three-link arm from rest at 0 to (1, 1, -1) rad.",
+            source="seed 000 ch. 5 and appendix 8.1; seed 001 ch. IV",
+            plant="dr106",
+            initial_state=(0.0,) * 6,
+            reference=Reference(offset=(1.0, 1.0, -1.0)),
+            horizon=10.0,
+            control_period=0.01,
+            torque_limit=(500.0, 500.0, 150.0),
+            position_weight=(1.0, 1.0, 1.0),
+            action_weight=(0.01, 0.01, 0.01),
+            goal_position_tolerance=(0.05, 0.05, 0.05),
+            goal_velocity_tolerance=(0.2, 0.2, 0.2),
+            hold_time=1.0,
+            position_bound=(100.0, 100.0, 100.0),
+            velocity_bound=(200.0, 200.0, 200.0),
+        ),
+        _task(
+            name="pendubot-swingup",
+            env_id="fuzzygym/PendubotSwingup-v0",
+            description="Swing the Pendubot up from hanging at rest and hold it upright; torque in volts.",
+            source="seed 002 ch. 4, 5, 7",
+            plant="pendubot",
+            initial_state=(-PI / 2, 0.0, 0.0, 0.0),
+            reference=Reference(offset=(PI / 2, 0.0)),
+            horizon=10.0,
+            control_period=0.005,
+            torque_limit=(9.95,),
+            wrap=(True, True),
+            position_weight=(1.0, 1.0),
+            velocity_weight=(0.01, 0.01),
+            action_weight=(0.01,),
+            goal_position_tolerance=(0.1, 0.2),
+            goal_velocity_tolerance=(1.0, 1.0),
+            hold_time=1.0,
+            success_bonus=10.0,
+            position_bound=(1000.0, 1000.0),
+            velocity_bound=(200.0, 200.0),
+            tuning_metric="swingup",
+        ),
+        _task(
+            name="pendubot-balance",
+            env_id="fuzzygym/PendubotBalance-v0",
+            description="Hold the Pendubot upright from a start near the top; torque in volts.",
+            source="seed 002 ch. 5",
+            plant="pendubot",
+            initial_state=(PI / 2, 0.0, 0.0, 0.0),
+            initial_spread=(0.05, 0.05, 0.1, 0.1),
+            reference=Reference(offset=(PI / 2, 0.0)),
+            horizon=10.0,
+            control_period=0.005,
+            torque_limit=(9.95,),
+            wrap=(True, True),
+            position_weight=(1.0, 1.0),
+            velocity_weight=(0.01, 0.01),
+            action_weight=(0.01,),
+            goal_position_tolerance=(0.1, 0.2),
+            goal_velocity_tolerance=(1.0, 1.0),
+            hold_time=5.0,
+            success_bonus=10.0,
+            position_bound=(1000.0, 1000.0),
+            velocity_bound=(200.0, 200.0),
+            tuning_metric="ise",
+        ),
+        _task(
+            name="pendubot-track",
+            env_id="fuzzygym/PendubotTrack-v0",
+            description=(
+                "Track q1 = pi/2 + 0.3 sin(pi t) about the upright equilibrium, the elbow following the"
+                " equilibrium manifold q2 = -0.3 sin(pi t); torque in volts."
+            ),
+            source="seed 002 ch. 6 (amplitude and frequency are not printed; chosen here)",
+            plant="pendubot",
+            initial_state=(PI / 2, 0.0, 0.0, 0.0),
+            reference=Reference(offset=(PI / 2, 0.0), amplitude=(0.3, -0.3), frequency=0.5),
+            horizon=10.0,
+            control_period=0.005,
+            torque_limit=(9.95,),
+            wrap=(True, True),
+            position_weight=(1.0, 0.1),
+            velocity_weight=(0.01, 0.0),
+            action_weight=(0.01,),
+            goal_position_tolerance=(0.1, 0.5),
+            goal_velocity_tolerance=(np.inf, np.inf),
+            hold_time=5.0,
+            position_bound=(1000.0, 1000.0),
+            velocity_bound=(200.0, 200.0),
+            tuning_metric="ise",
+        ),
+        _task(
+            name="realaigym-pendubot",
+            env_id="fuzzygym/RealAIGymPendubot-v0",
+            description=(
+                "The RealAIGym Pendubot swing-up: from hanging at rest to (pi, 0), 6 N m on joint 1."
+                " Design C.1 (v2 board) by default; params={'preset': 'A.0'} for the v1 board."
+            ),
+            source="RealAIGym double_pendulum simulation leaderboards",
+            plant="realaigym-pendubot",
+            initial_state=(0.0, 0.0, 0.0, 0.0),
+            reference=Reference(offset=(PI, 0.0)),
+            horizon=10.0,
+            control_period=0.002,
+            torque_limit=(6.0,),
+            wrap=(True, True),
+            position_weight=(1.0, 1.0),
+            velocity_weight=(0.01, 0.01),
+            action_weight=(0.01,),
+            goal_position_tolerance=(0.2, 0.3),
+            goal_velocity_tolerance=(2.0, 2.0),
+            hold_time=1.0,
+            success_bonus=10.0,
+            position_bound=(1000.0, 1000.0),
+            velocity_bound=(200.0, 200.0),
+            tuning_metric="swingup",
+        ),
+    )
+}
+
+ENV_IDS: dict[str, str] = {task.env_id: name for name, task in TASKS.items()}
+
+
+def get_task(name: str) -> TaskSpec:
+    """The task called ``name`` (short name or Gymnasium id)."""
+    if name in TASKS:
+        return TASKS[name]
+    if name in ENV_IDS:
+        return TASKS[ENV_IDS[name]]
+    raise ValueError(f"unknown task {name!r}; choose one of {sorted(TASKS)}")
+
+
+# Keyword arguments that `gymnasium.make` passes through to a task (besides params/render_mode).
+OVERRIDABLE = (
+    "horizon",
+    "control_period",
+    "substeps",
+    "torque_limit",
+    "initial_state",
+    "initial_spread",
+)
+
+
+def configure(task: TaskSpec | str, **overrides: Any) -> TaskSpec:
+    """``task`` with keyword overrides applied and checked (what ``gymnasium.make`` kwargs do)."""
+    task = get_task(task) if isinstance(task, str) else task
+    unknown = sorted(set(overrides) - set(OVERRIDABLE) - {"params"})
+    if unknown:
+        raise ValueError(
+            f"unknown argument(s) {unknown} for {task.env_id}; allowed: "
+            f"{['params', 'render_mode', *OVERRIDABLE]}"
+        )
+    changes: dict[str, Any] = {}
+    for name, value in overrides.items():
+        if name == "params":
+            if value is not None and not isinstance(value, Mapping):
+                raise ValueError(f"params = {value!r} must be a dict of plant parameters")
+            changes["params"] = {**task.params, **(value or {})}
+        elif name in ("torque_limit", "initial_state", "initial_spread"):
+            try:
+                changes[name] = tuple(float(v) for v in np.atleast_1d(np.asarray(value, dtype=float)))
+            except (TypeError, ValueError):
+                raise ValueError(f"{name} = {value!r} must be a number or a list of numbers") from None
+        else:
+            changes[name] = value
+    return task.replace(**changes) if changes else task

@@ -1,0 +1,133 @@
+"""The natively batched environment: ``gymnasium.make_vec(id, num_envs=N,
+vectorization_mode="vector_entry_point")``.
+
+Every sub-environment is the single environment of :mod:`envs.env` run on the same compiled
+core; sub-environment ``i`` reset with seed ``s`` follows exactly the trajectory of a single
+environment reset with seed ``s + i``. Finished sub-environments are reset on the next step
+(Gymnasium's ``NEXT_STEP`` autoreset): that step returns their first observation, reward 0 and
+``terminated = truncated = False``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from gymnasium.utils import seeding
+from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector.utils import batch_space
+
+from envs.core import TaskSimulator
+from envs.env import _check_render_mode, _spaces
+from envs.render import render_links
+from envs.tasks import TaskSpec, configure
+
+
+class FuzzyGymVectorEnv(VectorEnv):
+    """``num_envs`` copies of a task stepped together.
+
+    Observations are ``(num_envs, 4 n_dof)`` float32, actions ``(num_envs, n_actuated)`` in
+    ``[-1, 1]``. ``info`` holds batched ``state``, ``torque``, ``time``, ``diverged``,
+    ``in_goal`` and, for sub-environments whose episode ended this step, ``is_success``
+    (each with Gymnasium's ``_key`` mask).
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "autoreset_mode": AutoresetMode.NEXT_STEP}
+
+    def __init__(
+        self,
+        num_envs: int = 1,
+        task: TaskSpec | str = "pendubot-swingup",
+        render_mode: str | None = None,
+        **overrides: Any,
+    ):
+        self.task = configure(task, **overrides)
+        self.render_mode = _check_render_mode(render_mode, self.metadata["render_modes"])
+        self.sim = TaskSimulator(self.task, num_envs)
+        self.num_envs = num_envs
+        self.single_observation_space, self.single_action_space = _spaces(self.sim)
+        self.observation_space = batch_space(self.single_observation_space, num_envs)
+        self.action_space = batch_space(self.single_action_space, num_envs)
+        self._generators = [seeding.np_random(None)[0] for _ in range(num_envs)]
+        self._actions = np.zeros((num_envs, self.sim.plant.n_actuated))
+        self._autoreset = np.zeros(num_envs, dtype=np.bool_)
+        self._all = np.ones(num_envs, dtype=np.bool_)
+
+    def reset(
+        self,
+        *,
+        seed: int | list[int | None] | None = None,
+        options: dict[str, Any] | None = None,
+    ):
+        super().reset(seed=seed if isinstance(seed, int) else None)
+        if isinstance(seed, int):
+            seeds: list[int | None] = [seed + i for i in range(self.num_envs)]
+        elif seed is None:
+            seeds = [None] * self.num_envs
+        else:
+            seeds = list(seed)
+            if len(seeds) != self.num_envs:
+                raise ValueError(f"{len(seeds)} seeds given for {self.num_envs} environments")
+        options = options or {}
+        unknown = sorted(set(options) - {"state"})
+        if unknown:
+            raise ValueError(f"unknown reset option(s) {unknown}; allowed: ['state']")
+        if seed is not None:
+            self._generators = [seeding.np_random(s)[0] for s in seeds]
+        states = None
+        if "state" in options:
+            raw = np.asarray(options["state"], dtype=np.float64)
+            rows = raw if raw.ndim == 2 else np.broadcast_to(raw, (self.num_envs, raw.shape[-1]))
+            states = [self.sim.check_state(row) for row in rows]
+            if len(states) != self.num_envs:
+                raise ValueError(f"{len(states)} states given for {self.num_envs} environments")
+        for i in range(self.num_envs):
+            state = states[i] if states is not None else self.sim.sample_initial_state(self._generators[i])
+            self.sim.set_state(i, state)
+        self._autoreset[:] = False
+        return self.sim.obs.copy(), self._info(None)
+
+    def step(self, actions: np.ndarray):
+        try:
+            self._actions[:] = actions
+        except (TypeError, ValueError):
+            raise ValueError(
+                f"actions must have shape {self._actions.shape}; got {np.shape(actions)}"
+            ) from None
+        sim = self.sim
+        restarting = np.flatnonzero(self._autoreset)
+        if restarting.size:
+            sim.step(self._actions, ~self._autoreset)
+            for i in restarting:
+                sim.set_state(i, sim.sample_initial_state(self._generators[i]))
+            sim.reward[restarting] = 0.0
+        else:
+            sim.step(self._actions)
+        terminated = sim.diverged.copy()
+        truncated = sim.truncated.copy()
+        done = terminated | truncated
+        self._autoreset = done
+        return sim.obs.copy(), sim.reward.copy(), terminated, truncated, self._info(done)
+
+    def _info(self, done: np.ndarray | None) -> dict[str, Any]:
+        sim = self.sim
+        info: dict[str, Any] = {
+            "state": sim.state.copy(),
+            "torque": sim.torque.copy(),
+            "time": sim.time.copy(),
+            "diverged": sim.diverged.copy(),
+            "in_goal": sim.in_goal.copy(),
+        }
+        for key in list(info):
+            info[f"_{key}"] = self._all
+        if done is not None and done.any():
+            info["is_success"] = sim.success & done
+            info["_is_success"] = done
+        return info
+
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        sim = self.sim
+        goal = np.concatenate([sim.ref_offset, np.zeros_like(sim.ref_offset)])
+        return tuple(render_links(sim.plant, sim.plant_params, x, goal) for x in sim.state)
