@@ -67,11 +67,40 @@ def step_kernel(derivative: Callable) -> Callable:
 
     @njit(error_model="numpy")
     def step(
-        active, t, x, steps, actions, params, torque_limit, h, substeps, horizon_steps,
-        ref_offset, ref_amplitude, omega, ref_phase, wrap,
-        w_pos, w_vel, w_act, goal_pos_tol, goal_vel_tol, hold_time, bonus, penalty,
-        pos_bound, vel_bound, obs_high,
-        obs, reward, diverged, truncated, in_goal, goal_since, success, torque,
+        active,
+        t,
+        x,
+        steps,
+        actions,
+        params,
+        torque_limit,
+        h,
+        substeps,
+        horizon_steps,
+        ref_offset,
+        ref_amplitude,
+        omega,
+        ref_phase,
+        wrap,
+        w_pos,
+        w_vel,
+        w_act,
+        goal_pos_tol,
+        goal_vel_tol,
+        hold_time,
+        bonus,
+        penalty,
+        pos_bound,
+        vel_bound,
+        obs_high,
+        obs,
+        reward,
+        diverged,
+        truncated,
+        in_goal,
+        goal_since,
+        success,
+        torque,
     ):
         n_env, n = x.shape
         d = n // 2
@@ -202,8 +231,15 @@ class TaskSimulator:
         self.diverged[index] = self.truncated[index] = self.in_goal[index] = False
         self.success[index] = False
         self._observe(
-            index, self.time, self.state, self.ref_offset, self.ref_amplitude, self.omega,
-            self.ref_phase, self.obs_high, self.obs,
+            index,
+            self.time,
+            self.state,
+            self.ref_offset,
+            self.ref_amplitude,
+            self.omega,
+            self.ref_phase,
+            self.obs_high,
+            self.obs,
         )
 
     def step(self, actions: np.ndarray, active: np.ndarray | None = None) -> None:
@@ -213,15 +249,40 @@ class TaskSimulator:
         """
         ok = self._step(
             self.all_active if active is None else active,
-            self.time, self.state, self.steps, actions, self.params, self.torque_limit,
-            self.h, self.task.substeps, self.task.horizon_steps,
-            self.ref_offset, self.ref_amplitude, self.omega, self.ref_phase, self.wrap,
-            self.w_pos, self.w_vel, self.w_act, self.goal_pos_tol, self.goal_vel_tol,
-            self.task.hold_time, self.task.success_bonus, self.task.divergence_penalty,
-            self.pos_bound, self.vel_bound, self.obs_high,
-            self.obs, self.reward, self.diverged, self.truncated, self.in_goal,
-            self.goal_since, self.success, self.torque,
+            self.time,
+            self.state,
+            self.steps,
+            actions,
+            self.params,
+            self.torque_limit,
+            self.h,
+            self.task.substeps,
+            self.task.horizon_steps,
+            self.ref_offset,
+            self.ref_amplitude,
+            self.omega,
+            self.ref_phase,
+            self.wrap,
+            self.w_pos,
+            self.w_vel,
+            self.w_act,
+            self.goal_pos_tol,
+            self.goal_vel_tol,
+            self.task.hold_time,
+            self.task.success_bonus,
+            self.task.divergence_penalty,
+            self.pos_bound,
+            self.vel_bound,
+            self.obs_high,
+            self.obs,
+            self.reward,
+            self.diverged,
+            self.truncated,
+            self.in_goal,
+            self.goal_since,
+            self.success,
+            self.torque,
         )
         if not ok:
-            bad = actions[~np.isfinite(actions).all(axis=1)]
+            bad = np.asarray(actions)[~np.isfinite(actions).all(axis=1)]
             raise ValueError(f"actions must be finite; got {bad.tolist()[:4]}")

@@ -50,6 +50,7 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
 
     def __init__(self, task: TaskSpec | str, render_mode: str | None = None, **overrides: Any):
         self.task = configure(task, **overrides)
+        self.__doc__ = self.task.describe()  # env.unwrapped.__doc__ documents this very task
         self.render_mode = _check_render_mode(render_mode, self.metadata["render_modes"])
         self.sim = TaskSimulator(self.task, 1)
         self.observation_space, self.action_space = _spaces(self.sim)
@@ -74,9 +75,7 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
         try:
             self._action[0] = action
         except (TypeError, ValueError):
-            raise ValueError(
-                f"action {action!r} must be {self._action_shape} numbers in [-1, 1]"
-            ) from None
+            raise ValueError(f"action {action!r} must be {self._action_shape} numbers in [-1, 1]") from None
         sim = self.sim
         sim.step(self._action)
         info = self._info()

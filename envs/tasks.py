@@ -46,6 +46,15 @@ class Reference:
             np.asarray(phase, dtype=np.float64),
         )
 
+    def __str__(self) -> str:
+        offset, amplitude, omega, _ = self.arrays()
+        if not amplitude.any():
+            return f"constant {offset.tolist()} rad"
+        return (
+            f"{offset.tolist()} + {amplitude.tolist()} sin(2 pi {self.frequency:g} t"
+            f" + {list(self.phase or (0.0,) * len(offset))}) rad"
+        )
+
     def at(self, t: float | np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Reference positions and velocities at time(s) ``t``; shapes ``(..., n_dof)``."""
         offset, amplitude, omega, phase = self.arrays()
@@ -175,11 +184,11 @@ class TaskSpec:
                 continue
             array = np.asarray(value, dtype=np.float64) if not isinstance(value, str) else None
             if array is None or array.shape != (length,):
-                raise ValueError(
-                    f"{name} = {value!r} must have {length} entries for plant {plant.name}"
-                )
-            if name != "initial_state" and name != "wrap" and (
-                not np.all(np.isfinite(array) | (array == np.inf)) or np.any(array < 0)
+                raise ValueError(f"{name} = {value!r} must have {length} entries for plant {plant.name}")
+            if (
+                name != "initial_state"
+                and name != "wrap"
+                and (not np.all(np.isfinite(array) | (array == np.inf)) or np.any(array < 0))
             ):
                 raise ValueError(f"{name} = {value!r} must be non-negative")
             if name == "initial_state" and not np.all(np.isfinite(array)):
@@ -207,6 +216,7 @@ class TaskSpec:
             for j, lim in zip(plant.actuated, self.torque_limit)
         )
         spread = self.initial_spread or (0.0,) * plant.n_state
+        wrapped = f" (modulo 2 pi on joints marked {self.wrap})" if self.wrap and any(self.wrap) else ""
         return f"""{self.description}
 
 ## Description
@@ -228,9 +238,9 @@ angles are not wrapped):
 
 ## Rewards
 Per step, `-(sum w_p e^2 + sum w_v de^2 + sum w_a a^2) * dt + bonus * dt * in_goal`, where
-`e = position - reference`{" (modulo 2 pi on wrapped joints " + str(self.wrap) + ")" if self.wrap and any(self.wrap) else ""},
-`a` the normalised action; the step that diverges earns `-{self.divergence_penalty:g}`; w_p = {tuple(self.per_joint(self.position_weight, 1.0))},
-w_v = {tuple(self.per_joint(self.velocity_weight, 0.0))},
+`e = position - reference`{wrapped}, `a` the normalised action; the step that
+diverges earns `-{self.divergence_penalty:g}`; w_p = {self.per_joint(self.position_weight, 1.0).tolist()},
+w_v = {self.per_joint(self.velocity_weight, 0.0).tolist()},
 w_a = {self.action_weight or (0.0,) * plant.n_actuated}, bonus = {self.success_bonus:g} per second.
 
 ## Starting State

@@ -88,34 +88,40 @@ class FuzzyGymVectorEnv(VectorEnv):
         return self.sim.obs.copy(), self._info(None)
 
     def step(self, actions: np.ndarray):
-        try:
-            self._actions[:] = actions
-        except (TypeError, ValueError):
-            raise ValueError(
-                f"actions must have shape {self._actions.shape}; got {np.shape(actions)}"
-            ) from None
+        if not (
+            isinstance(actions, np.ndarray)
+            and actions.shape == self._actions.shape
+            and actions.dtype in (np.float32, np.float64)
+        ):  # the kernel reads float32 and float64 batches as they are; anything else is copied
+            try:
+                self._actions[:] = actions
+            except (TypeError, ValueError):
+                raise ValueError(
+                    f"actions must have shape {self._actions.shape}; got {np.shape(actions)}"
+                ) from None
+            actions = self._actions
         sim = self.sim
-        restarting = np.flatnonzero(self._autoreset)
-        if restarting.size:
-            sim.step(self._actions, ~self._autoreset)
+        if self._autoreset.any():
+            sim.step(actions, ~self._autoreset)
+            restarting = np.flatnonzero(self._autoreset)
             for i in restarting:
                 sim.set_state(i, sim.sample_initial_state(self._generators[i]))
             sim.reward[restarting] = 0.0
         else:
-            sim.step(self._actions)
+            sim.step(actions)
         terminated = sim.diverged.copy()
         truncated = sim.truncated.copy()
         done = terminated | truncated
         self._autoreset = done
-        return sim.obs.copy(), sim.reward.copy(), terminated, truncated, self._info(done)
+        return sim.obs.copy(), sim.reward.copy(), terminated, truncated, self._info(done, terminated)
 
-    def _info(self, done: np.ndarray | None) -> dict[str, Any]:
+    def _info(self, done: np.ndarray | None, diverged: np.ndarray | None = None) -> dict[str, Any]:
         sim = self.sim
         info: dict[str, Any] = {
             "state": sim.state.copy(),
             "torque": sim.torque.copy(),
             "time": sim.time.copy(),
-            "diverged": sim.diverged.copy(),
+            "diverged": sim.diverged.copy() if diverged is None else diverged,
             "in_goal": sim.in_goal.copy(),
         }
         for key in list(info):

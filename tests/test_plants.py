@@ -52,17 +52,24 @@ def test_dr106_follows_the_printed_equations():
         w1, w2, w3 = x[3:]
         c2, s2, c3, s3 = math.cos(th2), math.sin(th2), math.cos(th3), math.sin(th3)
         c23, s23 = math.cos(th2 + th3), math.sin(th2 + th3)
-        m = np.array([
-            [26 + 8 * c23**2 + 29 * c2**2 + 24 * c2 * c23, 0, 0],
-            [0, 43 + 24 * c3, 8 + 12 * c3],
-            [0, 8 + 12 * c3, 8],
-        ])
-        r = np.array([
-            (16 * c23 * s23 + 24 * c2 * s23) * w1 * (w2 + w3) + (24 * s2 * c23 + 58 * s2 * c2) * w1 * w2,
-            -(8 * c23 * s23 + 12 * s2 * c23 + 12 * c2 * s23 + 29 * c2 * s2) * w1**2
-            + 24 * s3 * w2 * w3 + 12 * s3 * w3**2 - 20 * g * c2 - 6 * g * c23,
-            -(8 * c23 * s23 + 12 * c2 * s23) * w1**2 - 12 * s3 * w2**2 - 6 * g * c23,
-        ])
+        m = np.array(
+            [
+                [26 + 8 * c23**2 + 29 * c2**2 + 24 * c2 * c23, 0, 0],
+                [0, 43 + 24 * c3, 8 + 12 * c3],
+                [0, 8 + 12 * c3, 8],
+            ]
+        )
+        r = np.array(
+            [
+                (16 * c23 * s23 + 24 * c2 * s23) * w1 * (w2 + w3) + (24 * s2 * c23 + 58 * s2 * c2) * w1 * w2,
+                -(8 * c23 * s23 + 12 * s2 * c23 + 12 * c2 * s23 + 29 * c2 * s2) * w1**2
+                + 24 * s3 * w2 * w3
+                + 12 * s3 * w3**2
+                - 20 * g * c2
+                - 6 * g * c23,
+                -(8 * c23 * s23 + 12 * c2 * s23) * w1**2 - 12 * s3 * w2**2 - 6 * g * c23,
+            ]
+        )
         expected = np.linalg.solve(m, r + tau)
         np.testing.assert_allclose(plant.dxdt(x, tau, params)[3:], expected, rtol=1e-12, atol=1e-10)
 
@@ -74,18 +81,24 @@ def test_pendubot_follows_the_printed_equations():
     for _ in range(20):
         q1, q2, dq1, dq2 = rng.uniform(-3, 3, 4)
         tau = rng.uniform(-10, 10)
-        d = np.array([
-            [p.theta1 + p.theta2 + 2 * p.theta3 * math.cos(q2), p.theta2 + p.theta3 * math.cos(q2)],
-            [p.theta2 + p.theta3 * math.cos(q2), p.theta2],
-        ])
-        c_qdot = np.array([
-            -p.theta3 * math.sin(q2) * (2 * dq1 * dq2 + dq2**2),
-            p.theta3 * math.sin(q2) * dq1**2,
-        ])
-        grav = np.array([
-            p.theta4 * p.g * math.cos(q1) + p.theta5 * p.g * math.cos(q1 + q2),
-            p.theta5 * p.g * math.cos(q1 + q2),
-        ])
+        d = np.array(
+            [
+                [p.theta1 + p.theta2 + 2 * p.theta3 * math.cos(q2), p.theta2 + p.theta3 * math.cos(q2)],
+                [p.theta2 + p.theta3 * math.cos(q2), p.theta2],
+            ]
+        )
+        c_qdot = np.array(
+            [
+                -p.theta3 * math.sin(q2) * (2 * dq1 * dq2 + dq2**2),
+                p.theta3 * math.sin(q2) * dq1**2,
+            ]
+        )
+        grav = np.array(
+            [
+                p.theta4 * p.g * math.cos(q1) + p.theta5 * p.g * math.cos(q1 + q2),
+                p.theta5 * p.g * math.cos(q1 + q2),
+            ]
+        )
         expected = np.linalg.solve(d, np.array([tau, 0.0]) - c_qdot - grav)
         got = plant.dxdt([q1, q2, dq1, dq2], [tau], p)
         np.testing.assert_allclose(got[2:], expected, rtol=1e-12, atol=1e-10)
@@ -101,15 +114,24 @@ def test_realaigym_follows_the_printed_equations_with_friction():
         s1, s2, s12 = math.sin(q1), math.sin(q2), math.sin(q1 + q2)
         c2 = math.cos(q2)
         k = p.m2 * p.l1 * p.r2
-        m = np.array([
-            [p.I1 + p.I2 + p.m2 * p.l1**2 + 2 * k * c2 + p.gr**2 * p.Ir + p.Ir, p.I2 + k * c2 - p.gr * p.Ir],
-            [p.I2 + k * c2 - p.gr * p.Ir, p.I2 + p.gr**2 * p.Ir],
-        ])
+        m = np.array(
+            [
+                [
+                    p.I1 + p.I2 + p.m2 * p.l1**2 + 2 * k * c2 + p.gr**2 * p.Ir + p.Ir,
+                    p.I2 + k * c2 - p.gr * p.Ir,
+                ],
+                [p.I2 + k * c2 - p.gr * p.Ir, p.I2 + p.gr**2 * p.Ir],
+            ]
+        )
         c = np.array([[-2 * k * s2 * dq2, -k * s2 * dq2], [k * s2 * dq1, 0.0]])
-        g_vec = np.array([-p.g * p.m1 * p.r1 * s1 - p.g * p.m2 * (p.l1 * s1 + p.r2 * s12), -p.g * p.m2 * p.r2 * s12])
+        g_vec = np.array(
+            [-p.g * p.m1 * p.r1 * s1 - p.g * p.m2 * (p.l1 * s1 + p.r2 * s12), -p.g * p.m2 * p.r2 * s12]
+        )
         f = np.array([p.b1 * dq1 + p.cf1 * math.atan(100 * dq1), p.b2 * dq2 + p.cf2 * math.atan(100 * dq2)])
         expected = np.linalg.solve(m, np.array([u, 0.0]) - c @ np.array([dq1, dq2]) + g_vec - f)
-        np.testing.assert_allclose(plant.dxdt([q1, q2, dq1, dq2], [u], p)[2:], expected, rtol=1e-12, atol=1e-10)
+        np.testing.assert_allclose(
+            plant.dxdt([q1, q2, dq1, dq2], [u], p)[2:], expected, rtol=1e-12, atol=1e-10
+        )
 
 
 def test_realaigym_presets_select_the_designs():

@@ -51,9 +51,7 @@ class PlantParams:
             choices = f.metadata.get("choices")
             if choices is not None:
                 if value not in choices:
-                    raise ValueError(
-                        f"{type(self).__name__}.{f.name} = {value!r} is not one of {choices}"
-                    )
+                    raise ValueError(f"{type(self).__name__}.{f.name} = {value!r} is not one of {choices}")
                 continue
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise ValueError(

@@ -64,8 +64,7 @@ def derivative(t, x, tau, p, out):
     half_dm11_d3 = -(b * c23 * s23 + 0.5 * d * c2 * s23)
 
     r1 = -2.0 * (half_dm11_d2 * w2 + half_dm11_d3 * w3) * w1
-    r2 = (half_dm11_d2 * w1 * w1 + f * s3 * w2 * w3 + h * s3 * w3 * w3
-          - grav2 * g * c2 - grav3 * g * c23)
+    r2 = half_dm11_d2 * w1 * w1 + f * s3 * w2 * w3 + h * s3 * w3 * w3 - grav2 * g * c2 - grav3 * g * c23
     r3 = half_dm11_d3 * w1 * w1 - 0.5 * f * s3 * w2 * w2 - grav3 * g * c23
 
     rhs1 = r1 + tau[0]

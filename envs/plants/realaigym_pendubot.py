@@ -45,17 +45,41 @@ class RealAIGymPendubotParams(PlantParams):
     g: float = param(9.81, "m/s^2", "gravitational acceleration")
 
     presets: ClassVar = {
-        "C.1": {"m1": 0.5235, "m2": 0.6256, "l1": 0.2, "l2": 0.3, "r1": 0.2, "r2": 0.2557,
-                "I1": 0.03189, "I2": 0.05087},
-        "A.0": {"m1": 0.5594, "m2": 0.6043, "l1": 0.3, "l2": 0.2, "r1": 0.3, "r2": 0.1838,
-                "I1": 0.05347, "I2": 0.02392},
+        "C.1": {
+            "m1": 0.5235,
+            "m2": 0.6256,
+            "l1": 0.2,
+            "l2": 0.3,
+            "r1": 0.2,
+            "r2": 0.2557,
+            "I1": 0.03189,
+            "I2": 0.05087,
+        },
+        "A.0": {
+            "m1": 0.5594,
+            "m2": 0.6043,
+            "l1": 0.3,
+            "l2": 0.2,
+            "r1": 0.3,
+            "r2": 0.1838,
+            "I1": 0.05347,
+            "I2": 0.02392,
+        },
     }
 
 
 @njit(cache=True, error_model="numpy")
 def derivative(t, x, tau, p, out):
     q1, q2, dq1, dq2 = x[0], x[1], x[2], x[3]
-    m1, m2, l1, l2, r1, r2, I1, I2 = p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]
+    m1, m2, l1, r1, r2, I1, I2 = (
+        p[0],
+        p[1],
+        p[2],
+        p[4],
+        p[5],
+        p[6],
+        p[7],
+    )  # p[3] = l2: no role in the dynamics
     Ir, gr, b1, b2, cf1, cf2, g = p[8], p[9], p[10], p[11], p[12], p[13], p[14]
     c1, s1 = math.cos(q1), math.sin(q1)
     c2, s2 = math.cos(q2), math.sin(q2)

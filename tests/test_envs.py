@@ -1,0 +1,215 @@
+"""The Gymnasium environments: the libraries' own checkers, determinism, batching, episode ends."""
+
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env as gym_check_env
+from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+from envs import TASKS
+
+IDS = sorted(task.env_id for task in TASKS.values())
+EXPECTED_IDS = {
+    "hpend-step": "fuzzygym/HorizontalPendulumStep-v0",
+    "vpend-step": "fuzzygym/VerticalPendulumStep-v0",
+    "vpend-gerber": "fuzzygym/VerticalPendulumGerber-v0",
+    "dr106-step": "fuzzygym/DR106Step-v0",
+    "pendubot-swingup": "fuzzygym/PendubotSwingup-v0",
+    "pendubot-balance": "fuzzygym/PendubotBalance-v0",
+    "pendubot-track": "fuzzygym/PendubotTrack-v0",
+    "realaigym-pendubot": "fuzzygym/RealAIGymPendubot-v0",
+}
+
+
+def rollout(env, actions, seed=0, options=None):
+    obs, info = env.reset(seed=seed, options=options)
+    observations, rewards = [obs], []
+    for action in actions:
+        obs, reward, terminated, truncated, info = env.step(action)
+        observations.append(obs)
+        rewards.append(reward)
+        if terminated or truncated:
+            break
+    return np.array(observations), np.array(rewards), info
+
+
+def test_every_task_is_registered_under_its_id():
+    assert {name: task.env_id for name, task in TASKS.items()} == EXPECTED_IDS
+    for env_id in EXPECTED_IDS.values():
+        assert env_id in gym.registry
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_gymnasium_env_checker(env_id):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the checker's warnings count as failures here
+        gym_check_env(gym.make(env_id, render_mode="rgb_array").unwrapped)
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_sb3_env_checker(env_id):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        sb3_check_env(gym.make(env_id).unwrapped, warn=True)
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_observation_is_state_and_reference(env_id):
+    env = gym.make(env_id)
+    task = env.unwrapped.task
+    obs, info = env.reset(seed=3)
+    d = task.n_dof
+    assert obs.dtype == np.float32 and obs.shape == (4 * d,)
+    np.testing.assert_allclose(obs[: 2 * d], info["state"], rtol=1e-6, atol=1e-6)
+    ref_pos, ref_vel = task.reference.at(0.0)
+    np.testing.assert_allclose(obs[2 * d : 3 * d], ref_pos, rtol=1e-6)
+    np.testing.assert_allclose(obs[3 * d :], ref_vel, rtol=1e-6, atol=1e-6)
+    obs, _, _, _, info = env.step(env.action_space.sample())
+    assert info["time"] == pytest.approx(task.control_period)
+    assert set(info) >= {"state", "torque", "time", "diverged", "in_goal"}
+
+
+def test_same_seed_same_episode_and_different_seed_differs():
+    env = gym.make("fuzzygym/PendubotBalance-v0")
+    actions = np.random.default_rng(0).uniform(-1, 1, (300, 1)).astype(np.float32)
+    a, ra, _ = rollout(env, actions, seed=11)
+    b, rb, _ = rollout(env, actions, seed=11)
+    c, _, _ = rollout(env, actions, seed=12)
+    np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(ra, rb)
+    assert not np.allclose(a[0], c[0])
+
+
+def test_reset_state_option_sets_the_start_exactly():
+    env = gym.make("fuzzygym/DR106Step-v0")
+    start = [0.1, -0.2, 0.3, 0.0, 0.5, -0.5]
+    obs, info = env.reset(seed=0, options={"state": start})
+    np.testing.assert_array_equal(info["state"], start)
+    assert info["time"] == 0.0
+
+
+def test_action_is_clipped_and_scaled_to_the_torque_limit():
+    env = gym.make("fuzzygym/DR106Step-v0")
+    env.reset(seed=0)
+    _, _, _, _, info_big = env.step(np.array([5.0, -3.0, 0.5], dtype=np.float32))
+    np.testing.assert_allclose(info_big["torque"], [500.0, -500.0, 75.0])
+    env.reset(seed=0)
+    env2 = gym.make("fuzzygym/DR106Step-v0")
+    env2.reset(seed=0)
+    a = env.step(np.array([5.0, -3.0, 0.5]))[0]
+    b = env2.step(np.array([1.0, -1.0, 0.5]))[0]
+    np.testing.assert_array_equal(a, b)
+
+
+def test_horizon_truncates_the_episode_with_a_success_flag():
+    env = gym.make("fuzzygym/HorizontalPendulumStep-v0", horizon=1.0)
+    obs, info = env.reset(seed=0)
+    steps = 0
+    while True:
+        obs, reward, terminated, truncated, info = env.step(np.zeros(1, dtype=np.float32))
+        steps += 1
+        if terminated or truncated:
+            break
+    assert truncated and not terminated and steps == 20
+    assert info["is_success"] is False  # never moved towards the 1 rad reference
+
+
+def test_holding_the_goal_counts_as_success():
+    env = gym.make("fuzzygym/HorizontalPendulumStep-v0", horizon=2.0)
+    env.reset(options={"state": [1.0, 0.0]})  # start on the reference, at rest
+    for _ in range(40):
+        _, reward, terminated, truncated, info = env.step(np.zeros(1))
+    assert truncated and info["is_success"] is True and info["in_goal"] is True
+    assert reward == pytest.approx(0.0)
+
+
+def test_divergence_ends_the_episode_with_a_flag_not_an_exception():
+    env = gym.make("fuzzygym/VerticalPendulumStep-v0", initial_state=[0.0, 199.0])
+    env.reset(seed=0)
+    for _ in range(100):
+        obs, reward, terminated, truncated, info = env.step(np.ones(1))
+        if terminated:
+            break
+    assert terminated and not truncated
+    assert info["diverged"] is True and info["is_success"] is False
+    assert reward == -env.unwrapped.task.divergence_penalty
+    assert env.observation_space.contains(obs)
+
+
+def test_non_finite_state_counts_as_diverged():
+    env = gym.make("fuzzygym/PendubotBalance-v0")
+    env.reset(seed=0)
+    env.unwrapped.sim.params[0, 0] = np.nan  # a broken plant, as a robustness study might make
+    obs, reward, terminated, truncated, info = env.step(np.zeros(1))
+    assert terminated and info["diverged"] and np.all(np.isfinite(obs))
+
+
+def test_keyword_arguments_override_the_task():
+    env = gym.make("fuzzygym/HorizontalPendulumStep-v0", params={"J": 6.58}, horizon=3.0, control_period=0.01)
+    task = env.unwrapped.task
+    assert task.horizon == 3.0 and task.control_period == 0.01 and task.horizon_steps == 300
+    assert env.unwrapped.sim.plant_params.J == 6.58
+    env.reset(seed=0)
+    _, _, _, _, info = env.step(np.ones(1))
+    # J th'' = 150 in-oz for 0.01 s from rest: th = 150 / 6.58 * 0.01**2 / 2
+    assert info["state"][0] == pytest.approx(150 / 6.58 * 0.01**2 / 2, rel=1e-12)
+
+
+def test_render_returns_an_image_of_the_links():
+    env = gym.make("fuzzygym/PendubotSwingup-v0", render_mode="rgb_array")
+    env.reset(seed=0)
+    frame = env.render()
+    assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
+    env.step(np.ones(1))
+    for _ in range(100):
+        env.step(np.ones(1))
+    assert not np.array_equal(frame, env.render())
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_batched_environment_agrees_with_single_environments(env_id):
+    n, steps, seed = 4, 60, 5
+    vec = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point")
+    rng = np.random.default_rng(1)
+    actions = rng.uniform(-1.2, 1.2, (steps, n) + vec.single_action_space.shape)
+    obs, _ = vec.reset(seed=seed)
+    batched = [obs]
+    batched_rewards = []
+    for a in actions:
+        obs, reward, terminated, truncated, info = vec.step(a)
+        batched.append(obs)
+        batched_rewards.append(reward)
+    batched = np.array(batched)
+    batched_rewards = np.array(batched_rewards)
+    for i in range(n):
+        single = gym.make(env_id)
+        obs_i, rewards_i, _ = rollout(single, actions[:, i], seed=seed + i)
+        np.testing.assert_array_equal(batched[:, i], obs_i)
+        np.testing.assert_array_equal(batched_rewards[:, i], rewards_i)
+
+
+def test_batched_environment_autoresets_on_the_next_step():
+    vec = gym.make_vec(
+        "fuzzygym/PendubotBalance-v0", num_envs=3, vectorization_mode="vector_entry_point", horizon=0.02
+    )
+    first, _ = vec.reset(seed=0)
+    for _ in range(4):
+        obs, reward, terminated, truncated, info = vec.step(np.zeros((3, 1)))
+    assert truncated.all() and info["_is_success"].all()
+    obs, reward, terminated, truncated, info = vec.step(np.zeros((3, 1)))
+    assert not truncated.any() and np.all(reward == 0)
+    np.testing.assert_array_equal(info["time"], 0.0)
+    assert not np.array_equal(obs, first)  # fresh draws from each sub-environment's generator
+
+
+def test_batched_environment_passes_the_vector_checks():
+    vec = gym.make_vec("fuzzygym/DR106Step-v0", num_envs=8, vectorization_mode="vector_entry_point")
+    obs, info = vec.reset(seed=0)
+    assert vec.observation_space.contains(obs)
+    obs, reward, terminated, truncated, info = vec.step(vec.action_space.sample())
+    assert vec.observation_space.contains(obs)
+    assert reward.shape == terminated.shape == truncated.shape == (8,)
+    assert info["state"].shape == (8, 6) and info["_state"].all()
+    assert vec.metadata["autoreset_mode"] == gym.vector.AutoresetMode.NEXT_STEP

@@ -1,0 +1,91 @@
+"""The task registry: the eight tasks of BENCHMARK.md as data, each documented."""
+
+import math
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from envs import TASKS, FuzzyGymEnv, Reference, get_task
+
+SECTIONS = (
+    "## Description",
+    "## Action Space",
+    "## Observation Space",
+    "## Rewards",
+    "## Starting State",
+    "## Episode End",
+    "## Arguments",
+)
+
+
+def test_the_benchmark_tasks_and_their_settings():
+    expected = {  # name: (plant, horizon, control period) from BENCHMARK.md
+        "hpend-step": ("horizontal-pendulum", 12.0, 0.05),
+        "vpend-step": ("vertical-pendulum", 12.0, 0.01),
+        "vpend-gerber": ("vertical-pendulum", 10.0, 0.01),
+        "dr106-step": ("dr106", 10.0, 0.01),
+        "pendubot-swingup": ("pendubot", 10.0, 0.005),
+        "pendubot-balance": ("pendubot", 10.0, 0.005),
+        "pendubot-track": ("pendubot", 10.0, 0.005),
+        "realaigym-pendubot": ("realaigym-pendubot", 10.0, 0.002),
+    }
+    assert {n: (t.plant, t.horizon, t.control_period) for n, t in TASKS.items()} == expected
+    assert get_task("dr106-step").torque_limit == (500.0, 500.0, 150.0)
+    assert get_task("pendubot-swingup").torque_limit == (9.95,)
+    assert get_task("realaigym-pendubot").torque_limit == (6.0,)
+    assert get_task("vpend-gerber").initial_state == (2.0, -1.0)
+    assert get_task("pendubot-swingup").initial_state == (-math.pi / 2, 0.0, 0.0, 0.0)
+    assert get_task("fuzzygym/PendubotSwingup-v0") is get_task("pendubot-swingup")
+
+
+@pytest.mark.parametrize("name", sorted(TASKS))
+def test_every_task_is_documented_in_the_classic_control_sections(name):
+    doc = get_task(name).describe()
+    for section in SECTIONS:
+        assert section in doc, f"{name} lacks {section}"
+    assert get_task(name).env_id in doc
+
+
+def test_sinusoidal_reference_positions_and_velocities():
+    ref = Reference(offset=(1.0, 0.0), amplitude=(0.3, -0.3), frequency=0.5)
+    pos, vel = ref.at(np.array([0.0, 0.5, 1.0]))
+    np.testing.assert_allclose(pos[:, 0], [1.0, 1.3, 1.0], atol=1e-12)
+    np.testing.assert_allclose(vel[:, 0], [0.3 * math.pi, 0.0, -0.3 * math.pi], atol=1e-12)
+    np.testing.assert_allclose(pos[:, 1], [0.0, -0.3, 0.0], atol=1e-12)
+
+
+def test_a_new_task_is_just_a_new_entry():
+    task = get_task("vpend-step").replace(
+        name="vpend-upright",
+        env_id="fuzzygym/VerticalPendulumUpright-v0",
+        description="Hold the vertical pendulum inverted.",
+        initial_state=(math.pi - 0.1, 0.0),
+        reference=Reference(offset=(math.pi,)),
+    )
+    env = FuzzyGymEnv(task)
+    obs, _ = env.reset(seed=0)
+    assert obs[2] == pytest.approx(math.pi, rel=1e-6)
+    for _ in range(10):
+        obs, reward, *_ = env.step(np.zeros(1))
+    assert obs[0] < math.pi - 0.1  # falls away from the top without torque
+    assert reward < 0
+
+
+def test_tracking_task_reference_moves_in_the_observation():
+    env = gym.make("fuzzygym/PendubotTrack-v0")
+    obs0, _ = env.reset(seed=0)
+    for _ in range(100):  # 0.5 s: the reference reaches its peak
+        obs, *_ = env.step(np.zeros(1))
+    assert obs[4] == pytest.approx(math.pi / 2 + 0.3, abs=1e-5)
+    assert obs[5] == pytest.approx(-0.3, abs=1e-5)
+
+
+def test_docs_tasks_md_is_generated_from_the_registry():
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parent.parent / "scripts" / "document_tasks.py"
+    result = subprocess.run([sys.executable, str(script), "--check"], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
