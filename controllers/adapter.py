@@ -1,0 +1,75 @@
+"""One adapter runs any controller in any environment: torque -> normalised action.
+
+Controllers speak the task's physical units; the environments take ``Box(-1, 1)`` actions
+scaled to the torque limit. :func:`run_episode` closes the loop and records what the metrics,
+the tuners and the plots need.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import gymnasium as gym
+import numpy as np
+
+from controllers.base import Controller
+
+
+def torque_to_action(torque: np.ndarray, torque_limit: np.ndarray) -> np.ndarray:
+    """The normalised action for ``torque``; torques beyond the limit saturate at ±1."""
+    return np.clip(np.asarray(torque, dtype=np.float64) / torque_limit, -1.0, 1.0).astype(np.float32)
+
+
+@dataclass
+class EpisodeTrace:
+    """One closed-loop episode. ``time`` ``(T+1,)`` s; ``state`` ``(T+1, 2 n_dof)``;
+    ``reference`` ``(T+1, n_dof)`` rad; ``torque`` ``(T, n_actuated)`` as applied (after the
+    limit); ``reward`` ``(T,)``."""
+
+    time: np.ndarray
+    state: np.ndarray
+    reference: np.ndarray
+    torque: np.ndarray
+    reward: np.ndarray
+    success: bool
+    diverged: bool
+
+    @property
+    def error(self) -> np.ndarray:
+        """Position minus reference per joint, ``(T+1, n_dof)`` rad."""
+        return self.state[:, : self.reference.shape[1]] - self.reference
+
+
+def run_episode(
+    controller: Controller,
+    env: gym.Env | None = None,
+    seed: int | None = 0,
+    options: dict | None = None,
+) -> EpisodeTrace:
+    """Run ``controller`` for one episode of ``env`` (by default a fresh env of its task)."""
+    if env is None:
+        env = gym.make(controller.task.env_id)
+    limit = np.asarray(env.unwrapped.task.torque_limit, dtype=np.float64)
+    n_dof = env.unwrapped.task.n_dof
+    controller.reset(seed)
+    obs, info = env.reset(seed=seed, options=options)
+    times, states, refs = [info["time"]], [info["state"]], [obs[2 * n_dof : 3 * n_dof]]
+    torques, rewards = [], []
+    terminated = truncated = False
+    while not (terminated or truncated):
+        action = torque_to_action(controller.act(obs), limit)
+        obs, reward, terminated, truncated, info = env.step(action)
+        times.append(info["time"])
+        states.append(info["state"])
+        refs.append(obs[2 * n_dof : 3 * n_dof])
+        torques.append(info["torque"])
+        rewards.append(reward)
+    return EpisodeTrace(
+        time=np.array(times),
+        state=np.array(states),
+        reference=np.array(refs, dtype=np.float64),
+        torque=np.array(torques),
+        reward=np.array(rewards),
+        success=bool(info.get("is_success", False)),
+        diverged=bool(info["diverged"]),
+    )
