@@ -25,7 +25,9 @@ lint: $(STAMP)
 	$(VENV)/bin/ruff check .
 
 bench: $(STAMP)
-	$(PY) scripts/bench.py
+	$(PY) -m pip install --quiet -e ".[bench]"
+	$(PY) scripts/bench.py envs
+	$(PY) scripts/bench.py fuzzy
 
 clean:
 	rm -rf $(VENV) .pytest_cache

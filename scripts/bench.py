@@ -2,6 +2,7 @@
 
     python scripts/bench.py            # environments (the default)
     python scripts/bench.py envs --seconds 3
+    python scripts/bench.py fuzzy      # the 49-rule FPD next to simpful and scikit-fuzzy
 
 ``envs``: environment steps per second of ``fuzzygym/PendubotSwingup-v0`` through
 ``gymnasium.make`` (one environment) and ``gymnasium.make_vec(..., num_envs=1024,
@@ -92,19 +93,124 @@ def bench_envs(seconds: float, num_envs: int) -> None:
     Console(width=120).print(table)
 
 
+def bench_fuzzy(seconds: float, batch: int) -> None:
+    """The 49-rule FPD: scalar calls and one batch, next to simpful and scikit-fuzzy."""
+    import sys
+    from pathlib import Path
+
+    from controllers.fpd import CENTRES, RULE_TABLE
+    from controllers.fuzzy import GridRuleBase
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+    from tests.fuzzy_reference import simpful_eval, simpful_fpd
+
+    rules = GridRuleBase([CENTRES, CENTRES], RULE_TABLE)
+    rng = np.random.default_rng(0)
+    inputs = rng.uniform(-6, 6, (batch, 2))
+    pairs = [(float(a), float(b)) for a, b in inputs[:1000]]
+
+    def ours_scalar() -> int:
+        for a, b in pairs:
+            rules(a, b)
+        return len(pairs)
+
+    def ours_batch() -> int:
+        rules.batch(inputs[:, 0], inputs[:, 1])
+        return batch
+
+    system = simpful_fpd()
+
+    def simpful_scalar() -> int:
+        for a, b in pairs[:50]:
+            simpful_eval(system, a, b)
+        return 50
+
+    rows = [
+        ("fuzzygym GridRuleBase, scalar call", rate(ours_scalar, seconds)),
+        (f"fuzzygym GridRuleBase, batch of {batch:,}", rate(ours_batch, seconds)),
+        ("simpful Sugeno_inference, scalar call", rate(simpful_scalar, seconds)),
+    ]
+    try:
+        skfuzzy_step = _skfuzzy_fpd()
+    except ImportError:
+        rows.append(("scikit-fuzzy (not installed: pip install -e '.[bench]')", float("nan")))
+    else:
+
+        def skfuzzy_scalar() -> int:
+            for a, b in pairs[:10]:
+                skfuzzy_step(a, b)
+            return 10
+
+        rows.append(("scikit-fuzzy control API (Mamdani stand-in), scalar", rate(skfuzzy_scalar, seconds)))
+    ours = rows[0][1]
+    table = Table(title="49-rule Fuzzy-PD evaluations (one process, OMP_NUM_THREADS=1)")
+    for column in ("implementation", "evaluations/s", "time per evaluation", "fuzzygym scalar is"):
+        table.add_column(column, justify="left" if column == "implementation" else "right")
+    for label, value in rows:
+        per = f"{1e6 / value:,.2f} us" if value == value else "-"
+        ratio = f"{ours / value:,.0f}x faster" if value == value and label.find("fuzzygym") < 0 else ""
+        table.add_row(label, f"{value:,.0f}" if value == value else "-", per, ratio)
+    Console(width=120).print(table)
+    print("targets: scalar call <= 5 us; batch >= 5,000,000 evaluations/s on one core")
+
+
+def _skfuzzy_fpd():
+    """The same 49 rules in scikit-fuzzy's control API. It has no singleton (Sugeno) outputs,
+    so each consequent is a narrow triangle and the output a centroid: a stand-in for timing,
+    not a numerical match."""
+    import skfuzzy as fuzz
+    from skfuzzy import control as ctrl
+
+    from controllers.fpd import CENTRES, RULE_TABLE, TERMS
+    from controllers.fuzzy import half_sine
+
+    universe = np.linspace(-6, 6, 241)
+    qe, qcea = ctrl.Antecedent(universe, "QE"), ctrl.Antecedent(universe, "QCEA")
+    qi = ctrl.Consequent(np.linspace(-6.5, 6.5, 261), "QI")
+    for variable in (qe, qcea):
+        for centre, term in zip(CENTRES, TERMS):
+            variable[term] = half_sine(universe, centre)
+    for value in sorted({float(v) for v in RULE_TABLE.ravel()}):
+        qi[f"U{value:g}"] = fuzz.trimf(qi.universe, [value - 0.1, value, value + 0.1])
+    rules = [
+        ctrl.Rule(qe[TERMS[i]] & qcea[TERMS[j]], qi[f"U{float(RULE_TABLE[i, j]):g}"])
+        for i in range(7)
+        for j in range(7)
+    ]
+    simulation = ctrl.ControlSystemSimulation(ctrl.ControlSystem(rules))
+
+    def step(a: float, b: float) -> float:
+        simulation.input["QE"] = a
+        simulation.input["QCEA"] = b
+        simulation.compute()
+        return simulation.output["QI"]
+
+    return step
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     sub = parser.add_subparsers(dest="what")
     envs_parser = sub.add_parser("envs", help="environment steps per second (default)")
-    for p in (parser, envs_parser):
+    fuzzy_parser = sub.add_parser("fuzzy", help="fuzzy inference evaluations per second")
+    for p in (parser, envs_parser, fuzzy_parser):
         p.add_argument("--seconds", type=float, default=2.0, help="length of each timed run")
+    for p in (parser, envs_parser):
         p.add_argument("--num-envs", type=int, default=1024, help="batch size of the batched run")
+    fuzzy_parser.add_argument("--batch", type=int, default=100_000, help="inputs in the batched run")
     args = parser.parse_args()
-    if args.seconds <= 0 or args.num_envs < 1:
-        parser.error("--seconds must be > 0 and --num-envs >= 1")
-    bench_envs(args.seconds, args.num_envs)
+    if args.seconds <= 0:
+        parser.error("--seconds must be > 0")
+    if args.what == "fuzzy":
+        if args.batch < 1:
+            parser.error("--batch must be >= 1")
+        bench_fuzzy(args.seconds, args.batch)
+    else:
+        if args.num_envs < 1:
+            parser.error("--num-envs must be >= 1")
+        bench_envs(args.seconds, args.num_envs)
 
 
 if __name__ == "__main__":
