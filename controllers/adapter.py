@@ -7,6 +7,7 @@ the tuners and the plots need.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import gymnasium as gym
@@ -45,8 +46,14 @@ def run_episode(
     env: gym.Env | None = None,
     seed: int | None = 0,
     options: dict | None = None,
+    on_checkpoint: Callable[[EpisodeTrace, int], None] | None = None,
+    checkpoints: int = 10,
 ) -> EpisodeTrace:
-    """Run ``controller`` for one episode of ``env`` (by default a fresh env of its task)."""
+    """Run ``controller`` for one episode of ``env`` (by default a fresh env of its task).
+
+    ``on_checkpoint(partial_trace, k)`` is called ``checkpoints`` times, evenly through the
+    horizon (a tuner reports intermediate costs there and may raise to stop the episode).
+    """
     if env is None:
         env = gym.make(controller.task.env_id)
     limit = np.asarray(env.unwrapped.task.torque_limit, dtype=np.float64)
@@ -56,6 +63,8 @@ def run_episode(
     times, states, refs = [info["time"]], [info["state"]], [obs[2 * n_dof : 3 * n_dof]]
     torques, rewards = [], []
     terminated = truncated = False
+    every = max(1, env.unwrapped.task.horizon_steps // max(1, checkpoints))
+    step = 0
     while not (terminated or truncated):
         action = torque_to_action(controller.act(obs), limit)
         obs, reward, terminated, truncated, info = env.step(action)
@@ -64,6 +73,13 @@ def run_episode(
         refs.append(obs[2 * n_dof : 3 * n_dof])
         torques.append(info["torque"])
         rewards.append(reward)
+        step += 1
+        if on_checkpoint is not None and step % every == 0 and not (terminated or truncated):
+            on_checkpoint(_trace(times, states, refs, torques, rewards, info), step // every)
+    return _trace(times, states, refs, torques, rewards, info)
+
+
+def _trace(times, states, refs, torques, rewards, info) -> EpisodeTrace:
     return EpisodeTrace(
         time=np.array(times),
         state=np.array(states),

@@ -1,0 +1,23 @@
+"""Tuners: Optuna searches a controller's declared parameters against a task's cost.
+
+from tuners import TuneConfig, tune, summarize
+study = tune(TuneConfig(task="dr106-step", controller="fpid", trials=50))
+"""
+
+from tuners.objective import Cost, Scenario, draw_scenarios, evaluate
+from tuners.report import summarize, tuned_path
+from tuners.storage import DEFAULT_STORAGE, open_storage
+from tuners.study import TuneConfig, tune
+
+__all__ = [
+    "DEFAULT_STORAGE",
+    "Cost",
+    "Scenario",
+    "TuneConfig",
+    "draw_scenarios",
+    "evaluate",
+    "open_storage",
+    "summarize",
+    "tune",
+    "tuned_path",
+]

@@ -1,0 +1,229 @@
+"""What a trial costs: metrics of closed-loop episodes, on the nominal plant or a robust set.
+
+The cost is built from the metrics of :mod:`leaderboard.metrics`: one metric (``itae``), a
+weighted sum (``itae+0.01*effort``), or ``swingup`` — the swing-up time when the episode ends
+caught and held, otherwise the horizon plus how close it came (so failing costs more than any
+success, and nearly catching less than never getting close). Each task names its default.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import optuna
+
+import controllers
+from controllers.base import Parameter
+from envs.env import FuzzyGymEnv
+from envs.perturbations import InputDelay, ObservationNoise
+from envs.tasks import TaskSpec
+from leaderboard import metrics as metric_functions
+from tuners.space import suggest
+
+SPECIAL = ("swingup",)
+
+
+def known_metrics(task: TaskSpec) -> list[str]:
+    names = list(metric_functions.METRICS) + ["closest_approach"]
+    names += [f"{m}_{j + 1}" for m in metric_functions.METRICS for j in range(task.n_dof)]
+    return names + list(SPECIAL)
+
+
+@dataclass(frozen=True)
+class Cost:
+    """A weighted sum of metrics, parsed from text such as ``itae+0.01*effort``."""
+
+    text: str
+    terms: tuple[tuple[float, str], ...]
+
+    @classmethod
+    def parse(cls, text: str, task: TaskSpec) -> Cost:
+        if not isinstance(text, str) or not text.strip():
+            raise ValueError(f"objective {text!r} is empty")
+        terms = []
+        for part in text.replace(" ", "").split("+"):
+            match = re.fullmatch(r"(?:([0-9.eE+-]+)\*)?([a-z_0-9]+)", part)
+            if not match:
+                raise ValueError(f"objective term {part!r} is not METRIC or WEIGHT*METRIC")
+            weight = float(match.group(1)) if match.group(1) else 1.0
+            name = match.group(2)
+            if name not in known_metrics(task):
+                raise ValueError(
+                    f"unknown metric {name!r}; choose from {known_metrics(task)[:14]}"
+                    " (or per joint, e.g. itae_1)"
+                )
+            terms.append((weight, name))
+        return cls(text, tuple(terms))
+
+    def __call__(self, values: Mapping[str, float], task: TaskSpec) -> float:
+        total = 0.0
+        for weight, name in self.terms:
+            if name == "swingup":
+                caught = values["success"] > 0 and math.isfinite(values["swingup_time"])
+                value = values["swingup_time"] if caught else task.horizon + values["closest_approach"]
+            else:
+                value = values[name]
+            total += weight * value
+        return float(total)
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One perturbed world: plant parameters scaled, input delay, measurement noise."""
+
+    param_scale: Mapping[str, float] = field(default_factory=dict)
+    delay: int = 0
+    noise_std: float = 0.0
+
+    def make_env(self, task: TaskSpec) -> gym.Env:
+        nominal = task.plant_params().as_dict()
+        params = {name: nominal[name] * scale for name, scale in self.param_scale.items()}
+        env: gym.Env = FuzzyGymEnv(task, params=params)
+        if self.delay:
+            env = InputDelay(env, self.delay)
+        if self.noise_std:
+            env = ObservationNoise(env, self.noise_std)
+        return env
+
+
+NOMINAL = Scenario()
+
+
+def draw_scenarios(task: TaskSpec, n: int, seed: int) -> list[Scenario]:
+    """``n`` perturbed worlds, the same for every trial (common random numbers): each plant
+    parameter x U(0.75, 1.25), an input delay of 0-3 control periods, Gaussian noise of 0-0.01
+    rad on the measured state."""
+    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
+        raise ValueError(f"robust = {n!r} must be an integer >= 1")
+    rng = np.random.default_rng([seed, 2026])
+    numeric = [
+        name
+        for name, value in task.plant_params().as_dict().items()
+        if isinstance(value, float) and value > 0
+    ]
+    return [
+        Scenario(
+            param_scale={name: float(rng.uniform(0.75, 1.25)) for name in numeric},
+            delay=int(rng.integers(0, 4)),
+            noise_std=float(rng.uniform(0.0, 0.01)),
+        )
+        for _ in range(n)
+    ]
+
+
+def aggregate(costs: Sequence[float], how: str) -> float:
+    """``mean``, or ``cvar`` (the mean of the worst 25 %)."""
+    costs = np.sort(np.asarray(costs, dtype=np.float64))
+    if how == "mean":
+        return float(costs.mean())
+    if how == "cvar":
+        worst = max(1, int(math.ceil(0.25 * len(costs))))
+        return float(costs[-worst:].mean())
+    raise ValueError(f"aggregate = {how!r}; choose 'mean' or 'cvar'")
+
+
+class TrialFailed(Exception):
+    """A rollout that produced no usable cost (diverged or NaN), with the reason."""
+
+
+def evaluate(
+    controller: str,
+    task: TaskSpec,
+    params: Mapping[str, Any],
+    costs: Sequence[Cost],
+    scenarios: Sequence[Scenario] = (NOMINAL,),
+    how: str = "mean",
+    seed: int = 0,
+    report: Callable[[float, int], None] | None = None,
+) -> tuple[list[float], dict[str, float]]:
+    """Costs (one per objective) of ``params``, and the metrics of the first scenario.
+
+    ``report(value, step)`` receives intermediate values of the first cost: the partial cost
+    at ten checkpoints of a nominal episode, or the running aggregate after each scenario of a
+    robust set. Raises :class:`TrialFailed` on divergence or a NaN cost.
+    """
+    per_scenario: list[list[float]] = []
+    first_metrics: dict[str, float] = {}
+    for k, scenario in enumerate(scenarios):
+        ctrl = controllers.make(controller, task, params)
+        hook = None
+        if report is not None and len(scenarios) == 1:
+
+            def hook(partial, step, _cost=costs[0]):
+                report(_cost(metric_functions.compute(partial, task), task), step)
+
+        trace = controllers.run_episode(ctrl, scenario.make_env(task), seed=seed, on_checkpoint=hook)
+        if trace.diverged:
+            raise TrialFailed(f"simulation diverged at t = {trace.time[-1]:.3f} s (scenario {k})")
+        values = metric_functions.compute(trace, task)
+        scenario_costs = [cost(values, task) for cost in costs]
+        if not all(math.isfinite(c) for c in scenario_costs):
+            raise TrialFailed(f"cost is not finite ({scenario_costs}) in scenario {k}")
+        per_scenario.append(scenario_costs)
+        if k == 0:
+            first_metrics = values
+        if report is not None and len(scenarios) > 1:
+            report(aggregate([c[0] for c in per_scenario], how), k)
+    totals = [aggregate([c[i] for c in per_scenario], how) for i in range(len(costs))]
+    return totals, first_metrics
+
+
+class Objective:
+    """The function Optuna calls: sample the space, roll out, return the cost(s)."""
+
+    def __init__(
+        self,
+        controller: str,
+        task: TaskSpec,
+        parameters: Sequence[Parameter],
+        fixed: Mapping[str, Any],
+        costs: Sequence[Cost],
+        scenarios: Sequence[Scenario] = (NOMINAL,),
+        how: str = "mean",
+        seed: int = 0,
+        worker: int = 0,
+    ):
+        self.worker = worker
+        self.controller, self.task, self.parameters = controller, task, list(parameters)
+        self.fixed, self.costs, self.scenarios, self.how, self.seed = (
+            dict(fixed),
+            list(costs),
+            list(scenarios),
+            how,
+            seed,
+        )
+
+    def __call__(self, trial: optuna.Trial) -> float | tuple[float, ...]:
+        params = {**self.fixed, **suggest(trial, self.parameters)}
+        trial.set_user_attr("worker", self.worker)
+        single = len(self.costs) == 1
+
+        def report(value: float, step: int) -> None:
+            trial.report(value, step)
+            if trial.should_prune():
+                raise optuna.TrialPruned(f"pruned at step {step} with intermediate cost {value:.4g}")
+
+        try:
+            totals, values = evaluate(
+                self.controller,
+                self.task,
+                params,
+                self.costs,
+                self.scenarios,
+                self.how,
+                self.seed,
+                report if single else None,
+            )
+        except TrialFailed as failure:
+            trial.set_user_attr("failure", str(failure))
+            if single:
+                raise optuna.TrialPruned(str(failure)) from None
+            return tuple(float("nan") for _ in self.costs)  # multi-objective: recorded as failed
+        trial.set_user_attr("metrics", {k: v for k, v in values.items() if math.isfinite(v)})
+        return totals[0] if single else tuple(totals)

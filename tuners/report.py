@@ -1,0 +1,251 @@
+"""What a finished study leaves behind: the best parameters where ``controllers.make`` loads
+them, a comparison with the ``paper`` set, and plots."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import optuna
+import yaml
+from optuna.trial import TrialState
+
+import controllers
+from controllers.adapter import EpisodeTrace
+from tuners.objective import Cost, evaluate
+from tuners.study import TuneConfig
+
+TUNED_DIR = Path("runs/tuned")
+MAIN_METRICS = (
+    "itae",
+    "ise",
+    "overshoot",
+    "settling_time",
+    "steady_state_error",
+    "effort",
+    "success",
+    "swingup_time",
+)
+
+
+def tuned_path(task: str, controller: str, root: Path = TUNED_DIR) -> Path:
+    """Where the best parameters of ``controller`` on ``task`` are saved (and loaded from)."""
+    return root / task / f"{controller}.yaml"
+
+
+def summarize(
+    config: TuneConfig, study: optuna.Study, root: Path = TUNED_DIR, plots: bool = True
+) -> dict[str, Any]:
+    """Compare the best trial with the paper set, save the best set, draw the plots."""
+    task = config.resolved_task()
+    costs = [Cost.parse(text, task) for text in config.cost_texts()]
+    completed = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+    states = [t.state for t in study.get_trials(deepcopy=False)]
+    summary: dict[str, Any] = {
+        "study": study.study_name,
+        "storage": config.storage,
+        "task": config.task,
+        "controller": config.controller,
+        "objectives": config.cost_texts(),
+        "trials": {s.name.lower(): states.count(s) for s in TrialState},
+    }
+    durations = [
+        (t.datetime_complete - t.datetime_start).total_seconds()
+        for t in study.get_trials(deepcopy=False)
+        if t.datetime_complete and t.datetime_start
+    ]
+    summary["trial_seconds_total"] = float(sum(durations))
+    if not completed:
+        summary["best"] = None
+        return summary
+    paper = controllers.make(config.controller, task, config.base_params).params
+    if len(costs) > 1:
+        summary["pareto_front"] = [
+            {"number": t.number, "values": t.values, "params": t.params} for t in study.best_trials
+        ]
+        best_trial = min(study.best_trials, key=lambda t: t.values[0])
+    else:
+        best_trial = study.best_trial
+    best = {**paper, **best_trial.params}
+    paper_costs, paper_metrics = _safe_evaluate(config, task, paper, costs)
+    best_costs, best_metrics = _safe_evaluate(config, task, best, costs)
+    summary["best"] = {
+        "number": best_trial.number,
+        "params": best,
+        "cost": best_costs,
+        "metrics": _main(best_metrics),
+    }
+    summary["paper"] = {"params": paper, "cost": paper_costs, "metrics": _main(paper_metrics)}
+    path = tuned_path(config.task, config.controller, root)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(
+        yaml.safe_dump(
+            {
+                "task": config.task,
+                "controller": config.controller,
+                "study": study.study_name,
+                "storage": config.storage,
+                "objectives": config.cost_texts(),
+                "cost": best_costs,
+                "paper_cost": paper_costs,
+                "trials": len(study.trials),
+                "params": {k: float(v) for k, v in best.items()},
+            },
+            sort_keys=False,
+        )
+    )
+    summary["saved"] = str(path)
+    if plots:
+        summary["plots"] = draw(config, study, best, paper, path.parent / config.controller)
+    return summary
+
+
+def _safe_evaluate(config, task, params, costs):
+    try:
+        return evaluate(config.controller, task, params, costs)
+    except Exception as failure:  # noqa: BLE001 - a failing paper set is a result, not a crash
+        return [float("nan")] * len(costs), {"failure": str(failure)}
+
+
+def _main(values: dict[str, Any]) -> dict[str, Any]:
+    return {k: values[k] for k in MAIN_METRICS if k in values} | (
+        {"failure": values["failure"]} if "failure" in values else {}
+    )
+
+
+def draw(config: TuneConfig, study: optuna.Study, best: dict, paper: dict, folder: Path) -> list[str]:
+    """Optimisation history, parameter importances, and the responses of best vs paper."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from optuna.visualization import matplotlib as optuna_plots
+
+    folder.mkdir(parents=True, exist_ok=True)
+    written = []
+    single = len(config.cost_texts()) == 1
+    if single:
+        ax = optuna_plots.plot_optimization_history(study)
+        ax.figure.set_size_inches(8, 4.5)
+        ax.figure.tight_layout()
+        ax.figure.savefig(folder / "history.png", dpi=110)
+        plt.close(ax.figure)
+        written.append(str(folder / "history.png"))
+        if len(study.best_trial.params) > 1 and len(study.get_trials(states=(TrialState.COMPLETE,))) > 2:
+            try:
+                ax = optuna_plots.plot_param_importances(study)
+            except Exception:  # noqa: BLE001 - importances need variety in the trials
+                ax = None
+            if ax is not None:
+                ax.figure.set_size_inches(8, 4.5)
+                ax.figure.tight_layout()
+                ax.figure.savefig(folder / "importances.png", dpi=110)
+                plt.close(ax.figure)
+                written.append(str(folder / "importances.png"))
+    else:
+        ax = optuna_plots.plot_pareto_front(study)
+        ax.figure.savefig(folder / "pareto.png", dpi=110)
+        plt.close(ax.figure)
+        written.append(str(folder / "pareto.png"))
+    task = config.resolved_task()
+    traces = {}
+    for label, params in (("paper", paper), ("tuned", best)):
+        traces[label] = controllers.run_episode(controllers.make(config.controller, task, params))
+    figure = response_figure(traces, task)
+    figure.savefig(folder / "response.png", dpi=110)
+    plt.close(figure)
+    written.append(str(folder / "response.png"))
+    return written
+
+
+def response_figure(traces: dict[str, EpisodeTrace], task):
+    import matplotlib.pyplot as plt
+
+    d = task.n_dof
+    figure, axes = plt.subplots(d + 1, 1, figsize=(8, 2.2 * (d + 1)), sharex=True)
+    for label, trace in traces.items():
+        for j in range(d):
+            axes[j].plot(trace.time, trace.state[:, j], label=label)
+        axes[d].plot(trace.time[1:], trace.torque[:, 0], label=label)
+    joints = task.plant_model.joint_names
+    reference = next(iter(traces.values()))
+    for j in range(d):
+        axes[j].plot(reference.time, reference.reference[:, j], "k--", lw=0.8, label="reference")
+        axes[j].set_ylabel(f"{joints[j]} (rad)")
+    axes[d].set_ylabel(f"torque ({task.plant_model.torque_unit})")
+    axes[d].set_xlabel("time (s)")
+    axes[0].legend(loc="best", fontsize=8)
+    axes[0].set_title(f"{task.name}: paper vs tuned")
+    figure.tight_layout()
+    return figure
+
+
+def format_number(value: Any) -> str:
+    if isinstance(value, float):
+        if math.isnan(value):
+            return "-"
+        return f"{value:.4g}"
+    if isinstance(value, list):
+        return ", ".join(format_number(v) for v in value)
+    return str(value)
+
+
+def print_summary(summary: dict[str, Any]) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    console = Console(width=110)
+    counts = ", ".join(f"{n} {k}" for k, n in summary["trials"].items() if n)
+    console.print(f"study [bold]{summary['study']}[/] on {summary['storage']}: {counts}")
+    if not summary.get("best"):
+        console.print("no completed trial yet")
+        return
+    table = Table(title=f"{summary['controller']} on {summary['task']}: paper vs tuned")
+    table.add_column("")
+    table.add_column("paper", justify="right")
+    table.add_column("tuned", justify="right")
+    table.add_row(
+        f"cost ({', '.join(summary['objectives'])})",
+        format_number(summary["paper"]["cost"]),
+        format_number(summary["best"]["cost"]),
+    )
+    for key in MAIN_METRICS:
+        if key in summary["best"]["metrics"]:
+            table.add_row(
+                key,
+                format_number(summary["paper"]["metrics"].get(key, float("nan"))),
+                format_number(summary["best"]["metrics"][key]),
+            )
+    if "failure" in summary["paper"]["metrics"]:
+        table.add_row("paper failure", summary["paper"]["metrics"]["failure"], "")
+    console.print(table)
+    params = Table(title="parameters")
+    params.add_column("name")
+    params.add_column("paper", justify="right")
+    params.add_column("tuned", justify="right")
+    for name, value in summary["best"]["params"].items():
+        params.add_row(
+            name, format_number(float(summary["paper"]["params"][name])), format_number(float(value))
+        )
+    console.print(params)
+    if "pareto_front" in summary:
+        console.print(f"Pareto front: {len(summary['pareto_front'])} trials")
+        for entry in summary["pareto_front"]:
+            console.print(f"  #{entry['number']}: {format_number(list(entry['values']))}")
+    console.print(
+        f"best parameters saved to {summary['saved']}; plots: {', '.join(summary.get('plots', []))}"
+    )
+
+
+def to_jsonable(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {str(k): to_jsonable(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [to_jsonable(v) for v in value]
+    if isinstance(value, (np.floating, float)):
+        return None if not math.isfinite(float(value)) else float(value)
+    if isinstance(value, np.integer):
+        return int(value)
+    return value

@@ -1,0 +1,64 @@
+"""Where a study lives: an SQLite file (the default), a journal file, or PostgreSQL.
+
+``--storage`` takes ``runs/optuna.db`` (a path: SQLite), ``sqlite:///path.db``,
+``journal:path.log`` (Optuna's append-only journal file, safe for several processes on one
+machine), or ``postgresql://user@host:port/db`` (many workers on many machines). RDB storages
+run a heartbeat, so the trial of a worker killed mid-trial is marked failed when the study
+resumes.
+"""
+
+from __future__ import annotations
+
+import warnings
+from pathlib import Path
+
+import optuna
+from optuna.storages import JournalStorage, RDBStorage
+from optuna.storages.journal import JournalFileBackend
+
+DEFAULT_STORAGE = "runs/optuna.db"
+HEARTBEAT_SECONDS = 2
+GRACE_SECONDS = 6  # a killed worker's trial is marked failed this long after its last beat
+
+
+def storage_url(spec: str) -> str:
+    """Normalise ``spec`` to a URL (a bare path means an SQLite file)."""
+    if not isinstance(spec, str) or not spec.strip():
+        raise ValueError(f"storage {spec!r} is empty")
+    if spec.startswith("journal:"):
+        return spec
+    if "://" in spec:
+        scheme = spec.split("://", 1)[0]
+        if not (scheme.startswith("sqlite") or scheme.startswith("postgresql") or scheme.startswith("mysql")):
+            raise ValueError(
+                f"storage {spec!r}: unsupported scheme {scheme!r}; use a file path, sqlite:///file.db, "
+                "journal:file.log or postgresql://user@host/db"
+            )
+        return spec
+    if spec.endswith((".log", ".jsonl")):
+        return f"journal:{spec}"
+    return f"sqlite:///{spec}"
+
+
+def open_storage(spec: str) -> optuna.storages.BaseStorage:
+    """An Optuna storage for ``spec``; ``ValueError`` with one line if it cannot be opened."""
+    url = storage_url(spec)
+    if url.startswith("journal:"):
+        path = Path(url[len("journal:") :])
+        path.parent.mkdir(parents=True, exist_ok=True)
+        return JournalStorage(JournalFileBackend(str(path)))
+    if url.startswith("sqlite:///"):
+        Path(url[len("sqlite:///") :]).parent.mkdir(parents=True, exist_ok=True)
+    engine_kwargs = {"connect_args": {"connect_timeout": 5}} if url.startswith("postgresql") else None
+    try:
+        with warnings.catch_warnings():  # heartbeats are "experimental" in Optuna; we rely on them
+            warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+            return RDBStorage(
+                url,
+                engine_kwargs=engine_kwargs,
+                heartbeat_interval=HEARTBEAT_SECONDS,
+                grace_period=GRACE_SECONDS,
+            )
+    except Exception as error:  # noqa: BLE001 - SQLAlchemy raises many kinds; all mean "cannot open"
+        first_line = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+        raise ValueError(f"cannot open storage {spec!r}: {first_line}") from None
