@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 export OMP_NUM_THREADS ?= 1
 export MKL_NUM_THREADS ?= 1
 
-.PHONY: setup test lint bench clean
+.PHONY: setup test lint bench tune clean
 
 setup: $(STAMP)
 
@@ -20,6 +20,11 @@ $(STAMP): pyproject.toml
 
 test: $(STAMP)
 	$(PY) -m pytest -q
+
+# The main job: the default study (Pendubot fuzzy swing-up) on the embedded SQLite runs/optuna.db.
+# Pass options through ARGS, e.g. make tune ARGS="--task dr106-step --controller fpid".
+tune: $(STAMP)
+	$(PY) scripts/tune.py $(ARGS)
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
