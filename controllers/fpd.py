@@ -13,8 +13,9 @@ Per joint, every control period:
 
 ``fpd-capture`` re-quantises the error on a medium (±30°) and a fine (±15°) grid once it is
 inside them, with their own output scales (15/6 and 17/6 per unit in the listing). ``fpid``
-adds ``-Ki * integral(e) dt``: with ``e = th - th_d`` the minus sign is what removes a gravity
-bias (a pendulum sagging below its target has ``e < 0`` and needs more positive torque).
+adds ``-diag(Ki) M(th) integral(e) dt`` (``M`` the mass matrix, ``J`` on one joint): with
+``e = th - th_d`` the minus sign is what removes a gravity bias (a pendulum sagging below its
+target has ``e < 0`` and needs more positive torque).
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ import numpy as np
 
 from controllers.base import Controller, Parameter
 from controllers.fuzzy import GridRuleBase
+from controllers.natural import mass_matrix_function
 from controllers.registry import register
 from envs.tasks import TaskSpec
 
@@ -163,30 +165,78 @@ class FuzzyPDCapture(FuzzyPD):
         return self.quantised_output(error, cea, np.array([emax])) * tmax / 6.0
 
 
+# FPID integral gains, per joint, in 1/s^3 (they multiply the mass matrix): appendix 8.2's
+# i = alpha (alpha^2 + beta^2) with alpha = 0.46051702 (= ln(10)/5) and beta = 3.14 on DR-106
+# links 2 and 3, none on link 1. The thesis prints no gain for the vertical pendulum (Fig. 4.16);
+# the same i is used there (J = 1, so Ki * J = 4.64 N m per rad s).
+FPID_ALPHA = 0.46051702
+FPID_BETA = 3.14
+FPID_I = FPID_ALPHA * (FPID_ALPHA**2 + FPID_BETA**2)
+PAPER_KI = {
+    "vpend-step": (FPID_I,),
+    "vpend-gerber": (FPID_I,),
+    "dr106-step": (0.0, FPID_I, FPID_I),
+}
+
+
 @register
 class FuzzyPID(FuzzyPD):
-    """Fuzzy-PD plus integral action ``-Ki * integral(th - th_d) dt`` per joint."""
+    """The hybrid Fuzzy-PID of seed 000 §4.2.4 and appendix 8.2: the FPD of each joint plus a
+    classical integral with the natural-control gain matrix::
+
+        T = T_FPD - diag(Ki) M(th) z,      z = integral(th - th_d) dt
+
+    ``M`` is the plant's mass matrix at the measured state (``task.plant_model.mass_matrix``);
+    on a one-joint task it is ``[[J]]`` and the term is ``Ki J z``. On the DR-106 this is the
+    listing's ``T2 += -i (M22 x4 + M23 x7)``, ``T3 += -i (M23 x4 + M33 x7)``, ``T1`` unchanged,
+    with ``i = alpha (alpha^2 + beta^2) = 4.6382`` (``alpha = 0.46051702``, ``beta = 3.14``).
+    The minus sign is what removes a gravity bias: a pendulum sagging below its target has
+    ``e < 0`` and needs more positive torque.
+
+    Parameters: those of ``fpd``, plus ``Ki`` (one joint) or ``Ki_1, Ki_2, Ki_3`` (1/s^3) with
+    paper defaults ``(0, 4.6382, 4.6382)`` on the DR-106 and ``4.6382`` on the vertical
+    pendulum (not printed for Fig. 4.16; the DR-106 value is reused).
+
+    Sampled: the torque is held over the control period (as the listing does, which evaluates
+    the fuzzy torque once per 0.01 s step) and ``z`` is the trapezoidal sum of the sampled
+    errors (the listing integrates it in its RK4 state).
+
+    Measured on ``dr106-step`` with the paper set (``tests/test_natural_adaptive.py``): final
+    errors ``(0.0000, +0.0183, -0.0436)`` rad at 10 s, so each joint ends within 5 % of its
+    unit step, link 3 only just (it creeps past -1 to -1.076 rad at about 6 s and is back
+    inside 5 % from 8.5 s: the slow integral pole, ``alpha = 0.46``); link 2 peaks at 1.06 rad.
+    Seed 000 Figs. 5.4-5.6 report the FPID reaching all three references, with a slower rise than
+    PID but "considerably less overshoot" on link 2 and a quicker rise with "hardly any
+    overshoot" on link 3. Link 2 agrees (the natural PID, ``pid``, peaks at 1.35 rad without
+    saturation, 1.61 rad with the task's torque limits); on link 3 this FPID's 7.6 % creep is
+    more than the figure's "hardly any" (``pid``: -1.62 rad unsaturated, -2.08 rad saturated),
+    and it has not fully settled by 10 s. The figures cannot be read more closely in the scan.
+    """
 
     name = "fpid"
-    supported_tasks = ("vpend-step", "vpend-gerber", "dr106-step")
+    supported_tasks = tuple(PAPER_KI)
 
     @classmethod
     def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
-        unit = task.plant_model.torque_unit
         return super().parameter_space(task) + tuple(
-            Parameter(name, 5.0, 0.0, 1000.0, f"integral gain ({unit} per rad s)")
-            for name in joint_names(task, "Ki")
+            Parameter(name, ki, 0.0, 100.0, "integral gain, times the mass matrix (1/s^3)")
+            for name, ki in zip(joint_names(task, "Ki"), PAPER_KI[task.name])
         )
 
     def __init__(self, task, params=None):
         super().__init__(task, params)
         self.ki = per_joint(self.params, self.task, "Ki")
+        self.mass = mass_matrix_function(self.task)
 
     def reset(self, seed: int | None = None) -> None:
         super().reset(seed)
         self.integral = np.zeros(self.n_dof)
 
     def act(self, observation: np.ndarray) -> np.ndarray:
+        previous = self.last_error
         torque = super().act(observation)
-        self.integral += self.last_error * self.dt
-        return torque - self.ki * self.integral
+        if previous is not None:
+            self.integral += 0.5 * (previous + self.last_error) * self.dt
+        position, velocity, _, _ = self.split(observation)
+        mass = self.mass(np.concatenate([position, velocity]))
+        return torque - self.ki * (mass @ self.integral)

@@ -1,1 +1,197 @@
-"""(placeholder: filled by its issue work)"""
+"""Classical "natural control" PD and PID (seed 000 §4.1, §4.2, ch. 5 and appendix 8.1).
+
+The gains are matrices proportional to the plant's mass matrix, ``G = g M``, ``H = h M``,
+``I = i M`` (Silverberg and Morton's natural control, ref. [17] of seed 000), so that on the
+linear model ``M th'' = T`` every joint gets the same closed-loop poles:
+
+- ``pid``: ``g = 3 alpha^2 + beta^2``, ``h = 3 alpha``, ``i = alpha (alpha^2 + beta^2)``, poles at
+  ``-alpha`` and ``-alpha ± j beta``;
+- ``pd``: ``g = alpha^2 + beta^2``, ``h = 2 alpha``, poles at ``-alpha ± j beta``.
+
+With ``e = th - th_d`` (the seeds' sign), ``de = th' - th_d'`` and ``z = integral(e) dt``::
+
+    T = -M(th) (g e + h de) - diag(i_j) M(th) z + s K e
+
+``M`` is evaluated at the measured state, as the listing does (it puts ``th_d`` back into the trig
+terms of its error state). ``K`` is the plant's linearised stiffness at the reference,
+``K = -M d(th'')/d(th)`` at ``(th_d, 0)`` with the torque that holds it there (computed with
+:func:`envs.linearize`); ``s`` is the parameter ``linear_stiffness``:
+
+- on the pendulums ``s = 1`` by default: seed 000 §4.2 linearises ``th'' + (g/L) sin th = tau``
+  about the operating point and solves for ``g, h, i`` there, so the stiffness
+  ``(g/L) cos th_d`` is folded into the gains and the linearised closed loop has exactly the
+  design poles. Gravity's *bias* ``(g/L) sin th_d`` is not compensated: the PD leaves a
+  steady-state error (about 0.47 rad on ``vpend-step`` with the defaults), the PID's integral
+  removes it.
+- on the DR-106 ``s = 0``: appendix 8.1 "simply drops the nonlinear terms" (``M th'' = T``), and
+  ``G = g M`` exactly as listed.
+
+The DR-106 PID has ``i_1 = 0`` (link 1, turning about the vertical, feels no gravity), as in the
+listing; links 2 and 3 have ``i``. The listing's ``alpha = 2.46051702 = 2 + ln(10)/5`` and
+``beta = 3.14``; the thesis prints no gains for the pendulums (Figs. 4.5, 4.16), so the same
+``alpha, beta`` are the defaults there too.
+
+Differences from the listing, by design: the torque is sampled and held over the control period
+(the listing evaluates the PID inside every RK4 stage), the integral is the trapezoidal sum of
+the sampled errors, and the output is saturated at ``Tmax`` (the listing does not saturate; the
+environment clips at the task's torque limit anyway, which is the default ``Tmax`` except on
+``hpend-step``, where Fig. 4.5 limits both PD and FPD to 15 in-oz).
+
+Measured with the defaults (``tests/test_natural_adaptive.py``):
+
+- the linearised ``vpend-step`` PID poles equal ``-alpha, -alpha ± j beta`` to better than
+  1e-6 (with ``linear_stiffness = 0`` they move to about -1.64 and -2.87 ± 3.96j);
+- ``pd`` on ``vpend-step`` settles 0.4685 rad short of 1 rad (the root of
+  ``(J (alpha^2 + beta^2) - K) e + J (g/L) sin(1 + e) = 0``); ``pid`` reaches it (peak 1.14 rad);
+- ``pd`` on ``hpend-step`` overshoots 9.3 % (the FPD of Fig. 4.5: none);
+- ``pid`` on ``dr106-step`` ends the 10 s step with errors below 1e-4 rad on every joint, after
+  peaks of 1.61 rad (link 2) and -2.08 rad (link 3) under the task's torque limits (1.35 and
+  -1.62 rad unsaturated, the scale of seed 000 Figs. 5.5-5.6); ``pd`` there is left short by
+  gravity, ``(0.000, -0.198, -0.111)`` rad.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from controllers.base import Controller, Parameter
+from controllers.registry import register
+from envs.linearize import linearize
+from envs.tasks import TaskSpec
+
+PAPER_ALPHA = 2.46051702  # appendix 8.1 (DR-106 PID): "the exponential decay rate"
+PAPER_BETA = 3.14  # appendix 8.1: "the operating frequency"
+
+# Output saturation per task: Fig. 4.5's 15 in-oz for the horizontal pendulum, the task's
+# torque limit elsewhere (the listings do not saturate).
+PAPER_TMAX = {"hpend-step": (15.0,)}
+
+# The DR-106 listing leaves link 1 without integral action (I1 = 0.0).
+NO_INTEGRAL_JOINTS = {"dr106-step": (0,)}
+
+
+def joint_names(task: TaskSpec, base: str) -> list[str]:
+    """``base`` on a one-joint task, ``base_1, base_2, ...`` on a multi-joint one."""
+    if task.n_dof == 1:
+        return [base]
+    return [f"{base}_{j + 1}" for j in range(task.n_dof)]
+
+
+def mass_matrix_function(task: TaskSpec, overrides=None) -> Callable[[np.ndarray], np.ndarray]:
+    """``state -> M`` for the task's plant with the task's parameters.
+
+    Raises ``ValueError`` if the plant has no mass matrix or is not fully actuated (natural
+    control needs a torque on every joint).
+    """
+    plant = task.plant_model
+    if plant.mass_matrix is None:
+        raise ValueError(f"plant {plant.name!r} provides no mass_matrix; natural control needs one")
+    if plant.n_actuated != plant.n_dof:
+        raise ValueError(f"plant {plant.name!r} is under-actuated; natural control needs every joint")
+    params = task.plant_params(overrides)
+    function = plant.mass_matrix
+    return lambda state: function(state, params)
+
+
+def linear_stiffness(task: TaskSpec, t: float = 0.0) -> np.ndarray:
+    """``K = -M d(th'')/d(th)`` at the reference ``(th_d(t), 0)``, held there by its bias torque.
+
+    ``M th'' + K (th - th_d) = tau - tau_bias`` is the linearised plant; ``K = 0`` on the
+    horizontal pendulum, ``J (g/L) cos th_d`` on the vertical one.
+    """
+    plant = task.plant_model
+    params = task.plant_params()
+    n = plant.n_dof
+    reference, _ = task.reference.at(t)
+    x0 = np.concatenate([reference, np.zeros(n)])
+    mass = plant.mass_matrix(x0, params)
+    free = plant.dxdt(x0, np.zeros(plant.n_actuated), params)[n:]
+    bias = -mass @ free  # the torque that holds th_d at rest
+    a, _ = linearize(plant, params, x0, bias)
+    return -mass @ a[n:, :n]
+
+
+class NaturalControl(Controller):
+    """Shared machinery of the natural-control PD and PID (see the module docstring)."""
+
+    integral_action: bool = False
+
+    @classmethod
+    def coefficients(cls, alpha: float, beta: float) -> tuple[float, float, float]:
+        """``(g, h, i)`` that place the linear closed-loop poles."""
+        if cls.integral_action:
+            return 3 * alpha**2 + beta**2, 3 * alpha, alpha * (alpha**2 + beta**2)
+        return alpha**2 + beta**2, 2 * alpha, 0.0
+
+    @classmethod
+    def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
+        unit = task.plant_model.torque_unit
+        stiffness_default = 0.0 if task.plant == "dr106" else 1.0
+        params = [
+            Parameter("alpha", PAPER_ALPHA, 0.05, 20.0, "decay rate of the design poles (1/s)", log=True),
+            Parameter("beta", PAPER_BETA, 0.05, 30.0, "frequency of the design poles (rad/s)", log=True),
+            Parameter(
+                "linear_stiffness",
+                stiffness_default,
+                0.0,
+                1.0,
+                "fraction of the linearised gravity stiffness at the reference folded into G",
+            ),
+        ]
+        tmax = PAPER_TMAX.get(task.name, task.torque_limit)
+        for name, value, limit in zip(joint_names(task, "Tmax"), tmax, task.torque_limit):
+            params.append(Parameter(name, value, limit / 100, limit, f"output saturation ({unit})", log=True))
+        return tuple(params)
+
+    def __init__(self, task, params=None):
+        super().__init__(task, params)
+        self.mass = mass_matrix_function(self.task)
+        g, h, i = self.coefficients(self.params["alpha"], self.params["beta"])
+        self.g, self.h = g, h
+        self.i = np.full(self.n_dof, i)
+        for joint in NO_INTEGRAL_JOINTS.get(self.task.name, ()):
+            self.i[joint] = 0.0
+        self.stiffness = self.params["linear_stiffness"] * linear_stiffness(self.task)
+        self.tmax = np.array([self.params[name] for name in joint_names(self.task, "Tmax")])
+        self.reset()
+
+    def reset(self, seed: int | None = None) -> None:
+        self.integral = np.zeros(self.n_dof)
+        self.last_error: np.ndarray | None = None
+
+    def gains(self, state: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(G, H, I)`` at ``state``: ``T = -G e - H de - I z`` (``G`` net of the stiffness)."""
+        mass = self.mass(np.asarray(state, dtype=np.float64))
+        return self.g * mass - self.stiffness, self.h * mass, self.i[:, None] * mass
+
+    def act(self, observation: np.ndarray) -> np.ndarray:
+        position, velocity, reference, reference_velocity = self.split(observation)
+        error = position - reference
+        if self.integral_action and self.last_error is not None:
+            self.integral += 0.5 * (self.last_error + error) * self.dt
+        self.last_error = error
+        G, H, I = self.gains(np.concatenate([position, velocity]))
+        torque = -(G @ error) - H @ (velocity - reference_velocity) - I @ self.integral
+        return np.clip(torque, -self.tmax, self.tmax)
+
+
+@register
+class NaturalPD(NaturalControl):
+    """Natural-control PD: ``G = (alpha^2 + beta^2) M``, ``H = 2 alpha M`` (poles ``-alpha ± j beta``)."""
+
+    name = "pd"
+    supported_tasks = ("hpend-step", "vpend-step", "vpend-gerber", "dr106-step")
+    integral_action = False
+
+
+@register
+class NaturalPID(NaturalControl):
+    """Natural-control PID: ``G = (3 alpha^2 + beta^2) M``, ``H = 3 alpha M``,
+    ``I = alpha (alpha^2 + beta^2) M`` (poles ``-alpha``, ``-alpha ± j beta``); DR-106 link 1
+    has no integral, as listed."""
+
+    name = "pid"
+    supported_tasks = ("vpend-step", "vpend-gerber", "dr106-step")
+    integral_action = True

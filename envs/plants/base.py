@@ -128,6 +128,11 @@ class Plant:
         link_points: ``(x, params) -> [(x, y), ...]`` joint positions from the base, for drawing
             (metres, or schematic lengths where the seed gives none).
         torque_unit: unit of ``tau`` (the seeds use in-oz and amplifier volts besides N m).
+        mass_matrix: optional ``(x, params) -> M`` the inertia matrix ``(n_dof, n_dof)`` at one
+            state ``(2 n_dof,)`` (or ``(..., n_dof, n_dof)`` for a batch of states), in the plant's
+            units (torque per rad/s^2), such that ``M(x) th'' = forces + tau`` on fully actuated
+            plants. Model-based controllers (natural control) read it; ``None`` where a plant
+            does not provide one.
     """
 
     name: str
@@ -138,6 +143,7 @@ class Plant:
     energy: Callable[[np.ndarray, Any], np.ndarray]
     link_points: Callable[[np.ndarray, Any], list[tuple[float, float]]]
     torque_unit: str = "N m"
+    mass_matrix: Callable[[np.ndarray, PlantParams], np.ndarray] | None = None
 
     @property
     def n_dof(self) -> int:

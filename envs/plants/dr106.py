@@ -92,6 +92,19 @@ def energy(x: np.ndarray, p: DR106Params) -> np.ndarray:
     return kinetic + potential
 
 
+def mass_matrix(x: np.ndarray, p: DR106Params) -> np.ndarray:
+    """``M(th)`` of the module docstring, ``(3, 3)`` for one state (``(..., 3, 3)`` for a batch)."""
+    x = np.asarray(x, dtype=np.float64)
+    th2, th3 = x[..., 1], x[..., 2]
+    c2, c3, c23 = np.cos(th2), np.cos(th3), np.cos(th2 + th3)
+    m = np.zeros(x.shape[:-1] + (3, 3))
+    m[..., 0, 0] = p.m11_const + p.m11_c23sq * c23**2 + p.m11_c2sq * c2**2 + p.m11_c2c23 * c2 * c23
+    m[..., 1, 1] = p.m22_const + p.m22_c3 * c3
+    m[..., 1, 2] = m[..., 2, 1] = p.m23_const + p.m23_c3 * c3
+    m[..., 2, 2] = p.m33
+    return m
+
+
 def link_points(x: np.ndarray, p: DR106Params) -> list[tuple[float, float]]:
     # A side view of the arm in its vertical plane, foreshortened by the base rotation th1.
     # The listings give no link lengths: 1.0 and 0.6 are schematic.
@@ -111,4 +124,5 @@ PLANT = Plant(
     derivative=derivative,
     energy=energy,
     link_points=link_points,
+    mass_matrix=mass_matrix,
 )

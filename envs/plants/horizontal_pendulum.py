@@ -36,6 +36,12 @@ def energy(x: np.ndarray, p: HorizontalPendulumParams) -> np.ndarray:
     return 0.5 * p.J * x[..., 1] ** 2
 
 
+def mass_matrix(x: np.ndarray, p: HorizontalPendulumParams) -> np.ndarray:
+    """``[[J]]`` (in-oz s^2), ``(..., 1, 1)``."""
+    x = np.asarray(x, dtype=np.float64)
+    return np.full(x.shape[:-1] + (1, 1), p.J)
+
+
 def link_points(x: np.ndarray, p: HorizontalPendulumParams) -> list[tuple[float, float]]:
     th = float(x[0])  # seen from above: the rod in the horizontal plane
     return [(0.0, 0.0), (math.cos(th), math.sin(th))]
@@ -50,4 +56,5 @@ PLANT = Plant(
     energy=energy,
     link_points=link_points,
     torque_unit="in-oz",
+    mass_matrix=mass_matrix,
 )

@@ -62,6 +62,20 @@ def energy(x: np.ndarray, p: VerticalPendulumParams) -> np.ndarray:
     return p.J * (0.5 * dth**2 + (p.g / p.L) * (1.0 - np.cos(th)))
 
 
+def mass_matrix(x: np.ndarray, p: VerticalPendulumParams) -> np.ndarray:
+    """``[[J(t=0, th)]]``, ``(..., 1, 1)``: the schedule's inertia at the start of an episode.
+
+    A state carries no time, so the time-varying schedules are taken at ``t = 0`` (``2.0 J`` for
+    ``switch``, ``1.1 J`` for ``oscillate``); ``angle`` follows ``th``. A model-based controller
+    therefore sees the nominal inertia, not the switched or oscillating one.
+    """
+    x = np.asarray(x, dtype=np.float64)
+    packed = p.to_array()
+    th = x[..., 0].ravel()
+    values = np.array([inertia(0.0, float(angle), packed) for angle in th])
+    return values.reshape(x.shape[:-1] + (1, 1))
+
+
 def link_points(x: np.ndarray, p: VerticalPendulumParams) -> list[tuple[float, float]]:
     th = float(x[0])
     return [(0.0, 0.0), (p.L * math.sin(th), -p.L * math.cos(th))]
@@ -75,4 +89,5 @@ PLANT = Plant(
     derivative=derivative,
     energy=energy,
     link_points=link_points,
+    mass_matrix=mass_matrix,
 )
