@@ -1,1 +1,161 @@
-"""(placeholder: filled by its issue work)"""
+"""Energy-shaping swing-up with collocated partial feedback linearisation, caught by LQR.
+
+The classical Pendubot baseline of CONTROLLERS.md §C ("a swing-up that users know ... switched
+to LQR near the top"), in the form of Spong's collocated partial feedback linearisation with
+an energy-pumping term, as the RealAIGym ``double_pendulum`` project's "energy shaping + PFL"
+Pendubot entry uses it:
+
+1. Partial feedback linearisation of the actuated joint: the plant is affine in the torque,
+   ``q1'' = alpha(x) tau + beta(x)`` (``alpha``, ``beta`` evaluated from ``task.plant_model``
+   every sample), so ``tau = (v - beta) / alpha`` makes ``q1'' = v``.
+2. Outer loop: ``v = -kp q1~ - kv q1' + ke (E - E*) / dE * q2'`` where ``q1~`` is the shoulder
+   error to the goal wrapped into ``[-pi, pi)``, ``E`` the plant's energy
+   (``task.plant_model.energy``), ``E*`` its value at the upright goal and ``dE = E* - E(rest)``
+   (the energy the swing-up must inject; ``rest`` is the task's initial state). While the
+   energy is short (``E < E*``) the last term accelerates link 1 against link 2's motion and
+   pumps energy in; the PD part draws link 1 to the top.
+3. Catch: ``x~^T X x~ < rho`` (``x~`` the wrapped deviation from the goal, ``X`` the Riccati
+   solution of the LQR below) switches to ``u = u* - K x~``; if the deviation grows past
+   ``release * rho`` the LQR has missed and the swing-up resumes (so a failed catch is
+   retried). With ``Q = I``, ``R = 1`` the saturated LQR recovers from every sampled start with
+   ``x~^T X x~ < 10`` on the seed-002 Pendubot and ``< 4`` on the RealAIGym one (400 random
+   starts, 3 s each).
+
+Units: ``kp`` 1/s^2, ``kv`` 1/s and ``ke`` 1/s are gains on ``q1''`` and therefore the same kind
+of number on both plants; ``rho`` is in the units of ``x~^T X x~`` (the LQR's cost-to-go).
+
+How the defaults were found: a seeded random search (``numpy.random.default_rng(7)``, 250
+samples, log-uniform ``kp`` in [2, 100], ``kv`` in [0.5, 20], ``ke`` in [1, 100], ``rho`` in
+[2, 30], ``release`` in [2, 20]) on both swing-up tasks at once, each sample scored by success
+from the nominal start and from four perturbed starts per task (10 episodes); the ten samples
+scoring at least 9 were rerun through this class from the nominal start plus 12 random starts
+per task (``|dq| <= 0.1 rad``, ``|dq'| <= 0.2 rad/s``) and the best kept, rounded to three
+digits: sample 171, 25 of 26 successes on each of two such draws (seeds 11 and 12). From the
+nominal starts it catches for good at 1.07 s (seed-002 Pendubot, third attempt) and 2.98 s
+(RealAIGym, fifth attempt). ``rho`` lies above the LQR's verified region, so early catches are
+attempts that the ``release`` test abandons and retries; the outcome of a single start is
+sensitive (the swing-up is chaotic), the success rate over starts is what the search measured.
+The same defaults serve both tasks.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from controllers.base import Controller, Parameter
+from controllers.lqr import (
+    PlantModel,
+    goal_state,
+    linearize_task,
+    lqr_gain,
+    lqr_parameters,
+    lqr_weights,
+    state_error,
+    wrap_mask,
+)
+from controllers.registry import register
+from envs.tasks import TaskSpec
+
+# Defaults per task (see the module docstring for how they were found).
+DEFAULTS: dict[str, dict[str, float]] = {
+    "pendubot-swingup": {"kp": 6.14, "kv": 4.66, "ke": 95.8, "rho": 26.2, "release": 2.2},
+    "realaigym-pendubot": {"kp": 6.14, "kv": 4.66, "ke": 95.8, "rho": 26.2, "release": 2.2},
+}
+
+
+@register
+class EnergyLQR(Controller):
+    """Energy-pumping collocated PFL swing-up switched to LQR near the top (module docstring).
+
+    ``mode`` is ``"swingup"`` or ``"lqr"``; ``catch_time`` is the time of the last switch to
+    LQR (s) or ``None``; ``catches`` counts the switches.
+    """
+
+    name = "energy-lqr"
+    supported_tasks = ("pendubot-swingup", "realaigym-pendubot")
+
+    @classmethod
+    def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
+        d = DEFAULTS[task.name]
+        return (
+            Parameter(
+                "kp",
+                d["kp"],
+                0.5,
+                200.0,
+                "PD stiffness on the shoulder error, as q1'' per rad (1/s^2)",
+                log=True,
+            ),
+            Parameter(
+                "kv",
+                d["kv"],
+                0.05,
+                50.0,
+                "PD damping on the shoulder rate, as q1'' per rad/s (1/s)",
+                log=True,
+            ),
+            Parameter("ke", d["ke"], 0.1, 200.0, "energy pumping gain on (E - E*)/dE * q2' (1/s)", log=True),
+            Parameter(
+                "rho", d["rho"], 0.1, 100.0, "catch when the LQR cost-to-go x~^T X x~ is below this", log=True
+            ),
+            Parameter(
+                "release",
+                d["release"],
+                1.0,
+                50.0,
+                "give the LQR up when x~^T X x~ exceeds release * rho",
+                log=True,
+            ),
+            *lqr_parameters(),
+        )
+
+    def __init__(self, task, params=None):
+        super().__init__(task, params)
+        self.model = PlantModel(self.task)
+        self.x_goal = goal_state(self.task)
+        a, b, self.u0 = linearize_task(self.task, self.x_goal)
+        q, r = lqr_weights(self.task, self.params["q_angle"], self.params["q_velocity"], self.params["r"])
+        self.K, self.X = lqr_gain(a, b, q, r)
+        self.energy_goal = self.model.energy(self.x_goal)
+        self.energy_gap = self.energy_goal - self.model.energy(
+            np.asarray(self.task.initial_state, dtype=np.float64)
+        )
+        if not self.energy_gap > 0:
+            raise ValueError(
+                f"{self.task.name}: the goal has no more energy than the start; nothing to swing up"
+            )
+        self._mask = wrap_mask(self.task)
+        self.reset()
+
+    def reset(self, seed: int | None = None) -> None:
+        self.mode = "swingup"
+        self.catch_time: float | None = None
+        self.catches = 0
+        self._step = 0
+
+    def cost_to_go(self, error: np.ndarray) -> float:
+        return float(error @ self.X @ error)
+
+    def swingup_torque(self, x: np.ndarray, error: np.ndarray) -> float:
+        p = self.params
+        f, g = self.model.affine(x)
+        alpha, beta = float(g[2, 0]), float(f[2])
+        energy = (self.model.energy(x) - self.energy_goal) / self.energy_gap
+        v = -p["kp"] * error[0] - p["kv"] * x[2] + p["ke"] * energy * x[3]
+        return (v - beta) / alpha
+
+    def act(self, observation: np.ndarray) -> np.ndarray:
+        x = np.asarray(observation[: 2 * self.n_dof], dtype=np.float64)
+        error = state_error(self.task, x, self.x_goal, self._mask)
+        cost = self.cost_to_go(error)
+        rho = self.params["rho"]
+        if self.mode == "swingup" and cost < rho:
+            self.mode = "lqr"
+            self.catch_time = self._step * self.dt
+            self.catches += 1
+        elif self.mode == "lqr" and cost > self.params["release"] * rho:
+            self.mode = "swingup"
+        self._step += 1
+        if self.mode == "lqr":
+            return self.u0 - self.K @ error
+        return np.array([self.swingup_torque(x, error)])
