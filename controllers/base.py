@@ -113,6 +113,14 @@ class Controller(ABC):
     def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
         """The tunable parameters on ``task``, with their paper defaults and search bounds."""
 
+    @classmethod
+    def default_search(cls, task: TaskSpec) -> tuple[str, ...] | None:
+        """The parameters a tuner searches when asked for none in particular (``None``: all).
+
+        A controller overrides this when its seed names the numbers that were tuned by hand.
+        """
+        return None
+
     def reset(self, seed: int | None = None) -> None:  # noqa: B027 - stateless controllers keep this
         """Forget the internal state (past errors, integrals, adaptation) before an episode."""
 

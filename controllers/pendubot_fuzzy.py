@@ -150,6 +150,14 @@ class PendubotFuzzy(Controller):
     supported_tasks = ("pendubot-swingup", "pendubot-balance")
 
     @classmethod
+    def default_search(cls, task: TaskSpec) -> tuple[str, ...] | None:
+        """On the swing-up, the eight swing-up numbers the thesis set by hand (its §10.3 asks
+        for them to be tuned automatically); balancing, catch and dither keep their values."""
+        if task.name == "pendubot-swingup":
+            return ("k1", "k2", "k3", "k4", "mu1", "mu2", "lam", "G")
+        return None
+
+    @classmethod
     def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
         return fuzzy_parameters()
 

@@ -134,9 +134,17 @@ def swingup_time(trace: EpisodeTrace, task: TaskSpec) -> float:
 
 
 def closest_approach(trace: EpisodeTrace, task: TaskSpec) -> float:
-    """Smallest goal-normalised distance ``max_j |e_j| / tol_j`` reached (1 = the goal edge)."""
-    error = np.abs(wrapped_error(trace, task)) / np.asarray(task.goal_position_tolerance)
-    return float(error.max(axis=1).min())
+    """Smallest goal-normalised distance reached, ``max_j max(|e_j| / tol_j, |de_j| / vtol_j)``
+    over joints (1 = the edge of the goal region; velocities count where the goal bounds them,
+    so racing through the top counts as far from holding it)."""
+    d = task.n_dof
+    distance = np.abs(wrapped_error(trace, task)) / np.asarray(task.goal_position_tolerance)
+    velocity_tolerance = np.asarray(task.goal_velocity_tolerance, dtype=np.float64)
+    bounded = np.isfinite(velocity_tolerance)
+    if bounded.any():
+        velocity = np.abs(trace.state[:, d : 2 * d])[:, bounded] / velocity_tolerance[bounded]
+        distance = np.concatenate([distance, velocity], axis=1)
+    return float(distance.max(axis=1).min())
 
 
 def compute(trace: EpisodeTrace, task: TaskSpec) -> dict[str, float]:

@@ -3,6 +3,7 @@
     python scripts/tune.py                                  # the default study (make tune)
     python scripts/tune.py --task dr106-step --controller fpid --trials 100
     python scripts/tune.py --task hpend-step --controller fpd --params Tmax
+    python scripts/tune.py --task dr106-step --controller fpid --constraint overshoot<=5
     python scripts/tune.py --task dr106-step --controller fpid --objectives itae,effort
     python scripts/tune.py --storage postgresql://user@host/db --workers 4
 
@@ -125,6 +126,7 @@ def main(argv: list[str] | None = None) -> int:
             sampler=args.sampler,
             objective=args.objective,
             objectives=[o.strip() for o in args.objectives.split(",") if o.strip()],
+            constraints=args.constraint,
             robust=args.robust,
             aggregate=args.aggregate,
             progress=not args.json,

@@ -88,6 +88,26 @@ def test_a_diverging_trial_is_recorded_with_its_reason_and_the_study_goes_on(tmp
     assert all("diverged at t =" in t.user_attrs["failure"] for t in study.trials)
 
 
+def test_constraints_are_met_by_the_reported_best(tmp_path):
+    from tuners.objective import Constraint
+
+    task = get_task("hpend-step")
+    limit = Constraint.parse("effort<=20", task)
+    assert limit.violation({"effort": 25.0}) == 5.0 and limit.violation({"effort": 10.0}) == -10.0
+    assert Constraint.parse("success>=1", task).violation({"success": 0.0}) == 1.0
+    config = TuneConfig(task="hpend-step", controller="fpd", trials=12, constraints=["effort<=20"],
+                        storage=str(tmp_path / "c.db"), progress=False)
+    summary = summarize(config, tune(config), tmp_path / "tuned", plots=False)
+    assert summary["feasible"] and summary["best"]["metrics"]["effort"] <= 20  # the paper set spends 23
+
+
+def test_the_default_study_searches_the_swing_up_numbers_only():
+    task, parameters, fixed, costs = TuneConfig().validate()
+    assert task.name == "pendubot-swingup" and costs[0].text == "swingup"
+    assert [p.name for p in parameters] == ["k1", "k2", "k3", "k4", "mu1", "mu2", "lam", "G"]
+    assert fixed["kp2"] == 21.65  # balancing keeps its printed gains
+
+
 def test_robust_scenarios_are_fixed_draws_of_mismatch_delay_and_noise():
     task = get_task("dr106-step")
     a, b = draw_scenarios(task, 4, seed=1), draw_scenarios(task, 4, seed=1)

@@ -27,6 +27,9 @@ from leaderboard import metrics as metric_functions
 from tuners.space import suggest
 
 SPECIAL = ("swingup",)
+# Metrics that only grow as an episode goes on: their partial value is a lower bound of the
+# final one, so a trial already worse than the median can be pruned early.
+ACCUMULATING = ("iae", "ise", "itae", "effort")
 
 
 def known_metrics(task: TaskSpec) -> list[str]:
@@ -61,6 +64,10 @@ class Cost:
             terms.append((weight, name))
         return cls(text, tuple(terms))
 
+    @property
+    def accumulating(self) -> bool:
+        return all(name.rsplit("_", 1)[0] in ACCUMULATING or name in ACCUMULATING for _, name in self.terms)
+
     def __call__(self, values: Mapping[str, float], task: TaskSpec) -> float:
         total = 0.0
         for weight, name in self.terms:
@@ -71,6 +78,32 @@ class Cost:
                 value = values[name]
             total += weight * value
         return float(total)
+
+
+@dataclass(frozen=True)
+class Constraint:
+    """``METRIC<=BOUND`` (or ``>=``): a requirement the tuned result must meet, handed to the
+    sampler (Optuna's constrained TPE / NSGA-II) rather than folded into the cost."""
+
+    text: str
+    metric: str
+    bound: float
+    sign: float  # +1 for <=, -1 for >=
+
+    @classmethod
+    def parse(cls, text: str, task: TaskSpec) -> Constraint:
+        match = re.fullmatch(r"([a-z_0-9]+)(<=|>=)([0-9.eE+-]+)", text.replace(" ", ""))
+        if not match:
+            raise ValueError(f"constraint {text!r} must look like METRIC<=NUMBER or METRIC>=NUMBER")
+        name, op, bound = match.groups()
+        if name not in known_metrics(task) or name in SPECIAL:
+            raise ValueError(f"unknown metric {name!r} in constraint {text!r}")
+        return cls(text, name, float(bound), 1.0 if op == "<=" else -1.0)
+
+    def violation(self, values: Mapping[str, float]) -> float:
+        """<= 0 when met (Optuna's convention); NaN metrics count as violated."""
+        value = values.get(self.metric, float("nan"))
+        return self.sign * (value - self.bound) if math.isfinite(value) else 1e9
 
 
 @dataclass(frozen=True)
@@ -145,15 +178,16 @@ def evaluate(
     """Costs (one per objective) of ``params``, and the metrics of the first scenario.
 
     ``report(value, step)`` receives intermediate values of the first cost: the partial cost
-    at ten checkpoints of a nominal episode, or the running aggregate after each scenario of a
-    robust set. Raises :class:`TrialFailed` on divergence or a NaN cost.
+    at ten checkpoints of a nominal episode (for costs that only accumulate, such as ITAE: a
+    swing-up may still catch late), or the running aggregate after each scenario of a robust
+    set. Raises :class:`TrialFailed` on divergence or a NaN cost.
     """
     per_scenario: list[list[float]] = []
     first_metrics: dict[str, float] = {}
     for k, scenario in enumerate(scenarios):
         ctrl = controllers.make(controller, task, params)
         hook = None
-        if report is not None and len(scenarios) == 1:
+        if report is not None and len(scenarios) == 1 and costs[0].accumulating:
 
             def hook(partial, step, _cost=costs[0]):
                 report(_cost(metric_functions.compute(partial, task), task), step)
@@ -188,8 +222,10 @@ class Objective:
         how: str = "mean",
         seed: int = 0,
         worker: int = 0,
+        constraints: Sequence[Constraint] = (),
     ):
         self.worker = worker
+        self.constraints = list(constraints)
         self.controller, self.task, self.parameters = controller, task, list(parameters)
         self.fixed, self.costs, self.scenarios, self.how, self.seed = (
             dict(fixed),
@@ -198,6 +234,11 @@ class Objective:
             how,
             seed,
         )
+
+    def _constrain(self, trial: optuna.Trial, violations: list[float]) -> None:
+        trial.set_user_attr("constraints", violations)
+        for constraint, value in zip(self.constraints, violations):
+            trial.set_constraint(constraint.text, value)
 
     def __call__(self, trial: optuna.Trial) -> float | tuple[float, ...]:
         params = {**self.fixed, **suggest(trial, self.parameters)}
@@ -222,8 +263,10 @@ class Objective:
             )
         except TrialFailed as failure:
             trial.set_user_attr("failure", str(failure))
+            self._constrain(trial, [1e9] * len(self.constraints))
             if single:
                 raise optuna.TrialPruned(str(failure)) from None
             return tuple(float("nan") for _ in self.costs)  # multi-objective: recorded as failed
         trial.set_user_attr("metrics", {k: v for k, v in values.items() if math.isfinite(v)})
+        self._constrain(trial, [c.violation(values) for c in self.constraints])
         return totals[0] if single else tuple(totals)

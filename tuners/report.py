@@ -67,7 +67,10 @@ def summarize(
         ]
         best_trial = min(study.best_trials, key=lambda t: t.values[0])
     else:
-        best_trial = study.best_trial
+        best_trial = best_single(study, completed)
+    if config.constraints:
+        summary["constraints"] = list(config.constraints)
+        summary["feasible"] = all(v <= 0 for v in best_trial.user_attrs.get("constraints", [1e9]))
     best = {**paper, **best_trial.params}
     paper_costs, paper_metrics = _safe_evaluate(config, task, paper, costs)
     best_costs, best_metrics = _safe_evaluate(config, task, best, costs)
@@ -102,6 +105,12 @@ def summarize(
     return summary
 
 
+def best_single(study: optuna.Study, completed: list) -> optuna.trial.FrozenTrial:
+    """The lowest-cost trial among those meeting every constraint (all trials if none does)."""
+    feasible = [t for t in completed if all(v <= 0 for v in t.user_attrs.get("constraints", [1e9]))]
+    return min(feasible or completed, key=lambda t: t.value)
+
+
 def _safe_evaluate(config, task, params, costs):
     try:
         return evaluate(config.controller, task, params, costs)
@@ -133,7 +142,7 @@ def draw(config: TuneConfig, study: optuna.Study, best: dict, paper: dict, folde
         ax.figure.savefig(folder / "history.png", dpi=110)
         plt.close(ax.figure)
         written.append(str(folder / "history.png"))
-        if len(study.best_trial.params) > 1 and len(study.get_trials(states=(TrialState.COMPLETE,))) > 2:
+        if len(parameters_of(study)) > 1 and len(study.get_trials(states=(TrialState.COMPLETE,))) > 2:
             try:
                 ax = optuna_plots.plot_param_importances(study)
             except Exception:  # noqa: BLE001 - importances need variety in the trials
@@ -158,6 +167,10 @@ def draw(config: TuneConfig, study: optuna.Study, best: dict, paper: dict, folde
     plt.close(figure)
     written.append(str(folder / "response.png"))
     return written
+
+
+def parameters_of(study: optuna.Study) -> set[str]:
+    return {name for t in study.get_trials(deepcopy=False) for name in t.params}
 
 
 def response_figure(traces: dict[str, EpisodeTrace], task):
@@ -221,6 +234,9 @@ def print_summary(summary: dict[str, Any]) -> None:
     if "failure" in summary["paper"]["metrics"]:
         table.add_row("paper failure", summary["paper"]["metrics"]["failure"], "")
     console.print(table)
+    if "constraints" in summary:
+        met = "met" if summary["feasible"] else "NOT met by any trial"
+        console.print(f"constraints {', '.join(summary['constraints'])}: {met}")
     params = Table(title="parameters")
     params.add_column("name")
     params.add_column("paper", justify="right")

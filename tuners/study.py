@@ -24,7 +24,7 @@ from optuna.trial import TrialState
 import controllers
 from controllers.base import Parameter
 from envs.tasks import TaskSpec, get_task
-from tuners.objective import NOMINAL, Cost, Objective, draw_scenarios
+from tuners.objective import NOMINAL, Constraint, Cost, Objective, draw_scenarios
 from tuners.space import select
 from tuners.storage import DEFAULT_STORAGE, open_storage
 
@@ -50,6 +50,7 @@ class TuneConfig:
     sampler: str = "tpe"
     objective: str | None = None
     objectives: list[str] = field(default_factory=list)
+    constraints: list[str] = field(default_factory=list)
     robust: int = 0
     aggregate: str = "mean"
     progress: bool = True
@@ -68,18 +69,28 @@ class TuneConfig:
         parts = [self.task, self.controller, ",".join(self.cost_texts())]
         if self.search:
             parts.append("+".join(self.search))
+        if self.constraints:
+            parts.append("s.t. " + ",".join(self.constraints))
         if self.robust:
             parts.append(f"robust{self.robust}-{self.aggregate}")
         return "/".join(parts)
+
+    def parsed_constraints(self) -> list[Constraint]:
+        task = self.resolved_task()
+        return [Constraint.parse(text, task) for text in self.constraints]
 
     def validate(self) -> tuple[TaskSpec, list[Parameter], dict[str, Any], list[Cost]]:
         """Check everything before any trial runs; ``ValueError`` names the first problem."""
         task = self.resolved_task()
         base = controllers.make(self.controller, task, self.base_params)
-        parameters = select(base.parameter_space(task), self.search or None, self.ranges)
+        names = self.search or base.default_search(task)
+        parameters = select(base.parameter_space(task), names, self.ranges)
         searched = {p.name for p in parameters}
         fixed = {k: v for k, v in base.params.items() if k not in searched}
         costs = [Cost.parse(text, task) for text in self.cost_texts()]
+        constraints = self.parsed_constraints()
+        if constraints and self.sampler not in ("tpe", "gp"):
+            raise ValueError(f"constraints need the tpe or gp sampler, not {self.sampler!r}")
         if self.sampler not in SAMPLERS:
             raise ValueError(f"sampler {self.sampler!r}; choose one of {list(SAMPLERS)}")
         if len(costs) > 1 and self.sampler != "tpe":
@@ -108,6 +119,7 @@ class TuneConfig:
 
 
 def make_sampler(name: str, seed: int, n_objectives: int) -> optuna.samplers.BaseSampler:
+    """Samplers read constraints from the trials themselves (``Trial.set_constraint``)."""
     if n_objectives > 1:
         return optuna.samplers.NSGAIISampler(seed=seed)
     if name == "tpe":
@@ -153,6 +165,7 @@ def run_trials(config: TuneConfig, seed_offset: int = 0, progress: bool | None =
         config.aggregate,
         config.seed,
         seed_offset,
+        config.parsed_constraints(),
     )
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     study.optimize(
