@@ -33,6 +33,7 @@ bench: $(STAMP)
 	$(PY) -m pip install --quiet -e ".[bench]"
 	$(PY) scripts/bench.py envs
 	$(PY) scripts/bench.py fuzzy
+	$(PY) scripts/bench.py tune
 
 clean:
 	rm -rf $(VENV) .pytest_cache

@@ -3,6 +3,7 @@
     python scripts/bench.py            # environments (the default)
     python scripts/bench.py envs --seconds 3
     python scripts/bench.py fuzzy      # the 49-rule FPD next to simpful and scikit-fuzzy
+    python scripts/bench.py tune       # trials/s of an fpid study per storage; 2 workers vs 1
 
 ``envs``: environment steps per second of ``fuzzygym/PendubotSwingup-v0`` through
 ``gymnasium.make`` (one environment) and ``gymnasium.make_vec(..., num_envs=1024,
@@ -188,6 +189,82 @@ def _skfuzzy_fpd():
     return step
 
 
+def bench_tune(trials: int) -> None:
+    """Trials per second of an ``fpid`` study on ``dr106-step`` per storage, and 2 workers vs 1
+    on PostgreSQL; beside it Optuna's own per-trial cost on each storage (a trivial objective),
+    so the table says whether the rollout or the storage dominates."""
+    import sys
+    import tempfile
+    from pathlib import Path
+
+    import optuna
+
+    from tuners import TuneConfig, tune
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+    from tests.postgres_server import local_postgres, postgres_bin
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    folder = Path(tempfile.mkdtemp(prefix="fuzzygym-bench-"))
+
+    def study_rate(storage: str, workers: int = 1) -> float:
+        config = TuneConfig(
+            task="dr106-step",
+            controller="fpid",
+            trials=trials,
+            storage=storage,
+            workers=workers,
+            progress=False,
+            study_name=f"bench-{workers}",
+        )
+        start = time.perf_counter()
+        tune(config)
+        return trials / (time.perf_counter() - start)
+
+    def overhead(storage: str) -> float:
+        from tuners.storage import open_storage
+
+        study = optuna.create_study(storage=open_storage(storage), study_name=f"trivial-{time.time()}")
+        start = time.perf_counter()
+        study.optimize(lambda t: t.suggest_float("x", 0, 1) ** 2, n_trials=50)
+        return (time.perf_counter() - start) / 50
+
+    storages = {
+        "in memory": ":memory:",
+        "SQLite file": str(folder / "bench.db"),
+        "journal file": f"journal:{folder / 'bench.log'}",
+    }
+    table = Table(title=f"{trials}-trial fpid study on dr106-step (OMP_NUM_THREADS=1 per process)")
+    for column in ("storage", "trials/s", "per trial", "Optuna alone per trial", "dominant cost"):
+        table.add_column(column, justify="left" if column in ("storage", "dominant cost") else "right")
+    for label, spec in storages.items():
+        rate_ = study_rate(spec)
+        alone = overhead(spec)
+        dominant = "rollout" if 1 / rate_ > 2 * alone else "storage"
+        table.add_row(label, f"{rate_:.2f}", f"{1000 / rate_:.0f} ms", f"{alone * 1000:.1f} ms", dominant)
+    if postgres_bin() is not None:
+        with local_postgres() as url:
+            one = study_rate(url, 1)
+            table.add_row(
+                "PostgreSQL, 1 worker",
+                f"{one:.2f}",
+                f"{1000 / one:.0f} ms",
+                f"{overhead(url) * 1000:.1f} ms",
+                "",
+            )
+            two = study_rate(url, 2)
+            table.add_row(
+                "PostgreSQL, 2 workers",
+                f"{two:.2f}",
+                f"{1000 / two:.0f} ms",
+                "",
+                f"{two / one:.2f}x of 1 worker",
+            )
+    else:
+        table.add_row("PostgreSQL", "-", "-", "-", "server binaries not installed")
+    Console(width=120).print(table)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -195,7 +272,9 @@ def main() -> None:
     sub = parser.add_subparsers(dest="what")
     envs_parser = sub.add_parser("envs", help="environment steps per second (default)")
     fuzzy_parser = sub.add_parser("fuzzy", help="fuzzy inference evaluations per second")
-    for p in (parser, envs_parser, fuzzy_parser):
+    tune_parser = sub.add_parser("tune", help="tuning trials per second per storage")
+    tune_parser.add_argument("--trials", type=int, default=100, help="trials per study")
+    for p in (parser, envs_parser, fuzzy_parser, tune_parser):
         p.add_argument("--seconds", type=float, default=2.0, help="length of each timed run")
     for p in (parser, envs_parser):
         p.add_argument("--num-envs", type=int, default=1024, help="batch size of the batched run")
@@ -203,7 +282,11 @@ def main() -> None:
     args = parser.parse_args()
     if args.seconds <= 0:
         parser.error("--seconds must be > 0")
-    if args.what == "fuzzy":
+    if args.what == "tune":
+        if args.trials < 1:
+            parser.error("--trials must be >= 1")
+        bench_tune(args.trials)
+    elif args.what == "fuzzy":
         if args.batch < 1:
             parser.error("--batch must be >= 1")
         bench_fuzzy(args.seconds, args.batch)

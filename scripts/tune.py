@@ -70,6 +70,13 @@ def build_parser() -> argparse.ArgumentParser:
         "--objectives", default="", help="comma-separated metrics for a multi-objective (NSGA-II) study"
     )
     cost.add_argument(
+        "--constraint",
+        action="append",
+        default=[],
+        metavar="METRIC<=BOUND",
+        help="a requirement the result must meet, e.g. overshoot<=5 (repeatable)",
+    )
+    cost.add_argument(
         "--robust", type=int, default=0, metavar="N", help="score every trial on N perturbed plants"
     )
     cost.add_argument(

@@ -2,11 +2,9 @@
 
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -15,6 +13,7 @@ import pytest
 from optuna.trial import TrialState
 
 from envs import get_task
+from tests.postgres_server import local_postgres, postgres_bin
 from tuners import TuneConfig, tune
 from tuners.objective import NOMINAL, Cost, Objective, Scenario, draw_scenarios
 from tuners.report import summarize
@@ -95,8 +94,14 @@ def test_constraints_are_met_by_the_reported_best(tmp_path):
     limit = Constraint.parse("effort<=20", task)
     assert limit.violation({"effort": 25.0}) == 5.0 and limit.violation({"effort": 10.0}) == -10.0
     assert Constraint.parse("success>=1", task).violation({"success": 0.0}) == 1.0
-    config = TuneConfig(task="hpend-step", controller="fpd", trials=12, constraints=["effort<=20"],
-                        storage=str(tmp_path / "c.db"), progress=False)
+    config = TuneConfig(
+        task="hpend-step",
+        controller="fpd",
+        trials=12,
+        constraints=["effort<=20"],
+        storage=str(tmp_path / "c.db"),
+        progress=False,
+    )
     summary = summarize(config, tune(config), tmp_path / "tuned", plots=False)
     assert summary["feasible"] and summary["best"]["metrics"]["effort"] <= 20  # the paper set spends 23
 
@@ -255,71 +260,14 @@ def test_bad_input_is_one_line_and_exit_code_2(args, fragment, tmp_path):
 # PostgreSQL: a real server started on loopback in a temporary directory.
 
 
-def postgres_bin():
-    candidates = (
-        sorted(Path("/usr/lib/postgresql").glob("*/bin")) if Path("/usr/lib/postgresql").exists() else []
-    )
-    for folder in [*candidates[::-1], *(Path(p) for p in os.environ.get("PATH", "").split(":"))]:
-        if (folder / "initdb").exists() and (folder / "pg_ctl").exists():
-            return folder
-    return None
-
-
 @pytest.fixture
 def postgres_url():
-    binaries = postgres_bin()
-    if binaries is None:
+    if postgres_bin() is None:
         pytest.skip(
             "PostgreSQL server binaries (initdb, pg_ctl) are not installed: apt-get install -y postgresql"
         )
-    workdir = Path(tempfile.mkdtemp(prefix="fuzzygym-pg-"))
-    as_user = []
-    if os.geteuid() == 0:  # the server refuses to run as root
-        shutil.chown(workdir, "postgres")
-        as_user = ["runuser", "-u", "postgres", "--"]
-    import socket
-
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        port = probe.getsockname()[1]
-    data = workdir / "data"
-    subprocess.run(
-        as_user + [str(binaries / "initdb"), "-D", str(data), "-U", "postgres", "--auth=trust"],
-        check=True,
-        capture_output=True,
-    )
-    options = f"-c listen_addresses=127.0.0.1 -p {port} -k {workdir}"
-    subprocess.run(
-        as_user
-        + [
-            str(binaries / "pg_ctl"),
-            "-D",
-            str(data),
-            "-o",
-            options,
-            "-l",
-            str(workdir / "log"),
-            "-w",
-            "start",
-        ],
-        check=True,
-        capture_output=True,
-    )
-    try:
-        subprocess.run(
-            as_user
-            + [str(binaries / "createdb"), "-h", "127.0.0.1", "-p", str(port), "-U", "postgres", "fuzzygym"]
-            if (binaries / "createdb").exists()
-            else ["createdb", "-h", "127.0.0.1", "-p", str(port), "-U", "postgres", "fuzzygym"],
-            check=True,
-            capture_output=True,
-        )
-        yield f"postgresql://postgres@127.0.0.1:{port}/fuzzygym"
-    finally:
-        subprocess.run(
-            as_user + [str(binaries / "pg_ctl"), "-D", str(data), "-m", "fast", "stop"], capture_output=True
-        )
-        shutil.rmtree(workdir, ignore_errors=True)
+    with local_postgres() as url:
+        yield url
 
 
 def test_two_workers_on_postgresql_share_one_study(postgres_url, tmp_path):

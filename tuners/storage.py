@@ -1,6 +1,6 @@
 """Where a study lives: an SQLite file (the default), a journal file, or PostgreSQL.
 
-``--storage`` takes ``runs/optuna.db`` (a path: SQLite), ``sqlite:///path.db``,
+``--storage`` takes ``runs/optuna.db`` (a path: SQLite), ``sqlite:///path.db``, ``:memory:``,
 ``journal:path.log`` (Optuna's append-only journal file, safe for several processes on one
 machine), or ``postgresql://user@host:port/db`` (many workers on many machines). RDB storages
 run a heartbeat, so the trial of a worker killed mid-trial is marked failed when the study
@@ -21,11 +21,15 @@ HEARTBEAT_SECONDS = 2
 GRACE_SECONDS = 6  # a killed worker's trial is marked failed this long after its last beat
 
 
+MEMORY = ":memory:"
+_memory: optuna.storages.InMemoryStorage | None = None
+
+
 def storage_url(spec: str) -> str:
     """Normalise ``spec`` to a URL (a bare path means an SQLite file)."""
     if not isinstance(spec, str) or not spec.strip():
         raise ValueError(f"storage {spec!r} is empty")
-    if spec.startswith("journal:"):
+    if spec == MEMORY or spec.startswith("journal:"):
         return spec
     if "://" in spec:
         scheme = spec.split("://", 1)[0]
@@ -42,7 +46,11 @@ def storage_url(spec: str) -> str:
 
 def open_storage(spec: str) -> optuna.storages.BaseStorage:
     """An Optuna storage for ``spec``; ``ValueError`` with one line if it cannot be opened."""
+    global _memory
     url = storage_url(spec)
+    if url == MEMORY:  # one per process, so that every open of the study sees the same trials
+        _memory = _memory or optuna.storages.InMemoryStorage()
+        return _memory
     if url.startswith("journal:"):
         path = Path(url[len("journal:") :])
         path.parent.mkdir(parents=True, exist_ok=True)
