@@ -204,7 +204,7 @@ def bench_tune(trials: int) -> None:
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
     from tests.postgres_server import local_postgres, postgres_bin
 
-    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    optuna.logging.set_verbosity(optuna.logging.ERROR)
     folder = Path(tempfile.mkdtemp(prefix="fuzzygym-bench-"))
 
     def study_rate(storage: str, workers: int = 1) -> float:
@@ -229,28 +229,58 @@ def bench_tune(trials: int) -> None:
         study.optimize(lambda t: t.suggest_float("x", 0, 1) ** 2, n_trials=50)
         return (time.perf_counter() - start) / 50
 
+    TuneConfig(
+        task="dr106-step",
+        controller="fpid",
+        trials=1,
+        storage=":memory:",
+        progress=False,
+        study_name="warm-up",
+    ).validate()
+    tune(
+        TuneConfig(
+            task="dr106-step",
+            controller="fpid",
+            trials=1,
+            storage=":memory:",
+            progress=False,
+            study_name="warm-up",
+        )
+    )  # compile the kernels before anything is timed
     storages = {
         "in memory": ":memory:",
         "SQLite file": str(folder / "bench.db"),
         "journal file": f"journal:{folder / 'bench.log'}",
     }
     table = Table(title=f"{trials}-trial fpid study on dr106-step (OMP_NUM_THREADS=1 per process)")
-    for column in ("storage", "trials/s", "per trial", "Optuna alone per trial", "dominant cost"):
-        table.add_column(column, justify="left" if column in ("storage", "dominant cost") else "right")
+    for column in ("storage", "trials/s", "per trial", "Optuna alone per trial", "storage share", "dominant"):
+        table.add_column(column, justify="left" if column in ("storage", "dominant") else "right")
+    memory_rate = None
     for label, spec in storages.items():
         rate_ = study_rate(spec)
+        memory_rate = memory_rate or rate_
         alone = overhead(spec)
-        dominant = "rollout" if 1 / rate_ > 2 * alone else "storage"
-        table.add_row(label, f"{rate_:.2f}", f"{1000 / rate_:.0f} ms", f"{alone * 1000:.1f} ms", dominant)
+        share = max(0.0, 1.0 - rate_ / memory_rate)  # the time beyond the in-memory run's
+        dominant = "rollout" if share < 0.5 else "storage"
+        table.add_row(
+            label,
+            f"{rate_:.2f}",
+            f"{1000 / rate_:.0f} ms",
+            f"{alone * 1000:.1f} ms",
+            f"{share:.0%}",
+            dominant,
+        )
     if postgres_bin() is not None:
         with local_postgres() as url:
             one = study_rate(url, 1)
+            share = max(0.0, 1.0 - one / memory_rate)
             table.add_row(
                 "PostgreSQL, 1 worker",
                 f"{one:.2f}",
                 f"{1000 / one:.0f} ms",
                 f"{overhead(url) * 1000:.1f} ms",
-                "",
+                f"{share:.0%}",
+                "rollout" if share < 0.5 else "storage",
             )
             two = study_rate(url, 2)
             table.add_row(

@@ -44,6 +44,23 @@ def storage_url(spec: str) -> str:
     return f"sqlite:///{spec}"
 
 
+def _write_ahead_log(path: Path) -> None:
+    """Switch the SQLite file to write-ahead logging (the mode is stored in the file).
+
+    Every trial writes several times (intermediate reports, attributes); with the default
+    rollback journal each commit costs a full sync, which measured about half of a DR-106
+    trial. A WAL commit is still durable when a worker process is killed, which is the failure
+    this storage must survive.
+    """
+    import sqlite3
+
+    try:
+        with sqlite3.connect(path, timeout=30) as connection:
+            connection.execute("PRAGMA journal_mode=WAL")
+    except sqlite3.Error as error:
+        raise ValueError(f"cannot open storage {str(path)!r}: {error}") from None
+
+
 def open_storage(spec: str) -> optuna.storages.BaseStorage:
     """An Optuna storage for ``spec``; ``ValueError`` with one line if it cannot be opened."""
     global _memory
@@ -56,7 +73,9 @@ def open_storage(spec: str) -> optuna.storages.BaseStorage:
         path.parent.mkdir(parents=True, exist_ok=True)
         return JournalStorage(JournalFileBackend(str(path)))
     if url.startswith("sqlite:///"):
-        Path(url[len("sqlite:///") :]).parent.mkdir(parents=True, exist_ok=True)
+        path = Path(url[len("sqlite:///") :])
+        path.parent.mkdir(parents=True, exist_ok=True)
+        _write_ahead_log(path)
     engine_kwargs = {"connect_args": {"connect_timeout": 5}} if url.startswith("postgresql") else None
     try:
         with warnings.catch_warnings():  # heartbeats are "experimental" in Optuna; we rely on them

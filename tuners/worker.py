@@ -13,6 +13,9 @@ from tuners.study import TuneConfig, run_trials  # noqa: E402
 
 
 def main() -> None:
+    import optuna
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
     config = TuneConfig.from_json(sys.argv[1])
     run_trials(config, seed_offset=int(sys.argv[2]))
 
