@@ -30,6 +30,9 @@ SPECIAL = ("swingup",)
 # Metrics that only grow as an episode goes on: their partial value is a lower bound of the
 # final one, so a trial already worse than the median can be pruned early.
 ACCUMULATING = ("iae", "ise", "itae", "effort")
+# Intermediate reports per episode: each is a storage write plus the pruner's read of the other
+# trials, which on SQLite costs about as much as a DR-106 rollout's fifth (scripts/bench.py tune).
+CHECKPOINTS = 5
 
 
 def known_metrics(task: TaskSpec) -> list[str]:
@@ -178,7 +181,7 @@ def evaluate(
     """Costs (one per objective) of ``params``, and the metrics of the first scenario.
 
     ``report(value, step)`` receives intermediate values of the first cost: the partial cost
-    at ten checkpoints of a nominal episode (for costs that only accumulate, such as ITAE: a
+    at ``CHECKPOINTS`` points of a nominal episode (for costs that only accumulate, such as ITAE: a
     swing-up may still catch late), or the running aggregate after each scenario of a robust
     set. Raises :class:`TrialFailed` on divergence or a NaN cost.
     """
@@ -192,7 +195,9 @@ def evaluate(
             def hook(partial, step, _cost=costs[0]):
                 report(_cost(metric_functions.compute(partial, task), task), step)
 
-        trace = controllers.run_episode(ctrl, scenario.make_env(task), seed=seed, on_checkpoint=hook)
+        trace = controllers.run_episode(
+            ctrl, scenario.make_env(task), seed=seed, on_checkpoint=hook, checkpoints=CHECKPOINTS
+        )
         if trace.diverged:
             raise TrialFailed(f"simulation diverged at t = {trace.time[-1]:.3f} s (scenario {k})")
         values = metric_functions.compute(trace, task)
@@ -236,6 +241,8 @@ class Objective:
         )
 
     def _constrain(self, trial: optuna.Trial, violations: list[float]) -> None:
+        if not self.constraints:
+            return
         trial.set_user_attr("constraints", violations)
         for constraint, value in zip(self.constraints, violations):
             trial.set_constraint(constraint.text, value)

@@ -107,6 +107,8 @@ def summarize(
 
 def best_single(study: optuna.Study, completed: list) -> optuna.trial.FrozenTrial:
     """The lowest-cost trial among those meeting every constraint (all trials if none does)."""
+    if not any("constraints" in t.user_attrs for t in completed):
+        return min(completed, key=lambda t: t.value)
     feasible = [t for t in completed if all(v <= 0 for v in t.user_attrs.get("constraints", [1e9]))]
     return min(feasible or completed, key=lambda t: t.value)
 
