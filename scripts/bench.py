@@ -229,14 +229,7 @@ def bench_tune(trials: int) -> None:
         study.optimize(lambda t: t.suggest_float("x", 0, 1) ** 2, n_trials=50)
         return (time.perf_counter() - start) / 50
 
-    TuneConfig(
-        task="dr106-step",
-        controller="fpid",
-        trials=1,
-        storage=":memory:",
-        progress=False,
-        study_name="warm-up",
-    ).validate()
+    # One trial first, so that numba's compilation is not timed.
     tune(
         TuneConfig(
             task="dr106-step",
@@ -246,7 +239,7 @@ def bench_tune(trials: int) -> None:
             progress=False,
             study_name="warm-up",
         )
-    )  # compile the kernels before anything is timed
+    )
     storages = {
         "in memory": ":memory:",
         "SQLite file": str(folder / "bench.db"),
