@@ -20,6 +20,7 @@ from envs.integrate import rk4_batch
 from envs.tasks import TaskSpec
 
 TWO_PI = 2.0 * math.pi
+INV_TWO_PI = 1.0 / TWO_PI
 
 
 @functools.cache
@@ -59,11 +60,12 @@ def step_kernel(derivative: Callable) -> Callable:
             obs[i, j] = v
 
     @njit(error_model="numpy")
-    def observe(i, t, x, ref_offset, ref_amplitude, omega, ref_phase, obs_high, obs):
+    def observe(rows, t, x, ref_offset, ref_amplitude, omega, ref_phase, obs_high, obs):
         d = ref_offset.shape[0]
         ref_pos, ref_vel = np.empty(d), np.empty(d)
-        reference(t[i], ref_offset, ref_amplitude, omega, ref_phase, ref_pos, ref_vel)
-        write_observation(x, i, ref_pos, ref_vel, obs_high, obs)
+        for i in rows:
+            reference(t[i], ref_offset, ref_amplitude, omega, ref_phase, ref_pos, ref_vel)
+            write_observation(x, i, ref_pos, ref_vel, obs_high, obs)
 
     @njit(error_model="numpy")
     def step(
@@ -132,7 +134,7 @@ def step_kernel(derivative: Callable) -> Callable:
             for j in range(d):
                 e = x[i, j] - ref_pos[j]
                 if wrap[j]:
-                    e -= TWO_PI * math.floor((e + math.pi) / TWO_PI)
+                    e -= TWO_PI * math.floor((e + math.pi) * INV_TWO_PI)
                 de = x[i, d + j] - ref_vel[j]
                 cost += w_pos[j] * e * e + w_vel[j] * de * de
                 if abs(e) > goal_pos_tol[j] or abs(de) > goal_vel_tol[j]:
@@ -221,17 +223,19 @@ class TaskSimulator:
             raise ValueError(f"state = {array.tolist()} must be finite")
         return array
 
-    def set_state(self, index: int, state: np.ndarray) -> None:
-        """Start copy ``index`` at ``state`` (time 0) and fill its observation."""
-        self.state[index] = state
-        self.time[index] = 0.0
-        self.steps[index] = 0
-        self.goal_since[index] = np.nan
-        self.torque[index] = 0.0
-        self.diverged[index] = self.truncated[index] = self.in_goal[index] = False
-        self.success[index] = False
+    def set_state(self, index: int | np.ndarray, state: np.ndarray) -> None:
+        """Start copy ``index`` (or the copies in an index array, one state row each) at
+        ``state``, time 0, and fill their observations."""
+        rows = np.atleast_1d(np.asarray(index, dtype=np.int64))
+        self.state[rows] = state
+        self.time[rows] = 0.0
+        self.steps[rows] = 0
+        self.goal_since[rows] = np.nan
+        self.torque[rows] = 0.0
+        self.diverged[rows] = self.truncated[rows] = self.in_goal[rows] = False
+        self.success[rows] = False
         self._observe(
-            index,
+            rows,
             self.time,
             self.state,
             self.ref_offset,

@@ -81,9 +81,9 @@ class FuzzyGymVectorEnv(VectorEnv):
             states = [self.sim.check_state(row) for row in rows]
             if len(states) != self.num_envs:
                 raise ValueError(f"{len(states)} states given for {self.num_envs} environments")
-        for i in range(self.num_envs):
-            state = states[i] if states is not None else self.sim.sample_initial_state(self._generators[i])
-            self.sim.set_state(i, state)
+        if states is None:
+            states = [self.sim.sample_initial_state(g) for g in self._generators]
+        self.sim.set_state(np.arange(self.num_envs), np.array(states))
         self._autoreset[:] = False
         return self.sim.obs.copy(), self._info(None)
 
@@ -104,8 +104,8 @@ class FuzzyGymVectorEnv(VectorEnv):
         if self._autoreset.any():
             sim.step(actions, ~self._autoreset)
             restarting = np.flatnonzero(self._autoreset)
-            for i in restarting:
-                sim.set_state(i, sim.sample_initial_state(self._generators[i]))
+            starts = [sim.sample_initial_state(self._generators[i]) for i in restarting]
+            sim.set_state(restarting, np.array(starts))
             sim.reward[restarting] = 0.0
         else:
             sim.step(actions)
