@@ -178,17 +178,22 @@ def parameters_of(study: optuna.Study) -> set[str]:
 def response_figure(traces: dict[str, EpisodeTrace], task):
     import matplotlib.pyplot as plt
 
+    from leaderboard.metrics import wrapped_error
+
     d = task.n_dof
+    wrap = task.wrap or (False,) * d
     figure, axes = plt.subplots(d + 1, 1, figsize=(8, 2.2 * (d + 1)), sharex=True)
     for label, trace in traces.items():
+        # wrapped joints are drawn as reference + error modulo 2 pi: a full turn is no error
+        shown = np.where(wrap, trace.reference + wrapped_error(trace, task), trace.state[:, :d])
         for j in range(d):
-            axes[j].plot(trace.time, trace.state[:, j], label=label)
+            axes[j].plot(trace.time, shown[:, j], label=label)
         axes[d].plot(trace.time[1:], trace.torque[:, 0], label=label)
     joints = task.plant_model.joint_names
     reference = next(iter(traces.values()))
     for j in range(d):
         axes[j].plot(reference.time, reference.reference[:, j], "k--", lw=0.8, label="reference")
-        axes[j].set_ylabel(f"{joints[j]} (rad)")
+        axes[j].set_ylabel(f"{joints[j]} (rad{', mod 2 pi' if wrap[j] else ''})")
     axes[d].set_ylabel(f"torque ({task.plant_model.torque_unit})")
     axes[d].set_xlabel("time (s)")
     axes[0].legend(loc="best", fontsize=8)
