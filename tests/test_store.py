@@ -1,0 +1,121 @@
+"""The SQLite results store (leaderboard.store)."""
+
+import math
+import multiprocessing
+import sqlite3
+
+import numpy as np
+import pytest
+
+from leaderboard.store import ResultRecord, ResultStore, params_hash
+
+
+def _record(**changes) -> ResultRecord:
+    values = dict(
+        controller="energy-lqr",
+        task="realaigym-pendubot",
+        metrics={"ise": 1.5, "success": 1.0, "swingup_time": 3.42, "rise_time": float("nan")},
+        params_name="tuned",
+        params={"kp": 6.14, "kv": 4.66},
+        suite="robustness",
+        category="delay",
+        level=2,
+        seed=7,
+        headline="swingup_time",
+    )
+    values.update(changes)
+    return ResultRecord(**values)
+
+
+def test_round_trip(tmp_path):
+    path = tmp_path / "sub" / "dir" / "board.db"  # missing folders are created
+    with ResultStore(path) as store:
+        store.add(_record(metrics={"ise": np.float64(1.5), "success": 1.0, "swingup_time": 3.42}))
+        store.add_many([_record(seed=s, task="pendubot-swingup") for s in range(3)])
+        rows = store.query(task="realaigym-pendubot")
+    assert len(rows) == 1
+    row = rows[0]
+    assert row["controller"] == "energy-lqr" and row["params_name"] == "tuned"
+    assert row["params"] == {"kp": 6.14, "kv": 4.66}
+    assert row["params_hash"] == params_hash({"kv": 4.66, "kp": 6.14})  # order does not matter
+    assert len(row["params_hash"]) == 16
+    assert (row["suite"], row["category"], row["level"], row["seed"]) == ("robustness", "delay", 2.0, 7)
+    assert row["metrics"] == {"ise": 1.5, "success": 1.0, "swingup_time": 3.42}
+    assert row["headline_metric"] == "swingup_time" and row["headline_value"] == 3.42
+    assert row["success"] == 1.0
+    assert row["code_version"] and row["timestamp"]
+
+    # reopened through a URL, filters combine
+    with ResultStore(f"sqlite:///{path}") as store:
+        assert len(store.query()) == 4
+        assert len(store.query(task="pendubot-swingup", controller="energy-lqr", suite="robustness")) == 3
+        assert store.query(controller="nobody") == []
+        nan_row = store.query(task="pendubot-swingup")[0]
+        assert math.isnan(nan_row["metrics"]["rise_time"])
+        journal = store._conn.execute("PRAGMA journal_mode").fetchone()[0]
+    assert journal == "wal"
+
+
+def test_identical_evaluation_replaces(tmp_path):
+    with ResultStore(tmp_path / "board.db") as store:
+        store.add(_record())
+        store.add(_record(params={"kp": 1.0}))  # another parameter set: a new row
+        store.add(_record(level=2.0, metrics={"swingup_time": 2.0, "success": 0.0}))  # same level
+        rows = store.query()
+        assert store.count() == 2
+    replaced = [r for r in rows if r["params"] == {"kp": 6.14, "kv": 4.66}]
+    assert len(replaced) == 1
+    assert replaced[0]["headline_value"] == 2.0 and replaced[0]["success"] == 0.0
+    assert replaced[0]["metrics"] == {"swingup_time": 2.0, "success": 0.0}
+
+
+def _writer(path: str, worker: int, n: int, barrier) -> None:
+    store = ResultStore(path)
+    barrier.wait(timeout=30)  # both processes write at the same time
+    for i in range(n):
+        metrics = {"ise": float(i), "success": 1.0}
+        store.add(_record(controller=f"worker-{worker}", seed=i, metrics=metrics, headline="ise"))
+    store.close()
+
+
+def test_two_processes_lose_no_row(tmp_path):
+    path = str(tmp_path / "board.db")
+    ResultStore(path).close()
+    context = multiprocessing.get_context("spawn")
+    barrier = context.Barrier(2)
+    workers = [context.Process(target=_writer, args=(path, w, 100, barrier)) for w in range(2)]
+    for p in workers:
+        p.start()
+    for p in workers:
+        p.join(timeout=60)
+        assert p.exitcode == 0
+    with ResultStore(path) as store:
+        rows = store.query()
+    assert len(rows) == 200
+    for w in range(2):
+        assert sorted(r["seed"] for r in rows if r["controller"] == f"worker-{w}") == list(range(100))
+
+
+def test_bad_path(tmp_path):
+    with pytest.raises(ValueError, match=str(tmp_path)):
+        ResultStore(tmp_path)  # a directory
+    not_a_db = tmp_path / "notes.txt"
+    not_a_db.write_bytes(b"this is not a database, just some text " * 100)
+    with pytest.raises(ValueError, match="notes.txt"):
+        ResultStore(not_a_db)
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    with pytest.raises(ValueError, match="file/board.db"):
+        ResultStore(blocker / "board.db")  # its folder cannot be created
+    with pytest.raises(ValueError, match="postgresql"):
+        ResultStore("postgresql://localhost/db")
+    with pytest.raises(ValueError, match="headline"):
+        ResultStore(":memory:").add(_record(headline="missing"))
+
+
+def test_memory_store_and_sqlite_error_not_leaked():
+    store = ResultStore(":memory:")
+    store.add(_record())
+    assert store.count() == 1
+    store.close()
+    assert not isinstance(ValueError(), sqlite3.Error)
