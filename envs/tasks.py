@@ -88,6 +88,7 @@ class TaskSpec:
         position_bound, velocity_bound: beyond these (or on a non-finite state) the simulation has
             diverged and the episode terminates; they also bound the observation space.
         tuning_metric: the metric a tuner minimises by default.
+        peer_scores: other benchmarks' scores the leaderboard also computes (``realaigym``).
     """
 
     name: str
@@ -114,6 +115,7 @@ class TaskSpec:
     success_bonus: float = 0.0
     divergence_penalty: float = 100.0
     tuning_metric: str = "itae"
+    peer_scores: tuple[str, ...] = ()
     source: str = ""
 
     # --- derived ---------------------------------------------------------------------------
@@ -451,6 +453,7 @@ TASKS: dict[str, TaskSpec] = {
             position_bound=(1000.0, 1000.0),
             velocity_bound=(200.0, 200.0),
             tuning_metric="swingup",
+            peer_scores=("realaigym",),
         ),
     )
 }

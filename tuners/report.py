@@ -94,6 +94,7 @@ def summarize(
                 "cost": best_costs,
                 "paper_cost": paper_costs,
                 "trials": len(study.trials),
+                "trial_seconds": round(summary["trial_seconds_total"], 1),
                 "params": {k: float(v) for k, v in best.items()},
             },
             sort_keys=False,

@@ -1,0 +1,174 @@
+"""One evaluation protocol for every controller: the same seeded episodes on the nominal plant
+and the same robustness suite, so every row of the leaderboard is measured alike.
+
+``evaluate(controller, task, params, suite)`` runs a controller (the ``paper`` set, the
+``tuned`` set or a file) and returns one :class:`~leaderboard.store.ResultRecord` per episode;
+``rows(records)`` condenses records into the rows the reports show.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import defaultdict
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import controllers
+from envs.env import FuzzyGymEnv
+from envs.tasks import TaskSpec, get_task
+from leaderboard import metrics as metric_functions
+from leaderboard.store import ResultRecord
+
+NOMINAL_SEEDS = (0, 1, 2, 3, 4)
+# Where "tuned" parameter sets are looked for, first match wins: the user's own tuning runs,
+# then the sets shipped with the repository (produced by scripts/tune.py, see tuned/README.md).
+TUNED_ROOTS = (Path("runs/tuned"), Path(__file__).resolve().parent.parent / "tuned")
+
+
+def headline_metric(task: TaskSpec) -> str:
+    """The metric a task is ranked by: its tuning metric, or the swing-up time."""
+    return task.tuning_metric if task.tuning_metric in metric_functions.METRICS else "swingup_time"
+
+
+def tuned_file(controller: str, task: str) -> Path | None:
+    for root in TUNED_ROOTS:
+        path = root / task / f"{controller}.yaml"
+        if path.is_file():
+            return path
+    return None
+
+
+def resolve(controller: str, task: str, params: str) -> tuple[str, dict[str, Any], dict[str, Any]]:
+    """``(name, values, provenance)`` of a parameter set: ``paper``, ``tuned`` or a file."""
+    if params == "paper":
+        return "paper", {}, {}
+    if params == "tuned":
+        path = tuned_file(controller, task)
+        if path is None:
+            raise ValueError(f"no tuned set for {controller} on {task}: run scripts/tune.py first")
+    else:
+        path = Path(params)
+    values = controllers.load_parameter_file(path)
+    import yaml
+
+    provenance = yaml.safe_load(path.read_text()) if path.suffix in (".yaml", ".yml") else {}
+    name = "tuned" if params == "tuned" else path.name
+    return name, values, provenance if isinstance(provenance, dict) else {}
+
+
+def extra_scores(trace, task: TaskSpec) -> dict[str, float]:
+    """Scores of peer benchmarks the task declares (RealAIGym's v1 and v2)."""
+    scores: dict[str, float] = {}
+    if "realaigym" in task.peer_scores:
+        from leaderboard import realaigym
+
+        result = realaigym.scores(trace, task.plant_params())
+        scores.update({"score_v1": result["score_v1"], "score_v2": result["score_v2"]})
+    return scores
+
+
+def evaluate(
+    controller: str,
+    task: str,
+    params: str = "paper",
+    suite: str = "nominal",
+    seeds: Iterable[int] = NOMINAL_SEEDS,
+) -> list[ResultRecord]:
+    """Episodes of ``controller`` on ``task``: the nominal seeds, and with ``suite="robust"``
+    every perturbation of the robustness suite (the controller keeps its parameters)."""
+    if suite not in ("nominal", "robust"):
+        raise ValueError(f"suite = {suite!r}; choose 'nominal' or 'robust'")
+    spec = get_task(task)
+    name, values, provenance = resolve(controller, spec.name, params)
+    headline = headline_metric(spec)
+    records = []
+
+    def record(trace, suite_name, category, level, seed):
+        values_ = metric_functions.compute(trace, spec) | extra_scores(trace, spec)
+        records.append(
+            ResultRecord(
+                controller=controller,
+                task=spec.name,
+                metrics={**values_, **_cost_of(provenance)},
+                params_name=name,
+                params=ctrl.params,
+                suite=suite_name,
+                category=category,
+                level=level,
+                seed=seed,
+                headline=headline,
+            )
+        )
+
+    ctrl = controllers.make(controller, spec, values)
+    for seed in seeds:
+        record(controllers.run_episode(ctrl, FuzzyGymEnv(spec), seed=seed), "nominal", "", None, seed)
+    if suite == "robust":
+        from leaderboard.robustness import suite as robustness_suite
+
+        for perturbation in robustness_suite(spec):
+            trace = controllers.run_episode(ctrl, perturbation.make_env(spec), seed=0)
+            record(trace, "robust", perturbation.category, perturbation.level, 0)
+    return records
+
+
+def _cost_of(provenance: dict[str, Any]) -> dict[str, float]:
+    """What a tuned set cost to find, from the file the tuner wrote."""
+    cost = {}
+    if "trials" in provenance:
+        cost["tuning_trials"] = float(provenance["trials"])
+    if "trial_seconds" in provenance:
+        cost["tuning_seconds"] = float(provenance["trial_seconds"])
+    return cost
+
+
+def _mean(values: list[float]) -> float | None:
+    finite = [v for v in values if v is not None and math.isfinite(v)]
+    return float(np.mean(finite)) if finite else None
+
+
+def rows(results: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Leaderboard rows (one per controller, parameter set and task) from stored results."""
+    groups: dict[tuple, list[dict]] = defaultdict(list)
+    for result in results:
+        groups[(result["controller"], result["params_name"], result["task"])].append(result)
+    table = []
+    for (controller, params_name, task), group in sorted(groups.items()):
+        nominal = [r for r in group if r["suite"] == "nominal"]
+        robust = [r for r in group if r["suite"] == "robust"]
+        metric = headline_metric(get_task(task))
+        by_category: dict[str, list[float]] = defaultdict(list)
+        for r in robust:
+            by_category[r["category"]].append(float(r["metrics"].get("success", 0.0)))
+        categories = {c: float(np.mean(v)) for c, v in sorted(by_category.items())}
+        metrics0 = (nominal or group)[0]["metrics"]
+        cost = ""
+        if "tuning_trials" in metrics0:
+            cost = f"{metrics0['tuning_trials']:.0f} trials"
+            if "tuning_seconds" in metrics0:
+                cost += f", {metrics0['tuning_seconds']:.0f} s"
+        extra = {}
+        for key in ("score_v1", "score_v2"):
+            value = _mean([r["metrics"].get(key) for r in nominal])
+            if value is not None:
+                extra[key] = value
+        table.append(
+            {
+                "controller": controller,
+                "params": params_name,
+                "task": task,
+                "headline_metric": metric,
+                "headline": _mean([r["metrics"].get(metric) for r in nominal]),
+                "success": float(np.mean([r["metrics"].get("success", 0.0) for r in nominal]))
+                if nominal
+                else 0.0,
+                "robustness": float(np.mean(list(categories.values()))) if categories else None,
+                "robustness_by_category": categories,
+                "cost": cost,
+                "extra": extra,
+            }
+        )
+    return table

@@ -1,0 +1,196 @@
+"""The robustness suite (BENCHMARK.md, "Robustness suite") as data.
+
+Each :class:`Perturbation` is one perturbed world at one level: plant-parameter overrides and
+a chain of wrappers from :mod:`envs.perturbations`. The controller keeps its nominal
+parameters; ``perturbation.make_env(task)`` builds the world it is evaluated in. The grid is
+small on purpose (two to four levels per category, model mismatch aside) so that a whole suite
+for one controller on one task runs in reasonable time; ``suite(task, categories=...,
+levels=...)`` selects a subset. :func:`robustness_score` turns run outcomes into the score: per
+category the fraction of successful runs, overall their mean.
+
+Categories and levels:
+
+- ``mismatch``: each positive numeric plant parameter x0.75 and x1.25, plus the seeds' cases:
+  horizontal pendulum ``J = 6.58`` and ``12.58`` (seed 000 Fig. 4.10); vertical pendulum
+  ``inertia_schedule`` ``switch`` / ``oscillate`` / ``angle`` (seed 001 Fig. 18).
+- ``delay``: input delay of 1, 3 and 10 control periods (000 Figs. 4.11-4.12, 001 Fig. 19).
+- ``noise``: Gaussian measurement noise of 0.001, 0.01 and 0.05 (rad, rad/s) on the state.
+- ``encoder``: 1250 counts/rev, velocity averaged over 3 finite differences (002 §7.2).
+- ``torque_noise``: Gaussian noise of 0.05 and 0.2 torque limits on the action.
+- ``actuator``: first-order response with k = 0.5, 0.2, 0.1 per control period.
+- ``disturbance``: pulses of 0.2 and 0.5 torque limits, 0.1 s long, every 2 s.
+- ``initial_state``: uniform spreads of ±0.05 and ±0.2 around the nominal start (rad, rad/s).
+
+The pymunk plant with joint friction (the "different physics engine" item) is not here yet.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import gymnasium as gym
+
+from envs import perturbations
+from envs.env import FuzzyGymEnv
+from envs.tasks import TaskSpec, get_task
+
+MISMATCH_SCALES = (0.75, 1.25)
+HPEND_J = (6.58, 12.58)  # seed 000 Fig. 4.10
+INERTIA_SCHEDULES = ("switch", "oscillate", "angle")  # seed 001 Fig. 18
+DELAYS = (1, 3, 10)
+NOISE_STDS = (0.001, 0.01, 0.05)
+ENCODER = ((1250, 3),)
+TORQUE_NOISE_STDS = (0.05, 0.2)
+ACTUATOR_KS = (0.5, 0.2, 0.1)
+DISTURBANCES = ((0.2, 0.1, 2.0), (0.5, 0.1, 2.0))  # magnitude (torque limits), duration, period (s)
+INITIAL_SPREADS = (0.05, 0.2)
+
+CATEGORIES = (
+    "mismatch",
+    "delay",
+    "noise",
+    "encoder",
+    "torque_noise",
+    "actuator",
+    "disturbance",
+    "initial_state",
+)
+
+WRAPPERS = {
+    "InputDelay": perturbations.InputDelay,
+    "ObservationNoise": perturbations.ObservationNoise,
+    "EncoderQuantization": perturbations.EncoderQuantization,
+    "TorqueNoise": perturbations.TorqueNoise,
+    "FirstOrderActuator": perturbations.FirstOrderActuator,
+    "DisturbancePulses": perturbations.DisturbancePulses,
+    "InitialSpread": perturbations.InitialSpread,
+}
+
+
+@dataclass(frozen=True)
+class Perturbation:
+    """One perturbed world: ``params`` (absolute plant-parameter overrides) and ``wrappers``
+    (``(name in WRAPPERS, kwargs)``, applied innermost first)."""
+
+    category: str
+    level: str
+    params: Mapping[str, Any] = field(default_factory=dict)
+    wrappers: tuple[tuple[str, Mapping[str, Any]], ...] = ()
+
+    @property
+    def name(self) -> str:
+        return f"{self.category}/{self.level}"
+
+    def make_env(self, task: TaskSpec | str) -> gym.Env:
+        env: gym.Env = FuzzyGymEnv(task, params=dict(self.params))
+        for wrapper, kwargs in self.wrappers:
+            env = WRAPPERS[wrapper](env, **kwargs)
+        return env
+
+
+def _mismatch(task: TaskSpec) -> list[Perturbation]:
+    nominal = task.plant_params().as_dict()
+    out = []
+    for name, value in nominal.items():
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
+            continue
+        for scale in MISMATCH_SCALES:
+            out.append(Perturbation("mismatch", f"{name}x{scale:g}", {name: value * scale}))
+    if task.plant == "horizontal-pendulum":
+        out += [Perturbation("mismatch", f"J={j:g}", {"J": j}) for j in HPEND_J]
+    if task.plant == "vertical-pendulum":
+        out += [Perturbation("mismatch", f"inertia={s}", {"inertia_schedule": s}) for s in INERTIA_SCHEDULES]
+    return out
+
+
+def _wrapped(category: str, level: str, wrapper: str, **kwargs: Any) -> Perturbation:
+    return Perturbation(category, level, {}, ((wrapper, kwargs),))
+
+
+def _all(task: TaskSpec) -> list[Perturbation]:
+    out = _mismatch(task)
+    out += [_wrapped("delay", f"{d}T", "InputDelay", steps=d) for d in DELAYS]
+    out += [_wrapped("noise", f"std={s:g}", "ObservationNoise", std=s) for s in NOISE_STDS]
+    out += [
+        _wrapped("encoder", f"{c}cpr/{w}", "EncoderQuantization", counts_per_rev=c, velocity_window=w)
+        for c, w in ENCODER
+    ]
+    out += [_wrapped("torque_noise", f"std={s:g}", "TorqueNoise", std=s) for s in TORQUE_NOISE_STDS]
+    out += [_wrapped("actuator", f"k={k:g}", "FirstOrderActuator", k=k) for k in ACTUATOR_KS]
+    out += [
+        _wrapped(
+            "disturbance", f"{m:g}x{d:g}s/{p:g}s", "DisturbancePulses", magnitude=m, duration=d, period=p
+        )
+        for m, d, p in DISTURBANCES
+    ]
+    out += [_wrapped("initial_state", f"±{s:g}", "InitialSpread", spread=s) for s in INITIAL_SPREADS]
+    return out
+
+
+def suite(
+    task: TaskSpec | str,
+    categories: Iterable[str] | None = None,
+    levels: Mapping[str, Sequence[str]] | None = None,
+) -> list[Perturbation]:
+    """The suite for ``task``; ``categories`` keeps only those, ``levels`` maps a category to
+    the level labels to keep (categories it does not name keep all theirs)."""
+    task = get_task(task) if isinstance(task, str) else task
+    chosen = list(CATEGORIES) if categories is None else list(categories)
+    for name in chosen:
+        if name not in CATEGORIES:
+            raise ValueError(f"unknown robustness category {name!r}; choose from {list(CATEGORIES)}")
+    everything = [p for p in _all(task) if p.category in chosen]
+    for name, wanted in (levels or {}).items():
+        if name not in CATEGORIES:
+            raise ValueError(f"unknown robustness category {name!r}; choose from {list(CATEGORIES)}")
+        if isinstance(wanted, str):
+            wanted = [wanted]
+        known = [p.level for p in everything if p.category == name]
+        for level in wanted:
+            if level not in known:
+                raise ValueError(f"unknown level {level!r} of {name!r} for {task.name}; choose from {known}")
+        everything = [p for p in everything if p.category != name or p.level in wanted]
+    return everything
+
+
+def _outcome(result: Any) -> tuple[str, bool]:
+    if isinstance(result, Mapping):
+        category = result.get("category")
+        success = result.get("success", result.get("is_success"))
+    elif isinstance(result, Sequence) and not isinstance(result, str) and len(result) == 2:
+        category, success = result
+    else:
+        category = getattr(result, "category", None)
+        success = getattr(result, "success", None)
+    if isinstance(category, Perturbation):
+        category = category.category
+    if not isinstance(category, str) or success is None:
+        raise ValueError(
+            f"result {result!r} must give a category and a success ((category, success), a mapping"
+            " with 'category' and 'success', or an object with those attributes)"
+        )
+    if isinstance(success, float) and math.isnan(success):
+        raise ValueError(f"result {result!r} has a NaN success")
+    return category, bool(success)
+
+
+def robustness_score(results: Iterable[Any]) -> dict[str, Any]:
+    """``{"categories": {category: fraction of successful runs}, "overall": their mean}``.
+
+    Each result is ``(category or Perturbation, success)``, a mapping with ``category`` and
+    ``success`` (or ``is_success``), or an object with those attributes. Every category counts
+    once in the mean, however many runs it has.
+    """
+    counts: dict[str, list[int]] = {}
+    for result in results:
+        category, success = _outcome(result)
+        tally = counts.setdefault(category, [0, 0])
+        tally[0] += int(success)
+        tally[1] += 1
+    if not counts:
+        raise ValueError("results is empty: no runs to score")
+    per_category = {name: won / total for name, (won, total) in counts.items()}
+    return {"categories": per_category, "overall": sum(per_category.values()) / len(per_category)}
