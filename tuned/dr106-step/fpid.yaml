@@ -2,7 +2,6 @@ task: dr106-step
 controller: fpid
 study: dr106-step/fpid/itae/Emax_1+Emax_2+Emax_3+CEAmax_1+CEAmax_2+CEAmax_3+Tmax_1+Tmax_2+Tmax_3+Ki_2+Ki_3/s.t.
   overshoot<=5
-storage: runs/optuna.db
 objectives:
 - itae
 cost:

@@ -1,7 +1,6 @@
 task: hpend-step
 controller: fpd
 study: hpend-step/fpd/itae/Tmax
-storage: runs/optuna.db
 objectives:
 - itae
 cost:

@@ -1,7 +1,6 @@
 task: pendubot-swingup
 controller: pendubot-fuzzy
 study: pendubot-swingup/pendubot-fuzzy/swingup
-storage: runs/optuna.db
 objectives:
 - swingup
 cost:
