@@ -1,0 +1,265 @@
+"""Leaderboard figures (matplotlib, Agg backend); every function saves a PNG and returns its path.
+
+* :func:`step_responses` - joint positions of several labelled episodes on one task, with the
+  reference, one panel per joint;
+* :func:`torque_traces` - the applied torques of those episodes, one panel per actuated joint;
+* :func:`phase_portrait` - the trajectory of an ``fpd`` episode in the (QE, QCEA) plane over the
+  rule grid, as seed 000 Fig. 4.8 (QE, QCEA recomputed from the trace's error with the
+  controller's ``Emax`` / ``CEAmax`` and the task's control period);
+* :func:`control_surface` - QI(QE, QCEA) of the 49-rule Fuzzy-PD over [-6, 6]^2, as seed 000
+  Fig. 4.6 (filled contour or 3-D surface);
+* :func:`robustness_bars` - grouped bars of the leaderboard rows' robustness per category.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+if os.environ.get("MPLBACKEND", "").lower() != "agg":
+    matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from controllers.adapter import EpisodeTrace  # noqa: E402
+from envs.tasks import TaskSpec, get_task  # noqa: E402
+
+QMAX = 6.0
+RULE_CENTRES = (-6.0, -4.0, -2.0, 0.0, 2.0, 4.0, 6.0)
+
+Labelled = Sequence[tuple[str, EpisodeTrace]]
+
+
+def _task(task: TaskSpec | str | None) -> TaskSpec | None:
+    return get_task(task) if isinstance(task, str) else task
+
+
+def _save(fig, path: str | Path, dpi: int = 100) -> str:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=dpi, format="png")
+    plt.close(fig)
+    return str(path)
+
+
+def _panels(n: int, title: str | None, height: float = 2.4):
+    fig, axes = plt.subplots(n, 1, figsize=(7.0, 0.6 + height * n), sharex=True, squeeze=False)
+    if title:
+        fig.suptitle(title)
+    return fig, axes[:, 0]
+
+
+def step_responses(
+    traces: Labelled,
+    path: str | Path,
+    task: TaskSpec | str | None = None,
+    title: str | None = None,
+    degrees: bool = True,
+) -> str:
+    """Joint position against time of each ``(label, trace)``, one panel per joint, with the
+    reference of the first trace dashed. Angles in degrees unless ``degrees=False``."""
+    if not traces:
+        raise ValueError("step_responses needs at least one (label, trace)")
+    spec = _task(task)
+    n_dof = traces[0][1].reference.shape[1]
+    scale = 180.0 / math.pi if degrees else 1.0
+    unit = "deg" if degrees else "rad"
+    fig, axes = _panels(n_dof, title or (f"Step responses - {spec.name}" if spec else "Step responses"))
+    for j, ax in enumerate(axes):
+        for label, trace in traces:
+            ax.plot(trace.time, trace.state[:, j] * scale, label=label, lw=1.3)
+        first = traces[0][1]
+        ax.plot(first.time, first.reference[:, j] * scale, "k--", lw=1.0, label="reference")
+        ax.set_ylabel(f"joint {j + 1} ({unit})")
+        ax.grid(True, alpha=0.3)
+    axes[0].legend(loc="best", fontsize=8)
+    axes[-1].set_xlabel("time (s)")
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def torque_traces(
+    traces: Labelled,
+    path: str | Path,
+    task: TaskSpec | str | None = None,
+    title: str | None = None,
+) -> str:
+    """Applied torque (held over each control period, drawn as steps) of each ``(label, trace)``,
+    one panel per actuated joint, with the task's torque limit dotted when ``task`` is given."""
+    if not traces:
+        raise ValueError("torque_traces needs at least one (label, trace)")
+    spec = _task(task)
+    n_act = traces[0][1].torque.shape[1] if traces[0][1].torque.ndim == 2 else 1
+    unit = f" ({spec.plant_model.torque_unit})" if spec is not None else ""
+    fig, axes = _panels(n_act, title or (f"Torques - {spec.name}" if spec else "Torques"))
+    for j, ax in enumerate(axes):
+        for label, trace in traces:
+            torque = trace.torque.reshape(len(trace.torque), -1)
+            if len(torque):
+                ax.step(trace.time[: len(torque)], torque[:, j], where="post", label=label, lw=1.1)
+        if spec is not None and j < len(spec.torque_limit):
+            for sign in (-1.0, 1.0):
+                ax.axhline(sign * spec.torque_limit[j], color="grey", ls=":", lw=0.8)
+        ax.set_ylabel(f"torque {j + 1}{unit}")
+        ax.grid(True, alpha=0.3)
+    axes[0].legend(loc="best", fontsize=8)
+    axes[-1].set_xlabel("time (s)")
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def quantised_inputs(
+    error: np.ndarray, emax_deg: float | np.ndarray, ceamax_deg: float | np.ndarray, dt: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """``(QE, QCEA)`` of an error history ``(T+1,)`` or ``(T+1, n)`` rad, as the FPD computes
+    them: ``QE = clip(6 deg(e) / Emax)``, ``QCEA = clip(6 deg(atan2(e_k - e_{k-1}, dt)) /
+    CEAmax)`` with ``CEA = 0`` on the first sample."""
+    error = np.asarray(error, dtype=np.float64)
+    qe = np.clip(QMAX * np.degrees(error) / emax_deg, -QMAX, QMAX)
+    cea = np.zeros_like(error)
+    cea[1:] = np.arctan2(np.diff(error, axis=0), dt)
+    qcea = np.clip(QMAX * np.degrees(cea) / ceamax_deg, -QMAX, QMAX)
+    return qe, qcea
+
+
+def phase_portrait(
+    trace: EpisodeTrace,
+    controller: Any,
+    path: str | Path,
+    task: TaskSpec | str | None = None,
+    joints: Sequence[int] | None = None,
+    title: str | None = None,
+) -> str:
+    """The (QE, QCEA) trajectory of an ``fpd`` episode over the 7 x 7 rule grid (seed 000
+    Fig. 4.8), one panel per joint. ``controller`` supplies ``emax`` and ``ceamax`` (deg, per
+    joint; a :class:`~controllers.fpd.FuzzyPD` or anything with those attributes) and, unless
+    ``task`` is given, the control period (``controller.task``)."""
+    spec = _task(task) or getattr(controller, "task", None)
+    if spec is None:
+        raise ValueError("phase_portrait needs the task (for its control period)")
+    emax = np.atleast_1d(np.asarray(controller.emax, dtype=np.float64))
+    ceamax = np.atleast_1d(np.asarray(controller.ceamax, dtype=np.float64))
+    error = trace.error
+    joints = list(range(error.shape[1])) if joints is None else list(joints)
+    fig, axes = plt.subplots(1, len(joints), figsize=(4.6 * len(joints), 4.6), squeeze=False)
+    fig.suptitle(title or f"Phase portrait QE vs QCEA - {spec.name}")
+    for ax, j in zip(axes[0], joints):
+        qe, qcea = quantised_inputs(
+            error[:, j], emax[min(j, len(emax) - 1)], ceamax[min(j, len(ceamax) - 1)], spec.control_period
+        )
+        for c in RULE_CENTRES:
+            ax.axvline(c, color="grey", lw=0.5, alpha=0.5)
+            ax.axhline(c, color="grey", lw=0.5, alpha=0.5)
+        ax.plot(qe, qcea, "-", color="tab:blue", lw=1.0)
+        ax.plot(qe, qcea, ".", color="tab:blue", ms=2.5)
+        ax.plot(qe[0], qcea[0], "o", color="tab:green", label="start")
+        ax.plot(qe[-1], qcea[-1], "s", color="tab:red", label="end")
+        ax.set_xlim(-6.5, 6.5)
+        ax.set_ylim(-6.5, 6.5)
+        ax.set_aspect("equal")
+        ax.set_xticks(RULE_CENTRES)
+        ax.set_yticks(RULE_CENTRES)
+        ax.set_xlabel("QE")
+        ax.set_ylabel("QCEA")
+        ax.set_title(f"joint {j + 1}")
+        ax.legend(loc="upper right", fontsize=7)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def control_surface(
+    rules: Any,
+    path: str | Path,
+    kind: str = "contour",
+    n: int = 121,
+    title: str | None = None,
+) -> str:
+    """QI(QE, QCEA) over [-6, 6]^2 (seed 000 Fig. 4.6). ``rules`` is a rule base with
+    ``batch(QE, QCEA)`` (a :class:`~controllers.fuzzy.GridRuleBase`) or a controller with
+    ``.rules``; ``kind`` is ``"contour"`` (filled contour) or ``"surface"`` (3-D)."""
+    rules = getattr(rules, "rules", rules)
+    grid = np.linspace(-QMAX, QMAX, n)
+    qe, qcea = np.meshgrid(grid, grid, indexing="xy")
+    qi = rules.batch(qe, qcea)
+    title = title or "Control surface QI(QE, QCEA)"
+    if kind == "surface":
+        fig = plt.figure(figsize=(6.4, 5.2))
+        ax = fig.add_subplot(111, projection="3d")
+        ax.plot_surface(qe, qcea, qi, cmap="viridis", linewidth=0, antialiased=True)
+        ax.set_zlabel("QI")
+        ax.view_init(elev=28, azim=-135)
+    elif kind == "contour":
+        fig, ax = plt.subplots(figsize=(6.0, 5.0))
+        lo, hi = float(np.nanmin(qi)), float(np.nanmax(qi))
+        pad = 1e-6 * max(1.0, hi - lo)
+        levels = np.linspace(lo - pad, hi + pad, 25) if hi > lo else np.array([lo - 1.0, lo + 1.0])
+        filled = ax.contourf(qe, qcea, qi, levels=levels, cmap="viridis")
+        ax.contour(qe, qcea, qi, levels=[0.0], colors="white", linewidths=0.8)
+        fig.colorbar(filled, ax=ax, label="QI")
+        ax.set_aspect("equal")
+        ax.set_xticks(RULE_CENTRES)
+        ax.set_yticks(RULE_CENTRES)
+    else:
+        raise ValueError(f"kind must be 'contour' or 'surface', not {kind!r}")
+    ax.set_xlabel("QE")
+    ax.set_ylabel("QCEA")
+    ax.set_title(title)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def row_label(row: Mapping[str, Any]) -> str:
+    return f"{row.get('controller', '?')} ({row.get('params', '?')})"
+
+
+def robustness_bars(
+    rows: Sequence[Mapping[str, Any]],
+    path: str | Path,
+    title: str | None = None,
+) -> str:
+    """Grouped bars: one group per robustness category, one bar per row (``controller
+    (params)``, with the task when the rows span several), height the row's score in [0, 1]."""
+    rows = [r for r in rows if r.get("robustness_by_category")]
+    categories: list[str] = []
+    for row in rows:
+        for cat in row["robustness_by_category"]:
+            if cat not in categories:
+                categories.append(cat)
+    several_tasks = len({r.get("task") for r in rows}) > 1
+    fig, ax = plt.subplots(figsize=(max(6.0, 1.2 * max(1, len(categories)) + 3.0), 4.2))
+    if not rows:
+        ax.text(0.5, 0.5, "no robustness results", ha="center", va="center", transform=ax.transAxes)
+        ax.set_axis_off()
+    else:
+        x = np.arange(len(categories))
+        width = 0.8 / len(rows)
+        for i, row in enumerate(rows):
+            values = [row["robustness_by_category"].get(cat, np.nan) for cat in categories]
+            values = [np.nan if v is None else float(v) for v in values]
+            label = row_label(row) + (f" - {row.get('task')}" if several_tasks else "")
+            ax.bar(x - 0.4 + width * (i + 0.5), values, width, label=label)
+        ax.set_xticks(x)
+        ax.set_xticklabels(categories, rotation=20, ha="right")
+        ax.set_ylim(0.0, 1.05)
+        ax.set_ylabel("robustness (fraction)")
+        ax.grid(True, axis="y", alpha=0.3)
+        ax.legend(loc="best", fontsize=7)
+    ax.set_title(title or "Robustness per category")
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+__all__ = [
+    "control_surface",
+    "phase_portrait",
+    "quantised_inputs",
+    "robustness_bars",
+    "step_responses",
+    "torque_traces",
+]
