@@ -17,10 +17,14 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 import time
 from collections.abc import Callable
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core, as the targets are stated
+# scripts/leaderboard.py shares its name with the leaderboard package: keep this folder off
+# the import path so that `import leaderboard` finds the package.
+sys.path[:] = [p for p in sys.path if os.path.abspath(p or ".") != os.path.dirname(os.path.abspath(__file__))]
 
 import gymnasium as gym  # noqa: E402
 import numpy as np  # noqa: E402
