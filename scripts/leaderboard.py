@@ -115,6 +115,11 @@ def write_docs(rows, folder: Path, command: str) -> list[Path]:
         title: str(Path(path).resolve().relative_to(folder.resolve())) for title, path in figures.items()
     }
     text = report.markdown(rows, header, published=PUBLISHED_SCORES)
+    text += (
+        "\nOn `realaigym-pendubot` our scores are computed on the task's default plant, design C.1"
+        " (the v2 board's); the published v1 board uses design A.0 (`params={'preset': 'A.0'}`),"
+        " so our v1 number is the v1 formula on another plant, not a v1 board entry.\n"
+    )
     text += "\n## Figures\n\nThe HTML page beside this file, `leaderboard.html`, has sortable columns.\n\n"
     text += "".join(f"![{title}]({path})\n\n" for title, path in relative.items())
     (folder / "LEADERBOARD.md").write_text(text)
