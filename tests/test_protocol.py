@@ -44,8 +44,8 @@ def test_robust_suite_rows_and_scores():
 def test_the_shipped_tuned_set_is_found_and_carries_its_cost():
     name, values, provenance = resolve("fpid", "dr106-step", "tuned")
     assert name == "tuned" and "Tmax_1" in values and provenance["trials"] == 300
-    with pytest.raises(ValueError, match="no tuned set for fpd on vpend-gerber"):
-        resolve("fpd", "vpend-gerber", "tuned")
+    with pytest.raises(ValueError, match="no tuned set for pd on vpend-gerber"):
+        resolve("pd", "vpend-gerber", "tuned")  # classical baselines ship no tuned set
 
 
 def test_realaigym_rows_carry_the_peer_scores():
@@ -90,7 +90,7 @@ def test_command_evaluate_then_show(tmp_path):
     [
         (["evaluate", "--task", "hpend-step", "--controller", "nope"], "unknown controller 'nope'"),
         (["evaluate", "--task", "nope", "--controller", "fpd"], "unknown task 'nope'"),
-        (["evaluate", "--task", "vpend-gerber", "--controller", "fpd", "--params", "tuned"], "no tuned set"),
+        (["evaluate", "--task", "vpend-gerber", "--controller", "pd", "--params", "tuned"], "no tuned set"),
     ],
 )
 def test_command_bad_input(args, fragment, tmp_path):
