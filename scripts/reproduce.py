@@ -315,26 +315,42 @@ def figure(name: str, title: str):
 HPEND = "hpend-step"
 
 
-@figure("000-fig4.5", "Seed 000 Fig. 4.5: PD vs FPD unit step of the horizontal pendulum (15 in-oz)")
-def fig_000_4_5(out: Path) -> dict[str, Any]:
-    require("fpd")
+def _classical_vs_fuzzy(
+    out: Path, name: str, task: str, classical: str, classical_label: str, fuzzy: str, fuzzy_label: str
+) -> dict[str, Any]:
+    """A classical baseline (drawn dashed, omitted with a note if not registered) beside a fuzzy
+    controller on one step task: Figs. 4.5 and 4.16."""
+    require(fuzzy)
     fig, ax = new_figure()
     ax = ax[0, 0]
     result: dict[str, Any] = {}
-    fpd = simulate("fpd", HPEND)
-    if available("pd"):
-        pd = simulate("pd", HPEND)
-        plot_response(ax, pd, "PD (natural control, 15 in-oz)", ls="--")
-        result["pd"] = step_metrics(pd)
+    fuzzy_trace = simulate(fuzzy, task)
+    if available(classical):
+        classical_trace = simulate(classical, task)
+        plot_response(ax, classical_trace, classical_label, ls="--")
+        result[classical] = step_metrics(classical_trace)
     else:
-        result["note"] = "PD omitted: controller 'pd' not registered"
-        print(f"  000-fig4.5: {result['note']}")
-    plot_response(ax, fpd, "FPD (49 rules, Tmax 15 in-oz)")
-    plot_reference(ax, fpd)
-    result["fpd"] = step_metrics(fpd)
+        result["note"] = f"{classical.upper()} omitted: controller '{classical}' not registered"
+        print(f"  {name}: {result['note']}")
+    plot_response(ax, fuzzy_trace, fuzzy_label)
+    plot_reference(ax, fuzzy_trace)
+    result[fuzzy] = step_metrics(fuzzy_trace)
     time_axes(ax, "position (rad)")
-    finish(fig, ax, out, "000-fig4.5", FIGURES["000-fig4.5"].title)
+    finish(fig, ax, out, name, FIGURES[name].title)
     return result
+
+
+@figure("000-fig4.5", "Seed 000 Fig. 4.5: PD vs FPD unit step of the horizontal pendulum (15 in-oz)")
+def fig_000_4_5(out: Path) -> dict[str, Any]:
+    return _classical_vs_fuzzy(
+        out,
+        "000-fig4.5",
+        HPEND,
+        "pd",
+        "PD (natural control, 15 in-oz)",
+        "fpd",
+        "FPD (49 rules, Tmax 15 in-oz)",
+    )
 
 
 @figure("000-fig4.8", "Seed 000 Fig. 4.8: phase portrait (QE vs QCEA) of the FPD step response")
@@ -485,24 +501,9 @@ def fig_000_4_13(out: Path) -> dict[str, Any]:
 
 @figure("000-fig4.16", "Seed 000 Fig. 4.16: PID vs FPID unit step of the vertical pendulum")
 def fig_000_4_16(out: Path) -> dict[str, Any]:
-    require("fpid")
-    fig, ax = new_figure()
-    ax = ax[0, 0]
-    result: dict[str, Any] = {}
-    fpid = simulate("fpid", "vpend-step")
-    if available("pid"):
-        pid = simulate("pid", "vpend-step")
-        plot_response(ax, pid, "PID (natural control)", ls="--")
-        result["pid"] = step_metrics(pid)
-    else:
-        result["note"] = "PID omitted: controller 'pid' not registered"
-        print(f"  000-fig4.16: {result['note']}")
-    plot_response(ax, fpid, "FPID (FPD + integral)")
-    plot_reference(ax, fpid)
-    result["fpid"] = step_metrics(fpid)
-    time_axes(ax, "position (rad)")
-    finish(fig, ax, out, "000-fig4.16", FIGURES["000-fig4.16"].title)
-    return result
+    return _classical_vs_fuzzy(
+        out, "000-fig4.16", "vpend-step", "pid", "PID (natural control)", "fpid", "FPID (FPD + integral)"
+    )
 
 
 def _dr106_figure(out: Path, name: str, joint: int) -> dict[str, Any]:

@@ -53,34 +53,29 @@ def test_realaigym_rows_carry_the_peer_scores():
     assert 0 < table[0]["extra"]["score_v1"] <= 1 and 0 < table[0]["extra"]["score_v2"] <= 1
 
 
+def run_cli(*args):
+    return subprocess.run(CLI + list(args), capture_output=True, text=True, env=ENV, cwd=ROOT)
+
+
 def test_command_evaluate_then_show(tmp_path):
     store = str(tmp_path / "lb.db")
-    done = subprocess.run(
-        CLI
-        + ["--store", store, "evaluate", "--task", "hpend-step", "--controller", "fpd", "--params", "tuned"],
-        capture_output=True,
-        text=True,
-        env=ENV,
-        cwd=ROOT,
-    )
+    evaluate_fpd = [
+        "--store",
+        store,
+        "evaluate",
+        "--task",
+        "hpend-step",
+        "--controller",
+        "fpd",
+        "--params",
+        "tuned",
+    ]
+    done = run_cli(*evaluate_fpd)
     assert done.returncode == 0, done.stderr
-    again = subprocess.run(
-        CLI
-        + ["--store", store, "evaluate", "--task", "hpend-step", "--controller", "fpd", "--params", "tuned"],
-        capture_output=True,
-        text=True,
-        env=ENV,
-        cwd=ROOT,
-    )
+    again = run_cli(*evaluate_fpd)
     assert again.returncode == 0
     assert ResultStore(store).count() == len(NOMINAL_SEEDS)  # re-running replaced, not duplicated
-    shown = subprocess.run(
-        CLI + ["--store", store, "show", "--format", "json"],
-        capture_output=True,
-        text=True,
-        env=ENV,
-        cwd=ROOT,
-    )
+    shown = run_cli("--store", store, "show", "--format", "json")
     table = json.loads(shown.stdout)
     assert table[0]["controller"] == "fpd" and table[0]["params"] == "tuned" and "trials" in table[0]["cost"]
 
@@ -94,7 +89,5 @@ def test_command_evaluate_then_show(tmp_path):
     ],
 )
 def test_command_bad_input(args, fragment, tmp_path):
-    result = subprocess.run(
-        CLI + ["--store", str(tmp_path / "x.db")] + args, capture_output=True, text=True, env=ENV, cwd=ROOT
-    )
+    result = run_cli("--store", str(tmp_path / "x.db"), *args)
     assert result.returncode == 2 and fragment in result.stderr and "Traceback" not in result.stderr
