@@ -1,0 +1,134 @@
+# PPO hyperparameters per task, in rl-baselines3-zoo's layout: one file per algorithm, keyed by
+# task name; `default` applies to a task without an entry. Keys that are not arguments of the
+# SB3 algorithm: n_timesteps (the budget when --timesteps is not given), policy, n_envs,
+# normalize (VecNormalize: true, false, or a mapping of its arguments), features (`raw`: the
+# observation as the environment gives it; `trig`: wrapped angles as cos/sin pairs).
+# policy_kwargs.activation_fn is a name from torch.nn (tanh, relu, ...).
+default:
+  n_timesteps: !!float 2e5
+  policy: MlpPolicy
+  n_envs: 4
+  normalize: true
+  features: raw
+  n_steps: 512
+  batch_size: 64
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  learning_rate: !!float 3e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs:
+    net_arch: [64, 64]
+    activation_fn: tanh
+
+pendubot-balance:
+  # Near the upright a few volts of noise topple the Pendubot within half a second: start the
+  # exploration small (log_std_init -2: a standard deviation of 0.14, 1.3 V).
+  n_timesteps: !!float 3e5
+  policy: MlpPolicy
+  n_envs: 8
+  normalize: true
+  features: trig
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  learning_rate: !!float 3e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs:
+    net_arch: [64, 64]
+    activation_fn: tanh
+    log_std_init: -2.0
+
+pendubot-swingup:
+  n_timesteps: !!float 1e6
+  policy: MlpPolicy
+  n_envs: 8
+  normalize: true
+  features: trig
+  n_steps: 1024
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.995
+  gae_lambda: 0.95
+  learning_rate: !!float 3e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+  use_sde: true
+  sde_sample_freq: 4
+  policy_kwargs:
+    net_arch: [128, 128]
+    activation_fn: tanh
+    log_std_init: -1.0
+
+pendubot-track:
+  n_timesteps: !!float 2e5
+  policy: MlpPolicy
+  n_envs: 4
+  normalize: true
+  features: trig
+  n_steps: 512
+  batch_size: 128
+  gamma: 0.99
+  learning_rate: !!float 3e-4
+  policy_kwargs:
+    net_arch: [64, 64]
+    activation_fn: tanh
+
+realaigym-pendubot:
+  n_timesteps: !!float 1e6
+  policy: MlpPolicy
+  n_envs: 8
+  normalize: true
+  features: trig
+  n_steps: 1024
+  batch_size: 256
+  gamma: 0.995
+  use_sde: true
+  sde_sample_freq: 4
+  policy_kwargs:
+    net_arch: [128, 128]
+    activation_fn: tanh
+    log_std_init: -1.0
+
+dr106-step:
+  n_timesteps: !!float 3e5
+  policy: MlpPolicy
+  n_envs: 4
+  normalize: true
+  features: raw
+  n_steps: 512
+  batch_size: 128
+  n_epochs: 10
+  gamma: 0.98
+  gae_lambda: 0.95
+  learning_rate: !!float 3e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs:
+    net_arch: [64, 64]
+    activation_fn: tanh
+
+vpend-gerber:
+  # A unit standard deviation of exploration is 20 N m of noise on a 20 N m actuator: start at
+  # 0.37 (log_std_init -1), as on the other step tasks.
+  n_timesteps: !!float 3e5
+  policy: MlpPolicy
+  n_envs: 8
+  normalize: true
+  features: raw
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  learning_rate: !!float 3e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs:
+    net_arch: [64, 64]
+    activation_fn: tanh
+    log_std_init: -1.0

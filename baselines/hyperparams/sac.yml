@@ -1,0 +1,38 @@
+# SAC hyperparameters per task (rl-baselines3-zoo layout, see ppo.yml for the non-SB3 keys).
+# SAC does one gradient step per environment step: about 45 steps/s on one core here, so its
+# budgets are small.
+default:
+  n_timesteps: !!float 2e4
+  policy: MlpPolicy
+  n_envs: 1
+  normalize: false
+  features: raw
+  learning_rate: !!float 1e-3
+  buffer_size: 100000
+  learning_starts: 1000
+  batch_size: 256
+  tau: 0.02
+  gamma: 0.98
+  train_freq: 8
+  gradient_steps: 8
+  policy_kwargs:
+    net_arch: [64, 64]
+    activation_fn: relu
+
+pendubot-balance:
+  n_timesteps: !!float 3e4
+  policy: MlpPolicy
+  n_envs: 1
+  normalize: false
+  features: trig
+  learning_rate: !!float 1e-3
+  buffer_size: 100000
+  learning_starts: 1000
+  batch_size: 256
+  tau: 0.02
+  gamma: 0.98
+  train_freq: 8
+  gradient_steps: 8
+  policy_kwargs:
+    net_arch: [64, 64]
+    activation_fn: relu

@@ -1,0 +1,253 @@
+"""A trained SB3 policy as a :class:`~controllers.base.Controller`, loaded without unpickling.
+
+    ctrl = controllers.make("ppo", "pendubot-balance")            # the trained model of the task
+    ctrl = controllers.make("ppo", "pendubot-balance", model="runs/models/pendubot-balance/ppo/0")
+
+The controller sees the same observation as every other controller, turns it into the
+policy's features (:mod:`baselines.features`), normalises it with the statistics saved beside
+the model, and returns the deterministic action times the torque limit, so the leaderboard
+runs it through the same protocol and robustness suite as the fuzzy and classical rows.
+
+Where models are looked for. Without a ``model`` argument a controller takes, first match
+wins, the newest finished run under ``runs/models/<task>/<algo>/<seed>/`` (your own training)
+and then the model shipped in ``models/<task>/<algo>/``. Nothing else is searched: a model file
+anywhere else is loaded only when its path is named explicitly.
+
+Why loading is safe. SB3's model zip stores some entries (policy class, spaces, schedules,
+buffers) as cloudpickle, which runs code when unpickled. :func:`load_model` never unpickles
+them: every pickled entry is replaced through SB3's ``custom_objects`` by an object rebuilt
+from the task and the plain-YAML ``config.yaml`` saved with the model; the weights are read by
+``torch.load(weights_only=True)``; the normalisation statistics are a plain ``.npz``. A file that
+is not such a model directory (no ``config.yaml``, not a zip, another task's or algorithm's
+model, a corrupt archive) is refused with a ``ValueError`` saying why.
+"""
+
+from __future__ import annotations
+
+import json
+import zipfile
+from pathlib import Path
+from typing import Any, ClassVar
+
+import numpy as np
+import yaml
+
+from baselines import hyperparams as hp
+from baselines.features import feature_space, transform
+from controllers.base import Controller, Parameter
+from controllers.registry import register
+from envs.tasks import TASKS, TaskSpec, get_task
+
+REPO_MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
+RUNS_MODELS_DIR = Path("runs/models")
+
+
+def find_model(task: str, algo: str) -> Path | None:
+    """The model directory ``ppo``/``sac``/... uses on ``task`` when none is named, or ``None``."""
+    runs = RUNS_MODELS_DIR / task / algo
+    finished = []
+    if runs.is_dir():
+        for config in runs.glob("*/config.yaml"):
+            try:
+                status = (yaml.safe_load(config.read_text()) or {}).get("status")
+            except yaml.YAMLError:
+                continue
+            if status == "finished":
+                finished.append(config.parent)
+    if finished:
+        return max(finished, key=lambda p: (p / "config.yaml").stat().st_mtime)
+    shipped = REPO_MODELS_DIR / task / algo
+    return shipped if (shipped / "config.yaml").is_file() else None
+
+
+def model_files(path: str | Path) -> tuple[Path, Path, dict[str, Any]]:
+    """``(zip, directory, config)`` of a model directory or of a zip inside one."""
+    path = Path(path)
+    if path.is_dir():
+        directory = path
+        config = _read_config(directory)
+        zip_path = directory / str(config.get("model", "model.zip"))
+    elif path.is_file():
+        directory, zip_path = path.parent, path
+        config = _read_config(directory)
+    else:
+        raise ValueError(f"model {str(path)!r} does not exist")
+    if not zip_path.is_file():
+        raise ValueError(f"model {str(path)!r}: {zip_path.name} is missing from {str(directory)!r}")
+    return zip_path, directory, config
+
+
+def _read_config(directory: Path) -> dict[str, Any]:
+    config_path = directory / "config.yaml"
+    if not config_path.is_file():
+        raise ValueError(
+            f"{str(directory)!r} is not a fuzzygym model directory: config.yaml is missing "
+            "(train one with scripts/train_baseline.py)"
+        )
+    try:
+        config = yaml.safe_load(config_path.read_text())
+    except yaml.YAMLError as error:
+        raise ValueError(f"{str(config_path)!r} is not valid YAML: {error}") from None
+    if not isinstance(config, dict) or not {"task", "algo", "hyperparams"} <= set(config):
+        raise ValueError(f"{str(config_path)!r} is not a fuzzygym training configuration")
+    return config
+
+
+def load_model(zip_path: Path, config: dict[str, Any], task: TaskSpec):
+    """The SB3 model in ``zip_path``, every pickled entry replaced (see the module docstring)."""
+    from gymnasium import spaces
+    from stable_baselines3.common.buffers import ReplayBuffer, RolloutBuffer
+    from stable_baselines3.common.type_aliases import TrainFreq, TrainFrequencyUnit
+
+    algo = config["algo"]
+    entry = hp.check(algo, config["hyperparams"], where=f"{zip_path.parent / 'config.yaml'}")
+    try:
+        with zipfile.ZipFile(zip_path) as archive:
+            names = archive.namelist()
+            if "data" not in names or "policy.pth" not in names:
+                raise ValueError(f"model {str(zip_path)!r} is not an SB3 model archive (no data/policy.pth)")
+            data = json.loads(archive.read("data"))
+    except (zipfile.BadZipFile, OSError, json.JSONDecodeError, UnicodeDecodeError) as error:
+        raise ValueError(f"model {str(zip_path)!r} is corrupt or not an SB3 model: {error}") from None
+    n_act = task.plant_model.n_actuated
+    observation_box = feature_space(task, task_observation_space(task), entry["features"])
+    cls = hp.algorithm_class(algo)
+    kwargs = hp.algorithm_kwargs(entry, n_act)
+    replacements: dict[str, Any] = {
+        "policy_class": cls.policy_aliases["MlpPolicy"],
+        "observation_space": observation_box,
+        "action_space": spaces.Box(-1.0, 1.0, (n_act,), dtype=np.float32),
+        "policy_kwargs": kwargs.get("policy_kwargs", {}),
+        "lr_schedule": lambda _: 0.0,  # training state: not used by a policy that only acts
+        "learning_rate": 0.0,
+        "clip_range": lambda _: 0.2,
+        "clip_range_vf": None,
+        "rollout_buffer_class": RolloutBuffer,
+        "replay_buffer_class": ReplayBuffer,
+        "train_freq": TrainFreq(1, TrainFrequencyUnit.STEP),
+        "buffer_size": 1,  # a loaded off-policy model need not allocate its replay buffer
+        "action_noise": None,
+    }
+    pickled = [key for key, value in data.items() if isinstance(value, dict) and ":serialized:" in value]
+    custom = {key: replacements.get(key) for key in pickled}
+    custom.update(
+        {k: v for k, v in replacements.items() if k in data or k in ("policy_kwargs", "buffer_size")}
+    )
+    try:
+        return cls.load(zip_path, device="cpu", custom_objects=custom)
+    except (RuntimeError, KeyError, ValueError, zipfile.BadZipFile, OSError) as error:
+        first = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+        raise ValueError(
+            f"model {str(zip_path)!r} does not load as a {algo.upper()} policy for {task.name}: {first}"
+        ) from None
+
+
+class PolicyController(Controller):
+    """A trained policy acting as a controller (deterministic action, torque = action x limit).
+
+    Args:
+        task: the task (its name must match the task the model was trained on).
+        params: unused (a learned policy has no paper or tuned parameter set), except that a
+            ``model`` entry is taken as the ``model`` argument.
+        model: a model directory or a zip inside one; by default :func:`find_model`.
+    """
+
+    learned: ClassVar[bool] = True
+    algo: ClassVar[str]
+    supported_tasks = tuple(TASKS)
+
+    def __init__(
+        self, task: TaskSpec | str, params: dict[str, Any] | None = None, model: str | Path | None = None
+    ):
+        params = dict(params or {})
+        model = params.pop("model", model)
+        super().__init__(task, params)
+        if model is None:
+            model = find_model(self.task.name, self.algo)
+            if model is None:
+                raise ValueError(
+                    f"no trained {self.algo} model for {self.task.name}: run "
+                    f"scripts/train_baseline.py --task {self.task.name} --algo {self.algo}"
+                )
+        zip_path, directory, config = model_files(model)
+        if config["algo"] != self.algo:
+            raise ValueError(f"model {str(model)!r} is a {config['algo']} model, not {self.algo}")
+        if get_task(config["task"]).name != self.task.name:
+            raise ValueError(f"model {str(model)!r} was trained on {config['task']}, not on {self.task.name}")
+        self.model_path, self.config = zip_path, config
+        self.features = config["hyperparams"].get("features", "raw")
+        self.model = load_model(zip_path, config, self.task)
+        self.normalizer = _normalizer(zip_path, self.task, self.features)
+        self.torque_limit = np.asarray(self.task.torque_limit, dtype=np.float64)
+
+    @classmethod
+    def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
+        return ()
+
+    def act(self, observation: np.ndarray) -> np.ndarray:
+        features = transform(observation, self.task, self.features)
+        if self.normalizer is not None:
+            features = self.normalizer.normalize_obs(features)
+        action, _ = self.model.predict(features, deterministic=True)
+        return np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0) * self.torque_limit
+
+    def provenance(self) -> dict[str, Any]:
+        """What the model cost to train, for the leaderboard's cost column."""
+        return {
+            "training_steps": self.config.get("timesteps"),
+            "training_seconds": self.config.get("wall_seconds"),
+            "model": str(self.model_path),
+        }
+
+
+def task_observation_space(task: TaskSpec):
+    from envs.env import FuzzyGymEnv
+
+    return FuzzyGymEnv(task).observation_space
+
+
+def _normalizer(zip_path: Path, task: TaskSpec, features: str):
+    """A frozen VecNormalize holding the statistics saved for this model (the ``best_`` ones for
+    ``best_model.zip``), or ``None`` when the model was trained without normalisation."""
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from baselines.features import PolicyFeatures
+    from envs.env import FuzzyGymEnv
+
+    prefix = "best_" if zip_path.name.startswith("best_") else ""
+    path = zip_path.parent / f"{prefix}normalization.npz"
+    if not path.is_file():
+        return None
+    try:
+        with np.load(path, allow_pickle=False) as stats:
+            mean, var, count = stats["mean"], stats["var"], float(stats["count"])
+            clip_obs, epsilon = float(stats["clip_obs"]), float(stats["epsilon"])
+    except (OSError, ValueError, KeyError) as error:
+        raise ValueError(f"normalisation statistics {str(path)!r} are unreadable: {error}") from None
+    venv = DummyVecEnv([lambda: PolicyFeatures(FuzzyGymEnv(task), features)])
+    if mean.shape != venv.observation_space.shape:
+        raise ValueError(
+            f"{str(path)!r} holds statistics of shape {mean.shape}, not {venv.observation_space.shape}"
+        )
+    normalizer = VecNormalize(venv, training=False, norm_reward=False, clip_obs=clip_obs, epsilon=epsilon)
+    normalizer.obs_rms.mean, normalizer.obs_rms.var, normalizer.obs_rms.count = mean, var, count
+    return normalizer
+
+
+def load_policy_controller(model: str | Path, task: str, algo: str) -> PolicyController:
+    return ALGORITHM_CONTROLLERS[algo](task, model=model)
+
+
+ALGORITHM_CONTROLLERS: dict[str, type[PolicyController]] = {}
+for _algo in hp.ALGORITHMS:
+    ALGORITHM_CONTROLLERS[_algo] = register(
+        type(
+            f"{_algo.upper()}Policy",
+            (PolicyController,),
+            {
+                "name": _algo,
+                "algo": _algo,
+                "__doc__": f"A trained SB3 {_algo.upper()} policy as a controller.",
+            },
+        )
+    )

@@ -1,0 +1,292 @@
+"""Train one SB3 policy on one task, the way rl-baselines3-zoo does it.
+
+    result = train(TrainConfig(task="pendubot-balance", algo="ppo", timesteps=200_000, seed=0))
+    result.model_dir  # runs/models/pendubot-balance/ppo/0/
+
+One run, top to bottom: hyperparameters from ``baselines/hyperparams/<algo>.yml``; ``n_envs``
+training copies of the task (seeded ``seed``, ``seed + 1``, ...), optionally observation and
+reward normalisation (VecNormalize); a separate evaluation copy seeded ``seed + 10_000``,
+evaluated every ``eval_freq`` steps by EvalCallback, which keeps the best model; checkpoints;
+a progress bar. The run directory holds:
+
+- ``config.yaml``: the exact configuration (task, algorithm, seed, budget, hyperparameters,
+  library versions, the command) and, at the end, the wall time and the evaluation score;
+- ``best_model.zip`` (EvalCallback's best) and ``model.zip`` (the last), with
+  ``best_normalization.npz`` / ``normalization.npz``: the observation statistics as plain arrays
+  (no pickle), when the run normalises;
+- ``evaluations.npz`` (EvalCallback's log) and ``checkpoints/``.
+
+The evaluation score is measured through :class:`baselines.policy.PolicyController` — the
+same adapter the leaderboard uses — on ``eval_episodes`` seeds of its own.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from baselines import hyperparams as hp
+from baselines.features import PolicyFeatures
+from envs.tasks import get_task
+
+RUNS_DIR = Path("runs/models")
+EVAL_SEED_OFFSET = 10_000  # evaluation episodes never reuse a training seed
+SCORE_SEED_OFFSET = 20_000
+
+
+@dataclass
+class TrainConfig:
+    """One training run. ``timesteps`` and ``n_envs`` default to the hyperparameter entry."""
+
+    task: str
+    algo: str = "ppo"
+    timesteps: int | None = None
+    seed: int = 0
+    n_envs: int | None = None
+    hyperparams_file: str | None = None
+    overrides: dict[str, Any] = field(default_factory=dict)  # on top of the file's entry
+    eval_freq: int | None = None  # environment steps between evaluations (default: 10 per run)
+    eval_episodes: int = 5
+    checkpoints: int = 4  # checkpoints kept through the run (0: none)
+    save_dir: str = str(RUNS_DIR)
+    run_dir: str | None = None  # instead of <save_dir>/<task>/<algo>/<seed>
+    progress: bool = True
+    score: bool = True  # measure the evaluation score at the end (the optimiser skips it)
+    command: str = ""
+
+    def resolved(self) -> tuple[str, dict[str, Any], int, int]:
+        """``(task name, checked hyperparameters, timesteps, n_envs)`` or ``ValueError``."""
+        task = get_task(self.task).name
+        entry = hp.load(self.algo, task, self.hyperparams_file)
+        entry = hp.check(self.algo, {**entry, **self.overrides}, where=f"{self.algo} on {task}")
+        timesteps = self.timesteps if self.timesteps is not None else int(entry.get("n_timesteps", 100_000))
+        if isinstance(timesteps, bool) or not isinstance(timesteps, int) or timesteps < 1:
+            raise ValueError(f"timesteps = {timesteps!r} must be an integer >= 1")
+        n_envs = self.n_envs if self.n_envs is not None else entry["n_envs"]
+        if isinstance(n_envs, bool) or not isinstance(n_envs, int) or n_envs < 1:
+            raise ValueError(f"n_envs = {n_envs!r} must be an integer >= 1")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
+            raise ValueError(f"seed = {self.seed!r} must be an integer >= 0")
+        if self.eval_episodes < 1:
+            raise ValueError(f"eval_episodes = {self.eval_episodes!r} must be >= 1")
+        return task, entry, timesteps, n_envs
+
+    def model_dir(self) -> Path:
+        if self.run_dir is not None:
+            return Path(self.run_dir)
+        return Path(self.save_dir) / get_task(self.task).name / self.algo / str(self.seed)
+
+
+@dataclass
+class TrainResult:
+    model_dir: Path
+    model_path: Path
+    mean_return: float
+    std_return: float
+    success_rate: float
+    wall_seconds: float
+    timesteps: int
+
+
+def make_vec_env(task: str, features: str, n_envs: int, seed: int, normalize: dict[str, Any] | None):
+    """``n_envs`` monitored copies of ``task`` as the policy sees them (SB3's DummyVecEnv)."""
+    from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from envs.env import FuzzyGymEnv
+
+    def make() -> PolicyFeatures:
+        return PolicyFeatures(FuzzyGymEnv(task), features)
+
+    venv = sb3_make_vec_env(make, n_envs=n_envs, seed=seed, monitor_kwargs={"info_keywords": ("is_success",)})
+    if normalize is not None:
+        venv = VecNormalize(venv, **normalize)
+    return venv
+
+
+def save_normalization(venv, path: Path) -> None:
+    """The observation statistics of a VecNormalize as plain arrays, loadable without pickle."""
+    np.savez(
+        path,
+        mean=venv.obs_rms.mean,
+        var=venv.obs_rms.var,
+        count=np.array(venv.obs_rms.count),
+        clip_obs=np.array(venv.clip_obs),
+        epsilon=np.array(venv.epsilon),
+    )
+
+
+def _callbacks(config: TrainConfig, model_dir: Path, eval_env, timesteps: int, n_envs: int, after_eval):
+    from stable_baselines3.common.callbacks import BaseCallback, CheckpointCallback, EvalCallback
+
+    class SaveBestNormalization(BaseCallback):
+        """Keeps the statistics that belong to ``best_model.zip`` (the zoo does the same)."""
+
+        def _on_step(self) -> bool:
+            venv = self.model.get_vec_normalize_env()
+            if venv is not None:
+                save_normalization(venv, model_dir / "best_normalization.npz")
+            return True
+
+    eval_freq = config.eval_freq or max(timesteps // 10, 1)
+    callbacks = [
+        EvalCallback(
+            eval_env,
+            n_eval_episodes=config.eval_episodes,
+            eval_freq=max(eval_freq // n_envs, 1),
+            best_model_save_path=str(model_dir),
+            log_path=str(model_dir),
+            deterministic=True,
+            callback_on_new_best=SaveBestNormalization(),
+            callback_after_eval=after_eval,
+            verbose=0,
+        )
+    ]
+    if config.checkpoints > 0:
+        callbacks.append(
+            CheckpointCallback(
+                save_freq=max(timesteps // (config.checkpoints * n_envs), 1),
+                save_path=str(model_dir / "checkpoints"),
+                name_prefix="model",
+                save_vecnormalize=True,
+            )
+        )
+    return callbacks
+
+
+def versions() -> dict[str, str]:
+    import gymnasium
+    import stable_baselines3
+    import torch
+
+    return {
+        "python": sys.version.split()[0],
+        "stable_baselines3": stable_baselines3.__version__,
+        "torch": str(torch.__version__),
+        "gymnasium": gymnasium.__version__,
+        "numpy": np.__version__,
+    }
+
+
+def train(config: TrainConfig, after_eval=None) -> TrainResult:
+    """Train, save, evaluate. ``after_eval``: an SB3 callback run after each of EvalCallback's
+    evaluations (its ``parent`` is the EvalCallback; returning ``False`` stops training — the
+    optimiser's pruning)."""
+    import torch
+
+    torch.set_num_threads(int(os.environ.get("OMP_NUM_THREADS", "1")))  # see README: shared cores
+    task, entry, timesteps, n_envs = config.resolved()
+    algo_cls = hp.algorithm_class(config.algo)
+    model_dir = config.model_dir()
+    if model_dir.exists():
+        shutil.rmtree(model_dir)  # a run directory is exactly one run
+    model_dir.mkdir(parents=True)
+    normalize = hp.normalize_kwargs(entry)
+    settings = {
+        "task": task,
+        "algo": config.algo,
+        "seed": config.seed,
+        "timesteps": timesteps,
+        "n_envs": n_envs,
+        "hyperparams": entry,
+        "eval": {"freq": config.eval_freq or max(timesteps // 10, 1), "episodes": config.eval_episodes},
+        "command": config.command,
+        "versions": versions(),
+        "status": "running",
+    }
+    _write_config(model_dir, settings)
+
+    venv = make_vec_env(task, entry["features"], n_envs, config.seed, normalize)
+    eval_env = make_vec_env(
+        task, entry["features"], 1, config.seed + EVAL_SEED_OFFSET, None if normalize is None else normalize
+    )
+    if normalize is not None:
+        eval_env.training, eval_env.norm_reward = False, False
+    n_actions = int(np.prod(venv.action_space.shape))
+    model = algo_cls(
+        entry["policy"],
+        venv,
+        seed=config.seed,
+        device="cpu",
+        verbose=0,
+        **hp.algorithm_kwargs(entry, n_actions),
+    )
+    start = time.perf_counter()
+    model.learn(
+        total_timesteps=timesteps,
+        callback=_callbacks(config, model_dir, eval_env, timesteps, n_envs, after_eval),
+        progress_bar=config.progress,
+    )
+    wall = time.perf_counter() - start
+    model.save(model_dir / "model.zip")
+    if normalize is not None:
+        save_normalization(venv, model_dir / "normalization.npz")
+    venv.close()
+    eval_env.close()
+
+    from baselines.policy import load_policy_controller
+
+    chosen = model_dir / ("best_model.zip" if (model_dir / "best_model.zip").is_file() else "model.zip")
+    settings.update(status="finished", wall_seconds=round(wall, 1), model=chosen.name)
+    _write_config(model_dir, settings)
+    if not config.score:
+        evaluations = np.load(model_dir / "evaluations.npz")["results"]
+        last = evaluations[-1] if len(evaluations) else np.array([np.nan])
+        return TrainResult(
+            model_dir, chosen, float(np.mean(last)), float(np.std(last)), float("nan"), wall, timesteps
+        )
+    score = evaluate_returns(
+        load_policy_controller(chosen, task, config.algo), config.seed, config.eval_episodes
+    )
+    settings["evaluation"] = score
+    _write_config(model_dir, settings)
+    return TrainResult(
+        model_dir=model_dir,
+        model_path=chosen,
+        mean_return=score["mean_return"],
+        std_return=score["std_return"],
+        success_rate=score["success_rate"],
+        wall_seconds=wall,
+        timesteps=timesteps,
+    )
+
+
+def evaluate_returns(controller, seed: int, episodes: int) -> dict[str, Any]:
+    """Episode returns of a controller on seeds of its own (deterministic actions)."""
+    from controllers import run_episode
+
+    seeds = [seed + SCORE_SEED_OFFSET + k for k in range(episodes)]
+    traces = [run_episode(controller, seed=s) for s in seeds]
+    returns = np.array([trace.reward.sum() for trace in traces])
+    return {
+        "mean_return": float(returns.mean()),
+        "std_return": float(returns.std()),
+        "success_rate": float(np.mean([trace.success for trace in traces])),
+        "seeds": seeds,
+    }
+
+
+def _write_config(model_dir: Path, settings: dict[str, Any]) -> None:
+    text = yaml.safe_dump(_plain(settings), sort_keys=False)
+    (model_dir / "config.yaml").write_text(text)
+
+
+def _plain(value: Any) -> Any:
+    """``value`` as YAML-safe plain data (numpy scalars -> Python numbers)."""
+    if isinstance(value, dict):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, np.generic):
+        return value.item()
+    if hasattr(value, "__dataclass_fields__"):
+        return _plain(asdict(value))
+    return value
