@@ -1,0 +1,127 @@
+"""Train a Stable-Baselines3 policy on a task, or search its hyperparameters with Optuna.
+
+    python scripts/train_baseline.py --task pendubot-balance --algo ppo --timesteps 200000 --seed 0
+    python scripts/train_baseline.py --task dr106-step --algo sac --timesteps 20000 --n-envs 1
+    python scripts/train_baseline.py --task pendubot-balance --algo ppo --optimize --trials 20 \
+        --timesteps 50000
+    python scripts/train_baseline.py --task pendubot-balance --algo ppo --seed 0 --publish
+
+A run writes runs/models/<task>/<algo>/<seed>/ (config.yaml, best_model.zip, model.zip, the
+normalisation statistics, evaluations.npz, checkpoints/) and prints where the model went and
+its evaluation score: the mean episode return and success rate of the deterministic policy on
+held-out seeds, measured through the same controller adapter the leaderboard uses.
+Hyperparameters come from baselines/hyperparams/<algo>.yml (``--hyperparams`` for another
+file, e.g. the one ``--optimize`` writes). ``--timesteps`` and ``--n-envs`` default to the entry.
+
+``--optimize`` runs an Optuna study (``--trials``, each trial a training of ``--timesteps``
+steps, pruned on its intermediate evaluations) on ``--storage`` (default runs/optuna.db; also
+journal:file.log or postgresql://... where several workers share one study: start this command
+once per worker). A killed study resumes where it stopped; the best hyperparameters are written
+to runs/models/<task>/<algo>/optimize/hyperparams.yml.
+
+``--publish`` copies a finished run's chosen model and configuration to models/<task>/<algo>/,
+the folder shipped with the repository that the leaderboard falls back on.
+
+Loading a model zip with SB3 would unpickle data; fuzzygym's loader replaces every pickled
+entry (see baselines/policy.py) and only looks in runs/models/ and models/ unless you name a path.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+# scripts/leaderboard.py shares its name with the leaderboard package: keep this folder off the path.
+sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="train_baseline.py", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--task", required=True, help="task name, e.g. pendubot-balance")
+    parser.add_argument("--algo", default="ppo", help="ppo, sac, td3 or a2c (default: %(default)s)")
+    parser.add_argument("--timesteps", type=int, default=None, help="training steps (default: the entry's)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--n-envs", type=int, default=None, help="training environments (default: the entry's)"
+    )
+    parser.add_argument(
+        "--hyperparams", default=None, help="a YAML file in the layout of baselines/hyperparams/"
+    )
+    parser.add_argument(
+        "--eval-freq", type=int, default=None, help="steps between evaluations (default: 1/10)"
+    )
+    parser.add_argument("--eval-episodes", type=int, default=5)
+    parser.add_argument("--save-dir", default="runs/models")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--optimize", action="store_true", help="search hyperparameters with Optuna")
+    parser.add_argument("--trials", type=int, default=20, help="trials of --optimize")
+    parser.add_argument("--storage", default="runs/optuna.db", help="Optuna storage of --optimize")
+    parser.add_argument("--study", default=None, help="study name (default: rl-<algo>-<task>)")
+    parser.add_argument(
+        "--worker", type=int, default=0, help="this worker's number in a shared study (sampler seed)"
+    )
+    parser.add_argument("--publish", action="store_true", help="copy the run to models/<task>/<algo>/")
+    args = parser.parse_args(argv)
+    command = "python scripts/train_baseline.py " + " ".join(sys.argv[1:] if argv is None else argv)
+
+    try:
+        from baselines.train import TrainConfig
+
+        config = TrainConfig(
+            task=args.task,
+            algo=args.algo,
+            timesteps=args.timesteps,
+            seed=args.seed,
+            n_envs=args.n_envs,
+            hyperparams_file=args.hyperparams,
+            eval_freq=args.eval_freq,
+            eval_episodes=args.eval_episodes,
+            save_dir=args.save_dir,
+            progress=not args.no_progress,
+            command=command,
+        )
+        config.resolved()  # every bad value is reported before anything runs
+        if args.optimize:
+            from baselines.optimize import OptimizeConfig, optimize
+
+            result = optimize(
+                OptimizeConfig(
+                    train=config,
+                    trials=args.trials,
+                    storage=args.storage,
+                    study=args.study,
+                    worker=args.worker,
+                )
+            )
+            print(f"study {result.study_name!r} on {args.storage}: {result.finished} trials finished")
+            print(f"best mean return {result.best_value:.3f} with {result.best_params}")
+            print(f"hyperparameters written to {result.hyperparams_path}")
+            return 0
+        if args.publish:
+            from baselines.publish import publish
+
+            target = publish(config.model_dir())
+            print(f"published {config.model_dir()} -> {target}")
+            return 0
+        from baselines.train import train
+
+        result = train(config)
+    except ValueError as error:
+        print(f"train_baseline.py: error: {error}", file=sys.stderr)
+        return 2
+    print(f"model: {result.model_path}")
+    print(
+        f"evaluation: mean return {result.mean_return:.3f} +/- {result.std_return:.3f}, "
+        f"success {result.success_rate:.0%} ({config.eval_episodes} held-out episodes); "
+        f"{result.timesteps} steps in {result.wall_seconds:.0f} s"
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
