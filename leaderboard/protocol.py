@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+import baselines  # noqa: F401 - registers the learned policies (ppo, sac, ...) as controllers
 import controllers
 from envs.env import FuzzyGymEnv
 from envs.tasks import TaskSpec, get_task
@@ -41,8 +42,18 @@ def tuned_file(controller: str, task: str) -> Path | None:
     return None
 
 
+def is_learned(controller: str) -> bool:
+    return bool(getattr(controllers.get_controller(controller), "learned", False))
+
+
 def resolve(controller: str, task: str, params: str) -> tuple[str, dict[str, Any], dict[str, Any]]:
-    """``(name, values, provenance)`` of a parameter set: ``paper``, ``tuned`` or a file."""
+    """``(name, values, provenance)`` of a parameter set: ``paper``, ``tuned`` or a file.
+
+    A learned policy has no parameter set but a model: ``trained`` (the model found in
+    runs/models/ or models/, see :func:`baselines.find_model`) or a model path.
+    """
+    if is_learned(controller):
+        return _resolve_model(controller, task, params)
     if params == "paper":
         return "paper", {}, {}
     if params == "tuned":
@@ -57,6 +68,27 @@ def resolve(controller: str, task: str, params: str) -> tuple[str, dict[str, Any
     provenance = yaml.safe_load(path.read_text()) if path.suffix in (".yaml", ".yml") else {}
     name = "tuned" if params == "tuned" else path.name
     return name, values, provenance if isinstance(provenance, dict) else {}
+
+
+def _resolve_model(controller: str, task: str, params: str) -> tuple[str, dict[str, Any], dict[str, Any]]:
+    from baselines.policy import model_files
+
+    if params == "trained":
+        path = baselines.find_model(task, controller)
+        if path is None:
+            raise ValueError(
+                f"no trained {controller} model for {task}: run scripts/train_baseline.py "
+                f"--task {task} --algo {controller}"
+            )
+    elif params in ("paper", "tuned"):
+        raise ValueError(
+            f"{controller} is a learned policy: use params 'trained' or a model path, not {params!r}"
+        )
+    else:
+        path = Path(params)
+    _, _, config = model_files(path)
+    name = "trained" if params == "trained" else path.name
+    return name, {"model": str(path)}, config
 
 
 def extra_scores(trace, task: TaskSpec) -> dict[str, float]:
@@ -94,7 +126,7 @@ def evaluate(
                 task=spec.name,
                 metrics={**values_, **_cost_of(provenance)},
                 params_name=name,
-                params=ctrl.params,
+                params=dict(ctrl.params),
                 suite=suite_name,
                 category=category,
                 level=level,
@@ -118,6 +150,10 @@ def evaluate(
 def _cost_of(provenance: dict[str, Any]) -> dict[str, float]:
     """What a tuned set cost to find, from the file the tuner wrote."""
     cost = {}
+    if "timesteps" in provenance:  # a learned policy's training run (its config.yaml)
+        cost["training_steps"] = float(provenance["timesteps"])
+    if "wall_seconds" in provenance:
+        cost["training_seconds"] = float(provenance["wall_seconds"])
     if "trials" in provenance:
         cost["tuning_trials"] = float(provenance["trials"])
     if "trial_seconds" in provenance:
@@ -146,6 +182,10 @@ def rows(results: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
         categories = {c: float(np.mean(v)) for c, v in sorted(by_category.items())}
         metrics0 = (nominal or group)[0]["metrics"]
         cost = ""
+        if "training_steps" in metrics0:
+            cost = f"{metrics0['training_steps']:.0f} steps"
+            if "training_seconds" in metrics0:
+                cost += f", {metrics0['training_seconds']:.0f} s"
         if "tuning_trials" in metrics0:
             cost = f"{metrics0['tuning_trials']:.0f} trials"
             if "tuning_seconds" in metrics0:

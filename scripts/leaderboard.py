@@ -32,12 +32,17 @@ def _evaluate_job(job: tuple[str, str, str, str]):
 
 
 def jobs_for_all(suite: str) -> list[tuple[str, str, str, str]]:
+    import baselines
     import controllers
-    from leaderboard.protocol import tuned_file
+    from leaderboard.protocol import is_learned, tuned_file
 
     jobs = []
     for name, cls in sorted(controllers.CONTROLLERS.items()):
         for task in cls.supported_tasks:
+            if is_learned(name):  # a learned policy gets a row where a trained model exists
+                if baselines.find_model(task, name) is not None:
+                    jobs.append((name, task, "trained", suite))
+                continue
             jobs.append((name, task, "paper", suite))
             if tuned_file(name, task) is not None:
                 jobs.append((name, task, "tuned", suite))
@@ -80,9 +85,9 @@ def figures_for(rows, folder: Path) -> dict[str, str]:
         task_rows = [row for row in rows if row["task"] == task]
         traces = []
         for row in task_rows:
-            _, values, _ = resolve(
-                row["controller"], task, row["params"] if row["params"] in ("paper", "tuned") else "paper"
-            )
+            if row["params"] not in ("paper", "tuned", "trained"):
+                continue  # a row evaluated from a named file: the file may be gone
+            _, values, _ = resolve(row["controller"], task, row["params"])
             ctrl = controllers.make(row["controller"], spec, values)
             traces.append((plots.row_label(row), controllers.run_episode(ctrl, seed=0)))
         figures[f"{task}: responses"] = plots.step_responses(traces, folder / f"{task}-responses.png", spec)
@@ -136,7 +141,11 @@ def main(argv: list[str] | None = None) -> int:
     ev = sub.add_parser("evaluate", help="evaluate one controller on one task")
     ev.add_argument("--task", required=True)
     ev.add_argument("--controller", required=True)
-    ev.add_argument("--params", default="paper", help="paper, tuned or a YAML/JSON file")
+    ev.add_argument(
+        "--params",
+        default="paper",
+        help="paper, tuned or a YAML/JSON file; for ppo, sac, td3, a2c: trained or a model directory",
+    )
     ev.add_argument("--suite", default="nominal", choices=("nominal", "robust"))
     ra = sub.add_parser("run-all", help="every controller on every task it supports, paper and tuned sets")
     ra.add_argument("--suite", default="robust", choices=("nominal", "robust"))
