@@ -1,10 +1,16 @@
-"""What a policy sees: the task's observation, optionally with wrapped angles as cos/sin pairs.
+"""What a policy sees and how often it acts: features of the observation, and action repeat.
 
-The environments give unwrapped angles (a Pendubot that has turned over once reads 2 pi more),
+Features. The environments give unwrapped angles (a Pendubot that has turned over once reads 2 pi more),
 which a network cannot tell apart from a different state. ``trig`` features replace the
 position and reference position of every joint the task wraps (``TaskSpec.wrap``) by its
 cosine and sine; velocities are kept. The same function serves training (as a Gymnasium
 wrapper) and the trained policy acting as a controller, so both see identical inputs.
+
+Action repeat (``frame_skip``, rl-baselines3-zoo's FrameSkip). The Pendubot's control period
+is 5 ms: a policy that decides every period has 2,000 decisions per episode, each with almost
+no effect, which makes credit assignment slow. With ``frame_skip: k`` the policy decides every
+``k`` control periods and its action is held in between (rewards summed); the environment
+itself is unchanged, and the controller adapter holds the action the same way.
 """
 
 from __future__ import annotations
@@ -55,3 +61,22 @@ class PolicyFeatures(gym.ObservationWrapper):
 
     def observation(self, observation: np.ndarray) -> np.ndarray:
         return transform(observation, self.task, self.features)
+
+
+class ActionRepeat(gym.Wrapper):
+    """Each action held for ``frame_skip`` control periods; rewards summed, the episode's end kept."""
+
+    def __init__(self, env: gym.Env, frame_skip: int):
+        super().__init__(env)
+        if isinstance(frame_skip, bool) or not isinstance(frame_skip, int) or frame_skip < 1:
+            raise ValueError(f"frame_skip = {frame_skip!r} must be an integer >= 1")
+        self.frame_skip = frame_skip
+
+    def step(self, action):
+        total = 0.0
+        for _ in range(self.frame_skip):
+            obs, reward, terminated, truncated, info = self.env.step(action)
+            total += reward
+            if terminated or truncated:
+                break
+        return obs, total, terminated, truncated, info

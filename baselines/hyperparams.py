@@ -22,7 +22,16 @@ import yaml
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGORITHMS = ("ppo", "sac", "td3", "a2c")
 # Keys of a hyperparameter entry that configure the run, not the SB3 algorithm.
-RUN_KEYS = ("n_timesteps", "policy", "n_envs", "normalize", "features", "noise_type", "noise_std")
+RUN_KEYS = (
+    "n_timesteps",
+    "policy",
+    "n_envs",
+    "normalize",
+    "features",
+    "frame_skip",
+    "noise_type",
+    "noise_std",
+)
 FEATURES = ("raw", "trig")
 ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu", "gelu")
 
@@ -65,6 +74,7 @@ def check(algo: str, entry: Any, where: str = "hyperparameters") -> dict[str, An
     entry.setdefault("n_envs", 1)
     entry.setdefault("normalize", False)
     entry.setdefault("features", "raw")
+    entry.setdefault("frame_skip", 1)
     if entry["policy"] != "MlpPolicy":
         raise ValueError(
             f"{where}: policy = {entry['policy']!r}; the observations are vectors: use MlpPolicy"
@@ -76,6 +86,9 @@ def check(algo: str, entry: Any, where: str = "hyperparameters") -> dict[str, An
         isinstance(entry["n_timesteps"], (int, float)) and entry["n_timesteps"] >= 1
     ):
         raise ValueError(f"{where}: n_timesteps = {entry['n_timesteps']!r} must be a number >= 1")
+    skip = entry["frame_skip"]
+    if isinstance(skip, bool) or not isinstance(skip, int) or skip < 1:
+        raise ValueError(f"{where}: frame_skip = {skip!r} must be an integer >= 1")
     if entry["features"] not in FEATURES:
         raise ValueError(f"{where}: features = {entry['features']!r}; choose one of {list(FEATURES)}")
     if not isinstance(entry["normalize"], (bool, Mapping)):

@@ -176,6 +176,9 @@ class PolicyController(Controller):
             raise ValueError(f"model {str(model)!r} was trained on {config['task']}, not on {self.task.name}")
         self.model_path, self.config = zip_path, config
         self.features = config["hyperparams"].get("features", "raw")
+        self.frame_skip = int(config["hyperparams"].get("frame_skip", 1))
+        self._held: np.ndarray | None = None
+        self._since = 0
         self.model = load_model(zip_path, config, self.task)
         self.normalizer = _normalizer(zip_path, self.task, self.features)
         self.torque_limit = np.asarray(self.task.torque_limit, dtype=np.float64)
@@ -184,12 +187,21 @@ class PolicyController(Controller):
     def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
         return ()
 
+    def reset(self, seed: int | None = None) -> None:
+        self._held, self._since = None, 0
+
     def act(self, observation: np.ndarray) -> np.ndarray:
+        """The policy's torque; with ``frame_skip`` k it decides every k-th call and holds it."""
+        if self._held is not None and self._since < self.frame_skip:
+            self._since += 1
+            return self._held
         features = transform(observation, self.task, self.features)
         if self.normalizer is not None:
             features = self.normalizer.normalize_obs(features)
         action, _ = self.model.predict(features, deterministic=True)
-        return np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0) * self.torque_limit
+        self._held = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0) * self.torque_limit
+        self._since = 1
+        return self._held
 
     def provenance(self) -> dict[str, Any]:
         """What the model cost to train, for the leaderboard's cost column."""

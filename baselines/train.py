@@ -30,11 +30,12 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
+import gymnasium as gym
 import numpy as np
 import yaml
 
 from baselines import hyperparams as hp
-from baselines.features import PolicyFeatures
+from baselines.features import ActionRepeat, PolicyFeatures
 from envs.tasks import get_task
 
 RUNS_DIR = Path("runs/models")
@@ -96,15 +97,18 @@ class TrainResult:
     timesteps: int
 
 
-def make_vec_env(task: str, features: str, n_envs: int, seed: int, normalize: dict[str, Any] | None):
+def make_vec_env(
+    task: str, features: str, frame_skip: int, n_envs: int, seed: int, normalize: dict[str, Any] | None
+):
     """``n_envs`` monitored copies of ``task`` as the policy sees them (SB3's DummyVecEnv)."""
     from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
     from stable_baselines3.common.vec_env import VecNormalize
 
     from envs.env import FuzzyGymEnv
 
-    def make() -> PolicyFeatures:
-        return PolicyFeatures(FuzzyGymEnv(task), features)
+    def make() -> gym.Env:
+        env = PolicyFeatures(FuzzyGymEnv(task), features)
+        return ActionRepeat(env, frame_skip) if frame_skip > 1 else env
 
     venv = sb3_make_vec_env(make, n_envs=n_envs, seed=seed, monitor_kwargs={"info_keywords": ("is_success",)})
     if normalize is not None:
@@ -204,10 +208,9 @@ def train(config: TrainConfig, after_eval=None) -> TrainResult:
     }
     _write_config(model_dir, settings)
 
-    venv = make_vec_env(task, entry["features"], n_envs, config.seed, normalize)
-    eval_env = make_vec_env(
-        task, entry["features"], 1, config.seed + EVAL_SEED_OFFSET, None if normalize is None else normalize
-    )
+    skip = entry["frame_skip"]
+    venv = make_vec_env(task, entry["features"], skip, n_envs, config.seed, normalize)
+    eval_env = make_vec_env(task, entry["features"], skip, 1, config.seed + EVAL_SEED_OFFSET, normalize)
     if normalize is not None:
         eval_env.training, eval_env.norm_reward = False, False
     n_actions = int(np.prod(venv.action_space.shape))

@@ -2,7 +2,9 @@
 # task name; `default` applies to a task without an entry. Keys that are not arguments of the
 # SB3 algorithm: n_timesteps (the budget when --timesteps is not given), policy, n_envs,
 # normalize (VecNormalize: true, false, or a mapping of its arguments), features (`raw`: the
-# observation as the environment gives it; `trig`: wrapped angles as cos/sin pairs).
+# observation as the environment gives it; `trig`: wrapped angles as cos/sin pairs),
+# frame_skip (the zoo's FrameSkip: the policy decides every k control periods and holds its
+# action; n_timesteps then counts decisions, each k environment steps).
 # policy_kwargs.activation_fn is a name from torch.nn (tanh, relu, ...).
 default:
   n_timesteps: !!float 2e5
@@ -25,7 +27,8 @@ default:
 pendubot-balance:
   # Near the upright a few volts of noise topple the Pendubot within half a second: start the
   # exploration small (log_std_init -2: a standard deviation of 0.14, 1.3 V).
-  n_timesteps: !!float 3e5
+  n_timesteps: !!float 2e5
+  frame_skip: 4
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -44,7 +47,8 @@ pendubot-balance:
     log_std_init: -2.0
 
 pendubot-swingup:
-  n_timesteps: !!float 1e6
+  n_timesteps: !!float 5e5
+  frame_skip: 4
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -52,7 +56,7 @@ pendubot-swingup:
   n_steps: 1024
   batch_size: 256
   n_epochs: 10
-  gamma: 0.995
+  gamma: 0.99
   gae_lambda: 0.95
   learning_rate: !!float 3e-4
   clip_range: 0.2
@@ -66,6 +70,7 @@ pendubot-swingup:
 
 pendubot-track:
   n_timesteps: !!float 2e5
+  frame_skip: 4
   policy: MlpPolicy
   n_envs: 4
   normalize: true
@@ -80,6 +85,7 @@ pendubot-track:
 
 realaigym-pendubot:
   n_timesteps: !!float 1e6
+  frame_skip: 4
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -95,15 +101,17 @@ realaigym-pendubot:
     log_std_init: -1.0
 
 dr106-step:
-  n_timesteps: !!float 3e5
+  # 500 N m of unit-deviation noise spins the arm round: exploration starts at 0.37 (log_std_init -1).
+  n_timesteps: !!float 1e6
+  frame_skip: 2
   policy: MlpPolicy
-  n_envs: 4
+  n_envs: 8
   normalize: true
   features: raw
-  n_steps: 512
-  batch_size: 128
+  n_steps: 256
+  batch_size: 256
   n_epochs: 10
-  gamma: 0.98
+  gamma: 0.99
   gae_lambda: 0.95
   learning_rate: !!float 3e-4
   clip_range: 0.2
@@ -111,11 +119,13 @@ dr106-step:
   policy_kwargs:
     net_arch: [64, 64]
     activation_fn: tanh
+    log_std_init: -1.0
 
 vpend-gerber:
   # A unit standard deviation of exploration is 20 N m of noise on a 20 N m actuator: start at
-  # 0.37 (log_std_init -1), as on the other step tasks.
-  n_timesteps: !!float 3e5
+  # 0.37 (log_std_init -1), as on the DR-106.
+  n_timesteps: !!float 1e6
+  frame_skip: 2
   policy: MlpPolicy
   n_envs: 8
   normalize: true

@@ -20,7 +20,9 @@ default:
     activation_fn: relu
 
 pendubot-balance:
-  n_timesteps: !!float 3e4
+  # frame_skip 4 as for PPO: 20,000 decisions are 80,000 control periods (40 episodes).
+  n_timesteps: !!float 2e4
+  frame_skip: 4
   policy: MlpPolicy
   n_envs: 1
   normalize: false
