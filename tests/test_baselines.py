@@ -85,6 +85,27 @@ def test_the_trained_model_acts_through_the_controller_adapter(trained):
     np.testing.assert_array_equal(trace.torque, again.torque)  # deterministic actions
 
 
+def test_the_adapter_holds_actions_as_training_did(trained):
+    """With frame_skip k the controller decides every k-th period and holds the action, so its
+    episode is exactly the episode of the wrapped environment the policy was trained in."""
+    from baselines.features import ActionRepeat
+
+    ctrl = controllers.make("ppo", TASK, model=trained.model_dir)
+    skip = ctrl.frame_skip
+    assert skip == hp.load("ppo", TASK)["frame_skip"] > 1
+    trace = controllers.run_episode(ctrl, FuzzyGymEnv(TASK, horizon=1.0), seed=5)
+    blocks = trace.torque.reshape(-1, skip, 1)
+    np.testing.assert_array_equal(blocks, np.repeat(blocks[:, :1], skip, axis=1))
+    env = ActionRepeat(PolicyFeatures(FuzzyGymEnv(TASK, horizon=1.0), "trig"), skip)
+    obs, _ = env.reset(seed=5)
+    total, done = 0.0, False
+    while not done:
+        action, _ = ctrl.model.predict(ctrl.normalizer.normalize_obs(obs), deterministic=True)
+        obs, reward, terminated, truncated, _ = env.step(np.clip(action, -1, 1))
+        total, done = total + reward, terminated or truncated
+    assert total == pytest.approx(trace.reward.sum(), rel=1e-12)
+
+
 def test_the_trained_model_runs_through_the_leaderboard_protocol(trained):
     records = protocol.evaluate("ppo", TASK, params=str(trained.model_dir))
     assert [r.seed for r in records] == list(protocol.NOMINAL_SEEDS)
