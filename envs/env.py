@@ -38,7 +38,10 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
         task: task name or :class:`~envs.tasks.TaskSpec` (set by the registered id).
         render_mode: ``None`` or ``"rgb_array"``.
         **overrides: ``params`` (plant parameters), ``horizon``, ``control_period``,
-            ``substeps``, ``torque_limit``, ``initial_state``, ``initial_spread``.
+            ``substeps``, ``torque_limit``, ``initial_state``, ``initial_spread``; the physics
+            engine ``plant="analytic"`` (default) or ``plant="pymunk"`` (rigid bodies,
+            :mod:`envs.pymunk_plants`) and, on pymunk only, ``viscous_friction``,
+            ``coulomb_friction`` (per joint, scalar or tuple) and ``engine_substeps``.
 
     ``step`` returns the observation (state and reference, float32), the reward, whether the
     simulation diverged (``terminated``), whether the horizon was reached (``truncated``) and
@@ -98,6 +101,14 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
     def render(self):
         if self.render_mode != "rgb_array":
             return None
-        sim = self.sim
-        goal = np.concatenate([sim.ref_offset, np.zeros_like(sim.ref_offset)])
-        return render_links(sim.plant, sim.plant_params, sim.state[0], goal)
+        return render_copy(self.sim, 0)
+
+
+def render_copy(sim: TaskSimulator, index: int) -> np.ndarray:
+    """Copy ``index`` of ``sim`` as an RGB image ``(400, 400, 3)`` uint8, the goal drawn faintly:
+    drawn from the pymunk space's shapes on the pymunk engine, from the analytic plant's link
+    geometry otherwise."""
+    goal = np.concatenate([sim.ref_offset, np.zeros_like(sim.ref_offset)])
+    if sim.pymunk is not None:
+        return sim.pymunk.chains[index].render(goal)
+    return render_links(sim.plant, sim.plant_params, sim.state[index], goal)

@@ -18,8 +18,13 @@ from typing import Any
 import numpy as np
 
 from envs.plants import Plant, PlantParams, get_plant
+from envs.pymunk_plants import PYMUNK_BUILDS, get_build
 
 PI = math.pi
+
+# The physics engines a task can run on (``configure(task, plant=...)``): the plant's analytic
+# ``derivative`` under RK4, or its rigid-body build in pymunk (:mod:`envs.pymunk_plants`).
+ENGINES = ("analytic", "pymunk")
 
 
 @dataclass(frozen=True)
@@ -89,6 +94,13 @@ class TaskSpec:
             diverged and the episode terminates; they also bound the observation space.
         tuning_metric: the metric a tuner minimises by default.
         peer_scores: other benchmarks' scores the leaderboard also computes (``realaigym``).
+        engine: ``"analytic"`` (RK4 on the plant's equations; ``substeps`` RK4 steps per control
+            period) or ``"pymunk"`` (the plant's rigid-body build, :mod:`envs.pymunk_plants`);
+            set through ``configure(task, plant=...)`` / ``gymnasium.make(id, plant=...)``.
+        viscous_friction, coulomb_friction: pymunk engine only; per joint, the viscous
+            coefficient (torque per rad/s) and the Coulomb torque (torque unit) of each joint.
+        engine_substeps: pymunk engine only; engine steps per control period (``None``: the
+            build's default, :attr:`pymunk_substeps`).
     """
 
     name: str
@@ -117,6 +129,10 @@ class TaskSpec:
     tuning_metric: str = "itae"
     peer_scores: tuple[str, ...] = ()
     source: str = ""
+    engine: str = "analytic"
+    viscous_friction: tuple[float, ...] | None = None
+    coulomb_friction: tuple[float, ...] | None = None
+    engine_substeps: int | None = None
 
     # --- derived ---------------------------------------------------------------------------
 
@@ -131,6 +147,12 @@ class TaskSpec:
     @property
     def horizon_steps(self) -> int:
         return int(round(self.horizon / self.control_period))
+
+    @property
+    def pymunk_substeps(self) -> int:
+        """Engine steps per control period on the pymunk engine (the build's default unless
+        ``engine_substeps`` says)."""
+        return self.engine_substeps or get_build(self.plant).default_substeps
 
     def plant_params(self, overrides: Mapping[str, Any] | None = None) -> PlantParams:
         return self.plant_model.params({**self.params, **(overrides or {})})
@@ -204,6 +226,37 @@ class TaskSpec:
                 f"reference has {len(self.reference.offset)} joints; {plant.name} has {plant.n_dof}"
             )
         self.plant_params()
+        self._validate_engine()
+
+    def _validate_engine(self) -> None:
+        if self.engine not in ENGINES:
+            raise ValueError(f"plant = {self.engine!r} is not an engine; choose one of {list(ENGINES)}")
+        pymunk_options = ("viscous_friction", "coulomb_friction", "engine_substeps")
+        if self.engine == "analytic":
+            given = [name for name in pymunk_options if getattr(self, name) is not None]
+            if given:
+                raise ValueError(
+                    f"{given} need the pymunk engine (plant='pymunk'); the analytic {self.plant} has"
+                    " no joint friction or engine substeps"
+                )
+            return
+        get_build(self.plant)  # ValueError naming a plant that has no pymunk build
+        n_dof = self.plant_model.n_dof
+        for name in ("viscous_friction", "coulomb_friction"):
+            value = getattr(self, name)
+            if value is None:
+                continue
+            array = np.asarray(value, dtype=np.float64)
+            if array.shape != (n_dof,):
+                raise ValueError(f"{name} = {value!r} must have {n_dof} entries (one per joint)")
+            if not np.all(np.isfinite(array)) or np.any(array < 0):
+                raise ValueError(f"{name} = {value!r} must be finite and >= 0")
+        substeps = self.engine_substeps
+        not_a_count = isinstance(substeps, bool) or not isinstance(substeps, int) or substeps < 1
+        if substeps is not None and not_a_count:
+            raise ValueError(f"engine_substeps = {substeps!r} must be an integer >= 1")
+        # The build may refuse parameters it cannot reproduce (e.g. a non-physical Pendubot).
+        get_build(self.plant).links(self.plant_params().to_array())
 
     def describe(self) -> str:
         """The task's documentation, in the sections of Gymnasium's classic-control docstrings."""
@@ -229,7 +282,7 @@ Reference: {self.reference}.
 `Box(-1, 1, ({plant.n_actuated},), float32)`, scaled to the torque limits ({act}).
 Actions outside [-1, 1] are clipped; NaN or infinite actions raise `ValueError`.
 The torque is held for the control period of {self.control_period:g} s
-({self.substeps} RK4 substep(s)).
+({self._integration()}).
 
 ## Observation Space
 `Box(float32)` of the physical state and the reference (angles in rad, velocities in rad/s;
@@ -260,7 +313,23 @@ the end) means the last {self.hold_time:g} s were spent in the goal region |e| <
 `gymnasium.make("{self.env_id}", params={{...}}, horizon=..., control_period=..., substeps=...,
 torque_limit=..., initial_state=..., initial_spread=..., render_mode="rgb_array")`.
 Plant parameters (`params`) and their defaults: {self.plant_params().as_dict()}.
+{self._engine_argument()}
 """
+
+    def _integration(self) -> str:
+        if self.engine == "pymunk":
+            return f"pymunk, {self.pymunk_substeps} engine substep(s)"
+        return f"{self.substeps} RK4 substep(s)"
+
+    def _engine_argument(self) -> str:
+        if self.plant not in PYMUNK_BUILDS:
+            return f"Physics: the analytic model only (plant `{self.plant}` has no pymunk build)."
+        default = get_build(self.plant).default_substeps
+        return (
+            f'Physics: `plant="analytic"` (default) or `plant="pymunk"`, the rigid-body build of\n'
+            f"`envs/pymunk_plants` ({default} engine substeps by default), which also takes\n"
+            "`viscous_friction=...`, `coulomb_friction=...` (per joint) and `engine_substeps=...`."
+        )
 
     def _obs_bound(self, index: int) -> float:
         n = self.n_dof
@@ -479,20 +548,33 @@ OVERRIDABLE = (
     "initial_state",
     "initial_spread",
 )
+# The engine choice and its options. `plant` names the engine (`TaskSpec.engine`): the task's
+# plant model is fixed, `plant="pymunk"` only says which physics simulates it.
+ENGINE_OPTIONS = ("plant", "viscous_friction", "coulomb_friction", "engine_substeps")
 
 
 def configure(task: TaskSpec | str, **overrides: Any) -> TaskSpec:
     """``task`` with keyword overrides applied and checked (what ``gymnasium.make`` kwargs do)."""
     task = get_task(task) if isinstance(task, str) else task
-    unknown = sorted(set(overrides) - set(OVERRIDABLE) - {"params"})
+    unknown = sorted(set(overrides) - set(OVERRIDABLE) - set(ENGINE_OPTIONS) - {"params"})
     if unknown:
         raise ValueError(
             f"unknown argument(s) {unknown} for {task.env_id}; allowed: "
-            f"{['params', 'render_mode', *OVERRIDABLE]}"
+            f"{['params', 'render_mode', *OVERRIDABLE, *ENGINE_OPTIONS]}"
         )
     changes: dict[str, Any] = {}
+    engine = overrides.get("plant", task.engine)
+    if engine == "pymunk" and "substeps" in overrides:
+        raise ValueError(
+            f"substeps = {overrides['substeps']!r} sets the analytic engine's RK4 substeps; "
+            "the pymunk engine takes engine_substeps"
+        )
     for name, value in overrides.items():
-        if name == "params":
+        if name == "plant":
+            changes["engine"] = value
+        elif name in ("viscous_friction", "coulomb_friction"):
+            changes[name] = _per_joint_option(name, value, task.n_dof)
+        elif name == "params":
             if value is not None and not isinstance(value, Mapping):
                 raise ValueError(f"params = {value!r} must be a dict of plant parameters")
             changes["params"] = {**task.params, **(value or {})}
@@ -504,3 +586,18 @@ def configure(task: TaskSpec | str, **overrides: Any) -> TaskSpec:
         else:
             changes[name] = value
     return task.replace(**changes) if changes else task
+
+
+def _per_joint_option(name: str, value: Any, n_dof: int) -> tuple[float, ...] | None:
+    """A scalar (every joint) or one number per joint, as a tuple; ``None`` stays ``None``."""
+    if value is None:
+        return None
+    try:
+        array = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} = {value!r} must be a number or {n_dof} numbers (one per joint)") from None
+    if array.ndim == 0:
+        array = np.full(n_dof, float(array))
+    if array.ndim != 1:
+        raise ValueError(f"{name} = {value!r} must be a number or {n_dof} numbers (one per joint)")
+    return tuple(float(v) for v in array)

@@ -18,8 +18,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from envs.core import TaskSimulator
-from envs.env import _check_render_mode, _spaces
-from envs.render import render_links
+from envs.env import _check_render_mode, _spaces, render_copy
 from envs.tasks import TaskSpec, configure
 
 
@@ -134,6 +133,4 @@ class FuzzyGymVectorEnv(VectorEnv):
     def render(self):
         if self.render_mode != "rgb_array":
             return None
-        sim = self.sim
-        goal = np.concatenate([sim.ref_offset, np.zeros_like(sim.ref_offset)])
-        return tuple(render_links(sim.plant, sim.plant_params, x, goal) for x in sim.state)
+        return tuple(render_copy(self.sim, i) for i in range(self.num_envs))
