@@ -4,6 +4,7 @@
     python scripts/bench.py envs --seconds 3
     python scripts/bench.py fuzzy      # the 49-rule FPD next to simpful and scikit-fuzzy
     python scripts/bench.py tune       # trials/s of an fpid study per storage; 2 workers vs 1
+    python scripts/bench.py pymunk     # the pymunk engine next to the analytic one
 
 ``envs``: environment steps per second of ``fuzzygym/PendubotSwingup-v0`` through
 ``gymnasium.make`` (one environment) and ``gymnasium.make_vec(..., num_envs=1024,
@@ -11,6 +12,10 @@ vectorization_mode="vector_entry_point")``, next to Gymnasium's own ``Acrobot-v1
 two-link pendulum with RK4 in numpy), with the ratios. Each figure is the best of three
 timed runs after a warm-up (which includes numba's compilation), with uniformly random actions
 drawn afresh for every step, as an untrained policy explores.
+
+``pymunk``: single-environment steps per second of ``fuzzygym/PendubotSwingup-v0`` and
+``fuzzygym/VerticalPendulumGerber-v0`` on the pymunk engine (``plant="pymunk"``, its default
+engine substeps) next to the analytic engine, with the ratio; timed the same way.
 """
 
 from __future__ import annotations
@@ -45,8 +50,8 @@ def rate(step: Callable[[], int], seconds: float, repeats: int = 3) -> float:
     return best
 
 
-def single_env_stepper(env_id: str, chunk: int = 1000) -> Callable[[], int]:
-    env = gym.make(env_id)
+def single_env_stepper(env_id: str, chunk: int = 1000, **kwargs: object) -> Callable[[], int]:
+    env = gym.make(env_id, **kwargs)
     env.reset(seed=0)
     env.action_space.seed(0)
     bank = [env.action_space.sample() for _ in range(chunk)]
@@ -96,6 +101,34 @@ def bench_envs(seconds: float, num_envs: int) -> None:
         ">= 3,000,000 steps/s",
     )
     Console(width=120).print(table)
+
+
+def bench_pymunk(seconds: float) -> None:
+    """The pymunk engine's steps per second beside the analytic engine's, per task."""
+    table = Table(title="Pymunk engine vs analytic engine, gymnasium.make (one process, OMP_NUM_THREADS=1)")
+    for column in (
+        "task",
+        "control period",
+        "engine substeps",
+        "analytic steps/s",
+        "pymunk steps/s",
+        "ratio",
+    ):
+        table.add_column(column, justify="left" if column == "task" else "right")
+    for env_id in ("fuzzygym/PendubotSwingup-v0", "fuzzygym/VerticalPendulumGerber-v0"):
+        task = envs.get_task(env_id)
+        pymunk_task = envs.configure(task, plant="pymunk")
+        analytic = rate(single_env_stepper(env_id), seconds)
+        rigid = rate(single_env_stepper(env_id, plant="pymunk"), seconds)
+        table.add_row(
+            env_id,
+            f"{task.control_period * 1000:g} ms",
+            str(pymunk_task.pymunk_substeps),
+            f"{analytic:,.0f}",
+            f"{rigid:,.0f}",
+            f"analytic {analytic / rigid:.1f}x faster",
+        )
+    Console(width=140).print(table)
 
 
 def bench_fuzzy(seconds: float, batch: int) -> None:
@@ -300,8 +333,11 @@ def main() -> None:
     envs_parser = sub.add_parser("envs", help="environment steps per second (default)")
     fuzzy_parser = sub.add_parser("fuzzy", help="fuzzy inference evaluations per second")
     tune_parser = sub.add_parser("tune", help="tuning trials per second per storage")
+    pymunk_parser = sub.add_parser(
+        "pymunk", help="pymunk engine steps per second next to the analytic engine"
+    )
     tune_parser.add_argument("--trials", type=int, default=100, help="trials per study")
-    for p in (parser, envs_parser, fuzzy_parser, tune_parser):
+    for p in (parser, envs_parser, fuzzy_parser, tune_parser, pymunk_parser):
         p.add_argument("--seconds", type=float, default=2.0, help="length of each timed run")
     for p in (parser, envs_parser):
         p.add_argument("--num-envs", type=int, default=1024, help="batch size of the batched run")
@@ -313,6 +349,8 @@ def main() -> None:
         if args.trials < 1:
             parser.error("--trials must be >= 1")
         bench_tune(args.trials)
+    elif args.what == "pymunk":
+        bench_pymunk(args.seconds)
     elif args.what == "fuzzy":
         if args.batch < 1:
             parser.error("--batch must be >= 1")
