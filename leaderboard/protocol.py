@@ -190,6 +190,7 @@ def rows(results: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
             cost = f"{metrics0['tuning_trials']:.0f} trials"
             if "tuning_seconds" in metrics0:
                 cost += f", {metrics0['tuning_seconds']:.0f} s"
+        engine = _engine_comparison(nominal, robust, metric)
         extra = {}
         for key in ("score_v1", "score_v2"):
             value = _mean([r["metrics"].get(key) for r in nominal])
@@ -209,6 +210,26 @@ def rows(results: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
                 "robustness_by_category": categories,
                 "cost": cost,
                 "extra": extra,
+                "engine": engine,
             }
         )
     return table
+
+
+def _engine_comparison(nominal: list[dict], robust: list[dict], metric: str) -> dict[str, dict[str, Any]]:
+    """The headline and success of seed 0 on the analytic plant and on each engine level of the
+    robustness suite (those episodes run seed 0 too): how much a controller loses when moved."""
+    moved = [r for r in robust if r["category"] == "engine"]
+    if not moved:
+        return {}
+    comparison = {}
+    for label, result in [("analytic", next((r for r in nominal if r["seed"] == 0), None))] + [
+        (r["level"], r) for r in moved
+    ]:
+        if result is not None:
+            value = result["metrics"].get(metric)
+            comparison[str(label)] = {
+                "headline": float(value) if value is not None else None,
+                "success": float(result["metrics"].get("success", 0.0)),
+            }
+    return comparison

@@ -221,9 +221,52 @@ def markdown(
                 + [md_escape(row.get("cost", "") or "")]
             )
         lines += _md_table(head, body)
+        lines += _engine_section(task_rows)
         if task == REALAIGYM_TASK and published:
             lines += _published_section(task_rows, published)
     return "\n".join(lines) + "\n"
+
+
+def _engine_section(task_rows: Sequence[Row]) -> list[str]:
+    """What each row loses when the plant moves to the pymunk engine (seed 0 of each)."""
+    moved = [row for row in task_rows if row.get("engine")]
+    if not moved:
+        return []
+    levels = sorted({level for row in moved for level in row["engine"] if level != "analytic"})
+    head = ["controller", "params", "analytic"]
+    for level in levels:
+        head += [md_escape(level), "change"]
+    head.append("success (" + " / ".join(["analytic", *levels]) + ")")
+    body = []
+    for row in moved:
+        engine = row["engine"]
+        base = (engine.get("analytic") or {}).get("headline")
+        cells = [md_escape(row.get("controller", "")), md_escape(row.get("params", "")), fmt_value(base)]
+        for level in levels:
+            value = (engine.get(level) or {}).get("headline")
+            cells += [fmt_value(value), _relative_change(base, value)]
+        cells.append(
+            " / ".join(
+                "yes" if (engine.get(level) or {}).get("success") else "no" for level in ["analytic", *levels]
+            )
+        )
+        body.append(cells)
+    return [
+        "",
+        "Moved to another engine: the headline of seed 0 on the analytic plant and on its pymunk build"
+        " (without and with joint friction), and the relative change.",
+        "",
+    ] + _md_table(head, body)
+
+
+def _relative_change(base: Any, value: Any) -> str:
+    try:
+        base, value = float(base), float(value)
+    except (TypeError, ValueError):
+        return ""
+    if not (math.isfinite(base) and math.isfinite(value)) or base == 0:
+        return ""
+    return f"{100.0 * (value - base) / abs(base):+.1f} %"
 
 
 # --- JSON --------------------------------------------------------------------------------------

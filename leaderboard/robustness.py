@@ -20,8 +20,12 @@ Categories and levels:
 - ``actuator``: first-order response with k = 0.5, 0.2, 0.1 per control period.
 - ``disturbance``: pulses of 0.2 and 0.5 torque limits, 0.1 s long, every 2 s.
 - ``initial_state``: uniform spreads of ±0.05 and ±0.2 around the nominal start (rad, rad/s).
-
-The pymunk plant with joint friction (the "different physics engine" item) is not here yet.
+- ``engine``: the same task on the pymunk rigid-body build of its plant (:mod:`envs.pymunk_plants`),
+  without and with joint friction on every joint: Coulomb 0.5 % of the actuator's torque limit
+  and viscous 0.05 % of it per rad/s. On the Pendubot the passive elbow's Coulomb torque is
+  then 8 % of its gravity torque theta5 g, near what RealAIGym measured on its Pendubot's
+  passive joint (C.1: 0.078 N m against m2 g r2 of about 1.2 N m). Only tasks whose plant has a
+  pymunk build (the pendulums and the Pendubot) have this category.
 """
 
 from __future__ import annotations
@@ -35,6 +39,7 @@ import gymnasium as gym
 
 from envs import perturbations
 from envs.env import FuzzyGymEnv
+from envs.pymunk_plants import PYMUNK_BUILDS
 from envs.tasks import TaskSpec, get_task
 
 MISMATCH_SCALES = (0.75, 1.25)
@@ -47,6 +52,7 @@ TORQUE_NOISE_STDS = (0.05, 0.2)
 ACTUATOR_KS = (0.5, 0.2, 0.1)
 DISTURBANCES = ((0.2, 0.1, 2.0), (0.5, 0.1, 2.0))  # magnitude (torque limits), duration, period (s)
 INITIAL_SPREADS = (0.05, 0.2)
+ENGINE_FRICTION = (0.005, 0.0005)  # Coulomb torque, viscous torque per rad/s; in torque limits
 
 CATEGORIES = (
     "mismatch",
@@ -57,6 +63,7 @@ CATEGORIES = (
     "actuator",
     "disturbance",
     "initial_state",
+    "engine",
 )
 
 WRAPPERS = {
@@ -72,20 +79,22 @@ WRAPPERS = {
 
 @dataclass(frozen=True)
 class Perturbation:
-    """One perturbed world: ``params`` (absolute plant-parameter overrides) and ``wrappers``
+    """One perturbed world: ``params`` (absolute plant-parameter overrides), ``engine`` (the
+    physics engine and its options, e.g. ``{"plant": "pymunk"}``) and ``wrappers``
     (``(name in WRAPPERS, kwargs)``, applied innermost first)."""
 
     category: str
     level: str
     params: Mapping[str, Any] = field(default_factory=dict)
     wrappers: tuple[tuple[str, Mapping[str, Any]], ...] = ()
+    engine: Mapping[str, Any] = field(default_factory=dict)
 
     @property
     def name(self) -> str:
         return f"{self.category}/{self.level}"
 
     def make_env(self, task: TaskSpec | str) -> gym.Env:
-        env: gym.Env = FuzzyGymEnv(task, params=dict(self.params))
+        env: gym.Env = FuzzyGymEnv(task, params=dict(self.params), **dict(self.engine))
         for wrapper, kwargs in self.wrappers:
             env = WRAPPERS[wrapper](env, **kwargs)
         return env
@@ -104,6 +113,18 @@ def _mismatch(task: TaskSpec) -> list[Perturbation]:
     if task.plant == "vertical-pendulum":
         out += [Perturbation("mismatch", f"inertia={s}", {"inertia_schedule": s}) for s in INERTIA_SCHEDULES]
     return out
+
+
+def _engines(task: TaskSpec) -> list[Perturbation]:
+    if task.plant not in PYMUNK_BUILDS:
+        return []
+    limit = float(task.torque_limit[0])
+    coulomb, viscous = (fraction * limit for fraction in ENGINE_FRICTION)
+    friction = {"coulomb_friction": coulomb, "viscous_friction": viscous}
+    return [
+        Perturbation("engine", "pymunk", engine={"plant": "pymunk"}),
+        Perturbation("engine", "pymunk+friction", engine={"plant": "pymunk", **friction}),
+    ]
 
 
 def _wrapped(category: str, level: str, wrapper: str, **kwargs: Any) -> Perturbation:
@@ -127,7 +148,7 @@ def _all(task: TaskSpec) -> list[Perturbation]:
         for m, d, p in DISTURBANCES
     ]
     out += [_wrapped("initial_state", f"±{s:g}", "InitialSpread", spread=s) for s in INITIAL_SPREADS]
-    return out
+    return out + _engines(task)
 
 
 def suite(

@@ -8,8 +8,11 @@ from pathlib import Path
 
 import pytest
 
+import controllers
+from envs.tasks import get_task
+from leaderboard.metrics import compute
 from leaderboard.protocol import NOMINAL_SEEDS, evaluate, resolve, rows
-from leaderboard.store import ResultStore
+from leaderboard.store import ResultRecord, ResultStore
 
 ROOT = Path(__file__).resolve().parent.parent
 CLI = [sys.executable, str(ROOT / "scripts" / "leaderboard.py")]
@@ -91,3 +94,50 @@ def test_command_evaluate_then_show(tmp_path):
 def test_command_bad_input(args, fragment, tmp_path):
     result = run_cli("--store", str(tmp_path / "x.db"), *args)
     assert result.returncode == 2 and fragment in result.stderr and "Traceback" not in result.stderr
+
+
+def test_the_engine_category_moves_each_pendulum_and_pendubot_task_to_pymunk():
+    from leaderboard.robustness import ENGINE_FRICTION, suite
+
+    for task in ("hpend-step", "vpend-step", "vpend-gerber", "pendubot-swingup", "pendubot-balance"):
+        moved = suite(task, categories=["engine"])
+        assert [p.level for p in moved] == ["pymunk", "pymunk+friction"]
+        plain, rough = (p.make_env(task).unwrapped.task for p in moved)
+        assert plain.engine == rough.engine == "pymunk" and plain.coulomb_friction is None
+        limit = get_task(task).torque_limit[0]
+        assert rough.coulomb_friction[0] == pytest.approx(ENGINE_FRICTION[0] * limit)
+        assert rough.viscous_friction[0] == pytest.approx(ENGINE_FRICTION[1] * limit)
+    assert suite("dr106-step", categories=["engine"]) == []  # no pymunk build of the 3-D arm
+
+
+def test_rows_and_markdown_report_what_a_controller_loses_on_the_other_engine():
+    from leaderboard.report import markdown
+    from leaderboard.robustness import suite
+
+    ctrl = controllers.make("lqr", "pendubot-balance")
+    records = evaluate("lqr", "pendubot-balance", "paper", seeds=(0,))
+    for perturbation in suite("pendubot-balance", categories=["engine"]):
+        trace = controllers.run_episode(ctrl, perturbation.make_env("pendubot-balance"), seed=0)
+        metrics = compute(trace, get_task("pendubot-balance"))
+        records.append(
+            ResultRecord(
+                "lqr",
+                "pendubot-balance",
+                metrics,
+                suite="robust",
+                category="engine",
+                level=perturbation.level,
+                seed=0,
+                headline="ise",
+            )
+        )
+    (row,) = rows(as_dicts(records))
+    engine = row["engine"]
+    assert set(engine) == {"analytic", "pymunk", "pymunk+friction"}
+    # Without friction the rigid-body build balances as well as the equations (ISE within 1 %);
+    # the elbow's Coulomb friction holds the Pendubot off the top, out of the goal region.
+    assert engine["pymunk"]["headline"] == pytest.approx(engine["analytic"]["headline"], rel=0.01)
+    assert engine["pymunk"]["success"] == 1.0 and engine["pymunk+friction"]["success"] == 0.0
+    assert row["robustness_by_category"]["engine"] == 0.5
+    text = markdown([row])
+    assert "Moved to another engine" in text and "| lqr | paper |" in text and "yes / yes / no" in text
