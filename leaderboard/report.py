@@ -496,6 +496,34 @@ def html(
                 parts.append("<tr>" + _td(name) + _td(f"{score:.3f}", score, True) + _td(src) + "</tr>")
             parts.append("</tbody></table>")
 
+    moved = [r for r in rows if r.get("engine")]
+    if moved:
+        parts.append("<h2>Moved to another engine</h2>")
+        parts.append(
+            "<p>The headline of seed 0 on the analytic plant and on its pymunk build, without and with"
+            " joint friction, and the relative change.</p>"
+        )
+        levels = sorted({level for r in moved for level in r["engine"] if level != "analytic"})
+        head = ["task", "controller", "params", "analytic"]
+        for level in levels:
+            head += [level, "change"]
+        parts.append('<table class="leaderboard sortable engine"><thead><tr>')
+        parts.append("".join(f"<th>{_e(h)}</th>" for h in head) + "</tr></thead><tbody>")
+        for row in _sorted(moved):
+            engine = row["engine"]
+            base = (engine.get("analytic") or {}).get("headline")
+            cells = [_td(str(row.get(k, ""))) for k in ("task", "controller", "params")]
+            cells.append(_td(fmt_value(base), _number(base), True))
+            for level in levels:
+                value = (engine.get(level) or {}).get("headline")
+                held = "" if (engine.get(level) or {}).get("success") else " (fails)"
+                cells += [
+                    _td(fmt_value(value) + held, _number(value), True),
+                    _td(_relative_change(base, value)),
+                ]
+            parts.append("<tr>" + "".join(cells) + "</tr>")
+        parts.append("</tbody></table>")
+
     if figures:
         parts.append("<h2>Figures</h2>")
         for fig_title, src in figures.items():

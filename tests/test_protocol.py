@@ -110,8 +110,8 @@ def test_the_engine_category_moves_each_pendulum_and_pendubot_task_to_pymunk():
     assert suite("dr106-step", categories=["engine"]) == []  # no pymunk build of the 3-D arm
 
 
-def test_rows_and_markdown_report_what_a_controller_loses_on_the_other_engine():
-    from leaderboard.report import markdown
+def test_rows_and_markdown_report_what_a_controller_loses_on_the_other_engine(tmp_path):
+    from leaderboard.report import html, markdown
     from leaderboard.robustness import suite
 
     ctrl = controllers.make("lqr", "pendubot-balance")
@@ -141,3 +141,6 @@ def test_rows_and_markdown_report_what_a_controller_loses_on_the_other_engine():
     assert row["robustness_by_category"]["engine"] == 0.5
     text = markdown([row])
     assert "Moved to another engine" in text and "| lqr | paper |" in text and "yes / yes / no" in text
+    html([row], {"command": "test"}, {}, tmp_path / "board.html")
+    page = (tmp_path / "board.html").read_text()
+    assert "<h2>Moved to another engine</h2>" in page and "(fails)" in page
