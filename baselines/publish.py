@@ -31,4 +31,31 @@ def publish(run_dir: str | Path, models_dir: Path = REPO_MODELS_DIR) -> Path:
             shutil.copy2(directory / name, target / name)
     config["published_from"] = str(directory)
     (target / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+    write_index(models_dir)
     return target
+
+
+def write_index(models_dir: Path = REPO_MODELS_DIR) -> Path:
+    """``models_dir/README.md``: one line per shipped model, from the configurations beside them."""
+    lines = [
+        "# Shipped models",
+        "",
+        "Written by `scripts/train_baseline.py --publish` from each model's `config.yaml` (which also",
+        "holds the hyperparameters and library versions). Evaluation: mean episode return and success",
+        "rate of the deterministic policy on five held-out seeds, through the controller adapter.",
+        "",
+        "| task | algo | steps | frame skip | wall time | evaluation: mean return | success | command |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for config_path in sorted(models_dir.glob("*/*/config.yaml")):
+        config = yaml.safe_load(config_path.read_text())
+        score = config.get("evaluation", {})
+        lines.append(
+            f"| `{config['task']}` | {config['algo']} | {config['timesteps']:,} "
+            f"| {config['hyperparams'].get('frame_skip', 1)} | {config.get('wall_seconds', 0):.0f} s "
+            f"| {score.get('mean_return', float('nan')):.3f} ± {score.get('std_return', float('nan')):.3f} "
+            f"| {score.get('success_rate', float('nan')):.0%} | `{config.get('command', '')}` |"
+        )
+    path = models_dir / "README.md"
+    path.write_text("\n".join(lines) + "\n")
+    return path
