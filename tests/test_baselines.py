@@ -127,6 +127,25 @@ def test_the_same_seed_gives_the_same_evaluation_and_another_seed_does_not(train
     assert other.mean_return != trained.mean_return
 
 
+def test_publishing_ships_what_acting_needs_and_indexes_it(trained, tmp_path):
+    from baselines.publish import publish
+
+    target = publish(trained.model_dir, models_dir=tmp_path)
+    assert target == tmp_path / TASK / "ppo"
+    assert {p.name for p in target.iterdir()} == {
+        "best_model.zip",
+        "best_normalization.npz",
+        "evaluations.npz",
+        "config.yaml",
+    }
+    shipped = controllers.make("ppo", TASK, model=target)
+    original = controllers.make("ppo", TASK, model=trained.model_dir)
+    obs = FuzzyGymEnv(TASK).reset(seed=1)[0]
+    np.testing.assert_array_equal(shipped.act(obs), original.act(obs))
+    index = (tmp_path / "README.md").read_text()
+    assert f"| `{TASK}` | ppo | 2,000 |" in index
+
+
 def test_a_missing_corrupt_or_foreign_model_is_refused_with_a_clear_error(trained, tmp_path):
     with pytest.raises(ValueError, match="does not exist"):
         controllers.make("ppo", TASK, model=tmp_path / "nowhere")
