@@ -38,3 +38,23 @@ pendubot-balance:
   policy_kwargs:
     net_arch: [64, 64]
     activation_fn: relu
+
+dr106-step:
+  # frame_skip 2 as for PPO: 20,000 decisions are 40,000 control periods (40 episodes).
+  n_timesteps: !!float 2e4
+  frame_skip: 2
+  policy: MlpPolicy
+  n_envs: 1
+  normalize: false
+  features: raw
+  learning_rate: !!float 1e-3
+  buffer_size: 100000
+  learning_starts: 1000
+  batch_size: 256
+  tau: 0.02
+  gamma: 0.98
+  train_freq: 8
+  gradient_steps: 8
+  policy_kwargs:
+    net_arch: [64, 64]
+    activation_fn: relu
