@@ -67,7 +67,6 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--publish", action="store_true", help="copy the run to models/<task>/<algo>/")
     args = parser.parse_args(argv)
-    command = "python scripts/train_baseline.py " + " ".join(sys.argv[1:] if argv is None else argv)
 
     try:
         from baselines.train import TrainConfig
@@ -83,9 +82,14 @@ def main(argv: list[str] | None = None) -> int:
             eval_episodes=args.eval_episodes,
             save_dir=args.save_dir,
             progress=not args.no_progress,
-            command=command,
         )
-        config.resolved()  # every bad value is reported before anything runs
+        task, _, timesteps, n_envs = config.resolved()  # every bad value is reported before anything runs
+        # The command that reproduces this run even after the hyperparameter file's budget changes.
+        config.command = (
+            f"python scripts/train_baseline.py --task {task} --algo {args.algo} --seed {args.seed}"
+            f" --timesteps {timesteps} --n-envs {n_envs}"
+            + (f" --hyperparams {args.hyperparams}" if args.hyperparams else "")
+        )
         if args.optimize:
             from baselines.optimize import OptimizeConfig, optimize
 

@@ -27,7 +27,8 @@ hyperparams:
 eval:
   freq: 100000
   episodes: 5
-command: python scripts/train_baseline.py --task dr106-step --algo ppo --seed 0 --no-progress
+command: python scripts/train_baseline.py --task dr106-step --algo ppo --seed 0 --timesteps
+  1000000 --n-envs 8
 versions:
   python: 3.11.7
   stable_baselines3: 2.9.2

@@ -28,7 +28,7 @@ eval:
   freq: 100000
   episodes: 5
 command: python scripts/train_baseline.py --task vpend-gerber --algo ppo --seed 0
-  --no-progress
+  --timesteps 1000000 --n-envs 8
 versions:
   python: 3.11.7
   stable_baselines3: 2.9.2
