@@ -30,7 +30,8 @@ from leaderboard import protocol
 
 ROOT = Path(__file__).resolve().parent.parent
 TASK = "pendubot-balance"
-SHIPPED = ("pendubot-balance", "pendubot-swingup", "dr106-step", "vpend-gerber")
+SHIPPED = ("pendubot-balance", "pendubot-swingup", "dr106-step", "vpend-gerber")  # PPO on each
+SHIPPED_MODELS = [(task, "ppo") for task in SHIPPED] + [("pendubot-balance", "sac"), ("dr106-step", "sac")]
 
 
 def small_run(run_dir: Path | None, seed: int = 0, **changes) -> TrainConfig:
@@ -298,12 +299,12 @@ def test_the_command_reports_bad_input_in_one_line():
     assert len(result.stderr.strip().splitlines()) == 1
 
 
-@pytest.mark.parametrize("task", SHIPPED)
-def test_shipped_models_reproduce_their_recorded_evaluation(task):
-    directory = REPO_MODELS_DIR / task / "ppo"
+@pytest.mark.parametrize(("task", "algo"), SHIPPED_MODELS)
+def test_shipped_models_reproduce_their_recorded_evaluation(task, algo):
+    directory = REPO_MODELS_DIR / task / algo
     config = yaml.safe_load((directory / "config.yaml").read_text())
     assert config["command"].startswith("python scripts/train_baseline.py") and config["wall_seconds"] > 0
-    ctrl = controllers.make("ppo", task, model=directory)
+    ctrl = controllers.make(algo, task, model=directory)
     score = evaluate_returns(ctrl, config["seed"], len(config["evaluation"]["seeds"]))
     assert score["mean_return"] == pytest.approx(config["evaluation"]["mean_return"], rel=1e-9)
     assert score["success_rate"] == config["evaluation"]["success_rate"]
@@ -316,6 +317,6 @@ def test_the_leaderboard_has_a_row_for_every_shipped_model():
     script = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(script)
     jobs = script.jobs_for_all("robust")
-    for task in SHIPPED:
-        assert ("ppo", task, "trained", "robust") in jobs
+    for task, algo in SHIPPED_MODELS:
+        assert (algo, task, "trained", "robust") in jobs
     assert not [job for job in jobs if job[0] == "ppo" and job[2] != "trained"]  # no paper set
