@@ -27,7 +27,7 @@ default:
 pendubot-balance:
   # Near the upright a few volts of noise topple the Pendubot within half a second: start the
   # exploration small (log_std_init -2: a standard deviation of 0.14, 1.3 V).
-  n_timesteps: !!float 1e6
+  n_timesteps: !!float 2e6
   frame_skip: 4
   policy: MlpPolicy
   n_envs: 8
@@ -47,7 +47,7 @@ pendubot-balance:
     log_std_init: -2.0
 
 pendubot-swingup:
-  n_timesteps: !!float 5e5
+  n_timesteps: !!float 2e6
   frame_skip: 4
   policy: MlpPolicy
   n_envs: 8
