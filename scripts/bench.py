@@ -5,6 +5,7 @@
     python scripts/bench.py fuzzy      # the 49-rule FPD next to simpful and scikit-fuzzy
     python scripts/bench.py tune       # trials/s of an fpid study per storage; 2 workers vs 1
     python scripts/bench.py pymunk     # the pymunk engine next to the analytic one
+    python scripts/bench.py train      # SB3 PPO and SAC training steps/s, next to Pendulum-v1
 
 ``envs``: environment steps per second of ``fuzzygym/PendubotSwingup-v0`` through
 ``gymnasium.make`` (one environment) and ``gymnasium.make_vec(..., num_envs=1024,
@@ -16,6 +17,12 @@ drawn afresh for every step, as an untrained policy explores.
 ``pymunk``: single-environment steps per second of ``fuzzygym/PendubotSwingup-v0`` and
 ``fuzzygym/VerticalPendulumGerber-v0`` on the pymunk engine (``plant="pymunk"``, its default
 engine substeps) next to the analytic engine, with the ratio; timed the same way.
+
+``train``: environment steps per second of Stable-Baselines3 training (PPO with 1 and 8
+environments, SAC with 1) on ``pendubot-balance`` as ``baselines.train`` builds it (features,
+VecNormalize, frame_skip 1 so that a step is one control period), next to the same algorithm on
+Gymnasium's ``Pendulum-v1`` in the same run: how much of the learning time is the
+environment's. One thread (``torch.set_num_threads(1)``).
 """
 
 from __future__ import annotations
@@ -129,6 +136,39 @@ def bench_pymunk(seconds: float) -> None:
             f"analytic {analytic / rigid:.1f}x faster",
         )
     Console(width=140).print(table)
+
+
+def bench_train(steps: int) -> None:
+    """SB3 training throughput on a fuzzygym task next to Pendulum-v1, per algorithm."""
+    import torch
+    from stable_baselines3 import PPO, SAC
+    from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
+
+    from baselines.train import make_vec_env
+
+    torch.set_num_threads(1)
+    warm = make_vec_env("pendubot-balance", "trig", 1, 1, 0, None)  # numba compiles the step here
+    warm.reset()
+    warm.step(np.zeros((1, 1), dtype=np.float32))
+    table = Table(title=f"SB3 training, environment steps per second ({steps} steps each, one thread)")
+    for column in ("algorithm", "envs", "Pendulum-v1", "pendubot-balance", "ratio"):
+        table.add_column(column, justify="left" if column == "algorithm" else "right")
+    runs = [("PPO", PPO, 1, steps), ("PPO", PPO, 8, steps), ("SAC", SAC, 1, max(steps // 20, 300))]
+    for name, algo, n_envs, budget in runs:
+        rates = []
+        for venv in (
+            sb3_make_vec_env("Pendulum-v1", n_envs=n_envs, seed=0),
+            make_vec_env("pendubot-balance", "trig", 1, n_envs, 0, {} if algo is PPO else None),
+        ):
+            kwargs = {"n_steps": 256} if algo is PPO else {"learning_starts": 100}
+            model = algo("MlpPolicy", venv, seed=0, device="cpu", **kwargs)
+            start = time.perf_counter()
+            model.learn(budget)
+            rates.append(budget / (time.perf_counter() - start))
+        table.add_row(
+            name, str(n_envs), f"{rates[0]:,.0f}", f"{rates[1]:,.0f}", f"{rates[1] / rates[0]:.2f}x"
+        )
+    Console(width=120).print(table)
 
 
 def bench_fuzzy(seconds: float, batch: int) -> None:
@@ -336,6 +376,8 @@ def main() -> None:
     pymunk_parser = sub.add_parser(
         "pymunk", help="pymunk engine steps per second next to the analytic engine"
     )
+    train_parser = sub.add_parser("train", help="SB3 training steps per second")
+    train_parser.add_argument("--steps", type=int, default=8192, help="PPO steps per run (SAC: 1/20)")
     tune_parser.add_argument("--trials", type=int, default=100, help="trials per study")
     for p in (parser, envs_parser, fuzzy_parser, tune_parser, pymunk_parser):
         p.add_argument("--seconds", type=float, default=2.0, help="length of each timed run")
@@ -345,7 +387,11 @@ def main() -> None:
     args = parser.parse_args()
     if args.seconds <= 0:
         parser.error("--seconds must be > 0")
-    if args.what == "tune":
+    if args.what == "train":
+        if args.steps < 1:
+            parser.error("--steps must be >= 1")
+        bench_train(args.steps)
+    elif args.what == "tune":
         if args.trials < 1:
             parser.error("--trials must be >= 1")
         bench_tune(args.trials)
