@@ -145,6 +145,7 @@ def optimize(config: OptimizeConfig) -> OptimizeResult:
         overrides = {**sample(trial, algo, n_envs), **config.train.overrides}
         hp.check(algo, {**entry, **overrides}, where=f"trial {trial.number}")
         trial.set_user_attr("hyperparams", overrides)
+        trial.set_user_attr("worker", config.worker)
         report = _ReportToTrial(trial)
         run = dataclasses.replace(
             config.train,

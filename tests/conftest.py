@@ -4,4 +4,18 @@ import os
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("MKL_NUM_THREADS", "1")
 
+import pytest  # noqa: E402
+
 import envs  # noqa: E402,F401  registers the fuzzygym ids
+from tests.postgres_server import local_postgres, postgres_bin  # noqa: E402
+
+
+@pytest.fixture
+def postgres_url():
+    """A real PostgreSQL server on loopback in a temporary directory, for the test's duration."""
+    if postgres_bin() is None:
+        pytest.skip(
+            "PostgreSQL server binaries (initdb, pg_ctl) are not installed: apt-get install -y postgresql"
+        )
+    with local_postgres() as url:
+        yield url

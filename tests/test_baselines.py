@@ -275,6 +275,29 @@ def test_the_search_records_trials_on_sqlite_resumes_and_writes_its_best(tmp_pat
     )
 
 
+def test_two_workers_share_one_search_on_postgresql(postgres_url, tmp_path):
+    command = [
+        sys.executable,
+        str(ROOT / "scripts" / "train_baseline.py"),
+        "--task", "hpend-step", "--algo", "ppo", "--timesteps", "500", "--n-envs", "1",
+        "--eval-episodes", "1", "--no-progress", "--optimize", "--trials", "2",
+        "--storage", postgres_url, "--save-dir", str(tmp_path / "models"),
+    ]  # fmt: skip
+    workers = [
+        subprocess.Popen(
+            [*command, "--worker", str(k)], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE
+        )
+        for k in (0, 1)
+    ]
+    for worker in workers:
+        _, stderr = worker.communicate(timeout=300)
+        assert worker.returncode == 0, stderr.decode()[-2000:]
+    study = optuna.load_study(study_name="rl-ppo-hpend-step", storage=postgres_url)
+    completed = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE]
+    assert len(completed) >= 2
+    assert {t.user_attrs["worker"] for t in completed} == {0, 1}  # both worked on the one study
+
+
 def test_a_failing_trial_is_recorded_as_failed_and_the_study_goes_on(tmp_path):
     storage = str(tmp_path / "optuna.db")
     # Pinned to a batch of one, SB3 refuses to normalise advantages: every trial fails in training.

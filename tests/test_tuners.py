@@ -13,7 +13,6 @@ import pytest
 from optuna.trial import TrialState
 
 from envs import get_task
-from tests.postgres_server import local_postgres, postgres_bin
 from tuners import TuneConfig, tune
 from tuners.objective import NOMINAL, Cost, Objective, Scenario, draw_scenarios
 from tuners.report import summarize
@@ -257,17 +256,8 @@ def test_bad_input_is_one_line_and_exit_code_2(args, fragment, tmp_path):
 
 
 # ---------------------------------------------------------------------------------------------
-# PostgreSQL: a real server started on loopback in a temporary directory.
-
-
-@pytest.fixture
-def postgres_url():
-    if postgres_bin() is None:
-        pytest.skip(
-            "PostgreSQL server binaries (initdb, pg_ctl) are not installed: apt-get install -y postgresql"
-        )
-    with local_postgres() as url:
-        yield url
+# PostgreSQL: a real server started on loopback in a temporary directory (the postgres_url
+# fixture of conftest.py).
 
 
 def test_two_workers_on_postgresql_share_one_study(postgres_url, tmp_path):

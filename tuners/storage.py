@@ -9,6 +9,7 @@ resumes.
 
 from __future__ import annotations
 
+import time
 import warnings
 from pathlib import Path
 
@@ -19,6 +20,7 @@ from optuna.storages.journal import JournalFileBackend
 DEFAULT_STORAGE = "runs/optuna.db"
 HEARTBEAT_SECONDS = 2
 GRACE_SECONDS = 6  # a killed worker's trial is marked failed this long after its last beat
+OPEN_ATTEMPTS = 4
 
 
 MEMORY = ":memory:"
@@ -77,15 +79,23 @@ def open_storage(spec: str) -> optuna.storages.BaseStorage:
         path.parent.mkdir(parents=True, exist_ok=True)
         _write_ahead_log(path)
     engine_kwargs = {"connect_args": {"connect_timeout": 5}} if url.startswith("postgresql") else None
-    try:
-        with warnings.catch_warnings():  # heartbeats are "experimental" in Optuna; we rely on them
-            warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
-            return RDBStorage(
-                url,
-                engine_kwargs=engine_kwargs,
-                heartbeat_interval=HEARTBEAT_SECONDS,
-                grace_period=GRACE_SECONDS,
-            )
-    except Exception as error:  # noqa: BLE001 - SQLAlchemy raises many kinds; all mean "cannot open"
-        first_line = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
-        raise ValueError(f"cannot open storage {spec!r}: {first_line}") from None
+    for attempt in range(OPEN_ATTEMPTS):
+        try:
+            with warnings.catch_warnings():  # heartbeats are "experimental" in Optuna; we rely on them
+                warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+                return RDBStorage(
+                    url,
+                    engine_kwargs=engine_kwargs,
+                    heartbeat_interval=HEARTBEAT_SECONDS,
+                    grace_period=GRACE_SECONDS,
+                )
+        except Exception as error:  # noqa: BLE001 - SQLAlchemy raises many kinds; all mean "cannot open"
+            # Workers started together on a fresh database race to create Optuna's tables; the
+            # loser's CREATE fails on PostgreSQL's catalogue, and the next attempt finds them made.
+            if "already exists" in str(error) or "duplicate key" in str(error):
+                if attempt + 1 < OPEN_ATTEMPTS:
+                    time.sleep(0.5 * (attempt + 1))
+                    continue
+            first_line = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+            raise ValueError(f"cannot open storage {spec!r}: {first_line}") from None
+    raise AssertionError("unreachable")
