@@ -245,6 +245,7 @@ def test_every_algorithm_builds_and_learns_a_few_steps(tmp_path):
         assert ctrl.act(np.zeros(4)).shape == (1,)
 
 
+@pytest.mark.filterwarnings("ignore:.*different from the unwrapped version")  # the wrapper is the point
 def test_policy_features_pass_the_libraries_checkers():
     from gymnasium.utils.env_checker import check_env as gymnasium_check_env
     from stable_baselines3.common.env_checker import check_env as sb3_check_env
