@@ -47,7 +47,7 @@ pendubot-balance:
     log_std_init: -2.0
 
 pendubot-swingup:
-  n_timesteps: !!float 2e6
+  n_timesteps: !!float 5e5
   frame_skip: 4
   policy: MlpPolicy
   n_envs: 8
