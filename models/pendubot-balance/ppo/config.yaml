@@ -1,10 +1,10 @@
 task: pendubot-balance
 algo: ppo
 seed: 0
-timesteps: 1000000
+timesteps: 2000000
 n_envs: 8
 hyperparams:
-  n_timesteps: 1000000.0
+  n_timesteps: 2000000.0
   frame_skip: 4
   policy: MlpPolicy
   n_envs: 8
@@ -25,10 +25,10 @@ hyperparams:
     activation_fn: tanh
     log_std_init: -2.0
 eval:
-  freq: 100000
+  freq: 200000
   episodes: 5
 command: python scripts/train_baseline.py --task pendubot-balance --algo ppo --seed
-  0 --timesteps 1000000 --n-envs 8
+  0 --timesteps 2000000 --n-envs 8
 versions:
   python: 3.11.7
   stable_baselines3: 2.9.2
@@ -36,11 +36,11 @@ versions:
   gymnasium: 1.4.0
   numpy: 2.4.6
 status: finished
-wall_seconds: 1596.0
+wall_seconds: 2306.3
 model: best_model.zip
 evaluation:
-  mean_return: 10.715004645901278
-  std_return: 14.858839272825549
+  mean_return: 13.28698990677072
+  std_return: 1.0028416222862961
   success_rate: 0.0
   seeds:
   - 20000
@@ -48,4 +48,4 @@ evaluation:
   - 20002
   - 20003
   - 20004
-published_from: runs/models/pendubot-balance/ppo/0
+published_from: runs/models-long/pendubot-balance/ppo/0
