@@ -140,6 +140,8 @@ def test_robust_and_multi_objective_studies_from_the_command_line(tmp_path):
         "cvar",
         "--storage",
         str(tmp_path / "r.db"),
+        "--out",
+        str(tmp_path / "out"),  # not the developer's runs/tuned, which the leaderboard reads
         "--no-plots",
         "--json",
     )
@@ -179,6 +181,8 @@ def test_kill_9_mid_study_loses_no_finished_trial_and_the_restart_finishes_the_b
         "30",
         "--storage",
         str(storage),
+        "--out",
+        str(tmp_path / "out"),  # not the developer's runs/tuned, which the leaderboard reads
         "--no-plots",
         "--json",
     ]
