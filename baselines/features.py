@@ -3,7 +3,7 @@
 Features. The environments give unwrapped angles (a Pendubot that has turned over once reads 2 pi more),
 which a network cannot tell apart from a different state. ``trig`` features replace the
 position and reference position of every joint the task wraps (``TaskSpec.wrap``) by its
-cosine and sine; velocities are kept. The same function serves training (as a Gymnasium
+cosine and sine; velocities are kept. The same :class:`FeatureMap` serves training (as a Gymnasium
 wrapper) and the trained policy acting as a controller, so both see identical inputs.
 
 Action repeat (``frame_skip``, rl-baselines3-zoo's FrameSkip). The Pendubot's control period
@@ -22,32 +22,38 @@ from gymnasium import spaces
 from envs.tasks import TaskSpec
 
 
-def wrapped_joints(task: TaskSpec) -> np.ndarray:
-    return np.flatnonzero(np.asarray(task.wrap or (False,) * task.n_dof, dtype=bool))
+class FeatureMap:
+    """The features of one task: ``raw`` (the observation as float32) or ``trig``.
 
+    The indices are worked out once here, not per call: the map runs on every environment step
+    in training and on every decision of the controller.
+    """
 
-def transform(observation: np.ndarray, task: TaskSpec, features: str) -> np.ndarray:
-    """Features ``(..., n_features)`` float32 of observations ``(..., 4 n_dof)``."""
-    if features == "raw":
-        return np.asarray(observation, dtype=np.float32)
-    if features != "trig":
-        raise ValueError(f"features = {features!r}; choose 'raw' or 'trig'")
-    obs = np.asarray(observation, dtype=np.float64)
-    d = task.n_dof
-    joints = wrapped_joints(task)
-    keep = np.setdiff1d(np.arange(4 * d), np.concatenate([joints, 2 * d + joints]))
-    angles = np.concatenate([obs[..., joints], obs[..., 2 * d + joints]], axis=-1)
-    return np.concatenate([np.cos(angles), np.sin(angles), obs[..., keep]], axis=-1).astype(np.float32)
+    def __init__(self, task: TaskSpec, features: str):
+        if features not in ("raw", "trig"):
+            raise ValueError(f"features = {features!r}; choose 'raw' or 'trig'")
+        self.features = features
+        d = task.n_dof
+        joints = np.flatnonzero(np.asarray(task.wrap or (False,) * d, dtype=bool))
+        self.angles = np.concatenate([joints, 2 * d + joints])  # wrapped positions, then references
+        self.keep = np.setdiff1d(np.arange(4 * d), self.angles)
 
+    def __call__(self, observation: np.ndarray) -> np.ndarray:
+        """Features ``(..., n_features)`` float32 of observations ``(..., 4 n_dof)``."""
+        if self.features == "raw":
+            return np.asarray(observation, dtype=np.float32)
+        obs = np.asarray(observation, dtype=np.float64)
+        angles = obs[..., self.angles]
+        return np.concatenate([np.cos(angles), np.sin(angles), obs[..., self.keep]], axis=-1).astype(
+            np.float32
+        )
 
-def feature_space(task: TaskSpec, observation_space: spaces.Box, features: str) -> spaces.Box:
-    if features == "raw":
-        return observation_space
-    joints = wrapped_joints(task)
-    d = task.n_dof
-    keep = np.setdiff1d(np.arange(4 * d), np.concatenate([joints, 2 * d + joints]))
-    high = np.concatenate([np.ones(4 * len(joints)), observation_space.high[keep]]).astype(np.float32)
-    return spaces.Box(-high, high, dtype=np.float32)
+    def space(self, observation_space: spaces.Box) -> spaces.Box:
+        """The feature space of the task's ``observation_space``."""
+        if self.features == "raw":
+            return observation_space
+        high = np.concatenate([np.ones(2 * len(self.angles)), observation_space.high[self.keep]])
+        return spaces.Box(-high.astype(np.float32), high.astype(np.float32), dtype=np.float32)
 
 
 class PolicyFeatures(gym.ObservationWrapper):
@@ -56,11 +62,11 @@ class PolicyFeatures(gym.ObservationWrapper):
     def __init__(self, env: gym.Env, features: str):
         super().__init__(env)
         self.features = features
-        self.task = env.unwrapped.task
-        self.observation_space = feature_space(self.task, env.observation_space, features)
+        self.map = FeatureMap(env.unwrapped.task, features)
+        self.observation_space = self.map.space(env.observation_space)
 
     def observation(self, observation: np.ndarray) -> np.ndarray:
-        return transform(observation, self.task, self.features)
+        return self.map(observation)
 
 
 class ActionRepeat(gym.Wrapper):

@@ -33,7 +33,7 @@ import numpy as np
 import yaml
 
 from baselines import hyperparams as hp
-from baselines.features import feature_space, transform
+from baselines.features import FeatureMap
 from controllers.base import Controller, Parameter
 from controllers.registry import register
 from envs.tasks import TASKS, TaskSpec, get_task
@@ -110,7 +110,7 @@ def load_model(zip_path: Path, config: dict[str, Any], task: TaskSpec):
     except (zipfile.BadZipFile, OSError, json.JSONDecodeError, UnicodeDecodeError) as error:
         raise ValueError(f"model {str(zip_path)!r} is corrupt or not an SB3 model: {error}") from None
     n_act = task.plant_model.n_actuated
-    observation_box = feature_space(task, task_observation_space(task), entry["features"])
+    observation_box = FeatureMap(task, entry["features"]).space(task_observation_space(task))
     cls = hp.algorithm_class(algo)
     kwargs = hp.algorithm_kwargs(entry, n_act)
     replacements: dict[str, Any] = {
@@ -125,14 +125,13 @@ def load_model(zip_path: Path, config: dict[str, Any], task: TaskSpec):
         "rollout_buffer_class": RolloutBuffer,
         "replay_buffer_class": ReplayBuffer,
         "train_freq": TrainFreq(1, TrainFrequencyUnit.STEP),
-        "buffer_size": 1,  # a loaded off-policy model need not allocate its replay buffer
         "action_noise": None,
+        "buffer_size": 1,  # plain data, but a loaded off-policy model need not allocate its buffer
     }
+    # Only the pickled entries need replacing; an unknown one becomes None (never unpickled).
     pickled = [key for key, value in data.items() if isinstance(value, dict) and ":serialized:" in value]
     custom = {key: replacements.get(key) for key in pickled}
-    custom.update(
-        {k: v for k, v in replacements.items() if k in data or k in ("policy_kwargs", "buffer_size")}
-    )
+    custom["buffer_size"] = replacements["buffer_size"]
     try:
         return cls.load(zip_path, device="cpu", custom_objects=custom)
     except (RuntimeError, KeyError, ValueError, zipfile.BadZipFile, OSError) as error:
@@ -169,18 +168,18 @@ class PolicyController(Controller):
                     f"no trained {self.algo} model for {self.task.name}: run "
                     f"scripts/train_baseline.py --task {self.task.name} --algo {self.algo}"
                 )
-        zip_path, directory, config = model_files(model)
+        zip_path, _, config = model_files(model)
         if config["algo"] != self.algo:
             raise ValueError(f"model {str(model)!r} is a {config['algo']} model, not {self.algo}")
         if get_task(config["task"]).name != self.task.name:
             raise ValueError(f"model {str(model)!r} was trained on {config['task']}, not on {self.task.name}")
         self.model_path, self.config = zip_path, config
-        self.features = config["hyperparams"].get("features", "raw")
+        self.features = FeatureMap(self.task, config["hyperparams"].get("features", "raw"))
         self.frame_skip = int(config["hyperparams"].get("frame_skip", 1))
         self._held: np.ndarray | None = None
         self._since = 0
         self.model = load_model(zip_path, config, self.task)
-        self.normalizer = _normalizer(zip_path, self.task, self.features)
+        self.normalizer = _normalizer(zip_path, self.task, self.features.features)
         self.torque_limit = np.asarray(self.task.torque_limit, dtype=np.float64)
 
     @classmethod
@@ -195,21 +194,13 @@ class PolicyController(Controller):
         if self._held is not None and self._since < self.frame_skip:
             self._since += 1
             return self._held
-        features = transform(observation, self.task, self.features)
+        features = self.features(observation)
         if self.normalizer is not None:
             features = self.normalizer.normalize_obs(features)
         action, _ = self.model.predict(features, deterministic=True)
         self._held = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0) * self.torque_limit
         self._since = 1
         return self._held
-
-    def provenance(self) -> dict[str, Any]:
-        """What the model cost to train, for the leaderboard's cost column."""
-        return {
-            "training_steps": self.config.get("timesteps"),
-            "training_seconds": self.config.get("wall_seconds"),
-            "model": str(self.model_path),
-        }
 
 
 def task_observation_space(task: TaskSpec):
