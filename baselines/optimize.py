@@ -102,25 +102,25 @@ class OptimizeResult:
     hyperparams_path: Path
 
 
-class _ReportToTrial:
-    """After each evaluation: report its mean return; stop the training if Optuna prunes."""
+def report_to_trial(trial: optuna.Trial):
+    """An SB3 callback for after each evaluation: report its mean return to ``trial`` and stop
+    the training when Optuna prunes it (``callback.pruned`` then says so). SB3 is imported
+    here so that importing this module does not load torch."""
+    from stable_baselines3.common.callbacks import BaseCallback
 
-    def __new__(cls, trial: optuna.Trial):
-        from stable_baselines3.common.callbacks import BaseCallback
+    class ReportToTrial(BaseCallback):
+        def __init__(self) -> None:
+            super().__init__()
+            self.evaluations = 0
+            self.pruned = False
 
-        class ReportToTrial(BaseCallback):
-            def __init__(self) -> None:
-                super().__init__()
-                self.evaluations = 0
-                self.pruned = False
+        def _on_step(self) -> bool:
+            self.evaluations += 1
+            trial.report(float(self.parent.last_mean_reward), self.evaluations)
+            self.pruned = trial.should_prune()
+            return not self.pruned
 
-            def _on_step(self) -> bool:
-                self.evaluations += 1
-                trial.report(float(self.parent.last_mean_reward), self.evaluations)
-                self.pruned = trial.should_prune()
-                return not self.pruned
-
-        return ReportToTrial()
+    return ReportToTrial()
 
 
 def optimize(config: OptimizeConfig) -> OptimizeResult:
@@ -146,7 +146,7 @@ def optimize(config: OptimizeConfig) -> OptimizeResult:
         hp.check(algo, {**entry, **overrides}, where=f"trial {trial.number}")
         trial.set_user_attr("hyperparams", overrides)
         trial.set_user_attr("worker", config.worker)
-        report = _ReportToTrial(trial)
+        report = report_to_trial(trial)
         run = dataclasses.replace(
             config.train,
             overrides=overrides,

@@ -26,7 +26,7 @@ import os
 import shutil
 import sys
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -79,6 +79,10 @@ class TrainConfig:
         if self.eval_episodes < 1:
             raise ValueError(f"eval_episodes = {self.eval_episodes!r} must be >= 1")
         return task, entry, timesteps, n_envs
+
+    def evaluation_every(self, timesteps: int) -> int:
+        """Steps between EvalCallback's evaluations: ``eval_freq``, by default ten per run."""
+        return self.eval_freq or max(timesteps // 10, 1)
 
     def model_dir(self) -> Path:
         if self.run_dir is not None:
@@ -140,7 +144,7 @@ def _callbacks(config: TrainConfig, model_dir: Path, eval_env, timesteps: int, n
                 save_normalization(venv, model_dir / "best_normalization.npz")
             return True
 
-    eval_freq = config.eval_freq or max(timesteps // 10, 1)
+    eval_freq = config.evaluation_every(timesteps)
     callbacks = [
         EvalCallback(
             eval_env,
@@ -201,7 +205,7 @@ def train(config: TrainConfig, after_eval=None) -> TrainResult:
         "timesteps": timesteps,
         "n_envs": n_envs,
         "hyperparams": entry,
-        "eval": {"freq": config.eval_freq or max(timesteps // 10, 1), "episodes": config.eval_episodes},
+        "eval": {"freq": config.evaluation_every(timesteps), "episodes": config.eval_episodes},
         "command": config.command,
         "versions": versions(),
         "status": "running",
@@ -290,6 +294,4 @@ def _plain(value: Any) -> Any:
         return [_plain(v) for v in value]
     if isinstance(value, np.generic):
         return value.item()
-    if hasattr(value, "__dataclass_fields__"):
-        return _plain(asdict(value))
     return value
