@@ -79,7 +79,7 @@ def open_storage(spec: str) -> optuna.storages.BaseStorage:
         path.parent.mkdir(parents=True, exist_ok=True)
         _write_ahead_log(path)
     engine_kwargs = {"connect_args": {"connect_timeout": 5}} if url.startswith("postgresql") else None
-    for attempt in range(OPEN_ATTEMPTS):
+    for attempt in range(1, OPEN_ATTEMPTS + 1):
         try:
             with warnings.catch_warnings():  # heartbeats are "experimental" in Optuna; we rely on them
                 warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
@@ -92,10 +92,10 @@ def open_storage(spec: str) -> optuna.storages.BaseStorage:
         except Exception as error:  # noqa: BLE001 - SQLAlchemy raises many kinds; all mean "cannot open"
             # Workers started together on a fresh database race to create Optuna's tables; the
             # loser's CREATE fails on PostgreSQL's catalogue, and the next attempt finds them made.
-            if "already exists" in str(error) or "duplicate key" in str(error):
-                if attempt + 1 < OPEN_ATTEMPTS:
-                    time.sleep(0.5 * (attempt + 1))
-                    continue
-            first_line = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
-            raise ValueError(f"cannot open storage {spec!r}: {first_line}") from None
-    raise AssertionError("unreachable")
+            racing = "already exists" in str(error) or "duplicate key" in str(error)
+            if not racing or attempt == OPEN_ATTEMPTS:
+                first_line = (
+                    str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+                )
+                raise ValueError(f"cannot open storage {spec!r}: {first_line}") from None
+            time.sleep(0.5 * attempt)
