@@ -19,7 +19,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from envs.tasks import TaskSpec
+from fuzzygym.envs.tasks import TaskSpec
 
 
 class FeatureMap:

@@ -7,7 +7,7 @@ Each trial samples hyperparameters (define-by-run: :func:`sample` is the search 
 rl-baselines3-zoo's samplers), trains with them for the run's budget from the task's entry in
 ``baselines/hyperparams/<algo>.yml``, and reports the mean return of every EvalCallback
 evaluation; the median pruner stops trials that fall behind. The value is the mean return of
-the last evaluation. Storage is the tuners' (:func:`tuners.storage.open_storage`): an SQLite
+the last evaluation. Storage is the tuners' (:func:`fuzzygym.tuners.storage.open_storage`): an SQLite
 file by default, ``journal:`` or ``postgresql://`` for several workers, each running the same
 command with its own ``--worker`` number. A trial whose training fails (e.g. a diverging
 loss) is recorded as failed and the study goes on; a killed study resumes when the command is
@@ -24,9 +24,9 @@ from typing import Any
 import optuna
 import yaml
 
-from baselines import hyperparams as hp
-from baselines.train import TrainConfig, train
-from tuners.storage import DEFAULT_STORAGE, open_storage
+from fuzzygym.baselines import hyperparams as hp
+from fuzzygym.baselines.train import TrainConfig, train
+from fuzzygym.tuners.storage import DEFAULT_STORAGE, open_storage
 
 NET_ARCHS = {"small": [64, 64], "medium": [128, 128], "large": [256, 256]}
 

@@ -4,7 +4,7 @@
     ctrl = controllers.make("ppo", "pendubot-balance", model="runs/models/pendubot-balance/ppo/0")
 
 The controller sees the same observation as every other controller, turns it into the
-policy's features (:mod:`baselines.features`), normalises it with the statistics saved beside
+policy's features (:mod:`fuzzygym.baselines.features`), normalises it with the statistics saved beside
 the model, and returns the deterministic action times the torque limit, so the leaderboard
 runs it through the same protocol and robustness suite as the fuzzy and classical rows.
 
@@ -32,13 +32,14 @@ from typing import Any, ClassVar
 import numpy as np
 import yaml
 
-from baselines import hyperparams as hp
-from baselines.features import FeatureMap
-from controllers.base import Controller, Parameter
-from controllers.registry import register
-from envs.tasks import TASKS, TaskSpec, get_task
+from fuzzygym.baselines import hyperparams as hp
+from fuzzygym.baselines.features import FeatureMap
+from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.registry import register
+from fuzzygym.envs.tasks import TASKS, TaskSpec, get_task
+from fuzzygym.models import SHIPPED_MODELS_DIR
 
-REPO_MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
+REPO_MODELS_DIR = SHIPPED_MODELS_DIR
 RUNS_MODELS_DIR = Path("runs/models")
 
 
@@ -204,7 +205,7 @@ class PolicyController(Controller):
 
 
 def task_observation_space(task: TaskSpec):
-    from envs.env import FuzzyGymEnv
+    from fuzzygym.envs.env import FuzzyGymEnv
 
     return FuzzyGymEnv(task).observation_space
 
@@ -214,8 +215,8 @@ def _normalizer(zip_path: Path, task: TaskSpec, features: str):
     ``best_model.zip``), or ``None`` when the model was trained without normalisation."""
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-    from baselines.features import PolicyFeatures
-    from envs.env import FuzzyGymEnv
+    from fuzzygym.baselines.features import PolicyFeatures
+    from fuzzygym.envs.env import FuzzyGymEnv
 
     prefix = "best_" if zip_path.name.startswith("best_") else ""
     path = zip_path.parent / f"{prefix}normalization.npz"

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import yaml
 
-from baselines.policy import REPO_MODELS_DIR, model_files
+from fuzzygym.baselines.policy import REPO_MODELS_DIR, model_files
 
 
 def publish(run_dir: str | Path, models_dir: Path = REPO_MODELS_DIR) -> Path:

@@ -16,7 +16,7 @@ a progress bar. The run directory holds:
   (no pickle), when the run normalises;
 - ``evaluations.npz`` (EvalCallback's log) and ``checkpoints/``.
 
-The evaluation score is measured through :class:`baselines.policy.PolicyController` — the
+The evaluation score is measured through :class:`fuzzygym.baselines.policy.PolicyController` — the
 same adapter the leaderboard uses — on ``eval_episodes`` seeds of its own.
 """
 
@@ -34,9 +34,9 @@ import gymnasium as gym
 import numpy as np
 import yaml
 
-from baselines import hyperparams as hp
-from baselines.features import ActionRepeat, PolicyFeatures
-from envs.tasks import get_task
+from fuzzygym.baselines import hyperparams as hp
+from fuzzygym.baselines.features import ActionRepeat, PolicyFeatures
+from fuzzygym.envs.tasks import get_task
 
 RUNS_DIR = Path("runs/models")
 EVAL_SEED_OFFSET = 10_000  # evaluation episodes never reuse a training seed
@@ -108,7 +108,7 @@ def make_vec_env(
     from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
     from stable_baselines3.common.vec_env import VecNormalize
 
-    from envs.env import FuzzyGymEnv
+    from fuzzygym.envs.env import FuzzyGymEnv
 
     def make() -> gym.Env:
         env = PolicyFeatures(FuzzyGymEnv(task), features)
@@ -239,7 +239,7 @@ def train(config: TrainConfig, after_eval=None) -> TrainResult:
     venv.close()
     eval_env.close()
 
-    from baselines.policy import load_policy_controller
+    from fuzzygym.baselines.policy import load_policy_controller
 
     chosen = model_dir / ("best_model.zip" if (model_dir / "best_model.zip").is_file() else "model.zip")
     settings.update(status="finished", wall_seconds=round(wall, 1), model=chosen.name)
@@ -268,7 +268,7 @@ def train(config: TrainConfig, after_eval=None) -> TrainResult:
 
 def evaluate_returns(controller, seed: int, episodes: int) -> dict[str, Any]:
     """Episode returns of a controller on seeds of its own (deterministic actions)."""
-    from controllers import run_episode
+    from fuzzygym.controllers import run_episode
 
     seeds = [seed + SCORE_SEED_OFFSET + k for k in range(episodes)]
     traces = [run_episode(controller, seed=s) for s in seeds]

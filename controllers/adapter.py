@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
-from controllers.base import Controller
+from fuzzygym.controllers.base import Controller
 
 
 def torque_to_action(torque: np.ndarray, torque_limit: np.ndarray) -> np.ndarray:

@@ -71,11 +71,11 @@ import math
 
 import numpy as np
 
-from controllers.base import Controller, Parameter
-from controllers.fpd import CENTRES, joint_names
-from controllers.fuzzy import GridRuleBase
-from controllers.registry import register
-from envs.tasks import TaskSpec
+from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.fpd import CENTRES, joint_names
+from fuzzygym.controllers.fuzzy import GridRuleBase
+from fuzzygym.controllers.registry import register
+from fuzzygym.envs.tasks import TaskSpec
 
 ADAPTER_TABLE = -np.array(CENTRES)  # LP -> LN, ..., ZE -> ZE, ..., LN -> LP
 

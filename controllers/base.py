@@ -19,7 +19,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from envs.tasks import TaskSpec, get_task
+from fuzzygym.envs.tasks import TaskSpec, get_task
 
 
 @dataclass(frozen=True)

@@ -24,11 +24,11 @@ import math
 
 import numpy as np
 
-from controllers.base import Controller, Parameter
-from controllers.fuzzy import GridRuleBase
-from controllers.natural import mass_matrix_function
-from controllers.registry import register
-from envs.tasks import TaskSpec
+from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.fuzzy import GridRuleBase
+from fuzzygym.controllers.natural import mass_matrix_function
+from fuzzygym.controllers.registry import register
+from fuzzygym.envs.tasks import TaskSpec
 
 CENTRES = (-6.0, -4.0, -2.0, 0.0, 2.0, 4.0, 6.0)  # LN MN SN ZE SP MP LP
 TERMS = ("LN", "MN", "SN", "ZE", "SP", "MP", "LP")

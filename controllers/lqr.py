@@ -1,6 +1,6 @@
 """LQR balancing about a task's upright goal (the classical Pendubot baseline, CONTROLLERS.md §C).
 
-The plant is linearised numerically (:func:`envs.linearize.linearize`) at the goal state
+The plant is linearised numerically (:func:`fuzzygym.envs.linearize.linearize`) at the goal state
 ``x* = (reference offset, 0)`` with the torque that holds it there, and
 ``u = u* - K (x - x*)`` with ``K = R^-1 B^T X`` from the continuous algebraic Riccati equation.
 Angle errors of wrapped joints are taken modulo 2 pi into ``[-pi, pi)``; saturation is left to
@@ -19,10 +19,10 @@ import math
 import numpy as np
 import scipy.linalg
 
-from controllers.base import Controller, Parameter
-from controllers.registry import register
-from envs.linearize import linearize
-from envs.tasks import TaskSpec
+from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.registry import register
+from fuzzygym.envs.linearize import linearize
+from fuzzygym.envs.tasks import TaskSpec
 
 TWO_PI = 2.0 * math.pi
 

@@ -15,7 +15,7 @@ With ``e = th - th_d`` (the seeds' sign), ``de = th' - th_d'`` and ``z = integra
 ``M`` is evaluated at the measured state, as the listing does (it puts ``th_d`` back into the trig
 terms of its error state). ``K`` is the plant's linearised stiffness at the reference,
 ``K = -M d(th'')/d(th)`` at ``(th_d, 0)`` with the torque that holds it there (computed with
-:func:`envs.linearize`); ``s`` is the parameter ``linear_stiffness``:
+:func:`fuzzygym.envs.linearize`); ``s`` is the parameter ``linear_stiffness``:
 
 - on the pendulums ``s = 1`` by default: seed 000 §4.2 linearises ``th'' + (g/L) sin th = tau``
   about the operating point and solves for ``g, h, i`` there, so the stiffness
@@ -56,10 +56,10 @@ from collections.abc import Callable
 
 import numpy as np
 
-from controllers.base import Controller, Parameter
-from controllers.registry import register
-from envs.linearize import linearize
-from envs.tasks import TaskSpec
+from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.registry import register
+from fuzzygym.envs.linearize import linearize
+from fuzzygym.envs.tasks import TaskSpec
 
 PAPER_ALPHA = 2.46051702  # appendix 8.1 (DR-106 PID): "the exponential decay rate"
 PAPER_BETA = 3.14  # appendix 8.1: "the operating frequency"

@@ -19,7 +19,7 @@ Balancing (fuzzy PD-like, elbow weighted by ``lambda_b``)::
 written exactly as printed: with ``ee``, ``se`` the *goal minus position* errors this is
 positive feedback on the deviations ``dq = q - q_top``, ``tau = 16.46 dq1 + 16.24 dq2 +
 3.13 dq1' + 2.06 dq2'`` for the printed gains, and the linearisation at the top has the
-closed-loop poles ``-9.63 +- 3.76j, -10.94, -5.08`` (checked with :mod:`envs.linearize`). Of
+closed-loop poles ``-9.63 +- 3.76j, -10.94, -5.08`` (checked with :mod:`fuzzygym.envs.linearize`). Of
 the 24 ways to give the four printed numbers to the garbled labels only one other is stable,
 ``kd1`` and ``kd2`` swapped, with a lightly damped pair ``-0.39 +- 3.93j``.
 
@@ -63,10 +63,10 @@ import math
 
 import numpy as np
 
-from controllers.base import Controller, Parameter
-from controllers.fuzzy.reasoning import tsukamoto_pair
-from controllers.registry import register
-from envs.tasks import TaskSpec
+from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.fuzzy.reasoning import tsukamoto_pair
+from fuzzygym.controllers.registry import register
+from fuzzygym.envs.tasks import TaskSpec
 
 HALF_PI = 0.5 * math.pi
 TWO_PI = 2.0 * math.pi

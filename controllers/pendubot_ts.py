@@ -1,6 +1,6 @@
 """Takagi-Sugeno fuzzy trajectory tracking of the Pendubot (CONTROLLERS.md §F; seed 002 ch. 6).
 
-Local models. The plant is linearised (:mod:`envs.linearize`) at ``2 n + 1`` equilibria on the
+Local models. The plant is linearised (:mod:`fuzzygym.envs.linearize`) at ``2 n + 1`` equilibria on the
 manifold where link 2 points straight up, ``q1 + q2 = q1* + q2*`` (``pi/2`` for seed 002's
 coordinates), at ``q1_i = q1* + i * spacing`` (``i = -n..n``, ``n = 1`` by default: three
 models ``pi/2 - 0.4, pi/2, pi/2 + 0.4``). The holding torque ``u0_i`` of each is found by solving
@@ -32,8 +32,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from controllers.base import Controller, Parameter
-from controllers.lqr import (
+from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.lqr import (
     equilibrium_torque,
     linearize_task,
     lqr_gain,
@@ -41,8 +41,8 @@ from controllers.lqr import (
     lqr_weights,
     wrap_angle,
 )
-from controllers.registry import register
-from envs.tasks import TaskSpec
+from fuzzygym.controllers.registry import register
+from fuzzygym.envs.tasks import TaskSpec
 
 
 def solve_regulator(a: np.ndarray, b: np.ndarray, s: np.ndarray, c: np.ndarray, q: np.ndarray, p=None):

@@ -6,8 +6,8 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from controllers.base import Controller, load_parameter_file
-from envs.tasks import TaskSpec
+from fuzzygym.controllers.base import Controller, load_parameter_file
+from fuzzygym.envs.tasks import TaskSpec
 
 CONTROLLERS: dict[str, type[Controller]] = {}
 

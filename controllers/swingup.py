@@ -42,8 +42,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from controllers.base import Controller, Parameter
-from controllers.lqr import (
+from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.lqr import (
     PlantModel,
     goal_state,
     linearize_task,
@@ -53,8 +53,8 @@ from controllers.lqr import (
     state_error,
     wrap_mask,
 )
-from controllers.registry import register
-from envs.tasks import TaskSpec
+from fuzzygym.controllers.registry import register
+from fuzzygym.envs.tasks import TaskSpec
 
 # Defaults per task (see the module docstring for how they were found).
 DEFAULTS: dict[str, dict[str, float]] = {

@@ -1,25 +1,25 @@
 """fuzzygym environments: plant models, the task registry, and Gymnasium environments.
 
-``import envs`` registers one Gymnasium id per task in the ``fuzzygym`` namespace, each with
+``import fuzzygym.envs`` registers one Gymnasium id per task in the ``fuzzygym`` namespace, each with
 a single-environment entry point and a natively batched ``vector_entry_point``.
 """
 
 import gymnasium
 
-from envs.core import TaskSimulator
-from envs.env import FuzzyGymEnv
-from envs.integrate import simulate
-from envs.linearize import linearize
-from envs.plants import PLANTS, Plant, PlantParams, get_plant
-from envs.tasks import TASKS, Reference, TaskSpec, configure, get_task
-from envs.vector import FuzzyGymVectorEnv
+from fuzzygym.envs.core import TaskSimulator
+from fuzzygym.envs.env import FuzzyGymEnv
+from fuzzygym.envs.integrate import simulate
+from fuzzygym.envs.linearize import linearize
+from fuzzygym.envs.plants import PLANTS, Plant, PlantParams, get_plant
+from fuzzygym.envs.tasks import TASKS, Reference, TaskSpec, configure, get_task
+from fuzzygym.envs.vector import FuzzyGymVectorEnv
 
 for _task in TASKS.values():
     if _task.env_id not in gymnasium.registry:
         gymnasium.register(
             id=_task.env_id,
-            entry_point="envs.env:FuzzyGymEnv",
-            vector_entry_point="envs.vector:FuzzyGymVectorEnv",
+            entry_point="fuzzygym.envs.env:FuzzyGymEnv",
+            vector_entry_point="fuzzygym.envs.vector:FuzzyGymVectorEnv",
             kwargs={"task": _task.name},
         )
 

@@ -18,9 +18,9 @@ from collections.abc import Callable
 import numpy as np
 from numba import njit
 
-from envs.integrate import rk4_batch
-from envs.pymunk_plants import PymunkBatch, get_build
-from envs.tasks import TaskSpec
+from fuzzygym.envs.integrate import rk4_batch
+from fuzzygym.envs.pymunk_plants import PymunkBatch, get_build
+from fuzzygym.envs.tasks import TaskSpec
 
 TWO_PI = 2.0 * math.pi
 INV_TWO_PI = 1.0 / TWO_PI
@@ -261,7 +261,7 @@ class TaskSimulator:
 
     ``task.engine`` picks the physics: ``"analytic"`` (the plant's ``derivative`` under RK4, the
     whole step one compiled call) or ``"pymunk"`` (the rigid-body build of
-    :mod:`envs.pymunk_plants`, whose ``state`` rows are read back from the bodies after each
+    :mod:`fuzzygym.envs.pymunk_plants`, whose ``state`` rows are read back from the bodies after each
     control period). Both share the compiled code before (:func:`apply_actions`) and after
     (:func:`finish_step`) the physics, so everything but the integration means the same.
     """

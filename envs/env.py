@@ -1,6 +1,6 @@
 """The Gymnasium environment of every task (one generic class; the task supplies the physics).
 
-``import envs`` registers one id per task in the ``fuzzygym`` namespace, e.g.
+``import fuzzygym.envs`` registers one id per task in the ``fuzzygym`` namespace, e.g.
 ``gymnasium.make("fuzzygym/PendubotSwingup-v0")``; ``env.unwrapped.task.describe()`` (and the
 README) documents each one in the sections of Gymnasium's classic-control environments.
 """
@@ -13,9 +13,9 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from envs.core import TaskSimulator
-from envs.render import render_links
-from envs.tasks import TaskSpec, configure
+from fuzzygym.envs.core import TaskSimulator
+from fuzzygym.envs.render import render_links
+from fuzzygym.envs.tasks import TaskSpec, configure
 
 
 def _spaces(sim: TaskSimulator) -> tuple[spaces.Box, spaces.Box]:
@@ -40,7 +40,7 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
         **overrides: ``params`` (plant parameters), ``horizon``, ``control_period``,
             ``substeps``, ``torque_limit``, ``initial_state``, ``initial_spread``; the physics
             engine ``plant="analytic"`` (default) or ``plant="pymunk"`` (rigid bodies,
-            :mod:`envs.pymunk_plants`) and, on pymunk only, ``viscous_friction``,
+            :mod:`fuzzygym.envs.pymunk_plants`) and, on pymunk only, ``viscous_friction``,
             ``coulomb_friction`` (per joint, scalar or tuple) and ``engine_substeps``.
 
     ``step`` returns the observation (state and reference, float32), the reward, whether the

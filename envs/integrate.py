@@ -13,7 +13,7 @@ from collections.abc import Callable
 import numpy as np
 from numba import njit
 
-from envs.plants.base import Plant, PlantParams
+from fuzzygym.envs.plants.base import Plant, PlantParams
 
 
 @functools.cache

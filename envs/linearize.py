@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from envs.plants.base import Plant, PlantParams
+from fuzzygym.envs.plants.base import Plant, PlantParams
 
 
 def linearize(

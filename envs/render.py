@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from PIL import Image, ImageDraw
 
-from envs.plants.base import Plant, PlantParams
+from fuzzygym.envs.plants.base import Plant, PlantParams
 
 BACKGROUND = (255, 255, 255)
 LINK = (40, 90, 160)

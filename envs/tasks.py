@@ -17,13 +17,13 @@ from typing import Any
 
 import numpy as np
 
-from envs.plants import Plant, PlantParams, get_plant
-from envs.pymunk_plants import PYMUNK_BUILDS, get_build
+from fuzzygym.envs.plants import Plant, PlantParams, get_plant
+from fuzzygym.envs.pymunk_plants import PYMUNK_BUILDS, get_build
 
 PI = math.pi
 
 # The physics engines a task can run on (``configure(task, plant=...)``): the plant's analytic
-# ``derivative`` under RK4, or its rigid-body build in pymunk (:mod:`envs.pymunk_plants`).
+# ``derivative`` under RK4, or its rigid-body build in pymunk (:mod:`fuzzygym.envs.pymunk_plants`).
 ENGINES = ("analytic", "pymunk")
 
 
@@ -95,7 +95,7 @@ class TaskSpec:
         tuning_metric: the metric a tuner minimises by default.
         peer_scores: other benchmarks' scores the leaderboard also computes (``realaigym``).
         engine: ``"analytic"`` (RK4 on the plant's equations; ``substeps`` RK4 steps per control
-            period) or ``"pymunk"`` (the plant's rigid-body build, :mod:`envs.pymunk_plants`);
+            period) or ``"pymunk"`` (the plant's rigid-body build, :mod:`fuzzygym.envs.pymunk_plants`);
             set through ``configure(task, plant=...)`` / ``gymnasium.make(id, plant=...)``.
         viscous_friction, coulomb_friction: pymunk engine only; per joint, the viscous
             coefficient (torque per rad/s) and the Coulomb torque (torque unit) of each joint.

@@ -1,7 +1,7 @@
 """The natively batched environment: ``gymnasium.make_vec(id, num_envs=N,
 vectorization_mode="vector_entry_point")``.
 
-Every sub-environment is the single environment of :mod:`envs.env` run on the same compiled
+Every sub-environment is the single environment of :mod:`fuzzygym.envs.env` run on the same compiled
 core; sub-environment ``i`` reset with seed ``s`` follows exactly the trajectory of a single
 environment reset with seed ``s + i``. Finished sub-environments are reset on the next step
 (Gymnasium's ``NEXT_STEP`` autoreset): that step returns their first observation, reward 0 and
@@ -17,9 +17,9 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from envs.core import TaskSimulator
-from envs.env import _check_render_mode, _spaces, render_copy
-from envs.tasks import TaskSpec, configure
+from fuzzygym.envs.core import TaskSimulator
+from fuzzygym.envs.env import _check_render_mode, _spaces, render_copy
+from fuzzygym.envs.tasks import TaskSpec, configure
 
 
 class FuzzyGymVectorEnv(VectorEnv):

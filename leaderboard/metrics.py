@@ -12,8 +12,8 @@ import math
 
 import numpy as np
 
-from controllers.adapter import EpisodeTrace
-from envs.tasks import TaskSpec
+from fuzzygym.controllers.adapter import EpisodeTrace
+from fuzzygym.envs.tasks import TaskSpec
 
 SETTLING_BAND = 0.02  # settling time: inside 2 % of the step
 RISE_LOW, RISE_HIGH = 0.1, 0.9

@@ -27,8 +27,8 @@ if os.environ.get("MPLBACKEND", "").lower() != "agg":
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from controllers.adapter import EpisodeTrace  # noqa: E402
-from envs.tasks import TaskSpec, get_task  # noqa: E402
+from fuzzygym.controllers.adapter import EpisodeTrace  # noqa: E402
+from fuzzygym.envs.tasks import TaskSpec, get_task  # noqa: E402
 
 QMAX = 6.0
 RULE_CENTRES = (-6.0, -4.0, -2.0, 0.0, 2.0, 4.0, 6.0)

@@ -16,17 +16,20 @@ from typing import Any
 
 import numpy as np
 
-import baselines  # noqa: F401 - registers the learned policies (ppo, sac, ...) as controllers
-import controllers
-from envs.env import FuzzyGymEnv
-from envs.tasks import TaskSpec, get_task
-from leaderboard import metrics as metric_functions
-from leaderboard.store import ResultRecord
+from fuzzygym import (
+    baselines,  # noqa: F401 - registers the learned policies (ppo, sac, ...) as controllers
+    controllers,
+)
+from fuzzygym.envs.env import FuzzyGymEnv
+from fuzzygym.envs.tasks import TaskSpec, get_task
+from fuzzygym.leaderboard import metrics as metric_functions
+from fuzzygym.leaderboard.store import ResultRecord
+from fuzzygym.tuned import SHIPPED_TUNED_DIR
 
 NOMINAL_SEEDS = (0, 1, 2, 3, 4)
 # Where "tuned" parameter sets are looked for, first match wins: the user's own tuning runs,
 # then the sets shipped with the repository (produced by scripts/tune.py, see tuned/README.md).
-TUNED_ROOTS = (Path("runs/tuned"), Path(__file__).resolve().parent.parent / "tuned")
+TUNED_ROOTS = (Path("runs/tuned"), SHIPPED_TUNED_DIR)
 
 
 def headline_metric(task: TaskSpec) -> str:
@@ -50,7 +53,7 @@ def resolve(controller: str, task: str, params: str) -> tuple[str, dict[str, Any
     """``(name, values, provenance)`` of a parameter set: ``paper``, ``tuned`` or a file.
 
     A learned policy has no parameter set but a model: ``trained`` (the model found in
-    runs/models/ or models/, see :func:`baselines.find_model`) or a model path.
+    runs/models/ or models/, see :func:`fuzzygym.baselines.find_model`) or a model path.
     """
     if is_learned(controller):
         return _resolve_model(controller, task, params)
@@ -71,7 +74,7 @@ def resolve(controller: str, task: str, params: str) -> tuple[str, dict[str, Any
 
 
 def _resolve_model(controller: str, task: str, params: str) -> tuple[str, dict[str, Any], dict[str, Any]]:
-    from baselines.policy import model_files
+    from fuzzygym.baselines.policy import model_files
 
     if params == "trained":
         path = baselines.find_model(task, controller)
@@ -95,7 +98,7 @@ def extra_scores(trace, task: TaskSpec) -> dict[str, float]:
     """Scores of peer benchmarks the task declares (RealAIGym's v1 and v2)."""
     scores: dict[str, float] = {}
     if "realaigym" in task.peer_scores:
-        from leaderboard import realaigym
+        from fuzzygym.leaderboard import realaigym
 
         result = realaigym.scores(trace, task.plant_params())
         scores.update({"score_v1": result["score_v1"], "score_v2": result["score_v2"]})
@@ -139,7 +142,7 @@ def evaluate(
     for seed in seeds:
         record(controllers.run_episode(ctrl, FuzzyGymEnv(spec), seed=seed), "nominal", "", None, seed)
     if suite == "robust":
-        from leaderboard.robustness import suite as robustness_suite
+        from fuzzygym.leaderboard.robustness import suite as robustness_suite
 
         for perturbation in robustness_suite(spec):
             trace = controllers.run_episode(ctrl, perturbation.make_env(spec), seed=0)

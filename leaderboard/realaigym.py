@@ -48,7 +48,7 @@ from typing import Any
 
 import numpy as np
 
-from controllers.adapter import EpisodeTrace
+from fuzzygym.controllers.adapter import EpisodeTrace
 
 UP_FRACTION = 0.9
 

@@ -24,7 +24,7 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from leaderboard.realaigym import PUBLISHED_SCORES
+from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES
 
 Row = Mapping[str, Any]
 REALAIGYM_TASK = "realaigym-pendubot"

@@ -1,7 +1,7 @@
 """The robustness suite (BENCHMARK.md, "Robustness suite") as data.
 
 Each :class:`Perturbation` is one perturbed world at one level: plant-parameter overrides and
-a chain of wrappers from :mod:`envs.perturbations`. The controller keeps its nominal
+a chain of wrappers from :mod:`fuzzygym.envs.perturbations`. The controller keeps its nominal
 parameters; ``perturbation.make_env(task)`` builds the world it is evaluated in. The grid is
 small on purpose (two to four levels per category, model mismatch aside) so that a whole suite
 for one controller on one task runs in reasonable time; ``suite(task, categories=...,
@@ -20,7 +20,7 @@ Categories and levels:
 - ``actuator``: first-order response with k = 0.5, 0.2, 0.1 per control period.
 - ``disturbance``: pulses of 0.2 and 0.5 torque limits, 0.1 s long, every 2 s.
 - ``initial_state``: uniform spreads of ±0.05 and ±0.2 around the nominal start (rad, rad/s).
-- ``engine``: the same task on the pymunk rigid-body build of its plant (:mod:`envs.pymunk_plants`),
+- ``engine``: the same task on the pymunk rigid-body build of its plant (:mod:`fuzzygym.envs.pymunk_plants`),
   without and with joint friction on every joint: Coulomb 0.5 % of the actuator's torque limit
   and viscous 0.05 % of it per rad/s. On the Pendubot the passive elbow's Coulomb torque is
   then 8 % of its gravity torque theta5 g, near what RealAIGym measured on its Pendubot's
@@ -37,10 +37,10 @@ from typing import Any
 
 import gymnasium as gym
 
-from envs import perturbations
-from envs.env import FuzzyGymEnv
-from envs.pymunk_plants import PYMUNK_BUILDS
-from envs.tasks import TaskSpec, get_task
+from fuzzygym.envs import perturbations
+from fuzzygym.envs.env import FuzzyGymEnv
+from fuzzygym.envs.pymunk_plants import PYMUNK_BUILDS
+from fuzzygym.envs.tasks import TaskSpec, get_task
 
 MISMATCH_SCALES = (0.75, 1.25)
 HPEND_J = (6.58, 12.58)  # seed 000 Fig. 4.10

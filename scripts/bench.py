@@ -34,16 +34,13 @@ import time
 from collections.abc import Callable
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core, as the targets are stated
-# scripts/leaderboard.py shares its name with the leaderboard package: keep this folder off
-# the import path so that `import leaderboard` finds the package.
-sys.path[:] = [p for p in sys.path if os.path.abspath(p or ".") != os.path.dirname(os.path.abspath(__file__))]
 
 import gymnasium as gym  # noqa: E402
 import numpy as np  # noqa: E402
 from rich.console import Console  # noqa: E402
 from rich.table import Table  # noqa: E402
 
-import envs  # noqa: E402,F401
+from fuzzygym import envs  # noqa: E402,F401
 
 
 def rate(step: Callable[[], int], seconds: float, repeats: int = 3) -> float:
@@ -144,7 +141,7 @@ def bench_train(steps: int) -> None:
     from stable_baselines3 import PPO, SAC
     from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
 
-    from baselines.train import make_vec_env
+    from fuzzygym.baselines.train import make_vec_env
 
     torch.set_num_threads(1)
     warm = make_vec_env("pendubot-balance", "trig", 1, 1, 0, None)  # numba compiles the step here
@@ -173,11 +170,10 @@ def bench_train(steps: int) -> None:
 
 def bench_fuzzy(seconds: float, batch: int) -> None:
     """The 49-rule FPD: scalar calls and one batch, next to simpful and scikit-fuzzy."""
-    import sys
     from pathlib import Path
 
-    from controllers.fpd import CENTRES, RULE_TABLE
-    from controllers.fuzzy import GridRuleBase
+    from fuzzygym.controllers.fpd import CENTRES, RULE_TABLE
+    from fuzzygym.controllers.fuzzy import GridRuleBase
 
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
     from tests.fuzzy_reference import simpful_eval, simpful_fpd
@@ -239,8 +235,8 @@ def _skfuzzy_fpd():
     import skfuzzy as fuzz
     from skfuzzy import control as ctrl
 
-    from controllers.fpd import CENTRES, RULE_TABLE, TERMS
-    from controllers.fuzzy import half_sine
+    from fuzzygym.controllers.fpd import CENTRES, RULE_TABLE, TERMS
+    from fuzzygym.controllers.fuzzy import half_sine
 
     universe = np.linspace(-6, 6, 241)
     qe, qcea = ctrl.Antecedent(universe, "QE"), ctrl.Antecedent(universe, "QCEA")
@@ -270,13 +266,12 @@ def bench_tune(trials: int) -> None:
     """Trials per second of an ``fpid`` study on ``dr106-step`` per storage, and 2 workers vs 1
     on PostgreSQL; beside it Optuna's own per-trial cost on each storage (a trivial objective),
     so the table says whether the rollout or the storage dominates."""
-    import sys
     import tempfile
     from pathlib import Path
 
     import optuna
 
-    from tuners import TuneConfig, tune
+    from fuzzygym.tuners import TuneConfig, tune
 
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
     from tests.postgres_server import local_postgres, postgres_bin
@@ -299,7 +294,7 @@ def bench_tune(trials: int) -> None:
         return trials / (time.perf_counter() - start)
 
     def overhead(storage: str) -> float:
-        from tuners.storage import open_storage
+        from fuzzygym.tuners.storage import open_storage
 
         study = optuna.create_study(storage=open_storage(storage), study_name=f"trivial-{time.time()}")
         start = time.perf_counter()

@@ -7,15 +7,10 @@ python scripts/document_tasks.py --check  # exit 1 if docs/TASKS.md is out of da
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from pathlib import Path
 
-# scripts/leaderboard.py shares its name with the leaderboard package: keep this folder off
-# the import path so that `import leaderboard` finds the package.
-sys.path[:] = [p for p in sys.path if os.path.abspath(p or ".") != os.path.dirname(os.path.abspath(__file__))]
-
-from envs import TASKS  # noqa: E402
+from fuzzygym.envs import TASKS  # noqa: E402
 
 TARGET = Path(__file__).resolve().parent.parent / "docs" / "TASKS.md"
 

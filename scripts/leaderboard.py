@@ -19,22 +19,18 @@ import time
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
-# This file is called leaderboard.py, as the issue names it; keep its folder off the import path
-# so that `import leaderboard` finds the package, not this script.
-sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
 
 
 def _evaluate_job(job: tuple[str, str, str, str]):
-    from leaderboard.protocol import evaluate
+    from fuzzygym.leaderboard.protocol import evaluate
 
     controller, task, params, suite = job
     return job, evaluate(controller, task, params, suite)
 
 
 def jobs_for_all(suite: str) -> list[tuple[str, str, str, str]]:
-    import baselines
-    import controllers
-    from leaderboard.protocol import is_learned, tuned_file
+    from fuzzygym import baselines, controllers
+    from fuzzygym.leaderboard.protocol import is_learned, tuned_file
 
     jobs = []
     for name, cls in sorted(controllers.CONTROLLERS.items()):
@@ -73,10 +69,10 @@ def run_jobs(jobs, store, workers: int, progress: bool = True) -> None:
 def figures_for(rows, folder: Path) -> dict[str, str]:
     """The plots of the page: per task the nominal responses and torques of every row (seed 0),
     its robustness per category; seed 000's phase portrait and control surface of the FPD."""
-    import controllers
-    from envs.tasks import get_task
-    from leaderboard import plots
-    from leaderboard.protocol import resolve
+    from fuzzygym import controllers
+    from fuzzygym.envs.tasks import get_task
+    from fuzzygym.leaderboard import plots
+    from fuzzygym.leaderboard.protocol import resolve
 
     folder.mkdir(parents=True, exist_ok=True)
     figures: dict[str, str] = {}
@@ -109,9 +105,9 @@ def figures_for(rows, folder: Path) -> dict[str, str]:
 
 def write_docs(rows, folder: Path, command: str) -> list[Path]:
     """docs/LEADERBOARD.md and docs/leaderboard.html with their figures."""
-    from leaderboard import report
-    from leaderboard.realaigym import PUBLISHED_SCORES
-    from leaderboard.store import code_version
+    from fuzzygym.leaderboard import report
+    from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES
+    from fuzzygym.leaderboard.store import code_version
 
     folder.mkdir(parents=True, exist_ok=True)
     header = {"command": command, "code_version": code_version(), "date": time.strftime("%Y-%m-%d")}
@@ -157,14 +153,14 @@ def main(argv: list[str] | None = None) -> int:
     sh.add_argument("--out", default="runs/leaderboard.html", help="where --format html writes")
     args = parser.parse_args(argv)
 
-    from leaderboard import protocol, report
-    from leaderboard.store import ResultStore
+    from fuzzygym.leaderboard import protocol, report
+    from fuzzygym.leaderboard.store import ResultStore
 
     try:
         store = ResultStore(args.store)
         if args.command == "evaluate":
-            import controllers
-            from envs.tasks import get_task
+            from fuzzygym import controllers
+            from fuzzygym.envs.tasks import get_task
 
             task = get_task(args.task).name
             controllers.get_controller(args.controller)
@@ -185,7 +181,7 @@ def main(argv: list[str] | None = None) -> int:
                     print(f"wrote {path}")
         else:
             if args.task is not None:
-                from envs.tasks import get_task
+                from fuzzygym.envs.tasks import get_task
 
                 args.task = get_task(args.task).name
             rows = protocol.rows(store.query(task=args.task))

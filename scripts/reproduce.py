@@ -37,16 +37,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-# scripts/leaderboard.py shares its name with the leaderboard package: keep this folder off
-# the import path so that `import leaderboard` finds the package.
-sys.path[:] = [p for p in sys.path if os.path.abspath(p or ".") != os.path.dirname(os.path.abspath(__file__))]
-
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("MPLBACKEND", "Agg")
 
 ROOT = Path(__file__).resolve().parents[1]
-if str(ROOT) not in sys.path:
-    sys.path.insert(0, str(ROOT))
 
 import gymnasium as gym  # noqa: E402
 import matplotlib  # noqa: E402
@@ -56,10 +50,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
-import controllers  # noqa: E402
-import envs  # noqa: E402,F401  registers the fuzzygym ids
-from controllers import EpisodeTrace  # noqa: E402
-from envs.tasks import get_task  # noqa: E402
+from fuzzygym import controllers, envs  # noqa: E402,F401  (envs registers the fuzzygym ids)
+from fuzzygym.controllers import EpisodeTrace  # noqa: E402
+from fuzzygym.envs.tasks import get_task  # noqa: E402
 
 DEFAULT_OUT = ROOT / "docs" / "figures"
 SEED = 0

@@ -31,11 +31,8 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
-# scripts/leaderboard.py shares its name with the leaderboard package: keep this folder off the path.
-sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -69,7 +66,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     try:
-        from baselines.train import TrainConfig
+        from fuzzygym.baselines.train import TrainConfig
 
         config = TrainConfig(
             task=args.task,
@@ -91,7 +88,7 @@ def main(argv: list[str] | None = None) -> int:
             + (f" --hyperparams {args.hyperparams}" if args.hyperparams else "")
         )
         if args.optimize:
-            from baselines.optimize import OptimizeConfig, optimize
+            from fuzzygym.baselines.optimize import OptimizeConfig, optimize
 
             result = optimize(
                 OptimizeConfig(
@@ -107,12 +104,12 @@ def main(argv: list[str] | None = None) -> int:
             print(f"hyperparameters written to {result.hyperparams_path}")
             return 0
         if args.publish:
-            from baselines.publish import publish
+            from fuzzygym.baselines.publish import publish
 
             target = publish(config.model_dir())
             print(f"published {config.model_dir()} -> {target}")
             return 0
-        from baselines.train import train
+        from fuzzygym.baselines.train import train
 
         result = train(config)
     except ValueError as error:

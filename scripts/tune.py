@@ -25,10 +25,6 @@ import os
 import sys
 import time
 
-# scripts/leaderboard.py shares its name with the leaderboard package: keep this folder off
-# the import path so that `import leaderboard` finds the package.
-sys.path[:] = [p for p in sys.path if os.path.abspath(p or ".") != os.path.dirname(os.path.abspath(__file__))]
-
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 
@@ -124,8 +120,8 @@ def main(argv: list[str] | None = None) -> int:
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
 
-    from tuners.report import print_summary, summarize, to_jsonable
-    from tuners.study import TuneConfig, tune
+    from fuzzygym.tuners.report import print_summary, summarize, to_jsonable
+    from fuzzygym.tuners.study import TuneConfig, tune
 
     try:
         config = TuneConfig(
@@ -149,7 +145,7 @@ def main(argv: list[str] | None = None) -> int:
             progress=not args.json,
         )
         config.validate()
-        from tuners.storage import open_storage
+        from fuzzygym.tuners.storage import open_storage
 
         open_storage(config.storage)
     except ValueError as error:

@@ -6,7 +6,7 @@ os.environ.setdefault("MKL_NUM_THREADS", "1")
 
 import pytest  # noqa: E402
 
-import envs  # noqa: E402,F401  registers the fuzzygym ids
+from fuzzygym import envs  # noqa: E402,F401  registers the fuzzygym ids
 from tests.postgres_server import local_postgres, postgres_bin  # noqa: E402
 
 

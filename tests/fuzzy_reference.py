@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import math
 
-from controllers.fpd import CENTRES, RULE_TABLE, TERMS
+from fuzzygym.controllers.fpd import CENTRES, RULE_TABLE, TERMS
 
 
 def simpful_fpd(width: float = 2.0):

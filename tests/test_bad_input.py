@@ -4,7 +4,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from envs import get_task
+from fuzzygym.envs import get_task
 
 ID = "fuzzygym/HorizontalPendulumStep-v0"
 

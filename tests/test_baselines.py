@@ -18,15 +18,15 @@ import optuna
 import pytest
 import yaml
 
-import controllers
-from baselines import hyperparams as hp
-from baselines.features import PolicyFeatures
-from baselines.optimize import OptimizeConfig, optimize
-from baselines.policy import REPO_MODELS_DIR
-from baselines.train import TrainConfig, evaluate_returns, train
-from envs.env import FuzzyGymEnv
-from envs.tasks import get_task
-from leaderboard import protocol
+from fuzzygym import controllers
+from fuzzygym.baselines import hyperparams as hp
+from fuzzygym.baselines.features import PolicyFeatures
+from fuzzygym.baselines.optimize import OptimizeConfig, optimize
+from fuzzygym.baselines.policy import REPO_MODELS_DIR
+from fuzzygym.baselines.train import TrainConfig, evaluate_returns, train
+from fuzzygym.envs.env import FuzzyGymEnv
+from fuzzygym.envs.tasks import get_task
+from fuzzygym.leaderboard import protocol
 
 ROOT = Path(__file__).resolve().parent.parent
 TASK = "pendubot-balance"
@@ -89,7 +89,7 @@ def test_the_trained_model_acts_through_the_controller_adapter(trained):
 def test_the_adapter_holds_actions_as_training_did(trained):
     """With frame_skip k the controller decides every k-th period and holds the action, so its
     episode is exactly the episode of the wrapped environment the policy was trained in."""
-    from baselines.features import ActionRepeat
+    from fuzzygym.baselines.features import ActionRepeat
 
     ctrl = controllers.make("ppo", TASK, model=trained.model_dir)
     skip = ctrl.frame_skip
@@ -129,7 +129,7 @@ def test_the_same_seed_gives_the_same_evaluation_and_another_seed_does_not(train
 
 
 def test_publishing_ships_what_acting_needs_and_indexes_it(trained, tmp_path):
-    from baselines.publish import publish
+    from fuzzygym.baselines.publish import publish
 
     target = publish(trained.model_dir, models_dir=tmp_path)
     assert target == tmp_path / TASK / "ppo"

@@ -6,9 +6,8 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-import baselines
-import controllers
-from controllers import make, run_episode, torque_to_action
+from fuzzygym import baselines, controllers
+from fuzzygym.controllers import make, run_episode, torque_to_action
 
 
 def final_error(trace, fraction=0.1):

@@ -8,7 +8,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env as gym_check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
-from envs import TASKS
+from fuzzygym.envs import TASKS
 
 IDS = sorted(task.env_id for task in TASKS.values())
 EXPECTED_IDS = {

@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from controllers.fpd import CENTRES, RULE_TABLE, TERMS
-from controllers.fuzzy import (
+from fuzzygym.controllers.fpd import CENTRES, RULE_TABLE, TERMS
+from fuzzygym.controllers.fuzzy import (
     GridRuleBase,
     half_sine,
     quasi_linear_mean,

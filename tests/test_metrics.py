@@ -5,9 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from controllers.adapter import EpisodeTrace
-from envs import get_task
-from leaderboard import metrics
+from fuzzygym.controllers.adapter import EpisodeTrace
+from fuzzygym.envs import get_task
+from fuzzygym.leaderboard import metrics
 
 TASK = get_task("hpend-step")  # one joint, reference 1 rad, not wrapped
 

@@ -11,9 +11,9 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-import controllers
-from controllers import adaptive, fpd, make, natural, run_episode
-from envs import get_plant, get_task, linearize
+from fuzzygym import controllers
+from fuzzygym.controllers import adaptive, fpd, make, natural, run_episode
+from fuzzygym.envs import get_plant, get_task, linearize
 
 PID_ALPHA, PID_BETA = 2.46051702, 3.14  # seed 000 appendix 8.1
 FPID_I = 0.46051702 * (0.46051702**2 + 3.14**2)  # seed 000 appendix 8.2

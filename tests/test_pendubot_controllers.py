@@ -11,11 +11,11 @@ import math
 import numpy as np
 import pytest
 
-import controllers
-from controllers.lqr import wrap_angle
-from controllers.pendubot_fuzzy import HALF_PI
-from envs.linearize import linearize
-from envs.tasks import get_task
+from fuzzygym import controllers
+from fuzzygym.controllers.lqr import wrap_angle
+from fuzzygym.controllers.pendubot_fuzzy import HALF_PI
+from fuzzygym.envs.linearize import linearize
+from fuzzygym.envs.tasks import get_task
 
 TOP = np.array([math.pi / 2, 0.0, 0.0, 0.0])
 

@@ -6,8 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from envs.env import FuzzyGymEnv
-from envs.perturbations import (
+from fuzzygym.envs.env import FuzzyGymEnv
+from fuzzygym.envs.perturbations import (
     DisturbancePulses,
     EncoderQuantization,
     FirstOrderActuator,
@@ -16,8 +16,8 @@ from envs.perturbations import (
     ObservationNoise,
     TorqueNoise,
 )
-from envs.tasks import TASKS, get_task
-from leaderboard.robustness import CATEGORIES, Perturbation, robustness_score, suite
+from fuzzygym.envs.tasks import TASKS, get_task
+from fuzzygym.leaderboard.robustness import CATEGORIES, Perturbation, robustness_score, suite
 
 RES = 2 * math.pi / 1250
 

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from envs import get_plant, linearize, simulate
-from envs.plants import PLANTS
+from fuzzygym.envs import get_plant, linearize, simulate
+from fuzzygym.envs.plants import PLANTS
 
 # Released from rest away from equilibrium, plus a state with speed on every joint.
 ENERGY_STARTS = {

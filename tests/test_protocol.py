@@ -8,11 +8,11 @@ from pathlib import Path
 
 import pytest
 
-import controllers
-from envs.tasks import get_task
-from leaderboard.metrics import compute
-from leaderboard.protocol import NOMINAL_SEEDS, evaluate, resolve, rows
-from leaderboard.store import ResultRecord, ResultStore
+from fuzzygym import controllers
+from fuzzygym.envs.tasks import get_task
+from fuzzygym.leaderboard.metrics import compute
+from fuzzygym.leaderboard.protocol import NOMINAL_SEEDS, evaluate, resolve, rows
+from fuzzygym.leaderboard.store import ResultRecord, ResultStore
 
 ROOT = Path(__file__).resolve().parent.parent
 CLI = [sys.executable, str(ROOT / "scripts" / "leaderboard.py")]
@@ -97,7 +97,7 @@ def test_command_bad_input(args, fragment, tmp_path):
 
 
 def test_the_engine_category_moves_each_pendulum_and_pendubot_task_to_pymunk():
-    from leaderboard.robustness import ENGINE_FRICTION, suite
+    from fuzzygym.leaderboard.robustness import ENGINE_FRICTION, suite
 
     for task in ("hpend-step", "vpend-step", "vpend-gerber", "pendubot-swingup", "pendubot-balance"):
         moved = suite(task, categories=["engine"])
@@ -111,8 +111,8 @@ def test_the_engine_category_moves_each_pendulum_and_pendubot_task_to_pymunk():
 
 
 def test_rows_and_markdown_report_what_a_controller_loses_on_the_other_engine(tmp_path):
-    from leaderboard.report import html, markdown
-    from leaderboard.robustness import suite
+    from fuzzygym.leaderboard.report import html, markdown
+    from fuzzygym.leaderboard.robustness import suite
 
     ctrl = controllers.make("lqr", "pendubot-balance")
     records = evaluate("lqr", "pendubot-balance", "paper", seeds=(0,))

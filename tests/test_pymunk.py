@@ -25,8 +25,8 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from envs import FuzzyGymEnv, get_task
-from envs.pymunk_plants import PYMUNK_BUILDS, pendubot
+from fuzzygym.envs import FuzzyGymEnv, get_task
+from fuzzygym.envs.pymunk_plants import PYMUNK_BUILDS, pendubot
 
 # task, start state, action amplitude of the 1 Hz sinusoid the cross-check applies
 CROSS_CHECKS = {

@@ -5,10 +5,10 @@ import math
 import numpy as np
 import pytest
 
-import controllers
-from controllers.adapter import EpisodeTrace
-from envs.tasks import get_task
-from leaderboard import realaigym
+from fuzzygym import controllers
+from fuzzygym.controllers.adapter import EpisodeTrace
+from fuzzygym.envs.tasks import get_task
+from fuzzygym.leaderboard import realaigym
 
 PARAMS = {"l1": 0.2, "l2": 0.3}
 

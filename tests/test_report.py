@@ -16,8 +16,8 @@ import pytest
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 
-from leaderboard import plots, report  # noqa: E402
-from leaderboard.realaigym import PUBLISHED_SCORES  # noqa: E402
+from fuzzygym.leaderboard import plots, report  # noqa: E402
+from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES  # noqa: E402
 
 EVIL = "<script>alert(1)</script>"
 HEADER = {"command": "fuzzygym leaderboard --tasks all", "code_version": "abc1234", "date": "2026-12-13"}
@@ -125,7 +125,7 @@ def test_rich_table_shows_markup_literally():
 
 def write_figures(tmp_path: Path) -> dict[str, str]:
     """Two small PNGs next to the page: a robustness bar chart and a synthetic step response."""
-    from controllers.adapter import EpisodeTrace
+    from fuzzygym.controllers.adapter import EpisodeTrace
 
     rob = plots.robustness_bars(make_rows(), tmp_path / "figs" / "robustness.png")
     t = np.linspace(0.0, 2.0, 41)

@@ -44,7 +44,7 @@ def test_delay_fifo_applies_torques_late():
 
     import numpy as np
 
-    from envs.tasks import get_task
+    from fuzzygym.envs.tasks import get_task
 
     Echo.task = get_task("hpend-step")
     delayed = reproduce.DelayedController(Echo(), 2)

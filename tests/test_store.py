@@ -7,7 +7,7 @@ import sqlite3
 import numpy as np
 import pytest
 
-from leaderboard.store import ResultRecord, ResultStore, params_hash
+from fuzzygym.leaderboard.store import ResultRecord, ResultStore, params_hash
 
 
 def _record(**changes) -> ResultRecord:

@@ -6,7 +6,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from envs import TASKS, FuzzyGymEnv, Reference, get_task
+from fuzzygym.envs import TASKS, FuzzyGymEnv, Reference, get_task
 
 SECTIONS = (
     "## Description",

@@ -12,11 +12,11 @@ import optuna
 import pytest
 from optuna.trial import TrialState
 
-from envs import get_task
-from tuners import TuneConfig, tune
-from tuners.objective import NOMINAL, Cost, Objective, Scenario, draw_scenarios
-from tuners.report import summarize
-from tuners.space import select
+from fuzzygym.envs import get_task
+from fuzzygym.tuners import TuneConfig, tune
+from fuzzygym.tuners.objective import NOMINAL, Cost, Objective, Scenario, draw_scenarios
+from fuzzygym.tuners.report import summarize
+from fuzzygym.tuners.space import select
 
 ROOT = Path(__file__).resolve().parent.parent
 TUNE = [sys.executable, str(ROOT / "scripts" / "tune.py")]
@@ -45,7 +45,7 @@ def test_a_20_trial_study_beats_the_paper_set(tmp_path):
     assert summary["best"]["cost"][0] < 0.5 * summary["paper"]["cost"][0]
     saved = Path(summary["saved"])
     assert saved.is_file()
-    import controllers
+    from fuzzygym import controllers
 
     reloaded = controllers.make("fpd", "vpend-step", params=saved)
     assert reloaded.params == pytest.approx(summary["best"]["params"])
@@ -87,7 +87,7 @@ def test_a_diverging_trial_is_recorded_with_its_reason_and_the_study_goes_on(tmp
 
 
 def test_constraints_are_met_by_the_reported_best(tmp_path):
-    from tuners.objective import Constraint
+    from fuzzygym.tuners.objective import Constraint
 
     task = get_task("hpend-step")
     limit = Constraint.parse("effort<=20", task)

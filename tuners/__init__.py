@@ -1,13 +1,13 @@
 """Tuners: Optuna searches a controller's declared parameters against a task's cost.
 
-from tuners import TuneConfig, tune, summarize
+from fuzzygym.tuners import TuneConfig, tune, summarize
 study = tune(TuneConfig(task="dr106-step", controller="fpid", trials=50))
 """
 
-from tuners.objective import Cost, Scenario, draw_scenarios, evaluate
-from tuners.report import summarize, tuned_path
-from tuners.storage import DEFAULT_STORAGE, open_storage
-from tuners.study import TuneConfig, tune
+from fuzzygym.tuners.objective import Cost, Scenario, draw_scenarios, evaluate
+from fuzzygym.tuners.report import summarize, tuned_path
+from fuzzygym.tuners.storage import DEFAULT_STORAGE, open_storage
+from fuzzygym.tuners.study import TuneConfig, tune
 
 __all__ = [
     "DEFAULT_STORAGE",

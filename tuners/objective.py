@@ -1,6 +1,6 @@
 """What a trial costs: metrics of closed-loop episodes, on the nominal plant or a robust set.
 
-The cost is built from the metrics of :mod:`leaderboard.metrics`: one metric (``itae``), a
+The cost is built from the metrics of :mod:`fuzzygym.leaderboard.metrics`: one metric (``itae``), a
 weighted sum (``itae+0.01*effort``), or ``swingup`` — the swing-up time when the episode ends
 caught and held, otherwise the horizon plus how close it came (so failing costs more than any
 success, and nearly catching less than never getting close). Each task names its default.
@@ -18,13 +18,13 @@ import gymnasium as gym
 import numpy as np
 import optuna
 
-import controllers
-from controllers.base import Parameter
-from envs.env import FuzzyGymEnv
-from envs.perturbations import InputDelay, ObservationNoise
-from envs.tasks import TaskSpec
-from leaderboard import metrics as metric_functions
-from tuners.space import suggest
+from fuzzygym import controllers
+from fuzzygym.controllers.base import Parameter
+from fuzzygym.envs.env import FuzzyGymEnv
+from fuzzygym.envs.perturbations import InputDelay, ObservationNoise
+from fuzzygym.envs.tasks import TaskSpec
+from fuzzygym.leaderboard import metrics as metric_functions
+from fuzzygym.tuners.space import suggest
 
 SPECIAL = ("swingup",)
 # Metrics that only grow as an episode goes on: their partial value is a lower bound of the

@@ -12,10 +12,10 @@ import optuna
 import yaml
 from optuna.trial import TrialState
 
-import controllers
-from controllers.adapter import EpisodeTrace
-from tuners.objective import Cost, evaluate
-from tuners.study import TuneConfig
+from fuzzygym import controllers
+from fuzzygym.controllers.adapter import EpisodeTrace
+from fuzzygym.tuners.objective import Cost, evaluate
+from fuzzygym.tuners.study import TuneConfig
 
 TUNED_DIR = Path("runs/tuned")
 MAIN_METRICS = (
@@ -179,7 +179,7 @@ def parameters_of(study: optuna.Study) -> set[str]:
 def response_figure(traces: dict[str, EpisodeTrace], task):
     import matplotlib.pyplot as plt
 
-    from leaderboard.metrics import wrapped_error
+    from fuzzygym.leaderboard.metrics import wrapped_error
 
     d = task.n_dof
     wrap = task.wrap or (False,) * d

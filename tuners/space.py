@@ -6,7 +6,7 @@ from collections.abc import Mapping, Sequence
 
 import optuna
 
-from controllers.base import Parameter
+from fuzzygym.controllers.base import Parameter
 
 
 def select(

@@ -21,12 +21,12 @@ from typing import Any
 import optuna
 from optuna.trial import TrialState
 
-import controllers
-from controllers.base import Parameter
-from envs.tasks import TaskSpec, get_task
-from tuners.objective import NOMINAL, Constraint, Cost, Objective, draw_scenarios
-from tuners.space import select
-from tuners.storage import DEFAULT_STORAGE, open_storage
+from fuzzygym import controllers
+from fuzzygym.controllers.base import Parameter
+from fuzzygym.envs.tasks import TaskSpec, get_task
+from fuzzygym.tuners.objective import NOMINAL, Constraint, Cost, Objective, draw_scenarios
+from fuzzygym.tuners.space import select
+from fuzzygym.tuners.storage import DEFAULT_STORAGE, open_storage
 
 SAMPLERS = ("tpe", "cmaes", "random", "gp")
 FINISHED = (TrialState.COMPLETE, TrialState.PRUNED)
@@ -199,7 +199,7 @@ def _run_workers(config: TuneConfig, study: optuna.Study) -> optuna.Study:
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
     processes = [
         subprocess.Popen(
-            [sys.executable, "-m", "tuners.worker", worker_config.to_json(), str(i)],
+            [sys.executable, "-m", "fuzzygym.tuners.worker", worker_config.to_json(), str(i)],
             env=env,
         )
         for i in range(config.workers)

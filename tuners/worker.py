@@ -1,6 +1,6 @@
-"""One worker process of a study: ``python -m tuners.worker CONFIG_JSON INDEX``.
+"""One worker process of a study: ``python -m fuzzygym.tuners.worker CONFIG_JSON INDEX``.
 
-Started by :func:`tuners.study.tune` for ``--workers N``; each worker seeds its sampler with
+Started by :func:`fuzzygym.tuners.study.tune` for ``--workers N``; each worker seeds its sampler with
 ``seed + INDEX`` so that the workers explore different points.
 """
 
@@ -9,7 +9,7 @@ import sys
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-from tuners.study import TuneConfig, run_trials  # noqa: E402
+from fuzzygym.tuners.study import TuneConfig, run_trials  # noqa: E402
 
 
 def main() -> None:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from controllers.fuzzy.membership import tanh_pair
+from fuzzygym.controllers.fuzzy.membership import tanh_pair
 
 
 def tsukamoto_pair(x, k: float):

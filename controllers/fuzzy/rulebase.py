@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from controllers.fuzzy.membership import FAMILIES, grade
+from fuzzygym.controllers.fuzzy.membership import FAMILIES, grade
 
 AND_MIN = 0
 AND_PRODUCT = 1

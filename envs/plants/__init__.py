@@ -1,7 +1,7 @@
 """The plant models of MODELS.md, by name."""
 
-from envs.plants import dr106, horizontal_pendulum, pendubot, realaigym_pendubot, vertical_pendulum
-from envs.plants.base import Plant, PlantParams
+from fuzzygym.envs.plants import dr106, horizontal_pendulum, pendubot, realaigym_pendubot, vertical_pendulum
+from fuzzygym.envs.plants.base import Plant, PlantParams
 
 PLANTS: dict[str, Plant] = {
     module.PLANT.name: module.PLANT

@@ -3,7 +3,7 @@
 A plant is a pure function ``derivative(t, x, tau, p, out)`` compiled with numba: ``x`` is one
 state (positions then velocities), ``tau`` the torques on the actuated joints, ``p`` the
 parameters packed as a float64 vector in the field order of the plant's parameter dataclass,
-and ``out`` receives ``dx/dt``. The integrator (:mod:`envs.integrate`) runs it over a whole
+and ``out`` receives ``dx/dt``. The integrator (:mod:`fuzzygym.envs.integrate`) runs it over a whole
 batch of states at once, so one compiled core serves a single environment and a batch of
 thousands alike.
 """

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from envs.plants.base import Plant, PlantParams, param
+from fuzzygym.envs.plants.base import Plant, PlantParams, param
 
 
 @dataclass(frozen=True)

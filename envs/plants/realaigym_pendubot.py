@@ -23,7 +23,7 @@ from typing import ClassVar
 import numpy as np
 from numba import njit
 
-from envs.plants.base import NONNEGATIVE, Plant, PlantParams, param
+from fuzzygym.envs.plants.base import NONNEGATIVE, Plant, PlantParams, param
 
 
 @dataclass(frozen=True)

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from envs.plants.base import Plant, PlantParams, choice, param
+from fuzzygym.envs.plants.base import Plant, PlantParams, choice, param
 
 INERTIA_SCHEDULES = ("constant", "switch", "oscillate", "angle")
 

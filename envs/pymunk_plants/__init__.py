@@ -6,9 +6,9 @@ Select it on any task whose plant has a build here with ``plant="pymunk"``::
 
 The environment is otherwise the same: observation, action, reward, goal, divergence, info and
 truncation are computed by the same compiled code as on the analytic engine
-(:mod:`envs.core`); only the integration over a control period is pymunk's. Layout:
+(:mod:`fuzzygym.envs.core`); only the integration over a control period is pymunk's. Layout:
 
-- :mod:`envs.pymunk_plants.simulator`: the shared chain of rigid links on pivot joints (state
+- :mod:`fuzzygym.envs.pymunk_plants.simulator`: the shared chain of rigid links on pivot joints (state
   mapping, torques, friction, substeps, drawing) and the batch of copies.
 - one module per plant (``horizontal_pendulum``, ``vertical_pendulum``, ``pendubot``): the link
   masses, centres of mass and moments that reproduce the analytic parameters.
@@ -16,8 +16,8 @@ truncation are computed by the same compiled code as on the analytic engine
 The DR-106 arm (a 3-D arm) and the RealAIGym Pendubot have no build.
 """
 
-from envs.pymunk_plants import horizontal_pendulum, pendubot, vertical_pendulum
-from envs.pymunk_plants.simulator import Link, PymunkBatch, PymunkBuild, PymunkChain
+from fuzzygym.envs.pymunk_plants import horizontal_pendulum, pendubot, vertical_pendulum
+from fuzzygym.envs.pymunk_plants.simulator import Link, PymunkBatch, PymunkBuild, PymunkChain
 
 PYMUNK_BUILDS: dict[str, PymunkBuild] = {
     module.BUILD.plant: module.BUILD for module in (horizontal_pendulum, vertical_pendulum, pendubot)

@@ -1,4 +1,4 @@
-"""The horizontal pendulum (:mod:`envs.plants.horizontal_pendulum`) as one pymunk rigid body.
+"""The horizontal pendulum (:mod:`fuzzygym.envs.plants.horizontal_pendulum`) as one pymunk rigid body.
 
 The analytic model is ``J th'' = tau`` in the horizontal plane, so the space has no gravity.
 The seed identifies only ``J``, the
@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from envs.pymunk_plants.simulator import Link, PymunkBuild
+from fuzzygym.envs.pymunk_plants.simulator import Link, PymunkBuild
 
 HALF_LENGTH = 1.0  # schematic length unit
 

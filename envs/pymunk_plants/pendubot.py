@@ -1,4 +1,4 @@
-"""The Pendubot (:mod:`envs.plants.pendubot`) as two pymunk rigid bodies.
+"""The Pendubot (:mod:`fuzzygym.envs.plants.pendubot`) as two pymunk rigid bodies.
 
 The analytic model has five grouped parameters (V s^2 and V s^2/m, the torque being in
 amplifier volts). For two links with masses ``m1, m2``, shoulder-elbow length ``l1``,
@@ -39,7 +39,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from envs.pymunk_plants.simulator import Link, PymunkBuild
+from fuzzygym.envs.pymunk_plants.simulator import Link, PymunkBuild
 
 
 def physical_links(p: np.ndarray) -> dict[str, float]:

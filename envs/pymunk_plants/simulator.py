@@ -39,7 +39,7 @@ import numpy as np
 import pymunk
 from PIL import Image, ImageDraw
 
-from envs.render import BACKGROUND, GOAL, JOINT, LINK
+from fuzzygym.envs.render import BACKGROUND, GOAL, JOINT, LINK
 
 # Solver settings, measured on the free (zero-torque) Pendubot and pendulums at the tasks'
 # control periods (tests/test_pymunk.py checks the result). pymunk moves the bodies with their
@@ -240,7 +240,7 @@ class PymunkChain:
         """An image ``(size, size, 3)`` uint8 of the space's link shapes (and faintly the goal).
 
         Drawn from the bodies and their ``pymunk.Segment`` shapes, with the colours and layout
-        of :func:`envs.render.render_links`.
+        of :func:`fuzzygym.envs.render.render_links`.
         """
         reach = sum(math.hypot(*link.distal_joint) for link in self.links)
         scale = 0.45 * size / max(reach, 1e-9)
@@ -270,7 +270,7 @@ class PymunkChain:
 
 class PymunkBatch:
     """``num_envs`` independent :class:`PymunkChain` copies, read and written as the batched
-    state ``(N, 2 n_dof)`` of :class:`envs.core.TaskSimulator`.
+    state ``(N, 2 n_dof)`` of :class:`fuzzygym.envs.core.TaskSimulator`.
 
     Each copy is rebuilt whenever it is placed (``reset``/``set_state``), from its own row of
     the parameter array: a fresh space carries no warm-start impulses from the last episode, so

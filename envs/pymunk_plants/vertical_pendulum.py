@@ -1,4 +1,4 @@
-"""The vertical pendulum (:mod:`envs.plants.vertical_pendulum`) as one pymunk rigid body.
+"""The vertical pendulum (:mod:`fuzzygym.envs.plants.vertical_pendulum`) as one pymunk rigid body.
 
 The analytic model, per unit inertia, is ``th'' + (g/L) sin th = tau / J``: a pendulum whose
 inertia about the pin is ``J`` and whose gravity moment is ``J (g/L) sin th``. A rigid body of
@@ -29,8 +29,8 @@ from collections.abc import Callable
 
 import numpy as np
 
-from envs.plants.vertical_pendulum import inertia
-from envs.pymunk_plants.simulator import Link, PymunkBuild
+from fuzzygym.envs.plants.vertical_pendulum import inertia
+from fuzzygym.envs.pymunk_plants.simulator import Link, PymunkBuild
 
 
 def links(p: np.ndarray) -> tuple[Link, ...]:

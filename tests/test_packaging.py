@@ -1,0 +1,29 @@
+"""The distribution installs one namespace, ``fuzzygym.*``, and nothing bare."""
+
+import subprocess
+import sys
+
+
+def _run_outside_checkout(code: str, tmp_path) -> subprocess.CompletedProcess:
+    command = [sys.executable, "-c", code]
+    return subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, timeout=120)
+
+
+def test_bare_top_level_modules_are_not_installed(tmp_path):
+    for bare in ("envs", "controllers", "tuners", "baselines", "leaderboard", "models", "tuned"):
+        result = _run_outside_checkout(f"import {bare}", tmp_path)
+        assert result.returncode != 0 and "ModuleNotFoundError" in result.stderr, bare
+
+
+def test_the_namespace_imports_and_finds_its_package_data(tmp_path):
+    code = (
+        "import gymnasium as gym, fuzzygym.envs\n"
+        "from fuzzygym.baselines.policy import find_model\n"
+        "from fuzzygym.leaderboard.protocol import TUNED_ROOTS\n"
+        "gym.make('fuzzygym/PendubotBalance-v0').reset(seed=0)\n"
+        "assert find_model('pendubot-balance', 'ppo') is not None\n"
+        "assert any(TUNED_ROOTS[-1].glob('*/*.yaml'))\n"
+        "print('ok')\n"
+    )
+    result = _run_outside_checkout(code, tmp_path)
+    assert result.returncode == 0 and result.stdout.strip() == "ok", result.stderr
