@@ -32,10 +32,6 @@ def wrap_angle(x):
     return (np.asarray(x, dtype=np.float64) + math.pi) % TWO_PI - math.pi
 
 
-def wrap_scalar(x: float) -> float:
-    return (x + math.pi) % TWO_PI - math.pi
-
-
 def goal_state(task: TaskSpec) -> np.ndarray:
     """The constant goal ``(reference offset, zero velocities)`` of a regulation task."""
     offset = np.asarray(task.reference.offset, dtype=np.float64)

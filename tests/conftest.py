@@ -1,6 +1,7 @@
 import os
 
-# One thread per process on the shared 2-core machine (see DEVELOPERS.md): set before numpy/torch load.
+# One thread per process: on a shared 2-core machine torch's default two threads made SB3 training
+# about 60x slower when another process held a core. Set before numpy/torch load.
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("MKL_NUM_THREADS", "1")
 
