@@ -22,4 +22,5 @@ def test_readme_snippet_runs_as_written(index, tmp_path):
     result = subprocess.run(
         [sys.executable, "-c", SNIPPETS[index]], cwd=tmp_path, capture_output=True, text=True, timeout=300
     )
-    assert result.returncode == 0, f"README snippet {index} failed:\n{SNIPPETS[index]}\n{result.stderr[-3000:]}"
+    failure = f"README snippet {index} failed:\n{SNIPPETS[index]}\n{result.stderr[-3000:]}"
+    assert result.returncode == 0, failure
