@@ -4,11 +4,15 @@ One row per evaluated episode: controller, parameter-set name and a hash of its 
 suite, robustness category and level, seed, every metric (the whole dict as JSON text, plus
 indexed columns for the headline metric's value and success), the code version and a timestamp.
 
-An evaluation is identified by ``(controller, params_hash, task, suite, category, level, seed)``
-(a UNIQUE constraint): adding it again replaces the row in place (``INSERT ... ON CONFLICT DO
-UPDATE``), never duplicates it. Several processes may write at once: the database runs in WAL
-mode with a busy timeout, and every write is one short ``BEGIN IMMEDIATE`` transaction (retried
-while another writer holds the lock), so no row is lost.
+An evaluation is identified by ``(controller, params_name, params_hash, task, suite, category,
+level, seed)`` (a UNIQUE constraint): adding it again replaces the row in place (``INSERT ... ON
+CONFLICT DO UPDATE``), never duplicates it. The label is part of the identity: a tuned set whose
+values equal the paper set's is another row (``tuned``) beside the ``paper`` row, not a
+replacement of it. A store written before the label joined the key is rebuilt on opening.
+Several processes may write at once: the database runs in WAL mode with a busy timeout, and
+every write is one short ``BEGIN IMMEDIATE`` transaction (retried while another writer holds
+the lock), so no row is lost. A file that is not SQLite, or a database holding anything but
+this store (an Optuna study, say), is refused before anything is written into it.
 
     store = ResultStore("runs/leaderboard.db")      # or "sqlite:///runs/leaderboard.db"
     store.add(ResultRecord("energy-lqr", "realaigym-pendubot", metrics, seed=0))
@@ -53,14 +57,16 @@ CREATE TABLE IF NOT EXISTS results (
     metrics TEXT NOT NULL,
     code_version TEXT NOT NULL,
     timestamp TEXT NOT NULL,
-    UNIQUE (controller, params_hash, task, suite, category, level, seed)
+    UNIQUE (controller, params_name, params_hash, task, suite, category, level, seed)
 );
 CREATE INDEX IF NOT EXISTS results_task ON results (task, controller, suite);
 CREATE INDEX IF NOT EXISTS results_headline ON results (task, headline_value);
 CREATE INDEX IF NOT EXISTS results_success ON results (task, success);
 """
 
-_KEY = ("controller", "params_hash", "task", "suite", "category", "level", "seed")
+_KEY = ("controller", "params_name", "params_hash", "task", "suite", "category", "level", "seed")
+_OLD_KEY = "UNIQUE (controller, params_hash, task, suite, category, level, seed)"
+SQLITE_MAGIC = b"SQLite format 3\x00"
 _COLUMNS = (
     "controller",
     "params_name",
@@ -237,8 +243,9 @@ def _resolve(path: str | Path | None) -> str:
 class ResultStore:
     """The results database at ``path`` (default ``runs/leaderboard.db``; a path or a
     ``sqlite:///`` URL; ``":memory:"`` for a throw-away one). Missing folders are created.
-    An unusable path (a folder, an unwritable place, a file that is not a database) raises
-    ``ValueError`` naming it."""
+    An unusable path (a folder, an unwritable place, a file that is not an SQLite database, a
+    database that holds anything but a leaderboard store, an Optuna study say) raises
+    ``ValueError`` naming it, before anything is written into the file."""
 
     def __init__(self, path: str | Path | None = None):
         target = _resolve(path)
@@ -247,6 +254,7 @@ class ResultStore:
             file = Path(target)
             if file.is_dir():
                 raise ValueError(f"results database {target!r} is a directory")
+            _check_sqlite_file(file, target)
             try:
                 file.parent.mkdir(parents=True, exist_ok=True)
             except OSError as exc:
@@ -257,10 +265,14 @@ class ResultStore:
             raise ValueError(f"results database {target!r} cannot be opened ({exc})") from exc
         try:
             self._conn.execute(f"PRAGMA busy_timeout = {int(BUSY_TIMEOUT_S * 1000)}")
+            _check_tables(self._conn, target)  # before anything is written into the file
             if target != ":memory:":
                 self._retry(lambda: self._conn.execute("PRAGMA journal_mode = WAL").fetchone())
             self._conn.execute("PRAGMA synchronous = NORMAL")
             self._write(_create)
+        except ValueError:
+            self._conn.close()
+            raise
         except (sqlite3.Error, OSError) as exc:
             self._conn.close()
             raise ValueError(f"results database {target!r} is not a usable database ({exc})") from exc
@@ -348,7 +360,60 @@ class ResultStore:
         return f"ResultStore({self.path!r})"
 
 
+def _check_sqlite_file(file: Path, target: str) -> None:
+    """Refuse an existing non-empty file that is not an SQLite database (read, never written)."""
+    try:
+        with file.open("rb") as handle:
+            head = handle.read(len(SQLITE_MAGIC))
+    except FileNotFoundError:
+        return
+    except OSError as exc:
+        raise ValueError(f"results database {target!r} cannot be read ({exc})") from exc
+    if head and head != SQLITE_MAGIC:
+        raise ValueError(f"results database {target!r} is not an SQLite file; refusing to write into it")
+
+
+def _check_tables(conn: sqlite3.Connection, target: str) -> None:
+    """Refuse a database that holds anything but a leaderboard store (an Optuna study, say):
+    its only table must be ``results`` with this module's columns, or it must be empty."""
+    tables = {
+        name
+        for (name,) in conn.execute(
+            "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%'"
+        )
+    }
+    others = sorted(tables - {"results"})
+    if others:
+        raise ValueError(
+            f"results database {target!r} holds other tables ({', '.join(others[:5])}"
+            f"{', ...' if len(others) > 5 else ''}): it is not a leaderboard store; refusing to write into it"
+        )
+    if "results" in tables:
+        columns = {row[1] for row in conn.execute("PRAGMA table_info(results)")}
+        missing = sorted(set(("id", *_COLUMNS)) - columns)
+        if missing:
+            raise ValueError(
+                f"results database {target!r} has a 'results' table without the columns"
+                f" {', '.join(missing)}: it is not a leaderboard store; refusing to write into it"
+            )
+
+
 def _create(conn: sqlite3.Connection) -> None:
+    row = conn.execute("SELECT sql FROM sqlite_master WHERE type = 'table' AND name = 'results'").fetchone()
+    if row is not None and _OLD_KEY in " ".join(row[0].split()):
+        # written before the label joined the key: rebuild the table under the new constraint
+        conn.execute("ALTER TABLE results RENAME TO results_before_label_key")
+        for index in ("results_task", "results_headline", "results_success"):
+            conn.execute(f"DROP INDEX IF EXISTS {index}")
+        _create_schema(conn)
+        columns = ", ".join(("id", *_COLUMNS))
+        conn.execute(f"INSERT INTO results ({columns}) SELECT {columns} FROM results_before_label_key")
+        conn.execute("DROP TABLE results_before_label_key")
+    else:
+        _create_schema(conn)
+
+
+def _create_schema(conn: sqlite3.Connection) -> None:
     for statement in _SCHEMA.split(";"):
         if statement.strip():
             conn.execute(statement)

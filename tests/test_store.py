@@ -119,3 +119,101 @@ def test_memory_store_and_sqlite_error_not_leaked():
     assert store.count() == 1
     store.close()
     assert not isinstance(ValueError(), sqlite3.Error)
+
+
+def test_a_set_equal_to_the_paper_set_keeps_the_paper_row(tmp_path):
+    """The label is part of the identity: a tuned set whose values equal the paper set's is
+    stored beside the paper row, which keeps its nominal episodes (was: replaced, the paper row
+    left with its robust episodes only, success 0 %)."""
+    from fuzzygym.leaderboard.protocol import rows
+
+    same = {"kp": 6.14, "kv": 4.66}
+    nominal = dict(params=same, suite="nominal", category="", level=None)
+    paper = [_record(params_name="paper", seed=s, **nominal) for s in range(3)]
+    paper.append(_record(params_name="paper", params=same, suite="robust", category="delay", seed=0))
+    tuned = [_record(params_name="tuned", seed=s, **nominal) for s in range(3)]
+    with ResultStore(tmp_path / "board.db") as store:
+        store.add_many(paper)
+        store.add_many(tuned)
+        assert store.count() == 7
+        table = {r["params"]: r for r in rows(store.query())}
+    assert set(table) == {"paper", "tuned"}
+    assert table["paper"]["success"] == table["tuned"]["success"] == 1.0
+    assert table["paper"]["robustness_by_category"] == {"delay": 1.0}
+
+
+OLD_SCHEMA = """
+CREATE TABLE results (
+    id INTEGER PRIMARY KEY, controller TEXT NOT NULL, params_name TEXT NOT NULL,
+    params_hash TEXT NOT NULL, params TEXT NOT NULL, task TEXT NOT NULL, suite TEXT NOT NULL,
+    category TEXT NOT NULL, level TEXT NOT NULL, seed INTEGER NOT NULL, headline_metric TEXT,
+    headline_value REAL, success REAL, metrics TEXT NOT NULL, code_version TEXT NOT NULL,
+    timestamp TEXT NOT NULL,
+    UNIQUE (controller, params_hash, task, suite, category, level, seed)
+);
+CREATE INDEX results_task ON results (task, controller, suite);
+"""
+
+
+def test_a_store_written_under_the_old_key_is_rebuilt_with_its_rows(tmp_path):
+    path = tmp_path / "old.db"
+    conn = sqlite3.connect(path)
+    conn.executescript(OLD_SCHEMA)
+    conn.execute(
+        "INSERT INTO results VALUES (1, 'fpd', 'paper', ?, '{}', 'hpend-step', 'nominal', '', 'null', 0,"
+        " 'itae', 0.5, 1.0, '{\"itae\": 0.5, \"success\": 1.0}', 'v0', '2026-01-01')",
+        (params_hash({}),),
+    )
+    conn.commit()
+    conn.close()
+    with ResultStore(path) as store:
+        old = store.query()
+        new_label = dict(params_name="tuned", params={}, suite="nominal", category="", level=None, seed=0)
+        store.add(_record(controller="fpd", task="hpend-step", headline="success", **new_label))
+        assert store.count() == 2  # same values, another label: a second row
+        sql = store._conn.execute("SELECT sql FROM sqlite_master WHERE name = 'results'").fetchone()[0]
+    assert [(r["controller"], r["params_name"], r["code_version"]) for r in old] == [("fpd", "paper", "v0")]
+    assert "params_name, params_hash" in sql
+
+
+def _fingerprint(folder):
+    return {p.name: p.read_bytes() for p in sorted(folder.iterdir())}
+
+
+def test_a_foreign_database_is_refused_before_anything_is_written(tmp_path):
+    import optuna
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    study_db = tmp_path / "optuna" / "study.db"
+    study_db.parent.mkdir()
+    optuna.create_study(storage=f"sqlite:///{study_db}", study_name="s").optimize(
+        lambda t: t.suggest_float("x", 0, 1), n_trials=2
+    )
+    before = _fingerprint(study_db.parent)
+    with pytest.raises(ValueError, match=r"study\.db.*not a leaderboard store"):
+        ResultStore(study_db)
+    assert _fingerprint(study_db.parent) == before  # no results table, no -wal file, same bytes
+
+    other = tmp_path / "other" / "results.db"  # a 'results' table of somebody else's
+    other.parent.mkdir()
+    conn = sqlite3.connect(other)
+    conn.execute("CREATE TABLE results (name TEXT, score REAL)")
+    conn.commit()
+    conn.close()
+    before = _fingerprint(other.parent)
+    with pytest.raises(ValueError, match="without the columns"):
+        ResultStore(other)
+    assert _fingerprint(other.parent) == before
+
+    text = tmp_path / "text" / "notes.db"
+    text.parent.mkdir()
+    text.write_text("SQLite? no: some notes\n")
+    before = _fingerprint(text.parent)
+    with pytest.raises(ValueError, match="not an SQLite file"):
+        ResultStore(text)
+    assert _fingerprint(text.parent) == before
+
+    empty = tmp_path / "empty.db"  # an empty file is a new store
+    empty.touch()
+    with ResultStore(empty) as store:
+        assert store.count() == 0
