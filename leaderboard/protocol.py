@@ -8,6 +8,7 @@ and the same robustness suite, so every row of the leaderboard is measured alike
 
 from __future__ import annotations
 
+import json
 import math
 from collections import defaultdict
 from collections.abc import Iterable
@@ -169,13 +170,32 @@ def _mean(values: list[float]) -> float | None:
     return float(np.mean(finite)) if finite else None
 
 
+def _newest_episodes(group: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """One result per episode (suite, category, level, seed) of a label: the newest. A label
+    whose values changed (a re-tuned ``tuned`` set, an edited file) is stored under another
+    values hash, so its old episodes stay in the store; they must not be averaged in with the
+    new set's."""
+    newest: dict[tuple, tuple[int, dict[str, Any]]] = {}
+    for position, result in enumerate(group):
+        key = (result["suite"], result["category"], json.dumps(result["level"]), result["seed"])
+        order = (result.get("id") or 0, position)
+        if key not in newest or order > newest[key][0]:
+            newest[key] = (order, result)
+    kept = {id(result) for _, result in newest.values()}
+    return [r for r in group if id(r) in kept]
+
+
 def rows(results: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
-    """Leaderboard rows (one per controller, parameter set and task) from stored results."""
+    """Leaderboard rows (one per controller, parameter set and task) from stored results.
+
+    Each row carries ``code_version``: the code version(s) its episodes were measured with."""
     groups: dict[tuple, list[dict]] = defaultdict(list)
     for result in results:
         groups[(result["controller"], result["params_name"], result["task"])].append(result)
     table = []
     for (controller, params_name, task), group in sorted(groups.items()):
+        group = _newest_episodes(group)
+        versions = sorted({str(r["code_version"]) for r in group if r.get("code_version")})
         nominal = [r for r in group if r["suite"] == "nominal"]
         robust = [r for r in group if r["suite"] == "robust"]
         metric = headline_metric(get_task(task))
@@ -214,6 +234,7 @@ def rows(results: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
                 "cost": cost,
                 "extra": extra,
                 "engine": engine,
+                "code_version": ", ".join(versions),
             }
         )
     return table

@@ -1,13 +1,16 @@
 """The leaderboard: evaluate controllers with one protocol, store the results, show them.
 
+    python scripts/leaderboard.py show                         # the board shipped in docs/leaderboard.json
     python scripts/leaderboard.py evaluate --task dr106-step --controller fpid --params tuned --suite robust
     python scripts/leaderboard.py run-all --workers 2          # every controller on every task it supports
     python scripts/leaderboard.py show --task dr106-step --format md
 
 Results go to the SQLite store runs/leaderboard.db (``--store``); re-running an identical
-evaluation replaces its rows. ``run-all`` also writes docs/LEADERBOARD.md and the HTML page
-beside it (``--docs``). ``--params tuned`` loads runs/tuned/<task>/<controller>.yaml, else the
-set shipped in tuned/.
+evaluation replaces its rows. ``show`` reads that store when it exists, else the board shipped
+with the repository (docs/leaderboard.json, written by ``run-all``), and says which. ``run-all``
+also writes docs/LEADERBOARD.md, docs/leaderboard.json and the HTML page beside them, with their
+figures in docs/leaderboard/ (``--docs``). ``--params tuned`` loads runs/tuned/<task>/<controller>.yaml,
+else the set shipped in tuned/.
 """
 
 from __future__ import annotations
@@ -19,6 +22,10 @@ import time
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+ROOT = Path(__file__).resolve().parent.parent
+DEFAULT_STORE = "runs/leaderboard.db"
+SHIPPED_BOARD = ROOT / "docs" / "leaderboard.json"
 
 
 def _evaluate_job(job: tuple[str, str, str, str]):
@@ -97,42 +104,149 @@ def figures_for(rows, folder: Path) -> dict[str, str]:
     figures["hpend-step: fpd phase portrait QE vs QCEA (seed 000 Fig. 4.8)"] = plots.phase_portrait(
         trace, fpd, folder / "fpd-phase-portrait.png", "hpend-step"
     )
-    figures["fpd control surface QI(QE, QCEA) (seed 000 Fig. 4.6)"] = plots.control_surface(
+    figures["hpend-step: fpd control surface QI(QE, QCEA) (seed 000 Fig. 4.6)"] = plots.control_surface(
         fpd.rules, folder / "fpd-control-surface.png"
     )
     return figures
 
 
+def versions_of(rows) -> str:
+    """The code versions the rows were measured with, comma-separated, in order."""
+    versions: list[str] = []
+    for row in rows:
+        for version in str(row.get("code_version") or "").split(", "):
+            if version and version not in versions:
+                versions.append(version)
+    return ", ".join(sorted(versions))
+
+
 def write_docs(rows, folder: Path, command: str) -> list[Path]:
-    """docs/LEADERBOARD.md and docs/leaderboard.html with their figures."""
+    """docs/LEADERBOARD.md, docs/leaderboard.json (the rows as data, which ``show`` reads when
+    there is no local store) and docs/leaderboard.html with their figures."""
     from fuzzygym.leaderboard import report
     from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES
     from fuzzygym.leaderboard.store import code_version
 
     folder.mkdir(parents=True, exist_ok=True)
-    header = {"command": command, "code_version": code_version(), "date": time.strftime("%Y-%m-%d")}
+    header = {
+        "command": command,
+        "code_version": versions_of(rows) or code_version(),
+        "date": time.strftime("%Y-%m-%d"),
+    }
     figures = figures_for(rows, folder / "leaderboard")
     relative = {
         title: str(Path(path).resolve().relative_to(folder.resolve())) for title, path in figures.items()
     }
-    text = report.markdown(rows, header, published=PUBLISHED_SCORES)
+    text = report.markdown(rows, header, published=PUBLISHED_SCORES, figures=relative)
     text += (
         "\nOn `realaigym-pendubot` our scores are computed on the task's default plant, design C.1"
         " (the v2 board's); the published v1 board uses design A.0 (`params={'preset': 'A.0'}`),"
         " so our v1 number is the v1 formula on another plant, not a v1 board entry.\n"
+        "\nThe rows as data: `leaderboard.json` (what `scripts/leaderboard.py show` prints when"
+        " there is no local store). The HTML page beside this file, `leaderboard.html`, has a"
+        " section per task with its figures beside its table, and sortable columns.\n"
     )
-    text += "\n## Figures\n\nThe HTML page beside this file, `leaderboard.html`, has sortable columns.\n\n"
-    text += "".join(f"![{title}]({path})\n\n" for title, path in relative.items())
     (folder / "LEADERBOARD.md").write_text(text)
+    (folder / "leaderboard.json").write_text(report.board_json(rows, header))
     report.html(rows, header, relative, folder / "leaderboard.html", published=PUBLISHED_SCORES)
-    return [folder / "LEADERBOARD.md", folder / "leaderboard.html"]
+    return [folder / "LEADERBOARD.md", folder / "leaderboard.json", folder / "leaderboard.html"]
+
+
+def one_line(error: BaseException) -> str:
+    """An error message on one line (a YAML parser's message spans several)."""
+    lines = [line.strip() for line in str(error).splitlines()]
+    return " ".join(line for line in lines if line and set(line) != {"^"})
+
+
+def show(args, console=None) -> int:
+    """Print the rows of the local store when it exists, else those of the shipped board, with
+    a line saying where they come from (on stdout for the table, on stderr for md/json/html)."""
+    from fuzzygym.leaderboard import protocol, report
+    from fuzzygym.leaderboard.store import ResultStore, _resolve
+
+    if args.task is not None:
+        from fuzzygym.envs.tasks import get_task
+
+        args.task = get_task(args.task).name
+    if args.format == "html" and Path(args.out).is_dir():
+        raise ValueError(f"--out {args.out!r} is a directory; name the HTML file to write")
+    store_arg = args.store or DEFAULT_STORE
+    target = _resolve(store_arg)
+    for_task = f" for task {args.task}" if args.task else ""
+    if target == ":memory:" or Path(target).exists():
+        with ResultStore(store_arg) as store:
+            results = store.query(task=args.task)
+        if not results:
+            print(
+                f"leaderboard.py: the local store {store_arg} holds no results{for_task}. Fill it with"
+                " `python scripts/leaderboard.py evaluate --task TASK --controller NAME` or `run-all`;"
+                f" without a local store, `show` prints the board shipped in {_shown(SHIPPED_BOARD)}.",
+                file=sys.stderr,
+            )
+            return 0
+        rows = protocol.rows(results)
+        newest = max(str(r.get("timestamp") or "") for r in results)[:10]
+        header = {"command": "show", "code_version": versions_of(rows), "date": newest}
+        source = (
+            f"Rows from the local store {store_arg} ({len(results)} episodes,"
+            f" code version {header['code_version']})."
+        )
+    elif args.store is None:
+        shipped, rows = report.load_board(SHIPPED_BOARD)
+        rows = [r for r in rows if args.task is None or r.get("task") == args.task]
+        header = {
+            "command": shipped.get("command", ""),
+            "code_version": shipped.get("code_version") or versions_of(rows),
+            "date": shipped.get("date", ""),
+        }
+        source = (
+            f"Rows from the board shipped in {_shown(SHIPPED_BOARD)} (code version {header['code_version']},"
+            f" {header['date']}); there is no local store at {store_arg}: `evaluate` or `run-all` writes one."
+        )
+        if not rows:
+            print(f"leaderboard.py: the shipped board has no rows{for_task}. {source}", file=sys.stderr)
+            return 0
+    else:
+        raise ValueError(
+            f"no leaderboard store at {store_arg!r}: fill it with `evaluate` or `run-all`, or leave out"
+            " --store to see the shipped board"
+        )
+    header["source"] = source
+    if args.format == "table":
+        from rich.console import Console
+        from rich.text import Text
+
+        console = console or Console()
+        console.print(Text(source))
+        report.table(rows, task=args.task, console=console)
+        return 0
+    if args.format == "html":
+        report.html(rows, header, {}, Path(args.out))
+        print(source, file=sys.stderr)
+        print(f"wrote {args.out}")
+        return 0
+    text = report.markdown(rows, header) if args.format == "md" else report.json_rows(rows)
+    print(source, file=sys.stderr)
+    print(text)
+    return 0
+
+
+def _shown(path: Path) -> str:
+    try:
+        return str(path.relative_to(Path.cwd()))
+    except ValueError:
+        return str(path)
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         prog="leaderboard.py", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
-    parser.add_argument("--store", default="runs/leaderboard.db", help="SQLite file (default: %(default)s)")
+    parser.add_argument(
+        "--store",
+        default=None,
+        help=f"SQLite file (default: {DEFAULT_STORE}; `show` without one prints the shipped board)",
+    )
     sub = parser.add_subparsers(dest="command", required=True)
     ev = sub.add_parser("evaluate", help="evaluate one controller on one task")
     ev.add_argument("--task", required=True)
@@ -146,8 +260,12 @@ def main(argv: list[str] | None = None) -> int:
     ra = sub.add_parser("run-all", help="every controller on every task it supports, paper and tuned sets")
     ra.add_argument("--suite", default="robust", choices=("nominal", "robust"))
     ra.add_argument("--workers", type=int, default=2)
-    ra.add_argument("--docs", default="docs", help="where LEADERBOARD.md and the HTML go ('' to skip)")
-    sh = sub.add_parser("show", help="print the stored results")
+    ra.add_argument(
+        "--docs",
+        default="docs",
+        help="where LEADERBOARD.md, leaderboard.json, leaderboard.html and the figures go ('' to skip)",
+    )
+    sh = sub.add_parser("show", help="print the stored results (or the shipped board without a store)")
     sh.add_argument("--task", default=None)
     sh.add_argument("--format", default="table", choices=("table", "md", "html", "json"))
     sh.add_argument("--out", default="runs/leaderboard.html", help="where --format html writes")
@@ -157,7 +275,9 @@ def main(argv: list[str] | None = None) -> int:
     from fuzzygym.leaderboard.store import ResultStore
 
     try:
-        store = ResultStore(args.store)
+        if args.command == "show":
+            return show(args)
+        store = ResultStore(args.store or DEFAULT_STORE)
         if args.command == "evaluate":
             from fuzzygym import controllers
             from fuzzygym.envs.tasks import get_task
@@ -167,7 +287,7 @@ def main(argv: list[str] | None = None) -> int:
             records = protocol.evaluate(args.controller, task, args.params, args.suite)
             store.add_many(records)
             report.table(protocol.rows(store.query(task=task, controller=args.controller)), task=task)
-        elif args.command == "run-all":
+        else:
             if args.workers < 1:
                 raise ValueError(f"--workers {args.workers} must be >= 1")
             run_jobs(jobs_for_all(args.suite), store, args.workers)
@@ -179,32 +299,8 @@ def main(argv: list[str] | None = None) -> int:
                 )
                 for path in write_docs(rows, Path(args.docs), command):
                     print(f"wrote {path}")
-        else:
-            if args.task is not None:
-                from fuzzygym.envs.tasks import get_task
-
-                args.task = get_task(args.task).name
-            rows = protocol.rows(store.query(task=args.task))
-            if args.format == "table":
-                report.table(rows, task=args.task)
-            elif args.format == "md":
-                print(
-                    report.markdown(
-                        rows, {"command": "show", "code_version": "", "date": time.strftime("%Y-%m-%d")}
-                    )
-                )
-            elif args.format == "json":
-                print(report.json_rows(rows))
-            else:
-                report.html(
-                    rows,
-                    {"command": "show", "code_version": "", "date": time.strftime("%Y-%m-%d")},
-                    {},
-                    Path(args.out),
-                )
-                print(f"wrote {args.out}")
     except ValueError as error:
-        print(f"leaderboard.py: error: {error}", file=sys.stderr)
+        print(f"leaderboard.py: error: {one_line(error)}", file=sys.stderr)
         return 2
     return 0
 

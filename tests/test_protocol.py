@@ -143,4 +143,140 @@ def test_rows_and_markdown_report_what_a_controller_loses_on_the_other_engine(tm
     assert "Moved to another engine" in text and "| lqr | paper |" in text and "yes / yes / no" in text
     html([row], {"command": "test"}, {}, tmp_path / "board.html")
     page = (tmp_path / "board.html").read_text()
-    assert "<h2>Moved to another engine</h2>" in page and "(fails)" in page
+    section = page[page.index('<section class="task" id="task-pendubot-balance"') :]
+    assert "<h3>Moved to another engine</h3>" in section and "(fails)" in section
+
+
+def test_a_file_equal_to_the_paper_set_is_a_row_beside_the_paper_row(tmp_path):
+    import yaml
+
+    paper = evaluate("fpd", "hpend-step", "paper", seeds=(0, 1))
+    same = tmp_path / "same.yaml"
+    same.write_text(yaml.safe_dump({"params": dict(paper[0].params)}))
+    again = evaluate("fpd", "hpend-step", str(same), seeds=(0, 1))
+    assert again[0].params_hash == paper[0].params_hash
+    with ResultStore(tmp_path / "lb.db") as store:
+        store.add_many(paper)
+        store.add_many(again)
+        table = {r["params"]: r for r in rows(store.query())}
+    assert set(table) == {"paper", "same.yaml"}
+    assert table["paper"]["success"] == table["same.yaml"]["success"] == 1.0
+    assert table["paper"]["headline"] == table["same.yaml"]["headline"]
+
+
+def test_a_label_whose_values_changed_shows_its_newest_values_only():
+    def result(i, kp, itae):
+        return {"id": i, "controller": "fpd", "params_name": "tuned", "params": {"kp": kp},
+                "task": "hpend-step", "suite": "nominal", "category": "", "level": None, "seed": i % 2,
+                "code_version": f"v{kp}", "metrics": {"itae": itae, "success": 1.0}}
+
+    old = [result(1, 1.0, 9.0), result(2, 1.0, 9.0)]
+    new = [result(3, 2.0, 1.0), result(4, 2.0, 1.0)]
+    (row,) = rows(old + new)  # re-tuned: the old set's episodes are not averaged in
+    assert row["headline"] == 1.0 and row["code_version"] == "v2.0"
+
+
+def load_script():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("leaderboard_cli", ROOT / "scripts" / "leaderboard.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+SHIPPED = ROOT / "docs" / "leaderboard.json"
+
+
+def test_show_on_a_fresh_checkout_prints_the_shipped_board_and_creates_nothing(tmp_path):
+    board = json.loads(SHIPPED.read_text())
+    version = board["header"]["code_version"]
+    assert version and all(r["code_version"] for r in board["rows"])
+    done = subprocess.run(CLI + ["show"], capture_output=True, text=True, env={**ENV, "COLUMNS": "80"},
+                          cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    first = done.stdout.splitlines()[0]
+    assert "shipped" in first and "leaderboard.json" in first and version in first, first
+    assert "no local store at runs/leaderboard.db" in " ".join(done.stdout.split())
+    assert "…" not in done.stdout  # at 80 columns no name is cut
+    for row in board["rows"]:
+        assert row["task"] in done.stdout and row["controller"] in done.stdout
+    assert list(tmp_path.iterdir()) == []  # no runs/leaderboard.db
+
+
+def test_show_md_fills_the_code_version_from_the_rows(tmp_path, monkeypatch, capsys):
+    cli = load_script()
+    monkeypatch.chdir(tmp_path)
+    assert cli.main(["show", "--format", "md"]) == 0  # the shipped board
+    out, err = capsys.readouterr()
+    version = json.loads(SHIPPED.read_text())["header"]["code_version"]
+    assert f"- code version: `{version}`" in out and "shipped" in err
+    with ResultStore(tmp_path / "lb.db") as store:
+        store.add(ResultRecord("pd", "hpend-step", {"itae": 0.5, "success": 1.0}, headline="itae",
+                               code_version="abc1234"))
+    assert cli.main(["--store", "lb.db", "show", "--format", "md"]) == 0
+    out, err = capsys.readouterr()
+    assert "- code version: `abc1234`" in out and "| pd | paper |" in out
+    assert err.startswith("Rows from the local store lb.db (1 episodes, code version abc1234)")
+    assert cli.main(["--store", "lb.db", "show"]) == 0
+    out, _ = capsys.readouterr()
+    assert out.startswith("Rows from the local store lb.db") and "hpend-step" in out
+
+
+def test_show_an_empty_or_missing_store(tmp_path, monkeypatch, capsys):
+    cli = load_script()
+    monkeypatch.chdir(tmp_path)
+    ResultStore("empty.db").close()
+    assert cli.main(["--store", "empty.db", "show"]) == 0
+    out, err = capsys.readouterr()
+    assert out == "" and "holds no results" in err and "evaluate" in err and "run-all" in err
+    assert cli.main(["--store", "nowhere.db", "show"]) == 2
+    _, err = capsys.readouterr()
+    one_error_line(err, "no leaderboard store at 'nowhere.db'")
+    assert not Path("nowhere.db").exists()
+
+
+def test_show_refuses_an_optuna_database_and_writes_nothing_into_it(tmp_path, monkeypatch, capsys):
+    import optuna
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    monkeypatch.chdir(tmp_path)
+    study = optuna.create_study(storage="sqlite:///study.db")
+    study.optimize(lambda t: t.suggest_float("x", 0, 1), n_trials=1)
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    assert load_script().main(["--store", "study.db", "show"]) == 2
+    _, err = capsys.readouterr()
+    assert "not a leaderboard store" in err and err.count("\n") == 1 and "Traceback" not in err
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
+
+
+def one_error_line(err: str, fragment: str) -> None:
+    assert err.startswith("leaderboard.py: error: ") and err.count("\n") == 1, err
+    assert fragment in err, err
+
+
+def test_show_html_to_a_directory_or_an_unwritable_place_is_one_line(tmp_path, monkeypatch, capsys):
+    cli = load_script()
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "out").mkdir()
+    (tmp_path / "blocker").write_text("a file, not a folder")
+    with ResultStore("lb.db") as store:
+        store.add(ResultRecord("pd", "hpend-step", {"itae": 0.5, "success": 1.0}, headline="itae"))
+    for out, fragment in (("out", "is a directory"), ("blocker/page.html", "blocker/page.html")):
+        assert cli.main(["--store", "lb.db", "show", "--format", "html", "--out", out]) == 2
+        one_error_line(capsys.readouterr().err, fragment)
+    assert cli.main(["--store", "lb.db", "show", "--format", "html", "--out", "ok/page.html"]) == 0
+    assert "pd" in Path("ok/page.html").read_text()
+
+
+@pytest.mark.parametrize(
+    "text, fragment",
+    [("kp: [1, 2\n", "is not valid YAML/JSON"), ("1: 2.0\nkp: 3.0\n", "key 1")],
+)
+def test_evaluate_a_bad_parameter_file_is_one_line(text, fragment, tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "set.yaml").write_text(text)
+    argv = ["--store", "lb.db", "evaluate", "--task", "hpend-step", "--controller", "fpd"]
+    argv += ["--params", "set.yaml"]
+    assert load_script().main(argv) == 2
+    one_error_line(capsys.readouterr().err, fragment)

@@ -181,9 +181,13 @@ def find_chromium() -> str | None:
 CHROMIUM = find_chromium()
 
 
-def run_chromium(page: Path, profile: Path, timeout: float = 30.0) -> tuple[int, str, str]:
-    """``chromium --headless --dump-dom`` of ``page``: ``(returncode, dom, stderr log)``. Runs
-    in its own process group, killed as a whole if it hangs."""
+def run_chromium(
+    page: Path, profile: Path, timeout: float = 30.0, window: tuple[int, int] | None = None,
+    screenshot: Path | None = None,
+) -> tuple[int, str, str]:
+    """``chromium --headless --dump-dom`` of ``page`` (or ``--screenshot`` to a PNG), at
+    ``window`` size when given: ``(returncode, dom, stderr log)``. Runs in its own process
+    group, killed as a whole if it hangs."""
     cmd = [
         CHROMIUM,
         "--headless",
@@ -200,9 +204,12 @@ def run_chromium(page: Path, profile: Path, timeout: float = 30.0) -> tuple[int,
         "--enable-logging=stderr",
         "--v=0",
         "--virtual-time-budget=5000",
-        "--dump-dom",
-        page.resolve().as_uri(),
+        "--hide-scrollbars",
     ]
+    if window is not None:
+        cmd.append(f"--window-size={window[0]},{window[1]}")
+    cmd += [f"--screenshot={screenshot}"] if screenshot is not None else ["--dump-dom"]
+    cmd.append(page.resolve().as_uri())
     proc = subprocess.Popen(
         cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
     )
@@ -233,7 +240,9 @@ def test_html_in_headless_chromium(tmp_path):
     page = Path(report.html(make_rows(), HEADER, figures, tmp_path / "index.html"))
     rc, dom, log = run_chromium(page, tmp_path / "profile")
     assert rc == 0, log[-2000:]
-    assert '<table class="leaderboard sortable" id="leaderboard">' in dom
+    for task in ("hpend-step", "vpend-step", "realaigym-pendubot"):  # a section, a table each
+        board = rf'<section class="task" id="task-{task}"[^>]*>.*?<table class="leaderboard sortable board"'
+        assert re.search(board, dom, re.S), task
     assert "<th" in dom and "hpend-step" in dom and "150 trials, 42 s" in dom
     assert 'id="images-ok"' in dom, "not every <img> loaded:\n" + dom[-2000:]
     assert "all 2 images loaded" in dom
@@ -259,7 +268,9 @@ def test_chromium_checks_catch_faults(tmp_path):
         "<script>alert(1)</script>"
         '<script>console.error("boom"); undefinedFunction();</script>'
     )
-    page.write_text(src.replace("<h2>Figures</h2>", "<h2>Figures</h2>" + injected), encoding="utf-8")
+    assert src.count("<h2>Other figures</h2>") == 1
+    anchor = "<h2>Other figures</h2>"
+    page.write_text(src.replace(anchor, anchor + injected), encoding="utf-8")
     rc, dom, log = run_chromium(page, tmp_path / "profile")
     assert rc == 0, log[-2000:]
     assert 'id="images-ok"' not in dom
@@ -267,3 +278,197 @@ def test_chromium_checks_catch_faults(tmp_path):
     assert 'id="no-errors"' not in dom and 'id="page-errors"' in dom
     assert "boom" in dom and "missing.png" in dom
     assert any("Uncaught" in ln for ln in console_lines(log))
+
+
+def test_rich_table_at_80_columns_keeps_every_name_whole():
+    from rich.console import Console
+
+    rows = make_rows()
+    rows[0] = dict(rows[0], controller="pendubot-fuzzy-capture", params="my-long-tuned-set.yaml")
+    rows.append(dict(rows[3], controller="energy-lqr", params="trained", cost="1000000 steps, 892 s"))
+    rows.append(dict(rows[2], task="pendubot-swingup", controller="fpd-capture"))
+    console = Console(record=True, width=80, color_system=None)
+    report.table(rows, console=console)
+    text = console.export_text()
+    lines = text.splitlines()
+    assert max(len(line) for line in lines) <= 80
+    assert "…" not in text  # nothing cut
+    for row in rows:
+        for name in (row["task"], row["controller"], row["params"]):
+            if name != EVIL:  # the script name is long on purpose; it may fold, but shows whole
+                assert any(name in line for line in lines), name
+    assert "<script>" in text and "alert(1)" in text
+
+
+def test_best_flags_mark_ties_and_skip_columns_where_nothing_stands_out():
+    assert report.best_flags([2.0, 1.0, None, 1.0], higher=False) == [False, True, False, True]
+    assert report.best_flags([2.0, 1.0, None], higher=True) == [True, False, False]
+    assert report.best_flags([1.0, 1.0, 1.0], higher=True) == [False, False, False]
+    assert report.best_flags([None, 3.0], higher=True) == [False, False]
+
+
+def test_markdown_puts_each_figure_in_its_task_section():
+    figures = {"hpend-step: responses": "lb/h.png", "vpend-step: torques": "lb/v.png", "misc": "m.png"}
+    md = report.markdown(make_rows(), HEADER, figures=figures)
+    hpend, vpend = md.index("## hpend-step"), md.index("## vpend-step")
+    assert hpend < md.index("(lb/h.png)") < vpend < md.index("(lb/v.png)") < md.index("## realaigym-pendubot")
+    assert md.index("## Figures") < md.index("(m.png)")
+
+
+def _section(src: str, task: str) -> str:
+    match = re.search(rf'<section class="task" id="task-{task}".*?</section>', src, re.S)
+    assert match, task
+    return match.group(0)
+
+
+def test_html_gives_each_task_its_section_with_best_cells_and_shading(tmp_path):
+    figures = dict(write_figures(tmp_path))
+    figures |= {"hpend-step: responses": "figs/step.png", "hpend-step: robustness": "figs/robustness.png"}
+    src = Path(report.html(make_rows(), HEADER, figures, tmp_path / "index.html")).read_text()
+    hpend = _section(src, "hpend-step")
+    assert 'alt="hpend-step: responses"' in hpend and 'alt="hpend-step: robustness"' in hpend
+    assert 'alt="hpend-step' not in _section(src, "vpend-step")
+    assert "score v1" in _section(src, "realaigym-pendubot") and "score v1" not in hpend
+    best = re.findall(r'<td class="num best"[^>]*>([^<]*)</td>', hpend.split("Robustness by category")[0])
+    assert sorted(best) == ["0.0567", "0.75", "100%"]  # lower itae, higher success and robustness
+    shaded = re.findall(r'data-value="([^"]*)"[^>]*style="background-color: hsl\((\d+)', hpend)
+    assert ("1.0", "120") in shaded and ("0.9", "108") in shaded  # success shaded on a red-green scale
+    assert 'id="task-vpend-step"' in src and 'href="#task-vpend-step"' in src  # the task bar links it
+
+
+MEASURE_JS = """
+<script>
+window.addEventListener("load", function () { setTimeout(function () {
+  function box(el) { var r = el.getBoundingClientRect();
+    return {left: r.left, right: r.right, top: r.top, bottom: r.bottom, width: r.width}; }
+  function lines(el) { var range = document.createRange(); range.selectNodeContents(el);
+    return range.getClientRects().length; }
+  var out = {scrollWidth: document.documentElement.scrollWidth, innerWidth: window.innerWidth,
+             images: document.images.length, sections: [],
+             brokenImages: Array.prototype.filter.call(document.images, function (im) {
+               return !(im.complete && im.naturalWidth > 0); }).map(function (im) { return im.src; })};
+  document.querySelectorAll("section.task").forEach(function (sec) {
+    var table = sec.querySelector("table.board");
+    out.sections.push({
+      task: sec.getAttribute("data-task"),
+      table: table ? box(table) : null,
+      figures: Array.prototype.map.call(sec.querySelectorAll("figure"), function (f) {
+        var b = box(f); b.caption = f.querySelector("figcaption").textContent; return b; }),
+      h2Lines: lines(sec.querySelector("h2")),
+      nameLines: Array.prototype.map.call(sec.querySelectorAll("table.board tbody tr"), function (tr) {
+        return Math.max(lines(tr.cells[0]), lines(tr.cells[1])); }),
+      best: Array.prototype.map.call(sec.querySelectorAll("table.board td.best"), function (td) {
+        return [td.cellIndex, td.textContent]; }),
+      success: Array.prototype.map.call(sec.querySelectorAll("table.board tbody tr"), function (tr) {
+        return [tr.cells[3].textContent, getComputedStyle(tr.cells[3]).backgroundColor]; })
+    });
+  });
+  parent.postMessage(JSON.stringify(out), "*");
+}, 0); });
+</script>
+"""
+
+# Chromium's --dump-dom lays a page out at 500 px at the narrowest, whatever --window-size says:
+# the page is measured in an <iframe> of the exact width, which reports to this frame.
+FRAME_HTML = """<!DOCTYPE html><html><head><meta charset="utf-8"></head>
+<body style="margin:0"><iframe src="{src}" width="{width}" height="1200" style="border:0"></iframe>
+<script>
+window.addEventListener("message", function (ev) {{
+  var pre = document.createElement("pre"); pre.id = "measure"; pre.textContent = ev.data;
+  document.body.appendChild(pre);
+}});
+</script></body></html>
+"""
+
+COMMITTED_PAGE = Path(__file__).resolve().parent.parent / "docs" / "leaderboard.html"
+
+
+def measured(page: Path, profile: Path, width: int) -> dict:
+    """The page's geometry at ``width`` px as the browser laid it out: a copy of the page in the
+    profile's folder, with a measuring script (the page itself carries none) and a ``<base>``
+    pointing back at the page's folder, so that its figures load from where they are."""
+    copy = profile.parent / f"measure-{width}.html"
+    src = page.read_text(encoding="utf-8")
+    src = src.replace("<head>", f'<head><base href="{page.resolve().parent.as_uri()}/">', 1)
+    copy.write_text(src.replace("</body>", MEASURE_JS + "</body>"), encoding="utf-8")
+    frame = profile.parent / f"frame-{width}.html"
+    frame.write_text(FRAME_HTML.format(src=copy.name, width=width), encoding="utf-8")
+    rc, dom, log = run_chromium(frame, profile, window=(max(width, 500) + 40, 1300))
+    assert rc == 0, log[-2000:]
+    match = re.search(r'<pre id="measure">(.*?)</pre>', dom, re.S)
+    assert match, dom[-2000:]
+    import html
+
+    return json.loads(html.unescape(match.group(1)))
+
+
+def check_layout(geometry: dict, width: int, tasks: list[str]) -> None:
+    assert geometry["innerWidth"] == width
+    assert geometry["images"] > 0 and geometry["brokenImages"] == [], geometry["brokenImages"]
+    # the document never scrolls sideways: a wide table scrolls inside its own box
+    assert geometry["scrollWidth"] <= geometry["innerWidth"], geometry["scrollWidth"]
+    assert [s["task"] for s in geometry["sections"]] == tasks
+    for section in geometry["sections"]:
+        task, table = section["task"], section["table"]
+        assert table is not None, task
+        assert section["h2Lines"] == 1 and set(section["nameLines"]) == {1}, (task, section)  # no wrapping
+        for fig in section["figures"]:
+            assert fig["caption"].startswith(f"{task}:"), (task, fig["caption"])  # only its own figures
+            assert 0 <= fig["left"] and fig["right"] <= width + 0.5, (task, fig)
+        main = [f for f in section["figures"] if "robustness" not in f["caption"]]
+        if main and width >= 1200:  # beside its table
+            beside = main[0]["left"] >= table["right"] and main[0]["top"] < table["bottom"]
+            assert beside, (task, main[0], table)
+        if main and width < 600:  # under it, as wide as the screen allows
+            assert main[0]["top"] >= table["bottom"] and main[0]["width"] > 0.8 * width, (task, main[0])
+
+
+def png_size(path: Path) -> tuple[int, int]:
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR"
+    return int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+
+
+@chromium_only
+def test_html_layout_per_task_at_1400_px_and_phone_width(tmp_path):
+    write_figures(tmp_path)
+    figures = {
+        "hpend-step: responses": "figs/step.png",
+        "hpend-step: torques": "figs/step.png",
+        "hpend-step: robustness": "figs/robustness.png",
+        "realaigym-pendubot: responses": "figs/step.png",
+    }
+    rows = make_rows()
+    for row in rows:  # as many robustness categories as the real suite: a wide category table
+        wide = {f"category_{i}": 0.1 * i for i in range(10)}
+        row["robustness_by_category"] = wide if row["robustness"] else {}
+    page = Path(report.html(rows, HEADER, figures, tmp_path / "index.html"))
+    tasks = ["hpend-step", "vpend-step", "realaigym-pendubot"]
+    wide = measured(page, tmp_path / "profile", 1400)
+    check_layout(wide, 1400, tasks)
+    hpend = wide["sections"][0]
+    assert sorted(map(tuple, hpend["best"])) == [(2, "0.0567"), (3, "100%"), (4, "0.75")]
+    colours = dict(map(tuple, hpend["success"]))
+    assert colours["100%"] != colours["90%"] and "rgba(0, 0, 0, 0)" not in colours.values()
+    check_layout(measured(page, tmp_path / "profile", 390), 390, tasks)
+
+    shots = Path(os.environ.get("FUZZYGYM_SCREENSHOTS", tmp_path))
+    shots.mkdir(parents=True, exist_ok=True)
+    for width in (1400, 390):
+        shot = shots / f"leaderboard-{width}.png"
+        rc, _, log = run_chromium(page, tmp_path / "profile", window=(width, 1600), screenshot=shot)
+        assert rc == 0, log[-2000:]
+        assert png_size(shot) == (width, 1600)
+        from PIL import Image
+
+        with Image.open(shot) as image:  # something was drawn: text, tables, shading, figures
+            assert len(image.convert("RGB").getcolors(1 << 20) or []) > 50
+
+
+@chromium_only
+def test_the_committed_page_lays_out_per_task_at_1400_px_and_phone_width(tmp_path):
+    src = COMMITTED_PAGE.read_text(encoding="utf-8")
+    tasks = re.findall(r'<section class="task" id="task-[^"]*" data-task="([^"]*)"', src)
+    assert len(tasks) >= 5, "docs/leaderboard.html has no task sections: regenerate it with run-all"
+    for width in (1400, 390):
+        check_layout(measured(COMMITTED_PAGE, tmp_path / "profile", width), width, tasks)
