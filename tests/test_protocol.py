@@ -195,9 +195,9 @@ def test_show_on_a_fresh_checkout_prints_the_shipped_board_and_creates_nothing(t
     done = subprocess.run(CLI + ["show"], capture_output=True, text=True, env={**ENV, "COLUMNS": "80"},
                           cwd=tmp_path)
     assert done.returncode == 0, done.stderr
-    first = done.stdout.splitlines()[0]
-    assert "shipped" in first and "leaderboard.json" in first and version in first, first
-    assert "no local store at runs/leaderboard.db" in " ".join(done.stdout.split())
+    said = " ".join(done.stdout.split())  # the source line, folded at 80 columns, comes first
+    assert said.startswith(f"Rows from the board shipped in {SHIPPED} (code version {version},"), said[:300]
+    assert "no local store at runs/leaderboard.db" in said[:400]
     assert "…" not in done.stdout  # at 80 columns no name is cut
     for row in board["rows"]:
         assert row["task"] in done.stdout and row["controller"] in done.stdout
