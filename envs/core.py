@@ -18,6 +18,7 @@ from collections.abc import Callable
 import numpy as np
 from numba import njit
 
+from fuzzygym.envs import checks
 from fuzzygym.envs.integrate import rk4_batch
 from fuzzygym.envs.pymunk_plants import PymunkBatch, get_build
 from fuzzygym.envs.tasks import TaskSpec
@@ -267,8 +268,7 @@ class TaskSimulator:
     """
 
     def __init__(self, task: TaskSpec, num_envs: int):
-        if isinstance(num_envs, bool) or not isinstance(num_envs, int) or num_envs < 1:
-            raise ValueError(f"num_envs = {num_envs!r} must be an integer >= 1")
+        num_envs = checks.integer("num_envs", num_envs, 1)
         self.task = task
         self.plant = task.plant_model
         self.plant_params = task.plant_params()
@@ -323,16 +323,27 @@ class TaskSimulator:
         return self.initial_state + rng.uniform(-1.0, 1.0, self.initial_state.shape) * self.initial_spread
 
     def check_state(self, state: object) -> np.ndarray:
-        """A caller-chosen initial state as a float64 vector, or ``ValueError``."""
-        try:
-            array = np.asarray(state, dtype=np.float64)
-        except (TypeError, ValueError):
-            raise ValueError(f"state = {state!r} is not a vector of numbers") from None
+        """A caller-chosen initial state as a float64 vector, or ``ValueError``: it must be real
+        numbers, finite, and inside the observation's bounds (``|position| <= position_bound``,
+        ``|velocity| <= velocity_bound``), where the observation reports it as it is (beyond
+        them the observation would be clipped and the episode diverged at once)."""
+        array = checks.real_array(state)
+        if array is None:
+            raise ValueError(f"state = {state!r} is not a vector of numbers")
+        array = array.astype(np.float64)
         names = self.plant.state_names
         if array.shape != (len(names),):
             raise ValueError(f"state has shape {array.shape}; {self.task.name} needs {len(names)} {names}")
         if not np.all(np.isfinite(array)):
             raise ValueError(f"state = {array.tolist()} must be finite")
+        outside = np.flatnonzero(~(np.abs(array) <= self.obs_high[: len(names)]))
+        if outside.size:
+            j = int(outside[0])
+            kind = "position_bound" if j < self.plant.n_dof else "velocity_bound"
+            raise ValueError(
+                f"state = {array.tolist()} has {names[j]} = {float(array[j])!r} outside the {kind}"
+                f" |{names[j]}| <= {float(self.obs_high[j])!r} of {self.task.name} (the observation's bound)"
+            )
         return array
 
     def set_state(self, index: int | np.ndarray, state: np.ndarray) -> None:

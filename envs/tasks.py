@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from fuzzygym.envs import checks
 from fuzzygym.envs.plants import Plant, PlantParams, get_plant
 from fuzzygym.envs.pymunk_plants import PYMUNK_BUILDS, get_build
 
@@ -25,6 +26,14 @@ PI = math.pi
 # The physics engines a task can run on (``configure(task, plant=...)``): the plant's analytic
 # ``derivative`` under RK4, or its rigid-body build in pymunk (:mod:`fuzzygym.envs.pymunk_plants`).
 ENGINES = ("analytic", "pymunk")
+
+# Caps on the sizes a task may ask for (each far beyond any benchmark; past them a run would
+# not end, or the counts would overflow the compiled kernels' 64-bit integers).
+MAX_EPISODE_STEPS = 10**9  # control periods per episode (horizon / control_period)
+MAX_SUBSTEPS = 10**6  # RK4 substeps (or pymunk engine substeps) per control period
+# How close horizon / control_period must be to a whole number (relative): 10 s at 5 ms is
+# 2000.0000000000002 periods in floating point, which is 2000.
+PERIODS_TOLERANCE = 1e-9
 
 
 @dataclass(frozen=True)
@@ -179,7 +188,7 @@ class TaskSpec:
         plant = self.plant_model
         for name in ("horizon", "control_period", "hold_time"):
             value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)):
+            if not checks.is_real(value):
                 raise ValueError(f"{name} = {value!r} must be a number of seconds")
             if not math.isfinite(value) or value < 0 or (value == 0 and name != "hold_time"):
                 raise ValueError(f"{name} = {value!r} must be a finite number of seconds > 0")
@@ -187,8 +196,14 @@ class TaskSpec:
             raise ValueError(
                 f"control_period = {self.control_period} is longer than horizon = {self.horizon}"
             )
-        if isinstance(self.substeps, bool) or not isinstance(self.substeps, int) or self.substeps < 1:
-            raise ValueError(f"substeps = {self.substeps!r} must be an integer >= 1")
+        self._validate_periods()
+        why = "RK4 substeps per control period"
+        checks.integer("substeps", self.substeps, 1, MAX_SUBSTEPS, why)
+        if not self.control_period / self.substeps > 0:
+            raise ValueError(
+                f"control_period / substeps = {self.control_period!r} / {self.substeps} underflows to"
+                " a zero RK4 step; use a longer control_period or fewer substeps"
+            )
         lengths = {
             "initial_state": plant.n_state,
             "initial_spread": plant.n_state,
@@ -209,24 +224,60 @@ class TaskSpec:
             array = np.asarray(value, dtype=np.float64) if not isinstance(value, str) else None
             if array is None or array.shape != (length,):
                 raise ValueError(f"{name} = {value!r} must have {length} entries for plant {plant.name}")
+            if name in ("initial_state", "initial_spread") and not np.all(np.isfinite(array)):
+                raise ValueError(f"{name} = {value!r} must be finite")
             if (
                 name != "initial_state"
                 and name != "wrap"
                 and (not np.all(np.isfinite(array) | (array == np.inf)) or np.any(array < 0))
             ):
                 raise ValueError(f"{name} = {value!r} must be non-negative")
-            if name == "initial_state" and not np.all(np.isfinite(array)):
-                raise ValueError(f"{name} = {value!r} must be finite")
         if np.any(np.asarray(self.torque_limit) <= 0) or not np.all(
             np.isfinite(np.asarray(self.torque_limit))
         ):
             raise ValueError(f"torque_limit = {self.torque_limit!r} must be finite and > 0")
+        self._validate_start()
         if len(self.reference.offset) != plant.n_dof:
             raise ValueError(
                 f"reference has {len(self.reference.offset)} joints; {plant.name} has {plant.n_dof}"
             )
         self.plant_params()
         self._validate_engine()
+
+    def _validate_periods(self) -> None:
+        """The horizon must be a whole number of control periods (at most ``MAX_EPISODE_STEPS``):
+        an episode is truncated after whole periods, so any other horizon would be rounded."""
+        periods = self.horizon / self.control_period
+        if not periods <= MAX_EPISODE_STEPS:
+            raise ValueError(
+                f"horizon = {self.horizon!r} at control_period = {self.control_period!r} is"
+                f" {periods:.4g} control periods; the cap is {MAX_EPISODE_STEPS:,} per episode"
+            )
+        steps = round(periods)
+        if abs(periods - steps) > PERIODS_TOLERANCE * max(steps, 1):
+            lower, upper = max(1, math.floor(periods)), math.ceil(periods)
+            raise ValueError(
+                f"horizon = {self.horizon!r} is {periods:.12g} control periods of {self.control_period!r} s,"
+                f" not a whole number; use horizon = {lower * self.control_period:.12g}"
+                f" or {upper * self.control_period:.12g} ({lower} or {upper} steps)"
+            )
+
+    def _validate_start(self) -> None:
+        """Every start ``reset`` can draw (``initial_state ± initial_spread``) lies inside the
+        observation's bounds ``position_bound`` and ``velocity_bound`` (beyond them the
+        observation would be clipped, misreporting the state, and the episode diverged)."""
+        names = self.plant_model.state_names
+        bound = np.concatenate([self.position_bound, self.velocity_bound]).astype(np.float64)
+        start = np.asarray(self.initial_state, dtype=np.float64)
+        reach = np.abs(start) + np.asarray(self.initial_spread or (0.0,) * len(names), dtype=np.float64)
+        for j in np.flatnonzero(~(reach <= bound)):
+            kind = "position_bound" if j < len(self.position_bound) else "velocity_bound"
+            spread = f" ± initial_spread {self.initial_spread[j]!r}" if self.initial_spread else ""
+            raise ValueError(
+                f"initial_state {names[j]} = {float(start[j])!r}{spread} reaches {float(reach[j])!r},"
+                f" outside the {kind} |{names[j]}| <= {float(bound[j])!r} of {self.name}"
+                " (the observation's bound)"
+            )
 
     def _validate_engine(self) -> None:
         if self.engine not in ENGINES:
@@ -251,10 +302,15 @@ class TaskSpec:
                 raise ValueError(f"{name} = {value!r} must have {n_dof} entries (one per joint)")
             if not np.all(np.isfinite(array)) or np.any(array < 0):
                 raise ValueError(f"{name} = {value!r} must be finite and >= 0")
-        substeps = self.engine_substeps
-        not_a_count = isinstance(substeps, bool) or not isinstance(substeps, int) or substeps < 1
-        if substeps is not None and not_a_count:
-            raise ValueError(f"engine_substeps = {substeps!r} must be an integer >= 1")
+        if self.engine_substeps is not None:
+            checks.integer(
+                "engine_substeps", self.engine_substeps, 1, MAX_SUBSTEPS, "pymunk steps per control period"
+            )
+        if not self.control_period / self.pymunk_substeps > 0:
+            raise ValueError(
+                f"control_period / engine_substeps = {self.control_period!r} / {self.pymunk_substeps}"
+                " underflows to a zero engine step; use a longer control_period or fewer engine_substeps"
+            )
         # The build may refuse parameters it cannot reproduce (e.g. a non-physical Pendubot).
         get_build(self.plant).links(self.plant_params().to_array())
 
@@ -280,7 +336,10 @@ Reference: {self.reference}.
 
 ## Action Space
 `Box(-1, 1, ({plant.n_actuated},), float32)`, scaled to the torque limits ({act}).
-Actions outside [-1, 1] are clipped; NaN or infinite actions raise `ValueError`.
+Actions outside [-1, 1] are clipped; NaN or infinite actions raise `ValueError` (before the
+state changes), as does anything but real numbers of exactly shape `({plant.n_actuated},)`: no broadcasting,
+and booleans, complex numbers, strings and `None` are refused (the batched environment takes
+exactly `(num_envs, {plant.n_actuated})`).
 The torque is held for the control period of {self.control_period:g} s
 ({self._integration()}).
 
@@ -300,7 +359,10 @@ w_a = {self.action_weight or (0.0,) * plant.n_actuated}, bonus = {self.success_b
 
 ## Starting State
 {dict(zip(plant.state_names, self.initial_state))}, each plus a uniform draw in
-±{dict(zip(plant.state_names, spread))}. `reset(options={{"state": [...]}})` sets it exactly.
+±{dict(zip(plant.state_names, spread))}. `reset(options={{"state": [...]}})` sets it exactly; a
+state that is not {plant.n_state} finite real numbers inside the observation's bounds (|position| <=
+{self.position_bound}, |velocity| <= {self.velocity_bound}) raises `ValueError`, as do an
+`initial_state`/`initial_spread` whose draws could leave them or a non-finite spread.
 
 ## Episode End
 Truncated at the horizon of {self.horizon:g} s ({self.horizon_steps} steps). Terminated with
@@ -313,6 +375,10 @@ the end) means the last {self.hold_time:g} s were spent in the goal region |e| <
 `gymnasium.make("{self.env_id}", params={{...}}, horizon=..., control_period=..., substeps=...,
 torque_limit=..., initial_state=..., initial_spread=..., render_mode="rgb_array")`.
 Plant parameters (`params`) and their defaults: {self.plant_params().as_dict()}.
+Numbers may be Python or numpy scalars. `ValueError` refuses a horizon that is not a whole
+number of control periods (to a relative 1e-9; the message names the nearest valid ones) or
+more than {MAX_EPISODE_STEPS:,} of them, and `substeps` (or `engine_substeps`) that is not an
+integer in [1, {MAX_SUBSTEPS:,}].
 {self._engine_argument()}
 """
 
@@ -583,6 +649,10 @@ def configure(task: TaskSpec | str, **overrides: Any) -> TaskSpec:
                 changes[name] = tuple(float(v) for v in np.atleast_1d(np.asarray(value, dtype=float)))
             except (TypeError, ValueError):
                 raise ValueError(f"{name} = {value!r} must be a number or a list of numbers") from None
+        elif name in ("horizon", "control_period") and checks.is_real(value) and not isinstance(value, int):
+            changes[name] = float(value)  # a numpy scalar (np.float32(5)) as the Python number
+        elif name in ("substeps", "engine_substeps") and checks.is_integer(value):
+            changes[name] = int(value)
         else:
             changes[name] = value
     return task.replace(**changes) if changes else task

@@ -18,6 +18,8 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from fuzzygym.envs import checks
+
 # Checks a parameter may declare in its field metadata.
 POSITIVE = "positive"
 NONNEGATIVE = "nonnegative"
@@ -53,11 +55,14 @@ class PlantParams:
                 if value not in choices:
                     raise ValueError(f"{type(self).__name__}.{f.name} = {value!r} is not one of {choices}")
                 continue
-            if isinstance(value, bool) or not isinstance(value, (int, float)):
+            if not checks.is_real(value):
                 raise ValueError(
                     f"{type(self).__name__}.{f.name} = {value!r} must be a real number "
                     f"({f.metadata.get('unit', '')})"
                 )
+            if not isinstance(value, (int, float)):  # a numpy scalar: keep the Python number
+                value = float(value)
+                object.__setattr__(self, f.name, value)
             check = f.metadata.get("check", POSITIVE)
             if not math.isfinite(value):
                 raise ValueError(f"{type(self).__name__}.{f.name} = {value!r} must be finite")
