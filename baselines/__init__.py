@@ -7,9 +7,10 @@
 ``train`` (:mod:`fuzzygym.baselines.train`) follows rl-baselines3-zoo's conventions: hyperparameters per
 task in ``baselines/hyperparams/<algo>.yml``, EvalCallback on a separate environment,
 checkpoints, the exact configuration beside the model. ``optimize`` (:mod:`fuzzygym.baselines.optimize`)
-searches the hyperparameters with Optuna on the tuners' storages. Importing this package
-registers ``ppo``, ``sac``, ``td3`` and ``a2c`` as controllers (:mod:`fuzzygym.baselines.policy`);
-torch and SB3 load only when a policy is trained or loaded.
+searches the hyperparameters with Optuna on the tuners' storages. ``ppo``, ``sac``, ``td3`` and
+``a2c`` are controllers like any other: :func:`fuzzygym.controllers.make` imports
+:mod:`fuzzygym.baselines.policy`, which registers them, the first time one is asked for (nothing
+needs to import this package first); torch and SB3 load only when a policy is trained or loaded.
 """
 
 from fuzzygym.baselines.policy import (

@@ -59,7 +59,10 @@ def load_parameter_file(path: str | Path) -> dict[str, float]:
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"parameter file {str(path)!r} does not exist")
-    text = path.read_text()
+    try:
+        text = path.read_text()
+    except (OSError, UnicodeDecodeError) as error:
+        raise ValueError(f"parameter file {str(path)!r} cannot be read: {error}") from None
     try:
         if path.suffix.lower() == ".json":
             data = json.loads(text)
@@ -68,12 +71,35 @@ def load_parameter_file(path: str | Path) -> dict[str, float]:
 
             data = yaml.safe_load(text)
     except Exception as error:  # noqa: BLE001 - any parse failure is the same user error
-        raise ValueError(f"parameter file {str(path)!r} is not valid YAML/JSON: {error}") from None
+        raise ValueError(
+            f"parameter file {str(path)!r} is not valid YAML/JSON: {parse_error(error)}"
+        ) from None
     if isinstance(data, Mapping) and isinstance(data.get("params"), Mapping):
         data = data["params"]
     if not isinstance(data, Mapping):
         raise ValueError(f"parameter file {str(path)!r} must hold a mapping of parameter names to numbers")
+    for key in data:
+        if not isinstance(key, str):
+            raise ValueError(
+                f"parameter file {str(path)!r}: key {key!r} is not a parameter name (a name is text, "
+                "e.g. Tmax: 15.0)"
+            )
     return dict(data)
+
+
+def parse_error(error: Exception) -> str:
+    """One line for a YAML or JSON parse error: where (line and column, when the parser says) and
+    what, not the parser's multi-line excerpt of the file."""
+    mark = getattr(error, "problem_mark", None)
+    if mark is not None:  # yaml.MarkedYAMLError
+        what = ", ".join(
+            part for part in (getattr(error, "context", None), getattr(error, "problem", None)) if part
+        )
+        return f"line {mark.line + 1}, column {mark.column + 1}: {what or type(error).__name__}"
+    if isinstance(error, json.JSONDecodeError):
+        return f"line {error.lineno}, column {error.colno}: {error.msg}"
+    text = " ".join(str(error).split())
+    return text or type(error).__name__
 
 
 class Controller(ABC):
@@ -88,6 +114,10 @@ class Controller(ABC):
     supported_tasks: ClassVar[tuple[str, ...]]
 
     def __init__(self, task: TaskSpec | str, params: Mapping[str, Any] | None = None):
+        if not isinstance(task, (str, TaskSpec)):
+            raise ValueError(
+                f"task = {task!r}: give a task's name (e.g. {self.supported_tasks[0]!r}) or a TaskSpec"
+            )
         self.task = get_task(task) if isinstance(task, str) else task
         if self.task.name not in self.supported_tasks:
             raise ValueError(
@@ -96,6 +126,13 @@ class Controller(ABC):
             )
         space = {p.name: p for p in self.parameter_space(self.task)}
         values = {name: p.default for name, p in space.items()}
+        if params is not None and not isinstance(params, Mapping):
+            raise ValueError(f"params = {params!r} must be a mapping of parameter names to numbers")
+        for key in params or {}:
+            if not isinstance(key, str):
+                raise ValueError(
+                    f"parameter name {key!r} of controller {self.name!r} is not text; allowed: {list(space)}"
+                )
         unknown = sorted(set(params or {}) - set(space))
         if unknown:
             raise ValueError(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -10,6 +11,18 @@ from fuzzygym.controllers.base import Controller, load_parameter_file
 from fuzzygym.envs.tasks import TaskSpec
 
 CONTROLLERS: dict[str, type[Controller]] = {}
+
+# The learned controllers (one per SB3 algorithm, fuzzygym.baselines.hyperparams.ALGORITHMS) are
+# registered by the module that defines them, imported on first use: torch and SB3 load only
+# when a learned controller is asked for, and neither this package nor the leaderboard needs to
+# import the baselines up front (whose optimiser imports the tuners, which import the leaderboard:
+# an import cycle waiting to close).
+LAZY_CONTROLLERS: dict[str, str] = {
+    "ppo": "fuzzygym.baselines.policy",
+    "sac": "fuzzygym.baselines.policy",
+    "td3": "fuzzygym.baselines.policy",
+    "a2c": "fuzzygym.baselines.policy",
+}
 
 
 def register(cls: type[Controller]) -> type[Controller]:
@@ -21,10 +34,19 @@ def register(cls: type[Controller]) -> type[Controller]:
 
 
 def get_controller(name: str) -> type[Controller]:
+    if not isinstance(name, str):
+        raise ValueError(f"controller = {name!r}: give a controller's name, one of {names()}")
+    if name not in CONTROLLERS and name in LAZY_CONTROLLERS:
+        importlib.import_module(LAZY_CONTROLLERS[name])
     try:
         return CONTROLLERS[name]
     except KeyError:
-        raise ValueError(f"unknown controller {name!r}; choose one of {sorted(CONTROLLERS)}") from None
+        raise ValueError(f"unknown controller {name!r}; choose one of {names()}") from None
+
+
+def names() -> list[str]:
+    """Every controller's name, the learned ones included (without importing them)."""
+    return sorted(set(CONTROLLERS) | set(LAZY_CONTROLLERS))
 
 
 def make(

@@ -1,6 +1,8 @@
 """The controller interface, parameter sets, the adapter, and the seed-000 FPD behaviour."""
 
 import json
+import subprocess
+import sys
 
 import gymnasium as gym
 import numpy as np
@@ -53,6 +55,11 @@ def test_saved_parameter_sets_load_from_yaml_and_json(tmp_path):
             "parameter file 'missing.yaml' does not exist",
         ),
         (lambda: make("fpd", "hpend-step", params=3), "params = 3: give 'paper', a file path or a dict"),
+        (lambda: make("fpd", None), "task = None: give a task's name (e.g. 'hpend-step') or a TaskSpec"),
+        (lambda: make("fpd", 3), "task = 3: give a task's name"),
+        (lambda: make(None, "hpend-step"), "controller = None: give a controller's name, one of"),
+        (lambda: make("fpd", "hpend-step", {1: 2.0}), "parameter name 1 of controller 'fpd' is not text"),
+        (lambda: make("ppo", None), "task = None: give a task's name"),
     ],
 )
 def test_bad_controller_input_is_named(call, fragment):
@@ -66,6 +73,24 @@ def test_malformed_parameter_file_is_named(tmp_path):
     bad.write_text("Tmax: [unclosed\n")
     with pytest.raises(ValueError, match="is not valid YAML/JSON"):
         make("fpd", "hpend-step", params=bad)
+    indented = tmp_path / "indented.yaml"
+    indented.write_text("Tmax: 15.0\n  Emax: 60.0\n")
+    with pytest.raises(ValueError) as error:
+        make("fpd", "hpend-step", params=indented)
+    assert str(error.value) == (
+        f"parameter file {str(indented)!r} is not valid YAML/JSON: line 2, column 7: "
+        "mapping values are not allowed here"
+    )  # one line, where and what, not the parser's excerpt of the file
+    trailing = tmp_path / "trailing.json"
+    trailing.write_text('{"Tmax": 15.0,\n}')
+    with pytest.raises(ValueError) as error:
+        make("fpd", "hpend-step", params=trailing)
+    assert "is not valid YAML/JSON: line 2, column 1: Expecting property name" in str(error.value)
+    assert "\n" not in str(error.value)
+    numbered = tmp_path / "numbered.yaml"
+    numbered.write_text("params:\n  1: 15.0\n")
+    with pytest.raises(ValueError, match=r"numbered.yaml': key 1 is not a parameter name"):
+        make("fpd", "hpend-step", params=numbered)
     listed = tmp_path / "list.json"
     listed.write_text("[1, 2]")
     with pytest.raises(ValueError, match="must hold a mapping"):
@@ -115,3 +140,27 @@ def test_controllers_are_deterministic_and_reset_their_memory():
     a = run_episode(ctrl, seed=3)
     b = run_episode(ctrl, seed=3)
     np.testing.assert_array_equal(a.torque, b.torque)
+
+
+def test_learned_controllers_are_found_by_name_without_importing_the_baselines(tmp_path):
+    """``controllers.make("ppo", ...)`` after only ``from fuzzygym import controllers``, in a fresh
+    interpreter (run in an empty folder, so that it takes the shipped model, not a run of yours)."""
+    code = (
+        "import sys\n"
+        "from fuzzygym import controllers\n"
+        "assert 'fuzzygym.baselines' not in sys.modules and 'torch' not in sys.modules\n"
+        "assert 'ppo' in controllers.registry.names()\n"
+        "ctrl = controllers.make('ppo', 'pendubot-balance')\n"
+        "print(type(ctrl).__name__, ctrl.model_path.parent.name, controllers.supported('sac')[:1])\n"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path)
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert result.stdout.split()[:2] == ["PPOPolicy", "ppo"]
+
+
+def test_the_lazy_learned_names_are_the_algorithms_the_baselines_register():
+    from fuzzygym.baselines import ALGORITHM_CONTROLLERS
+    from fuzzygym.baselines.hyperparams import ALGORITHMS
+
+    assert set(controllers.registry.LAZY_CONTROLLERS) == set(ALGORITHMS) == set(ALGORITHM_CONTROLLERS)
+    assert all(controllers.get_controller(name) is ALGORITHM_CONTROLLERS[name] for name in ALGORITHMS)
