@@ -18,6 +18,7 @@ with a margin of about 2x:
 from __future__ import annotations
 
 import math
+import pickle
 import warnings
 
 import gymnasium as gym
@@ -281,3 +282,46 @@ def test_plants_without_a_pymunk_build_refuse_it(name):
     with pytest.raises(ValueError, match=get_task(name).plant):
         FuzzyGymEnv(name, plant="pymunk")
     assert get_task(name).plant not in PYMUNK_BUILDS
+
+
+@pytest.mark.parametrize(
+    ("env_id", "overrides"),
+    [
+        ("fuzzygym/PendubotBalance-v0", {}),
+        ("fuzzygym/PendubotSwingup-v0", {"viscous_friction": 0.01, "coulomb_friction": (0.05, 0.0)}),
+        ("fuzzygym/VerticalPendulumGerber-v0", {"params": {"inertia_schedule": "oscillate"}}),
+        ("fuzzygym/HorizontalPendulumStep-v0", {"engine_substeps": 3}),
+    ],
+)
+def test_pymunk_environment_pickles_and_the_copy_steps_to_the_last_bit(env_id, overrides):
+    fresh = pickle.loads(pickle.dumps(gym.make(env_id, plant="pymunk", **overrides)))  # never reset
+    fresh.reset(seed=1)
+    env = gym.make(env_id, plant="pymunk", **overrides)
+    env.reset(seed=1)
+    rng = np.random.default_rng(3)
+    for _ in range(40):  # mid-episode: the joints carry warm-start impulses
+        action = rng.uniform(-1, 1, env.action_space.shape).astype(np.float32)
+        env.step(action)
+        fresh.step(action)
+    copy = pickle.loads(pickle.dumps(env))
+    for _ in range(200):
+        action = rng.uniform(-1, 1, env.action_space.shape).astype(np.float32)
+        expected, got = env.step(action), copy.step(action)
+        np.testing.assert_array_equal(got[0], expected[0])
+        np.testing.assert_array_equal(got[4]["state"], expected[4]["state"])
+        assert got[1:4] == expected[1:4]
+        np.testing.assert_array_equal(fresh.step(action)[4]["state"], expected[4]["state"])
+    np.testing.assert_array_equal(copy.reset(seed=5)[0], env.reset(seed=5)[0])
+
+
+def test_batched_pymunk_environment_pickles():
+    vec = gym.make_vec(
+        "fuzzygym/PendubotBalance-v0", num_envs=2, vectorization_mode="vector_entry_point", plant="pymunk"
+    )
+    vec.reset(seed=0)
+    actions = np.random.default_rng(4).uniform(-1, 1, (60, 2, 1))
+    for a in actions[:30]:
+        vec.step(a)
+    copy = pickle.loads(pickle.dumps(vec))
+    for a in actions[30:]:
+        np.testing.assert_array_equal(copy.step(a)[0], vec.step(a)[0])

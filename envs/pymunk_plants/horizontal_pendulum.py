@@ -41,10 +41,15 @@ def links(p: np.ndarray) -> tuple[Link, ...]:
     )
 
 
+def gravity(p: np.ndarray) -> tuple[float, float]:
+    """None: the pendulum turns in the horizontal plane."""
+    return (0.0, 0.0)
+
+
 BUILD = PymunkBuild(
     plant="horizontal-pendulum",
     links=links,
-    gravity=lambda p: (0.0, 0.0),
+    gravity=gravity,
     # The pin does no work, so substeps only refine pymunk's semi-implicit Euler position update
     # (it lags the analytic motion by about half a substep); 10 substeps of 5 ms.
     default_substeps=10,

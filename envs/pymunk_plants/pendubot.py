@@ -75,9 +75,14 @@ def links(p: np.ndarray) -> tuple[Link, ...]:
     )
 
 
+def gravity(p: np.ndarray) -> tuple[float, float]:
+    """``(0, -g)`` (m/s^2), ``g`` the last packed parameter."""
+    return (0.0, -float(p[5]))
+
+
 BUILD = PymunkBuild(
     plant="pendubot",
     links=links,
-    gravity=lambda p: (0.0, -float(p[5])),
+    gravity=gravity,
     default_substeps=10,
 )

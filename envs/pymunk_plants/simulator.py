@@ -32,6 +32,7 @@ moments are expressed consistently with them, and the engine is unit-agnostic.
 from __future__ import annotations
 
 import math
+from array import array
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -126,6 +127,11 @@ class PymunkChain:
         self.n_dof = len(self.links)
         self.actuated = tuple(actuated)
         self.viscous = [float(b) for b in viscous]
+        self.coulomb = [float(c) for c in coulomb]
+        # Since the last ``place``: the placed state and, per ``advance``, its motor torques,
+        # t, h and substeps, from which a pickled copy replays its way to this very space.
+        self._placed: np.ndarray | None = None
+        self._log = array("d")
         self.space = space = pymunk.Space()
         space.gravity = build.gravity(self.params)
         space.iterations = SOLVER_ITERATIONS
@@ -153,6 +159,38 @@ class PymunkChain:
         self._inertia_scale = schedule(self.params) if schedule is not None else None
 
     # --- state <-> bodies ---------------------------------------------------------------------
+
+    # --- pickling ----------------------------------------------------------------------------
+
+    def __getstate__(self) -> dict:
+        """What rebuilds this copy exactly: the build's arguments, the state placed last and the
+        ``advance`` calls since. pymunk's own pickling keeps the bodies but not the joints'
+        accumulated impulses (the solver's warm start), so an unpickled space would step
+        differently in the last digits; replaying the calls on a fresh chain gives this one to
+        the last bit (chains are built fresh before they are placed, as :class:`PymunkBatch`
+        does). The log costs ``(n_dof + 3) * 8`` bytes per control period of the episode."""
+        return {
+            "build": self.build,
+            "params": self.params,
+            "viscous": self.viscous,
+            "coulomb": self.coulomb,
+            "actuated": self.actuated,
+            "placed": self._placed,
+            "log": self._log,
+        }
+
+    def __setstate__(self, state: dict) -> None:
+        self.__init__(  # type: ignore[misc]
+            state["build"], state["params"], state["viscous"], state["coulomb"], state["actuated"]
+        )
+        if state["placed"] is None:
+            return
+        self.place(state["placed"])
+        d, log = self.n_dof, state["log"]
+        scratch = np.zeros(2 * d)
+        for start in range(0, len(log), d + 3):
+            *motor, t, h, substeps = log[start : start + d + 3]
+            self._advance(motor, t, h, int(substeps), scratch)
 
     def poses(self, state: np.ndarray) -> list[tuple[tuple[float, float], float]]:
         """Each body's ``(origin, angle)`` at the analytic ``state`` (forward kinematics)."""
@@ -192,6 +230,8 @@ class PymunkChain:
             pivot_velocity = (pivot_velocity[0] - omega * dy, pivot_velocity[1] + omega * dx)
             body.torque = 0.0
             body.force = (0.0, 0.0)
+        self._placed = np.array(state, dtype=np.float64)
+        self._log = array("d")
 
     def read(self, out: np.ndarray) -> None:
         """Write the analytic state ``(2 n_dof,)`` of the bodies into ``out``."""
@@ -209,10 +249,16 @@ class PymunkChain:
         """``substeps`` engine steps of ``h`` seconds from time ``t`` under the held ``torque``
         ``(n_actuated,)`` (plant unit); ``scratch`` ``(2 n_dof,)`` holds the state for an
         inertia schedule."""
-        bodies, parents, space = self.bodies, self.parents, self.space
         motor = [0.0] * self.n_dof
         for k, joint in enumerate(self.actuated):
             motor[joint] += float(torque[k])
+        self._advance(motor, t, h, substeps, scratch)
+
+    def _advance(self, motor: list[float], t: float, h: float, substeps: int, scratch: np.ndarray) -> None:
+        """:meth:`advance` with the torque per joint ``motor`` ``(n_dof,)``, logged for pickling."""
+        self._log.extend(motor)
+        self._log.extend((t, h, substeps))
+        bodies, parents, space = self.bodies, self.parents, self.space
         scale = self._inertia_scale
         for n in range(substeps):
             if scale is not None:

@@ -25,6 +25,7 @@ substep.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 
 import numpy as np
@@ -53,14 +54,23 @@ def inertia_schedule(p: np.ndarray) -> Callable[[float, np.ndarray], float] | No
     or ``None`` for the ``constant`` schedule (index 0)."""
     if p[3] == 0.0:
         return None
-    nominal = float(p[2])
-    return lambda t, state: inertia(t, float(state[0]), p) / nominal
+    return functools.partial(_inertia_factor, p=p, nominal=float(p[2]))
+
+
+def _inertia_factor(t: float, state: np.ndarray, p: np.ndarray, nominal: float) -> float:
+    """``J(t, th) / J`` (a module-level function, so that a build with a schedule pickles)."""
+    return inertia(t, float(state[0]), p) / nominal
+
+
+def gravity(p: np.ndarray) -> tuple[float, float]:
+    """``(0, -g)`` (m/s^2), ``g`` the first packed parameter."""
+    return (0.0, -float(p[0]))
 
 
 BUILD = PymunkBuild(
     plant="vertical-pendulum",
     links=links,
-    gravity=lambda p: (0.0, -float(p[0])),
+    gravity=gravity,
     default_substeps=10,
     inertia_schedule=inertia_schedule,
 )
