@@ -180,7 +180,7 @@ class PolicyController(Controller):
         self._held: np.ndarray | None = None
         self._since = 0
         self.model = load_model(zip_path, config, self.task)
-        self.normalizer = _normalizer(zip_path, self.task, self.features.features)
+        self.normalizer = _normalizer(zip_path, self.task, self.features.features, config)
         self.torque_limit = np.asarray(self.task.torque_limit, dtype=np.float64)
 
     @classmethod
@@ -210,9 +210,14 @@ def task_observation_space(task: TaskSpec):
     return FuzzyGymEnv(task).observation_space
 
 
-def _normalizer(zip_path: Path, task: TaskSpec, features: str):
+def _normalizer(zip_path: Path, task: TaskSpec, features: str, config: dict[str, Any]):
     """A frozen VecNormalize holding the statistics saved for this model (the ``best_`` ones for
-    ``best_model.zip``), or ``None`` when the model was trained without normalisation."""
+    ``best_model.zip``), or ``None`` when the model was trained without normalisation.
+
+    Whether it was is what ``config.yaml`` says (``normalize``); a model that was normalised but
+    lacks its statistics, or has statistics it was not trained with, is refused: acting on
+    unnormalised inputs would give a different (and much worse) policy without any error.
+    """
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
     from fuzzygym.baselines.features import PolicyFeatures
@@ -220,7 +225,15 @@ def _normalizer(zip_path: Path, task: TaskSpec, features: str):
 
     prefix = "best_" if zip_path.name.startswith("best_") else ""
     path = zip_path.parent / f"{prefix}normalization.npz"
-    if not path.is_file():
+    normalized = hp.normalize_kwargs(config["hyperparams"]) is not None
+    if normalized != path.is_file():
+        said = "normalize: true" if normalized else "normalize: false"
+        state = "is missing" if normalized else "is there"
+        raise ValueError(
+            f"model {str(zip_path)!r}: its config.yaml says {said} but {path.name} {state}; "
+            "copy the model directory whole (scripts/train_baseline.py --publish does)"
+        )
+    if not normalized:
         return None
     try:
         with np.load(path, allow_pickle=False) as stats:

@@ -2,17 +2,24 @@
 
 Only what acting needs is copied — the chosen model zip, its normalisation statistics, the
 configuration (which records the command, the wall time and the evaluation score) and
-EvalCallback's log — not the checkpoints.
+EvalCallback's log — not the checkpoints. Beside them goes ``reference_actions.npz``
+(:func:`record_reference`): observations and the torques the published controller gave for
+them, the check that a loaded model still acts as it did, to a tolerance that holds on any CPU
+(a closed-loop episode need not: see ``tests/test_baselines.py``).
 """
 
 from __future__ import annotations
 
+import platform
 import shutil
 from pathlib import Path
 
+import numpy as np
 import yaml
 
-from fuzzygym.baselines.policy import REPO_MODELS_DIR, model_files
+from fuzzygym.baselines.policy import REPO_MODELS_DIR, PolicyController, load_policy_controller, model_files
+
+REFERENCE_FILE = "reference_actions.npz"
 
 
 def publish(run_dir: str | Path, models_dir: Path = REPO_MODELS_DIR) -> Path:
@@ -31,8 +38,98 @@ def publish(run_dir: str | Path, models_dir: Path = REPO_MODELS_DIR) -> Path:
             shutil.copy2(directory / name, target / name)
     config["published_from"] = str(directory)
     (target / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+    record_reference(target)
     write_index(models_dir)
     return target
+
+
+class _Recorder:
+    """A controller passing every observation it acts on to ``seen``."""
+
+    def __init__(self, controller: PolicyController):
+        self.controller, self.task, self.seen = controller, controller.task, []
+
+    def reset(self, seed: int | None = None) -> None:
+        self.controller.reset(seed)
+
+    def act(self, observation: np.ndarray) -> np.ndarray:
+        self.seen.append(np.array(observation, dtype=np.float64))
+        return self.controller.act(observation)
+
+
+def reference_observations(
+    controller: PolicyController, seed: int, visited: int = 48, random: int = 16, sequence: int = 32
+) -> tuple[np.ndarray, np.ndarray]:
+    """``(batch, sequence)`` of observations for :func:`record_reference`.
+
+    ``batch``: ``visited`` observations at evenly spaced decisions of one closed-loop episode
+    (seed ``seed``) and ``random`` drawn uniformly from the box those span, widened by half its
+    width (states near but off the policy's path). ``sequence``: the episode's first ``sequence``
+    observations in order, acted on one after another (the action repeat of ``frame_skip``).
+    """
+    from fuzzygym.controllers import run_episode
+
+    recorder = _Recorder(controller)
+    run_episode(recorder, seed=seed)
+    seen = np.array(recorder.seen)
+    decisions = seen[:: controller.frame_skip]
+    picked = decisions[np.linspace(0, len(decisions) - 1, visited).round().astype(int)]
+    low, high = seen.min(axis=0), seen.max(axis=0)
+    middle, half = (low + high) / 2, np.maximum((high - low) * 0.75, 1e-3)
+    drawn = np.random.default_rng(seed).uniform(middle - half, middle + half, (random, seen.shape[1]))
+    return np.concatenate([picked, drawn]), seen[:sequence]
+
+
+def reference_torques(controller: PolicyController, batch: np.ndarray, sequence: np.ndarray):
+    """The torques of ``controller``: on each ``batch`` observation after a reset (a decision on
+    each), and on ``sequence`` acted on in order after one reset."""
+    decided = []
+    for observation in batch:
+        controller.reset()
+        decided.append(controller.act(observation))
+    controller.reset()
+    held = [controller.act(observation) for observation in sequence]
+    return np.array(decided, dtype=np.float64), np.array(held, dtype=np.float64)
+
+
+def record_reference(model_dir: str | Path) -> Path:
+    """``model_dir/reference_actions.npz``: the observations of :func:`reference_observations`
+    (seeded with the model's score seed), the torques the model's controller gives for them,
+    and the machine that recorded them."""
+    from fuzzygym.baselines.train import SCORE_SEED_OFFSET
+
+    _, directory, config = model_files(model_dir)
+
+    controller = load_policy_controller(directory, config["task"], config["algo"])
+    batch, sequence = reference_observations(controller, int(config["seed"]) + SCORE_SEED_OFFSET)
+    decided, held = reference_torques(controller, batch, sequence)
+    path = directory / REFERENCE_FILE
+    np.savez(
+        path,
+        observations=batch,
+        torques=decided,
+        sequence_observations=sequence,
+        sequence_torques=held,
+        torque_limit=np.asarray(controller.task.torque_limit, dtype=np.float64),
+        recorded_on=np.array(f"{platform.machine()} {_cpu_name()}, torch {_torch_capability()}"),
+    )
+    return path
+
+
+def _torch_capability() -> str:
+    import torch
+
+    return f"{torch.__version__} ({torch.backends.cpu.get_cpu_capability()})"
+
+
+def _cpu_name() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
 
 
 def write_index(models_dir: Path = REPO_MODELS_DIR) -> Path:

@@ -138,8 +138,10 @@ def test_publishing_ships_what_acting_needs_and_indexes_it(trained, tmp_path):
         "best_normalization.npz",
         "evaluations.npz",
         "config.yaml",
+        "reference_actions.npz",
     }
     shipped = controllers.make("ppo", TASK, model=target)
+    assert action_deviation(shipped, load_reference(target)) == 0.0  # recorded by this process
     original = controllers.make("ppo", TASK, model=trained.model_dir)
     obs = FuzzyGymEnv(TASK).reset(seed=1)[0]
     np.testing.assert_array_equal(shipped.act(obs), original.act(obs))
@@ -323,6 +325,162 @@ def test_the_command_reports_bad_input_in_one_line():
     assert len(result.stderr.strip().splitlines()) == 1
 
 
+# How closely a shipped model must repeat what it did when it was published, on any CPU.
+#
+# Actions (reference_actions.npz: 64 observations, 48 on the model's own scoring episode and 16
+# drawn around them, each decided after a reset, and 32 consecutive ones acted on in order, which
+# checks the action repeat). The network runs in float32; what differs between CPUs is the BLAS
+# kernel torch's MKL picks. Measured on the recording machine (Xeon, AVX-512), the torques of
+# every shipped model against the recorded ones, as a fraction of the torque limit:
+#   MKL_CBWR=AVX512 (the default path), ATEN_CPU_CAPABILITY=default, NPY_DISABLE_CPU_FEATURES=AVX512*,
+#   NUMBA_CPU_NAME=generic: 0 (bit-identical);  MKL_CBWR=AVX2: <= 4.8e-7;  MKL_CBWR=COMPATIBLE
+#   (SSE4.2 kernels), also with all the others at once: <= 5.5e-7 (a few float32 ulps).
+# A model that acts differently moves them by far more (test below): its weights scaled by
+# 1 + 1e-4: >= 5.1e-5; the normalisation variance 1 % off: >= 1.0e-3; frame skip off by one:
+# >= 3.0e-3; cos/sin features swapped: >= 0.17. The tolerance sits between: 18x the largest
+# difference between CPUs, 5x under the smallest deliberate change.
+ACTION_TOLERANCE = 1e-5  # x the torque limit
+
+# Episodes (mean return over the recorded seeds, relative to the value recorded on the training
+# machine, an AMD EPYC with AVX2). A closed loop amplifies last-bit differences, so each model has
+# the spread measured under (i) the three MKL paths above plus the recording machine and (ii) its
+# float32 policy inputs moved by one ulp, up or down at random, at every decision (8 draws): a
+# far larger disturbance than a change of CPU. The tolerance is about 2x the larger of the two.
+# Relative spread (i) / (ii) -> tolerance; and which deliberate changes (see WRONG) it still catches:
+#   pendubot-swingup/ppo   6e-7 / 1.4e-2 -> 3e-2: variance 1 % off (17 %), frame skip +-1 (21 %, 49 %)
+#   dr106-step/ppo         6e-9 / 1.6e-4 -> 4e-4: variance 1 % off (7e-4); frame skip +-1 not (1e-4)
+#   vpend-gerber/ppo       3e-8 / 5.4e-4 -> 1.2e-3: variance 1 % off (7.5e-3), frame skip +-1 (2.3e-3)
+#   pendubot-balance/sac   1.2e-7 / 1.3e-7 -> 1e-6: weights x (1 + 1e-4) (2.4e-5), frame skip +-1 (5e-4)
+#   dr106-step/sac         2.0e-8 / 2.0e-8 -> 1e-6: weights x (1 + 1e-4) (4.5e-6), frame skip +-1 (7e-4)
+# pendubot-balance/ppo is chaotic: its returns over the four CPU paths lie within 13.27-13.29, but
+# with 1-ulp inputs (24 draws) anywhere in 3.2-20.4 (recorded: 13.29): the policy turns the
+# Pendubot over through the top, and a last-bit change decides when. Its return says nothing finer
+# than its band, so its episode test checks the band (0 to 30, never a success) and the action
+# test above carries the comparison; a wrong frame skip (+1: -1.6) or swapped features (-558) still
+# leave the band, a 1 % variance error (9.4) does not.
+EPISODE_TOLERANCE = {
+    ("pendubot-swingup", "ppo"): 3e-2,
+    ("dr106-step", "ppo"): 4e-4,
+    ("vpend-gerber", "ppo"): 1.2e-3,
+    ("pendubot-balance", "sac"): 1e-6,
+    ("dr106-step", "sac"): 1e-6,
+}
+CHAOTIC_BAND = {("pendubot-balance", "ppo"): (0.0, 30.0)}
+
+
+def action_deviation(ctrl, reference) -> float:
+    """The largest difference of ``ctrl``'s torques from the recorded ones, x the torque limit."""
+    from fuzzygym.baselines.publish import reference_torques
+
+    decided, held = reference_torques(ctrl, reference["observations"], reference["sequence_observations"])
+    limit = reference["torque_limit"]
+    return max(
+        float(np.max(np.abs(decided - reference["torques"]) / limit)),
+        float(np.max(np.abs(held - reference["sequence_torques"]) / limit)),
+    )
+
+
+def load_reference(directory: Path):
+    with np.load(directory / "reference_actions.npz", allow_pickle=False) as data:
+        return {key: data[key] for key in data.files}
+
+
+@pytest.mark.parametrize(("task", "algo"), SHIPPED_MODELS)
+def test_shipped_models_act_as_recorded(task, algo):
+    directory = REPO_MODELS_DIR / task / algo
+    reference = load_reference(directory)
+    assert reference["observations"].shape[0] == 64 and reference["sequence_observations"].shape[0] == 32
+    assert str(reference["recorded_on"])
+    ctrl = controllers.make(algo, task, model=directory)
+    assert action_deviation(ctrl, reference) <= ACTION_TOLERANCE
+
+
+def _scaled_weights(ctrl, directory):
+    import torch
+
+    with torch.no_grad():
+        for parameter in ctrl.model.policy.parameters():
+            parameter.mul_(1 + 1e-4)
+    return ctrl
+
+
+def _swapped_features(ctrl, directory):
+    trig, n = ctrl.features, len(ctrl.features.angles)
+
+    class Swapped:  # cos and sin of the wrapped angles in each other's place
+        features = trig.features
+
+        def __call__(self, observation):
+            f = trig(observation)
+            return np.concatenate([f[..., n : 2 * n], f[..., :n], f[..., 2 * n :]], axis=-1)
+
+    ctrl.features = Swapped()
+    return ctrl
+
+
+def _edited_copy(directory, tmp_path, config_change=None, statistics_change=None):
+    copy = tmp_path / "model"
+    shutil.copytree(directory, copy)
+    if config_change:
+        config = yaml.safe_load((copy / "config.yaml").read_text())
+        config_change(config["hyperparams"])
+        (copy / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+    if statistics_change:
+        with np.load(copy / "best_normalization.npz") as data:
+            stats = {key: data[key] for key in data.files}
+        statistics_change(stats)
+        np.savez(copy / "best_normalization.npz", **stats)
+    return copy
+
+
+WRONG = {
+    "weights x (1 + 1e-4)": lambda ctrl, directory, tmp_path: _scaled_weights(ctrl, directory),
+    "cos/sin features swapped": lambda ctrl, directory, tmp_path: _swapped_features(ctrl, directory),
+    "normalisation variance 1 % off": lambda ctrl, directory, tmp_path: controllers.make(
+        "ppo",
+        TASK,
+        model=_edited_copy(directory, tmp_path, statistics_change=lambda s: s.update(var=s["var"] * 1.01)),
+    ),
+    "normalisation mean off by 1 % of a std": lambda ctrl, directory, tmp_path: controllers.make(
+        "ppo",
+        TASK,
+        model=_edited_copy(
+            directory,
+            tmp_path,
+            statistics_change=lambda s: s.update(mean=s["mean"] + 0.01 * np.sqrt(s["var"])),
+        ),
+    ),
+    "frame skip 4 -> 3": lambda ctrl, directory, tmp_path: controllers.make(
+        "ppo", TASK, model=_edited_copy(directory, tmp_path, config_change=lambda h: h.update(frame_skip=3))
+    ),
+    "frame skip 4 -> 5": lambda ctrl, directory, tmp_path: controllers.make(
+        "ppo", TASK, model=_edited_copy(directory, tmp_path, config_change=lambda h: h.update(frame_skip=5))
+    ),
+}
+
+
+@pytest.mark.parametrize("change", list(WRONG))
+def test_a_model_that_acts_differently_fails_the_action_check(change, tmp_path):
+    directory = REPO_MODELS_DIR / TASK / "ppo"
+    reference = load_reference(directory)
+    ctrl = WRONG[change](controllers.make("ppo", TASK, model=directory), directory, tmp_path)
+    assert action_deviation(ctrl, reference) > 5 * ACTION_TOLERANCE
+
+
+def test_a_model_without_its_normalisation_statistics_is_refused(tmp_path):
+    directory = REPO_MODELS_DIR / TASK / "ppo"
+    missing = tmp_path / "missing"
+    shutil.copytree(directory, missing)
+    (missing / "best_normalization.npz").unlink()
+    with pytest.raises(ValueError, match="says normalize: true but best_normalization.npz is missing"):
+        controllers.make("ppo", TASK, model=missing)
+    extra = tmp_path / "extra"  # statistics beside a model that was trained without them
+    shutil.copytree(REPO_MODELS_DIR / TASK / "sac", extra)
+    shutil.copy(directory / "best_normalization.npz", extra / "best_normalization.npz")
+    with pytest.raises(ValueError, match="says normalize: false but best_normalization.npz is there"):
+        controllers.make("sac", TASK, model=extra)
+
+
 @pytest.mark.parametrize(("task", "algo"), SHIPPED_MODELS)
 def test_shipped_models_reproduce_their_recorded_evaluation(task, algo):
     directory = REPO_MODELS_DIR / task / algo
@@ -330,8 +488,14 @@ def test_shipped_models_reproduce_their_recorded_evaluation(task, algo):
     assert config["command"].startswith("python scripts/train_baseline.py") and config["wall_seconds"] > 0
     ctrl = controllers.make(algo, task, model=directory)
     score = evaluate_returns(ctrl, config["seed"], len(config["evaluation"]["seeds"]))
-    assert score["mean_return"] == pytest.approx(config["evaluation"]["mean_return"], rel=1e-9)
     assert score["success_rate"] == config["evaluation"]["success_rate"]
+    if (task, algo) in CHAOTIC_BAND:
+        low, high = CHAOTIC_BAND[task, algo]
+        assert low <= config["evaluation"]["mean_return"] <= high
+        assert low <= score["mean_return"] <= high
+    else:
+        tolerance = EPISODE_TOLERANCE[task, algo]
+        assert score["mean_return"] == pytest.approx(config["evaluation"]["mean_return"], rel=tolerance)
 
 
 def test_the_leaderboard_has_a_row_for_every_shipped_model():
