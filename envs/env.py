@@ -13,9 +13,13 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from fuzzygym.envs import checks
 from fuzzygym.envs.core import TaskSimulator
 from fuzzygym.envs.render import render_links
 from fuzzygym.envs.tasks import TaskSpec, configure
+
+# The action dtypes of the fast path of ``step`` (other real dtypes are accepted after a check).
+_FLOATS = (np.dtype(np.float32), np.dtype(np.float64))
 
 
 def _spaces(sim: TaskSimulator) -> tuple[spaces.Box, spaces.Box]:
@@ -43,6 +47,13 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
             :mod:`fuzzygym.envs.pymunk_plants`) and, on pymunk only, ``viscous_friction``,
             ``coulomb_friction`` (per joint, scalar or tuple) and ``engine_substeps``.
 
+    ``step`` takes exactly ``action_space.shape`` real numbers (an array or a list; never
+    broadcast) and refuses with ``ValueError``, naming what it got, anything else: another shape,
+    booleans, complex numbers, strings, ``None``, and NaN or infinite actions (before the state
+    changes). ``reset`` takes a ``seed`` that is ``None`` or an integer >= 0 (Python or numpy) and
+    ``options={"state": ...}``, refused outside the observation's bounds. The environment
+    pickles, on the pymunk engine too (an unpickled copy steps to the last bit as the original).
+
     ``step`` returns the observation (state and reference, float32), the reward, whether the
     simulation diverged (``terminated``), whether the horizon was reached (``truncated``) and
     ``info`` with the physical ``state`` (float64), the applied ``torque`` (plant units), the
@@ -59,10 +70,15 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
         self.observation_space, self.action_space = _spaces(self.sim)
         self.metadata = {**self.metadata, "render_fps": min(60, round(1 / self.task.control_period))}
         self._action = np.zeros((1, self.sim.plant.n_actuated))
+        self._action_row = self._action[0]  # a view: row[...] = a is the quickest copy in
         self._action_shape = (self.sim.plant.n_actuated,)
 
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        self.__dict__.update(state)
+        self._action_row = self._action[0]  # pickle stores the view as an array of its own
+
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
-        super().reset(seed=seed)
+        super().reset(seed=checks.seed(seed))
         options = options or {}
         unknown = sorted(set(options) - {"state"})
         if unknown:
@@ -75,10 +91,13 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
         return self.sim.obs[0].copy(), self._info()
 
     def step(self, action: np.ndarray):
-        try:
-            self._action[0] = action
-        except (TypeError, ValueError):
-            raise ValueError(f"action {action!r} must be {self._action_shape} numbers in [-1, 1]") from None
+        # The fast path (what a policy or action_space.sample() gives): a float ndarray of the
+        # action space's shape; anything else is checked, and refused unless it is one exactly.
+        if not (
+            type(action) is np.ndarray and action.shape == self._action_shape and action.dtype in _FLOATS
+        ):
+            action = checks.action(action, self._action_shape)
+        self._action_row[...] = action
         sim = self.sim
         sim.step(self._action)
         info = self._info()

@@ -6,20 +6,22 @@ Plant-parameter mismatch needs no wrapper: ``gymnasium.make(id, params={...})``.
 
 from __future__ import annotations
 
+import math
 from collections import deque
 
 import gymnasium as gym
 import numpy as np
+
+from fuzzygym.envs import checks
 
 
 class InputDelay(gym.Wrapper):
     """Apply each action ``steps`` control periods late; zero torque until the first arrives."""
 
     def __init__(self, env: gym.Env, steps: int):
-        if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 0:
-            raise ValueError(f"delay steps = {steps!r} must be an integer >= 0")
+        steps = checks.integer("delay steps", steps, 0)
         super().__init__(env)
-        self.steps = int(steps)
+        self.steps = steps
         self._queue: deque = deque()
 
     def reset(self, **kwargs):
@@ -28,7 +30,7 @@ class InputDelay(gym.Wrapper):
         return self.env.reset(**kwargs)
 
     def step(self, action):
-        self._queue.append(np.asarray(action, dtype=self.action_space.dtype))
+        self._queue.append(checks.action(action, self.action_space.shape).astype(self.action_space.dtype))
         return self.env.step(self._queue.popleft())
 
 
@@ -74,7 +76,7 @@ def _finite_nonneg(name: str, value, shape: tuple[int, ...]) -> np.ndarray:
 
 
 def _seconds(name: str, value) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+    if not checks.is_real(value):
         raise ValueError(f"{name} = {value!r} must be a number of seconds")
     value = float(value)
     if not np.isfinite(value) or value <= 0:
@@ -98,7 +100,8 @@ class _SeededWrapper(gym.Wrapper):
 
 
 def _applied(wrapper: gym.Wrapper, action) -> np.ndarray:
-    return np.asarray(action, dtype=np.float64).reshape(wrapper.action_space.shape)
+    """The action as float64, checked as the environment checks it (exactly its shape)."""
+    return checks.action(action, wrapper.action_space.shape).astype(np.float64)
 
 
 # --- measurement ---------------------------------------------------------------------------
@@ -115,12 +118,11 @@ class EncoderQuantization(gym.Wrapper):
     """
 
     def __init__(self, env: gym.Env, counts_per_rev: int = 1250, velocity_window: int = 3):
-        for name, value in (("counts_per_rev", counts_per_rev), ("velocity_window", velocity_window)):
-            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
-                raise ValueError(f"{name} = {value!r} must be an integer >= 1")
+        counts_per_rev = checks.integer("counts_per_rev", counts_per_rev, 1)
+        velocity_window = checks.integer("velocity_window", velocity_window, 1)
         super().__init__(env)
-        self.counts_per_rev = int(counts_per_rev)
-        self.velocity_window = int(velocity_window)
+        self.counts_per_rev = counts_per_rev
+        self.velocity_window = velocity_window
         self.resolution = 2.0 * np.pi / self.counts_per_rev
         self.n_dof = env.unwrapped.task.n_dof
         self.dt = float(env.unwrapped.task.control_period)
@@ -183,7 +185,7 @@ class FirstOrderActuator(gym.Wrapper):
     ``reset``."""
 
     def __init__(self, env: gym.Env, k: float):
-        if isinstance(k, bool) or not isinstance(k, (int, float, np.integer, np.floating)):
+        if not checks.is_real(k):
             raise ValueError(f"actuator k = {k!r} must be a number in (0, 1]")
         if not (0.0 < float(k) <= 1.0):
             raise ValueError(f"actuator k = {k!r} must be in (0, 1]")
@@ -215,11 +217,7 @@ class DisturbancePulses(_SeededWrapper):
     _salt = 8111
 
     def __init__(self, env: gym.Env, magnitude: float, duration: float, period: float):
-        if (
-            isinstance(magnitude, bool)
-            or not isinstance(magnitude, (int, float, np.integer, np.floating))
-            or not np.isfinite(magnitude)
-        ):
+        if not checks.is_real(magnitude) or not math.isfinite(magnitude):
             raise ValueError(f"disturbance magnitude = {magnitude!r} must be a finite number")
         duration = _seconds("disturbance duration", duration)
         period = _seconds("disturbance period", period)

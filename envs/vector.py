@@ -17,8 +17,9 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
+from fuzzygym.envs import checks
 from fuzzygym.envs.core import TaskSimulator
-from fuzzygym.envs.env import _check_render_mode, _spaces, render_copy
+from fuzzygym.envs.env import _FLOATS, _check_render_mode, _spaces, render_copy
 from fuzzygym.envs.tasks import TaskSpec, configure
 
 
@@ -29,6 +30,11 @@ class FuzzyGymVectorEnv(VectorEnv):
     ``[-1, 1]``. ``info`` holds batched ``state``, ``torque``, ``time``, ``diverged``,
     ``in_goal`` and, for sub-environments whose episode ended this step, ``is_success``
     (each with Gymnasium's ``_key`` mask).
+
+    ``step`` takes exactly ``(num_envs, n_actuated)`` real numbers (no scalar or row broadcast);
+    ``reset`` takes ``seed`` as ``None``, an integer >= 0 (Python or numpy; copy ``i`` gets
+    ``seed + i``) or a list of ``num_envs`` of them, and ``options={"state": s}`` with ``s`` one
+    state for every copy or one row per copy; anything else is a ``ValueError`` naming it.
     """
 
     metadata = {"render_modes": ["rgb_array"], "autoreset_mode": AutoresetMode.NEXT_STEP}
@@ -43,7 +49,7 @@ class FuzzyGymVectorEnv(VectorEnv):
         self.task = configure(task, **overrides)
         self.render_mode = _check_render_mode(render_mode, self.metadata["render_modes"])
         self.sim = TaskSimulator(self.task, num_envs)
-        self.num_envs = num_envs
+        self.num_envs = num_envs = self.sim.num_envs
         self.single_observation_space, self.single_action_space = _spaces(self.sim)
         self.observation_space = batch_space(self.single_observation_space, num_envs)
         self.action_space = batch_space(self.single_action_space, num_envs)
@@ -58,46 +64,69 @@ class FuzzyGymVectorEnv(VectorEnv):
         seed: int | list[int | None] | None = None,
         options: dict[str, Any] | None = None,
     ):
-        super().reset(seed=seed if isinstance(seed, int) else None)
-        if isinstance(seed, int):
-            seeds: list[int | None] = [seed + i for i in range(self.num_envs)]
-        elif seed is None:
-            seeds = [None] * self.num_envs
-        else:
-            seeds = list(seed)
-            if len(seeds) != self.num_envs:
-                raise ValueError(f"{len(seeds)} seeds given for {self.num_envs} environments")
+        seeds = self._seeds(seed)
+        super().reset(seed=seeds[0] if checks.is_integer(seed) else None)
         options = options or {}
         unknown = sorted(set(options) - {"state"})
         if unknown:
             raise ValueError(f"unknown reset option(s) {unknown}; allowed: ['state']")
+        states = self._states(options["state"]) if "state" in options else None
         if seed is not None:
             self._generators = [seeding.np_random(s)[0] for s in seeds]
-        states = None
-        if "state" in options:
-            raw = np.asarray(options["state"], dtype=np.float64)
-            rows = raw if raw.ndim == 2 else np.broadcast_to(raw, (self.num_envs, raw.shape[-1]))
-            states = [self.sim.check_state(row) for row in rows]
-            if len(states) != self.num_envs:
-                raise ValueError(f"{len(states)} states given for {self.num_envs} environments")
         if states is None:
             states = [self.sim.sample_initial_state(g) for g in self._generators]
         self.sim.set_state(np.arange(self.num_envs), np.array(states))
         self._autoreset[:] = False
         return self.sim.obs.copy(), self._info(None)
 
+    def _seeds(self, seed: object) -> list[int | None]:
+        """One seed per sub-environment: ``seed + i`` for an integer (Python or numpy), ``None``
+        for ``None``, or a list of ``num_envs`` integers / ``None``; else ``ValueError``."""
+        if seed is None:
+            return [None] * self.num_envs
+        if checks.is_integer(seed):
+            first = checks.seed(seed)
+            return [first + i for i in range(self.num_envs)]
+        if isinstance(seed, (str, bytes)) or not hasattr(seed, "__len__"):
+            raise ValueError(
+                f"seed = {seed!r} must be None, an integer >= 0 (sub-environment i gets seed + i)"
+                f" or a list of {self.num_envs} integers / None"
+            )
+        seeds = [checks.seed(s, "seed entry") for s in seed]  # type: ignore[attr-defined]
+        if len(seeds) != self.num_envs:
+            raise ValueError(f"{len(seeds)} seeds given for {self.num_envs} environments")
+        return seeds
+
+    def _states(self, state: object) -> list[np.ndarray]:
+        """The start states of ``options["state"]``: one state for every sub-environment, or one
+        per sub-environment ``(num_envs, n_state)``; each checked like a single environment's."""
+        n_state = self.sim.plant.n_state
+        raw = checks.real_array(state)
+        if raw is None:
+            raise ValueError(f"state = {state!r} is not a vector of numbers (nor one per environment)")
+        if raw.ndim <= 1:  # one state for all (check_state names a wrong length)
+            return [self.sim.check_state(raw)] * self.num_envs
+        if raw.ndim == 2 and raw.shape[1] == n_state:
+            if raw.shape[0] != self.num_envs:
+                raise ValueError(f"{raw.shape[0]} states given for {self.num_envs} environments")
+            return [self.sim.check_state(row) for row in raw]
+        raise ValueError(
+            f"state has shape {raw.shape}; give one state ({n_state},) for every environment or"
+            f" one per environment ({self.num_envs}, {n_state})"
+        )
+
     def step(self, actions: np.ndarray):
         if not (
-            isinstance(actions, np.ndarray)
-            and actions.shape == self._actions.shape
-            and actions.dtype in (np.float32, np.float64)
-        ):  # the kernel reads float32 and float64 batches as they are; anything else is copied
-            try:
-                self._actions[:] = actions
-            except (TypeError, ValueError):
+            type(actions) is np.ndarray and actions.shape == self._actions.shape and actions.dtype in _FLOATS
+        ):  # the kernel reads float32 and float64 batches as they are; anything else is checked and copied
+            array = checks.real_array(actions)
+            if array is None or array.shape != self._actions.shape:
                 raise ValueError(
-                    f"actions must have shape {self._actions.shape}; got {np.shape(actions)}"
-                ) from None
+                    f"actions must have shape {self._actions.shape} (one row of"
+                    f" {self._actions.shape[1]} real numbers per environment, no broadcasting);"
+                    f" got {checks.given(actions)}"
+                )
+            self._actions[:] = array
             actions = self._actions
         sim = self.sim
         if self._autoreset.any():

@@ -1,5 +1,6 @@
 """The Gymnasium environments: the libraries' own checkers, determinism, batching, episode ends."""
 
+import pickle
 import warnings
 
 import gymnasium as gym
@@ -213,3 +214,18 @@ def test_batched_environment_passes_the_vector_checks():
     assert reward.shape == terminated.shape == truncated.shape == (8,)
     assert info["state"].shape == (8, 6) and info["_state"].all()
     assert vec.metadata["autoreset_mode"] == gym.vector.AutoresetMode.NEXT_STEP
+
+
+@pytest.mark.parametrize("env_id", ["fuzzygym/PendubotBalance-v0", "fuzzygym/DR106Step-v0"])
+def test_environment_pickles_and_the_copy_steps_to_the_last_bit(env_id):
+    env = gym.make(env_id)
+    env.reset(seed=2)
+    rng = np.random.default_rng(0)
+    actions = rng.uniform(-1, 1, (60,) + env.action_space.shape)
+    for a in actions[:20]:
+        env.step(a)
+    copy = pickle.loads(pickle.dumps(env))
+    for a in actions[20:]:
+        expected, got = env.step(a), copy.step(a)
+        np.testing.assert_array_equal(got[0], expected[0])
+        assert got[1:4] == expected[1:4]
