@@ -12,12 +12,15 @@ from __future__ import annotations
 
 import copy
 import inspect
+import math
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
+
+from fuzzygym.controllers.base import parse_error
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGORITHMS = ("ppo", "sac", "td3", "a2c")
@@ -56,7 +59,11 @@ def load(algo: str, task: str, path: str | Path | None = None) -> dict[str, Any]
     try:
         table = yaml.safe_load(path.read_text())
     except yaml.YAMLError as error:
-        raise ValueError(f"hyperparameter file {str(path)!r} is not valid YAML: {error}") from None
+        raise ValueError(
+            f"hyperparameter file {str(path)!r} is not valid YAML: {parse_error(error)}"
+        ) from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise ValueError(f"hyperparameter file {str(path)!r} cannot be read: {error}") from None
     if not isinstance(table, Mapping):
         raise ValueError(f"hyperparameter file {str(path)!r} must map task names to settings")
     entry = table.get(task, table.get("default"))
@@ -97,14 +104,133 @@ def check(algo: str, entry: Any, where: str = "hyperparameters") -> dict[str, An
         raise ValueError(
             f"{where}: noise_type = {entry['noise_type']!r}; choose normal or ornstein-uhlenbeck"
         )
-    activation = (entry.get("policy_kwargs") or {}).get("activation_fn")
-    if activation is not None and activation not in ACTIVATIONS:
-        raise ValueError(f"{where}: activation_fn = {activation!r}; choose one of {list(ACTIVATIONS)}")
-    accepted = set(inspect.signature(algorithm_class(algo).__init__).parameters) - {"self", "policy", "env"}
-    unknown = sorted(set(entry) - set(RUN_KEYS) - accepted)
+    cls = algorithm_class(algo)
+    accepted = set(inspect.signature(cls.__init__).parameters) - {"self", "policy", "env"}
+    unknown = sorted(set(entry) - set(RUN_KEYS) - accepted, key=str)
     if unknown:
         raise ValueError(f"{where}: unknown key(s) {unknown} for {algo.upper()}")
+    for key, value in entry.items():
+        if key in BOOLEANS and not isinstance(value, bool):
+            raise ValueError(f"{where}: {key} = {value!r} must be true or false")
+        if key in RANGES and not (key == "ent_coef" and algo == "sac" and _auto(value)):
+            _check_range(where, key, value, *RANGES[key])
+    if algo == "ppo" and entry.get("normalize_advantage", True) and entry.get("batch_size", 64) < 2:
+        raise ValueError(
+            f"{where}: batch_size = {entry['batch_size']!r}: PPO normalises the advantages of each "
+            "mini-batch, which needs batch_size >= 2"
+        )
+    if "train_freq" in entry:
+        _check_train_freq(where, entry["train_freq"])
+    gradient_steps = entry.get("gradient_steps", 1)
+    if (
+        isinstance(gradient_steps, bool)
+        or not isinstance(gradient_steps, int)
+        or not (gradient_steps >= 1 or gradient_steps == -1)
+    ):
+        raise ValueError(f"{where}: gradient_steps = {gradient_steps!r} must be an integer >= 1 (or -1)")
+    _check_policy_kwargs(where, cls, entry.get("policy_kwargs"))
     return entry
+
+
+# Numbers SB3 takes, with the range it works in: (integer?, low, high, low excluded?). SB3 checks
+# few of them itself (with ``assert``, or not at all: gamma 5 trains into NaN).
+RANGES: dict[str, tuple[bool, float, float, bool]] = {
+    "gamma": (False, 0.0, 1.0, False),
+    "gae_lambda": (False, 0.0, 1.0, False),
+    "learning_rate": (False, 0.0, math.inf, True),
+    "n_steps": (True, 1, math.inf, False),
+    "batch_size": (True, 1, math.inf, False),
+    "n_epochs": (True, 1, math.inf, False),
+    "clip_range": (False, 0.0, math.inf, True),
+    "clip_range_vf": (False, 0.0, math.inf, True),
+    "ent_coef": (False, 0.0, math.inf, False),
+    "vf_coef": (False, 0.0, math.inf, False),
+    "max_grad_norm": (False, 0.0, math.inf, True),
+    "target_kl": (False, 0.0, math.inf, True),
+    "rms_prop_eps": (False, 0.0, math.inf, True),
+    "sde_sample_freq": (True, -1, math.inf, False),
+    "stats_window_size": (True, 1, math.inf, False),
+    "buffer_size": (True, 1, math.inf, False),
+    "learning_starts": (True, 0, math.inf, False),
+    "tau": (False, 0.0, 1.0, True),
+    "target_update_interval": (True, 1, math.inf, False),
+    "policy_delay": (True, 1, math.inf, False),
+    "target_policy_noise": (False, 0.0, math.inf, False),
+    "target_noise_clip": (False, 0.0, math.inf, False),
+    "noise_std": (False, 0.0, math.inf, True),
+}
+BOOLEANS = ("use_sde", "normalize_advantage", "use_rms_prop", "optimize_memory_usage", "use_sde_at_warmup")
+
+
+def _check_range(where: str, key: str, value: Any, integer: bool, low: float, high: float, open_low: bool):
+    kind = "an integer" if integer else "a number"
+    if value is None and key in ("clip_range_vf", "target_kl"):
+        return  # SB3's "off"
+    good_type = isinstance(value, int) if integer else isinstance(value, (int, float))
+    if isinstance(value, bool) or not good_type or not math.isfinite(value):
+        raise ValueError(f"{where}: {key} = {value!r} must be {kind} in {_interval(low, high, open_low)}")
+    if value < low or value > high or (open_low and value == low):
+        raise ValueError(f"{where}: {key} = {value!r} is outside {_interval(low, high, open_low)}")
+
+
+def _interval(low: float, high: float, open_low: bool) -> str:
+    return f"{'(' if open_low else '['}{low:g}, {'inf)' if math.isinf(high) else f'{high:g}]'}"
+
+
+def _auto(value: Any) -> bool:
+    """SAC's learned entropy coefficient: ``auto`` or ``auto_<initial value>``."""
+    if value == "auto":
+        return True
+    if isinstance(value, str) and value.startswith("auto_"):
+        try:
+            return float(value[len("auto_") :]) > 0
+        except ValueError:
+            return False
+    return False
+
+
+def _check_train_freq(where: str, value: Any) -> None:
+    steps = (
+        value[0] if isinstance(value, list) and len(value) == 2 and value[1] in ("step", "episode") else value
+    )
+    if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
+        raise ValueError(f"{where}: train_freq = {value!r} must be an integer >= 1 or [n, step|episode]")
+
+
+def _check_policy_kwargs(where: str, cls, policy_kwargs: Any) -> None:
+    if policy_kwargs is None:
+        return
+    if not isinstance(policy_kwargs, Mapping):
+        raise ValueError(
+            f"{where}: policy_kwargs = {policy_kwargs!r} must be a mapping, e.g. "
+            "{net_arch: [64, 64], activation_fn: tanh}"
+        )
+    policy = cls.policy_aliases["MlpPolicy"]
+    accepted = set(inspect.signature(policy.__init__).parameters) - {
+        "self", "observation_space", "action_space", "lr_schedule"
+    }  # fmt: skip
+    unknown = sorted(set(policy_kwargs) - accepted, key=str)
+    if unknown:
+        raise ValueError(f"{where}: unknown policy_kwargs key(s) {unknown} for {cls.__name__}'s MlpPolicy")
+    activation = policy_kwargs.get("activation_fn")
+    if activation is not None and activation not in ACTIVATIONS:
+        raise ValueError(f"{where}: activation_fn = {activation!r}; choose one of {list(ACTIVATIONS)}")
+    net_arch = policy_kwargs.get("net_arch")
+    layers = list(net_arch.values()) if isinstance(net_arch, Mapping) else [net_arch]
+    for layer in layers:
+        if net_arch is not None and not (
+            isinstance(layer, list)
+            and all(isinstance(n, int) and not isinstance(n, bool) and n >= 1 for n in layer)
+        ):
+            raise ValueError(
+                f"{where}: net_arch = {net_arch!r} must be a list of layer sizes >= 1 "
+                "(or a mapping of such lists, e.g. {pi: [64, 64], vf: [64, 64]})"
+            )
+    log_std = policy_kwargs.get("log_std_init")
+    if log_std is not None and (
+        isinstance(log_std, bool) or not isinstance(log_std, (int, float)) or not math.isfinite(log_std)
+    ):
+        raise ValueError(f"{where}: log_std_init = {log_std!r} must be a number")
 
 
 def algorithm_kwargs(entry: Mapping[str, Any], n_actions: int) -> dict[str, Any]:

@@ -123,13 +123,28 @@ def report_to_trial(trial: optuna.Trial):
     return ReportToTrial()
 
 
+def next_free(base: Path) -> Path:
+    """``base``, or ``base_2``, ``base_3``, ... the first that does not exist (a trial of an earlier
+    study on another storage keeps its directory)."""
+    path, number = base, 1
+    while path.exists():
+        number += 1
+        path = base.with_name(f"{base.name}_{number}")
+    return path
+
+
 def optimize(config: OptimizeConfig) -> OptimizeResult:
     if isinstance(config.trials, bool) or not isinstance(config.trials, int) or config.trials < 1:
         raise ValueError(f"trials = {config.trials!r} must be an integer >= 1")
     task, entry, timesteps, n_envs = config.train.resolved()
     algo = config.train.algo
     root = config.train.model_dir().parent / "optimize"
-    storage = open_storage(config.storage)
+    if isinstance(config.worker, bool) or not isinstance(config.worker, int) or config.worker < 0:
+        raise ValueError(f"worker = {config.worker!r} must be an integer >= 0")
+    try:
+        storage = open_storage(config.storage)
+    except OSError as error:  # e.g. a file path under something that is not a directory
+        raise ValueError(f"cannot open storage {config.storage!r}: {error}") from None
     study = optuna.create_study(
         study_name=config.study_name(), storage=storage, direction="maximize", load_if_exists=True
     )
@@ -150,7 +165,7 @@ def optimize(config: OptimizeConfig) -> OptimizeResult:
         run = dataclasses.replace(
             config.train,
             overrides=overrides,
-            run_dir=str(root / f"trial-{trial.number}"),
+            run_dir=str(next_free(root / f"trial-{trial.number}")),
             eval_freq=max(timesteps // config.evaluations, 1),
             checkpoints=0,
             score=False,

@@ -9,7 +9,7 @@ the model, and returns the deterministic action times the torque limit, so the l
 runs it through the same protocol and robustness suite as the fuzzy and classical rows.
 
 Where models are looked for. Without a ``model`` argument a controller takes, first match
-wins, the newest finished run under ``runs/models/<task>/<algo>/<seed>/`` (your own training)
+wins, the newest finished run under ``runs/models/<task>/<algo>/<seed>[_<n>]/`` (your own training)
 and then the model shipped in ``models/<task>/<algo>/``. Nothing else is searched: a model file
 anywhere else is loaded only when its path is named explicitly.
 

@@ -16,14 +16,19 @@ a progress bar. The run directory holds:
   (no pickle), when the run normalises;
 - ``evaluations.npz`` (EvalCallback's log) and ``checkpoints/``.
 
+A run never replaces another: a second run of the same task, algorithm and seed goes to
+``<seed>_2/``, then ``<seed>_3/``, ... (rl-baselines3-zoo numbers its runs ``<task>_<n>`` the same
+way), and a ``run_dir`` named explicitly must be new or empty. The newest finished run is the one
+:func:`fuzzygym.baselines.policy.find_model` (``--params trained``) and ``--publish`` take.
+
 The evaluation score is measured through :class:`fuzzygym.baselines.policy.PolicyController` — the
 same adapter the leaderboard uses — on ``eval_episodes`` seeds of its own.
 """
 
 from __future__ import annotations
 
+import itertools
 import os
-import shutil
 import sys
 import time
 from dataclasses import dataclass, field
@@ -76,8 +81,24 @@ class TrainConfig:
             raise ValueError(f"n_envs = {n_envs!r} must be an integer >= 1")
         if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
             raise ValueError(f"seed = {self.seed!r} must be an integer >= 0")
-        if self.eval_episodes < 1:
-            raise ValueError(f"eval_episodes = {self.eval_episodes!r} must be >= 1")
+        if self.algo == "ppo" and entry.get("n_steps", 2048) * n_envs < 2:
+            raise ValueError(
+                f"n_steps x n_envs = {entry['n_steps']} x {n_envs} must be > 1 for PPO "
+                "(a rollout of one step has no advantage to normalise)"
+            )
+        for name, value, low in (
+            ("eval_episodes", self.eval_episodes, 1),
+            ("eval_freq", self.eval_freq, 1),
+            ("checkpoints", self.checkpoints, 0),
+        ):
+            if value is None and name == "eval_freq":
+                continue
+            if isinstance(value, bool) or not isinstance(value, int) or value < low:
+                raise ValueError(f"{name} = {value!r} must be an integer >= {low}")
+        if self.run_dir is None:
+            check_writable(Path(self.save_dir), "save directory")
+        else:
+            check_writable(Path(self.run_dir), "run directory")
         return task, entry, timesteps, n_envs
 
     def evaluation_every(self, timesteps: int) -> int:
@@ -85,9 +106,75 @@ class TrainConfig:
         return self.eval_freq or max(timesteps // 10, 1)
 
     def model_dir(self) -> Path:
+        """The run directory's name: ``run_dir``, or ``<save_dir>/<task>/<algo>/<seed>`` (whose
+        later runs are ``<seed>_2``, ``<seed>_3``, ...: :meth:`runs`)."""
         if self.run_dir is not None:
             return Path(self.run_dir)
         return Path(self.save_dir) / get_task(self.task).name / self.algo / str(self.seed)
+
+    def runs(self) -> list[Path]:
+        """The existing run directories of this task, algorithm and seed, oldest first."""
+        if self.run_dir is not None:
+            return [Path(self.run_dir)] if Path(self.run_dir).is_dir() else []
+        base = self.model_dir()
+        numbered = []
+        for path in base.parent.glob(f"{base.name}_*") if base.parent.is_dir() else ():
+            suffix = path.name[len(base.name) + 1 :]
+            if path.is_dir() and suffix.isdigit() and int(suffix) >= 2:
+                numbered.append((int(suffix), path))
+        return ([base] if base.is_dir() else []) + [path for _, path in sorted(numbered)]
+
+    def latest_finished_run(self) -> Path:
+        """The newest run of this seed that finished, or ``ValueError``."""
+        for path in reversed(self.runs()):
+            try:
+                status = (yaml.safe_load((path / "config.yaml").read_text()) or {}).get("status")
+            except (OSError, yaml.YAMLError, AttributeError):
+                continue
+            if status == "finished":
+                return path
+        raise ValueError(f"no finished run of seed {self.seed} in {str(self.model_dir().parent)!r}")
+
+
+def check_writable(path: Path, what: str) -> None:
+    """``ValueError`` unless ``path`` is, or can be created as, a directory this process writes."""
+    existing = path
+    while not existing.exists() and existing != existing.parent:
+        existing = existing.parent
+    if not existing.is_dir():
+        raise ValueError(f"{what} {str(path)!r} cannot be created: {str(existing)!r} is not a directory")
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise ValueError(f"{what} {str(path)!r} is not writable ({str(existing)!r} is read-only to you)")
+
+
+def claim_run_dir(config: TrainConfig) -> Path:
+    """A new run directory for ``config``, created here; nothing earlier is touched.
+
+    Without ``run_dir``: the first free one of ``<seed>``, ``<seed>_2``, ... (created atomically, so
+    that two runs started together get different ones). A ``run_dir`` named explicitly must be new or
+    empty.
+    """
+    try:
+        if config.run_dir is not None:
+            path = Path(config.run_dir)
+            if path.exists() and (not path.is_dir() or any(path.iterdir())):
+                raise ValueError(
+                    f"run directory {str(path)!r} already holds a run; name a new one (nothing was replaced)"
+                )
+            path.mkdir(parents=True, exist_ok=True)
+            return path
+        base = config.model_dir()
+        base.parent.mkdir(parents=True, exist_ok=True)
+        for number in itertools.count(1):
+            path = base if number == 1 else base.with_name(f"{base.name}_{number}")
+            try:
+                path.mkdir()
+                return path
+            except FileExistsError:
+                continue
+    except OSError as error:
+        raise ValueError(f"cannot create the run directory under {config.save_dir!r}: {error}") from None
+    raise AssertionError("unreachable")  # itertools.count never ends
 
 
 @dataclass
@@ -193,10 +280,7 @@ def train(config: TrainConfig, after_eval=None) -> TrainResult:
     torch.set_num_threads(int(os.environ.get("OMP_NUM_THREADS", "1")))  # see README: shared cores
     task, entry, timesteps, n_envs = config.resolved()
     algo_cls = hp.algorithm_class(config.algo)
-    model_dir = config.model_dir()
-    if model_dir.exists():
-        shutil.rmtree(model_dir)  # a run directory is exactly one run
-    model_dir.mkdir(parents=True)
+    model_dir = claim_run_dir(config)
     normalize = hp.normalize_kwargs(entry)
     settings = {
         "task": task,
@@ -227,11 +311,26 @@ def train(config: TrainConfig, after_eval=None) -> TrainResult:
         **hp.algorithm_kwargs(entry, n_actions),
     )
     start = time.perf_counter()
-    model.learn(
-        total_timesteps=timesteps,
-        callback=_callbacks(config, model_dir, eval_env, timesteps, n_envs, after_eval),
-        progress_bar=config.progress,
-    )
+    try:
+        model.learn(
+            total_timesteps=timesteps,
+            callback=_callbacks(config, model_dir, eval_env, timesteps, n_envs, after_eval),
+            progress_bar=config.progress,
+        )
+    except (ValueError, RuntimeError, FloatingPointError) as error:
+        # A diverging training ends in torch's check of the action distribution, whose message
+        # prints the NaN tensors over dozens of lines: one line, and the run marked failed.
+        text = " ".join(str(error).split())
+        if "nan" in text.lower() or "invalid values" in text:
+            why = "the policy's outputs became NaN (training diverged; try a smaller learning_rate)"
+        else:
+            why = text[:300] or type(error).__name__
+        message = f"training {config.algo} on {task} failed after {model.num_timesteps} steps: {why}"
+        settings.update(status="failed", error=message)
+        _write_config(model_dir, settings)
+        venv.close()
+        eval_env.close()
+        raise ValueError(message) from None
     wall = time.perf_counter() - start
     model.save(model_dir / "model.zip")
     if normalize is not None:

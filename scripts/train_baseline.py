@@ -7,7 +7,8 @@
     python scripts/train_baseline.py --task pendubot-balance --algo ppo --seed 0 --publish
 
 A run writes runs/models/<task>/<algo>/<seed>/ (config.yaml, best_model.zip, model.zip, the
-normalisation statistics, evaluations.npz, checkpoints/) and prints where the model went and
+normalisation statistics, evaluations.npz, checkpoints/); a later run of the same seed goes to
+<seed>_2/, <seed>_3/, ... (never over an earlier one). It prints where the model went and
 its evaluation score: the mean episode return and success rate of the deterministic policy on
 held-out seeds, measured through the same controller adapter the leaderboard uses.
 Hyperparameters come from baselines/hyperparams/<algo>.yml (``--hyperparams`` for another
@@ -19,8 +20,13 @@ journal:file.log or postgresql://... where several workers share one study: star
 once per worker). A killed study resumes where it stopped; the best hyperparameters are written
 to runs/models/<task>/<algo>/optimize/hyperparams.yml.
 
-``--publish`` copies a finished run's chosen model and configuration to models/<task>/<algo>/,
-the folder shipped with the repository that the leaderboard falls back on.
+``--publish`` copies the newest finished run of ``--seed`` (its chosen model, configuration and a
+batch of reference actions) to models/<task>/<algo>/, the folder shipped with the repository that
+the leaderboard falls back on.
+
+Every value is checked before anything runs (hyperparameters against the ranges SB3 works in,
+the save directory, the storage); a bad one, or a training that diverges, ends with one line
+``train_baseline.py: error: ...`` and exit status 2.
 
 Loading a model zip with SB3 would unpickle data; fuzzygym's loader replaces every pickled
 entry (see baselines/policy.py) and only looks in runs/models/ and models/ unless you name a path.
@@ -106,15 +112,16 @@ def main(argv: list[str] | None = None) -> int:
         if args.publish:
             from fuzzygym.baselines.publish import publish
 
-            target = publish(config.model_dir())
-            print(f"published {config.model_dir()} -> {target}")
+            run = config.latest_finished_run()
+            target = publish(run)
+            print(f"published {run} -> {target}")
             return 0
         from fuzzygym.baselines.train import train
 
         result = train(config)
     except ValueError as error:
-        print(f"train_baseline.py: error: {error}", file=sys.stderr)
-        return 2
+        # One line, whatever the message (a library's may span several).
+        parser.exit(2, f"train_baseline.py: error: {' '.join(str(error).split())}\n")
     print(f"model: {result.model_path}")
     print(
         f"evaluation: mean return {result.mean_return:.3f} +/- {result.std_return:.3f}, "

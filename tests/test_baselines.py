@@ -303,26 +303,161 @@ def test_two_workers_share_one_search_on_postgresql(postgres_url, tmp_path):
 
 def test_a_failing_trial_is_recorded_as_failed_and_the_study_goes_on(tmp_path):
     storage = str(tmp_path / "optuna.db")
-    # Pinned to a batch of one, SB3 refuses to normalise advantages: every trial fails in training.
-    train_config = small_run(
-        None, timesteps=500, save_dir=str(tmp_path / "models"), overrides={"batch_size": 1, "n_steps": 256}
-    )
+    # Pinned to a huge learning rate with no gradient clipping, every trial's training diverges
+    # into NaN (ValueError) after its first update.
+    diverging = {"learning_rate": 1e6, "max_grad_norm": 1e9, "n_steps": 256}
+    train_config = small_run(None, timesteps=500, save_dir=str(tmp_path / "models"), overrides=diverging)
     with pytest.raises(ValueError, match="no trial completed"):
         optimize(OptimizeConfig(train=train_config, trials=2, storage=storage, evaluations=2))
     study = optuna.load_study(study_name="rl-ppo-pendubot-balance", storage=f"sqlite:///{storage}")
     assert [t.state for t in study.trials] == [optuna.trial.TrialState.FAIL] * 2
+    # A pinned value that can never train (PPO's batch of one) is refused before the study starts.
+    unusable = small_run(None, save_dir=str(tmp_path / "models"), overrides={"batch_size": 1, "n_steps": 256})
+    with pytest.raises(ValueError, match="batch_size = 1: PPO normalises the advantages"):
+        optimize(OptimizeConfig(train=unusable, trials=2, storage=storage, evaluations=2))
 
 
-def test_the_command_reports_bad_input_in_one_line():
-    result = subprocess.run(
-        [sys.executable, str(ROOT / "scripts" / "train_baseline.py"), "--task", "nope", "--algo", "ppo"],
-        capture_output=True,
-        text=True,
-        cwd=ROOT,
+# Arguments -> the message of the one line the command must end with. The other hyperparameter
+# values the issue named (n_steps 0, batch_size 0, learning_rate "abc", policy_kwargs as text) take
+# the same path and are checked in-process below.
+BAD_COMMANDS = {
+    "unknown task": (["--task", "nope"], "unknown task 'nope'"),
+    "gamma 5": (["--hyperparams", "gamma: 5"], "gamma = 5 is outside [0, 1]"),
+    "malformed yaml": (["--hyperparams", "gamma: [0.9"], "is not valid YAML: line 3, column 1:"),
+    "save-dir under a file": (["--save-dir", "/dev/null/models"], "save directory '/dev/null/models' cannot"),
+    "eval-freq -10": (["--eval-freq", "-10"], "eval_freq = -10 must be an integer >= 1"),
+    "storage under a file": (
+        ["--optimize", "--storage", "/dev/null/x.db"],
+        "cannot open storage '/dev/null/x.db'",
+    ),
+    "journal without a file": (["--optimize", "--storage", "journal:"], "storage 'journal:'"),
+    "diverging training": (
+        ["--hyperparams", "learning_rate: 1.0e+6\n  n_steps: 64\n  batch_size: 64\n  max_grad_norm: 1.0e+9"],
+        "training ppo on hpend-step failed after 64 steps: the policy's outputs became NaN",
+    ),
+}
+
+
+def test_the_command_reports_bad_input_in_one_line(tmp_path):
+    """Each bad input ends the command with one ``train_baseline.py: error:`` line and status 2,
+    before anything trains (the diverging training: as soon as it produces NaN). The commands run
+    side by side: each is a fresh interpreter that imports torch."""
+    processes = {}
+    for name, (arguments, _) in BAD_COMMANDS.items():
+        if arguments[0] == "--hyperparams":
+            path = tmp_path / f"{name.replace(' ', '-')}.yml"
+            path.write_text(f"default:\n  {arguments[1]}\n")
+            arguments = ["--hyperparams", str(path)]
+        command = [
+            sys.executable, str(ROOT / "scripts" / "train_baseline.py"), "--task", "hpend-step",
+            "--timesteps", "640", "--n-envs", "1", "--eval-episodes", "1", "--eval-freq", "100000",
+            "--no-progress", "--trials", "1", "--save-dir", str(tmp_path / "models"), *arguments,
+        ]  # fmt: skip
+        processes[name] = subprocess.Popen(
+            command, cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+        )
+    for name, process in processes.items():
+        _, stderr = process.communicate(timeout=300)
+        assert process.returncode == 2, (name, stderr[-2000:])
+        assert len(stderr.strip().splitlines()) == 1, (name, stderr[-2000:])
+        assert stderr.startswith("train_baseline.py: error: ") and BAD_COMMANDS[name][1] in stderr, (
+            name,
+            stderr,
+        )
+    assert not (tmp_path / "models" / "hpend-step" / "ppo" / "0_2").exists()  # only the diverging one ran
+    failed = yaml.safe_load((tmp_path / "models" / "hpend-step" / "ppo" / "0" / "config.yaml").read_text())
+    assert failed["status"] == "failed" and "became NaN" in failed["error"]
+
+
+@pytest.mark.parametrize(
+    ("change", "fragment"),
+    [
+        ({"gamma": 1.5}, "gamma = 1.5 is outside [0, 1]"),
+        ({"gamma": "high"}, "gamma = 'high' must be a number in [0, 1]"),
+        ({"learning_rate": 0}, "learning_rate = 0 is outside (0, inf)"),
+        ({"learning_rate": float("nan")}, "learning_rate = nan must be a number"),
+        ({"n_steps": 2.5}, "n_steps = 2.5 must be an integer"),
+        ({"batch_size": 1}, "batch_size = 1: PPO normalises the advantages"),
+        ({"n_epochs": 0}, "n_epochs = 0 is outside [1, inf)"),
+        ({"clip_range": -0.2}, "clip_range = -0.2 is outside (0, inf)"),
+        ({"normalize_advantage": "yes"}, "normalize_advantage = 'yes' must be true or false"),
+        ({"n_steps": 0}, "n_steps = 0 is outside [1, inf)"),
+        ({"batch_size": 0}, "batch_size = 0 is outside [1, inf)"),
+        ({"learning_rate": "abc"}, "learning_rate = 'abc' must be a number in (0, inf)"),
+        ({"policy_kwargs": "dict(net_arch=[8])"}, "policy_kwargs = 'dict(net_arch=[8])' must be a mapping"),
+        ({"policy_kwargs": {"net_arch": [64, 0]}}, "net_arch = [64, 0] must be a list of layer sizes"),
+        ({"policy_kwargs": {"net_arch": "64,64"}}, "net_arch = '64,64' must be a list"),
+        ({"policy_kwargs": {"layers": [64]}}, "unknown policy_kwargs key(s) ['layers']"),
+        ({"policy_kwargs": {"log_std_init": "low"}}, "log_std_init = 'low' must be a number"),
+    ],
+)
+def test_ppo_hyperparameters_are_checked_against_what_sb3_works_with(change, fragment):
+    with pytest.raises(ValueError) as error:
+        hp.check("ppo", {**hp.load("ppo", TASK), **change})
+    assert fragment in str(error.value)
+
+
+@pytest.mark.parametrize(
+    ("algo", "change", "fragment"),
+    [
+        ("sac", {"tau": 0}, "tau = 0 is outside (0, 1]"),
+        ("sac", {"buffer_size": 0}, "buffer_size = 0 is outside [1, inf)"),
+        ("sac", {"learning_starts": -1}, "learning_starts = -1 is outside [0, inf)"),
+        ("sac", {"train_freq": 0}, "train_freq = 0 must be an integer >= 1"),
+        ("sac", {"gradient_steps": 0}, "gradient_steps = 0 must be an integer >= 1 (or -1)"),
+        ("sac", {"ent_coef": "auto_x"}, "ent_coef = 'auto_x' must be a number"),
+        ("td3", {"policy_delay": 0}, "policy_delay = 0 is outside [1, inf)"),
+        ("td3", {"noise_type": "normal", "noise_std": 0}, "noise_std = 0 is outside (0, inf)"),
+        ("a2c", {"n_steps": 0}, "n_steps = 0 is outside [1, inf)"),
+    ],
+)
+def test_off_policy_and_a2c_hyperparameters_are_checked(algo, change, fragment):
+    with pytest.raises(ValueError) as error:
+        hp.check(algo, {**hp.load(algo, TASK), **change})
+    assert fragment in str(error.value)
+    for good in ({"ent_coef": "auto"}, {"ent_coef": "auto_0.1"}, {"train_freq": [1, "episode"]}):
+        hp.check("sac", {**hp.load("sac", TASK), **good})  # SAC's own spellings stay accepted
+
+
+def test_a_ppo_rollout_of_one_step_is_refused_before_training():
+    with pytest.raises(ValueError, match=r"n_steps x n_envs = 1 x 1 must be > 1 for PPO"):
+        small_run(None, n_envs=1, overrides={"n_steps": 1, "batch_size": 2}).resolved()
+    small_run(None, n_envs=2, overrides={"n_steps": 1, "batch_size": 2}).resolved()
+
+
+def tiny_run(save_dir: Path, **changes) -> TrainConfig:
+    """A 200-step PPO run on hpend-step (240-step episodes), evaluated once."""
+    settings = dict(
+        task="hpend-step",
+        timesteps=200,
+        n_envs=1,
+        overrides={"n_steps": 100, "batch_size": 100},
+        eval_freq=200,
+        eval_episodes=1,
+        checkpoints=0,
+        save_dir=str(save_dir),
+        progress=False,
     )
-    assert result.returncode == 2
-    assert result.stderr.strip().startswith("train_baseline.py: error: unknown task 'nope'")
-    assert len(result.stderr.strip().splitlines()) == 1
+    return TrainConfig(**{**settings, **changes})
+
+
+def test_a_second_run_of_the_same_seed_gets_the_next_run_id_and_keeps_the_first(tmp_path, monkeypatch):
+    from fuzzygym.baselines import find_model
+
+    monkeypatch.chdir(tmp_path)  # find_model looks in ./runs/models
+    config = tiny_run(Path("runs/models"))
+    first = train(config)
+    assert first.model_dir == Path("runs/models/hpend-step/ppo/0")
+    first_files = {p.name: p.read_bytes() for p in first.model_dir.iterdir() if p.is_file()}
+    second = train(config)
+    assert second.model_dir == Path("runs/models/hpend-step/ppo/0_2")
+    assert {p.name: p.read_bytes() for p in first.model_dir.iterdir() if p.is_file()} == first_files
+    assert find_model("hpend-step", "ppo") == second.model_dir  # the newest finished run
+    assert config.latest_finished_run() == second.model_dir
+    assert train(config).model_dir.name == "0_3"
+    with pytest.raises(ValueError, match="already holds a run; name a new one"):
+        train(tiny_run(Path("runs/models"), run_dir=str(first.model_dir)))
+    assert {p.name: p.read_bytes() for p in first.model_dir.iterdir() if p.is_file()} == first_files
 
 
 # How closely a shipped model must repeat what it did when it was published, on any CPU.
