@@ -69,23 +69,11 @@ class TrainConfig:
     command: str = ""
 
     def resolved(self) -> tuple[str, dict[str, Any], int, int]:
-        """``(task name, checked hyperparameters, timesteps, n_envs)`` or ``ValueError``."""
+        """``(task name, checked hyperparameters, timesteps, n_envs)`` or ``ValueError``. The run's
+        own settings are checked first: they need no hyperparameters (nor torch) to be judged."""
         task = get_task(self.task).name
-        entry = hp.load(self.algo, task, self.hyperparams_file)
-        entry = hp.check(self.algo, {**entry, **self.overrides}, where=f"{self.algo} on {task}")
-        timesteps = self.timesteps if self.timesteps is not None else int(entry.get("n_timesteps", 100_000))
-        if isinstance(timesteps, bool) or not isinstance(timesteps, int) or timesteps < 1:
-            raise ValueError(f"timesteps = {timesteps!r} must be an integer >= 1")
-        n_envs = self.n_envs if self.n_envs is not None else entry["n_envs"]
-        if isinstance(n_envs, bool) or not isinstance(n_envs, int) or n_envs < 1:
-            raise ValueError(f"n_envs = {n_envs!r} must be an integer >= 1")
         if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
             raise ValueError(f"seed = {self.seed!r} must be an integer >= 0")
-        if self.algo == "ppo" and entry.get("n_steps", 2048) * n_envs < 2:
-            raise ValueError(
-                f"n_steps x n_envs = {entry['n_steps']} x {n_envs} must be > 1 for PPO "
-                "(a rollout of one step has no advantage to normalise)"
-            )
         for name, value, low in (
             ("eval_episodes", self.eval_episodes, 1),
             ("eval_freq", self.eval_freq, 1),
@@ -99,6 +87,19 @@ class TrainConfig:
             check_writable(Path(self.save_dir), "save directory")
         else:
             check_writable(Path(self.run_dir), "run directory")
+        entry = hp.load(self.algo, task, self.hyperparams_file)
+        entry = hp.check(self.algo, {**entry, **self.overrides}, where=f"{self.algo} on {task}")
+        timesteps = self.timesteps if self.timesteps is not None else int(entry.get("n_timesteps", 100_000))
+        if isinstance(timesteps, bool) or not isinstance(timesteps, int) or timesteps < 1:
+            raise ValueError(f"timesteps = {timesteps!r} must be an integer >= 1")
+        n_envs = self.n_envs if self.n_envs is not None else entry["n_envs"]
+        if isinstance(n_envs, bool) or not isinstance(n_envs, int) or n_envs < 1:
+            raise ValueError(f"n_envs = {n_envs!r} must be an integer >= 1")
+        if self.algo == "ppo" and entry.get("n_steps", 2048) * n_envs < 2:
+            raise ValueError(
+                f"n_steps x n_envs = {entry['n_steps']} x {n_envs} must be > 1 for PPO "
+                "(a rollout of one step has no advantage to normalise)"
+            )
         return task, entry, timesteps, n_envs
 
     def evaluation_every(self, timesteps: int) -> int:
