@@ -101,7 +101,7 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
         sim = self.sim
         sim.step(self._action)
         info = self._info()
-        terminated = bool(sim.diverged[0])
+        terminated = info["diverged"]  # bool(sim.diverged[0]), already read
         truncated = bool(sim.truncated[0])
         if terminated or truncated:
             info["is_success"] = bool(sim.success[0])
