@@ -17,10 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from fuzzygym import (
-    baselines,  # noqa: F401 - registers the learned policies (ppo, sac, ...) as controllers
-    controllers,
-)
+from fuzzygym import controllers
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import TaskSpec, get_task
 from fuzzygym.leaderboard import metrics as metric_functions
@@ -75,10 +72,11 @@ def resolve(controller: str, task: str, params: str) -> tuple[str, dict[str, Any
 
 
 def _resolve_model(controller: str, task: str, params: str) -> tuple[str, dict[str, Any], dict[str, Any]]:
-    from fuzzygym.baselines.policy import model_files
+    # Imported here: torch and SB3 load only when a learned row is evaluated.
+    from fuzzygym.baselines.policy import find_model, model_files
 
     if params == "trained":
-        path = baselines.find_model(task, controller)
+        path = find_model(task, controller)
         if path is None:
             raise ValueError(
                 f"no trained {controller} model for {task}: run scripts/train_baseline.py "

@@ -27,3 +27,16 @@ def test_the_namespace_imports_and_finds_its_package_data(tmp_path):
     )
     result = _run_outside_checkout(code, tmp_path)
     assert result.returncode == 0 and result.stdout.strip() == "ok", result.stderr
+
+
+def test_the_leaderboard_does_not_import_the_learned_baselines(tmp_path):
+    # leaderboard -> baselines -> tuners -> leaderboard was an import cycle; torch and SB3 load
+    # only when a learned row is evaluated.
+    code = (
+        "import sys\n"
+        "import fuzzygym.leaderboard.protocol, fuzzygym.leaderboard.report\n"
+        "loaded = sorted(m for m in sys.modules if m.startswith(('fuzzygym.baselines', 'torch')))\n"
+        "print(loaded)\n"
+    )
+    result = _run_outside_checkout(code, tmp_path)
+    assert result.returncode == 0 and result.stdout.strip() == "[]", result.stdout + result.stderr
