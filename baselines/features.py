@@ -19,6 +19,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from fuzzygym.envs.checks import integer
 from fuzzygym.envs.tasks import TaskSpec
 
 
@@ -74,8 +75,7 @@ class ActionRepeat(gym.Wrapper):
 
     def __init__(self, env: gym.Env, frame_skip: int):
         super().__init__(env)
-        if isinstance(frame_skip, bool) or not isinstance(frame_skip, int) or frame_skip < 1:
-            raise ValueError(f"frame_skip = {frame_skip!r} must be an integer >= 1")
+        integer("frame_skip", frame_skip, 1)
         self.frame_skip = frame_skip
 
     def step(self, action):

@@ -21,6 +21,7 @@ import numpy as np
 import yaml
 
 from fuzzygym.controllers.base import parse_error
+from fuzzygym.envs.checks import integer
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGORITHMS = ("ppo", "sac", "td3", "a2c")
@@ -87,15 +88,13 @@ def check(algo: str, entry: Any, where: str = "hyperparameters") -> dict[str, An
             f"{where}: policy = {entry['policy']!r}; the observations are vectors: use MlpPolicy"
         )
     n_envs = entry["n_envs"]
-    if isinstance(n_envs, bool) or not isinstance(n_envs, int) or n_envs < 1:
-        raise ValueError(f"{where}: n_envs = {n_envs!r} must be an integer >= 1")
+    integer(f"{where}: n_envs", n_envs, 1)
     if "n_timesteps" in entry and not (
         isinstance(entry["n_timesteps"], (int, float)) and entry["n_timesteps"] >= 1
     ):
         raise ValueError(f"{where}: n_timesteps = {entry['n_timesteps']!r} must be a number >= 1")
     skip = entry["frame_skip"]
-    if isinstance(skip, bool) or not isinstance(skip, int) or skip < 1:
-        raise ValueError(f"{where}: frame_skip = {skip!r} must be an integer >= 1")
+    integer(f"{where}: frame_skip", skip, 1)
     if entry["features"] not in FEATURES:
         raise ValueError(f"{where}: features = {entry['features']!r}; choose one of {list(FEATURES)}")
     if not isinstance(entry["normalize"], (bool, Mapping)):

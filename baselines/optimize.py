@@ -26,6 +26,7 @@ import yaml
 
 from fuzzygym.baselines import hyperparams as hp
 from fuzzygym.baselines.train import TrainConfig, train
+from fuzzygym.envs.checks import integer
 from fuzzygym.tuners.storage import DEFAULT_STORAGE, open_storage
 
 NET_ARCHS = {"small": [64, 64], "medium": [128, 128], "large": [256, 256]}
@@ -134,13 +135,11 @@ def next_free(base: Path) -> Path:
 
 
 def optimize(config: OptimizeConfig) -> OptimizeResult:
-    if isinstance(config.trials, bool) or not isinstance(config.trials, int) or config.trials < 1:
-        raise ValueError(f"trials = {config.trials!r} must be an integer >= 1")
+    integer("trials", config.trials, 1)
     task, entry, timesteps, n_envs = config.train.resolved()
     algo = config.train.algo
     root = config.train.model_dir().parent / "optimize"
-    if isinstance(config.worker, bool) or not isinstance(config.worker, int) or config.worker < 0:
-        raise ValueError(f"worker = {config.worker!r} must be an integer >= 0")
+    integer("worker", config.worker, 0)
     try:
         storage = open_storage(config.storage)
     except OSError as error:  # e.g. a file path under something that is not a directory

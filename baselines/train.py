@@ -41,6 +41,7 @@ import yaml
 
 from fuzzygym.baselines import hyperparams as hp
 from fuzzygym.baselines.features import ActionRepeat, PolicyFeatures
+from fuzzygym.envs.checks import integer
 from fuzzygym.envs.tasks import get_task
 
 RUNS_DIR = Path("runs/models")
@@ -72,8 +73,7 @@ class TrainConfig:
         """``(task name, checked hyperparameters, timesteps, n_envs)`` or ``ValueError``. The run's
         own settings are checked first: they need no hyperparameters (nor torch) to be judged."""
         task = get_task(self.task).name
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
-            raise ValueError(f"seed = {self.seed!r} must be an integer >= 0")
+        integer("seed", self.seed, 0)
         for name, value, low in (
             ("eval_episodes", self.eval_episodes, 1),
             ("eval_freq", self.eval_freq, 1),
@@ -81,8 +81,7 @@ class TrainConfig:
         ):
             if value is None and name == "eval_freq":
                 continue
-            if isinstance(value, bool) or not isinstance(value, int) or value < low:
-                raise ValueError(f"{name} = {value!r} must be an integer >= {low}")
+            integer(name, value, low)
         if self.run_dir is None:
             check_writable(Path(self.save_dir), "save directory")
         else:
@@ -90,11 +89,9 @@ class TrainConfig:
         entry = hp.load(self.algo, task, self.hyperparams_file)
         entry = hp.check(self.algo, {**entry, **self.overrides}, where=f"{self.algo} on {task}")
         timesteps = self.timesteps if self.timesteps is not None else int(entry.get("n_timesteps", 100_000))
-        if isinstance(timesteps, bool) or not isinstance(timesteps, int) or timesteps < 1:
-            raise ValueError(f"timesteps = {timesteps!r} must be an integer >= 1")
+        timesteps = integer("timesteps", timesteps, 1)
         n_envs = self.n_envs if self.n_envs is not None else entry["n_envs"]
-        if isinstance(n_envs, bool) or not isinstance(n_envs, int) or n_envs < 1:
-            raise ValueError(f"n_envs = {n_envs!r} must be an integer >= 1")
+        n_envs = integer("n_envs", n_envs, 1)
         if self.algo == "ppo" and entry.get("n_steps", 2048) * n_envs < 2:
             raise ValueError(
                 f"n_steps x n_envs = {entry['n_steps']} x {n_envs} must be > 1 for PPO "

@@ -14,22 +14,14 @@ they reach the plant only through ``task.plant_model`` and ``task.plant_params()
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import scipy.linalg
 
 from fuzzygym.controllers.base import Controller, Parameter
 from fuzzygym.controllers.registry import register
+from fuzzygym.envs.angles import wrap_angle
 from fuzzygym.envs.linearize import linearize
 from fuzzygym.envs.tasks import TaskSpec
-
-TWO_PI = 2.0 * math.pi
-
-
-def wrap_angle(x):
-    """``x`` modulo 2 pi into ``[-pi, pi)`` (scalars or arrays)."""
-    return (np.asarray(x, dtype=np.float64) + math.pi) % TWO_PI - math.pi
 
 
 def goal_state(task: TaskSpec) -> np.ndarray:

@@ -66,23 +66,19 @@ import numpy as np
 from fuzzygym.controllers.base import Controller, Parameter
 from fuzzygym.controllers.fuzzy.reasoning import tsukamoto_pair
 from fuzzygym.controllers.registry import register
+from fuzzygym.envs.angles import wrap_angle
 from fuzzygym.envs.tasks import TaskSpec
 
 HALF_PI = 0.5 * math.pi
-TWO_PI = 2.0 * math.pi
 
 SWINGUP_NAMES = ("k1", "k2", "k3", "k4", "mu1", "mu2", "lam", "G")
 BALANCE_NAMES = ("kp1", "kd1", "kp2", "kd2", "lambda_b")
 
 
-def _wrap(x):
-    return (np.asarray(x, dtype=np.float64) + math.pi) % TWO_PI - math.pi
-
-
 def swingup_torque(q1, q2, dq1, dq2, k1, k2, k3, k4, mu1, mu2, lam, G):
     """Seed 002's swing-up torque (4.27) for scalars or arrays (any broadcastable shapes)."""
-    se = HALF_PI - _wrap(q1)
-    ee = HALF_PI - _wrap(np.asarray(q1) + q2)
+    se = HALF_PI - wrap_angle(q1)
+    ee = HALF_PI - wrap_angle(np.asarray(q1) + q2)
     rse = -np.asarray(dq1, dtype=np.float64)
     ree = -(np.asarray(dq1, dtype=np.float64) + dq2)
     s = mu1 * tsukamoto_pair(se, k1) + (1.0 - mu1) * tsukamoto_pair(rse, k2)
@@ -92,8 +88,8 @@ def swingup_torque(q1, q2, dq1, dq2, k1, k2, k3, k4, mu1, mu2, lam, G):
 
 def balance_torque(q1, q2, dq1, dq2, kp1, kd1, kp2, kd2, lambda_b):
     """Seed 002's balancing torque (5.1) with the errors wrapped into [-pi, pi)."""
-    se = -_wrap(np.asarray(q1) - HALF_PI)
-    ee = -_wrap(np.asarray(q1) + q2 - HALF_PI)
+    se = -wrap_angle(np.asarray(q1) - HALF_PI)
+    ee = -wrap_angle(np.asarray(q1) + q2 - HALF_PI)
     rse = -np.asarray(dq1, dtype=np.float64)
     ree = -(np.asarray(dq1, dtype=np.float64) + dq2)
     return -lambda_b * (kp2 * ee + kd2 * ree) - (1.0 - lambda_b) * (kp1 * se + kd1 * rse)
@@ -102,8 +98,8 @@ def balance_torque(q1, q2, dq1, dq2, kp1, kd1, kp2, kd2, lambda_b):
 def in_catch_region(q1, q2, tau_bal, catch_q1, catch_q2, catch_torque):
     """The §7.2 catch test (arrays or scalars)."""
     return (
-        (np.abs(_wrap(np.asarray(q1) - HALF_PI)) < catch_q1)
-        & (np.abs(_wrap(q2)) < catch_q2)
+        (np.abs(wrap_angle(np.asarray(q1) - HALF_PI)) < catch_q1)
+        & (np.abs(wrap_angle(q2)) < catch_q2)
         & (np.abs(tau_bal) < catch_torque)
     )
 
@@ -187,7 +183,7 @@ class PendubotFuzzy(Controller):
         if self.mode == "balance":
             tau = tau_bal
             if p["dither_amplitude"] or p["dither_offset"]:
-                if abs(float(_wrap(q1 - HALF_PI))) < p["dither_band"]:
+                if abs(float(wrap_angle(q1 - HALF_PI))) < p["dither_band"]:
                     tau += p["dither_amplitude"] * math.sin(p["dither_frequency"] * t) + p["dither_offset"]
         else:
             tau = float(swingup_torque(q1, q2, dq1, dq2, *self._swing))

@@ -39,9 +39,9 @@ from fuzzygym.controllers.lqr import (
     lqr_gain,
     lqr_parameters,
     lqr_weights,
-    wrap_angle,
 )
 from fuzzygym.controllers.registry import register
+from fuzzygym.envs.angles import wrap_angle
 from fuzzygym.envs.tasks import TaskSpec
 
 

@@ -8,11 +8,10 @@ one number per joint where that applies. Errors are position minus reference, wr
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from fuzzygym.controllers.adapter import EpisodeTrace
+from fuzzygym.envs.angles import wrap_angle
 from fuzzygym.envs.tasks import TaskSpec
 
 SETTLING_BAND = 0.02  # settling time: inside 2 % of the step
@@ -25,7 +24,7 @@ def wrapped_error(trace: EpisodeTrace, task: TaskSpec) -> np.ndarray:
     error = trace.error.copy()
     for j, wrap in enumerate(task.wrap or ()):
         if wrap:
-            error[:, j] = (error[:, j] + math.pi) % (2 * math.pi) - math.pi
+            error[:, j] = wrap_angle(error[:, j])
     return error
 
 

@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
+from fuzzygym.envs.angles import wrap_angle
 from fuzzygym.leaderboard import metrics
 from fuzzygym.leaderboard.reproduction.common import (
     Episode,
@@ -24,7 +25,7 @@ AMPLIFIER_LIMIT = 9.95  # V, the Pendubot's torque limit
 def _wrapped_angle(angle: np.ndarray, centre: float) -> np.ndarray:
     """``angle`` taken modulo 2 pi into ``[centre - pi, centre + pi)``, NaN at the jumps (so a
     turning link draws as a sawtooth without vertical lines)."""
-    wrapped = centre + (angle - centre + np.pi) % (2 * np.pi) - np.pi
+    wrapped = wrap_angle(angle, centre)
     jumps = np.abs(np.diff(wrapped)) > np.pi
     wrapped[1:][jumps] = np.nan
     return wrapped
