@@ -3,6 +3,7 @@ resources) and, when Chromium is installed, the page opened headless."""
 
 from __future__ import annotations
 
+import html
 import json
 import os
 import re
@@ -157,7 +158,7 @@ def test_html_escapes_and_has_no_external_resources(tmp_path):
     assert "http://" not in src and "https://" not in src
     assert src.count("<table") >= 3  # leaderboard + two RealAIGym boards
     for name in PUBLISHED_SCORES["v1"]:
-        assert report._e(name) in src
+        assert html.escape(name, quote=True) in src
     # only the page's own two inline scripts
     assert len(re.findall(r"<script\b", src)) == 2 and "src=" not in "".join(
         re.findall(r"<script[^>]*>", src)
@@ -397,8 +398,6 @@ def measured(page: Path, profile: Path, width: int) -> dict:
     assert rc == 0, log[-2000:]
     match = re.search(r'<pre id="measure">(.*?)</pre>', dom, re.S)
     assert match, dom[-2000:]
-    import html
-
     return json.loads(html.unescape(match.group(1)))
 
 
@@ -472,3 +471,51 @@ def test_the_committed_page_lays_out_per_task_at_1400_px_and_phone_width(tmp_pat
     assert len(tasks) >= 5, "docs/leaderboard.html has no task sections: regenerate it with run-all"
     for width in (1400, 390):
         check_layout(measured(COMMITTED_PAGE, tmp_path / "profile", width), width, tasks)
+
+
+RENDER_DIR = Path(__file__).resolve().parent.parent / "leaderboard" / "render"
+
+
+def test_each_renderer_is_its_own_module_and_report_re_exports_them():
+    from fuzzygym.leaderboard.render import _html, _json, _markdown, _table
+
+    assert report.table is _table.table and report.markdown is _markdown.markdown
+    assert report.html is _html.html and report.json_rows is _json.json_rows
+    assert report.board_json is _json.board_json and report.load_board is _json.load_board
+
+
+def test_no_renderer_knows_a_task_by_name():
+    """Only the task registry knows a specific task: the renderers and the plots go by what a
+    task declares (``peer_scores``), never by its name or Gymnasium id."""
+    from fuzzygym.envs import TASKS
+
+    names = set(TASKS) | {task.env_id for task in TASKS.values()}
+    sources = sorted(RENDER_DIR.glob("*.py")) + [RENDER_DIR.parent / n for n in ("report.py", "plots.py")]
+    assert len(sources) >= 7
+    for source in sources:
+        text = source.read_text(encoding="utf-8")
+        found = sorted(name for name in names if name in text)
+        assert not found, f"{source.name} names the task(s) {found}"
+
+
+def test_the_published_boards_follow_the_tasks_peer_scores(monkeypatch, tmp_path):
+    """A task that declares RealAIGym among its ``peer_scores`` gets the published boards,
+    whatever its name; one that does not, or that the registry does not know, gets none."""
+    from types import SimpleNamespace
+
+    from fuzzygym.leaderboard.render import _common
+
+    real = _common.get_task
+
+    def get_task(name):
+        return SimpleNamespace(peer_scores=("realaigym",)) if name == "my-pendubot" else real(name)
+
+    monkeypatch.setattr(_common, "get_task", get_task)
+    ours = dict(make_rows()[3], task="my-pendubot")
+    unknown = dict(make_rows()[3], task="not-a-task")
+    no_peer = dict(make_rows()[3], task="pendubot-swingup")
+    for row, shown in ((ours, True), (unknown, False), (no_peer, False)):
+        md = report.markdown([row], HEADER)
+        assert ("RealAIGym score v1" in md) is shown, row["task"]
+        page = Path(report.html([row], HEADER, {}, tmp_path / "p.html")).read_text(encoding="utf-8")
+        assert ("published scores beside ours" in page) is shown, row["task"]

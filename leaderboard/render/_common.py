@@ -1,0 +1,180 @@
+"""What the renderers share: a task's rows and their order, number formats, the best value of
+a column, figures per task, the engine comparison and the peer benchmark's published boards.
+
+A row is a dict::
+
+    {"controller": str, "params": str, "task": str, "headline_metric": str,
+     "headline": float | None, "success": float, "robustness": float | None,
+     "robustness_by_category": {category: float}, "cost": str, "extra": {str: float}}
+
+and a header ``{"command": str, "code_version": str, "date": str}``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from fuzzygym.envs.tasks import get_task
+
+Row = Mapping[str, Any]
+ARROW_UP, ARROW_DOWN = "\u2191", "\u2193"
+# The peer benchmark whose published boards (``published``, by default
+# :data:`~leaderboard.realaigym.PUBLISHED_SCORES`) are ranked beside a task's rows: a task that
+# declares it in ``TaskSpec.peer_scores`` gets them, as :func:`leaderboard.protocol.extra_scores`
+# computes its scores.
+PUBLISHED_PEER = "realaigym"
+
+
+# --- numbers -----------------------------------------------------------------------------------
+
+
+def number(value: Any) -> float | None:
+    """``value`` as a finite float, or ``None``."""
+    if value is None or isinstance(value, bool):
+        return None
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        return None
+    return x if math.isfinite(x) else None
+
+
+def fmt_value(value: Any, digits: int = 4) -> str:
+    x = number(value)
+    if x is None:
+        return "-" if value is None or isinstance(value, (int, float)) else str(value)
+    return f"{x:.{digits}g}"
+
+
+def fmt_fraction(value: Any) -> str:
+    x = number(value)
+    return "-" if x is None else f"{x:.2f}"
+
+
+def fmt_percent(value: Any) -> str:
+    x = number(value)
+    return "-" if x is None else f"{100 * x:.0f}%"
+
+
+def relative_change(base: Any, value: Any) -> str:
+    """``value`` against ``base`` as a signed percentage (``+0.6 %``); empty when undefined."""
+    try:
+        base, value = float(base), float(value)
+    except (TypeError, ValueError):
+        return ""
+    if not (math.isfinite(base) and math.isfinite(value)) or base == 0:
+        return ""
+    return f"{100.0 * (value - base) / abs(base):+.1f} %"
+
+
+# --- rows --------------------------------------------------------------------------------------
+
+
+def tasks_of(rows: Sequence[Row]) -> list[str]:
+    """The rows' tasks in order of first appearance."""
+    seen: list[str] = []
+    for row in rows:
+        task = str(row.get("task", ""))
+        if task not in seen:
+            seen.append(task)
+    return seen
+
+
+def keys_of(rows: Sequence[Row], field: str) -> list[str]:
+    """The keys of the rows' ``field`` dicts (``extra``, ``robustness_by_category``), in order
+    of first appearance."""
+    keys: list[str] = []
+    for row in rows:
+        for key in row.get(field) or {}:
+            if str(key) not in keys:
+                keys.append(str(key))
+    return keys
+
+
+def higher_is_better(metric: Any) -> bool:
+    """Scores (``score_v1``, ``score_v2``, ``success``, ...) rank descending, costs (errors,
+    times, energies) ascending."""
+    return str(metric).startswith("score") or str(metric) in ("success", "robustness", "reward", "return")
+
+
+def direction(metric: Any) -> str:
+    return "higher is better" if higher_is_better(metric) else "lower is better"
+
+
+def metrics_of(task_rows: Sequence[Row]) -> list[str]:
+    """The rows' headline metrics, sorted."""
+    return sorted({str(r.get("headline_metric", "")) for r in task_rows})
+
+
+def sorted_rows(rows: Sequence[Row]) -> list[Row]:
+    """Rows by task (first appearance), then best headline first (missing last)."""
+    order = {t: i for i, t in enumerate(tasks_of(rows))}
+
+    def key(row: Row):
+        h = number(row.get("headline"))
+        if h is not None and higher_is_better(row.get("headline_metric")):
+            h = -h
+        return (order[str(row.get("task", ""))], h is None, h if h is not None else 0.0)
+
+    return sorted(rows, key=key)
+
+
+def rows_of_task(rows: Sequence[Row], task: str) -> list[Row]:
+    """The rows of ``task``, best headline first."""
+    return sorted_rows([r for r in rows if str(r.get("task", "")) == task])
+
+
+def best_flags(values: Sequence[float | None], higher: bool) -> list[bool]:
+    """Which of ``values`` equal the column's best (all ties marked); none when fewer than two
+    values are numbers or every number is the same (nothing stands out)."""
+    numbers = [v for v in values if v is not None]
+    if len(numbers) < 2 or max(numbers) - min(numbers) <= 1e-12 * max(1.0, abs(max(numbers))):
+        return [False] * len(values)
+    target = max(numbers) if higher else min(numbers)
+    tol = 1e-12 * max(1.0, abs(target))
+    return [v is not None and abs(v - target) <= tol for v in values]
+
+
+def figures_by_task(figures: Mapping[str, str] | None, tasks: Sequence[str]) -> tuple[dict, dict]:
+    """Split ``figures`` (title -> path) into ``{task: {title: path}}``, by the ``"<task>: "``
+    prefix of each title, and the rest (figures of no task)."""
+    per_task: dict[str, dict[str, str]] = {t: {} for t in tasks}
+    rest: dict[str, str] = {}
+    for fig_title, src in (figures or {}).items():
+        task = next((t for t in tasks if str(fig_title).startswith(f"{t}:")), None)
+        (per_task[task] if task is not None else rest)[str(fig_title)] = str(src)
+    return per_task, rest
+
+
+def moved(task_rows: Sequence[Row]) -> tuple[list[Row], list[str]]:
+    """The rows measured on another engine too, and those engines' levels (pymunk, ...)."""
+    rows = [row for row in task_rows if row.get("engine")]
+    return rows, sorted({level for row in rows for level in row["engine"] if level != "analytic"})
+
+
+# --- the peer benchmark's published boards -----------------------------------------------------
+
+
+def shows_published(task: str, published: Mapping[str, Mapping[str, float]] | None) -> bool:
+    """Whether ``task``'s section ranks the published boards: there are some, and the task
+    declares the peer benchmark in its ``peer_scores`` (a task the registry does not know
+    declares none)."""
+    if not published:
+        return False
+    try:
+        peers = get_task(task).peer_scores
+    except ValueError:
+        return False
+    return PUBLISHED_PEER in peers
+
+
+def ranking(task_rows: Sequence[Row], version: str, board: Mapping[str, float]) -> list[tuple]:
+    """``(score, name, "published" | "ours")`` of one published board and our rows, best first."""
+    entries = [(float(score), str(name), "published") for name, score in board.items()]
+    for row in task_rows:
+        score = number((row.get("extra") or {}).get(f"score_{version}"))
+        if score is not None:
+            entries.append((score, f"{row.get('controller', '')} ({row.get('params', '')})", "ours"))
+    return sorted(entries, key=lambda e: -e[0])

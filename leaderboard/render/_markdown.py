@@ -1,0 +1,158 @@
+"""The leaderboard as Markdown (docs/LEADERBOARD.md): a header, then one section per task.
+
+In Markdown, ``|``, backticks, brackets and angle brackets in names are escaped.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES
+from fuzzygym.leaderboard.render._common import (
+    Row,
+    figures_by_task,
+    fmt_fraction,
+    fmt_percent,
+    fmt_value,
+    higher_is_better,
+    keys_of,
+    metrics_of,
+    moved,
+    ranking,
+    relative_change,
+    rows_of_task,
+    shows_published,
+    tasks_of,
+)
+
+
+def md_escape(value: Any) -> str:
+    """Text safe inside a Markdown table cell: ``\\``, ``|``, backticks, ``*``, ``_`` and
+    ``<`` / ``>`` escaped; newlines folded to spaces."""
+    text = str(value).replace("\r", " ").replace("\n", " ")
+    for ch in ("\\", "|", "`", "*", "_", "[", "]"):
+        text = text.replace(ch, "\\" + ch)
+    return text.replace("<", "&lt;").replace(">", "&gt;")
+
+
+def _md_table(header: Sequence[str], body: Sequence[Sequence[str]]) -> list[str]:
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    lines += ["| " + " | ".join(cells) + " |" for cells in body]
+    return lines
+
+
+def _published_section(task_rows: Sequence[Row], published: Mapping[str, Mapping[str, float]]) -> list[str]:
+    """Per RealAIGym score version, the published scores and ours in one ranking."""
+    lines: list[str] = []
+    for version, board in published.items():
+        entries = ranking(task_rows, version, board)
+        lines += ["", f"RealAIGym score {md_escape(version)} (higher is better), published and ours:", ""]
+        lines += _md_table(
+            ["rank", "controller", "score", "source"],
+            [
+                [str(i + 1), md_escape(name), f"{score:.3f}", src]
+                for i, (score, name, src) in enumerate(entries)
+            ],
+        )
+    return lines
+
+
+def _md_image(fig_title: str, src: str) -> str:
+    alt = str(fig_title).replace("[", "(").replace("]", ")").replace("\n", " ")
+    return f"![{alt}]({str(src).replace(' ', '%20').replace(')', '%29')})"
+
+
+def _engine_section(task_rows: Sequence[Row]) -> list[str]:
+    """What each row loses when the plant moves to the pymunk engine (seed 0 of each)."""
+    moved_rows, levels = moved(task_rows)
+    if not moved_rows:
+        return []
+    head = ["controller", "params", "analytic"]
+    for level in levels:
+        head += [md_escape(level), "change"]
+    head.append("success (" + " / ".join(["analytic", *levels]) + ")")
+    body = []
+    for row in moved_rows:
+        engine = row["engine"]
+        base = (engine.get("analytic") or {}).get("headline")
+        cells = [md_escape(row.get("controller", "")), md_escape(row.get("params", "")), fmt_value(base)]
+        for level in levels:
+            value = (engine.get(level) or {}).get("headline")
+            cells += [fmt_value(value), relative_change(base, value)]
+        cells.append(
+            " / ".join(
+                "yes" if (engine.get(level) or {}).get("success") else "no" for level in ["analytic", *levels]
+            )
+        )
+        body.append(cells)
+    return [
+        "",
+        "Moved to another engine: the headline of seed 0 on the analytic plant and on its pymunk build"
+        " (without and with joint friction), and the relative change.",
+        "",
+    ] + _md_table(head, body)
+
+
+def markdown(
+    rows: Sequence[Row],
+    header: Mapping[str, Any] | None = None,
+    published: Mapping[str, Mapping[str, float]] | None = None,
+    figures: Mapping[str, str] | None = None,
+) -> str:
+    """The leaderboard as Markdown: the header, then one section per task. The section of a
+    task that declares RealAIGym among its ``peer_scores`` also ranks the published RealAIGym
+    scores (``published``, by default :data:`~leaderboard.realaigym.PUBLISHED_SCORES`) beside
+    ours (``extra``'s ``score_v1`` / ``score_v2``). ``figures`` (title -> path) whose title
+    starts with ``"<task>: "`` close that task's section; the others follow under "Figures"."""
+    published = PUBLISHED_SCORES if published is None else published
+    per_task, other_figures = figures_by_task(figures, tasks_of(rows))
+    header = header or {}
+    lines = ["# fuzzygym leaderboard", ""]
+    for key in ("command", "code_version", "date"):
+        if key in header:
+            lines.append(f"- {key.replace('_', ' ')}: `{str(header[key]).replace('`', chr(39))}`")
+    for key, value in header.items():
+        if key not in ("command", "code_version", "date"):
+            lines.append(f"- {md_escape(key)}: {md_escape(value)}")
+    for task in tasks_of(rows):
+        task_rows = rows_of_task(rows, task)
+        categories = keys_of(task_rows, "robustness_by_category")
+        extras = keys_of(task_rows, "extra")
+        metrics = metrics_of(task_rows)
+        lines += ["", f"## {md_escape(task)}", ""]
+        if metrics:
+            described = [
+                f"{md_escape(m)} ({'higher' if higher_is_better(m) else 'lower'} is better)" for m in metrics
+            ]
+            lines += [f"Headline metric: {', '.join(described)}.", ""]
+        head = ["controller", "params", "metric", "headline", "success", "robustness"]
+        head += [f"rob. {md_escape(c)}" for c in categories] + [md_escape(e) for e in extras] + ["cost"]
+        body = []
+        for row in task_rows:
+            by_cat = row.get("robustness_by_category") or {}
+            extra = row.get("extra") or {}
+            body.append(
+                [
+                    md_escape(row.get("controller", "")),
+                    md_escape(row.get("params", "")),
+                    md_escape(row.get("headline_metric", "")),
+                    fmt_value(row.get("headline")),
+                    fmt_percent(row.get("success")),
+                    fmt_fraction(row.get("robustness")),
+                ]
+                + [fmt_fraction(by_cat.get(c)) for c in categories]
+                + [fmt_value(extra.get(e)) for e in extras]
+                + [md_escape(row.get("cost", "") or "")]
+            )
+        lines += _md_table(head, body)
+        lines += _engine_section(task_rows)
+        if shows_published(task, published):
+            lines += _published_section(task_rows, published)
+        for fig_title, src in per_task[task].items():
+            lines += ["", _md_image(fig_title, src)]
+    if other_figures:
+        lines += ["", "## Figures"]
+        for fig_title, src in other_figures.items():
+            lines += ["", _md_image(fig_title, src)]
+    return "\n".join(lines) + "\n"
