@@ -7,10 +7,18 @@ python scripts/document_tasks.py --check  # exit 1 if docs/TASKS.md is out of da
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import math
+import re
 import sys
 from pathlib import Path
 
-from fuzzygym.envs import TASKS  # noqa: E402
+import numpy as np
+from gymnasium import spaces
+
+from fuzzygym.envs import TASKS
+from fuzzygym.envs.pymunk_plants import PYMUNK_BUILDS, get_build
+from fuzzygym.envs.tasks import MAX_EPISODE_STEPS, MAX_SUBSTEPS, TaskSpec
 
 TARGET = Path(__file__).resolve().parent.parent / "docs" / "TASKS.md"
 
@@ -35,15 +43,295 @@ pymunk build and raise `ValueError` for `plant="pymunk"`.
 """
 
 
+def _num(x: float) -> str:
+    """A number as text: ``1``, ``0.05``, ``1e+03`` read as ``1000``; infinity as ``any``."""
+    x = float(x)
+    if math.isinf(x):
+        return "any"
+    return f"{x:g}" if abs(x) < 1e6 else f"{x:,.0f}"
+
+
+def _angle(x: float) -> str:
+    """An angle in rad, as a multiple of pi where it is one (``π/2``, ``-π``)."""
+    for den in (1, 2, 4):
+        k = x * den / math.pi
+        if round(k) != 0 and abs(k - round(k)) < 1e-9:
+            k = round(k)
+            top = {1: "π", -1: "-π"}.get(k, f"{k}π")
+            return top if den == 1 else f"{top}/{den}"
+    return _num(x)
+
+
+def _count(n: int, thing: str) -> str:
+    return f"{n} {thing}{'' if n == 1 else 's'}"
+
+
+def _list(values, fmt=_num, unit: str = "") -> str:
+    text = ", ".join(fmt(v) for v in values)
+    return f"{text} {unit}".rstrip()
+
+
+def _table(header: list[str], body: list[list[str]]) -> list[str]:
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    return lines + ["| " + " | ".join(cells) + " |" for cells in body]
+
+
+def _code_fragments(text: str) -> str:
+    """Python written into a description (``params={'preset': 'A.0'}``) as inline code."""
+    return re.sub(r"(?<!`)\b(\w+=\{[^{}]*\})", r"`\1`", text)
+
+
+def _reference(task: TaskSpec, joint: int) -> str:
+    ref = task.reference
+    offset = _angle(ref.offset[joint])
+    amplitude = ref.amplitude[joint] if ref.amplitude is not None else 0.0
+    if amplitude == 0.0:
+        return offset
+    phase = ref.phase[joint] if ref.phase is not None else 0.0
+    arg = f"2π · {_num(ref.frequency)} t" + (f" + {_angle(phase)}" if phase else "")
+    wave = f"{_num(abs(amplitude))} sin({arg})"
+    if ref.offset[joint] == 0.0:
+        return f"-{wave}" if amplitude < 0 else wave
+    return f"{offset} {'-' if amplitude < 0 else '+'} {wave}"
+
+
+def _header(task: TaskSpec) -> list[str]:
+    n_act = task.plant_model.n_actuated
+    high = np.concatenate([task.position_bound, task.velocity_bound] * 2).astype(np.float32)
+    observation = spaces.Box(-high, high, dtype=np.float32)
+    action = spaces.Box(-1.0, 1.0, (n_act,), dtype=np.float32)
+    return _table(
+        ["", ""],
+        [
+            ["Action Space", f"`{action}`"],
+            ["Observation Space", f"`{observation}`"],
+            ["import", f'`gymnasium.make("{task.env_id}")`'],
+        ],
+    )
+
+
+def _description(task: TaskSpec) -> list[str]:
+    plant = task.plant_model
+    joints = ", ".join(f"`{j}`" for j in plant.joint_names)
+    lines = [
+        f"Plant `{plant.name}`, {'joints' if plant.n_dof > 1 else 'joint'} {joints}. Source: {task.source}.",
+        "",
+        "The reference each joint is to follow (rad; its velocity is the reference's derivative):",
+        "",
+    ]
+    references = [[f"`{j}`", _reference(task, i)] for i, j in enumerate(plant.joint_names)]
+    metric = task.tuning_metric
+    ranked = f"The leaderboard ranks the task by `{metric}`, the metric a tuner minimises by default."
+    if task.peer_scores:
+        ranked += " It also computes the scores of " + ", ".join(f"`{p}`" for p in task.peer_scores) + "."
+    lines += [*_table(["Joint", "Reference"], references), "", ranked]
+    return lines
+
+
+def _action_space(task: TaskSpec) -> list[str]:
+    plant = task.plant_model
+    n = plant.n_actuated
+    lines = [
+        f"An ndarray of shape `({n},)`: the torque on each actuated joint as a fraction of its limit.",
+        "",
+    ]
+    body = [
+        [str(i), f"torque on `{plant.joint_names[j]}`", "-1", "1", f"±{_num(limit)} {plant.torque_unit}"]
+        for i, (j, limit) in enumerate(zip(plant.actuated, task.torque_limit))
+    ]
+    lines += _table(["Num", "Action", "Min", "Max", "Torque at ±1"], body)
+    if task.engine == "pymunk":
+        integration = _count(task.pymunk_substeps, "pymunk engine substep")
+    else:
+        integration = _count(task.substeps, "RK4 substep")
+    lines += [
+        "",
+        f"The torque is held for the control period of {_num(task.control_period)} s ({integration}). Actions"
+        " outside [-1, 1] are clipped. A NaN or infinite action raises `ValueError` before the state changes,"
+        f" as does anything but real numbers of exactly shape `({n},)`: there is no broadcasting, and"
+        " booleans, complex numbers, strings and `None` are refused (the batched environment takes exactly"
+        f" `(num_envs, {n})`).",
+    ]
+    return lines
+
+
+def _observation_space(task: TaskSpec) -> list[str]:
+    n = task.n_dof
+    bounds = list(task.position_bound) + list(task.velocity_bound)
+    body = []
+    for i, name in enumerate(task.observation_names()):
+        block, joint = divmod(i, n)
+        bound = bounds[(block % 2) * n + joint]
+        kind = ("position", "velocity", "reference position", "reference velocity")[block]
+        unit = "rad" if block % 2 == 0 else "rad/s"
+        body.append([str(i), f"`{name}`: {kind}", f"-{_num(bound)}", _num(bound), unit])
+    return [
+        f"An ndarray of shape `({2 * task.plant_model.n_state},)`: the physical state (positions, then"
+        " velocities), then the reference (positions, then velocities). Angles are not wrapped.",
+        "",
+        *_table(["Num", "Observation", "Min", "Max", "Unit"], body),
+    ]
+
+
+def _rewards(task: TaskSpec) -> list[str]:
+    plant = task.plant_model
+    w_p = task.per_joint(task.position_weight, 1.0)
+    w_v = task.per_joint(task.velocity_weight, 0.0)
+    w_a = task.action_weight or (0.0,) * plant.n_actuated
+    wrap = task.wrap or (False,) * plant.n_dof
+    body = []
+    for j, name in enumerate(plant.joint_names):
+        a = _num(w_a[plant.actuated.index(j)]) if j in plant.actuated else "-"
+        body.append([f"`{name}`", _num(w_p[j]), _num(w_v[j]), a, "modulo 2π" if wrap[j] else "as is"])
+    return [
+        "Each step of length `dt` earns",
+        "`-(Σ w_p e² + Σ w_v de² + Σ w_a a²) · dt + bonus · dt · in_goal`,",
+        "where `e` is the position minus the reference, `de` its velocity, `a` the normalised action and",
+        f"`in_goal` 1 inside the goal region (see Episode End); the bonus is {_num(task.success_bonus)} per"
+        " second.",
+        f"The step that diverges earns -{_num(task.divergence_penalty)} instead.",
+        "",
+        *_table(["Joint", "w_p", "w_v", "w_a (its torque)", "position error"], body),
+    ]
+
+
+def _starting_state(task: TaskSpec) -> list[str]:
+    plant = task.plant_model
+    spread = task.initial_spread or (0.0,) * plant.n_state
+    body = []
+    for i, name in enumerate(plant.state_names):
+        position = i < plant.n_dof
+        fmt = _angle if position else _num
+        unit = "rad" if position else "rad/s"
+        body.append([f"`{name}`", fmt(task.initial_state[i]), _num(spread[i]), unit])
+    return [
+        "`reset` draws each state uniformly from its nominal value ± its spread:",
+        "",
+        *_table(["State", "Nominal", "Spread (±)", "Unit"], body),
+        "",
+        '`reset(options={"state": [...]})` sets the state exactly. A state that is not'
+        f" {plant.n_state} finite real numbers inside the observation's bounds raises `ValueError`, as do an"
+        " `initial_state` or `initial_spread` whose draws could leave them, and a non-finite spread.",
+    ]
+
+
+def _episode_end(task: TaskSpec) -> list[str]:
+    plant = task.plant_model
+    body = [
+        [f"`{name}`", f"{_num(p)} rad", f"{_num(v)} rad/s"]
+        for name, p, v in zip(plant.joint_names, task.goal_position_tolerance, task.goal_velocity_tolerance)
+    ]
+    return [
+        f"- Truncation: at the horizon of {_num(task.horizon)} s ({task.horizon_steps} steps).",
+        '- Termination: with `info["diverged"] = True` when the state turns non-finite or leaves the'
+        " observation's bounds (the Min and Max of the Observation Space).",
+        f'- Success (`info["is_success"]` at the end): the last {_num(task.hold_time)} s were spent in the'
+        " goal region, every joint within its tolerances:",
+        "",
+        *_table(["Joint", "Largest position error", "Largest velocity error"], body),
+    ]
+
+
+def _arguments(task: TaskSpec) -> list[str]:
+    plant = task.plant_model
+    unit = plant.torque_unit
+    n = plant.n_dof
+    state = list(task.initial_state)
+    spread = task.initial_spread or (0.0,) * plant.n_state
+    substeps = f"{MAX_SUBSTEPS:,}"
+    rows = [
+        ["`params`", "the plant's (below)", "plant parameters, a dict"],
+        [
+            "`horizon`",
+            f"{_num(task.horizon)} s",
+            "episode length: a whole number of control periods (to a relative 1e-9),"
+            f" at most {MAX_EPISODE_STEPS:,} of them",
+        ],
+        ["`control_period`", f"{_num(task.control_period)} s", "how long each action is held"],
+        ["`substeps`", str(task.substeps), f"RK4 substeps per control period, an integer in [1, {substeps}]"],
+        ["`torque_limit`", _list(task.torque_limit, unit=unit), "per actuated joint: torque at action ±1"],
+        [
+            "`initial_state`",
+            f"{_list(state[:n], _angle, 'rad')}; {_list(state[n:], unit='rad/s')}",
+            "the nominal start: positions, then velocities",
+        ],
+        ["`initial_spread`", _list(spread), "half-widths of the uniform draw around it"],
+    ]
+    if task.plant in PYMUNK_BUILDS:
+        default = get_build(task.plant).default_substeps
+        per_joint = "pymunk only: per joint (a number sets every joint),"
+        rows += [
+            ["`plant`", '`"analytic"`', '`"pymunk"`: the rigid-body build of `envs/pymunk_plants`'],
+            ["`viscous_friction`", "none", f"{per_joint} {unit} per rad/s"],
+            ["`coulomb_friction`", "none", f"{per_joint} {unit}"],
+            ["`engine_substeps`", str(default), f"pymunk only: engine steps per period, in [1, {substeps}]"],
+        ]
+    else:
+        rows.append(["`plant`", '`"analytic"`', f"the only engine: plant `{task.plant}` has no pymunk build"])
+    rows.append(["`render_mode`", "`None`", '`"rgb_array"` renders frames'])
+    lines = [
+        "```python",
+        f'gymnasium.make("{task.env_id}", params={{...}}, horizon=..., control_period=..., substeps=...,',
+        '               torque_limit=..., initial_state=..., initial_spread=..., render_mode="rgb_array")',
+        "```",
+        "",
+        *_table(["Argument", "Default", "Meaning"], rows),
+        "",
+        "Numbers may be Python or numpy scalars; a value outside its meaning raises `ValueError` naming it"
+        " (for a horizon that is not a whole number of control periods, the message names the nearest"
+        " valid ones).",
+        "",
+        f"Plant parameters (`params`) of `{plant.name}` and their defaults:",
+        "",
+    ]
+    values = task.plant_params()
+    body = []
+    for f in dataclasses.fields(values):
+        value = getattr(values, f.name)
+        choices = f.metadata.get("choices")
+        shown = f"`{value}`" if isinstance(value, str) else _num(value)
+        meaning = f.metadata.get("meaning", "")
+        if choices:
+            meaning += "; one of " + ", ".join(f"`{c}`" for c in choices)
+        body.append([f"`{f.name}`", shown, f.metadata.get("unit", ""), meaning])
+    lines += _table(["Parameter", "Default", "Unit", "Meaning"], body)
+    if values.presets:
+        names = ", ".join(f"`{name}`" for name in values.presets)
+        how = '`params={"preset": name, ...}`'
+        lines += ["", f"Presets, whole parameter sets applied before the other parameters ({how}): {names}."]
+    return lines
+
+
+SECTIONS = {
+    "Description": _description,
+    "Action Space": _action_space,
+    "Observation Space": _observation_space,
+    "Rewards": _rewards,
+    "Starting State": _starting_state,
+    "Episode End": _episode_end,
+    "Arguments": _arguments,
+}
+
+
+def render_task(task: TaskSpec) -> str:
+    """One task's page, in the layout of Gymnasium's environment pages: a header table, then
+    Description, Action Space, Observation Space, Rewards, Starting State, Episode End,
+    Arguments and Version History."""
+    lines = [f"## `{task.name}` — `{task.env_id}`", "", _code_fragments(task.description), "", *_header(task)]
+    for title, section in SECTIONS.items():
+        lines += ["", f"### {title}", "", *section(task)]
+    version = task.env_id.rsplit("-", 1)[-1]
+    lines += ["", "### Version History", "", f"- {version}: the initial version."]
+    return "\n".join(lines) + "\n"
+
+
 def render() -> str:
     parts = [
         "# Tasks\n",
-        "Generated by `python scripts/document_tasks.py` from `envs/tasks.py`; do not edit by hand.\n",
+        "\nGenerated by `python scripts/document_tasks.py` from `envs/tasks.py`; do not edit by hand.\n",
         ENGINES,
     ]
-    for task in TASKS.values():
-        body = task.describe().replace("\n## ", "\n### ")
-        parts.append(f"\n## `{task.name}` — `{task.env_id}`\n\n{body}")
+    parts += ["\n" + render_task(task) for task in TASKS.values()]
     return "".join(parts)
 
 

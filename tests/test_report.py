@@ -519,3 +519,54 @@ def test_the_published_boards_follow_the_tasks_peer_scores(monkeypatch, tmp_path
         assert ("RealAIGym score v1" in md) is shown, row["task"]
         page = Path(report.html([row], HEADER, {}, tmp_path / "p.html")).read_text(encoding="utf-8")
         assert ("published scores beside ours" in page) is shown, row["task"]
+
+
+TASKS_MD = Path(__file__).resolve().parent.parent / "docs" / "TASKS.md"
+GYMNASIUM_SECTIONS = [
+    "Description",
+    "Action Space",
+    "Observation Space",
+    "Rewards",
+    "Starting State",
+    "Episode End",
+    "Arguments",
+    "Version History",
+]
+
+
+def _outside_code(text: str) -> list[str]:
+    """The lines of ``text`` outside fenced code blocks, with inline code spans removed."""
+    lines, fenced = [], False
+    for line in text.splitlines():
+        if line.startswith("```"):
+            fenced = not fenced
+            continue
+        if not fenced:
+            lines.append(re.sub(r"`[^`]*`", "``", line))
+    return lines
+
+
+def test_tasks_md_reads_like_gymnasiums_environment_pages():
+    """docs/TASKS.md (scripts/document_tasks.py): per task a header table, then Gymnasium's
+    sections in order; its tables are Markdown tables, not indented code blocks, and values
+    are text, not Python reprs."""
+    from fuzzygym.envs import TASKS
+
+    text = TASKS_MD.read_text(encoding="utf-8")
+    lines = _outside_code(text)
+    assert not [ln for ln in lines if ln.startswith(("    ", "\t"))], "an indented code block"
+    for pattern in (r"\{'", r"'\}", r"\(\d[\d.e+-]*,\)", r"\[\d[\d.e+-]*(, \d[\d.e+-]*)*\]"):
+        found = [ln for ln in lines if re.search(pattern, ln)]
+        assert not found, (pattern, found[:3])
+    for before, line in zip([""] + lines, lines):  # a table starts after a blank line
+        if line.startswith("|") and not before.startswith("|"):
+            assert before == "", (before, line)
+    sections = re.split(r"^## `", text, flags=re.M)[1:]
+    assert [s.split("`", 1)[0] for s in sections] == list(TASKS)
+    for section in sections:
+        name = section.split("`", 1)[0]
+        for head in ("| Action Space | `Box(", "| Observation Space | `Box(", "| import | `gymnasium.make("):
+            assert head in section, (name, head)
+        assert re.findall(r"^### (.*)$", section, re.M) == GYMNASIUM_SECTIONS, name
+        tables = [ln for ln in _outside_code(section) if ln.startswith("|")]
+        assert all(ln.endswith("|") for ln in tables), name
