@@ -230,6 +230,8 @@ class Objective:
         constraints: Sequence[Constraint] = (),
     ):
         self.worker = worker
+        # Called first with each trial (the study's budget check); may raise to skip the trial.
+        self.guard: Callable[[optuna.Trial], None] | None = None
         self.constraints = list(constraints)
         self.controller, self.task, self.parameters = controller, task, list(parameters)
         self.fixed, self.costs, self.scenarios, self.how, self.seed = (
@@ -248,6 +250,8 @@ class Objective:
             trial.set_constraint(constraint.text, value)
 
     def __call__(self, trial: optuna.Trial) -> float | tuple[float, ...]:
+        if self.guard is not None:
+            self.guard(trial)
         params = {**self.fixed, **suggest(trial, self.parameters)}
         trial.set_user_attr("worker", self.worker)
         single = len(self.costs) == 1

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 
 import optuna
@@ -16,19 +17,26 @@ def select(
 ) -> list[Parameter]:
     """The parameters to search: ``names`` (all by default), bounds narrowed by ``ranges``.
 
-    Raises ``ValueError`` for an unknown name, ``low > high``, or a range outside the
-    controller's declared bounds.
+    Raises ``ValueError`` for an unknown name, a range of a parameter not searched, bounds that
+    are not finite, ``low > high``, or a range outside the controller's declared bounds.
     """
     by_name = {p.name: p for p in space}
     chosen = list(names) if names else list(by_name)
     unknown = [n for n in chosen + list(ranges or {}) if n not in by_name]
     if unknown:
         raise ValueError(f"unknown parameter(s) {sorted(set(unknown))}; the controller has {list(by_name)}")
+    unsearched = [n for n in ranges or {} if n not in chosen]
+    if unsearched:
+        raise ValueError(
+            f"range of {unsearched[0]} given, but {unsearched[0]} is not searched (the search is {chosen})"
+        )
     selected = []
     for name in chosen:
         p = by_name[name]
         if ranges and name in ranges:
             low, high = ranges[name]
+            if not (math.isfinite(low) and math.isfinite(high)):
+                raise ValueError(f"range of {name} [{low}, {high}] must be finite numbers")
             if low > high:
                 raise ValueError(f"range of {name}: low {low} > high {high}")
             if low < p.low or high > p.high:

@@ -1,35 +1,66 @@
 """A tuning study: its configuration, sampler and pruner, resume, and worker processes.
 
 ``tune(config)`` creates the study on its storage (or loads it: running the same command again
-resumes), enqueues the ``paper`` parameter set as the first trial of a new study (so the tuned
-result is never worse than the printed one), and runs trials until the study holds
-``config.trials`` finished ones — in this process, or in ``config.workers`` processes sharing
-the storage.
+resumes), enqueues the base (``paper``) parameter set as the first trial of a new study when it
+lies inside the search ranges, and runs trials until the study holds exactly ``config.trials``
+finished (complete or pruned) ones — in this process, or in ``config.workers`` processes
+sharing the storage.
+
+A study's settings are its identity: they are stored with it (user attribute
+``fuzzygym.settings``) and a resume with other settings is refused, naming the setting. The
+sampler is seeded afresh before every trial from (seed, finished trials, worker), so that with
+one worker a study stopped at any point and resumed gives the same finished trials as one run
+straight through.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import datetime
 import json
+import logging
+import math
 import os
+import re
+import signal
 import subprocess
 import sys
+import threading
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
+import numpy as np
 import optuna
-from optuna.trial import TrialState
+from optuna.trial import FrozenTrial, TrialState
 
 from fuzzygym import controllers
-from fuzzygym.controllers.base import Parameter
-from fuzzygym.envs.tasks import TaskSpec, get_task
+from fuzzygym.controllers.base import Parameter, load_parameter_file
+from fuzzygym.envs.tasks import ENV_IDS, TaskSpec, get_task
 from fuzzygym.tuners.objective import NOMINAL, Constraint, Cost, Objective, draw_scenarios
 from fuzzygym.tuners.space import select
-from fuzzygym.tuners.storage import DEFAULT_STORAGE, open_storage
+from fuzzygym.tuners.storage import DEFAULT_STORAGE, has_heartbeat, is_memory, open_storage
 
 SAMPLERS = ("tpe", "cmaes", "random", "gp")
 FINISHED = (TrialState.COMPLETE, TrialState.PRUNED)
+SEED_LIMIT = 2**32  # numpy's and Optuna's samplers take seeds in [0, 2**32)
+SETTINGS_KEY = "fuzzygym.settings"
+BASE_TRIAL_KEY = "set"  # user attribute of the enqueued base-set trial
+# What a resume must repeat, and the option that sets it (for the refusal's message).
+SETTING_FLAGS = {
+    "task": "--task",
+    "controller": "--controller",
+    "base": "--base",
+    "space": "--params/--range",
+    "objectives": "--objective/--objectives",
+    "constraints": "--constraint",
+    "robust": "--robust",
+    "aggregate": "--aggregate",
+    "sampler": "--sampler",
+    "seed": "--seed",
+}
 
 
 @dataclass
@@ -55,13 +86,19 @@ class TuneConfig:
     aggregate: str = "mean"
     progress: bool = True
 
+    def __post_init__(self) -> None:
+        if isinstance(self.task, str) and self.task in ENV_IDS:  # a Gymnasium id names its task
+            self.task = ENV_IDS[self.task]
+
     def resolved_task(self) -> TaskSpec:
         return get_task(self.task)
 
     def cost_texts(self) -> list[str]:
         if self.objectives:
             return list(self.objectives)
-        return [self.objective or self.resolved_task().tuning_metric]
+        if self.objective is not None:
+            return [self.objective]
+        return [self.resolved_task().tuning_metric]
 
     def name(self) -> str:
         if self.study_name:
@@ -79,20 +116,50 @@ class TuneConfig:
         task = self.resolved_task()
         return [Constraint.parse(text, task) for text in self.constraints]
 
+    def base_values(self) -> dict[str, Any]:
+        """The values of ``base_params``: none for ``paper``, else the file's (checked to load)."""
+        if self.base_params == "paper":
+            return {}
+        if not isinstance(self.base_params, str) or not self.base_params.strip():
+            raise ValueError(f"base {self.base_params!r} is empty; give paper or a YAML/JSON file")
+        path = Path(self.base_params)
+        try:
+            values = load_parameter_file(path)
+        except ValueError as error:
+            raise ValueError(_one_line_parse_error(path, error)) from None
+        for key in values:
+            if not isinstance(key, str):
+                raise ValueError(f"parameter file {str(path)!r}: key {key!r} is not a parameter name")
+        return values
+
+    def base_set(self, task: TaskSpec | None = None) -> dict[str, float]:
+        """Every parameter of the controller at its base value (paper, or the file's)."""
+        task = task or self.resolved_task()
+        return dict(controllers.make(self.controller, task, self.base_values()).params)
+
     def validate(self) -> tuple[TaskSpec, list[Parameter], dict[str, Any], list[Cost]]:
-        """Check everything before any trial runs; ``ValueError`` names the first problem."""
+        """Check everything before anything is created; ``ValueError`` names the first problem."""
         task = self.resolved_task()
-        base = controllers.make(self.controller, task, self.base_params)
+        base = controllers.make(self.controller, task, self.base_values())
+        for name, values in (("search", self.search), ("objectives", self.objectives)):
+            if not isinstance(values, (list, tuple)) or any(
+                not isinstance(v, str) or not v.strip() for v in values
+            ):
+                raise ValueError(f"{name} = {values!r} has an empty entry")
+        if len(set(self.search)) != len(self.search):
+            raise ValueError(f"search = {self.search!r} names a parameter twice")
+        if self.objectives and self.objective is not None:
+            raise ValueError("give objective or objectives, not both")
         names = self.search or base.default_search(task)
         parameters = select(base.parameter_space(task), names, self.ranges)
         searched = {p.name for p in parameters}
         fixed = {k: v for k, v in base.params.items() if k not in searched}
         costs = [Cost.parse(text, task) for text in self.cost_texts()]
         constraints = self.parsed_constraints()
-        if constraints and self.sampler not in ("tpe", "gp"):
-            raise ValueError(f"constraints need the tpe or gp sampler, not {self.sampler!r}")
         if self.sampler not in SAMPLERS:
             raise ValueError(f"sampler {self.sampler!r}; choose one of {list(SAMPLERS)}")
+        if constraints and self.sampler not in ("tpe", "gp"):
+            raise ValueError(f"constraints need the tpe or gp sampler, not {self.sampler!r}")
         if len(costs) > 1 and self.sampler != "tpe":
             raise ValueError("multi-objective studies use NSGA-II; leave --sampler at its default")
         for name, value, low in (
@@ -102,11 +169,38 @@ class TuneConfig:
         ):
             if isinstance(value, bool) or not isinstance(value, int) or value < low:
                 raise ValueError(f"{name} = {value!r} must be an integer >= {low}")
-        if self.timeout is not None and not self.timeout > 0:
-            raise ValueError(f"timeout = {self.timeout!r} must be > 0 seconds")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or not 0 <= self.seed < SEED_LIMIT:
+            raise ValueError(f"seed = {self.seed!r} must be an integer in [0, 2**32)")
+        if self.timeout is not None and not (
+            isinstance(self.timeout, (int, float)) and math.isfinite(self.timeout) and self.timeout > 0
+        ):
+            raise ValueError(f"timeout = {self.timeout!r} must be a finite number of seconds > 0")
         if self.aggregate not in ("mean", "cvar"):
             raise ValueError(f"aggregate = {self.aggregate!r}; choose 'mean' or 'cvar'")
+        if self.aggregate != "mean" and not self.robust:
+            raise ValueError(f"aggregate = {self.aggregate!r} combines robust scores: it needs robust >= 1")
+        if self.workers > 1 and is_memory(self.storage):
+            raise ValueError(
+                f"storage {self.storage!r} lives in one process: workers = {self.workers} needs a file"
+                " (SQLite or journal:) or a server storage"
+            )
         return task, parameters, fixed, costs
+
+    def settings(self, task: TaskSpec, parameters: list[Parameter], base: Mapping[str, float]) -> dict:
+        """What makes the study this study (stored with it, compared on resume)."""
+        value = {
+            "task": task.name,
+            "controller": self.controller,
+            "base": {k: float(v) for k, v in base.items()},
+            "space": {p.name: [float(p.low), float(p.high), bool(p.log)] for p in parameters},
+            "objectives": self.cost_texts(),
+            "constraints": list(self.constraints),
+            "robust": self.robust,
+            "aggregate": self.aggregate,
+            "sampler": self.sampler,
+            "seed": self.seed,
+        }
+        return json.loads(json.dumps(value))
 
     def to_json(self) -> str:
         return json.dumps(dataclasses.asdict(self))
@@ -116,6 +210,41 @@ class TuneConfig:
         data = json.loads(text)
         data["ranges"] = {k: tuple(v) for k, v in data.get("ranges", {}).items()}
         return cls(**data)
+
+
+def _one_line_parse_error(path: Path, error: ValueError) -> str:
+    """A parameter file's parse error on one line (PyYAML's are several, with a caret)."""
+    text = str(error)
+    if "\n" not in text:
+        return text
+    import yaml
+
+    try:
+        yaml.safe_load(path.read_text())
+    except yaml.YAMLError as problem:
+        mark = getattr(problem, "problem_mark", None)
+        what = getattr(problem, "problem", None) or text.splitlines()[0]
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        return f"parameter file {str(path)!r} is not valid YAML: {what}{where}"
+    except Exception:  # noqa: BLE001 - fall through to the joined message
+        pass
+    return " ".join(line.strip() for line in text.splitlines() if line.strip())
+
+
+def describe_difference(key: str, stored: Any, wanted: Any) -> str:
+    flag = SETTING_FLAGS[key]
+    if key == "base":
+        name = sorted(k for k in set(stored) | set(wanted) if stored.get(k) != wanted.get(k))[0]
+        return (
+            f"--base: the study's base set has {name} = {stored.get(name)}, this command's {wanted.get(name)}"
+        )
+    if key == "space":
+        if list(stored) != list(wanted):
+            return f"--params: the study searches {list(stored)}, this command {list(wanted)}"
+        name = next(k for k in stored if stored[k] != wanted[k])
+        (low, high, _), (new_low, new_high, _) = stored[name], wanted[name]
+        return f"--range {name}: the study searches {low:g}:{high:g}, this command {new_low:g}:{new_high:g}"
+    return f"{flag}: the study has {stored!r}, this command {wanted!r}"
 
 
 def make_sampler(name: str, seed: int, n_objectives: int) -> optuna.samplers.BaseSampler:
@@ -131,29 +260,208 @@ def make_sampler(name: str, seed: int, n_objectives: int) -> optuna.samplers.Bas
     return optuna.samplers.GPSampler(seed=seed)
 
 
-def open_study(config: TuneConfig, seed_offset: int = 0) -> optuna.Study:
+def trial_seed(seed: int, finished: int, worker: int) -> int:
+    return int(np.random.SeedSequence([seed, finished, worker]).generate_state(1)[0])
+
+
+class TrialSeededSampler(optuna.samplers.BaseSampler):
+    """``make_sampler``'s sampler, made afresh before every trial with a seed drawn from
+    (seed, finished trials so far, worker).
+
+    A sampler seeded once at the start carries its random state through the study, so a study
+    resumed in a new process (whose sampler starts from the seed again) drifts from one run
+    straight through. Made afresh, a trial's proposal depends only on the stored history and
+    how many trials finished before it; trials that failed (an interrupted one) do not count.
+    """
+
+    def __init__(self, name: str, seed: int, n_objectives: int, worker: int = 0):
+        self.name, self.seed, self.n_objectives, self.worker = name, seed, n_objectives, worker
+        self._inner = make_sampler(name, trial_seed(seed, 0, worker), n_objectives)
+
+    def before_trial(self, study: optuna.Study, trial: FrozenTrial) -> None:
+        done = len(study.get_trials(deepcopy=False, states=FINISHED))
+        self._inner = make_sampler(self.name, trial_seed(self.seed, done, self.worker), self.n_objectives)
+        self._inner.before_trial(study, trial)
+
+    def infer_relative_search_space(self, study, trial):
+        return self._inner.infer_relative_search_space(study, trial)
+
+    def sample_relative(self, study, trial, search_space):
+        return self._inner.sample_relative(study, trial, search_space)
+
+    def sample_independent(self, study, trial, param_name, param_distribution):
+        return self._inner.sample_independent(study, trial, param_name, param_distribution)
+
+    def after_trial(self, study, trial, state, values) -> None:
+        self._inner.after_trial(study, trial, state, values)
+
+    def reseed_rng(self) -> None:  # the seeds come from the study's history, not a clock
+        pass
+
+
+# --- Ctrl-C -------------------------------------------------------------------------------------
+
+STOP = threading.Event()  # set by Ctrl-C: start no further trial
+
+
+class Interrupted(KeyboardInterrupt):
+    """The study stopped short of its budget on Ctrl-C; its finished trials are kept."""
+
+    def __init__(self, message: str):
+        super().__init__(message)
+        self.message = message
+
+
+def handle_interrupts(note: str | None = None, worker: bool = False) -> None:
+    """Ctrl-C (SIGINT) lets the running trial finish and starts no other; a second Ctrl-C
+    aborts the running trial (recorded as failed). A worker process ignores the repeat (the
+    terminal and the main process may both send it) and aborts on SIGTERM instead."""
+
+    def on_interrupt(signum, frame):
+        if STOP.is_set():
+            if not worker:
+                raise KeyboardInterrupt
+            return
+        STOP.set()
+        if note:
+            os.write(2, (note + "\n").encode())
+
+    def on_terminate(signum, frame):
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGINT, on_interrupt)
+    if worker:
+        signal.signal(signal.SIGTERM, on_terminate)
+
+
+class OverBudget(Exception):
+    """A trial started by one worker while the others' running trials already fill the budget."""
+
+
+class _QuietFailures(logging.Filter):
+    """Hide Optuna's 'Trial N failed' lines (with traceback) for trials that were not run:
+    over the budget, or aborted by Ctrl-C."""
+
+    def __init__(self):
+        super().__init__()
+        self.hidden: set[int] = set()
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        match = re.match(r"Trial (\d+) failed", str(record.msg))
+        if not match:
+            return True
+        number = int(match.group(1))
+        if record.exc_info and isinstance(record.exc_info[1], (KeyboardInterrupt, OverBudget)):
+            self.hidden.add(number)
+        return number not in self.hidden
+
+
+_quiet = _QuietFailures()
+logging.getLogger("optuna.study._optimize").addFilter(_quiet)
+
+
+class Budget:
+    """Exactly ``trials`` finished trials, however many workers share the study.
+
+    A worker starts a trial only while finished plus running trials are short of the budget,
+    and a trial that still finds ``trials`` trials ahead of it (finished, running or waiting,
+    with lower numbers: two workers started at once) is recorded as failed without running.
+    Running trials count when the storage marks dead workers' trials failed (heartbeat), or
+    else when they started in this run (a journal file keeps a killed process's trial running).
+    """
+
+    def __init__(self, study: optuna.Study, trials: int, run_started: datetime.datetime):
+        self.study, self.trials, self.run_started = study, trials, run_started
+        self.heartbeat = has_heartbeat(study._storage)
+
+    def _running(self, trial: FrozenTrial) -> bool:
+        if trial.state != TrialState.RUNNING:
+            return False
+        return self.heartbeat or (
+            trial.datetime_start is not None and trial.datetime_start >= self.run_started
+        )
+
+    def counts(self) -> tuple[int, int]:
+        """(finished, running) trials now."""
+        if self.heartbeat:
+            optuna.storages.fail_stale_trials(self.study)
+        trials = self.study.get_trials(deepcopy=False)
+        return sum(t.state in FINISHED for t in trials), sum(self._running(t) for t in trials)
+
+    def check(self, trial: optuna.Trial) -> None:
+        ahead = sum(
+            1
+            for t in self.study.get_trials(deepcopy=False)
+            if t.number < trial.number
+            and (t.state in FINISHED or t.state == TrialState.WAITING or self._running(t))
+        )
+        if ahead >= self.trials:
+            trial.set_user_attr("over_budget", True)
+            raise OverBudget(f"trial {trial.number} would exceed the budget of {self.trials}")
+
+
+# --- the study ----------------------------------------------------------------------------------
+
+
+def open_study(
+    config: TuneConfig,
+    storage: optuna.storages.BaseStorage,
+    settings: dict,
+    worker: int = 0,
+) -> optuna.Study:
+    """Create the study, or load it if its stored settings are ``settings``; ``ValueError``
+    names the first setting that differs."""
+    name = config.name()
     n_objectives = len(config.cost_texts())
-    return optuna.create_study(
-        study_name=config.name(),
-        storage=open_storage(config.storage),
-        sampler=make_sampler(config.sampler, config.seed + seed_offset, n_objectives),
+    try:
+        study_id = storage.get_study_id_from_name(name)
+    except KeyError:
+        study_id = None
+    where = f"study {name!r} on {config.storage}"
+    if study_id is not None:
+        stored = storage.get_study_user_attrs(study_id).get(SETTINGS_KEY)
+        if stored is None:
+            holds = len(storage.get_all_trials(study_id, deepcopy=False))
+            if holds or len(storage.get_study_directions(study_id)) != n_objectives:
+                raise ValueError(
+                    f"{where} holds {holds} trial(s) but no record of its settings (made by an older"
+                    " tune.py or another tool); choose another --study-name"
+                )
+        else:
+            for key in settings:
+                if stored.get(key) != settings[key]:
+                    difference = describe_difference(key, stored.get(key), settings[key])
+                    raise ValueError(
+                        f"{where} was made with other settings ({difference});"
+                        " repeat the study's settings to resume it, or choose another --study-name"
+                    )
+    study = optuna.create_study(
+        study_name=name,
+        storage=storage,
+        sampler=TrialSeededSampler(config.sampler, config.seed, n_objectives, worker),
         pruner=optuna.pruners.MedianPruner(n_startup_trials=5, n_warmup_steps=2),
         directions=["minimize"] * n_objectives,
         load_if_exists=True,
     )
+    if SETTINGS_KEY not in study.user_attrs:
+        study.set_user_attr(SETTINGS_KEY, settings)
+    return study
+
+
+def inside(parameters: list[Parameter], values: Mapping[str, float]) -> bool:
+    """Whether ``values`` lies in the search ranges (so a trial may propose it)."""
+    return all(p.low <= values[p.name] <= p.high for p in parameters)
 
 
 def finished_trials(study: optuna.Study) -> int:
     return len(study.get_trials(deepcopy=False, states=FINISHED))
 
 
-def run_trials(config: TuneConfig, seed_offset: int = 0, progress: bool | None = None) -> optuna.Study:
-    """Run this process's share of the study until it holds ``config.trials`` finished trials."""
+def _prepare(config: TuneConfig, worker: int = 0) -> tuple[optuna.Study, Objective, list[Parameter], dict]:
     task, parameters, fixed, costs = config.validate()
-    study = open_study(config, seed_offset)
-    remaining = config.trials - finished_trials(study)
-    if remaining <= 0:
-        return study
+    base = config.base_set(task)
+    storage = open_storage(config.storage)
+    study = open_study(config, storage, config.settings(task, parameters, base), worker)
     scenarios = draw_scenarios(task, config.robust, config.seed) if config.robust else [NOMINAL]
     objective = Objective(
         config.controller,
@@ -164,56 +472,133 @@ def run_trials(config: TuneConfig, seed_offset: int = 0, progress: bool | None =
         scenarios,
         config.aggregate,
         config.seed,
-        seed_offset,
+        worker,
         config.parsed_constraints(),
     )
+    return study, objective, parameters, base
+
+
+def run_trials(
+    config: TuneConfig,
+    worker: int = 0,
+    progress: bool | None = None,
+    run_started: datetime.datetime | None = None,
+    prepared: tuple[optuna.Study, Objective] | None = None,
+) -> optuna.Study:
+    """Run this process's share of the study until it holds ``config.trials`` finished trials
+    (or the timeout passes, or Ctrl-C stops it)."""
+    study, objective = prepared or _prepare(config, worker)[:2]
+    budget = Budget(study, config.trials, run_started or datetime.datetime.now())
+    objective.guard = budget.check
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    study.optimize(
-        objective,
-        n_trials=remaining,
-        timeout=config.timeout,
-        callbacks=[optuna.study.MaxTrialsCallback(config.trials, states=FINISHED)],
-        show_progress_bar=config.progress if progress is None else progress,
-        gc_after_trial=False,
-    )
+    deadline = time.monotonic() + config.timeout if config.timeout else math.inf
+    show = config.progress if progress is None else progress
+    from tqdm import tqdm
+
+    with tqdm(total=config.trials, desc=study.study_name, disable=not show) as bar:
+        while not STOP.is_set() and time.monotonic() < deadline:
+            finished, running = budget.counts()
+            bar.n = min(finished, config.trials)
+            bar.refresh()
+            if finished >= config.trials:
+                break
+            if finished + running >= config.trials:
+                time.sleep(0.2)  # the last trials are running elsewhere; one may still fail
+                continue
+            study.optimize(objective, n_trials=1, catch=(OverBudget,), gc_after_trial=False)
+        bar.n = min(finished_trials(study), config.trials)
+        bar.refresh()
     return study
+
+
+class WorkerFailed(RuntimeError):
+    """A worker process exited with an error."""
 
 
 def tune(config: TuneConfig) -> optuna.Study:
-    """Create or resume the study and run it to its trial budget (or timeout)."""
-    _, parameters, fixed, _ = config.validate()
-    study = open_study(config)
-    if not study.trials:
-        paper = controllers.make(config.controller, config.task, config.base_params).params
+    """Create or resume the study and run it to its trial budget (or timeout).
+
+    Raises :class:`Interrupted` (a ``KeyboardInterrupt``) when Ctrl-C stops it short.
+    """
+    run_started = datetime.datetime.now()
+    study, objective, parameters, base = _prepare(config)
+    present = [
+        t
+        for t in study.get_trials(deepcopy=False, states=(*FINISHED, TrialState.WAITING))
+        if BASE_TRIAL_KEY in t.user_attrs
+    ]
+    if not present and inside(parameters, base) and finished_trials(study) < config.trials:
+        # The base set as a trial (again, if an interrupted run lost it): so the tuned result is
+        # never worse than it. Outside the ranges it is not tried; summarize still compares.
         study.enqueue_trial(
-            {p.name: paper[p.name] for p in parameters}, user_attrs={"set": config.base_params}
+            {p.name: base[p.name] for p in parameters}, user_attrs={BASE_TRIAL_KEY: config.base_params}
         )
-    if config.workers == 1:
-        return run_trials(config)
-    return _run_workers(config, study)
+    try:
+        if config.workers == 1:
+            run_trials(config, run_started=run_started, prepared=(study, objective))
+        else:
+            _run_workers(config, study, run_started)
+        interrupted = STOP.is_set()
+    except KeyboardInterrupt:
+        interrupted = True
+    finished = finished_trials(study)
+    if interrupted and finished < config.trials:
+        raise Interrupted(
+            f"interrupted: study {study.study_name!r} on {config.storage} keeps its {finished} finished"
+            f" trial(s) of {config.trials}; run the same command again to resume"
+        )
+    return study
 
 
-def _run_workers(config: TuneConfig, study: optuna.Study) -> optuna.Study:
+def _run_workers(config: TuneConfig, study: optuna.Study, run_started: datetime.datetime) -> optuna.Study:
     """``config.workers`` processes on one storage; this one shows their progress."""
     worker_config = dataclasses.replace(config, workers=1, progress=False)
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    command = [sys.executable, "-m", "fuzzygym.tuners.worker", worker_config.to_json()]
     processes = [
-        subprocess.Popen(
-            [sys.executable, "-m", "fuzzygym.tuners.worker", worker_config.to_json(), str(i)],
-            env=env,
-        )
-        for i in range(config.workers)
+        subprocess.Popen([*command, str(i), run_started.isoformat()], env=env) for i in range(config.workers)
     ]
     from tqdm import tqdm
 
-    with tqdm(total=config.trials, desc=f"{config.workers} workers", disable=not config.progress) as bar:
-        while any(p.poll() is None for p in processes):
+    stopping = False
+    try:
+        with tqdm(total=config.trials, desc=f"{config.workers} workers", disable=not config.progress) as bar:
+            while any(p.poll() is None for p in processes):
+                failed = any(p.returncode not in (None, 0) for p in processes)
+                if (STOP.is_set() or failed) and not stopping:
+                    stopping = True  # a failed worker's running trial may never end: stop them all
+                    _signal_all(processes, signal.SIGINT)
+                bar.n = min(config.trials, finished_trials(study))
+                bar.refresh()
+                time.sleep(0.2)
             bar.n = min(config.trials, finished_trials(study))
             bar.refresh()
-            time.sleep(0.5)
-        bar.n = min(config.trials, finished_trials(study))
-        bar.refresh()
-    failed = [p.returncode for p in processes if p.returncode != 0]
+    except KeyboardInterrupt:
+        _signal_all(processes, signal.SIGTERM)
+        for p in processes:
+            p.wait()
+        raise
+    failed = [p.returncode for p in processes if p.returncode not in (0, 130)]
     if failed:
-        raise RuntimeError(f"{len(failed)} worker process(es) exited with {failed}")
+        raise WorkerFailed(
+            f"{len(failed)} worker process(es) exited with {failed}; the study keeps its finished"
+            " trials: run the same command again to resume"
+        )
     return study
+
+
+def _signal_all(processes: list[subprocess.Popen], signum: int) -> None:
+    for p in processes:
+        if p.poll() is None:
+            p.send_signal(signum)
+
+
+def worker_main(argv: list[str]) -> int:
+    """The body of ``python -m fuzzygym.tuners.worker CONFIG_JSON INDEX RUN_STARTED``."""
+    config = TuneConfig.from_json(argv[0])
+    run_started = datetime.datetime.fromisoformat(argv[2]) if len(argv) > 2 else None
+    try:
+        run_trials(config, worker=int(argv[1]), run_started=run_started)
+    except KeyboardInterrupt:
+        return 130
+    return 0

@@ -1,24 +1,35 @@
-"""One worker process of a study: ``python -m fuzzygym.tuners.worker CONFIG_JSON INDEX``.
+"""One worker process of a study: ``python -m fuzzygym.tuners.worker CONFIG_JSON INDEX RUN_STARTED``.
 
-Started by :func:`fuzzygym.tuners.study.tune` for ``--workers N``; each worker seeds its sampler with
-``seed + INDEX`` so that the workers explore different points.
+Started by :func:`fuzzygym.tuners.study.tune` for ``--workers N``. Each worker seeds its sampler
+from (seed, finished trials, INDEX), so that the workers explore different points. Ctrl-C
+(SIGINT) lets its running trial finish; SIGTERM aborts it (recorded as failed); either way it
+exits without a traceback.
 """
 
 import os
+import signal
 import sys
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-from fuzzygym.tuners.study import TuneConfig, run_trials  # noqa: E402
+_early: list[int] = []  # a Ctrl-C that came while the imports (about a second) were running
 
 
 def main() -> None:
+    from fuzzygym.tuners import study
+
+    study.handle_interrupts(worker=True)
+    if _early:
+        study.STOP.set()
     import optuna
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    config = TuneConfig.from_json(sys.argv[1])
-    run_trials(config, seed_offset=int(sys.argv[2]))
+    sys.exit(study.worker_main(sys.argv[1:]))
 
 
 if __name__ == "__main__":
-    main()
+    signal.signal(signal.SIGINT, lambda signum, frame: _early.append(signum))
+    try:
+        main()
+    except KeyboardInterrupt:
+        sys.exit(130)
