@@ -14,8 +14,9 @@ from optuna.trial import TrialState
 
 from fuzzygym import controllers
 from fuzzygym.controllers.adapter import EpisodeTrace
-from fuzzygym.tuners.objective import Cost, evaluate
-from fuzzygym.tuners.study import TuneConfig
+from fuzzygym.tuners.objective import NOMINAL, Cost, draw_scenarios, evaluate
+from fuzzygym.tuners.storage import folder_problem
+from fuzzygym.tuners.study import TuneConfig, inside
 
 TUNED_DIR = Path("runs/tuned")
 MAIN_METRICS = (
@@ -35,18 +36,65 @@ def tuned_path(task: str, controller: str, root: Path = TUNED_DIR) -> Path:
     return root / task / f"{controller}.yaml"
 
 
+def check_out(root: Path, task: str, controller: str) -> None:
+    """``ValueError`` unless the tuned set and its plots can be written under ``root``
+    (checked before the study runs; creates nothing)."""
+    folder = tuned_path(task, controller, root).parent
+    for target in (folder, folder / controller):
+        if target.exists() and not target.is_dir():
+            raise ValueError(f"--out {str(root)!r}: {str(target)!r} is a file, not a folder")
+    saved = tuned_path(task, controller, root)
+    if saved.is_dir():
+        raise ValueError(f"--out {str(root)!r}: {str(saved)!r} is a folder")
+    problem = folder_problem(folder)
+    if problem:
+        raise ValueError(f"--out {str(root)!r}: {problem}")
+
+
+def study_evaluate(config: TuneConfig, task, params, costs):
+    """The study's costs of ``params`` (its scenarios, aggregate and seed); the metrics its
+    constraints read (the first scenario's, as in the trials); the nominal plant's metrics."""
+    scenarios = draw_scenarios(task, config.robust, config.seed) if config.robust else [NOMINAL]
+    try:
+        totals, values = evaluate(
+            config.controller, task, params, costs, scenarios, config.aggregate, config.seed
+        )
+        shown = values
+        if config.robust:
+            shown = evaluate(config.controller, task, params, costs, [NOMINAL], seed=config.seed)[1]
+        return totals, values, shown
+    except Exception as failure:  # noqa: BLE001 - a failing paper set is a result, not a crash
+        return [float("nan")] * len(costs), {"failure": str(failure)}, {"failure": str(failure)}
+
+
+def _better(a: tuple[list[float], bool], b: tuple[list[float], bool]) -> bool:
+    """Whether (costs, feasible) ``a`` beats ``b``: feasible first, then the first cost."""
+    (cost_a, feasible_a), (cost_b, feasible_b) = a, b
+    if not math.isfinite(cost_a[0]):
+        return False
+    if feasible_a != feasible_b:
+        return feasible_a
+    return not math.isfinite(cost_b[0]) or cost_a[0] < cost_b[0]
+
+
 def summarize(
     config: TuneConfig, study: optuna.Study, root: Path = TUNED_DIR, plots: bool = True
 ) -> dict[str, Any]:
-    """Compare the best trial with the paper set, save the best set, draw the plots."""
+    """Compare the best trial with the base (paper) set, save the better, draw the plots.
+
+    The saved set is never worse on the study's cost than the base set when that set lies in
+    the search ranges (it is then a candidate even if its trial was lost); outside them it is
+    reported but not saved.
+    """
     task = config.resolved_task()
     costs = [Cost.parse(text, task) for text in config.cost_texts()]
+    constraints = config.parsed_constraints()
     completed = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
     states = [t.state for t in study.get_trials(deepcopy=False)]
     summary: dict[str, Any] = {
         "study": study.study_name,
         "storage": config.storage,
-        "task": config.task,
+        "task": task.name,
         "controller": config.controller,
         "objectives": config.cost_texts(),
         "trials": {s.name.lower(): states.count(s) for s in TrialState},
@@ -54,13 +102,14 @@ def summarize(
     durations = [
         (t.datetime_complete - t.datetime_start).total_seconds()
         for t in study.get_trials(deepcopy=False)
-        if t.datetime_complete and t.datetime_start
+        if t.datetime_complete and t.datetime_start and "over_budget" not in t.user_attrs
     ]
     summary["trial_seconds_total"] = float(sum(durations))
     if not completed:
         summary["best"] = None
         return summary
-    paper = controllers.make(config.controller, task, config.base_params).params
+    _, parameters, _, _ = config.validate()
+    paper = config.base_set(task)
     if len(costs) > 1:
         summary["pareto_front"] = [
             {"number": t.number, "values": t.values, "params": t.params} for t in study.best_trials
@@ -68,29 +117,46 @@ def summarize(
         best_trial = min(study.best_trials, key=lambda t: t.values[0])
     else:
         best_trial = best_single(study, completed)
-    if config.constraints:
-        summary["constraints"] = list(config.constraints)
-        summary["feasible"] = all(v <= 0 for v in best_trial.user_attrs.get("constraints", [1e9]))
     best = {**paper, **best_trial.params}
-    paper_costs, paper_metrics = _safe_evaluate(config, task, paper, costs)
-    best_costs, best_metrics = _safe_evaluate(config, task, best, costs)
+    paper_costs, paper_values, paper_metrics = study_evaluate(config, task, paper, costs)
+    best_costs, best_values, best_metrics = study_evaluate(config, task, best, costs)
+
+    def feasible(metrics):
+        return "failure" not in metrics and all(c.violation(metrics) <= 0 for c in constraints)
+
+    in_space = inside(parameters, paper)
+    source = f"trial {best_trial.number}"
+    if in_space and _better((paper_costs, feasible(paper_values)), (best_costs, feasible(best_values))):
+        best, best_costs, best_values, best_metrics = dict(paper), paper_costs, paper_values, paper_metrics
+        source = f"the {config.base_params} set (no trial beat it)"
+    if constraints:
+        summary["constraints"] = list(config.constraints)
+        summary["feasible"] = feasible(best_values)
     summary["best"] = {
-        "number": best_trial.number,
+        "number": best_trial.number if source.startswith("trial") else None,
+        "source": source,
         "params": best,
         "cost": best_costs,
         "metrics": _main(best_metrics),
     }
-    summary["paper"] = {"params": paper, "cost": paper_costs, "metrics": _main(paper_metrics)}
-    path = tuned_path(config.task, config.controller, root)
+    summary["paper"] = {
+        "set": config.base_params,
+        "params": paper,
+        "cost": paper_costs,
+        "metrics": _main(paper_metrics),
+        "inside_ranges": in_space,
+    }
+    path = tuned_path(task.name, config.controller, root)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(
         yaml.safe_dump(
             {
-                "task": config.task,
+                "task": task.name,
                 "controller": config.controller,
                 "study": study.study_name,
                 "storage": config.storage,
                 "objectives": config.cost_texts(),
+                "source": source,
                 "cost": best_costs,
                 "paper_cost": paper_costs,
                 "trials": len(study.trials),
@@ -112,13 +178,6 @@ def best_single(study: optuna.Study, completed: list) -> optuna.trial.FrozenTria
         return min(completed, key=lambda t: t.value)
     feasible = [t for t in completed if all(v <= 0 for v in t.user_attrs.get("constraints", [1e9]))]
     return min(feasible or completed, key=lambda t: t.value)
-
-
-def _safe_evaluate(config, task, params, costs):
-    try:
-        return evaluate(config.controller, task, params, costs)
-    except Exception as failure:  # noqa: BLE001 - a failing paper set is a result, not a crash
-        return [float("nan")] * len(costs), {"failure": str(failure)}
 
 
 def _main(values: dict[str, Any]) -> dict[str, Any]:
@@ -223,9 +282,10 @@ def print_summary(summary: dict[str, Any]) -> None:
     if not summary.get("best"):
         console.print("no completed trial yet")
         return
-    table = Table(title=f"{summary['controller']} on {summary['task']}: paper vs tuned")
+    label = "paper" if summary["paper"].get("set", "paper") == "paper" else "base"
+    table = Table(title=f"{summary['controller']} on {summary['task']}: {label} vs tuned")
     table.add_column("")
-    table.add_column("paper", justify="right")
+    table.add_column(label, justify="right")
     table.add_column("tuned", justify="right")
     table.add_row(
         f"cost ({', '.join(summary['objectives'])})",
@@ -240,14 +300,14 @@ def print_summary(summary: dict[str, Any]) -> None:
                 format_number(summary["best"]["metrics"][key]),
             )
     if "failure" in summary["paper"]["metrics"]:
-        table.add_row("paper failure", summary["paper"]["metrics"]["failure"], "")
+        table.add_row(f"{label} failure", summary["paper"]["metrics"]["failure"], "")
     console.print(table)
     if "constraints" in summary:
         met = "met" if summary["feasible"] else "NOT met by any trial"
         console.print(f"constraints {', '.join(summary['constraints'])}: {met}")
     params = Table(title="parameters")
     params.add_column("name")
-    params.add_column("paper", justify="right")
+    params.add_column(label, justify="right")
     params.add_column("tuned", justify="right")
     for name, value in summary["best"]["params"].items():
         params.add_row(
@@ -258,6 +318,12 @@ def print_summary(summary: dict[str, Any]) -> None:
         console.print(f"Pareto front: {len(summary['pareto_front'])} trials")
         for entry in summary["pareto_front"]:
             console.print(f"  #{entry['number']}: {format_number(list(entry['values']))}")
+    if not summary["paper"].get("inside_ranges", True):
+        console.print(
+            f"the {label} set lies outside the search ranges: it was not tried, and the saved set"
+            " may cost more than it"
+        )
+    console.print(f"saved: {summary['best'].get('source', 'the best trial')}")
     console.print(
         f"best parameters saved to {summary['saved']}; plots: {', '.join(summary.get('plots', []))}"
     )
