@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 import time
@@ -29,26 +30,74 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 
 def parse_ranges(items: list[str]) -> dict[str, tuple[float, float]]:
-    ranges = {}
+    ranges: dict[str, tuple[float, float]] = {}
     for item in items:
         try:
             name, bounds = item.split("=", 1)
             low, high = (float(v) for v in bounds.split(":", 1))
         except ValueError:
             raise ValueError(f"--range {item!r} must look like NAME=LOW:HIGH") from None
-        ranges[name.strip()] = (low, high)
+        name = name.strip()
+        if not math.isfinite(low) or not math.isfinite(high):
+            raise ValueError(f"--range {item!r}: the bounds must be finite numbers")
+        if name in ranges:
+            raise ValueError(f"--range {item!r}: {name} has a range already")
+        ranges[name] = (low, high)
     return ranges
 
 
+def split_list(flag: str, text: str | None) -> list[str]:
+    """A comma-separated option; given but with an empty entry (``''``, ``a,,b``) is an error."""
+    if text is None:
+        return []
+    items = [item.strip() for item in text.split(",")]
+    if not all(items):
+        raise ValueError(f"{flag} {text!r} has an empty entry")
+    return items
+
+
+def integer(name: str, low: int, high: int | None = None):
+    """An argparse type: an integer in [low, high); the message names the option and value."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} = {text!r} is not an integer") from None
+        if value < low or (high is not None and value >= high):
+            bounds = f">= {low}" if high is None else f"in [{low}, {high if high < 2**31 else '2**32'})"
+            raise argparse.ArgumentTypeError(f"{name} = {text} must be an integer {bounds}")
+        return value
+
+    return parse
+
+
+def seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"{text} must be a finite number of seconds > 0")
+    return value
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """argparse's errors without the usage block: ``tune.py: error: ...`` and exit code 2."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = OneLineParser(
         prog="tune.py", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     what = parser.add_argument_group("what to tune")
     what.add_argument("--task", default="pendubot-swingup", help="task name (default: %(default)s)")
     what.add_argument("--controller", default="pendubot-fuzzy", help="controller name (default: %(default)s)")
     what.add_argument(
-        "--params", default="", help="comma-separated subset to search, e.g. Tmax,Emax (default: all)"
+        "--params", default=None, help="comma-separated subset to search, e.g. Tmax,Emax (default: all)"
     )
     what.add_argument(
         "--base", default="paper", help="values of the parameters not searched: paper or a YAML/JSON file"
@@ -67,7 +116,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="metric or weighted sum, e.g. itae or itae+0.01*effort (default: the task's)",
     )
     cost.add_argument(
-        "--objectives", default="", help="comma-separated metrics for a multi-objective (NSGA-II) study"
+        "--objectives", default=None, help="comma-separated metrics for a multi-objective (NSGA-II) study"
     )
     cost.add_argument(
         "--constraint",
@@ -77,18 +126,30 @@ def build_parser() -> argparse.ArgumentParser:
         help="a requirement the result must meet, e.g. overshoot<=5 (repeatable)",
     )
     cost.add_argument(
-        "--robust", type=int, default=0, metavar="N", help="score every trial on N perturbed plants"
+        "--robust",
+        type=integer("robust", 0),
+        default=0,
+        metavar="N",
+        help="score every trial on N perturbed plants",
     )
     cost.add_argument(
         "--aggregate", default="mean", choices=("mean", "cvar"), help="how robust scores combine"
     )
     run = parser.add_argument_group("how to run")
     run.add_argument(
-        "--trials", type=int, default=150, help="finished trials the study should hold (default: %(default)s)"
+        "--trials",
+        type=integer("trials", 1),
+        default=150,
+        help="finished trials the study should hold (default: %(default)s)",
     )
-    run.add_argument("--timeout", type=float, default=None, help="stop after this many seconds")
+    run.add_argument("--timeout", type=seconds, default=None, help="stop after this many seconds")
     run.add_argument("--sampler", default="tpe", choices=("tpe", "cmaes", "random", "gp"))
-    run.add_argument("--seed", type=int, default=0, help="sampler and evaluation seed (default: %(default)s)")
+    run.add_argument(
+        "--seed",
+        type=integer("seed", 0, 2**32),
+        default=0,
+        help="sampler and evaluation seed (default: %(default)s)",
+    )
     run.add_argument(
         "--storage",
         default="runs/optuna.db",
@@ -98,7 +159,10 @@ def build_parser() -> argparse.ArgumentParser:
         "--study-name", default=None, help="default: task/controller/objective[/params][/robust]"
     )
     run.add_argument(
-        "--workers", type=int, default=1, help="processes sharing the storage (default: %(default)s)"
+        "--workers",
+        type=integer("workers", 1),
+        default=1,
+        help="processes sharing the storage (default: %(default)s)",
     )
     run.add_argument(
         "--out", default="runs/tuned", help="where best parameters and plots go (default: %(default)s)"
@@ -111,6 +175,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from fuzzygym.tuners.study import handle_interrupts
+
+    handle_interrupts(note="tune.py: stopping after the running trial (Ctrl-C again to abort it)")
     args = build_parser().parse_args(argv)
     import warnings
     from pathlib import Path
@@ -120,15 +187,18 @@ def main(argv: list[str] | None = None) -> int:
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
 
-    from fuzzygym.tuners.report import print_summary, summarize, to_jsonable
-    from fuzzygym.tuners.study import TuneConfig, tune
+    from fuzzygym.tuners.report import check_out, print_summary, summarize, to_jsonable
+    from fuzzygym.tuners.storage import check_storage
+    from fuzzygym.tuners.study import Interrupted, TuneConfig, WorkerFailed, tune
 
+    started = time.perf_counter()
     try:
+        # Everything is checked before anything is created (no empty database is left behind).
         config = TuneConfig(
             task=args.task,
             controller=args.controller,
             base_params=args.base,
-            search=[p.strip() for p in args.params.split(",") if p.strip()],
+            search=split_list("--params", args.params),
             ranges=parse_ranges(args.range),
             trials=args.trials,
             timeout=args.timeout,
@@ -138,22 +208,31 @@ def main(argv: list[str] | None = None) -> int:
             workers=args.workers,
             sampler=args.sampler,
             objective=args.objective,
-            objectives=[o.strip() for o in args.objectives.split(",") if o.strip()],
+            objectives=split_list("--objectives", args.objectives),
             constraints=args.constraint,
             robust=args.robust,
             aggregate=args.aggregate,
             progress=not args.json,
         )
+        if args.objective is not None and args.objectives is not None:
+            raise ValueError("give --objective or --objectives, not both")
         config.validate()
-        from fuzzygym.tuners.storage import open_storage
-
-        open_storage(config.storage)
+        check_out(Path(args.out), config.task, config.controller)
+        check_storage(config.storage)
+        study = tune(config)
+        summary = summarize(config, study, Path(args.out), plots=not args.no_plots)
     except ValueError as error:
         print(f"tune.py: error: {error}", file=sys.stderr)
         return 2
-    started = time.perf_counter()
-    study = tune(config)
-    summary = summarize(config, study, Path(args.out), plots=not args.no_plots)
+    except WorkerFailed as error:
+        print(f"tune.py: error: {error}", file=sys.stderr)
+        return 1
+    except Interrupted as stop:
+        print(f"tune.py: {stop.message}", file=sys.stderr)
+        return 130
+    except KeyboardInterrupt:  # a second Ctrl-C while summarizing, or before the study opened
+        print("tune.py: interrupted; run the same command again to resume", file=sys.stderr)
+        return 130
     summary["wall_seconds"] = time.perf_counter() - started
     if args.json:
         print(json.dumps(to_jsonable(summary), indent=2))
