@@ -1,5 +1,6 @@
 """The tuner: real Optuna studies on real storages (SQLite, journal, PostgreSQL), real processes."""
 
+import dataclasses
 import json
 import os
 import signal
@@ -71,7 +72,7 @@ def test_journal_storage_and_resume(tmp_path):
     storage = f"journal:{tmp_path / 'study.log'}"
     config = TuneConfig(task="hpend-step", controller="fpd", trials=5, storage=storage, progress=False)
     tune(config)
-    resumed = tune(TuneConfig(**{**config.__dict__, "trials": 8}))
+    resumed = tune(dataclasses.replace(config, trials=8))
     assert len(resumed.trials) == 8  # ran only the 3 missing trials
     assert [t.number for t in resumed.trials] == list(range(8))
 
@@ -214,6 +215,135 @@ def test_kill_9_mid_study_loses_no_finished_trial_and_the_restart_finishes_the_b
     assert all(t.state != TrialState.RUNNING for t in study.trials)
 
 
+def test_a_study_stopped_and_resumed_equals_one_run_straight_through(tmp_path):
+    def config(name, trials):
+        return TuneConfig(
+            task="hpend-step",
+            controller="fpd",
+            trials=trials,
+            seed=5,
+            storage=str(tmp_path / name),
+            progress=False,
+        )
+
+    straight = tune(config("a.db", 12))
+    tune(config("b.db", 6))
+    resumed = tune(config("b.db", 12))  # a new sampler, as in a new process: seeded from the history
+    assert [(t.params, t.value, t.state) for t in resumed.trials] == [
+        (t.params, t.value, t.state) for t in straight.trials
+    ]
+
+
+def test_the_settings_are_the_study_s_identity_and_a_resume_with_others_is_refused(tmp_path):
+    base = tmp_path / "base.yaml"
+    base.write_text("Tmax: 9.0\n")
+    config = TuneConfig(
+        task="vpend-step",
+        controller="fpd",
+        trials=2,
+        ranges={"Tmax": (5.0, 10.0)},
+        storage=str(tmp_path / "s.db"),
+        progress=False,
+    )
+    study = tune(config)
+    assert study.user_attrs["fuzzygym.settings"]["space"]["Tmax"][:2] == [5.0, 10.0]
+    for change, fragment in (
+        ({"ranges": {"Tmax": (8.0, 10.0)}}, "--range Tmax: the study searches 5:10, this command 8:10"),
+        ({"base_params": str(base)}, "--base: the study's base set has Tmax = 7.64, this command's 9.0"),
+        ({"sampler": "random"}, "--sampler"),
+        ({"robust": 2, "study_name": study.study_name}, "--robust"),
+        ({"objectives": ["itae", "effort"], "study_name": study.study_name}, "--objective/--objectives"),
+    ):
+        with pytest.raises(ValueError, match="choose another --study-name") as refused:
+            tune(dataclasses.replace(config, trials=4, **change))
+        assert fragment in str(refused.value)
+    assert len(tune(dataclasses.replace(config, trials=3)).trials) == 3  # the same settings resume
+    legacy = optuna.create_study(study_name="old", storage=f"sqlite:///{tmp_path / 's.db'}")
+    legacy.optimize(lambda t: t.suggest_float("Tmax", 1, 2), n_trials=1)
+    with pytest.raises(ValueError, match="no record of its settings"):
+        tune(dataclasses.replace(config, study_name="old"))
+
+
+def test_the_paper_set_is_a_trial_only_inside_the_ranges_and_the_saved_set_never_loses_to_it(tmp_path):
+    outside = TuneConfig(
+        task="vpend-step",
+        controller="fpd",
+        trials=3,
+        ranges={"Tmax": (12.0, 20.0)},
+        storage=str(tmp_path / "o.db"),
+        progress=False,
+    )
+    study = tune(outside)  # Tmax 7.64 is outside: not enqueued (Optuna would warn and run it)
+    assert all(12.0 <= t.params["Tmax"] <= 20.0 for t in study.trials)
+    summary = summarize(outside, study, tmp_path / "tuned", plots=False)
+    assert summary["paper"]["inside_ranges"] is False and summary["best"]["source"].startswith("trial")
+    assert 12.0 <= summary["best"]["params"]["Tmax"] <= 20.0
+    # Inside the ranges, a study whose trials are all worse (here: its paper trial never ran)
+    # saves the paper set rather than its best trial.
+    inside = TuneConfig(
+        task="vpend-step",
+        controller="fpd",
+        trials=1,
+        search=["Tmax"],
+        storage=":memory:",
+        study_name="worse",
+        progress=False,
+    )
+    from fuzzygym.tuners.study import _prepare
+
+    study, objective, _, _ = _prepare(inside)
+    study.enqueue_trial({"Tmax": 0.3})  # a poor gain
+    study.optimize(objective, n_trials=1)
+    summary = summarize(inside, study, tmp_path / "tuned2", plots=False)
+    assert summary["paper"]["inside_ranges"] is True
+    assert summary["best"]["cost"][0] == summary["paper"]["cost"][0] < study.best_value
+    assert summary["best"]["params"]["Tmax"] == 7.64 and "paper set" in summary["best"]["source"]
+    assert "paper set" in Path(summary["saved"]).read_text()
+
+
+def test_storages_that_are_not_optuna_s_are_refused_and_left_as_they_were(tmp_path):
+    import sqlite3
+
+    from fuzzygym.tuners.storage import open_storage
+
+    other = tmp_path / "other.db"
+    with sqlite3.connect(other) as connection:
+        connection.execute("CREATE TABLE inventory (item TEXT)")
+    before = other.read_bytes()
+    with pytest.raises(ValueError, match=r"tables that are not Optuna's \(inventory\)"):
+        open_storage(str(other))
+    assert other.read_bytes() == before
+    (tmp_path / "garbage.log").write_text("{not json\n")
+    with pytest.raises(ValueError, match="is not an Optuna journal"):
+        open_storage(f"journal:{tmp_path / 'garbage.log'}")
+    with pytest.raises(ValueError, match="names no file"):
+        open_storage("journal:")
+    with pytest.raises(ValueError, match="cannot write in '/proc'|cannot create folder"):
+        open_storage("/proc/x/x.db")
+    assert not (tmp_path / "x").exists()
+    for url in ("sqlite://", "sqlite:///:memory:"):  # no file: the in-memory storage
+        assert isinstance(open_storage(url), optuna.storages.InMemoryStorage)
+    with pytest.raises(ValueError, match="lives in one process"):
+        TuneConfig(task="hpend-step", controller="fpd", workers=2, storage="sqlite://").validate()
+
+
+def test_silently_ignored_settings_are_refused():
+    base = TuneConfig(task="hpend-step", controller="fpd")
+    for change, fragment in (
+        ({"search": ["Tmax"], "ranges": {"Emax": (10.0, 20.0)}}, "Emax is not searched"),
+        ({"objective": ""}, "objective '' is empty"),
+        ({"objectives": ["", ""]}, "has an empty entry"),
+        ({"seed": -1}, "seed = -1 must be an integer in [0, 2**32)"),
+        ({"seed": 2**32}, "seed = 4294967296"),
+        ({"aggregate": "cvar"}, "needs robust"),
+    ):
+        with pytest.raises(ValueError) as refused:
+            dataclasses.replace(base, **change).validate()
+        assert fragment in str(refused.value)
+    gym_id = TuneConfig(task="fuzzygym/HorizontalPendulumStep-v0", controller="fpd")
+    assert gym_id.task == "hpend-step" and gym_id.name() == "hpend-step/fpd/itae"
+
+
 @pytest.mark.parametrize(
     "args, fragment",
     [
@@ -286,6 +416,6 @@ def test_two_workers_on_postgresql_share_one_study(postgres_url, tmp_path):
     numbers = [t.number for t in study.trials]
     assert len(numbers) == len(set(numbers))
     done = [t for t in study.trials if t.state in (TrialState.COMPLETE, TrialState.PRUNED)]
-    assert 16 <= len(done) <= 17  # each worker checks the budget after its trial: one may overrun
+    assert len(done) == 16  # exact: a worker starts no trial the others' running ones would overrun
     workers = {t.user_attrs.get("worker") for t in study.trials} - {None}
     assert workers == {0, 1}
