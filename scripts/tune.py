@@ -9,7 +9,10 @@
 
 The default study swings up the Pendubot with seed 002's fuzzy controller, whose printed
 values do not catch it in this model, on the SQLite file runs/optuna.db. Running the same
-command again resumes the study. The best parameters are saved to
+command again resumes the study (with a larger --trials, runs the missing trials); a resume with
+other settings is refused (use another --study-name). Ctrl-C stops after the running trial and
+keeps the finished ones (a second Ctrl-C aborts the running trial). With one worker the same
+command gives the same trials, stopped and resumed or not. The best parameters are saved to
 runs/tuned/<task>/<controller>.yaml, where `controllers.make(..., params=<file>)` and the
 leaderboard load them; plots go beside them.
 
