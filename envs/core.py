@@ -7,6 +7,13 @@ time, reward, goal, divergence and observation from the new state (:func:`finish
 the analytic engine one compiled call does all three per copy, so the per-step work never goes
 back to Python per element; the pymunk engine calls the same two compiled functions around
 its own integration, so the two engines differ in the physics only.
+
+What a task fixes (limits, weights, reference, goal, bounds) reaches the compiled code as one
+record, a numpy structured array of :func:`config_dtype` (one element; the kernels read
+``config[0].field``); only the batch's state and the buffers a step fills are arrays of their
+own. The record travels in its 1-element array: numba dispatches an array in ~0.35 us and an
+``np.void`` record in ~0.8 us (measured here); the single-environment step went from ~3.2 to
+~1.8 us when its 20 configuration arguments became this one.
 """
 
 from __future__ import annotations
@@ -27,8 +34,62 @@ TWO_PI = 2.0 * math.pi
 INV_TWO_PI = 1.0 / TWO_PI
 
 
+@functools.cache
+def config_dtype(n_dof: int, n_actuated: int) -> np.dtype:
+    """The record of a task's read-only configuration for ``n_dof`` joints and ``n_actuated``
+    actuators: per-actuator, per-joint and per-observation subarrays, scalars float64 or int64.
+    ``wrap`` is ``u1`` (numba takes no nested bool field); ``dt`` is ``h * substeps``."""
+    d, m = n_dof, n_actuated
+    return np.dtype(
+        [
+            ("torque_limit", "f8", (m,)),  # plant unit per unit action
+            ("w_act", "f8", (m,)),
+            ("h", "f8"),  # RK4 step (s)
+            ("substeps", "i8"),
+            ("dt", "f8"),  # control period as the kernel advances time: h * substeps
+            ("horizon_steps", "i8"),
+            ("ref_offset", "f8", (d,)),
+            ("ref_amplitude", "f8", (d,)),
+            ("omega", "f8"),
+            ("ref_phase", "f8", (d,)),
+            ("w_pos", "f8", (d,)),
+            ("w_vel", "f8", (d,)),
+            ("goal_pos_tol", "f8", (d,)),
+            ("goal_vel_tol", "f8", (d,)),
+            ("hold_time", "f8"),
+            ("bonus", "f8"),
+            ("penalty", "f8"),
+            ("pos_bound", "f8", (d,)),
+            ("vel_bound", "f8", (d,)),
+            ("obs_high", "f8", (4 * d,)),
+            ("wrap", "u1", (d,)),
+        ],
+        align=True,
+    )
+
+
+class _ConfigField:
+    """A read-through view of one field of a simulator's configuration record (the attribute
+    and what the kernels read are one memory). ``convert`` turns what the record holds into the
+    attribute's type (``wrap``: the u1 bytes viewed as bool; scalars: a Python number)."""
+
+    def __init__(self, convert: Callable | None = None):
+        self.convert = convert
+
+    def __set_name__(self, owner: type, name: str) -> None:
+        self.name = name
+
+    def __get__(self, sim: TaskSimulator | None, owner: type | None = None):
+        if sim is None:
+            return self
+        value = sim.config[self.name][0]
+        return value if self.convert is None else self.convert(value)
+
+
 @njit(inline="always", error_model="numpy")
-def _reference(t, ref_offset, ref_amplitude, omega, ref_phase, ref_pos, ref_vel):
+def _reference(c, t, ref_pos, ref_vel):
+    """The reference position and velocity at time ``t`` of the task whose record is ``c``."""
+    ref_offset, ref_amplitude, ref_phase, omega = c.ref_offset, c.ref_amplitude, c.ref_phase, c.omega
     for j in range(ref_offset.shape[0]):
         if ref_amplitude[j] == 0.0:  # a step: spare the trigonometry
             ref_pos[j] = ref_offset[j]
@@ -40,9 +101,10 @@ def _reference(t, ref_offset, ref_amplitude, omega, ref_phase, ref_pos, ref_vel)
 
 
 @njit(inline="always", error_model="numpy")
-def _write_observation(x, i, ref_pos, ref_vel, obs_high, obs):
+def _write_observation(c, x, i, ref_pos, ref_vel, obs):
     """Row ``i`` of ``obs`` from row ``i`` of ``x`` (2-D indexing: no per-row views)."""
     d = ref_pos.shape[0]
+    obs_high = c.obs_high
     for j in range(4 * d):
         if j < 2 * d:
             v = x[i, j]
@@ -61,26 +123,28 @@ def _write_observation(x, i, ref_pos, ref_vel, obs_high, obs):
 
 
 @njit(error_model="numpy")
-def observe(rows, t, x, ref_offset, ref_amplitude, omega, ref_phase, obs_high, obs):
+def observe(config, rows, t, x, obs):
     """Fill the observations of copies ``rows`` from their state and time (no step taken)."""
-    d = ref_offset.shape[0]
+    c = config[0]
+    d = c.ref_offset.shape[0]
     ref_pos, ref_vel = np.empty(d), np.empty(d)
     for i in rows:
-        _reference(t[i], ref_offset, ref_amplitude, omega, ref_phase, ref_pos, ref_vel)
-        _write_observation(x, i, ref_pos, ref_vel, obs_high, obs)
+        _reference(c, t[i], ref_pos, ref_vel)
+        _write_observation(c, x, i, ref_pos, ref_vel, obs)
 
 
 # inline="always": the analytic kernel then compiles one function, as fast as before the split
 # (measured: a plain call cost ~0.5 us per single-environment step); the pymunk engine calls
 # these two directly from Python.
 @njit(inline="always", error_model="numpy")
-def apply_actions(active, actions, torque_limit, w_act, torque, action_cost):
+def apply_actions(config, active, actions, torque, action_cost):
     """The part of a step before the physics, for every engine.
 
     Returns ``False`` (having changed nothing) if any action is NaN or infinite; otherwise clips
     each active copy's actions ``(N, n_actuated)`` to ``[-1, 1]``, writes the torques (plant
     unit) into ``torque`` and the action part of the cost into ``action_cost`` ``(N,)``.
     """
+    torque_limit, w_act = config[0].torque_limit, config[0].w_act
     n_env, m = actions.shape
     for i in range(n_env):
         for k in range(m):
@@ -98,27 +162,11 @@ def apply_actions(active, actions, torque_limit, w_act, torque, action_cost):
 
 @njit(inline="always", error_model="numpy")
 def finish_step(
+    config,
     active,
     t,
     x,
     steps,
-    dt,
-    horizon_steps,
-    ref_offset,
-    ref_amplitude,
-    omega,
-    ref_phase,
-    wrap,
-    w_pos,
-    w_vel,
-    goal_pos_tol,
-    goal_vel_tol,
-    hold_time,
-    bonus,
-    penalty,
-    pos_bound,
-    vel_bound,
-    obs_high,
     obs,
     reward,
     diverged,
@@ -129,8 +177,12 @@ def finish_step(
     action_cost,
 ):
     """The part of a step after the physics, for every engine: with the new states ``x``
-    ``(N, n_state)`` in place, advance time by ``dt`` (s) and compute reward, goal, success,
-    divergence, truncation and the observation of every active copy."""
+    ``(N, n_state)`` in place, advance time by the record's ``dt`` (s) and compute reward, goal,
+    success, divergence, truncation and the observation of every active copy."""
+    c = config[0]
+    dt, horizon_steps, hold_time, bonus, penalty = c.dt, c.horizon_steps, c.hold_time, c.bonus, c.penalty
+    wrap, w_pos, w_vel, pos_bound, vel_bound = c.wrap, c.w_pos, c.w_vel, c.pos_bound, c.vel_bound
+    goal_pos_tol, goal_vel_tol = c.goal_pos_tol, c.goal_vel_tol
     n_env, n = x.shape
     d = n // 2
     ref_pos, ref_vel = np.empty(d), np.empty(d)
@@ -142,7 +194,7 @@ def finish_step(
         cost = action_cost[i]
         inside = True
         bad = False
-        _reference(t[i], ref_offset, ref_amplitude, omega, ref_phase, ref_pos, ref_vel)
+        _reference(c, t[i], ref_pos, ref_vel)
         for j in range(d):
             e = x[i, j] - ref_pos[j]
             if wrap[j]:
@@ -166,7 +218,7 @@ def finish_step(
             reward[i] = -penalty
         else:
             reward[i] = -cost * dt + (bonus * dt if in_goal[i] else 0.0)
-        _write_observation(x, i, ref_pos, ref_vel, obs_high, obs)
+        _write_observation(c, x, i, ref_pos, ref_vel, obs)
 
 
 @functools.cache
@@ -177,32 +229,13 @@ def step_kernel(derivative: Callable) -> Callable:
 
     @njit(error_model="numpy")
     def step(
+        config,
         active,
         t,
         x,
         steps,
         actions,
         params,
-        torque_limit,
-        h,
-        substeps,
-        horizon_steps,
-        ref_offset,
-        ref_amplitude,
-        omega,
-        ref_phase,
-        wrap,
-        w_pos,
-        w_vel,
-        w_act,
-        goal_pos_tol,
-        goal_vel_tol,
-        hold_time,
-        bonus,
-        penalty,
-        pos_bound,
-        vel_bound,
-        obs_high,
         obs,
         reward,
         diverged,
@@ -213,31 +246,15 @@ def step_kernel(derivative: Callable) -> Callable:
         torque,
     ):
         action_cost = np.zeros(x.shape[0])
-        if not apply_actions(active, actions, torque_limit, w_act, torque, action_cost):
+        if not apply_actions(config, active, actions, torque, action_cost):
             return False
-        integrate(active, t, x, torque, params, h, substeps)
+        integrate(active, t, x, torque, params, config[0].h, config[0].substeps)
         finish_step(
+            config,
             active,
             t,
             x,
             steps,
-            h * substeps,
-            horizon_steps,
-            ref_offset,
-            ref_amplitude,
-            omega,
-            ref_phase,
-            wrap,
-            w_pos,
-            w_vel,
-            goal_pos_tol,
-            goal_vel_tol,
-            hold_time,
-            bonus,
-            penalty,
-            pos_bound,
-            vel_bound,
-            obs_high,
             obs,
             reward,
             diverged,
@@ -265,7 +282,27 @@ class TaskSimulator:
     :mod:`fuzzygym.envs.pymunk_plants`, whose ``state`` rows are read back from the bodies after each
     control period). Both share the compiled code before (:func:`apply_actions`) and after
     (:func:`finish_step`) the physics, so everything but the integration means the same.
+
+    ``config`` is the task's read-only configuration, one record of :func:`config_dtype` in a
+    1-element array, which the kernels read; ``torque_limit``, ``h``, ``ref_offset``, ...,
+    ``obs_high`` read its fields (the arrays are views of the record; ``wrap`` as bool).
     """
+
+    torque_limit = _ConfigField()
+    h = _ConfigField(float)
+    ref_offset = _ConfigField()
+    ref_amplitude = _ConfigField()
+    omega = _ConfigField(float)
+    ref_phase = _ConfigField()
+    wrap = _ConfigField(lambda field: field.view(np.bool_))
+    w_pos = _ConfigField()
+    w_vel = _ConfigField()
+    w_act = _ConfigField()
+    goal_pos_tol = _ConfigField()
+    goal_vel_tol = _ConfigField()
+    pos_bound = _ConfigField()
+    vel_bound = _ConfigField()
+    obs_high = _ConfigField()
 
     def __init__(self, task: TaskSpec, num_envs: int):
         num_envs = checks.integer("num_envs", num_envs, 1)
@@ -289,18 +326,26 @@ class TaskSimulator:
         self.torque = np.zeros((n_env, m))
         self.all_active = np.ones(n_env, dtype=np.bool_)
 
-        self.torque_limit = np.asarray(task.torque_limit, dtype=np.float64)
-        self.h = task.control_period / task.substeps
-        self.ref_offset, self.ref_amplitude, self.omega, self.ref_phase = task.reference.arrays()
-        self.wrap = np.asarray(task.wrap or (False,) * d, dtype=np.bool_)
-        self.w_pos = task.per_joint(task.position_weight, 1.0)
-        self.w_vel = task.per_joint(task.velocity_weight, 0.0)
-        self.w_act = np.asarray(task.action_weight or (0.0,) * m, dtype=np.float64)
-        self.goal_pos_tol = np.asarray(task.goal_position_tolerance, dtype=np.float64)
-        self.goal_vel_tol = np.asarray(task.goal_velocity_tolerance, dtype=np.float64)
-        self.pos_bound = np.asarray(task.position_bound, dtype=np.float64)
-        self.vel_bound = np.asarray(task.velocity_bound, dtype=np.float64)
-        self.obs_high = np.concatenate([self.pos_bound, self.vel_bound] * 2)
+        self.config = config = np.zeros(1, dtype=config_dtype(d, m))
+        h = task.control_period / task.substeps
+        config["torque_limit"] = task.torque_limit
+        config["w_act"] = task.action_weight or (0.0,) * m
+        config["h"], config["substeps"], config["dt"] = h, task.substeps, h * task.substeps
+        config["horizon_steps"] = task.horizon_steps
+        offset, amplitude, omega, phase = task.reference.arrays()
+        config["ref_offset"], config["ref_amplitude"], config["omega"] = offset, amplitude, omega
+        config["ref_phase"] = phase
+        config["wrap"] = task.wrap or (False,) * d
+        config["w_pos"] = task.per_joint(task.position_weight, 1.0)
+        config["w_vel"] = task.per_joint(task.velocity_weight, 0.0)
+        config["goal_pos_tol"] = task.goal_position_tolerance
+        config["goal_vel_tol"] = task.goal_velocity_tolerance
+        config["hold_time"] = task.hold_time
+        config["bonus"] = task.success_bonus
+        config["penalty"] = task.divergence_penalty
+        config["pos_bound"] = task.position_bound
+        config["vel_bound"] = task.velocity_bound
+        config["obs_high"] = np.concatenate([task.position_bound, task.velocity_bound] * 2)
         self.initial_state = np.asarray(task.initial_state, dtype=np.float64)
         self.initial_spread = np.asarray(task.initial_spread or (0.0,) * n, dtype=np.float64)
         self.pymunk: PymunkBatch | None = None
@@ -360,17 +405,7 @@ class TaskSimulator:
         self.success[rows] = False
         if self.pymunk is not None:
             self.pymunk.place(rows, self.state[rows], self.params)
-        observe(
-            rows,
-            self.time,
-            self.state,
-            self.ref_offset,
-            self.ref_amplitude,
-            self.omega,
-            self.ref_phase,
-            self.obs_high,
-            self.obs,
-        )
+        observe(self.config, rows, self.time, self.state, self.obs)
 
     def step(self, actions: np.ndarray, active: np.ndarray | None = None) -> None:
         """Advance every active copy one control period under ``actions`` ``(N, n_actuated)``.
@@ -380,32 +415,13 @@ class TaskSimulator:
         active = self.all_active if active is None else active
         if self.pymunk is None:
             ok = self._step(
+                self.config,
                 active,
                 self.time,
                 self.state,
                 self.steps,
                 actions,
                 self.params,
-                self.torque_limit,
-                self.h,
-                self.task.substeps,
-                self.task.horizon_steps,
-                self.ref_offset,
-                self.ref_amplitude,
-                self.omega,
-                self.ref_phase,
-                self.wrap,
-                self.w_pos,
-                self.w_vel,
-                self.w_act,
-                self.goal_pos_tol,
-                self.goal_vel_tol,
-                self.task.hold_time,
-                self.task.success_bonus,
-                self.task.divergence_penalty,
-                self.pos_bound,
-                self.vel_bound,
-                self.obs_high,
                 self.obs,
                 self.reward,
                 self.diverged,
@@ -425,31 +441,15 @@ class TaskSimulator:
         """The pymunk engine's step: the shared compiled code around pymunk's integration."""
         cost = self._action_cost
         cost[:] = 0.0
-        if not apply_actions(active, actions, self.torque_limit, self.w_act, self.torque, cost):
+        if not apply_actions(self.config, active, actions, self.torque, cost):
             return False
         self.pymunk.advance(active, self.time, self.torque, self.state)
         finish_step(
+            self.config,  # dt: h * substeps, the analytic engine's, to the last bit
             active,
             self.time,
             self.state,
             self.steps,
-            self.h * self.task.substeps,  # the analytic engine's dt, to the last bit
-            self.task.horizon_steps,
-            self.ref_offset,
-            self.ref_amplitude,
-            self.omega,
-            self.ref_phase,
-            self.wrap,
-            self.w_pos,
-            self.w_vel,
-            self.goal_pos_tol,
-            self.goal_vel_tol,
-            self.task.hold_time,
-            self.task.success_bonus,
-            self.task.divergence_penalty,
-            self.pos_bound,
-            self.vel_bound,
-            self.obs_high,
             self.obs,
             self.reward,
             self.diverged,

@@ -9,7 +9,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env as gym_check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
-from fuzzygym.envs import TASKS
+from fuzzygym.envs import TASKS, TaskSimulator, configure
 
 IDS = sorted(task.env_id for task in TASKS.values())
 EXPECTED_IDS = {
@@ -229,3 +229,52 @@ def test_environment_pickles_and_the_copy_steps_to_the_last_bit(env_id):
         expected, got = env.step(a), copy.step(a)
         np.testing.assert_array_equal(got[0], expected[0])
         assert got[1:4] == expected[1:4]
+
+
+@pytest.mark.parametrize(
+    ("task", "overrides"),
+    [
+        ("pendubot-track", {"substeps": 3, "torque_limit": (7.5,)}),  # a sinusoid, wrapped joints
+        ("dr106-step", {"substeps": 2, "horizon": 3.0}),  # three joints, three actuators
+    ],
+)
+def test_the_kernels_record_holds_the_tasks_configuration(task, overrides):
+    """Field by field against the task itself, so that a field filled from the wrong setting
+    (or a new one left out here) fails; the simulator's attributes read the same memory."""
+    spec = configure(task, **overrides)
+    sim = TaskSimulator(spec, 3)
+    d, m = sim.plant.n_dof, sim.plant.n_actuated
+    ref = spec.reference
+    h = spec.control_period / spec.substeps
+    expected = {
+        "torque_limit": spec.torque_limit,
+        "w_act": spec.action_weight or (0.0,) * m,
+        "h": h,
+        "substeps": spec.substeps,
+        "dt": h * spec.substeps,
+        "horizon_steps": spec.horizon_steps,
+        "ref_offset": ref.offset,
+        "ref_amplitude": ref.amplitude or (0.0,) * d,
+        "omega": 2.0 * np.pi * ref.frequency,
+        "ref_phase": ref.phase or (0.0,) * d,
+        "w_pos": spec.position_weight or (1.0,) * d,
+        "w_vel": spec.velocity_weight or (0.0,) * d,
+        "goal_pos_tol": spec.goal_position_tolerance,
+        "goal_vel_tol": spec.goal_velocity_tolerance,
+        "hold_time": spec.hold_time,
+        "bonus": spec.success_bonus,
+        "penalty": spec.divergence_penalty,
+        "pos_bound": spec.position_bound,
+        "vel_bound": spec.velocity_bound,
+        "obs_high": spec.position_bound + spec.velocity_bound + spec.position_bound + spec.velocity_bound,
+        "wrap": spec.wrap or (False,) * d,
+    }
+    record = sim.config[0]
+    assert sim.config.shape == (1,)
+    assert set(record.dtype.names) == set(expected)
+    for name, value in expected.items():
+        np.testing.assert_array_equal(record[name], np.asarray(value, dtype=np.float64), err_msg=name)
+    assert record.dtype["wrap"].base == np.uint8  # numba takes no nested bool field
+    for name in ("torque_limit", "ref_offset", "w_pos", "goal_vel_tol", "obs_high", "wrap"):
+        assert np.shares_memory(getattr(sim, name), sim.config), name
+    assert sim.wrap.dtype == np.bool_ and sim.h == h and type(sim.omega) is float
