@@ -122,15 +122,8 @@ class TuneConfig:
             return {}
         if not isinstance(self.base_params, str) or not self.base_params.strip():
             raise ValueError(f"base {self.base_params!r} is empty; give paper or a YAML/JSON file")
-        path = Path(self.base_params)
-        try:
-            values = load_parameter_file(path)
-        except ValueError as error:
-            raise ValueError(_one_line_parse_error(path, error)) from None
-        for key in values:
-            if not isinstance(key, str):
-                raise ValueError(f"parameter file {str(path)!r}: key {key!r} is not a parameter name")
-        return values
+        # One-line errors for a missing, malformed or non-string-keyed file come from the loader.
+        return load_parameter_file(Path(self.base_params))
 
     def base_set(self, task: TaskSpec | None = None) -> dict[str, float]:
         """Every parameter of the controller at its base value (paper, or the file's)."""
@@ -210,25 +203,6 @@ class TuneConfig:
         data = json.loads(text)
         data["ranges"] = {k: tuple(v) for k, v in data.get("ranges", {}).items()}
         return cls(**data)
-
-
-def _one_line_parse_error(path: Path, error: ValueError) -> str:
-    """A parameter file's parse error on one line (PyYAML's are several, with a caret)."""
-    text = str(error)
-    if "\n" not in text:
-        return text
-    import yaml
-
-    try:
-        yaml.safe_load(path.read_text())
-    except yaml.YAMLError as problem:
-        mark = getattr(problem, "problem_mark", None)
-        what = getattr(problem, "problem", None) or text.splitlines()[0]
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
-        return f"parameter file {str(path)!r} is not valid YAML: {what}{where}"
-    except Exception:  # noqa: BLE001 - fall through to the joined message
-        pass
-    return " ".join(line.strip() for line in text.splitlines() if line.strip())
 
 
 def describe_difference(key: str, stored: Any, wanted: Any) -> str:
