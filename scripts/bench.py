@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 import time
 from collections.abc import Callable
 
@@ -170,13 +169,9 @@ def bench_train(steps: int) -> None:
 
 def bench_fuzzy(seconds: float, batch: int) -> None:
     """The 49-rule FPD: scalar calls and one batch, next to simpful and scikit-fuzzy."""
-    from pathlib import Path
-
     from fuzzygym.controllers.fpd import CENTRES, RULE_TABLE
     from fuzzygym.controllers.fuzzy import GridRuleBase
-
-    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-    from tests.fuzzy_reference import simpful_eval, simpful_fpd
+    from fuzzygym.controllers.fuzzy.simpful_reference import simpful_eval, simpful_fpd
 
     rules = GridRuleBase([CENTRES, CENTRES], RULE_TABLE)
     rng = np.random.default_rng(0)
@@ -272,9 +267,7 @@ def bench_tune(trials: int) -> None:
     import optuna
 
     from fuzzygym.tuners import TuneConfig, tune
-
-    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-    from tests.postgres_server import local_postgres, postgres_bin
+    from fuzzygym.tuners.local_postgres import local_postgres, postgres_bin
 
     optuna.logging.set_verbosity(optuna.logging.ERROR)
     folder = Path(tempfile.mkdtemp(prefix="fuzzygym-bench-"))

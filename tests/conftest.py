@@ -8,7 +8,7 @@ os.environ.setdefault("MKL_NUM_THREADS", "1")
 import pytest  # noqa: E402
 
 from fuzzygym import envs  # noqa: E402,F401  registers the fuzzygym ids
-from tests.postgres_server import local_postgres, postgres_bin  # noqa: E402
+from fuzzygym.tuners.local_postgres import local_postgres, postgres_bin  # noqa: E402
 
 
 @pytest.fixture

@@ -14,7 +14,7 @@ from fuzzygym.controllers.fuzzy import (
     triangular,
     tsukamoto_pair,
 )
-from tests.fuzzy_reference import simpful_eval, simpful_fpd
+from fuzzygym.controllers.fuzzy.simpful_reference import simpful_eval, simpful_fpd
 
 FPD = GridRuleBase([CENTRES, CENTRES], RULE_TABLE)
 

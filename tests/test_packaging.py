@@ -40,3 +40,17 @@ def test_the_leaderboard_does_not_import_the_learned_baselines(tmp_path):
     )
     result = _run_outside_checkout(code, tmp_path)
     assert result.returncode == 0 and result.stdout.strip() == "[]", result.stdout + result.stderr
+
+
+def test_no_script_or_package_module_imports_the_tests():
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    folders = ("scripts", "envs", "controllers", "tuners", "baselines", "leaderboard")
+    offenders = [
+        str(path.relative_to(root))
+        for folder in folders
+        for path in (root / folder).rglob("*.py")
+        if "from tests" in path.read_text() or "import tests" in path.read_text()
+    ]
+    assert offenders == []

@@ -1,6 +1,7 @@
 """The 49-rule Fuzzy-PD of seed 000 built in simpful, an independent fuzzy library.
 
-Shared by the cross-check test and ``scripts/bench.py fuzzy``.
+The reference this package's rule base is checked against (tests) and timed beside
+(``scripts/bench.py fuzzy``). simpful comes with the ``dev`` and ``bench`` extras.
 """
 
 from __future__ import annotations

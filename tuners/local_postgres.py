@@ -1,4 +1,14 @@
-"""A throwaway PostgreSQL server on loopback in a temporary directory (tests and benchmarks)."""
+"""A throwaway PostgreSQL server on loopback in a temporary directory.
+
+For trying a study with several workers without a database server of your own, and for the
+tests and ``scripts/bench.py tune``. It needs Debian's ``postgresql`` package (``initdb`` and
+``pg_ctl``); nothing is installed or left behind::
+
+    from fuzzygym.tuners.local_postgres import local_postgres
+
+    with local_postgres() as url:  # postgresql://postgres@127.0.0.1:<port>/fuzzygym
+        ...  # scripts/tune.py --storage <url> --workers 2
+"""
 
 from __future__ import annotations
 
