@@ -15,12 +15,17 @@ itself is unchanged, and the controller adapter holds the action the same way.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, cast
+
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
 from fuzzygym.envs.checks import integer
 from fuzzygym.envs.tasks import TaskSpec
+
+if TYPE_CHECKING:
+    from fuzzygym.envs.env import FuzzyGymEnv
 
 
 class FeatureMap:
@@ -63,8 +68,8 @@ class PolicyFeatures(gym.ObservationWrapper):
     def __init__(self, env: gym.Env, features: str):
         super().__init__(env)
         self.features = features
-        self.map = FeatureMap(env.unwrapped.task, features)
-        self.observation_space = self.map.space(env.observation_space)
+        self.map = FeatureMap(cast("FuzzyGymEnv", env.unwrapped).task, features)
+        self.observation_space = self.map.space(cast(spaces.Box, env.observation_space))
 
     def observation(self, observation: np.ndarray) -> np.ndarray:
         return self.map(observation)

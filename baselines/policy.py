@@ -27,7 +27,7 @@ from __future__ import annotations
 import json
 import zipfile
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import Any, ClassVar, cast
 
 import numpy as np
 import yaml
@@ -218,6 +218,7 @@ def _normalizer(zip_path: Path, task: TaskSpec, features: str, config: dict[str,
     lacks its statistics, or has statistics it was not trained with, is refused: acting on
     unnormalised inputs would give a different (and much worse) policy without any error.
     """
+    from stable_baselines3.common.running_mean_std import RunningMeanStd
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
     from fuzzygym.baselines.features import PolicyFeatures
@@ -247,7 +248,9 @@ def _normalizer(zip_path: Path, task: TaskSpec, features: str, config: dict[str,
             f"{str(path)!r} holds statistics of shape {mean.shape}, not {venv.observation_space.shape}"
         )
     normalizer = VecNormalize(venv, training=False, norm_reward=False, clip_obs=clip_obs, epsilon=epsilon)
-    normalizer.obs_rms.mean, normalizer.obs_rms.var, normalizer.obs_rms.count = mean, var, count
+    # A Box observation space has one RunningMeanStd; SB3 declares obs_rms as a Dict space's dict.
+    obs_rms = cast(RunningMeanStd, normalizer.obs_rms)
+    obs_rms.mean, obs_rms.var, obs_rms.count = mean, var, count
     return normalizer
 
 

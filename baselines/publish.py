@@ -47,7 +47,8 @@ class _Recorder:
     """A controller passing every observation it acts on to ``seen``."""
 
     def __init__(self, controller: PolicyController):
-        self.controller, self.task, self.seen = controller, controller.task, []
+        self.controller, self.task = controller, controller.task
+        self.seen: list[np.ndarray] = []
 
     def reset(self, seed: int | None = None) -> None:
         self.controller.reset(seed)

@@ -9,11 +9,26 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Protocol, cast
 
 import gymnasium as gym
 import numpy as np
 
-from fuzzygym.controllers.base import Controller
+if TYPE_CHECKING:
+    from fuzzygym.envs.env import FuzzyGymEnv
+    from fuzzygym.envs.tasks import TaskSpec
+
+
+class ControllerLike(Protocol):
+    """What :func:`run_episode` uses of a controller: its ``task``, ``reset`` and ``act`` (every
+    :class:`~fuzzygym.controllers.base.Controller`, or an object that wraps one)."""
+
+    @property
+    def task(self) -> TaskSpec: ...
+
+    def reset(self, seed: int | None = None) -> None: ...
+
+    def act(self, observation: np.ndarray) -> np.ndarray: ...
 
 
 def torque_to_action(torque: np.ndarray, torque_limit: np.ndarray) -> np.ndarray:
@@ -42,7 +57,7 @@ class EpisodeTrace:
 
 
 def run_episode(
-    controller: Controller,
+    controller: ControllerLike,
     env: gym.Env | None = None,
     seed: int | None = 0,
     options: dict | None = None,
@@ -56,14 +71,15 @@ def run_episode(
     """
     if env is None:
         env = gym.make(controller.task.env_id)
-    limit = np.asarray(env.unwrapped.task.torque_limit, dtype=np.float64)
-    n_dof = env.unwrapped.task.n_dof
+    task = cast("FuzzyGymEnv", env.unwrapped).task
+    limit = np.asarray(task.torque_limit, dtype=np.float64)
+    n_dof = task.n_dof
     controller.reset(seed)
     obs, info = env.reset(seed=seed, options=options)
     times, states, refs = [info["time"]], [info["state"]], [obs[2 * n_dof : 3 * n_dof]]
     torques, rewards = [], []
     terminated = truncated = False
-    every = max(1, env.unwrapped.task.horizon_steps // max(1, checkpoints))
+    every = max(1, task.horizon_steps // max(1, checkpoints))
     step = 0
     while not (terminated or truncated):
         action = torque_to_action(controller.act(obs), limit)

@@ -106,7 +106,10 @@ def linear_stiffness(task: TaskSpec, t: float = 0.0) -> np.ndarray:
     n = plant.n_dof
     reference, _ = task.reference.at(t)
     x0 = np.concatenate([reference, np.zeros(n)])
-    mass = plant.mass_matrix(x0, params)
+    mass_matrix = plant.mass_matrix
+    if mass_matrix is None:
+        raise ValueError(f"plant {plant.name!r} provides no mass_matrix; natural control needs one")
+    mass = mass_matrix(x0, params)
     free = plant.dxdt(x0, np.zeros(plant.n_actuated), params)[n:]
     bias = -mass @ free  # the torque that holds th_d at rest
     a, _ = linearize(plant, params, x0, bias)

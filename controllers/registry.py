@@ -5,12 +5,14 @@ from __future__ import annotations
 import importlib
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from fuzzygym.controllers.base import Controller, load_parameter_file
 from fuzzygym.envs.tasks import TaskSpec
 
 CONTROLLERS: dict[str, type[Controller]] = {}
+
+_C = TypeVar("_C", bound=Controller)
 
 # The learned controllers (one per SB3 algorithm, fuzzygym.baselines.hyperparams.ALGORITHMS) are
 # registered by the module that defines them, imported on first use: torch and SB3 load only
@@ -25,7 +27,7 @@ LAZY_CONTROLLERS: dict[str, str] = {
 }
 
 
-def register(cls: type[Controller]) -> type[Controller]:
+def register(cls: type[_C]) -> type[_C]:
     """Class decorator: make ``cls`` available to :func:`make` under ``cls.name``."""
     if cls.name in CONTROLLERS:
         raise ValueError(f"controller name {cls.name!r} registered twice")

@@ -443,7 +443,9 @@ class TaskSimulator:
         cost[:] = 0.0
         if not apply_actions(self.config, active, actions, self.torque, cost):
             return False
-        self.pymunk.advance(active, self.time, self.torque, self.state)
+        batch = self.pymunk
+        assert batch is not None  # step() takes this path only on the pymunk engine
+        batch.advance(active, self.time, self.torque, self.state)
         finish_step(
             self.config,  # dt: h * substeps, the analytic engine's, to the last bit
             active,

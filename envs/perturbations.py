@@ -8,11 +8,17 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from typing import TYPE_CHECKING, cast
 
 import gymnasium as gym
 import numpy as np
+from gymnasium import spaces
 
 from fuzzygym.envs import checks
+
+if TYPE_CHECKING:
+    from fuzzygym.envs.env import FuzzyGymEnv
+    from fuzzygym.envs.tasks import TaskSpec
 
 
 class InputDelay(gym.Wrapper):
@@ -43,7 +49,7 @@ class ObservationNoise(gym.ObservationWrapper):
 
     def __init__(self, env: gym.Env, std: float | np.ndarray):
         super().__init__(env)
-        n_state = 2 * env.unwrapped.task.n_dof
+        n_state = 2 * _task(env).n_dof
         std = np.broadcast_to(np.asarray(std, dtype=np.float64), (n_state,)).copy()
         if not np.all(np.isfinite(std)) or np.any(std < 0):
             raise ValueError(f"noise std = {std.tolist()} must be finite and >= 0")
@@ -62,6 +68,16 @@ class ObservationNoise(gym.ObservationWrapper):
 
 
 # --- helpers -------------------------------------------------------------------------------
+
+
+def _task(env: gym.Env) -> TaskSpec:
+    """The task of the FuzzyGym environment under ``env``'s wrappers."""
+    return cast("FuzzyGymEnv", env.unwrapped).task
+
+
+def _action_shape(env: gym.Env) -> tuple[int, ...]:
+    """The shape of ``env``'s action space (a ``Box``, as every FuzzyGym environment's)."""
+    return cast(spaces.Box, env.action_space).shape
 
 
 def _finite_nonneg(name: str, value, shape: tuple[int, ...]) -> np.ndarray:
@@ -101,7 +117,7 @@ class _SeededWrapper(gym.Wrapper):
 
 def _applied(wrapper: gym.Wrapper, action) -> np.ndarray:
     """The action as float64, checked as the environment checks it (exactly its shape)."""
-    return checks.action(action, wrapper.action_space.shape).astype(np.float64)
+    return checks.action(action, _action_shape(wrapper)).astype(np.float64)
 
 
 # --- measurement ---------------------------------------------------------------------------
@@ -124,8 +140,8 @@ class EncoderQuantization(gym.Wrapper):
         self.counts_per_rev = counts_per_rev
         self.velocity_window = velocity_window
         self.resolution = 2.0 * np.pi / self.counts_per_rev
-        self.n_dof = env.unwrapped.task.n_dof
-        self.dt = float(env.unwrapped.task.control_period)
+        self.n_dof = _task(env).n_dof
+        self.dt = float(_task(env).control_period)
         self._angles: deque = deque(maxlen=self.velocity_window + 1)
 
     def quantise(self, angles: np.ndarray) -> np.ndarray:
@@ -166,7 +182,7 @@ class TorqueNoise(_SeededWrapper):
     _salt = 6007
 
     def __init__(self, env: gym.Env, std: float | np.ndarray):
-        std = _finite_nonneg("torque noise std", std, env.action_space.shape)
+        std = _finite_nonneg("torque noise std", std, _action_shape(env))
         super().__init__(env)
         self.std = std
 
@@ -191,7 +207,7 @@ class FirstOrderActuator(gym.Wrapper):
             raise ValueError(f"actuator k = {k!r} must be in (0, 1]")
         super().__init__(env)
         self.k = float(k)
-        self._previous = np.zeros(env.action_space.shape)
+        self._previous = np.zeros(_action_shape(env))
 
     def reset(self, **kwargs):
         self._previous = np.zeros(self.action_space.shape)
@@ -221,7 +237,7 @@ class DisturbancePulses(_SeededWrapper):
             raise ValueError(f"disturbance magnitude = {magnitude!r} must be a finite number")
         duration = _seconds("disturbance duration", duration)
         period = _seconds("disturbance period", period)
-        dt = float(env.unwrapped.task.control_period)
+        dt = float(_task(env).control_period)
         duration_steps = int(round(duration / dt))
         period_steps = int(round(period / dt))
         if duration_steps < 1:
@@ -266,7 +282,7 @@ class InitialSpread(_SeededWrapper):
     _salt = 9173
 
     def __init__(self, env: gym.Env, spread: float | np.ndarray):
-        nominal = np.asarray(env.unwrapped.task.initial_state, dtype=np.float64)
+        nominal = np.asarray(_task(env).initial_state, dtype=np.float64)
         spread = _finite_nonneg("initial spread", spread, nominal.shape)
         super().__init__(env)
         self.nominal = nominal

@@ -86,6 +86,7 @@ class FuzzyGymVectorEnv(VectorEnv):
             return [None] * self.num_envs
         if checks.is_integer(seed):
             first = checks.seed(seed)
+            assert first is not None  # an integer seed checks to an int
             return [first + i for i in range(self.num_envs)]
         if isinstance(seed, (str, bytes)) or not hasattr(seed, "__len__"):
             raise ValueError(

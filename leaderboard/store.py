@@ -346,7 +346,7 @@ class ResultStore:
     # --- lifetime ----------------------------------------------------------------------------
 
     def close(self) -> None:
-        conn, self._conn = getattr(self, "_conn", None), None
+        conn = self.__dict__.pop("_conn", None)  # a closed store holds no connection
         if conn is not None:
             conn.close()
 

@@ -155,12 +155,12 @@ def draw_scenarios(task: TaskSpec, n: int, seed: int) -> list[Scenario]:
 
 def aggregate(costs: Sequence[float], how: str) -> float:
     """``mean``, or ``cvar`` (the mean of the worst 25 %)."""
-    costs = np.sort(np.asarray(costs, dtype=np.float64))
+    ordered = np.sort(np.asarray(costs, dtype=np.float64))
     if how == "mean":
-        return float(costs.mean())
+        return float(ordered.mean())
     if how == "cvar":
-        worst = max(1, int(math.ceil(0.25 * len(costs))))
-        return float(costs[-worst:].mean())
+        worst = max(1, int(math.ceil(0.25 * len(ordered))))
+        return float(ordered[-worst:].mean())
     raise ValueError(f"aggregate = {how!r}; choose 'mean' or 'cvar'")
 
 

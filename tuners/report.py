@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import optuna
@@ -17,6 +17,10 @@ from fuzzygym.controllers.adapter import EpisodeTrace
 from fuzzygym.tuners.objective import NOMINAL, Cost, draw_scenarios, evaluate
 from fuzzygym.tuners.storage import folder_problem
 from fuzzygym.tuners.study import TuneConfig, inside
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
 TUNED_DIR = Path("runs/tuned")
 MAIN_METRICS = (
@@ -198,27 +202,29 @@ def draw(config: TuneConfig, study: optuna.Study, best: dict, paper: dict, folde
     written = []
     single = len(config.cost_texts()) == 1
     if single:
-        ax = optuna_plots.plot_optimization_history(study)
-        ax.figure.set_size_inches(8, 4.5)
-        ax.figure.tight_layout()
-        ax.figure.savefig(folder / "history.png", dpi=110)
-        plt.close(ax.figure)
+        fig = _figure_of(optuna_plots.plot_optimization_history(study))
+        fig.set_size_inches(8, 4.5)
+        fig.tight_layout()
+        fig.savefig(folder / "history.png", dpi=110)
+        plt.close(fig)
         written.append(str(folder / "history.png"))
         if len(parameters_of(study)) > 1 and len(study.get_trials(states=(TrialState.COMPLETE,))) > 2:
+            importances: Axes | None
             try:
-                ax = optuna_plots.plot_param_importances(study)
+                importances = optuna_plots.plot_param_importances(study)
             except Exception:  # noqa: BLE001 - importances need variety in the trials
-                ax = None
-            if ax is not None:
-                ax.figure.set_size_inches(8, 4.5)
-                ax.figure.tight_layout()
-                ax.figure.savefig(folder / "importances.png", dpi=110)
-                plt.close(ax.figure)
+                importances = None
+            if importances is not None:
+                fig = _figure_of(importances)
+                fig.set_size_inches(8, 4.5)
+                fig.tight_layout()
+                fig.savefig(folder / "importances.png", dpi=110)
+                plt.close(fig)
                 written.append(str(folder / "importances.png"))
     else:
-        ax = optuna_plots.plot_pareto_front(study)
-        ax.figure.savefig(folder / "pareto.png", dpi=110)
-        plt.close(ax.figure)
+        fig = _figure_of(optuna_plots.plot_pareto_front(study))
+        fig.savefig(folder / "pareto.png", dpi=110)
+        plt.close(fig)
         written.append(str(folder / "pareto.png"))
     task = config.resolved_task()
     traces = {}
@@ -229,6 +235,15 @@ def draw(config: TuneConfig, study: optuna.Study, best: dict, paper: dict, folde
     plt.close(figure)
     written.append(str(folder / "response.png"))
     return written
+
+
+def _figure_of(ax: Axes) -> Figure:
+    """The figure of an optuna plot's ``ax`` (optuna draws each plot on a figure of its own)."""
+    from matplotlib.figure import Figure
+
+    figure = ax.figure
+    assert isinstance(figure, Figure)  # a top-level figure, never a SubFigure
+    return figure
 
 
 def parameters_of(study: optuna.Study) -> set[str]:

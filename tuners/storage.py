@@ -241,6 +241,7 @@ def open_storage(spec: str) -> optuna.storages.BaseStorage:
             if not racing or attempt == OPEN_ATTEMPTS:
                 raise ValueError(f"cannot open storage {spec!r}: {_first_line(error)}") from None
             time.sleep(0.5 * attempt)
+    raise AssertionError("unreachable: the last attempt returns or raises")
 
 
 def has_heartbeat(storage: optuna.storages.BaseStorage) -> bool:

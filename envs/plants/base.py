@@ -148,7 +148,7 @@ class Plant:
     energy: Callable[[np.ndarray, Any], np.ndarray]
     link_points: Callable[[np.ndarray, Any], list[tuple[float, float]]]
     torque_unit: str = "N m"
-    mass_matrix: Callable[[np.ndarray, PlantParams], np.ndarray] | None = None
+    mass_matrix: Callable[[np.ndarray, Any], np.ndarray] | None = None
 
     @property
     def n_dof(self) -> int:

@@ -307,7 +307,9 @@ class PymunkChain:
                 draw.line([pixel(p) for p in ends], fill=GOAL, width=3)
         radius = max(2, size // 80)
         for shape in self.space.shapes:
-            ends = [pixel(shape.body.local_to_world(p)) for p in (shape.a, shape.b)]
+            body = shape.body
+            assert body is not None  # every shape is a link's rod, attached to its body
+            ends = [pixel(body.local_to_world(p)) for p in (shape.a, shape.b)]
             draw.line(ends, fill=LINK, width=max(2, size // 60))
             x, y = ends[0]  # the link's proximal pivot
             draw.ellipse((x - radius, y - radius, x + radius, y + radius), fill=JOINT)

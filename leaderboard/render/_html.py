@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import base64
 import html as _html
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -36,6 +36,10 @@ from fuzzygym.leaderboard.render._common import (
     shows_published,
     tasks_of,
 )
+
+# A column of :func:`_numeric_table`: ``(header, tooltip, getter(row) -> (text, value),
+# higher_is_better (None: no best marked), shaded, kind)``.
+Column = tuple[str, str, Callable[[Row], tuple[str, float | None]], bool | None, bool, str]
 
 _STYLE = """
 :root { color-scheme: light; }
@@ -224,7 +228,7 @@ def _figure_html(fig_title: str, src: str, base: Path, embed: bool) -> str:
 
 def _numeric_table(
     task_rows: Sequence[Row],
-    columns: Sequence[tuple[str, str, Any, bool, bool, str]],
+    columns: Sequence[Column],
     classes: str,
     caption: str = "",
 ) -> list[str]:
@@ -258,13 +262,25 @@ def _numeric_table(
     return parts
 
 
+def _nested_getter(
+    field: str, key: str, fmt: Callable[[Any], str]
+) -> Callable[[Row], tuple[str, float | None]]:
+    """The getter of a column showing ``row[field][key]`` (missing where either is)."""
+
+    def getter(row: Row) -> tuple[str, float | None]:
+        value = (row.get(field) or {}).get(key)
+        return fmt(value), number(value)
+
+    return getter
+
+
 def _main_table(task_rows: Sequence[Row]) -> list[str]:
     metrics = metrics_of(task_rows)
     metric = metrics[0] if len(metrics) == 1 else "headline"
     higher = higher_is_better(metric)
     extras = keys_of(task_rows, "extra")
 
-    columns = [
+    columns: list[Column] = [
         (
             f"{metric} {ARROW_UP if higher else ARROW_DOWN}",
             f"headline metric, mean of the nominal seeds; {direction(metric)}",
@@ -295,10 +311,7 @@ def _main_table(task_rows: Sequence[Row]) -> list[str]:
             (
                 key,
                 f"{key}, mean of the nominal seeds; {direction(key)}",
-                lambda row, k=key: (
-                    fmt_value((row.get("extra") or {}).get(k)),
-                    number((row.get("extra") or {}).get(k)),
-                ),
+                _nested_getter("extra", key, fmt_value),
                 higher_is_better(key),
                 False,
                 "num",
@@ -313,14 +326,11 @@ def _robustness_table(task_rows: Sequence[Row]) -> list[str]:
     categories = keys_of(task_rows, "robustness_by_category")
     if not categories:
         return []
-    columns = [
+    columns: list[Column] = [
         (
             c,
             f"share of the {c} perturbations that succeed",
-            lambda row, c=c: (
-                fmt_fraction((row.get("robustness_by_category") or {}).get(c)),
-                number((row.get("robustness_by_category") or {}).get(c)),
-            ),
+            _nested_getter("robustness_by_category", c, fmt_fraction),
             None,  # shaded, not starred: ties at 1.00 are the rule here, a star in each says nothing
             True,
             "num",

@@ -11,7 +11,7 @@ import functools
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, fields
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import gymnasium as gym
 import numpy as np
@@ -20,6 +20,7 @@ from matplotlib.figure import Figure
 
 from fuzzygym import controllers, envs  # noqa: F401  (envs registers the fuzzygym ids)
 from fuzzygym.controllers import EpisodeTrace
+from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.perturbations import InputDelay
 from fuzzygym.envs.tasks import TaskSpec, get_task
 from fuzzygym.leaderboard import metrics
@@ -108,7 +109,7 @@ def _simulate(
         for key in ("mode", "catch_time")
         if hasattr(controller_object, key)
     }
-    as_run = environment.unwrapped.task
+    as_run = cast(FuzzyGymEnv, environment.unwrapped).task
     return Episode(
         **{field.name: getattr(trace, field.name) for field in fields(trace)},
         task=as_run,
@@ -210,7 +211,7 @@ def time_axes(ax: Axes, ylabel: str = "angle (rad)", title: str = "") -> None:
 
 def finish(fig: Figure, axes: Axes | np.ndarray, out: Path, name: str) -> Path:
     """Legends, the registered title, and ``out/<name>.png``."""
-    for ax in np.ravel(axes):
+    for ax in [axes] if isinstance(axes, Axes) else np.ravel(axes):
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=7, loc="best")
         ax.tick_params(labelsize=8)
