@@ -28,7 +28,7 @@ import sys
 import threading
 import time
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -38,6 +38,7 @@ from optuna.trial import FrozenTrial, TrialState
 
 from fuzzygym import controllers
 from fuzzygym.controllers.base import Parameter, load_parameter_file
+from fuzzygym.envs.cli_args import comma_list, integer, option, seconds
 from fuzzygym.envs.tasks import ENV_IDS, TaskSpec, get_task
 from fuzzygym.tuners.objective import NOMINAL, Constraint, Cost, Objective, draw_scenarios
 from fuzzygym.tuners.space import select
@@ -63,28 +64,101 @@ SETTING_FLAGS = {
 }
 
 
+def parse_ranges(items: list[str]) -> dict[str, tuple[float, float]]:
+    """``--range NAME=LOW:HIGH`` options as ``{name: (low, high)}``; ``ValueError`` names the bad one."""
+    ranges: dict[str, tuple[float, float]] = {}
+    for item in items:
+        try:
+            name, bounds = item.split("=", 1)
+            low, high = (float(v) for v in bounds.split(":", 1))
+        except ValueError:
+            raise ValueError(f"--range {item!r} must look like NAME=LOW:HIGH") from None
+        name = name.strip()
+        if not math.isfinite(low) or not math.isfinite(high):
+            raise ValueError(f"--range {item!r}: the bounds must be finite numbers")
+        if name in ranges:
+            raise ValueError(f"--range {item!r}: {name} has a range already")
+        ranges[name] = (low, high)
+    return ranges
+
+
+WHAT, COST, RUN = "what to tune", "what it costs", "how to run"  # tune.py's argument groups
+
+
 @dataclass
 class TuneConfig:
-    """Everything that defines a study (see ``scripts/tune.py --help``)."""
+    """Everything that defines a study; its fields' defaults and help are ``scripts/tune.py``'s
+    options (built by :func:`fuzzygym.envs.cli_args.add_options`)."""
 
-    task: str = "pendubot-swingup"
-    controller: str = "pendubot-fuzzy"
-    base_params: str = "paper"
-    search: list[str] = field(default_factory=list)
-    ranges: dict[str, tuple[float, float]] = field(default_factory=dict)
-    trials: int = 100
-    timeout: float | None = None
-    storage: str = DEFAULT_STORAGE
-    study_name: str | None = None
-    seed: int = 0
-    workers: int = 1
-    sampler: str = "tpe"
-    objective: str | None = None
-    objectives: list[str] = field(default_factory=list)
-    constraints: list[str] = field(default_factory=list)
-    robust: int = 0
-    aggregate: str = "mean"
-    progress: bool = True
+    task: str = option("pendubot-swingup", "task name (default: %(default)s)", group=WHAT)
+    controller: str = option("pendubot-fuzzy", "controller name (default: %(default)s)", group=WHAT)
+    search: list[str] = option(
+        [],
+        "comma-separated subset to search, e.g. Tmax,Emax (default: all)",
+        flag="--params",
+        group=WHAT,
+        cli_default=None,
+        convert=comma_list("--params"),
+    )
+    base_params: str = option(
+        "paper", "values of the parameters not searched: paper or a YAML/JSON file", flag="--base", group=WHAT
+    )
+    ranges: dict[str, tuple[float, float]] = option(
+        {},
+        "narrow a search range (repeatable)",
+        flag="--range",
+        action="append",
+        metavar="NAME=LOW:HIGH",
+        group=WHAT,
+        cli_default=[],
+        convert=parse_ranges,
+    )
+    objective: str | None = option(
+        None, "metric or weighted sum, e.g. itae or itae+0.01*effort (default: the task's)", group=COST
+    )
+    objectives: list[str] = option(
+        [],
+        "comma-separated metrics for a multi-objective (NSGA-II) study",
+        group=COST,
+        cli_default=None,
+        convert=comma_list("--objectives"),
+    )
+    constraints: list[str] = option(
+        [],
+        "a requirement the result must meet, e.g. overshoot<=5 (repeatable)",
+        flag="--constraint",
+        action="append",
+        metavar="METRIC<=BOUND",
+        group=COST,
+    )
+    robust: int = option(
+        0, "score every trial on N perturbed plants", type=integer("robust", 0), metavar="N", group=COST
+    )
+    aggregate: str = option("mean", "how robust scores combine", choices=("mean", "cvar"), group=COST)
+    trials: int = option(
+        150,
+        "finished trials the study should hold (default: %(default)s)",
+        type=integer("trials", 1),
+        group=RUN,
+    )
+    timeout: float | None = option(None, "stop after this many seconds", type=seconds, group=RUN)
+    sampler: str = option("tpe", "the Optuna sampler (default: %(default)s)", choices=SAMPLERS, group=RUN)
+    seed: int = option(
+        0,
+        "sampler and evaluation seed (default: %(default)s)",
+        type=integer("seed", 0, SEED_LIMIT),
+        group=RUN,
+    )
+    storage: str = option(
+        DEFAULT_STORAGE,
+        "SQLite file, sqlite:///..., journal:FILE or postgresql://... (default: %(default)s)",
+        group=RUN,
+    )
+    study_name: str | None = option(None, "default: task/controller/objective[/params][/robust]", group=RUN)
+    workers: int = option(
+        1, "processes sharing the storage (default: %(default)s)", type=integer("workers", 1), group=RUN
+    )
+    progress: bool = True  # a progress bar (tune.py: off with --json)
 
     def __post_init__(self) -> None:
         if isinstance(self.task, str) and self.task in ENV_IDS:  # a Gymnasium id names its task
@@ -203,6 +277,17 @@ class TuneConfig:
         data = json.loads(text)
         data["ranges"] = {k: tuple(v) for k, v in data.get("ranges", {}).items()}
         return cls(**data)
+
+
+@dataclass
+class TuneOutput:
+    """What ``scripts/tune.py`` does with the finished study (not part of the study's identity)."""
+
+    out: str = option("runs/tuned", "where best parameters and plots go (default: %(default)s)", group=RUN)
+    plots: bool = option(True, "skip the plots", flag="--no-plots", action="store_false", group=RUN)
+    json: bool = option(
+        False, "print a machine-readable summary on stdout (and nothing else)", action="store_true", group=RUN
+    )
 
 
 def describe_difference(key: str, stored: Any, wanted: Any) -> str:
