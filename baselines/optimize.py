@@ -27,6 +27,7 @@ import yaml
 from fuzzygym.baselines import hyperparams as hp
 from fuzzygym.baselines.train import TrainConfig, train
 from fuzzygym.envs.checks import integer
+from fuzzygym.envs.cli_args import option
 from fuzzygym.tuners.storage import DEFAULT_STORAGE, open_storage
 
 NET_ARCHS = {"small": [64, 64], "medium": [128, 128], "large": [256, 256]}
@@ -81,13 +82,14 @@ def sample(trial: optuna.Trial, algo: str, n_envs: int) -> dict[str, Any]:
 
 @dataclass
 class OptimizeConfig:
-    """A study of ``trials`` trainings configured by ``train`` (its ``timesteps`` per trial)."""
+    """A study of ``trials`` trainings configured by ``train`` (its ``timesteps`` per trial). The
+    fields with help are ``scripts/train_baseline.py --optimize``'s options."""
 
     train: TrainConfig
-    trials: int = 20
-    storage: str = DEFAULT_STORAGE
-    study: str | None = None
-    worker: int = 0  # each worker of one study gets its own sampler seed
+    trials: int = option(20, "trials of --optimize (default: %(default)s)", type=int)
+    storage: str = option(DEFAULT_STORAGE, "Optuna storage of --optimize (default: %(default)s)")
+    study: str | None = option(None, "study name (default: rl-<algo>-<task>)")
+    worker: int = option(0, "this worker's number in a shared study (sampler seed)", type=int)
     evaluations: int = 5  # pruning points per trial
 
     def study_name(self) -> str:

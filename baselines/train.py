@@ -42,6 +42,7 @@ import yaml
 from fuzzygym.baselines import hyperparams as hp
 from fuzzygym.baselines.features import ActionRepeat, PolicyFeatures
 from fuzzygym.envs.checks import integer
+from fuzzygym.envs.cli_args import option
 from fuzzygym.envs.tasks import get_task
 
 RUNS_DIR = Path("runs/models")
@@ -51,21 +52,28 @@ SCORE_SEED_OFFSET = 20_000
 
 @dataclass
 class TrainConfig:
-    """One training run. ``timesteps`` and ``n_envs`` default to the hyperparameter entry."""
+    """One training run. ``timesteps`` and ``n_envs`` default to the hyperparameter entry. The
+    fields with help are ``scripts/train_baseline.py``'s options (:mod:`fuzzygym.envs.cli_args`)."""
 
-    task: str
-    algo: str = "ppo"
-    timesteps: int | None = None
-    seed: int = 0
-    n_envs: int | None = None
-    hyperparams_file: str | None = None
+    task: str = option(help="task name, e.g. pendubot-balance")
+    algo: str = option("ppo", "ppo, sac, td3 or a2c (default: %(default)s)")
+    timesteps: int | None = option(None, "training steps (default: the entry's)", type=int)
+    seed: int = option(0, "seed of the run (default: %(default)s)", type=int)
+    n_envs: int | None = option(None, "training environments (default: the entry's)", type=int)
+    hyperparams_file: str | None = option(
+        None, "a YAML file in the layout of baselines/hyperparams/", flag="--hyperparams"
+    )
     overrides: dict[str, Any] = field(default_factory=dict)  # on top of the file's entry
-    eval_freq: int | None = None  # environment steps between evaluations (default: 10 per run)
-    eval_episodes: int = 5
+    eval_freq: int | None = option(None, "steps between evaluations (default: 1/10)", type=int)
+    eval_episodes: int = option(
+        5, "episodes of each evaluation and of the final score (default: %(default)s)", type=int
+    )
     checkpoints: int = 4  # checkpoints kept through the run (0: none)
-    save_dir: str = str(RUNS_DIR)
+    save_dir: str = option(
+        str(RUNS_DIR), "where runs go, as <save-dir>/<task>/<algo>/<seed>/ (default: %(default)s)"
+    )
     run_dir: str | None = None  # instead of <save_dir>/<task>/<algo>/<seed>
-    progress: bool = True
+    progress: bool = option(True, "no progress bar", flag="--no-progress", action="store_false")
     score: bool = True  # measure the evaluation score at the end (the optimiser skips it)
     command: str = ""
 
@@ -173,6 +181,15 @@ def claim_run_dir(config: TrainConfig) -> Path:
     except OSError as error:
         raise ValueError(f"cannot create the run directory under {config.save_dir!r}: {error}") from None
     raise AssertionError("unreachable")  # itertools.count never ends
+
+
+@dataclass
+class TrainCommand:
+    """What ``scripts/train_baseline.py`` does instead of one training run (its other options are
+    :class:`TrainConfig`'s and :class:`fuzzygym.baselines.optimize.OptimizeConfig`'s)."""
+
+    optimize: bool = option(False, "search hyperparameters with Optuna", action="store_true")
+    publish: bool = option(False, "copy the run to models/<task>/<algo>/", action="store_true")
 
 
 @dataclass

@@ -41,70 +41,41 @@ import sys
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The options of :class:`TrainConfig`, :class:`TrainCommand` and :class:`OptimizeConfig`,
+    whose fields hold their defaults and help."""
+    from fuzzygym.baselines.optimize import OptimizeConfig
+    from fuzzygym.baselines.train import TrainCommand, TrainConfig
+    from fuzzygym.envs.cli_args import add_options
+
     parser = argparse.ArgumentParser(
         prog="train_baseline.py", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
-    parser.add_argument("--task", required=True, help="task name, e.g. pendubot-balance")
-    parser.add_argument("--algo", default="ppo", help="ppo, sac, td3 or a2c (default: %(default)s)")
-    parser.add_argument("--timesteps", type=int, default=None, help="training steps (default: the entry's)")
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument(
-        "--n-envs", type=int, default=None, help="training environments (default: the entry's)"
-    )
-    parser.add_argument(
-        "--hyperparams", default=None, help="a YAML file in the layout of baselines/hyperparams/"
-    )
-    parser.add_argument(
-        "--eval-freq", type=int, default=None, help="steps between evaluations (default: 1/10)"
-    )
-    parser.add_argument("--eval-episodes", type=int, default=5)
-    parser.add_argument("--save-dir", default="runs/models")
-    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
-    parser.add_argument("--optimize", action="store_true", help="search hyperparameters with Optuna")
-    parser.add_argument("--trials", type=int, default=20, help="trials of --optimize")
-    parser.add_argument("--storage", default="runs/optuna.db", help="Optuna storage of --optimize")
-    parser.add_argument("--study", default=None, help="study name (default: rl-<algo>-<task>)")
-    parser.add_argument(
-        "--worker", type=int, default=0, help="this worker's number in a shared study (sampler seed)"
-    )
-    parser.add_argument("--publish", action="store_true", help="copy the run to models/<task>/<algo>/")
+    add_options(parser, TrainConfig, TrainCommand, OptimizeConfig)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
     args = parser.parse_args(argv)
 
-    try:
-        from fuzzygym.baselines.train import TrainConfig
+    from fuzzygym.baselines.optimize import OptimizeConfig
+    from fuzzygym.baselines.train import TrainConfig
+    from fuzzygym.envs.cli_args import values
 
-        config = TrainConfig(
-            task=args.task,
-            algo=args.algo,
-            timesteps=args.timesteps,
-            seed=args.seed,
-            n_envs=args.n_envs,
-            hyperparams_file=args.hyperparams,
-            eval_freq=args.eval_freq,
-            eval_episodes=args.eval_episodes,
-            save_dir=args.save_dir,
-            progress=not args.no_progress,
-        )
+    try:
+        config = TrainConfig(**values(TrainConfig, args))
         task, _, timesteps, n_envs = config.resolved()  # every bad value is reported before anything runs
         # The command that reproduces this run even after the hyperparameter file's budget changes.
         config.command = (
             f"python scripts/train_baseline.py --task {task} --algo {args.algo} --seed {args.seed}"
             f" --timesteps {timesteps} --n-envs {n_envs}"
-            + (f" --hyperparams {args.hyperparams}" if args.hyperparams else "")
+            + (f" --hyperparams {args.hyperparams_file}" if args.hyperparams_file else "")
         )
         if args.optimize:
-            from fuzzygym.baselines.optimize import OptimizeConfig, optimize
+            from fuzzygym.baselines.optimize import optimize
 
-            result = optimize(
-                OptimizeConfig(
-                    train=config,
-                    trials=args.trials,
-                    storage=args.storage,
-                    study=args.study,
-                    worker=args.worker,
-                )
-            )
+            result = optimize(OptimizeConfig(train=config, **values(OptimizeConfig, args)))
             print(f"study {result.study_name!r} on {args.storage}: {result.finished} trials finished")
             print(f"best mean return {result.best_value:.3f} with {result.best_params}")
             print(f"hyperparameters written to {result.hyperparams_path}")
