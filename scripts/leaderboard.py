@@ -24,7 +24,6 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 ROOT = Path(__file__).resolve().parent.parent
-DEFAULT_STORE = "runs/leaderboard.db"
 SHIPPED_BOARD = ROOT / "docs" / "leaderboard.json"
 
 
@@ -162,6 +161,7 @@ def show(args, console=None) -> int:
     """Print the rows of the local store when it exists, else those of the shipped board, with
     a line saying where they come from (on stdout for the table, on stderr for md/json/html)."""
     from fuzzygym.leaderboard import protocol, report
+    from fuzzygym.leaderboard.cli_config import DEFAULT_STORE
     from fuzzygym.leaderboard.store import ResultStore, _resolve
 
     if args.task is not None:
@@ -238,40 +238,28 @@ def _shown(path: Path) -> str:
         return str(path)
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The options of :mod:`fuzzygym.leaderboard.cli_config`'s dataclasses (one per subcommand),
+    whose fields hold their defaults and help."""
+    from fuzzygym.envs.cli_args import add_options
+    from fuzzygym.leaderboard.cli_config import SUBCOMMANDS, BoardOptions
+
     parser = argparse.ArgumentParser(
         prog="leaderboard.py", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
-    parser.add_argument(
-        "--store",
-        default=None,
-        help=f"SQLite file (default: {DEFAULT_STORE}; `show` without one prints the shipped board)",
-    )
+    add_options(parser, BoardOptions)
     sub = parser.add_subparsers(dest="command", required=True)
-    ev = sub.add_parser("evaluate", help="evaluate one controller on one task")
-    ev.add_argument("--task", required=True)
-    ev.add_argument("--controller", required=True)
-    ev.add_argument(
-        "--params",
-        default="paper",
-        help="paper, tuned or a YAML/JSON file; for ppo, sac, td3, a2c: trained or a model directory",
-    )
-    ev.add_argument("--suite", default="nominal", choices=("nominal", "robust"))
-    ra = sub.add_parser("run-all", help="every controller on every task it supports, paper and tuned sets")
-    ra.add_argument("--suite", default="robust", choices=("nominal", "robust"))
-    ra.add_argument("--workers", type=int, default=2)
-    ra.add_argument(
-        "--docs",
-        default="docs",
-        help="where LEADERBOARD.md, leaderboard.json, leaderboard.html and the figures go ('' to skip)",
-    )
-    sh = sub.add_parser("show", help="print the stored results (or the shipped board without a store)")
-    sh.add_argument("--task", default=None)
-    sh.add_argument("--format", default="table", choices=("table", "md", "html", "json"))
-    sh.add_argument("--out", default="runs/leaderboard.html", help="where --format html writes")
+    for name, (config, summary) in SUBCOMMANDS.items():
+        add_options(sub.add_parser(name, help=summary), config)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
     args = parser.parse_args(argv)
 
     from fuzzygym.leaderboard import protocol, report
+    from fuzzygym.leaderboard.cli_config import DEFAULT_STORE
     from fuzzygym.leaderboard.store import ResultStore
 
     try:
