@@ -76,6 +76,23 @@ class Reference:
         return offset + amplitude * np.sin(arg), amplitude * omega * np.cos(arg)
 
 
+# The extra figures a task's leaderboard section can show (drawn by scripts/leaderboard.py with
+# fuzzygym.leaderboard.plots): an fpd-style controller's (QE, QCEA) phase portrait over its rule
+# grid, and its rule base's control surface QI(QE, QCEA).
+FIGURE_KINDS = ("phase-portrait", "control-surface")
+
+
+@dataclass(frozen=True)
+class TaskFigure:
+    """An extra figure of a task's leaderboard section: ``kind`` (one of :data:`FIGURE_KINDS`)
+    of controller ``controller`` with its paper set (seed 0's episode), titled
+    ``"<task>: <caption>"`` and saved as ``<controller>-<kind>.png``."""
+
+    kind: str
+    controller: str
+    caption: str
+
+
 @dataclass(frozen=True)
 class TaskSpec:
     """One benchmark task. Angles in radians, times in seconds, torques in the plant's unit.
@@ -110,6 +127,8 @@ class TaskSpec:
             coefficient (torque per rad/s) and the Coulomb torque (torque unit) of each joint.
         engine_substeps: pymunk engine only; engine steps per control period (``None``: the
             build's default, :attr:`pymunk_substeps`).
+        figures: the extra figures the task's leaderboard section shows (:class:`TaskFigure`).
+        board_note: a paragraph the leaderboard page adds about the task's scores (Markdown).
     """
 
     name: str
@@ -142,6 +161,8 @@ class TaskSpec:
     viscous_friction: tuple[float, ...] | None = None
     coulomb_friction: tuple[float, ...] | None = None
     engine_substeps: int | None = None
+    figures: tuple[TaskFigure, ...] = ()
+    board_note: str = ""
 
     # --- derived ---------------------------------------------------------------------------
 
@@ -197,6 +218,13 @@ class TaskSpec:
                 f"control_period = {self.control_period} is longer than horizon = {self.horizon}"
             )
         self._validate_periods()
+        for figure in self.figures:
+            if not isinstance(figure, TaskFigure) or figure.kind not in FIGURE_KINDS or not figure.caption:
+                raise ValueError(
+                    f"figures: {figure!r} must be a TaskFigure of a kind in {FIGURE_KINDS} with a caption"
+                )
+        if not isinstance(self.board_note, str):
+            raise ValueError(f"board_note = {self.board_note!r} must be a string")
         why = "RK4 substeps per control period"
         checks.integer("substeps", self.substeps, 1, MAX_SUBSTEPS, why)
         if not self.control_period / self.substeps > 0:
@@ -418,6 +446,10 @@ TASKS: dict[str, TaskSpec] = {
             description="Unit step of the horizontal pendulum (no gravity), torque in in-oz.",
             source="seed 000 §4.1 (Figs. 4.5-4.12)",
             plant="horizontal-pendulum",
+            figures=(
+                TaskFigure("phase-portrait", "fpd", "fpd phase portrait QE vs QCEA (seed 000 Fig. 4.8)"),
+                TaskFigure("control-surface", "fpd", "fpd control surface QI(QE, QCEA) (seed 000 Fig. 4.6)"),
+            ),
             initial_state=(0.0, 0.0),
             reference=Reference(offset=(1.0,)),
             horizon=12.0,
@@ -589,6 +621,11 @@ TASKS: dict[str, TaskSpec] = {
             velocity_bound=(200.0, 200.0),
             tuning_metric="swingup",
             peer_scores=("realaigym",),
+            board_note=(
+                "On `realaigym-pendubot` our scores are computed on the task's default plant, design C.1"
+                " (the v2 board's); the published v1 board uses design A.0 (`params={'preset': 'A.0'}`),"
+                " so our v1 number is the v1 formula on another plant, not a v1 board entry."
+            ),
         ),
     )
 }

@@ -74,7 +74,8 @@ def run_jobs(jobs, store, workers: int, progress: bool = True) -> None:
 
 def figures_for(rows, folder: Path) -> dict[str, str]:
     """The plots of the page: per task the nominal responses and torques of every row (seed 0),
-    its robustness per category; seed 000's phase portrait and control surface of the FPD."""
+    its robustness per category; then the extra figures each task of the rows names
+    (``TaskSpec.figures``: a controller's phase portrait or control surface)."""
     from fuzzygym import controllers
     from fuzzygym.envs.tasks import get_task
     from fuzzygym.leaderboard import plots
@@ -82,7 +83,8 @@ def figures_for(rows, folder: Path) -> dict[str, str]:
 
     folder.mkdir(parents=True, exist_ok=True)
     figures: dict[str, str] = {}
-    for task in sorted({row["task"] for row in rows}):
+    tasks = sorted({row["task"] for row in rows})
+    for task in tasks:
         spec = get_task(task)
         task_rows = [row for row in rows if row["task"] == task]
         traces = []
@@ -98,14 +100,18 @@ def figures_for(rows, folder: Path) -> dict[str, str]:
             figures[f"{task}: robustness"] = plots.robustness_bars(
                 task_rows, folder / f"{task}-robustness.png"
             )
-    fpd = controllers.make("fpd", "hpend-step")
-    trace = controllers.run_episode(fpd, seed=0)
-    figures["hpend-step: fpd phase portrait QE vs QCEA (seed 000 Fig. 4.8)"] = plots.phase_portrait(
-        trace, fpd, folder / "fpd-phase-portrait.png", "hpend-step"
-    )
-    figures["hpend-step: fpd control surface QI(QE, QCEA) (seed 000 Fig. 4.6)"] = plots.control_surface(
-        fpd.rules, folder / "fpd-control-surface.png"
-    )
+    for task in tasks:
+        for figure in get_task(task).figures:
+            ctrl = controllers.make(figure.controller, task)
+            path = folder / f"{figure.controller}-{figure.kind}.png"
+            title = f"{task}: {figure.caption}"
+            if figure.kind == "phase-portrait":
+                trace = controllers.run_episode(ctrl, seed=0)
+                figures[title] = plots.phase_portrait(trace, ctrl, path, task)
+            elif figure.kind == "control-surface":
+                figures[title] = plots.control_surface(ctrl.rules, path)
+            else:
+                raise ValueError(f"task {task}: no leaderboard figure of kind {figure.kind!r}")
     return figures
 
 
@@ -121,7 +127,9 @@ def versions_of(rows) -> str:
 
 def write_docs(rows, folder: Path, command: str) -> list[Path]:
     """docs/LEADERBOARD.md, docs/leaderboard.json (the rows as data, which ``show`` reads when
-    there is no local store) and docs/leaderboard.html with their figures."""
+    there is no local store) and docs/leaderboard.html with their figures; the Markdown adds the
+    board note of each task of the rows (``TaskSpec.board_note``)."""
+    from fuzzygym.envs.tasks import get_task
     from fuzzygym.leaderboard import report
     from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES
     from fuzzygym.leaderboard.store import code_version
@@ -137,10 +145,11 @@ def write_docs(rows, folder: Path, command: str) -> list[Path]:
         title: str(Path(path).resolve().relative_to(folder.resolve())) for title, path in figures.items()
     }
     text = report.markdown(rows, header, published=PUBLISHED_SCORES, figures=relative)
+    for task in sorted({row["task"] for row in rows}):
+        note = get_task(task).board_note
+        if note:
+            text += f"\n{note}\n"
     text += (
-        "\nOn `realaigym-pendubot` our scores are computed on the task's default plant, design C.1"
-        " (the v2 board's); the published v1 board uses design A.0 (`params={'preset': 'A.0'}`),"
-        " so our v1 number is the v1 formula on another plant, not a v1 board entry.\n"
         "\nThe rows as data: `leaderboard.json` (what `scripts/leaderboard.py show` prints when"
         " there is no local store). The HTML page beside this file, `leaderboard.html`, has a"
         " section per task with its figures beside its table, and sortable columns.\n"

@@ -89,3 +89,32 @@ def test_docs_tasks_md_is_generated_from_the_registry():
     script = Path(__file__).resolve().parent.parent / "scripts" / "document_tasks.py"
     result = subprocess.run([sys.executable, str(script), "--check"], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
+
+
+def test_the_extra_figures_and_board_notes_of_the_leaderboard_live_in_the_registry():
+    import ast
+    from pathlib import Path
+
+    from fuzzygym import controllers
+    from fuzzygym.envs.tasks import FIGURE_KINDS, TaskFigure
+
+    files = []
+    for name, task in TASKS.items():
+        for figure in task.figures:
+            assert figure.kind in FIGURE_KINDS and figure.caption, (name, figure)
+            assert name in controllers.get_controller(figure.controller).supported_tasks, (name, figure)
+            files.append(f"{figure.controller}-{figure.kind}.png")
+    assert len(files) == len(set(files))  # the leaderboard's figure files do not collide
+    assert [f.kind for f in get_task("hpend-step").figures] == ["phase-portrait", "control-surface"]
+    assert "design C.1" in get_task("realaigym-pendubot").board_note
+    with pytest.raises(ValueError, match="figures"):
+        get_task("hpend-step").replace(figures=(TaskFigure("bode-plot", "fpd", "a Bode plot"),))
+    # the leaderboard script names no task outside its usage examples (its module docstring)
+    tree = ast.parse((Path(__file__).resolve().parent.parent / "scripts" / "leaderboard.py").read_text())
+    docstring = ast.get_docstring(tree, clean=False)
+    texts = [
+        node.value
+        for node in ast.walk(tree)
+        if isinstance(node, ast.Constant) and isinstance(node.value, str) and node.value != docstring
+    ]
+    assert not [(name, text) for text in texts for name in TASKS if name in text]
