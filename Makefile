@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 export OMP_NUM_THREADS ?= 1
 export MKL_NUM_THREADS ?= 1
 
-.PHONY: setup test lint bench tune clean
+.PHONY: setup test test-fast lint typecheck bench tune clean
 
 setup: $(STAMP)
 
@@ -26,8 +26,22 @@ test: $(STAMP)
 tune: $(STAMP)
 	$(PY) scripts/tune.py $(ARGS)
 
-lint: $(STAMP)
+# The quick half of the suite (everything not marked slow): under a minute here.
+test-fast: $(STAMP)
+	$(PY) -m pytest -q -m "not slow"
+
+lint: $(STAMP) typecheck
 	$(VENV)/bin/ruff check .
+	$(VENV)/bin/ruff format --check .
+
+# mypy cannot follow the editable install's import hook, so it checks a tree of links that lays
+# the top-level folders out as the installed fuzzygym.* packages.
+TYPECHECK := build/typecheck
+typecheck: $(STAMP)
+	mkdir -p $(TYPECHECK)/fuzzygym
+	touch $(TYPECHECK)/fuzzygym/__init__.py
+	for p in envs controllers tuners baselines leaderboard models tuned; do ln -sfn ../../../$$p $(TYPECHECK)/fuzzygym/$$p; done
+	cd $(TYPECHECK) && ../../$(VENV)/bin/mypy --config-file ../../pyproject.toml -p fuzzygym
 
 bench: $(STAMP)
 	$(PY) -m pip install --quiet -e ".[bench]"

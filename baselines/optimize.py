@@ -109,7 +109,7 @@ def report_to_trial(trial: optuna.Trial):
     """An SB3 callback for after each evaluation: report its mean return to ``trial`` and stop
     the training when Optuna prunes it (``callback.pruned`` then says so). SB3 is imported
     here so that importing this module does not load torch."""
-    from stable_baselines3.common.callbacks import BaseCallback
+    from stable_baselines3.common.callbacks import BaseCallback, EvalCallback
 
     class ReportToTrial(BaseCallback):
         def __init__(self) -> None:
@@ -119,6 +119,8 @@ def report_to_trial(trial: optuna.Trial):
 
         def _on_step(self) -> bool:
             self.evaluations += 1
+            # The parent is the EvalCallback this callback is attached to (callback_after_eval).
+            assert isinstance(self.parent, EvalCallback)
             trial.report(float(self.parent.last_mean_reward), self.evaluations)
             self.pruned = trial.should_prune()
             return not self.pruned
@@ -202,4 +204,5 @@ def optimize(config: OptimizeConfig) -> OptimizeResult:
     path = root / "hyperparams.yml"
     header = f"# best of study {study.study_name!r} (trial {best.number}, mean return {best.value:.4g})\n"
     path.write_text(header + yaml.safe_dump({task: best_entry}, sort_keys=False))
+    assert best.value is not None  # the best trial of a single-objective study is complete
     return OptimizeResult(study.study_name, finished, float(best.value), dict(best.params), path)

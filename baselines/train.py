@@ -247,7 +247,7 @@ def _callbacks(config: TrainConfig, model_dir: Path, eval_env, timesteps: int, n
             return True
 
     eval_freq = config.evaluation_every(timesteps)
-    callbacks = [
+    callbacks: list[BaseCallback] = [
         EvalCallback(
             eval_env,
             n_eval_episodes=config.eval_episodes,

@@ -173,7 +173,7 @@ def _newest_episodes(group: list[dict[str, Any]]) -> list[dict[str, Any]]:
     whose values changed (a re-tuned ``tuned`` set, an edited file) is stored under another
     values hash, so its old episodes stay in the store; they must not be averaged in with the
     new set's."""
-    newest: dict[tuple, tuple[int, dict[str, Any]]] = {}
+    newest: dict[tuple, tuple[tuple[int, int], dict[str, Any]]] = {}
     for position, result in enumerate(group):
         key = (result["suite"], result["category"], json.dumps(result["level"]), result["seed"])
         order = (result.get("id") or 0, position)

@@ -166,9 +166,19 @@ def test_a_file_equal_to_the_paper_set_is_a_row_beside_the_paper_row(tmp_path):
 
 def test_a_label_whose_values_changed_shows_its_newest_values_only():
     def result(i, kp, itae):
-        return {"id": i, "controller": "fpd", "params_name": "tuned", "params": {"kp": kp},
-                "task": "hpend-step", "suite": "nominal", "category": "", "level": None, "seed": i % 2,
-                "code_version": f"v{kp}", "metrics": {"itae": itae, "success": 1.0}}
+        return {
+            "id": i,
+            "controller": "fpd",
+            "params_name": "tuned",
+            "params": {"kp": kp},
+            "task": "hpend-step",
+            "suite": "nominal",
+            "category": "",
+            "level": None,
+            "seed": i % 2,
+            "code_version": f"v{kp}",
+            "metrics": {"itae": itae, "success": 1.0},
+        }
 
     old = [result(1, 1.0, 9.0), result(2, 1.0, 9.0)]
     new = [result(3, 2.0, 1.0), result(4, 2.0, 1.0)]
@@ -192,8 +202,9 @@ def test_show_on_a_fresh_checkout_prints_the_shipped_board_and_creates_nothing(t
     board = json.loads(SHIPPED.read_text())
     version = board["header"]["code_version"]
     assert version and all(r["code_version"] for r in board["rows"])
-    done = subprocess.run(CLI + ["show"], capture_output=True, text=True, env={**ENV, "COLUMNS": "80"},
-                          cwd=tmp_path)
+    done = subprocess.run(
+        CLI + ["show"], capture_output=True, text=True, env={**ENV, "COLUMNS": "80"}, cwd=tmp_path
+    )
     assert done.returncode == 0, done.stderr
     said = " ".join(done.stdout.split())  # the source line, folded at 80 columns, comes first
     assert said.startswith(f"Rows from the board shipped in {SHIPPED} (code version {version},"), said[:300]
@@ -212,8 +223,11 @@ def test_show_md_fills_the_code_version_from_the_rows(tmp_path, monkeypatch, cap
     version = json.loads(SHIPPED.read_text())["header"]["code_version"]
     assert f"- code version: `{version}`" in out and "shipped" in err
     with ResultStore(tmp_path / "lb.db") as store:
-        store.add(ResultRecord("pd", "hpend-step", {"itae": 0.5, "success": 1.0}, headline="itae",
-                               code_version="abc1234"))
+        store.add(
+            ResultRecord(
+                "pd", "hpend-step", {"itae": 0.5, "success": 1.0}, headline="itae", code_version="abc1234"
+            )
+        )
     assert cli.main(["--store", "lb.db", "show", "--format", "md"]) == 0
     out, err = capsys.readouterr()
     assert "- code version: `abc1234`" in out and "| pd | paper |" in out

@@ -183,7 +183,10 @@ CHROMIUM = find_chromium()
 
 
 def run_chromium(
-    page: Path, profile: Path, timeout: float = 30.0, window: tuple[int, int] | None = None,
+    page: Path,
+    profile: Path,
+    timeout: float = 30.0,
+    window: tuple[int, int] | None = None,
     screenshot: Path | None = None,
 ) -> tuple[int, str, str]:
     """``chromium --headless --dump-dom`` of ``page`` (or ``--screenshot`` to a PNG), at

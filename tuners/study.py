@@ -623,8 +623,8 @@ def _run_workers(config: TuneConfig, study: optuna.Study, run_started: datetime.
     try:
         with tqdm(total=config.trials, desc=f"{config.workers} workers", disable=not config.progress) as bar:
             while any(p.poll() is None for p in processes):
-                failed = any(p.returncode not in (None, 0) for p in processes)
-                if (STOP.is_set() or failed) and not stopping:
+                any_failed = any(p.returncode not in (None, 0) for p in processes)
+                if (STOP.is_set() or any_failed) and not stopping:
                     stopping = True  # a failed worker's running trial may never end: stop them all
                     _signal_all(processes, signal.SIGINT)
                 bar.n = min(config.trials, finished_trials(study))

@@ -236,9 +236,7 @@ def _numeric_table(
     ``(header, tooltip, getter(row) -> (text, value), higher_is_better, shaded, kind)``;
     the best value of each numeric column is marked."""
     numeric = [c for c in columns if c[5] == "num"]
-    flags = {
-        c[0]: best_flags([c[2](row)[1] for row in task_rows], c[3]) for c in numeric if c[3] is not None
-    }
+    flags = {c[0]: best_flags([c[2](row)[1] for row in task_rows], c[3]) for c in numeric if c[3] is not None}
     parts = [f'<div class="scroll"><table class="{classes}">']
     if caption:
         parts.append(f"<caption>{_e(caption)}</caption>")
@@ -385,8 +383,12 @@ def _published_html(task_rows: Sequence[Row], published: Mapping[str, Mapping[st
         for rank, (score, name, src) in enumerate(entries, 1):
             cls = ' class="ours"' if src == "ours" else ""
             parts.append(
-                f"<tr{cls}>" + _td(str(rank), rank, True) + _td(name) + _td(f"{score:.3f}", score, True)
-                + _td(src) + "</tr>"
+                f"<tr{cls}>"
+                + _td(str(rank), rank, True)
+                + _td(name)
+                + _td(f"{score:.3f}", score, True)
+                + _td(src)
+                + "</tr>"
             )
         parts.append("</tbody></table></div>")
     parts.append("</div>")
