@@ -58,6 +58,7 @@ def trained(tmp_path_factory):
     return train(small_run(run_dir))
 
 
+@pytest.mark.slow
 def test_training_writes_the_run_directory_with_its_configuration(trained):
     files = {p.name for p in trained.model_dir.iterdir()}
     assert {
@@ -107,6 +108,7 @@ def test_the_adapter_holds_actions_as_training_did(trained):
     assert total == pytest.approx(trace.reward.sum(), rel=1e-12)
 
 
+@pytest.mark.slow
 def test_the_trained_model_runs_through_the_leaderboard_protocol(trained):
     records = protocol.evaluate("ppo", TASK, params=str(trained.model_dir))
     assert [r.seed for r in records] == list(protocol.NOMINAL_SEEDS)
@@ -117,6 +119,7 @@ def test_the_trained_model_runs_through_the_leaderboard_protocol(trained):
     assert row["cost"].startswith("2000 steps")
 
 
+@pytest.mark.slow
 def test_the_same_seed_gives_the_same_evaluation_and_another_seed_does_not(trained, tmp_path):
     same = train(small_run(tmp_path / "same"))
     assert same.mean_return == trained.mean_return
@@ -227,6 +230,7 @@ def test_hyperparameter_files_are_checked_and_name_the_bad_value(tmp_path):
         hp.load("ppo", TASK, bad)
 
 
+@pytest.mark.slow
 def test_every_algorithm_builds_and_learns_a_few_steps(tmp_path):
     for algo in ("sac", "td3", "a2c"):
         config = TrainConfig(
@@ -260,6 +264,7 @@ def test_policy_features_pass_the_libraries_checkers():
     np.testing.assert_allclose(obs, upright, atol=1e-6)  # a full turn is the same state to the policy
 
 
+@pytest.mark.slow
 def test_the_search_records_trials_on_sqlite_resumes_and_writes_its_best(tmp_path):
     storage = str(tmp_path / "optuna.db")
     # hpend-step: 240-step episodes, so that the evaluations that drive the pruning are short
@@ -278,6 +283,7 @@ def test_the_search_records_trials_on_sqlite_resumes_and_writes_its_best(tmp_pat
     )
 
 
+@pytest.mark.slow
 def test_two_workers_share_one_search_on_postgresql(postgres_url, tmp_path):
     command = [
         sys.executable,
@@ -301,6 +307,7 @@ def test_two_workers_share_one_search_on_postgresql(postgres_url, tmp_path):
     assert {t.user_attrs["worker"] for t in completed} == {0, 1}  # both worked on the one study
 
 
+@pytest.mark.slow
 def test_a_failing_trial_is_recorded_as_failed_and_the_study_goes_on(tmp_path):
     storage = str(tmp_path / "optuna.db")
     # Pinned to a huge learning rate with no gradient clipping, every trial's training diverges
@@ -338,6 +345,7 @@ BAD_COMMANDS = {
 }
 
 
+@pytest.mark.slow
 def test_the_command_reports_bad_input_in_one_line(tmp_path):
     """Each bad input ends the command with one ``train_baseline.py: error:`` line and status 2,
     before anything trains (the diverging training: as soon as it produces NaN). The commands run
@@ -441,6 +449,7 @@ def tiny_run(save_dir: Path, **changes) -> TrainConfig:
     return TrainConfig(**{**settings, **changes})
 
 
+@pytest.mark.slow
 def test_a_second_run_of_the_same_seed_gets_the_next_run_id_and_keeps_the_first(tmp_path, monkeypatch):
     from fuzzygym.baselines import find_model
 
@@ -616,6 +625,7 @@ def test_a_model_without_its_normalisation_statistics_is_refused(tmp_path):
         controllers.make("sac", TASK, model=extra)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("task", "algo"), SHIPPED_MODELS)
 def test_shipped_models_reproduce_their_recorded_evaluation(task, algo):
     directory = REPO_MODELS_DIR / task / algo

@@ -103,6 +103,7 @@ def test_adapter_scales_and_saturates_torque():
     )
 
 
+@pytest.mark.slow
 def test_every_registered_controller_runs_on_every_task_it_supports():
     for name, cls in controllers.CONTROLLERS.items():
         tasks = cls.supported_tasks
@@ -142,6 +143,7 @@ def test_controllers_are_deterministic_and_reset_their_memory():
     np.testing.assert_array_equal(a.torque, b.torque)
 
 
+@pytest.mark.slow
 def test_learned_controllers_are_found_by_name_without_importing_the_baselines(tmp_path):
     """``controllers.make("ppo", ...)`` after only ``from fuzzygym import controllers``, in a fresh
     interpreter (run in an empty folder, so that it takes the shipped model, not a run of yours)."""

@@ -3,6 +3,11 @@
 import subprocess
 import sys
 
+import pytest
+
+# Every test here runs a command in a subprocess.
+pytestmark = pytest.mark.slow
+
 
 def _run_outside_checkout(code: str, tmp_path) -> subprocess.CompletedProcess:
     command = [sys.executable, "-c", code]

@@ -275,6 +275,7 @@ def test_suite_mismatch_changes_the_plant():
     assert scaled.make_env(task).unwrapped.sim.plant_params.J == 0.75
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(TASKS))
 def test_suite_envs_reset_and_step(name):
     task = get_task(name)

@@ -32,6 +32,7 @@ def test_nominal_protocol_is_the_same_seeded_episodes_for_everyone():
     ]
 
 
+@pytest.mark.slow
 def test_robust_suite_rows_and_scores():
     records = evaluate("fpid", "vpend-step", "paper", "robust")
     table = rows(as_dicts(records))
@@ -60,6 +61,7 @@ def run_cli(*args):
     return subprocess.run(CLI + list(args), capture_output=True, text=True, env=ENV, cwd=ROOT)
 
 
+@pytest.mark.slow
 def test_command_evaluate_then_show(tmp_path):
     store = str(tmp_path / "lb.db")
     evaluate_fpd = [
@@ -83,6 +85,7 @@ def test_command_evaluate_then_show(tmp_path):
     assert table[0]["controller"] == "fpd" and table[0]["params"] == "tuned" and "trials" in table[0]["cost"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "args, fragment",
     [
@@ -198,6 +201,7 @@ def load_script():
 SHIPPED = ROOT / "docs" / "leaderboard.json"
 
 
+@pytest.mark.slow
 def test_show_on_a_fresh_checkout_prints_the_shipped_board_and_creates_nothing(tmp_path):
     board = json.loads(SHIPPED.read_text())
     version = board["header"]["code_version"]

@@ -7,6 +7,9 @@ from pathlib import Path
 
 import pytest
 
+# Every test here runs a command in a subprocess.
+pytestmark = pytest.mark.slow
+
 README = Path(__file__).resolve().parent.parent / "README.md"
 SNIPPETS = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
 

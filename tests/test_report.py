@@ -238,6 +238,7 @@ chromium_only = pytest.mark.skipif(
 )
 
 
+@pytest.mark.slow
 @chromium_only
 def test_html_in_headless_chromium(tmp_path):
     figures = write_figures(tmp_path)
@@ -260,6 +261,7 @@ def test_html_in_headless_chromium(tmp_path):
     assert not console_lines(log), console_lines(log)
 
 
+@pytest.mark.slow
 @chromium_only
 def test_chromium_checks_catch_faults(tmp_path):
     """Negative control: an unescaped script, a missing image, console.error and an uncaught
@@ -431,6 +433,7 @@ def png_size(path: Path) -> tuple[int, int]:
     return int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
 
 
+@pytest.mark.slow
 @chromium_only
 def test_html_layout_per_task_at_1400_px_and_phone_width(tmp_path):
     write_figures(tmp_path)
@@ -467,6 +470,7 @@ def test_html_layout_per_task_at_1400_px_and_phone_width(tmp_path):
             assert len(image.convert("RGB").getcolors(1 << 20) or []) > 50
 
 
+@pytest.mark.slow
 @chromium_only
 def test_the_committed_page_lays_out_per_task_at_1400_px_and_phone_width(tmp_path):
     src = COMMITTED_PAGE.read_text(encoding="utf-8")

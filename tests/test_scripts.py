@@ -15,6 +15,7 @@ import pytest
 SCRIPTS = sorted((Path(__file__).resolve().parent.parent / "scripts").glob("*.py"))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("script", SCRIPTS, ids=lambda p: p.name)
 def test_script_help(script):
     result = subprocess.run(
@@ -28,6 +29,7 @@ def test_script_help(script):
     assert "usage:" in result.stdout
 
 
+@pytest.mark.slow
 def test_tune_imports_the_leaderboard_package_not_the_script():
     script = SCRIPTS[0].parent / "tune.py"  # validates its arguments through tuners -> leaderboard
     result = subprocess.run(

@@ -78,6 +78,7 @@ def _writer(path: str, worker: int, n: int, barrier) -> None:
     store.close()
 
 
+@pytest.mark.slow
 def test_two_processes_lose_no_row(tmp_path):
     path = str(tmp_path / "board.db")
     ResultStore(path).close()

@@ -18,6 +18,9 @@ from optuna.trial import TrialState
 
 from fuzzygym.tuners import TuneConfig, tune
 
+# Every test here runs a command in a subprocess.
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parent.parent
 TUNE = [sys.executable, str(ROOT / "scripts" / "tune.py")]
 ENV = {**os.environ, "OMP_NUM_THREADS": "1"}

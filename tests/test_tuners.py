@@ -35,6 +35,7 @@ def finished(storage_url, name):
     return study, [t for t in study.trials if t.state in (TrialState.COMPLETE, TrialState.PRUNED)]
 
 
+@pytest.mark.slow
 def test_a_20_trial_study_beats_the_paper_set(tmp_path):
     config = TuneConfig(
         task="vpend-step", controller="fpd", trials=20, storage=str(tmp_path / "s.db"), progress=False
@@ -52,6 +53,7 @@ def test_a_20_trial_study_beats_the_paper_set(tmp_path):
     assert reloaded.params == pytest.approx(summary["best"]["params"])
 
 
+@pytest.mark.slow
 def test_same_seed_and_fresh_storage_give_the_same_study(tmp_path):
     values = []
     for name in ("a", "b"):
@@ -68,6 +70,7 @@ def test_same_seed_and_fresh_storage_give_the_same_study(tmp_path):
     assert values[0] == values[1]
 
 
+@pytest.mark.slow
 def test_journal_storage_and_resume(tmp_path):
     storage = f"journal:{tmp_path / 'study.log'}"
     config = TuneConfig(task="hpend-step", controller="fpd", trials=5, storage=storage, progress=False)
@@ -77,6 +80,7 @@ def test_journal_storage_and_resume(tmp_path):
     assert [t.number for t in resumed.trials] == list(range(8))
 
 
+@pytest.mark.slow
 def test_a_diverging_trial_is_recorded_with_its_reason_and_the_study_goes_on(tmp_path):
     task = get_task("vpend-step").replace(velocity_bound=(0.01,))  # any real motion "diverges"
     parameters = select(__import__("controllers").make("fpd", task).parameter_space(task), ["Tmax"])
@@ -87,6 +91,7 @@ def test_a_diverging_trial_is_recorded_with_its_reason_and_the_study_goes_on(tmp
     assert all("diverged at t =" in t.user_attrs["failure"] for t in study.trials)
 
 
+@pytest.mark.slow
 def test_constraints_are_met_by_the_reported_best(tmp_path):
     from fuzzygym.tuners.objective import Constraint
 
@@ -125,6 +130,7 @@ def test_robust_scenarios_are_fixed_draws_of_mismatch_delay_and_noise():
     assert NOMINAL.make_env(task).unwrapped.sim.plant_params.m33 == 8.0
 
 
+@pytest.mark.slow
 def test_robust_and_multi_objective_studies_from_the_command_line(tmp_path):
     robust = run_cli(
         "--task",
@@ -170,6 +176,7 @@ def test_robust_and_multi_objective_studies_from_the_command_line(tmp_path):
     assert any(p.endswith("pareto.png") for p in summary["plots"])
 
 
+@pytest.mark.slow
 def test_kill_9_mid_study_loses_no_finished_trial_and_the_restart_finishes_the_budget(tmp_path):
     storage = tmp_path / "kill.db"
     url = f"sqlite:///{storage}"
@@ -215,6 +222,7 @@ def test_kill_9_mid_study_loses_no_finished_trial_and_the_restart_finishes_the_b
     assert all(t.state != TrialState.RUNNING for t in study.trials)
 
 
+@pytest.mark.slow
 def test_a_study_stopped_and_resumed_equals_one_run_straight_through(tmp_path):
     def config(name, trials):
         return TuneConfig(
@@ -234,6 +242,7 @@ def test_a_study_stopped_and_resumed_equals_one_run_straight_through(tmp_path):
     ]
 
 
+@pytest.mark.slow
 def test_the_settings_are_the_study_s_identity_and_a_resume_with_others_is_refused(tmp_path):
     base = tmp_path / "base.yaml"
     base.write_text("Tmax: 9.0\n")
@@ -264,6 +273,7 @@ def test_the_settings_are_the_study_s_identity_and_a_resume_with_others_is_refus
         tune(dataclasses.replace(config, study_name="old"))
 
 
+@pytest.mark.slow
 def test_the_paper_set_is_a_trial_only_inside_the_ranges_and_the_saved_set_never_loses_to_it(tmp_path):
     outside = TuneConfig(
         task="vpend-step",
@@ -394,6 +404,7 @@ def test_bad_input_is_one_line_and_exit_code_2(args, fragment, tmp_path):
 # fixture of conftest.py).
 
 
+@pytest.mark.slow
 def test_two_workers_on_postgresql_share_one_study(postgres_url, tmp_path):
     result = run_cli(
         "--task",
