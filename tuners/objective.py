@@ -20,6 +20,7 @@ import optuna
 
 from fuzzygym import controllers
 from fuzzygym.controllers.base import Parameter
+from fuzzygym.envs.checks import integer
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.perturbations import InputDelay, ObservationNoise
 from fuzzygym.envs.tasks import TaskSpec
@@ -135,8 +136,7 @@ def draw_scenarios(task: TaskSpec, n: int, seed: int) -> list[Scenario]:
     """``n`` perturbed worlds, the same for every trial (common random numbers): each plant
     parameter x U(0.75, 1.25), an input delay of 0-3 control periods, Gaussian noise of 0-0.01
     rad on the measured state."""
-    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
-        raise ValueError(f"robust = {n!r} must be an integer >= 1")
+    integer("robust", n, 1)
     rng = np.random.default_rng([seed, 2026])
     numeric = [
         name

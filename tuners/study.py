@@ -38,6 +38,7 @@ from optuna.trial import FrozenTrial, TrialState
 
 from fuzzygym import controllers
 from fuzzygym.controllers.base import Parameter, load_parameter_file
+from fuzzygym.envs import checks
 from fuzzygym.envs.cli_args import comma_list, integer, option, seconds
 from fuzzygym.envs.tasks import ENV_IDS, TaskSpec, get_task
 from fuzzygym.tuners.objective import NOMINAL, Constraint, Cost, Objective, draw_scenarios
@@ -234,8 +235,7 @@ class TuneConfig:
             ("workers", self.workers, 1),
             ("robust", self.robust, 0),
         ):
-            if isinstance(value, bool) or not isinstance(value, int) or value < low:
-                raise ValueError(f"{name} = {value!r} must be an integer >= {low}")
+            checks.integer(name, value, low)
         if isinstance(self.seed, bool) or not isinstance(self.seed, int) or not 0 <= self.seed < SEED_LIMIT:
             raise ValueError(f"seed = {self.seed!r} must be an integer in [0, 2**32)")
         if self.timeout is not None and not (
