@@ -203,12 +203,23 @@ class TrainResult:
     timesteps: int
 
 
+ON_POLICY = ("ppo", "a2c")  # trained on the batched VecEnv (one compiled call steps every copy)
+
+
 def make_vec_env(
-    task: str, features: str, frame_skip: int, n_envs: int, seed: int, normalize: dict[str, Any] | None
+    task: str,
+    features: str,
+    frame_skip: int,
+    n_envs: int,
+    seed: int,
+    normalize: dict[str, Any] | None,
+    batched: bool = False,
 ):
-    """``n_envs`` monitored copies of ``task`` as the policy sees them (SB3's DummyVecEnv)."""
+    """``n_envs`` monitored copies of ``task`` as the policy sees them: SB3's DummyVecEnv, or with
+    ``batched`` (on the analytic engine) :class:`fuzzygym.baselines.vec_env.BatchedVecEnv`, which
+    equals it step for step and steps every copy in one compiled call."""
     from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
-    from stable_baselines3.common.vec_env import VecNormalize
+    from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
     from fuzzygym.envs.env import FuzzyGymEnv
 
@@ -216,7 +227,18 @@ def make_vec_env(
         env = PolicyFeatures(FuzzyGymEnv(task), features)
         return ActionRepeat(env, frame_skip) if frame_skip > 1 else env
 
-    venv = sb3_make_vec_env(make, n_envs=n_envs, seed=seed, monitor_kwargs={"info_keywords": ("is_success",)})
+    monitor_keywords = ("is_success",)
+    venv: VecEnv
+    if batched and get_task(task).engine == "analytic":
+        from fuzzygym.baselines.vec_env import BatchedVecEnv
+
+        venv = BatchedVecEnv(task, n_envs, features, frame_skip, monitor=True, info_keywords=monitor_keywords)
+        venv.action_space.seed(seed)  # as sb3_make_vec_env seeds the first copy's (DummyVecEnv's)
+        venv.seed(seed)
+    else:
+        venv = sb3_make_vec_env(
+            make, n_envs=n_envs, seed=seed, monitor_kwargs={"info_keywords": monitor_keywords}
+        )
     if normalize is not None:
         venv = VecNormalize(venv, **normalize)
     return venv
@@ -311,9 +333,11 @@ def train(config: TrainConfig, after_eval=None) -> TrainResult:
     }
     _write_config(model_dir, settings)
 
-    skip = entry["frame_skip"]
-    venv = make_vec_env(task, entry["features"], skip, n_envs, config.seed, normalize)
-    eval_env = make_vec_env(task, entry["features"], skip, 1, config.seed + EVAL_SEED_OFFSET, normalize)
+    skip, batched = entry["frame_skip"], config.algo in ON_POLICY
+    venv = make_vec_env(task, entry["features"], skip, n_envs, config.seed, normalize, batched)
+    eval_env = make_vec_env(
+        task, entry["features"], skip, 1, config.seed + EVAL_SEED_OFFSET, normalize, batched
+    )
     if normalize is not None:
         eval_env.training, eval_env.norm_reward = False, False
     n_actions = int(np.prod(venv.action_space.shape))

@@ -22,7 +22,10 @@ engine substeps) next to the analytic engine, with the ratio; timed the same way
 environments, SAC with 1) on ``pendubot-balance`` as ``baselines.train`` builds it (features,
 VecNormalize, frame_skip 1 so that a step is one control period), next to the same algorithm on
 Gymnasium's ``Pendulum-v1`` in the same run: how much of the learning time is the
-environment's. One thread (``torch.set_num_threads(1)``).
+environment's. Then PPO with 64 environments: Pendulum-v1 and pendubot-balance on SB3's
+DummyVecEnv and pendubot-balance on the batched VecEnv (``baselines/vec_env.py``), learning and
+collecting rollouts alone, with the batched / DummyVecEnv ratio. One thread
+(``torch.set_num_threads(1)``).
 """
 
 from __future__ import annotations
@@ -165,6 +168,80 @@ def bench_train(steps: int) -> None:
             name, str(n_envs), f"{rates[0]:,.0f}", f"{rates[1]:,.0f}", f"{rates[1] / rates[0]:.2f}x"
         )
     Console(width=120).print(table)
+    bench_train_batched(steps)
+
+
+# PPO at 64 copies: a rollout of 64 x 64 = 4,096 steps, 4 minibatches of 1,024, SB3's 10 epochs.
+MANY_ENVS, MANY_N_STEPS, MANY_BATCH = 64, 64, 1024
+
+
+def bench_train_batched(steps: int) -> None:
+    """PPO with 64 copies: Pendulum-v1 and pendubot-balance on SB3's DummyVecEnv next to
+    pendubot-balance on the batched VecEnv (:class:`fuzzygym.baselines.vec_env.BatchedVecEnv`, one
+    compiled call steps every copy), in the same run. Two figures per row, each the best of three:
+    ``learn`` (collection and PPO's updates), collection alone (``collect_rollouts``: the policy
+    acting, the environments stepping, the rollout buffer filling; no gradient step) and the
+    VecEnv's ``step`` alone (uniformly random actions, VecNormalize included where the run has it)."""
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
+
+    from fuzzygym.baselines.train import make_vec_env
+
+    rollout = MANY_ENVS * MANY_N_STEPS
+    budget = max(steps, 2 * rollout) // rollout * rollout
+
+    def rates(venv) -> tuple[float, float, float]:
+        model = PPO(
+            "MlpPolicy", venv, seed=0, device="cpu", n_steps=MANY_N_STEPS, batch_size=MANY_BATCH, verbose=0
+        )
+        model.learn(rollout)  # warm-up
+        learn, collect = 0.0, 0.0
+        for _ in range(3):
+            start = time.perf_counter()
+            model.learn(budget, reset_num_timesteps=False)
+            learn = max(learn, budget / (time.perf_counter() - start))
+        _, callback = model._setup_learn(rollout, reset_num_timesteps=False)
+        callback.on_training_start(locals(), globals())
+        for _ in range(3):
+            start = time.perf_counter()
+            model.collect_rollouts(model.env, callback, model.rollout_buffer, MANY_N_STEPS)
+            collect = max(collect, rollout / (time.perf_counter() - start))
+        bank = np.random.default_rng(0).uniform(-1, 1, (MANY_N_STEPS, MANY_ENVS, 1)).astype(np.float32)
+        step = 0.0
+        for _ in range(3):
+            start = time.perf_counter()
+            for actions in bank:
+                venv.step(actions)
+            step = max(step, rollout / (time.perf_counter() - start))
+        venv.close()
+        return learn, collect, step
+
+    runs = [
+        ("Pendulum-v1, DummyVecEnv", lambda: sb3_make_vec_env("Pendulum-v1", n_envs=MANY_ENVS, seed=0)),
+        (
+            "pendubot-balance, DummyVecEnv",
+            lambda: make_vec_env("pendubot-balance", "trig", 1, MANY_ENVS, 0, {}, batched=False),
+        ),
+        (
+            "pendubot-balance, batched VecEnv",
+            lambda: make_vec_env("pendubot-balance", "trig", 1, MANY_ENVS, 0, {}, batched=True),
+        ),
+    ]
+    results = [(label, *rates(build())) for label, build in runs]
+    table = Table(
+        title=(
+            f"PPO, {MANY_ENVS} envs: environment steps per second (n_steps {MANY_N_STEPS}, rollout"
+            f" {rollout:,}, batch_size {MANY_BATCH}, n_epochs 10, {budget:,} steps per timed learn;"
+            " one thread)"
+        )
+    )
+    for column in ("run", "learn steps/s", "collection steps/s", "VecEnv.step steps/s"):
+        table.add_column(column, justify="left" if column == "run" else "right")
+    for label, *figures in results:
+        table.add_row(label, *(f"{figure:,.0f}" for figure in figures))
+    ratios = [ours / dummy for dummy, ours in zip(results[1][1:], results[2][1:])]
+    table.add_row("batched / DummyVecEnv (target >= 3x)", *(f"{ratio:.2f}x" for ratio in ratios))
+    Console(width=140).print(table)
 
 
 def bench_fuzzy(seconds: float, batch: int) -> None:

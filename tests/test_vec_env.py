@@ -1,0 +1,201 @@
+"""The batched SB3 VecEnv equals SB3's DummyVecEnv of the single environments step for step."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import torch
+from stable_baselines3 import A2C, PPO
+from stable_baselines3.common.monitor import Monitor
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+from fuzzygym.baselines.features import ActionRepeat, PolicyFeatures
+from fuzzygym.baselines.train import make_vec_env
+from fuzzygym.baselines.vec_env import BatchedVecEnv
+from fuzzygym.envs import get_task
+
+torch.set_num_threads(1)
+
+KEYWORDS = ("is_success",)
+
+
+def dummy(task: str, n: int, features: str, frame_skip: int, **overrides) -> DummyVecEnv:
+    """The reference: DummyVecEnv of ``gym.make`` single environments wrapped as training does."""
+
+    def make() -> gym.Env:
+        env: gym.Env = PolicyFeatures(gym.make(get_task(task).env_id, **overrides), features)
+        env = ActionRepeat(env, frame_skip) if frame_skip > 1 else env
+        return Monitor(env, info_keywords=KEYWORDS)
+
+    return DummyVecEnv([make for _ in range(n)])
+
+
+def batched(task: str, n: int, features: str, frame_skip: int, **overrides) -> BatchedVecEnv:
+    return BatchedVecEnv(task, n, features, frame_skip, monitor=True, info_keywords=KEYWORDS, **overrides)
+
+
+def same(a: object, b: object) -> bool:
+    """Equal to the last bit, and of the same type (arrays: same dtype, shape and memory order,
+    which decides how numpy sums them, e.g. in VecNormalize's running mean)."""
+    if isinstance(a, np.ndarray):
+        return (
+            isinstance(b, np.ndarray)
+            and a.dtype == b.dtype
+            and a.flags.c_contiguous == b.flags.c_contiguous
+            and np.array_equal(a, b)
+        )
+    return type(a) is type(b) and a == b
+
+
+def assert_same_infos(expected: list[dict], got: list[dict]) -> None:
+    assert len(expected) == len(got)
+    for i, (a, b) in enumerate(zip(expected, got)):
+        assert list(a) == list(b), f"copy {i}: keys {list(a)} != {list(b)}"
+        for key in a:
+            if key == "episode":  # Monitor's record; its "t" is wall time
+                ea = {k: v for k, v in a[key].items() if k != "t"}
+                eb = {k: v for k, v in b[key].items() if k != "t"}
+                assert list(ea) == list(eb) and all(same(ea[k], eb[k]) for k in ea), (i, ea, eb)
+            else:
+                assert same(a[key], b[key]), (i, key, a[key], b[key])
+
+
+def torque_limit(task: str, factor: float) -> tuple[float, ...]:
+    return tuple(factor * t for t in get_task(task).torque_limit)
+
+
+# (task, features, frame_skip, overrides): short horizons cross many episode ends; the larger
+# torque limits make some episodes diverge (terminated) and others reach the horizon (truncated).
+CASES = [
+    pytest.param(
+        "pendubot-balance",
+        "trig",
+        3,
+        {"horizon": 0.5, "torque_limit": torque_limit("pendubot-balance", 4)},
+        id="pendubot-balance-trig-skip3",
+    ),
+    pytest.param(
+        "hpend-step",
+        "raw",
+        1,
+        {"horizon": 0.5, "torque_limit": torque_limit("hpend-step", 10)},
+        id="hpend-step",
+    ),
+    pytest.param("pendubot-track", "trig", 2, {"horizon": 0.5}, id="pendubot-track-trig-skip2"),
+    pytest.param("dr106-step", "raw", 1, {"horizon": 0.5}, id="dr106-step-3-actuators"),
+]
+
+
+@pytest.mark.parametrize(("task", "features", "frame_skip", "overrides"), CASES)
+def test_the_batched_vec_env_equals_dummy_vec_env_step_for_step(task, features, frame_skip, overrides):
+    n = 5
+    reference, ours = (
+        dummy(task, n, features, frame_skip, **overrides),
+        batched(task, n, features, frame_skip, **overrides),
+    )
+    assert ours.observation_space == reference.observation_space
+    assert ours.action_space == reference.action_space
+    reference.seed(7), ours.seed(7)
+    assert same(reference.reset(), ours.reset())
+    assert_same_infos(reference.reset_infos, ours.reset_infos)
+    rng = np.random.default_rng(0)
+    shape = (n, *reference.action_space.shape)
+    ends = {"terminated": 0, "truncated": 0}
+    for k in range(240):
+        actions = rng.uniform(-1.5, 1.5, shape).astype(np.float32)  # beyond [-1, 1]: clipped
+        expected, got = reference.step(actions), ours.step(actions)
+        for a, b in zip(expected[:3], got[:3]):  # observations, rewards, dones
+            assert same(a, b), (k, a, b)
+        assert_same_infos(expected[3], got[3])
+        assert_same_infos(reference.reset_infos, ours.reset_infos)
+        for info in expected[3]:
+            if "terminal_observation" in info:
+                ends["truncated" if info["TimeLimit.truncated"] else "terminated"] += 1
+        if k == 80:  # a reset mid-episode with new seeds
+            reference.seed(123), ours.seed(123)
+            assert same(reference.reset(), ours.reset())
+        if k == 160:  # an unseeded reset goes on with each copy's generator; options set a state
+            options = [{}] * n
+            options[1] = {"state": get_task(task).initial_state}
+            reference.set_options(options), ours.set_options(options)
+            assert same(reference.reset(), ours.reset())
+            assert_same_infos(reference.reset_infos, ours.reset_infos)
+    assert ends["truncated"] >= 2 * n, ends
+    if "torque_limit" in overrides:
+        assert ends["terminated"] >= n, ends
+
+
+def test_seeds_are_per_copy_like_single_environments_seeded_s_plus_i():
+    ours = batched("pendubot-swingup", 3, "raw", 1)
+    ours.seed(40)
+    first = ours.reset()
+    for i in range(3):
+        env = gym.make("fuzzygym/PendubotSwingup-v0")
+        obs, _ = env.reset(seed=40 + i)
+        assert same(obs, first[i])
+
+
+@pytest.mark.slow
+def test_ppo_learns_on_it_the_same_run_as_on_dummy_vec_env_through_make_vec_env():
+    """SB3 accepts it (PPO and A2C learn on it, under VecNormalize), and the training is the same
+    run as on DummyVecEnv: the same seeds give the same parameters to the last bit."""
+    params = []
+    for use_batched in (False, True, True):
+        venv = make_vec_env("pendubot-balance", "trig", 4, 8, 3, {}, batched=use_batched)
+        assert isinstance(venv, VecNormalize)
+        assert isinstance(venv.venv, BatchedVecEnv) is use_batched
+        model = PPO("MlpPolicy", venv, seed=3, device="cpu", n_steps=128, batch_size=256, n_epochs=2)
+        model.learn(2048)
+        params.append([p.detach().clone() for p in model.policy.parameters()])
+    for other in params[1:]:
+        assert all(torch.equal(a, b) for a, b in zip(params[0], other))
+    a2c = A2C("MlpPolicy", make_vec_env("dr106-step", "raw", 1, 4, 0, {}, batched=True), seed=0, device="cpu")
+    a2c.learn(400)
+
+
+def test_make_vec_env_keeps_dummy_vec_env_unless_asked():
+    assert isinstance(make_vec_env("pendubot-balance", "trig", 4, 2, 0, None), DummyVecEnv)
+    venv = make_vec_env("pendubot-balance", "trig", 4, 2, 0, None, batched=True)
+    assert isinstance(venv, BatchedVecEnv)
+    assert venv.env_is_wrapped(Monitor) == [True, True]
+    assert venv.env_is_wrapped(ActionRepeat) == [True, True]
+    assert venv.env_is_wrapped(gym.ObservationWrapper) == [True, True]
+    assert batched("hpend-step", 2, "raw", 1).env_is_wrapped(ActionRepeat, indices=[1]) == [False]
+
+
+def test_attributes_methods_and_images():
+    ours = BatchedVecEnv("hpend-step", 3, "raw", 2, render_mode="rgb_array")
+    assert ours.get_attr("frame_skip") == [2, 2, 2]
+    assert ours.get_attr("task", indices=[0])[0].name == "hpend-step"
+    assert ours.get_attr("observation_space", 1) == [ours.observation_space]
+    assert ours.has_attr("render_mode") and not ours.has_attr("no_such_thing")
+    with pytest.raises(AttributeError, match="no_such_thing"):
+        ours.get_attr("no_such_thing")
+    with pytest.raises(IndexError):
+        ours.get_attr("task", indices=[3])
+    ours.set_attr("marker", 5)
+    assert ours.get_attr("marker") == [5, 5, 5]
+    with pytest.raises(ValueError, match="all 3"):
+        ours.set_attr("marker", 6, indices=[0])
+    with pytest.raises(AttributeError, match="reset"):
+        ours.env_method("reset")
+    ours.seed(0)
+    ours.reset()
+    images = ours.get_images()
+    assert len(images) == 3 and all(image.shape == (400, 400, 3) for image in images)
+    assert ours.env_method("render", indices=[2])[0].shape == (400, 400, 3)
+    assert ours.render().ndim == 3  # SB3 tiles the copies into one image
+
+
+def test_bad_actions_are_refused_before_anything_changes():
+    ours = batched("pendubot-balance", 2, "trig", 3)
+    ours.seed(0)
+    ours.reset()
+    before = ours.sim.state.copy()
+    for bad in (np.zeros(2), np.zeros((3, 1)), [[np.nan], [0.0]], [["a"], ["b"]]):
+        with pytest.raises(ValueError):
+            ours.step(bad)
+    assert np.array_equal(ours.sim.state, before)
+    obs, rewards, dones, infos = ours.step([[0.5], [-0.5]])  # nested lists are checked and read
+    assert obs.shape == (2, ours.observation_space.shape[0]) and rewards.dtype == np.float32
