@@ -27,6 +27,7 @@ same adapter the leaderboard uses — on ``eval_episodes`` seeds of its own.
 
 from __future__ import annotations
 
+import importlib.util
 import itertools
 import os
 import sys
@@ -74,6 +75,12 @@ class TrainConfig:
     )
     run_dir: str | None = None  # instead of <save_dir>/<task>/<algo>/<seed>
     progress: bool = option(True, "no progress bar", flag="--no-progress", action="store_false")
+    tensorboard: bool = option(
+        False,
+        "also log SB3's training curves to <run>/tensorboard (needs the tensorboard package)",
+        flag="--tensorboard",
+        action="store_true",
+    )
     score: bool = True  # measure the evaluation score at the end (the optimiser skips it)
     command: str = ""
 
@@ -90,6 +97,8 @@ class TrainConfig:
             if value is None and name == "eval_freq":
                 continue
             integer(name, value, low)
+        if self.tensorboard and importlib.util.find_spec("tensorboard") is None:
+            raise ValueError("--tensorboard needs the tensorboard package: pip install tensorboard")
         if self.run_dir is None:
             check_writable(Path(self.save_dir), "save directory")
         else:
@@ -347,6 +356,7 @@ def train(config: TrainConfig, after_eval=None) -> TrainResult:
         seed=config.seed,
         device="cpu",
         verbose=0,
+        tensorboard_log=str(model_dir / "tensorboard") if config.tensorboard else None,
         **hp.algorithm_kwargs(entry, n_actions),
     )
     start = time.perf_counter()
@@ -380,6 +390,7 @@ def train(config: TrainConfig, after_eval=None) -> TrainResult:
     from fuzzygym.baselines.policy import load_policy_controller
 
     chosen = model_dir / ("best_model.zip" if (model_dir / "best_model.zip").is_file() else "model.zip")
+    plot_training_curve(model_dir, f"{config.algo.upper()} on {task}")
     settings.update(status="finished", wall_seconds=round(wall, 1), model=chosen.name)
     _write_config(model_dir, settings)
     if not config.score:
@@ -402,6 +413,35 @@ def train(config: TrainConfig, after_eval=None) -> TrainResult:
         wall_seconds=wall,
         timesteps=timesteps,
     )
+
+
+def plot_training_curve(model_dir: Path, title: str) -> Path | None:
+    """``<run>/training_curve.png``: EvalCallback's mean return (± one std over its episodes)
+    against training steps, from the run's ``evaluations.npz``; ``None`` if nothing was
+    evaluated."""
+    path = model_dir / "evaluations.npz"
+    if not path.is_file():
+        return None
+    data = np.load(path)
+    steps, results = data["timesteps"], data["results"]
+    if len(steps) == 0:
+        return None
+    from matplotlib.figure import Figure
+
+    mean, std = results.mean(axis=1), results.std(axis=1)
+    figure = Figure(figsize=(6.0, 3.6))
+    ax = figure.add_subplot()
+    ax.plot(steps, mean, marker="o", ms=3, label="mean evaluation return")
+    ax.fill_between(steps, mean - std, mean + std, alpha=0.25, label="± one std over episodes")
+    ax.set_xlabel("training steps (decisions)")
+    ax.set_ylabel("episode return")
+    ax.set_title(title, fontsize=10)
+    ax.grid(True, lw=0.4)
+    ax.legend(fontsize=8)
+    figure.tight_layout()
+    out = model_dir / "training_curve.png"
+    figure.savefig(out, dpi=110)
+    return out
 
 
 def evaluate_returns(controller, seed: int, episodes: int) -> dict[str, Any]:

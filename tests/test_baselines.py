@@ -55,7 +55,7 @@ def small_run(run_dir: Path | None, seed: int = 0, **changes) -> TrainConfig:
 @pytest.fixture(scope="module")
 def trained(tmp_path_factory):
     run_dir = tmp_path_factory.mktemp("ppo") / "run"
-    return train(small_run(run_dir))
+    return train(small_run(run_dir, tensorboard=True))
 
 
 @pytest.mark.slow
@@ -75,6 +75,14 @@ def test_training_writes_the_run_directory_with_its_configuration(trained):
     assert config["versions"]["stable_baselines3"]
     assert config["evaluation"]["mean_return"] == pytest.approx(trained.mean_return)
     assert np.isfinite(trained.mean_return) and trained.mean_return < 0  # costs are negative
+
+
+@pytest.mark.slow
+def test_training_logs_to_tensorboard_and_plots_its_curve(trained):
+    events = list((trained.model_dir / "tensorboard").rglob("events.out.tfevents.*"))
+    assert events and all(path.stat().st_size > 0 for path in events)
+    curve = trained.model_dir / "training_curve.png"
+    assert curve.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and curve.stat().st_size > 5_000
 
 
 def test_the_trained_model_acts_through_the_controller_adapter(trained):
