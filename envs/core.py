@@ -101,6 +101,19 @@ def _reference(c, t, ref_pos, ref_vel):
 
 
 @njit(inline="always", error_model="numpy")
+def clip_into(v, high):
+    """``v`` clipped into ``[-high, high]``, NaN read as 0: only a diverged state leaves an
+    observation's box, and the observation stays inside it anyway."""
+    if v != v:
+        return 0.0
+    if v > high:
+        return high
+    if v < -high:
+        return -high
+    return v
+
+
+@njit(inline="always", error_model="numpy")
 def _write_observation(c, x, i, ref_pos, ref_vel, obs):
     """Row ``i`` of ``obs`` from row ``i`` of ``x`` (2-D indexing: no per-row views)."""
     d = ref_pos.shape[0]
@@ -112,14 +125,7 @@ def _write_observation(c, x, i, ref_pos, ref_vel, obs):
             v = ref_pos[j - 2 * d]
         else:
             v = ref_vel[j - 3 * d]
-        # Only a diverged state can leave the box; keep the observation inside it anyway.
-        if v != v:
-            v = 0.0
-        elif v > obs_high[j]:
-            v = obs_high[j]
-        elif v < -obs_high[j]:
-            v = -obs_high[j]
-        obs[i, j] = v
+        obs[i, j] = clip_into(v, obs_high[j])
 
 
 @njit(error_model="numpy")

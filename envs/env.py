@@ -15,6 +15,7 @@ from gymnasium import spaces
 
 from fuzzygym.envs import checks
 from fuzzygym.envs.core import TaskSimulator
+from fuzzygym.envs.observation import RLObservation, check_observation
 from fuzzygym.envs.render import render_links
 from fuzzygym.envs.tasks import TaskSpec, configure
 
@@ -22,8 +23,9 @@ from fuzzygym.envs.tasks import TaskSpec, configure
 _FLOATS = (np.dtype(np.float32), np.dtype(np.float64))
 
 
-def _spaces(sim: TaskSimulator) -> tuple[spaces.Box, spaces.Box]:
-    high = sim.obs_high.astype(np.float32)
+def _spaces(sim: TaskSimulator, rl: RLObservation | None = None) -> tuple[spaces.Box, spaces.Box]:
+    """The observation space (the state's, or ``rl``'s) and the action space of ``sim``."""
+    high = (sim.obs_high if rl is None else rl.high).astype(np.float32)
     observation_space = spaces.Box(-high, high, dtype=np.float32)
     action_space = spaces.Box(-1.0, 1.0, (sim.plant.n_actuated,), dtype=np.float32)
     return observation_space, action_space
@@ -41,6 +43,12 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
     Args:
         task: task name or :class:`~envs.tasks.TaskSpec` (set by the registered id).
         render_mode: ``None`` or ``"rgb_array"``.
+        observation: ``"state"`` (default): the physical state and the reference, what the
+            controllers read; ``"rl"``: what a reinforcement-learning library expects, ``cos``
+            and ``sin`` of the angles, the tracking errors (wrapped as the reward wraps them),
+            scaled velocities and velocity errors and, if the reference moves, its phase
+            (:mod:`fuzzygym.envs.observation`; Markov, in a finite box). Anything else is a
+            ``ValueError`` naming the two.
         **overrides: ``params`` (plant parameters), ``horizon``, ``control_period``,
             ``substeps``, ``torque_limit``, ``initial_state``, ``initial_spread``; the physics
             engine ``plant="analytic"`` (default) or ``plant="pymunk"`` (rigid bodies,
@@ -54,20 +62,29 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
     ``options={"state": ...}``, refused outside the observation's bounds. The environment
     pickles, on the pymunk engine too (an unpickled copy steps to the last bit as the original).
 
-    ``step`` returns the observation (state and reference, float32), the reward, whether the
-    simulation diverged (``terminated``), whether the horizon was reached (``truncated``) and
-    ``info`` with the physical ``state`` (float64), the applied ``torque`` (plant units), the
-    ``time`` (s), ``diverged`` and ``in_goal``; at the end of an episode also ``is_success``.
+    ``step`` returns the observation (float32: the state and reference, or the rl observation),
+    the reward, whether the simulation diverged (``terminated``), whether the horizon was reached
+    (``truncated``) and ``info`` with the physical ``state`` (float64, in both observation
+    modes), the applied ``torque`` (plant units), the ``time`` (s), ``diverged`` and
+    ``in_goal``; at the end of an episode also ``is_success``.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
 
-    def __init__(self, task: TaskSpec | str, render_mode: str | None = None, **overrides: Any):
+    def __init__(
+        self,
+        task: TaskSpec | str,
+        render_mode: str | None = None,
+        observation: str = "state",
+        **overrides: Any,
+    ):
+        self.observation = check_observation(observation)
         self.task = configure(task, **overrides)
         self.__doc__ = self.task.describe()  # env.unwrapped.__doc__ documents this very task
         self.render_mode = _check_render_mode(render_mode, self.metadata["render_modes"])
         self.sim = TaskSimulator(self.task, 1)
-        self.observation_space, self.action_space = _spaces(self.sim)
+        self._rl = RLObservation(self.sim) if observation == "rl" else None
+        self.observation_space, self.action_space = _spaces(self.sim, self._rl)
         self.metadata = {**self.metadata, "render_fps": min(60, round(1 / self.task.control_period))}
         self._action = np.zeros((1, self.sim.plant.n_actuated))
         self._action_row = self._action[0]  # a view: row[...] = a is the quickest copy in
@@ -88,7 +105,7 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
         else:
             state = self.sim.sample_initial_state(self.np_random)
         self.sim.set_state(0, state)
-        return self.sim.obs[0].copy(), self._info()
+        return self._observation(), self._info()
 
     def step(self, action: np.ndarray):
         # The fast path (what a policy or action_space.sample() gives): a float ndarray of the
@@ -105,7 +122,12 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
         truncated = bool(sim.truncated[0])
         if terminated or truncated:
             info["is_success"] = bool(sim.success[0])
-        return sim.obs[0].copy(), float(sim.reward[0]), terminated, truncated, info
+        return self._observation(), float(sim.reward[0]), terminated, truncated, info
+
+    def _observation(self) -> np.ndarray:
+        if self._rl is None:
+            return self.sim.obs[0].copy()
+        return self._rl.fill()[0].copy()
 
     def _info(self) -> dict[str, Any]:
         sim = self.sim

@@ -344,6 +344,8 @@ class TaskSpec:
 
     def describe(self) -> str:
         """The task's documentation, in the sections of Gymnasium's classic-control docstrings."""
+        from fuzzygym.envs.observation import rl_observation_high, rl_observation_names, velocity_scale
+
         plant = self.plant_model
         joints = ", ".join(plant.joint_names)
         names = self.observation_names()
@@ -353,6 +355,10 @@ class TaskSpec:
         act = ", ".join(
             f"{plant.joint_names[j]}: ±{lim:g} {plant.torque_unit}"
             for j, lim in zip(plant.actuated, self.torque_limit)
+        )
+        rl_high = rl_observation_high(self)
+        rl_lines = "\n".join(
+            f"    | {i} | {name} | ±{rl_high[i]:.6g} |" for i, name in enumerate(rl_observation_names(self))
         )
         spread = self.initial_spread or (0.0,) * plant.n_state
         wrapped = f" (modulo 2 pi on joints marked {self.wrap})" if self.wrap and any(self.wrap) else ""
@@ -378,6 +384,17 @@ angles are not wrapped):
     | index | name | bound |
 {obs_lines}
 
+With `observation="rl"` (for a reinforcement-learning library; `fuzzygym.envs.observation`):
+`Box(float32)` of `cos` and `sin` of each angle, the tracking errors `e = position - reference`
+(rad; modulo 2 pi into [-pi, pi) on the joints the reward wraps, as is on the others), the
+velocities and the velocity errors divided by the scale s = {velocity_scale(self).tolist()} rad/s
+(velocity_bound / 20) and, when the reference moves, its phase; Markov (the reference is a
+function of the phase), clipped into its box only once diverged. `info["state"]` stays the
+physical state:
+
+    | index | name | bound |
+{rl_lines}
+
 ## Rewards
 Per step, `-(sum w_p e^2 + sum w_v de^2 + sum w_a a^2) * dt + bonus * dt * in_goal`, where
 `e = position - reference`{wrapped}, `a` the normalised action; the step that
@@ -401,7 +418,9 @@ the end) means the last {self.hold_time:g} s were spent in the goal region |e| <
 
 ## Arguments
 `gymnasium.make("{self.env_id}", params={{...}}, horizon=..., control_period=..., substeps=...,
-torque_limit=..., initial_state=..., initial_spread=..., render_mode="rgb_array")`.
+torque_limit=..., initial_state=..., initial_spread=..., render_mode="rgb_array",
+observation="rl")`. `observation` is `"state"` (default) or `"rl"` (see Observation Space;
+anything else raises `ValueError`).
 Plant parameters (`params`) and their defaults: {self.plant_params().as_dict()}.
 Numbers may be Python or numpy scalars. `ValueError` refuses a horizon that is not a whole
 number of control periods (to a relative 1e-9; the message names the nearest valid ones) or
@@ -663,7 +682,7 @@ def configure(task: TaskSpec | str, **overrides: Any) -> TaskSpec:
     if unknown:
         raise ValueError(
             f"unknown argument(s) {unknown} for {task.env_id}; allowed: "
-            f"{['params', 'render_mode', *OVERRIDABLE, *ENGINE_OPTIONS]}"
+            f"{['params', 'render_mode', 'observation', *OVERRIDABLE, *ENGINE_OPTIONS]}"
         )
     changes: dict[str, Any] = {}
     engine = overrides.get("plant", task.engine)

@@ -20,16 +20,19 @@ from gymnasium.vector.utils import batch_space
 from fuzzygym.envs import checks
 from fuzzygym.envs.core import TaskSimulator
 from fuzzygym.envs.env import _FLOATS, _check_render_mode, _spaces, render_copy
+from fuzzygym.envs.observation import RLObservation, check_observation
 from fuzzygym.envs.tasks import TaskSpec, configure
 
 
 class FuzzyGymVectorEnv(VectorEnv):
     """``num_envs`` copies of a task stepped together.
 
-    Observations are ``(num_envs, 4 n_dof)`` float32, actions ``(num_envs, n_actuated)`` in
-    ``[-1, 1]``. ``info`` holds batched ``state``, ``torque``, ``time``, ``diverged``,
-    ``in_goal`` and, for sub-environments whose episode ended this step, ``is_success``
-    (each with Gymnasium's ``_key`` mask).
+    Observations are ``(num_envs, 4 n_dof)`` float32 (state and reference) or, with
+    ``observation="rl"``, the single environment's rl observation per row
+    (:mod:`fuzzygym.envs.observation`); actions ``(num_envs, n_actuated)`` in ``[-1, 1]``.
+    ``info`` holds batched ``state`` (the physical state, in both observation modes),
+    ``torque``, ``time``, ``diverged``, ``in_goal`` and, for sub-environments whose episode
+    ended this step, ``is_success`` (each with Gymnasium's ``_key`` mask).
 
     ``step`` takes exactly ``(num_envs, n_actuated)`` real numbers (no scalar or row broadcast);
     ``reset`` takes ``seed`` as ``None``, an integer >= 0 (Python or numpy; copy ``i`` gets
@@ -44,13 +47,16 @@ class FuzzyGymVectorEnv(VectorEnv):
         num_envs: int = 1,
         task: TaskSpec | str = "pendubot-swingup",
         render_mode: str | None = None,
+        observation: str = "state",
         **overrides: Any,
     ):
+        self.observation = check_observation(observation)
         self.task = configure(task, **overrides)
         self.render_mode = _check_render_mode(render_mode, self.metadata["render_modes"])
         self.sim = TaskSimulator(self.task, num_envs)
         self.num_envs = num_envs = self.sim.num_envs
-        self.single_observation_space, self.single_action_space = _spaces(self.sim)
+        self._rl = RLObservation(self.sim) if observation == "rl" else None
+        self.single_observation_space, self.single_action_space = _spaces(self.sim, self._rl)
         self.observation_space = batch_space(self.single_observation_space, num_envs)
         self.action_space = batch_space(self.single_action_space, num_envs)
         self._generators = [seeding.np_random(None)[0] for _ in range(num_envs)]
@@ -77,7 +83,7 @@ class FuzzyGymVectorEnv(VectorEnv):
             states = [self.sim.sample_initial_state(g) for g in self._generators]
         self.sim.set_state(np.arange(self.num_envs), np.array(states))
         self._autoreset[:] = False
-        return self.sim.obs.copy(), self._info(None)
+        return self._observation(), self._info(None)
 
     def _seeds(self, seed: object) -> list[int | None]:
         """One seed per sub-environment: ``seed + i`` for an integer (Python or numpy), ``None``
@@ -142,7 +148,10 @@ class FuzzyGymVectorEnv(VectorEnv):
         truncated = sim.truncated.copy()
         done = terminated | truncated
         self._autoreset = done
-        return sim.obs.copy(), sim.reward.copy(), terminated, truncated, self._info(done, terminated)
+        return self._observation(), sim.reward.copy(), terminated, truncated, self._info(done, terminated)
+
+    def _observation(self) -> np.ndarray:
+        return self.sim.obs.copy() if self._rl is None else self._rl.fill().copy()
 
     def _info(self, done: np.ndarray | None, diverged: np.ndarray | None = None) -> dict[str, Any]:
         sim = self.sim

@@ -17,6 +17,13 @@ import numpy as np
 from gymnasium import spaces
 
 from fuzzygym.envs import TASKS
+from fuzzygym.envs.observation import (
+    VELOCITY_DIVISOR,
+    has_phase,
+    rl_observation_high,
+    rl_observation_names,
+    velocity_scale,
+)
 from fuzzygym.envs.pymunk_plants import PYMUNK_BUILDS, get_build
 from fuzzygym.envs.tasks import MAX_EPISODE_STEPS, MAX_SUBSTEPS, TaskSpec
 
@@ -170,6 +177,47 @@ def _observation_space(task: TaskSpec) -> list[str]:
         " velocities), then the reference (positions, then velocities). Angles are not wrapped.",
         "",
         *_table(["Num", "Observation", "Min", "Max", "Unit"], body),
+        "",
+        *_rl_observation(task),
+    ]
+
+
+def _rl_observation(task: TaskSpec) -> list[str]:
+    """The ``observation="rl"`` layout: what an RL library gets (``fuzzygym.envs.observation``)."""
+    d = task.n_dof
+    joints = task.plant_model.joint_names
+    wrap = task.wrap or (False,) * d
+    scale = velocity_scale(task)
+    high = rl_observation_high(task)
+    meanings = [f"{f} of `{j}`" for j in joints for f in ("cosine", "sine")]
+    meanings += [f"error of `{j}` ({'modulo 2π' if w else 'as is'})" for j, w in zip(joints, wrap)]
+    meanings += [f"velocity of `{j}` / {_num(s)} rad/s" for j, s in zip(joints, scale)]
+    meanings += [f"velocity error of `{j}` / {_num(s)} rad/s" for j, s in zip(joints, scale)]
+    units = ["", ""] * d + ["rad"] * d + [""] * (2 * d)
+    if has_phase(task):
+        meanings += ["cosine of the reference phase ω t", "sine of the reference phase ω t"]
+        units += ["", ""]
+    body = [
+        [str(i), f"`{name}`: {meaning}", f"-{high[i]:.6g}", f"{high[i]:.6g}", unit]
+        for i, (name, meaning, unit) in enumerate(zip(rl_observation_names(task), meanings, units))
+    ]
+    phase = (
+        " and the reference's phase `cos(ω t), sin(ω t)`, which fixes the moving reference"
+        if has_phase(task)
+        else " (the reference is constant)"
+    )
+    return [
+        f'With `observation="rl"`, for a reinforcement-learning library: an ndarray of shape'
+        f" `({high.size},)`, the cosine and sine of each angle (as Acrobot gives them), the tracking"
+        " error (position minus reference, wrapped into [-π, π) where the reward wraps it), the"
+        " velocities and the velocity errors divided by the velocity scale"
+        f" s = velocity_bound / {_num(VELOCITY_DIVISOR)} ({_list(scale, unit='rad/s')}){phase}."
+        " It is Markov: with the time-invariant dynamics it fixes the next reward and observation."
+        " Entries leave their box only once the state has diverged, and are then clipped into it"
+        ' (NaN reads 0); `info["state"]` stays the physical state and the controllers read the'
+        ' default `observation="state"`.',
+        "",
+        *_table(["Num", "Observation", "Min", "Max", "Unit"], body),
     ]
 
 
@@ -269,10 +317,14 @@ def _arguments(task: TaskSpec) -> list[str]:
     else:
         rows.append(["`plant`", '`"analytic"`', f"the only engine: plant `{task.plant}` has no pymunk build"])
     rows.append(["`render_mode`", "`None`", '`"rgb_array"` renders frames'])
+    rows.append(
+        ["`observation`", '`"state"`', '`"rl"`: the observation for a reinforcement-learning library (above)']
+    )
     lines = [
         "```python",
         f'gymnasium.make("{task.env_id}", params={{...}}, horizon=..., control_period=..., substeps=...,',
-        '               torque_limit=..., initial_state=..., initial_spread=..., render_mode="rgb_array")',
+        '               torque_limit=..., initial_state=..., initial_spread=..., render_mode="rgb_array",',
+        '               observation="rl")',
         "```",
         "",
         *_table(["Argument", "Default", "Meaning"], rows),

@@ -39,6 +39,11 @@ def test_unknown_gymnasium_id_is_named():
         ({"params": {"mass": 1.0}}, "unknown parameter(s) ['mass']"),
         ({"params": [1.0]}, "params = [1.0] must be a dict"),
         ({"render_mode": "ansi"}, "render_mode = 'ansi'; allowed: ['rgb_array']"),
+        ({"observation": "foo"}, "observation = 'foo'; allowed: ['state', 'rl']"),
+        ({"observation": "RL"}, "observation = 'RL'; allowed: ['state', 'rl']"),
+        ({"observation": None}, "observation = None; allowed: ['state', 'rl']"),
+        ({"observation": ["rl"]}, "observation = ['rl']; allowed: ['state', 'rl']"),
+        ({"frobnicate": 1}, "allowed: ['params', 'render_mode', 'observation',"),
     ],
 )
 def test_bad_keyword_arguments(kwargs, fragment):
@@ -86,6 +91,8 @@ def test_bad_reset_options(options, fragment):
 def test_batched_environment_bad_input():
     with pytest.raises(ValueError, match="num_envs = 0 must be an integer >= 1"):
         gym.make_vec(ID, num_envs=0, vectorization_mode="vector_entry_point")
+    with pytest.raises(ValueError, match=r"observation = 'foo'; allowed: \['state', 'rl'\]"):
+        gym.make_vec(ID, num_envs=2, vectorization_mode="vector_entry_point", observation="foo")
     vec = gym.make_vec(ID, num_envs=3, vectorization_mode="vector_entry_point")
     vec.reset(seed=0)
     with pytest.raises(ValueError, match="actions must be finite"):

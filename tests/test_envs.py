@@ -205,9 +205,15 @@ def test_batched_environment_autoresets_on_the_next_step():
     assert not np.array_equal(obs, first)  # fresh draws from each sub-environment's generator
 
 
-def test_batched_environment_passes_the_vector_checks():
-    vec = gym.make_vec("fuzzygym/DR106Step-v0", num_envs=8, vectorization_mode="vector_entry_point")
+@pytest.mark.parametrize("observation", ["state", "rl"])
+def test_batched_environment_passes_the_vector_checks(observation):
+    vec = gym.make_vec(
+        "fuzzygym/DR106Step-v0", num_envs=8, vectorization_mode="vector_entry_point", observation=observation
+    )
+    single = gym.make("fuzzygym/DR106Step-v0", observation=observation)
+    assert vec.single_observation_space == single.observation_space
     obs, info = vec.reset(seed=0)
+    assert obs.dtype == np.float32
     assert vec.observation_space.contains(obs)
     obs, reward, terminated, truncated, info = vec.step(vec.action_space.sample())
     assert vec.observation_space.contains(obs)
@@ -216,9 +222,16 @@ def test_batched_environment_passes_the_vector_checks():
     assert vec.metadata["autoreset_mode"] == gym.vector.AutoresetMode.NEXT_STEP
 
 
-@pytest.mark.parametrize("env_id", ["fuzzygym/PendubotBalance-v0", "fuzzygym/DR106Step-v0"])
-def test_environment_pickles_and_the_copy_steps_to_the_last_bit(env_id):
-    env = gym.make(env_id)
+@pytest.mark.parametrize(
+    ("env_id", "observation"),
+    [
+        ("fuzzygym/PendubotBalance-v0", "state"),
+        ("fuzzygym/DR106Step-v0", "state"),
+        ("fuzzygym/PendubotTrack-v0", "rl"),
+    ],
+)
+def test_environment_pickles_and_the_copy_steps_to_the_last_bit(env_id, observation):
+    env = gym.make(env_id, observation=observation)
     env.reset(seed=2)
     rng = np.random.default_rng(0)
     actions = rng.uniform(-1, 1, (60,) + env.action_space.shape)
