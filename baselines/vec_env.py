@@ -69,6 +69,13 @@ class BatchedVecEnv(VecEnv):
         render_mode: str | None = None,
         **overrides: Any,
     ):
+        if overrides.get("observation", "state") != "state":
+            # The copies are reset and observed through the simulator's state observation (the
+            # policy's features are applied here); the rl observation is not built on this path.
+            raise ValueError(
+                f"observation = {overrides['observation']!r}: BatchedVecEnv serves the state"
+                " observation only (choose the policy's features with features='raw' or 'trig')"
+            )
         spec = task if isinstance(task, TaskSpec) else get_task(task)
         self.vec = FuzzyGymVectorEnv(num_envs, spec, render_mode=render_mode, **overrides)
         self.sim = self.vec.sim

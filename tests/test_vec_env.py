@@ -199,3 +199,8 @@ def test_bad_actions_are_refused_before_anything_changes():
     assert np.array_equal(ours.sim.state, before)
     obs, rewards, dones, infos = ours.step([[0.5], [-0.5]])  # nested lists are checked and read
     assert obs.shape == (2, ours.observation_space.shape[0]) and rewards.dtype == np.float32
+
+
+def test_the_rl_observation_is_refused_rather_than_served_wrong():
+    with pytest.raises(ValueError, match="observation = 'rl': BatchedVecEnv serves the state observation"):
+        BatchedVecEnv("pendubot-balance", 2, observation="rl")
