@@ -430,3 +430,29 @@ def test_two_workers_on_postgresql_share_one_study(postgres_url, tmp_path):
     assert len(done) == 16  # exact: a worker starts no trial the others' running ones would overrun
     workers = {t.user_attrs.get("worker") for t in study.trials} - {None}
     assert workers == {0, 1}
+
+
+@pytest.mark.parametrize("sampler", ["tpe", "random", "cmaes"])
+def test_the_resumable_sampler_proposes_what_optuna_alone_would_and_resumes_where_it_stopped(
+    sampler, tmp_path
+):
+    from fuzzygym.tuners.study import ResumableSampler, make_sampler
+
+    def objective(trial):
+        return (trial.suggest_float("x", -5, 5) - 1) ** 2 + trial.suggest_float("y", 0.1, 10, log=True)
+
+    def proposals(study):
+        return [t.params for t in study.trials]
+
+    plain = optuna.create_study(sampler=make_sampler(sampler, 3, 1))
+    plain.optimize(objective, n_trials=24)
+    ours = optuna.create_study(sampler=ResumableSampler(sampler, 3, 1))
+    ours.optimize(objective, n_trials=24)
+    assert proposals(ours) == proposals(plain)  # an uninterrupted study is Optuna's own
+
+    storage = f"sqlite:///{tmp_path / 'resume.db'}"
+    first = optuna.create_study(storage=storage, study_name="s", sampler=ResumableSampler(sampler, 3, 1))
+    first.optimize(objective, n_trials=13)  # past TPE's 10 random start-up trials
+    again = optuna.load_study(storage=storage, study_name="s", sampler=ResumableSampler(sampler, 3, 1))
+    again.optimize(objective, n_trials=11)
+    assert proposals(again) == proposals(plain)  # a new process continues the same sequence

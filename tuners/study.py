@@ -8,9 +8,9 @@ sharing the storage.
 
 A study's settings are its identity: they are stored with it (user attribute
 ``fuzzygym.settings``) and a resume with other settings is refused, naming the setting. The
-sampler is seeded afresh before every trial from (seed, finished trials, worker), so that with
-one worker a study stopped at any point and resumed gives the same finished trials as one run
-straight through.
+sampler is seeded once, as a plain Optuna study's, and its random state is saved in the study
+after every trial and restored on resume, so that with one worker a study stopped at any point
+and resumed gives the same finished trials as one run straight through.
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ import time
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 import optuna
@@ -319,27 +319,51 @@ def make_sampler(name: str, seed: int, n_objectives: int) -> optuna.samplers.Bas
     return optuna.samplers.GPSampler(seed=seed)
 
 
-def trial_seed(seed: int, finished: int, worker: int) -> int:
-    return int(np.random.SeedSequence([seed, finished, worker]).generate_state(1)[0])
+def _random_states(
+    sampler: optuna.samplers.BaseSampler, prefix: str = ""
+) -> dict[str, np.random.RandomState]:
+    """The numpy random states a sampler draws from, by attribute path (``_rng``,
+    ``_random_sampler._rng``, ...): Optuna's samplers keep them in ``LazyRandomState`` objects,
+    theirs and their fallback samplers'."""
+    states: dict[str, np.random.RandomState] = {}
+    for name, value in vars(sampler).items():
+        if hasattr(value, "rng") and isinstance(getattr(value, "rng", None), np.random.RandomState):
+            states[prefix + name] = value.rng
+        elif isinstance(value, optuna.samplers.BaseSampler):
+            states.update(_random_states(value, f"{prefix}{name}."))
+    return states
 
 
-class TrialSeededSampler(optuna.samplers.BaseSampler):
-    """``make_sampler``'s sampler, made afresh before every trial with a seed drawn from
-    (seed, finished trials so far, worker).
+class ResumableSampler(optuna.samplers.BaseSampler):
+    """``make_sampler``'s sampler, seeded once with ``seed + worker`` as a plain Optuna study is,
+    whose random states are saved in the study (user attribute ``fuzzygym.sampler.<worker>``,
+    plain numbers) after every trial and restored when the study is opened again.
 
-    A sampler seeded once at the start carries its random state through the study, so a study
-    resumed in a new process (whose sampler starts from the seed again) drifts from one run
-    straight through. Made afresh, a trial's proposal depends only on the stored history and
-    how many trials finished before it; trials that failed (an interrupted one) do not count.
+    A sampler seeded once carries its random state through the study; a study resumed in a new
+    process would start it from the seed again and drift from one run straight through. With the
+    states restored, a resumed study continues exactly where the last trial left the sampler, so
+    a study stopped at any point and resumed gives the same trials as one uninterrupted run — and
+    an uninterrupted run is the study Optuna alone would run. A trial aborted by Ctrl-C (or failed
+    unrun for being over the budget) does not save: the resumed study redraws it as the next one.
     """
 
     def __init__(self, name: str, seed: int, n_objectives: int, worker: int = 0):
-        self.name, self.seed, self.n_objectives, self.worker = name, seed, n_objectives, worker
-        self._inner = make_sampler(name, trial_seed(seed, 0, worker), n_objectives)
+        self._inner = make_sampler(name, seed + worker, n_objectives)
+        self._key = f"fuzzygym.sampler.{worker}"
+        self._restored = False
+
+    def _restore(self, study: optuna.Study) -> None:
+        saved = study.user_attrs.get(self._key)
+        if saved is not None:
+            for path, rng in _random_states(self._inner).items():
+                if path in saved:
+                    name, keys, position, has_gauss, gauss = saved[path]
+                    rng.set_state((name, np.asarray(keys, dtype=np.uint32), position, has_gauss, gauss))
+        self._restored = True
 
     def before_trial(self, study: optuna.Study, trial: FrozenTrial) -> None:
-        done = len(study.get_trials(deepcopy=False, states=FINISHED))
-        self._inner = make_sampler(self.name, trial_seed(self.seed, done, self.worker), self.n_objectives)
+        if not self._restored:
+            self._restore(study)
         self._inner.before_trial(study, trial)
 
     def infer_relative_search_space(self, study, trial):
@@ -353,8 +377,16 @@ class TrialSeededSampler(optuna.samplers.BaseSampler):
 
     def after_trial(self, study, trial, state, values) -> None:
         self._inner.after_trial(study, trial, state, values)
+        if state == TrialState.FAIL and (STOP.is_set() or trial.user_attrs.get("over_budget")):
+            return
+        saved = {}
+        for path, rng in _random_states(self._inner).items():
+            state = cast(tuple[str, np.ndarray, int, int, float], rng.get_state(legacy=True))
+            name, keys, position, has_gauss, gauss = state
+            saved[path] = [name, keys.tolist(), int(position), int(has_gauss), float(gauss)]
+        study.set_user_attr(self._key, saved)
 
-    def reseed_rng(self) -> None:  # the seeds come from the study's history, not a clock
+    def reseed_rng(self) -> None:  # the random state is the study's, restored on resume
         pass
 
 
@@ -497,7 +529,7 @@ def open_study(
     study = optuna.create_study(
         study_name=name,
         storage=storage,
-        sampler=TrialSeededSampler(config.sampler, config.seed, n_objectives, worker),
+        sampler=ResumableSampler(config.sampler, config.seed, n_objectives, worker),
         pruner=optuna.pruners.MedianPruner(n_startup_trials=5, n_warmup_steps=2),
         directions=["minimize"] * n_objectives,
         load_if_exists=True,
