@@ -7,7 +7,7 @@
 
 seeded ``seed, seed + 1, ...`` by ``venv.seed(seed)``: the same observations (the policy's
 features), rewards (summed over the held control periods, float32 as DummyVecEnv stores them),
-dones, ``infos`` (the single environment's ``state``, ``torque``, ``time``, ``diverged``,
+dones, ``infos`` (the single environment's ``state``, ``torque``, ``time``, ``diverged``, ``left_region``,
 ``in_goal``, ``is_success`` at an episode's end, Monitor's ``episode`` when ``monitor`` is set,
 ``TimeLimit.truncated`` and ``terminal_observation``) and ``reset_infos``, to the last bit
 (``tests/test_vec_env.py``; Monitor's ``episode["t"]`` is wall time).
@@ -139,14 +139,14 @@ class BatchedVecEnv(VecEnv):
         sim.step(actions)
         reward = sim.reward.copy()
         if self.frame_skip > 1:  # ActionRepeat: the running copies only, rewards summed
-            running = ~(sim.diverged | sim.truncated)
+            running = ~(sim.diverged | sim.left_region | sim.truncated)
             for _ in range(self.frame_skip - 1):
                 if not running.any():
                     break
                 sim.step(actions, running)
                 reward[running] += sim.reward[running]
-                running &= ~(sim.diverged | sim.truncated)
-        terminated, truncated = sim.diverged.copy(), sim.truncated.copy()
+                running &= ~(sim.diverged | sim.left_region | sim.truncated)
+        terminated, truncated = sim.diverged | sim.left_region, sim.truncated.copy()
         dones = terminated | truncated
         obs = self._observe()
         infos = self._infos(self._all)
@@ -203,12 +203,13 @@ class BatchedVecEnv(VecEnv):
         end adds ``is_success``) or ``reset`` gives it; the arrays are copies."""
         sim = self.sim
         return [
-            {"state": s, "torque": q, "time": t, "diverged": d, "in_goal": g}
-            for s, q, t, d, g in zip(
+            {"state": s, "torque": q, "time": t, "diverged": d, "left_region": r, "in_goal": g}
+            for s, q, t, d, r, g in zip(
                 sim.state[rows],
                 sim.torque[rows],
                 sim.time[rows].tolist(),
                 sim.diverged[rows].tolist(),
+                sim.left_region[rows].tolist(),
                 sim.in_goal[rows].tolist(),
             )
         ]

@@ -40,7 +40,8 @@ def torque_to_action(torque: np.ndarray, torque_limit: np.ndarray) -> np.ndarray
 class EpisodeTrace:
     """One closed-loop episode. ``time`` ``(T+1,)`` s; ``state`` ``(T+1, 2 n_dof)``;
     ``reference`` ``(T+1, n_dof)`` rad; ``torque`` ``(T, n_actuated)`` as applied (after the
-    limit); ``reward`` ``(T,)``."""
+    limit); ``reward`` ``(T,)``. ``diverged`` or ``left_region``: the episode ended before the
+    horizon (the simulation blew up, or the state left the task's region)."""
 
     time: np.ndarray
     state: np.ndarray
@@ -49,6 +50,7 @@ class EpisodeTrace:
     reward: np.ndarray
     success: bool
     diverged: bool
+    left_region: bool
 
     @property
     def error(self) -> np.ndarray:
@@ -104,4 +106,5 @@ def _trace(times, states, refs, torques, rewards, info) -> EpisodeTrace:
         reward=np.array(rewards),
         success=bool(info.get("is_success", False)),
         diverged=bool(info["diverged"]),
+        left_region=bool(info.get("left_region", False)),
     )

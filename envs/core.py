@@ -52,13 +52,14 @@ def config_dtype(n_dof: int, n_actuated: int) -> np.dtype:
             ("ref_amplitude", "f8", (d,)),
             ("omega", "f8"),
             ("ref_phase", "f8", (d,)),
-            ("w_pos", "f8", (d,)),
-            ("w_vel", "f8", (d,)),
+            ("w_pos", "f8", (d,)),  # normalised to sum 1
+            ("inv_reach", "f8", (d,)),  # 1 / E_j of the reward's slope
             ("goal_pos_tol", "f8", (d,)),
             ("goal_vel_tol", "f8", (d,)),
             ("hold_time", "f8"),
             ("bonus", "f8"),
             ("penalty", "f8"),
+            ("region", "f8", (d,)),  # |e_j| beyond it ends the episode (inf: no region)
             ("pos_bound", "f8", (d,)),
             ("vel_bound", "f8", (d,)),
             ("obs_high", "f8", (4 * d,)),
@@ -176,6 +177,7 @@ def finish_step(
     obs,
     reward,
     diverged,
+    left,
     truncated,
     in_goal,
     goal_since,
@@ -184,11 +186,12 @@ def finish_step(
 ):
     """The part of a step after the physics, for every engine: with the new states ``x``
     ``(N, n_state)`` in place, advance time by the record's ``dt`` (s) and compute reward, goal,
-    success, divergence, truncation and the observation of every active copy."""
+    success, divergence, leaving the region, truncation and the observation of every active
+    copy (the reward of :meth:`fuzzygym.envs.tasks.TaskSpec.describe`, "Rewards")."""
     c = config[0]
     dt, horizon_steps, hold_time, bonus, penalty = c.dt, c.horizon_steps, c.hold_time, c.bonus, c.penalty
-    wrap, w_pos, w_vel, pos_bound, vel_bound = c.wrap, c.w_pos, c.w_vel, c.pos_bound, c.vel_bound
-    goal_pos_tol, goal_vel_tol = c.goal_pos_tol, c.goal_vel_tol
+    wrap, w_pos, inv_reach, pos_bound, vel_bound = c.wrap, c.w_pos, c.inv_reach, c.pos_bound, c.vel_bound
+    goal_pos_tol, goal_vel_tol, region = c.goal_pos_tol, c.goal_vel_tol, c.region
     n_env, n = x.shape
     d = n // 2
     ref_pos, ref_vel = np.empty(d), np.empty(d)
@@ -197,21 +200,27 @@ def finish_step(
             continue
         t[i] += dt
         steps[i] += 1
-        cost = action_cost[i]
+        closeness = 0.0
         inside = True
         bad = False
+        out = False
         _reference(c, t[i], ref_pos, ref_vel)
         for j in range(d):
             e = x[i, j] - ref_pos[j]
             if wrap[j]:
                 e -= TWO_PI * math.floor((e + math.pi) * INV_TWO_PI)
             de = x[i, d + j] - ref_vel[j]
-            cost += w_pos[j] * e * e + w_vel[j] * de * de
+            narrow = e / goal_pos_tol[j]
+            wide = e * inv_reach[j]
+            closeness += w_pos[j] * 0.5 * (math.exp(-narrow * narrow) + 1.0 - min(1.0, wide * wide))
             if abs(e) > goal_pos_tol[j] or abs(de) > goal_vel_tol[j]:
                 inside = False
+            if abs(e) > region[j]:
+                out = True
             if not (abs(x[i, j]) <= pos_bound[j] and abs(x[i, d + j]) <= vel_bound[j]):
                 bad = True  # also catches NaN, for which every comparison is False
         diverged[i] = bad
+        left[i] = out and not bad
         in_goal[i] = inside and not bad
         if in_goal[i]:
             if goal_since[i] != goal_since[i]:
@@ -219,11 +228,11 @@ def finish_step(
         else:
             goal_since[i] = np.nan
         success[i] = in_goal[i] and t[i] - goal_since[i] >= hold_time - 1e-9
-        truncated[i] = steps[i] >= horizon_steps and not bad
+        truncated[i] = steps[i] >= horizon_steps and not (bad or out)
         if bad:
             reward[i] = -penalty
         else:
-            reward[i] = -cost * dt + (bonus * dt if in_goal[i] else 0.0)
+            reward[i] = (closeness - action_cost[i] + (bonus if success[i] else 0.0)) * dt
         _write_observation(c, x, i, ref_pos, ref_vel, obs)
 
 
@@ -245,6 +254,7 @@ def step_kernel(derivative: Callable) -> Callable:
         obs,
         reward,
         diverged,
+        left,
         truncated,
         in_goal,
         goal_since,
@@ -264,6 +274,7 @@ def step_kernel(derivative: Callable) -> Callable:
             obs,
             reward,
             diverged,
+            left,
             truncated,
             in_goal,
             goal_since,
@@ -302,7 +313,8 @@ class TaskSimulator:
     ref_phase = _ConfigField()
     wrap = _ConfigField(lambda field: field.view(np.bool_))
     w_pos = _ConfigField()
-    w_vel = _ConfigField()
+    inv_reach = _ConfigField()
+    region = _ConfigField()
     w_act = _ConfigField()
     goal_pos_tol = _ConfigField()
     goal_vel_tol = _ConfigField()
@@ -325,6 +337,7 @@ class TaskSimulator:
         self.obs = np.zeros((n_env, 4 * d), dtype=np.float32)
         self.reward = np.zeros(n_env)
         self.diverged = np.zeros(n_env, dtype=np.bool_)
+        self.left_region = np.zeros(n_env, dtype=np.bool_)
         self.truncated = np.zeros(n_env, dtype=np.bool_)
         self.in_goal = np.zeros(n_env, dtype=np.bool_)
         self.success = np.zeros(n_env, dtype=np.bool_)
@@ -342,13 +355,14 @@ class TaskSimulator:
         config["ref_offset"], config["ref_amplitude"], config["omega"] = offset, amplitude, omega
         config["ref_phase"] = phase
         config["wrap"] = task.wrap or (False,) * d
-        config["w_pos"] = task.per_joint(task.position_weight, 1.0)
-        config["w_vel"] = task.per_joint(task.velocity_weight, 0.0)
+        config["w_pos"] = task.reward_weights()
+        config["inv_reach"] = 1.0 / task.reward_reach()
         config["goal_pos_tol"] = task.goal_position_tolerance
         config["goal_vel_tol"] = task.goal_velocity_tolerance
         config["hold_time"] = task.hold_time
         config["bonus"] = task.success_bonus
         config["penalty"] = task.divergence_penalty
+        config["region"] = task.per_joint(task.termination_error, np.inf)
         config["pos_bound"] = task.position_bound
         config["vel_bound"] = task.velocity_bound
         config["obs_high"] = np.concatenate([task.position_bound, task.velocity_bound] * 2)
@@ -407,7 +421,7 @@ class TaskSimulator:
         self.steps[rows] = 0
         self.goal_since[rows] = np.nan
         self.torque[rows] = 0.0
-        self.diverged[rows] = self.truncated[rows] = self.in_goal[rows] = False
+        self.diverged[rows] = self.left_region[rows] = self.truncated[rows] = self.in_goal[rows] = False
         self.success[rows] = False
         if self.pymunk is not None:
             self.pymunk.place(rows, self.state[rows], self.params)
@@ -431,6 +445,7 @@ class TaskSimulator:
                 self.obs,
                 self.reward,
                 self.diverged,
+                self.left_region,
                 self.truncated,
                 self.in_goal,
                 self.goal_since,
@@ -461,6 +476,7 @@ class TaskSimulator:
             self.obs,
             self.reward,
             self.diverged,
+            self.left_region,
             self.truncated,
             self.in_goal,
             self.goal_since,

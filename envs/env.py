@@ -1,7 +1,7 @@
 """The Gymnasium environment of every task (one generic class; the task supplies the physics).
 
 ``import fuzzygym.envs`` registers one id per task in the ``fuzzygym`` namespace, e.g.
-``gymnasium.make("fuzzygym/PendubotSwingup-v0")``; ``env.unwrapped.task.describe()`` (and the
+``gymnasium.make("fuzzygym/PendubotSwingup-v1")``; ``env.unwrapped.task.describe()`` (and the
 README) documents each one in the sections of Gymnasium's classic-control environments.
 """
 
@@ -63,10 +63,10 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
     pickles, on the pymunk engine too (an unpickled copy steps to the last bit as the original).
 
     ``step`` returns the observation (float32: the state and reference, or the rl observation),
-    the reward, whether the simulation diverged (``terminated``), whether the horizon was reached
-    (``truncated``) and ``info`` with the physical ``state`` (float64, in both observation
-    modes), the applied ``torque`` (plant units), the ``time`` (s), ``diverged`` and
-    ``in_goal``; at the end of an episode also ``is_success``.
+    the reward, whether the simulation diverged or left the task's region (``terminated``),
+    whether the horizon was reached (``truncated``) and ``info`` with the physical ``state``
+    (float64, in both observation modes), the applied ``torque`` (plant units), the ``time`` (s),
+    ``diverged``, ``left_region`` and ``in_goal``; at the end of an episode also ``is_success``.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
@@ -118,7 +118,7 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
         sim = self.sim
         sim.step(self._action)
         info = self._info()
-        terminated = info["diverged"]  # bool(sim.diverged[0]), already read
+        terminated = info["diverged"] or info["left_region"]  # already read from sim
         truncated = bool(sim.truncated[0])
         if terminated or truncated:
             info["is_success"] = bool(sim.success[0])
@@ -136,6 +136,7 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
             "torque": sim.torque[0].copy(),
             "time": float(sim.time[0]),
             "diverged": bool(sim.diverged[0]),
+            "left_region": bool(sim.left_region[0]),
             "in_goal": bool(sim.in_goal[0]),
         }
 

@@ -35,6 +35,20 @@ MAX_SUBSTEPS = 10**6  # RK4 substeps (or pymunk engine substeps) per control per
 # 2000.0000000000002 periods in floating point, which is 2000.
 PERIODS_TOLERANCE = 1e-9
 
+# What changed between a task's id versions (every task's docstring shows it).
+VERSION_HISTORY = """\
+- v1: the reward is bounded and positive (closeness to the reference: a bell as wide as the
+  goal tolerance and a slope out to the region's bound, minus the action cost), so that RL
+  learns it and ending early never pays; the success bonus pays only while the goal has been
+  held for `hold_time`, never for passing through it; balance and tracking tasks end when the
+  Pendubot leaves a region about the upright, step tasks when a link runs away more than pi
+  from its reference (`info["left_region"]`; regions no successful controller on the board
+  leaves, on the nominal plant or in the robustness suite). Plant, start, reference, horizon,
+  goal and success are as in v0; the leaderboard scores an episode that ends early as a
+  failure, its last error held to the horizon, so no row gets easier.
+- v0: reward `-(sum w_p e^2 + sum w_v de^2 + sum w_a a^2) dt`, plus the bonus on every step in
+  the goal region; episodes ended only on divergence or at the horizon."""
+
 
 @dataclass(frozen=True)
 class Reference:
@@ -109,11 +123,16 @@ class TaskSpec:
         torque_limit: per actuated joint; the action ``[-1, 1]`` maps onto ``[-limit, limit]``.
         wrap: per joint, whether the error to the reference is taken modulo 2 pi (revolute
             joints that may turn over, as in swing-up).
-        position_weight, velocity_weight, action_weight: reward weights of the squared position
-            error, velocity error and normalised action.
+        position_weight, action_weight: reward weights of each joint's closeness to its
+            reference (normalised to sum 1) and of the squared normalised action (see
+            :data:`REWARD`).
         goal_position_tolerance, goal_velocity_tolerance, hold_time: the goal region, and how
             long an episode must end inside it to count as a success.
-        success_bonus: reward per second spent in the goal region.
+        success_bonus: reward per second while the goal region has been held for ``hold_time``
+            (never for passing through it).
+        termination_error: per joint, the region ``|e_j| <= termination_error_j`` (rad; ``e`` the
+            error as the reward takes it) that the episode ends outside, with
+            ``info["left_region"]`` (``None``: no region); it must contain the goal region.
         divergence_penalty: the reward of the step on which the simulation diverges (negated),
             so that ending an episode by blowing up never pays.
         position_bound, velocity_bound: beyond these (or on a non-finite state) the simulation has
@@ -150,9 +169,9 @@ class TaskSpec:
     substeps: int = 1
     wrap: tuple[bool, ...] | None = None
     position_weight: tuple[float, ...] | None = None
-    velocity_weight: tuple[float, ...] | None = None
     action_weight: tuple[float, ...] | None = None
     success_bonus: float = 0.0
+    termination_error: tuple[float, ...] | None = None
     divergence_penalty: float = 100.0
     tuning_metric: str = "itae"
     peer_scores: tuple[str, ...] = ()
@@ -243,7 +262,7 @@ class TaskSpec:
             "velocity_bound": plant.n_dof,
             "wrap": plant.n_dof,
             "position_weight": plant.n_dof,
-            "velocity_weight": plant.n_dof,
+            "termination_error": plant.n_dof,
         }
         for name, length in lengths.items():
             value = getattr(self, name)
@@ -260,6 +279,7 @@ class TaskSpec:
                 and (not np.all(np.isfinite(array) | (array == np.inf)) or np.any(array < 0))
             ):
                 raise ValueError(f"{name} = {value!r} must be non-negative")
+        self._validate_reward()
         if np.any(np.asarray(self.torque_limit) <= 0) or not np.all(
             np.isfinite(np.asarray(self.torque_limit))
         ):
@@ -271,6 +291,22 @@ class TaskSpec:
             )
         self.plant_params()
         self._validate_engine()
+
+    def _validate_reward(self) -> None:
+        """The reward needs a positive sum of position weights; a termination region must hold
+        the goal region (an episode that ends when it reaches the goal could never succeed)."""
+        weights = self.per_joint(self.position_weight, 1.0)
+        if not (np.all(np.isfinite(weights)) and weights.sum() > 0):
+            raise ValueError(f"position_weight = {self.position_weight!r} must be finite with a positive sum")
+        if self.termination_error is None:
+            return
+        region = np.asarray(self.termination_error, dtype=np.float64)
+        goal = np.asarray(self.goal_position_tolerance, dtype=np.float64)
+        for j in np.flatnonzero(~(region > goal)):
+            raise ValueError(
+                f"termination_error = {self.termination_error!r}: joint {j + 1}'s region"
+                f" {float(region[j])!r} must be wider than its goal_position_tolerance {float(goal[j])!r}"
+            )
 
     def _validate_periods(self) -> None:
         """The horizon must be a whole number of control periods (at most ``MAX_EPISODE_STEPS``):
@@ -396,11 +432,20 @@ physical state:
 {rl_lines}
 
 ## Rewards
-Per step, `-(sum w_p e^2 + sum w_v de^2 + sum w_a a^2) * dt + bonus * dt * in_goal`, where
-`e = position - reference`{wrapped}, `a` the normalised action; the step that
-diverges earns `-{self.divergence_penalty:g}`; w_p = {self.per_joint(self.position_weight, 1.0).tolist()},
-w_v = {self.per_joint(self.velocity_weight, 0.0).tolist()},
-w_a = {self.action_weight or (0.0,) * plant.n_actuated}, bonus = {self.success_bonus:g} per second.
+Per step (v1; bounded in [{self._reward_bounds()}]):
+
+    r = dt * ( sum_j w_j (exp(-(e_j / g_j)^2) + 1 - min(1, (e_j / E_j)^2)) / 2
+               - sum_k w_a,k a_k^2 + bonus * held )
+
+`e = position - reference`{wrapped}; w = {self.reward_weights().round(6).tolist()} (the position
+weights, normalised to sum 1); g = {list(self.goal_position_tolerance)} the goal tolerances (a
+narrow bell that pays for precision); E = {self.reward_reach().round(6).tolist()} rad (the
+region's bound, or pi: a slope that reaches every state); `a` the normalised action, w_a =
+{self.action_weight or (0.0,) * plant.n_actuated}; `held` is 1 on the steps where the goal
+region has been held for the last {self.hold_time:g} s (what success means), never for passing
+through it; bonus = {self.success_bonus:g} per second. The step that diverges earns
+`-{self.divergence_penalty:g}` instead. Closeness is positive, so ending an episode early never
+pays.
 
 ## Starting State
 {dict(zip(plant.state_names, self.initial_state))}, each plus a uniform draw in
@@ -412,15 +457,20 @@ state that is not {plant.n_state} finite real numbers inside the observation's b
 ## Episode End
 Truncated at the horizon of {self.horizon:g} s ({self.horizon_steps} steps). Terminated with
 `info["diverged"] = True` if the state turns non-finite or leaves |position| <=
-{self.position_bound}, |velocity| <= {self.velocity_bound}. Success (`info["is_success"]` at
-the end) means the last {self.hold_time:g} s were spent in the goal region |e| <=
-{self.goal_position_tolerance}, |de| <= {self.goal_velocity_tolerance}.
+{self.position_bound}, |velocity| <= {self.velocity_bound}{self._region_text()}.
+Success (`info["is_success"]` at the end) means the last {self.hold_time:g} s were spent in the
+goal region |e| <= {self.goal_position_tolerance}, |de| <= {self.goal_velocity_tolerance}.
+
+## Version History
+{VERSION_HISTORY}
 
 ## Arguments
 `gymnasium.make("{self.env_id}", params={{...}}, horizon=..., control_period=..., substeps=...,
-torque_limit=..., initial_state=..., initial_spread=..., render_mode="rgb_array",
-observation="rl")`. `observation` is `"state"` (default) or `"rl"` (see Observation Space;
-anything else raises `ValueError`).
+torque_limit=..., initial_state=..., initial_spread=..., termination_error=...,
+render_mode="rgb_array", observation="rl")`. `observation` is `"state"` (default) or `"rl"`
+(see Observation Space; anything else raises `ValueError`). `termination_error` is the region
+(one number per joint, or one for all; `None`: episodes end only on divergence or at the
+horizon; default {self.termination_error}).
 Plant parameters (`params`) and their defaults: {self.plant_params().as_dict()}.
 Numbers may be Python or numpy scalars. `ValueError` refuses a horizon that is not a whole
 number of control periods (to a relative 1e-9; the message names the nearest valid ones) or
@@ -428,6 +478,28 @@ more than {MAX_EPISODE_STEPS:,} of them, and `substeps` (or `engine_substeps`) t
 integer in [1, {MAX_SUBSTEPS:,}].
 {self._engine_argument()}
 """
+
+    def reward_weights(self) -> np.ndarray:
+        """The reward's weight per joint: the position weights normalised to sum 1."""
+        weights = self.per_joint(self.position_weight, 1.0)
+        return weights / weights.sum()
+
+    def reward_reach(self) -> np.ndarray:
+        """``E_j`` (rad) of the reward's slope: the region's bound where finite, else pi."""
+        region = self.per_joint(self.termination_error, np.inf)
+        return np.where(np.isfinite(region), region, PI)
+
+    def _reward_bounds(self) -> str:
+        low = -sum(self.action_weight or (0.0,)) * self.control_period
+        return f"{low:g}, {(1 + self.success_bonus) * self.control_period:g}"
+
+    def _region_text(self) -> str:
+        if self.termination_error is None:
+            return ""
+        return (
+            f', and with `info["left_region"] = True` when it leaves the region |e| <='
+            f" {list(self.termination_error)} rad (the error as the reward takes it)"
+        )
 
     def _integration(self) -> str:
         if self.engine == "pymunk":
@@ -461,7 +533,7 @@ TASKS: dict[str, TaskSpec] = {
     for task in (
         _task(
             name="hpend-step",
-            env_id="fuzzygym/HorizontalPendulumStep-v0",
+            env_id="fuzzygym/HorizontalPendulumStep-v1",
             description="Unit step of the horizontal pendulum (no gravity), torque in in-oz.",
             source="seed 000 §4.1 (Figs. 4.5-4.12)",
             plant="horizontal-pendulum",
@@ -479,12 +551,13 @@ TASKS: dict[str, TaskSpec] = {
             goal_position_tolerance=(0.02,),
             goal_velocity_tolerance=(0.1,),
             hold_time=1.2,
+            termination_error=(PI,),
             position_bound=(100.0,),
             velocity_bound=(500.0,),
         ),
         _task(
             name="vpend-step",
-            env_id="fuzzygym/VerticalPendulumStep-v0",
+            env_id="fuzzygym/VerticalPendulumStep-v1",
             description="Step of the vertical pendulum from hanging at rest to 1 rad, against gravity.",
             source="seed 000 §4.2 (Figs. 4.13-4.16)",
             plant="vertical-pendulum",
@@ -498,12 +571,13 @@ TASKS: dict[str, TaskSpec] = {
             goal_position_tolerance=(0.02,),
             goal_velocity_tolerance=(0.1,),
             hold_time=1.2,
+            termination_error=(PI,),
             position_bound=(100.0,),
             velocity_bound=(200.0,),
         ),
         _task(
             name="vpend-gerber",
-            env_id="fuzzygym/VerticalPendulumGerber-v0",
+            env_id="fuzzygym/VerticalPendulumGerber-v1",
             description=(
                 "Step of the vertical pendulum to 1.0 rad from the atypical start (2.0 rad, -1.0 rad/s);"
                 " params={'inertia_schedule': 'switch' | 'oscillate' | 'angle'} gives seed 001 Fig. 18."
@@ -520,12 +594,13 @@ TASKS: dict[str, TaskSpec] = {
             goal_position_tolerance=(0.02,),
             goal_velocity_tolerance=(0.1,),
             hold_time=1.0,
+            termination_error=(PI,),
             position_bound=(100.0,),
             velocity_bound=(200.0,),
         ),
         _task(
             name="dr106-step",
-            env_id="fuzzygym/DR106Step-v0",
+            env_id="fuzzygym/DR106Step-v1",
             description="Steps of the DR-106 three-link arm from rest at 0 to (1, 1, -1) rad.",
             source="seed 000 ch. 5 and appendix 8.1; seed 001 ch. IV",
             plant="dr106",
@@ -539,12 +614,13 @@ TASKS: dict[str, TaskSpec] = {
             goal_position_tolerance=(0.05, 0.05, 0.05),
             goal_velocity_tolerance=(0.2, 0.2, 0.2),
             hold_time=1.0,
+            termination_error=(PI, PI, PI),
             position_bound=(100.0, 100.0, 100.0),
             velocity_bound=(200.0, 200.0, 200.0),
         ),
         _task(
             name="pendubot-swingup",
-            env_id="fuzzygym/PendubotSwingup-v0",
+            env_id="fuzzygym/PendubotSwingup-v1",
             description="Swing the Pendubot up from hanging at rest and hold it upright; torque in volts.",
             source="seed 002 ch. 4, 5, 7",
             plant="pendubot",
@@ -555,7 +631,6 @@ TASKS: dict[str, TaskSpec] = {
             torque_limit=(9.95,),
             wrap=(True, True),
             position_weight=(1.0, 1.0),
-            velocity_weight=(0.01, 0.01),
             action_weight=(0.01,),
             goal_position_tolerance=(0.1, 0.2),
             goal_velocity_tolerance=(1.0, 1.0),
@@ -567,7 +642,7 @@ TASKS: dict[str, TaskSpec] = {
         ),
         _task(
             name="pendubot-balance",
-            env_id="fuzzygym/PendubotBalance-v0",
+            env_id="fuzzygym/PendubotBalance-v1",
             description="Hold the Pendubot upright from a start near the top; torque in volts.",
             source="seed 002 ch. 5",
             plant="pendubot",
@@ -579,11 +654,11 @@ TASKS: dict[str, TaskSpec] = {
             torque_limit=(9.95,),
             wrap=(True, True),
             position_weight=(1.0, 1.0),
-            velocity_weight=(0.01, 0.01),
             action_weight=(0.01,),
             goal_position_tolerance=(0.1, 0.2),
             goal_velocity_tolerance=(1.0, 1.0),
             hold_time=5.0,
+            termination_error=(0.6, 1.0),
             success_bonus=10.0,
             position_bound=(1000.0, 1000.0),
             velocity_bound=(200.0, 200.0),
@@ -591,7 +666,7 @@ TASKS: dict[str, TaskSpec] = {
         ),
         _task(
             name="pendubot-track",
-            env_id="fuzzygym/PendubotTrack-v0",
+            env_id="fuzzygym/PendubotTrack-v1",
             description=(
                 "Track q1 = pi/2 + 0.3 sin(pi t) about the upright equilibrium, the elbow following the"
                 " equilibrium manifold q2 = -0.3 sin(pi t); torque in volts."
@@ -605,18 +680,18 @@ TASKS: dict[str, TaskSpec] = {
             torque_limit=(9.95,),
             wrap=(True, True),
             position_weight=(1.0, 0.1),
-            velocity_weight=(0.01, 0.0),
             action_weight=(0.01,),
             goal_position_tolerance=(0.1, 0.5),
             goal_velocity_tolerance=(np.inf, np.inf),
             hold_time=5.0,
+            termination_error=(0.6, 1.0),
             position_bound=(1000.0, 1000.0),
             velocity_bound=(200.0, 200.0),
             tuning_metric="ise",
         ),
         _task(
             name="realaigym-pendubot",
-            env_id="fuzzygym/RealAIGymPendubot-v0",
+            env_id="fuzzygym/RealAIGymPendubot-v1",
             description=(
                 "The RealAIGym Pendubot swing-up: from hanging at rest to (pi, 0), 6 N m on joint 1."
                 " Design C.1 (v2 board) by default; params={'preset': 'A.0'} for the v1 board."
@@ -630,7 +705,6 @@ TASKS: dict[str, TaskSpec] = {
             torque_limit=(6.0,),
             wrap=(True, True),
             position_weight=(1.0, 1.0),
-            velocity_weight=(0.01, 0.01),
             action_weight=(0.01,),
             goal_position_tolerance=(0.2, 0.3),
             goal_velocity_tolerance=(2.0, 2.0),
@@ -669,6 +743,7 @@ OVERRIDABLE = (
     "torque_limit",
     "initial_state",
     "initial_spread",
+    "termination_error",
 )
 # The engine choice and its options. `plant` names the engine (`TaskSpec.engine`): the task's
 # plant model is fixed, `plant="pymunk"` only says which physics simulates it.
@@ -700,6 +775,8 @@ def configure(task: TaskSpec | str, **overrides: Any) -> TaskSpec:
             if value is not None and not isinstance(value, Mapping):
                 raise ValueError(f"params = {value!r} must be a dict of plant parameters")
             changes["params"] = {**task.params, **(value or {})}
+        elif name == "termination_error":  # None: no region (as MuJoCo's terminate_when_unhealthy=False)
+            changes[name] = None if value is None else _per_joint_option(name, value, task.n_dof)
         elif name in ("torque_limit", "initial_state", "initial_spread"):
             try:
                 changes[name] = tuple(float(v) for v in np.atleast_1d(np.asarray(value, dtype=float)))

@@ -31,7 +31,7 @@ class FuzzyGymVectorEnv(VectorEnv):
     ``observation="rl"``, the single environment's rl observation per row
     (:mod:`fuzzygym.envs.observation`); actions ``(num_envs, n_actuated)`` in ``[-1, 1]``.
     ``info`` holds batched ``state`` (the physical state, in both observation modes),
-    ``torque``, ``time``, ``diverged``, ``in_goal`` and, for sub-environments whose episode
+    ``torque``, ``time``, ``diverged``, ``left_region``, ``in_goal`` and, for sub-environments whose episode
     ended this step, ``is_success`` (each with Gymnasium's ``_key`` mask).
 
     ``step`` takes exactly ``(num_envs, n_actuated)`` real numbers (no scalar or row broadcast);
@@ -144,22 +144,23 @@ class FuzzyGymVectorEnv(VectorEnv):
             sim.reward[restarting] = 0.0
         else:
             sim.step(actions)
-        terminated = sim.diverged.copy()
+        terminated = sim.diverged | sim.left_region
         truncated = sim.truncated.copy()
         done = terminated | truncated
         self._autoreset = done
-        return self._observation(), sim.reward.copy(), terminated, truncated, self._info(done, terminated)
+        return self._observation(), sim.reward.copy(), terminated, truncated, self._info(done)
 
     def _observation(self) -> np.ndarray:
         return self.sim.obs.copy() if self._rl is None else self._rl.fill().copy()
 
-    def _info(self, done: np.ndarray | None, diverged: np.ndarray | None = None) -> dict[str, Any]:
+    def _info(self, done: np.ndarray | None) -> dict[str, Any]:
         sim = self.sim
         info: dict[str, Any] = {
             "state": sim.state.copy(),
             "torque": sim.torque.copy(),
             "time": sim.time.copy(),
-            "diverged": sim.diverged.copy() if diverged is None else diverged,
+            "diverged": sim.diverged.copy(),
+            "left_region": sim.left_region.copy(),
             "in_goal": sim.in_goal.copy(),
         }
         for key in list(info):

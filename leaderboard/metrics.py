@@ -8,6 +8,8 @@ one number per joint where that applies. Errors are position minus reference, wr
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from fuzzygym.controllers.adapter import EpisodeTrace
@@ -146,8 +148,31 @@ def closest_approach(trace: EpisodeTrace, task: TaskSpec) -> float:
     return float(distance.max(axis=1).min())
 
 
+def held_to_horizon(trace: EpisodeTrace, task: TaskSpec) -> EpisodeTrace:
+    """An episode that left the task's region (``trace.left_region``), continued to the horizon
+    with its last state held while the reference goes on: the metrics then score the early end
+    as the failure to hold it was, never as a shorter and so cheaper episode. The padding's
+    torques and rewards are zero (no effort is invented). Any other trace is returned as it is."""
+    missing = task.horizon_steps - (len(trace.time) - 1)
+    if not trace.left_region or missing <= 0:
+        return trace
+    time = trace.time[-1] + task.control_period * np.arange(1, missing + 1)
+    reference, _ = task.reference.at(time)
+    return dataclasses.replace(
+        trace,
+        time=np.concatenate([trace.time, time]),
+        state=np.vstack([trace.state, np.repeat(trace.state[-1:], missing, axis=0)]),
+        reference=np.vstack([trace.reference, reference]),
+        torque=np.vstack([trace.torque, np.zeros((missing, trace.torque.shape[1]))]),
+        reward=np.concatenate([trace.reward, np.zeros(missing)]),
+    )
+
+
 def compute(trace: EpisodeTrace, task: TaskSpec) -> dict[str, float]:
-    """Every metric: summed over joints (``itae``), and per joint (``itae_1``, ...)."""
+    """Every metric: summed over joints (``itae``), and per joint (``itae_1``, ...). An episode
+    that left the task's region is scored as :func:`held_to_horizon` continues it (a failure)."""
+    left_region = trace.left_region
+    trace = held_to_horizon(trace, task)
     per_joint = {
         "iae": iae(trace, task),
         "ise": ise(trace, task),
@@ -176,6 +201,7 @@ def compute(trace: EpisodeTrace, task: TaskSpec) -> dict[str, float]:
                 result[f"{name}_{j + 1}"] = float(value)
     result["success"] = float(trace.success)
     result["diverged"] = float(trace.diverged)
+    result["left_region"] = float(left_region)
     result["swingup_time"] = swingup_time(trace, task)
     result["closest_approach"] = closest_approach(trace, task)
     return result

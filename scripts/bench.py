@@ -7,15 +7,15 @@
     python scripts/bench.py pymunk     # the pymunk engine next to the analytic one
     python scripts/bench.py train      # SB3 PPO and SAC training steps/s, next to Pendulum-v1
 
-``envs``: environment steps per second of ``fuzzygym/PendubotSwingup-v0`` through
+``envs``: environment steps per second of ``fuzzygym/PendubotSwingup-v1`` through
 ``gymnasium.make`` (one environment) and ``gymnasium.make_vec(..., num_envs=1024,
 vectorization_mode="vector_entry_point")``, next to Gymnasium's own ``Acrobot-v1`` (a
 two-link pendulum with RK4 in numpy), with the ratios. Each figure is the best of three
 timed runs after a warm-up (which includes numba's compilation), with uniformly random actions
 drawn afresh for every step, as an untrained policy explores.
 
-``pymunk``: single-environment steps per second of ``fuzzygym/PendubotSwingup-v0`` and
-``fuzzygym/VerticalPendulumGerber-v0`` on the pymunk engine (``plant="pymunk"``, its default
+``pymunk``: single-environment steps per second of ``fuzzygym/PendubotSwingup-v1`` and
+``fuzzygym/VerticalPendulumGerber-v1`` on the pymunk engine (``plant="pymunk"``, its default
 engine substeps) next to the analytic engine, with the ratio; timed the same way.
 
 ``train``: environment steps per second of Stable-Baselines3 training (PPO with 1 and 8
@@ -91,7 +91,7 @@ def vector_env_stepper(env_id: str, num_envs: int, chunk: int = 20) -> Callable[
 
 
 def bench_envs(seconds: float, num_envs: int) -> None:
-    pendubot = "fuzzygym/PendubotSwingup-v0"
+    pendubot = "fuzzygym/PendubotSwingup-v1"
     acrobot = rate(single_env_stepper("Acrobot-v1"), seconds)
     single = rate(single_env_stepper(pendubot), seconds)
     batched = rate(vector_env_stepper(pendubot, num_envs), seconds)
@@ -121,7 +121,7 @@ def bench_pymunk(seconds: float) -> None:
         "ratio",
     ):
         table.add_column(column, justify="left" if column == "task" else "right")
-    for env_id in ("fuzzygym/PendubotSwingup-v0", "fuzzygym/VerticalPendulumGerber-v0"):
+    for env_id in ("fuzzygym/PendubotSwingup-v1", "fuzzygym/VerticalPendulumGerber-v1"):
         task = envs.get_task(env_id)
         pymunk_task = envs.configure(task, plant="pymunk")
         analytic = rate(single_env_stepper(env_id), seconds)

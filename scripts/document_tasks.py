@@ -25,7 +25,7 @@ from fuzzygym.envs.observation import (
     velocity_scale,
 )
 from fuzzygym.envs.pymunk_plants import PYMUNK_BUILDS, get_build
-from fuzzygym.envs.tasks import MAX_EPISODE_STEPS, MAX_SUBSTEPS, TaskSpec
+from fuzzygym.envs.tasks import MAX_EPISODE_STEPS, MAX_SUBSTEPS, VERSION_HISTORY, TaskSpec
 
 TARGET = Path(__file__).resolve().parent.parent / "docs" / "TASKS.md"
 
@@ -223,23 +223,36 @@ def _rl_observation(task: TaskSpec) -> list[str]:
 
 def _rewards(task: TaskSpec) -> list[str]:
     plant = task.plant_model
-    w_p = task.per_joint(task.position_weight, 1.0)
-    w_v = task.per_joint(task.velocity_weight, 0.0)
+    w = task.reward_weights()
+    reach = task.reward_reach()
     w_a = task.action_weight or (0.0,) * plant.n_actuated
     wrap = task.wrap or (False,) * plant.n_dof
     body = []
     for j, name in enumerate(plant.joint_names):
         a = _num(w_a[plant.actuated.index(j)]) if j in plant.actuated else "-"
-        body.append([f"`{name}`", _num(w_p[j]), _num(w_v[j]), a, "modulo 2π" if wrap[j] else "as is"])
+        error = "modulo 2π" if wrap[j] else "as is"
+        body.append(
+            [
+                f"`{name}`",
+                _num(w[j]),
+                f"{_num(task.goal_position_tolerance[j])} rad",
+                f"{_num(reach[j])} rad",
+                a,
+                error,
+            ]
+        )
+    low, high = -sum(w_a) * task.control_period, (1 + task.success_bonus) * task.control_period
     return [
         "Each step of length `dt` earns",
-        "`-(Σ w_p e² + Σ w_v de² + Σ w_a a²) · dt + bonus · dt · in_goal`,",
-        "where `e` is the position minus the reference, `de` its velocity, `a` the normalised action and",
-        f"`in_goal` 1 inside the goal region (see Episode End); the bonus is {_num(task.success_bonus)} per"
-        " second.",
+        "`(Σ w_j (exp(-(e_j/g_j)²) + 1 - min(1, (e_j/E_j)²)) / 2 - Σ w_a a² + bonus · held) · dt`,",
+        "where `e` is the position minus the reference, `a` the normalised action, `g` the goal tolerance (a"
+        " bell that pays for precision), `E` the region's bound or π (a slope that reaches every state) and"
+        f" `held` 1 on the steps where the goal region has been held for the last {_num(task.hold_time)} s"
+        f" (never for passing through it); the bonus is {_num(task.success_bonus)} per second. The reward"
+        f" lies in [{_num(low)}, {_num(high)}] and closeness is positive, so ending early never pays.",
         f"The step that diverges earns -{_num(task.divergence_penalty)} instead.",
         "",
-        *_table(["Joint", "w_p", "w_v", "w_a (its torque)", "position error"], body),
+        *_table(["Joint", "w (normalised)", "g", "E", "w_a (its torque)", "position error"], body),
     ]
 
 
@@ -272,7 +285,13 @@ def _episode_end(task: TaskSpec) -> list[str]:
     return [
         f"- Truncation: at the horizon of {_num(task.horizon)} s ({task.horizon_steps} steps).",
         '- Termination: with `info["diverged"] = True` when the state turns non-finite or leaves the'
-        " observation's bounds (the Min and Max of the Observation Space).",
+        " observation's bounds (the Min and Max of the Observation Space)"
+        + (
+            f'; with `info["left_region"] = True` when the error leaves the region |e| ≤'
+            f" {_list(task.termination_error, unit='rad')} (as the reward takes it)."
+            if task.termination_error is not None
+            else "."
+        ),
         f'- Success (`info["is_success"]` at the end): the last {_num(task.hold_time)} s were spent in the'
         " goal region, every joint within its tolerances:",
         "",
@@ -304,6 +323,11 @@ def _arguments(task: TaskSpec) -> list[str]:
             "the nominal start: positions, then velocities",
         ],
         ["`initial_spread`", _list(spread), "half-widths of the uniform draw around it"],
+        [
+            "`termination_error`",
+            _list(task.termination_error, unit="rad") if task.termination_error is not None else "`None`",
+            "the region the episode ends outside (see Episode End); `None`: no region",
+        ],
     ]
     if task.plant in PYMUNK_BUILDS:
         default = get_build(task.plant).default_substeps
@@ -323,8 +347,8 @@ def _arguments(task: TaskSpec) -> list[str]:
     lines = [
         "```python",
         f'gymnasium.make("{task.env_id}", params={{...}}, horizon=..., control_period=..., substeps=...,',
-        '               torque_limit=..., initial_state=..., initial_spread=..., render_mode="rgb_array",',
-        '               observation="rl")',
+        '               torque_limit=..., initial_state=..., initial_spread=..., termination_error=...,',
+        '               render_mode="rgb_array", observation="rl")',
         "```",
         "",
         *_table(["Argument", "Default", "Meaning"], rows),
@@ -372,8 +396,7 @@ def render_task(task: TaskSpec) -> str:
     lines = [f"## `{task.name}` — `{task.env_id}`", "", _code_fragments(task.description), "", *_header(task)]
     for title, section in SECTIONS.items():
         lines += ["", f"### {title}", "", *section(task)]
-    version = task.env_id.rsplit("-", 1)[-1]
-    lines += ["", "### Version History", "", f"- {version}: the initial version."]
+    lines += ["", "### Version History", "", VERSION_HISTORY]
     return "\n".join(lines) + "\n"
 
 

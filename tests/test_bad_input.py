@@ -6,7 +6,7 @@ import pytest
 
 from fuzzygym.envs import get_task
 
-ID = "fuzzygym/HorizontalPendulumStep-v0"
+ID = "fuzzygym/HorizontalPendulumStep-v1"
 
 
 def test_unknown_task_is_named_with_the_choices():
@@ -64,7 +64,7 @@ def test_non_finite_actions_are_refused_before_the_state_changes(bad):
 
 
 def test_wrong_action_shape_is_named():
-    env = gym.make("fuzzygym/DR106Step-v0")
+    env = gym.make("fuzzygym/DR106Step-v1")
     env.reset(seed=0)
     with pytest.raises(ValueError, match=r"must be \(3,\) numbers"):
         env.step(np.zeros(2))
@@ -105,7 +105,7 @@ def test_batched_environment_bad_input():
 
 # --- actions are taken exactly as the action space says, never broadcast ---------------------
 
-DR106 = "fuzzygym/DR106Step-v0"
+DR106 = "fuzzygym/DR106Step-v1"
 
 
 @pytest.mark.parametrize(
@@ -234,7 +234,7 @@ def test_reset_state_outside_the_observation_bounds_or_not_real_is_refused(state
 
 def test_horizon_must_be_a_whole_number_of_control_periods():
     with pytest.raises(ValueError) as error:
-        gym.make("fuzzygym/PendubotSwingup-v0", horizon=0.007)
+        gym.make("fuzzygym/PendubotSwingup-v1", horizon=0.007)
     assert str(error.value) == (
         "horizon = 0.007 is 1.4 control periods of 0.005 s, not a whole number;"
         " use horizon = 0.005 or 0.01 (1 or 2 steps)"
@@ -248,7 +248,7 @@ def test_horizon_must_be_a_whole_number_of_control_periods():
     [(10.0, 0.005, 2000), (0.3, 0.1, 3), (12.35, 0.05, 247), (1.0, 0.002, 500)],
 )
 def test_whole_horizons_survive_floating_point(horizon, control_period, steps):
-    env = gym.make("fuzzygym/PendubotSwingup-v0", horizon=horizon, control_period=control_period)
+    env = gym.make("fuzzygym/PendubotSwingup-v1", horizon=horizon, control_period=control_period)
     assert env.unwrapped.task.horizon_steps == steps
 
 

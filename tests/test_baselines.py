@@ -103,10 +103,10 @@ def test_the_adapter_holds_actions_as_training_did(trained):
     ctrl = controllers.make("ppo", TASK, model=trained.model_dir)
     skip = ctrl.frame_skip
     assert skip == hp.load("ppo", TASK)["frame_skip"] > 1
-    trace = controllers.run_episode(ctrl, FuzzyGymEnv(TASK, horizon=1.0), seed=5)
+    trace = controllers.run_episode(ctrl, FuzzyGymEnv(TASK, horizon=1.0, termination_error=None), seed=5)
     blocks = trace.torque.reshape(-1, skip, 1)
     np.testing.assert_array_equal(blocks, np.repeat(blocks[:, :1], skip, axis=1))
-    env = ActionRepeat(PolicyFeatures(FuzzyGymEnv(TASK, horizon=1.0), "trig"), skip)
+    env = ActionRepeat(PolicyFeatures(FuzzyGymEnv(TASK, horizon=1.0, termination_error=None), "trig"), skip)
     obs, _ = env.reset(seed=5)
     total, done = 0.0, False
     while not done:

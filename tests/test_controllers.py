@@ -121,7 +121,7 @@ def test_fpd_horizontal_pendulum_step_as_in_seed_000():
     fast = run_episode(make("fpd", "hpend-step"))
     assert fast.success and fast.state[:, 0].max() < 1.01  # J = 1, Tmax = 15: no overshoot
     heavy = run_episode(
-        make("fpd", "hpend-step"), gym.make("fuzzygym/HorizontalPendulumStep-v0", params={"J": 6.58})
+        make("fpd", "hpend-step"), gym.make("fuzzygym/HorizontalPendulumStep-v1", params={"J": 6.58})
     )
     overshoot = heavy.state[:, 0].max() - 1.0
     assert 0.2 < overshoot < 0.4  # MODELS.md: about 29 % with J = 6.58

@@ -13,14 +13,14 @@ from fuzzygym.envs import TASKS, TaskSimulator, configure
 
 IDS = sorted(task.env_id for task in TASKS.values())
 EXPECTED_IDS = {
-    "hpend-step": "fuzzygym/HorizontalPendulumStep-v0",
-    "vpend-step": "fuzzygym/VerticalPendulumStep-v0",
-    "vpend-gerber": "fuzzygym/VerticalPendulumGerber-v0",
-    "dr106-step": "fuzzygym/DR106Step-v0",
-    "pendubot-swingup": "fuzzygym/PendubotSwingup-v0",
-    "pendubot-balance": "fuzzygym/PendubotBalance-v0",
-    "pendubot-track": "fuzzygym/PendubotTrack-v0",
-    "realaigym-pendubot": "fuzzygym/RealAIGymPendubot-v0",
+    "hpend-step": "fuzzygym/HorizontalPendulumStep-v1",
+    "vpend-step": "fuzzygym/VerticalPendulumStep-v1",
+    "vpend-gerber": "fuzzygym/VerticalPendulumGerber-v1",
+    "dr106-step": "fuzzygym/DR106Step-v1",
+    "pendubot-swingup": "fuzzygym/PendubotSwingup-v1",
+    "pendubot-balance": "fuzzygym/PendubotBalance-v1",
+    "pendubot-track": "fuzzygym/PendubotTrack-v1",
+    "realaigym-pendubot": "fuzzygym/RealAIGymPendubot-v1",
 }
 
 
@@ -73,7 +73,7 @@ def test_observation_is_state_and_reference(env_id):
 
 
 def test_same_seed_same_episode_and_different_seed_differs():
-    env = gym.make("fuzzygym/PendubotBalance-v0")
+    env = gym.make("fuzzygym/PendubotBalance-v1")
     actions = np.random.default_rng(0).uniform(-1, 1, (300, 1)).astype(np.float32)
     a, ra, _ = rollout(env, actions, seed=11)
     b, rb, _ = rollout(env, actions, seed=11)
@@ -84,7 +84,7 @@ def test_same_seed_same_episode_and_different_seed_differs():
 
 
 def test_reset_state_option_sets_the_start_exactly():
-    env = gym.make("fuzzygym/DR106Step-v0")
+    env = gym.make("fuzzygym/DR106Step-v1")
     start = [0.1, -0.2, 0.3, 0.0, 0.5, -0.5]
     obs, info = env.reset(seed=0, options={"state": start})
     np.testing.assert_array_equal(info["state"], start)
@@ -92,12 +92,12 @@ def test_reset_state_option_sets_the_start_exactly():
 
 
 def test_action_is_clipped_and_scaled_to_the_torque_limit():
-    env = gym.make("fuzzygym/DR106Step-v0")
+    env = gym.make("fuzzygym/DR106Step-v1")
     env.reset(seed=0)
     _, _, _, _, info_big = env.step(np.array([5.0, -3.0, 0.5], dtype=np.float32))
     np.testing.assert_allclose(info_big["torque"], [500.0, -500.0, 75.0])
     env.reset(seed=0)
-    env2 = gym.make("fuzzygym/DR106Step-v0")
+    env2 = gym.make("fuzzygym/DR106Step-v1")
     env2.reset(seed=0)
     a = env.step(np.array([5.0, -3.0, 0.5]))[0]
     b = env2.step(np.array([1.0, -1.0, 0.5]))[0]
@@ -105,7 +105,7 @@ def test_action_is_clipped_and_scaled_to_the_torque_limit():
 
 
 def test_horizon_truncates_the_episode_with_a_success_flag():
-    env = gym.make("fuzzygym/HorizontalPendulumStep-v0", horizon=1.0)
+    env = gym.make("fuzzygym/HorizontalPendulumStep-v1", horizon=1.0)
     obs, info = env.reset(seed=0)
     steps = 0
     while True:
@@ -118,16 +118,16 @@ def test_horizon_truncates_the_episode_with_a_success_flag():
 
 
 def test_holding_the_goal_counts_as_success():
-    env = gym.make("fuzzygym/HorizontalPendulumStep-v0", horizon=2.0)
+    env = gym.make("fuzzygym/HorizontalPendulumStep-v1", horizon=2.0)
     env.reset(options={"state": [1.0, 0.0]})  # start on the reference, at rest
     for _ in range(40):
         _, reward, terminated, truncated, info = env.step(np.zeros(1))
     assert truncated and info["is_success"] is True and info["in_goal"] is True
-    assert reward == pytest.approx(0.0)
+    assert reward == pytest.approx(env.unwrapped.task.control_period)  # closeness 1, no action
 
 
 def test_divergence_ends_the_episode_with_a_flag_not_an_exception():
-    env = gym.make("fuzzygym/VerticalPendulumStep-v0", initial_state=[0.0, 199.0])
+    env = gym.make("fuzzygym/VerticalPendulumStep-v1", initial_state=[0.0, 199.0], termination_error=None)
     env.reset(seed=0)
     for _ in range(100):
         obs, reward, terminated, truncated, info = env.step(np.ones(1))
@@ -140,7 +140,7 @@ def test_divergence_ends_the_episode_with_a_flag_not_an_exception():
 
 
 def test_non_finite_state_counts_as_diverged():
-    env = gym.make("fuzzygym/PendubotBalance-v0")
+    env = gym.make("fuzzygym/PendubotBalance-v1")
     env.reset(seed=0)
     env.unwrapped.sim.params[0, 0] = np.nan  # a broken plant, as a robustness study might make
     obs, reward, terminated, truncated, info = env.step(np.zeros(1))
@@ -148,7 +148,7 @@ def test_non_finite_state_counts_as_diverged():
 
 
 def test_keyword_arguments_override_the_task():
-    env = gym.make("fuzzygym/HorizontalPendulumStep-v0", params={"J": 6.58}, horizon=3.0, control_period=0.01)
+    env = gym.make("fuzzygym/HorizontalPendulumStep-v1", params={"J": 6.58}, horizon=3.0, control_period=0.01)
     task = env.unwrapped.task
     assert task.horizon == 3.0 and task.control_period == 0.01 and task.horizon_steps == 300
     assert env.unwrapped.sim.plant_params.J == 6.58
@@ -159,7 +159,7 @@ def test_keyword_arguments_override_the_task():
 
 
 def test_render_returns_an_image_of_the_links():
-    env = gym.make("fuzzygym/PendubotSwingup-v0", render_mode="rgb_array")
+    env = gym.make("fuzzygym/PendubotSwingup-v1", render_mode="rgb_array")
     env.reset(seed=0)
     frame = env.render()
     assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
@@ -187,13 +187,14 @@ def test_batched_environment_agrees_with_single_environments(env_id):
     for i in range(n):
         single = gym.make(env_id)
         obs_i, rewards_i, _ = rollout(single, actions[:, i], seed=seed + i)
-        np.testing.assert_array_equal(batched[:, i], obs_i)
-        np.testing.assert_array_equal(batched_rewards[:, i], rewards_i)
+        length = len(rewards_i)  # to the end of the first episode (the batch then resets the copy)
+        np.testing.assert_array_equal(batched[: length + 1, i], obs_i)
+        np.testing.assert_array_equal(batched_rewards[:length, i], rewards_i)
 
 
 def test_batched_environment_autoresets_on_the_next_step():
     vec = gym.make_vec(
-        "fuzzygym/PendubotBalance-v0", num_envs=3, vectorization_mode="vector_entry_point", horizon=0.02
+        "fuzzygym/PendubotBalance-v1", num_envs=3, vectorization_mode="vector_entry_point", horizon=0.02
     )
     first, _ = vec.reset(seed=0)
     for _ in range(4):
@@ -208,9 +209,9 @@ def test_batched_environment_autoresets_on_the_next_step():
 @pytest.mark.parametrize("observation", ["state", "rl"])
 def test_batched_environment_passes_the_vector_checks(observation):
     vec = gym.make_vec(
-        "fuzzygym/DR106Step-v0", num_envs=8, vectorization_mode="vector_entry_point", observation=observation
+        "fuzzygym/DR106Step-v1", num_envs=8, vectorization_mode="vector_entry_point", observation=observation
     )
-    single = gym.make("fuzzygym/DR106Step-v0", observation=observation)
+    single = gym.make("fuzzygym/DR106Step-v1", observation=observation)
     assert vec.single_observation_space == single.observation_space
     obs, info = vec.reset(seed=0)
     assert obs.dtype == np.float32
@@ -225,9 +226,9 @@ def test_batched_environment_passes_the_vector_checks(observation):
 @pytest.mark.parametrize(
     ("env_id", "observation"),
     [
-        ("fuzzygym/PendubotBalance-v0", "state"),
-        ("fuzzygym/DR106Step-v0", "state"),
-        ("fuzzygym/PendubotTrack-v0", "rl"),
+        ("fuzzygym/PendubotBalance-v1", "state"),
+        ("fuzzygym/DR106Step-v1", "state"),
+        ("fuzzygym/PendubotTrack-v1", "rl"),
     ],
 )
 def test_environment_pickles_and_the_copy_steps_to_the_last_bit(env_id, observation):
@@ -270,13 +271,16 @@ def test_the_kernels_record_holds_the_tasks_configuration(task, overrides):
         "ref_amplitude": ref.amplitude or (0.0,) * d,
         "omega": 2.0 * np.pi * ref.frequency,
         "ref_phase": ref.phase or (0.0,) * d,
-        "w_pos": spec.position_weight or (1.0,) * d,
-        "w_vel": spec.velocity_weight or (0.0,) * d,
+        "w_pos": np.asarray(spec.position_weight or (1.0,) * d) / sum(spec.position_weight or (1.0,) * d),
+        "inv_reach": [
+            1.0 / (r if np.isfinite(r) else np.pi) for r in spec.termination_error or (np.inf,) * d
+        ],
         "goal_pos_tol": spec.goal_position_tolerance,
         "goal_vel_tol": spec.goal_velocity_tolerance,
         "hold_time": spec.hold_time,
         "bonus": spec.success_bonus,
         "penalty": spec.divergence_penalty,
+        "region": spec.termination_error or (np.inf,) * d,
         "pos_bound": spec.position_bound,
         "vel_bound": spec.velocity_bound,
         "obs_high": spec.position_bound + spec.velocity_bound + spec.position_bound + spec.velocity_bound,

@@ -25,6 +25,7 @@ def trace_of(position, dt=0.01, torque=None, reference=1.0):
         reward=np.zeros(n - 1),
         success=False,
         diverged=False,
+        left_region=False,
     )
 
 
@@ -88,6 +89,7 @@ def test_wrapped_error_and_swing_up_time():
         reward=np.zeros(n - 1),
         success=True,
         diverged=False,
+        left_region=False,
     )
     assert abs(metrics.wrapped_error(trace, task)[-1, 0]) < 1e-12  # a full turn past the top is no error
     assert metrics.swingup_time(trace, task) == pytest.approx(200 * dt)

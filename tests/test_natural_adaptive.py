@@ -280,5 +280,5 @@ def test_registry_names_and_tasks():
     assert set(controllers.supported("pd")) == four
     assert set(controllers.supported("pid")) == four - {"hpend-step"}
     assert set(controllers.supported("adaptive")) == four
-    env = gym.make("fuzzygym/VerticalPendulumGerber-v0", params={"inertia_schedule": "switch"})
+    env = gym.make("fuzzygym/VerticalPendulumGerber-v1", params={"inertia_schedule": "switch"})
     assert not run_episode(make("adaptive", "vpend-gerber"), env=env).diverged

@@ -25,7 +25,7 @@ def test_the_namespace_imports_and_finds_its_package_data(tmp_path):
         "import gymnasium as gym, fuzzygym.envs\n"
         "from fuzzygym.baselines.policy import find_model\n"
         "from fuzzygym.leaderboard.protocol import TUNED_ROOTS\n"
-        "gym.make('fuzzygym/PendubotBalance-v0').reset(seed=0)\n"
+        "gym.make('fuzzygym/PendubotBalance-v1').reset(seed=0)\n"
         "assert find_model('pendubot-balance', 'ppo') is not None\n"
         "assert any(TUNED_ROOTS[-1].glob('*/*.yaml'))\n"
         "print('ok')\n"

@@ -75,7 +75,7 @@ def test_pymunk_follows_the_analytic_model_for_one_second(name):
 def test_free_motion_keeps_its_energy_for_ten_seconds(name):
     start, rest = FREE_MOTIONS[name]
     task = get_task(name)
-    env = gym.make(task.env_id, plant="pymunk", horizon=10.0)
+    env = gym.make(task.env_id, plant="pymunk", horizon=10.0, termination_error=None)
     states = run(env, start, np.zeros((int(round(10.0 / task.control_period)), 1)))
     plant, params = task.plant_model, task.plant_params()
     energy = plant.energy(states, params)
@@ -129,7 +129,9 @@ def test_viscous_friction_dissipates_energy():
 
 def test_coulomb_friction_holds_a_joint_below_its_torque():
     # Horizontal pendulum (no gravity): 150 in-oz per unit action, Coulomb torque 10 in-oz.
-    env = gym.make("fuzzygym/HorizontalPendulumStep-v0", plant="pymunk", coulomb_friction=10.0)
+    env = gym.make(
+        "fuzzygym/HorizontalPendulumStep-v1", plant="pymunk", coulomb_friction=10.0, termination_error=None
+    )
     held = run(env, (0.0, 0.0), [[0.06]] * 40)  # 9 in-oz < 10 in-oz
     np.testing.assert_allclose(held, 0.0, atol=1e-9)
     moved = run(env, (0.0, 0.0), [[0.1]] * 40)  # 15 in-oz: accelerates with the 5 in-oz excess
@@ -209,8 +211,12 @@ def test_pendubot_links_reproduce_the_grouped_parameters():
 
 def test_batched_pymunk_agrees_with_single_environments():
     n, seed = 3, 7
-    vec = gym.make_vec(
-        "fuzzygym/PendubotBalance-v0", num_envs=n, vectorization_mode="vector_entry_point", plant="pymunk"
+    vec = gym.make_vec(  # no region: the copies run on through their falls, never reset
+        "fuzzygym/PendubotBalance-v1",
+        num_envs=n,
+        vectorization_mode="vector_entry_point",
+        plant="pymunk",
+        termination_error=None,
     )
     actions = np.random.default_rng(2).uniform(-1, 1, (50, n, 1))
     batched = [vec.reset(seed=seed)[0]]
@@ -218,24 +224,24 @@ def test_batched_pymunk_agrees_with_single_environments():
         batched.append(vec.step(a)[0])
     batched = np.array(batched)
     for i in range(n):
-        single = gym.make("fuzzygym/PendubotBalance-v0", plant="pymunk")
+        single = gym.make("fuzzygym/PendubotBalance-v1", plant="pymunk", termination_error=None)
         obs = [single.reset(seed=seed + i)[0]]
         obs += [single.step(a)[0] for a in actions[:, i]]
         np.testing.assert_array_equal(batched[:, i], np.array(obs))
 
 
 def test_pymunk_info_and_episode_end_mean_the_same():
-    env = gym.make("fuzzygym/HorizontalPendulumStep-v0", plant="pymunk", horizon=2.0)
+    env = gym.make("fuzzygym/HorizontalPendulumStep-v1", plant="pymunk", horizon=2.0)
     env.reset(options={"state": [1.0, 0.0]})
     for _ in range(40):
         _, reward, terminated, truncated, info = env.step(np.zeros(1))
     assert truncated and not terminated and info["is_success"] is True
-    assert set(info) == {"state", "torque", "time", "diverged", "in_goal", "is_success"}
-    assert info["time"] == pytest.approx(2.0) and reward == pytest.approx(0.0)
+    assert set(info) == {"state", "torque", "time", "diverged", "left_region", "in_goal", "is_success"}
+    assert info["time"] == pytest.approx(2.0) and reward == pytest.approx(env.unwrapped.task.control_period)
 
 
 def test_render_draws_the_pymunk_space():
-    env = gym.make("fuzzygym/PendubotSwingup-v0", plant="pymunk", render_mode="rgb_array")
+    env = gym.make("fuzzygym/PendubotSwingup-v1", plant="pymunk", render_mode="rgb_array")
     env.reset(seed=0)
     frame = env.render()
     assert frame.dtype == np.uint8 and frame.shape == (400, 400, 3)
@@ -247,10 +253,10 @@ def test_render_draws_the_pymunk_space():
 def test_switched_inertia_schedule_matches_the_analytic_engine():
     start, actions = (0.5, 0.0), np.full((400, 1), 0.2)  # 4 s: across the switch at 3 s
     analytic = run(
-        gym.make("fuzzygym/VerticalPendulumGerber-v0", params={"inertia_schedule": "switch"}), start, actions
+        gym.make("fuzzygym/VerticalPendulumGerber-v1", params={"inertia_schedule": "switch"}), start, actions
     )
     rigid = run(
-        gym.make("fuzzygym/VerticalPendulumGerber-v0", params={"inertia_schedule": "switch"}, plant="pymunk"),
+        gym.make("fuzzygym/VerticalPendulumGerber-v1", params={"inertia_schedule": "switch"}, plant="pymunk"),
         start,
         actions,
     )
@@ -274,7 +280,7 @@ def test_switched_inertia_schedule_matches_the_analytic_engine():
 )
 def test_bad_engine_options_raise_value_error_naming_them(overrides, named):
     with pytest.raises(ValueError, match=named):
-        gym.make("fuzzygym/PendubotBalance-v0", **overrides)
+        gym.make("fuzzygym/PendubotBalance-v1", **overrides)
 
 
 @pytest.mark.parametrize("name", ["dr106-step", "realaigym-pendubot"])
@@ -287,10 +293,10 @@ def test_plants_without_a_pymunk_build_refuse_it(name):
 @pytest.mark.parametrize(
     ("env_id", "overrides"),
     [
-        ("fuzzygym/PendubotBalance-v0", {}),
-        ("fuzzygym/PendubotSwingup-v0", {"viscous_friction": 0.01, "coulomb_friction": (0.05, 0.0)}),
-        ("fuzzygym/VerticalPendulumGerber-v0", {"params": {"inertia_schedule": "oscillate"}}),
-        ("fuzzygym/HorizontalPendulumStep-v0", {"engine_substeps": 3}),
+        ("fuzzygym/PendubotBalance-v1", {}),
+        ("fuzzygym/PendubotSwingup-v1", {"viscous_friction": 0.01, "coulomb_friction": (0.05, 0.0)}),
+        ("fuzzygym/VerticalPendulumGerber-v1", {"params": {"inertia_schedule": "oscillate"}}),
+        ("fuzzygym/HorizontalPendulumStep-v1", {"engine_substeps": 3}),
     ],
 )
 def test_pymunk_environment_pickles_and_the_copy_steps_to_the_last_bit(env_id, overrides):
@@ -316,7 +322,7 @@ def test_pymunk_environment_pickles_and_the_copy_steps_to_the_last_bit(env_id, o
 
 def test_batched_pymunk_environment_pickles():
     vec = gym.make_vec(
-        "fuzzygym/PendubotBalance-v0", num_envs=2, vectorization_mode="vector_entry_point", plant="pymunk"
+        "fuzzygym/PendubotBalance-v1", num_envs=2, vectorization_mode="vector_entry_point", plant="pymunk"
     )
     vec.reset(seed=0)
     actions = np.random.default_rng(4).uniform(-1, 1, (60, 2, 1))

@@ -25,6 +25,7 @@ def _trace(time, state, torque) -> EpisodeTrace:
         reward=np.zeros(len(time) - 1),
         success=False,
         diverged=False,
+        left_region=False,
     )
 
 

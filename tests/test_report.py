@@ -139,6 +139,7 @@ def write_figures(tmp_path: Path) -> dict[str, str]:
         reward=np.zeros(len(t) - 1),
         success=True,
         diverged=False,
+        left_region=False,
     )
     step = plots.step_responses([(EVIL, trace)], tmp_path / "figs" / "step.png", title="step")
     for p in (rob, step):

@@ -92,6 +92,7 @@ def test_step_numbers_are_the_leaderboard_metrics():
         reward=np.zeros(len(time) - 1),
         success=True,
         diverged=False,
+        left_region=False,
     )
     episode = _episode(trace, "dr106-step")
     task = episode.task

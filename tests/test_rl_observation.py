@@ -92,8 +92,8 @@ def test_the_rl_observation_is_a_function_of_the_state_and_time(env_id):
 
 def test_the_rl_and_state_observations_follow_the_same_physics():
     actions = np.random.default_rng(3).uniform(-1, 1, (200, 1))
-    state_run = rollout(gym.make("fuzzygym/PendubotSwingup-v0"), actions, seed=1)
-    rl_run = rollout(gym.make("fuzzygym/PendubotSwingup-v0", observation="rl"), actions, seed=1)
+    state_run = rollout(gym.make("fuzzygym/PendubotSwingup-v1"), actions, seed=1)
+    rl_run = rollout(gym.make("fuzzygym/PendubotSwingup-v1", observation="rl"), actions, seed=1)
     np.testing.assert_array_equal(state_run[2], rl_run[2])
     for a, b in zip(state_run[1], rl_run[1]):
         np.testing.assert_array_equal(a["state"], b["state"])
@@ -129,7 +129,7 @@ def test_batched_copy_i_is_the_single_environment_with_seed_s_plus_i(env_id):
         np.testing.assert_array_equal(batched[:, i], np.array(expected))
 
 
-@pytest.mark.parametrize("env_id", ["fuzzygym/PendubotSwingup-v0", "fuzzygym/PendubotTrack-v0"])
+@pytest.mark.parametrize("env_id", ["fuzzygym/PendubotSwingup-v1", "fuzzygym/PendubotTrack-v1"])
 def test_a_wrapped_joint_turned_by_two_pi_reads_the_same(env_id):
     env = gym.make(env_id, observation="rl")
     rng = np.random.default_rng(0)
@@ -144,7 +144,7 @@ def test_a_wrapped_joint_turned_by_two_pi_reads_the_same(env_id):
 
 def test_an_unwrapped_joint_turned_by_two_pi_keeps_its_error():
     # The horizontal pendulum's reward takes the error as it is: cos and sin agree, e differs by 2 pi.
-    env = gym.make("fuzzygym/HorizontalPendulumStep-v0", observation="rl")
+    env = gym.make("fuzzygym/HorizontalPendulumStep-v1", observation="rl")
     a, _ = env.reset(options={"state": [0.3, 0.5]})
     b, _ = env.reset(options={"state": [0.3 + 2 * math.pi, 0.5]})
     np.testing.assert_array_equal(a[:2], b[:2])
@@ -153,7 +153,7 @@ def test_an_unwrapped_joint_turned_by_two_pi_keeps_its_error():
 
 
 def test_a_diverged_state_is_clipped_into_the_box():
-    env = gym.make("fuzzygym/PendubotSwingup-v0", observation="rl")
+    env = gym.make("fuzzygym/PendubotSwingup-v1", observation="rl")
     env.reset(seed=0)
     sim = env.unwrapped.sim
     sim.state[0] = [np.nan, 5e3, 1e4, -np.inf]

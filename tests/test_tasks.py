@@ -36,7 +36,7 @@ def test_the_benchmark_tasks_and_their_settings():
     assert get_task("realaigym-pendubot").torque_limit == (6.0,)
     assert get_task("vpend-gerber").initial_state == (2.0, -1.0)
     assert get_task("pendubot-swingup").initial_state == (-math.pi / 2, 0.0, 0.0, 0.0)
-    assert get_task("fuzzygym/PendubotSwingup-v0") is get_task("pendubot-swingup")
+    assert get_task("fuzzygym/PendubotSwingup-v1") is get_task("pendubot-swingup")
 
 
 @pytest.mark.parametrize("name", sorted(TASKS))
@@ -69,11 +69,11 @@ def test_a_new_task_is_just_a_new_entry():
     for _ in range(10):
         obs, reward, *_ = env.step(np.zeros(1))
     assert obs[0] < math.pi - 0.1  # falls away from the top without torque
-    assert reward < 0
+    assert 0 < reward < task.control_period  # closeness below its best
 
 
 def test_tracking_task_reference_moves_in_the_observation():
-    env = gym.make("fuzzygym/PendubotTrack-v0")
+    env = gym.make("fuzzygym/PendubotTrack-v1")
     obs0, _ = env.reset(seed=0)
     for _ in range(100):  # 0.5 s: the reference reaches its peak
         obs, *_ = env.step(np.zeros(1))

@@ -222,7 +222,7 @@ def test_two_workers_finish_exactly_the_budget(tmp_path):
 def test_a_gymnasium_id_names_its_task_and_saves_where_tuned_loads(tmp_path):
     result = run_cli(
         "--task",
-        "fuzzygym/HorizontalPendulumStep-v0",
+        "fuzzygym/HorizontalPendulumStep-v1",
         "--controller",
         "fpd",
         "--params",

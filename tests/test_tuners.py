@@ -350,7 +350,7 @@ def test_silently_ignored_settings_are_refused():
         with pytest.raises(ValueError) as refused:
             dataclasses.replace(base, **change).validate()
         assert fragment in str(refused.value)
-    gym_id = TuneConfig(task="fuzzygym/HorizontalPendulumStep-v0", controller="fpd")
+    gym_id = TuneConfig(task="fuzzygym/HorizontalPendulumStep-v1", controller="fpd")
     assert gym_id.task == "hpend-step" and gym_id.name() == "hpend-step/fpd/itae"
 
 

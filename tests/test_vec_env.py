@@ -65,30 +65,39 @@ def torque_limit(task: str, factor: float) -> tuple[float, ...]:
     return tuple(factor * t for t in get_task(task).torque_limit)
 
 
-# (task, features, frame_skip, overrides): short horizons cross many episode ends; the larger
-# torque limits make some episodes diverge (terminated) and others reach the horizon (truncated).
+# (task, features, frame_skip, overrides, some episodes terminate): short horizons cross many episode ends; without
+# their regions, the larger torque limits make some episodes diverge (terminated) and others
+# reach the horizon (truncated); with its region, the Pendubot falls out of it (terminated).
+NO_REGION = {"termination_error": None}
 CASES = [
     pytest.param(
         "pendubot-balance",
         "trig",
         3,
-        {"horizon": 0.5, "torque_limit": torque_limit("pendubot-balance", 4)},
+        {"horizon": 0.5, "torque_limit": torque_limit("pendubot-balance", 4), **NO_REGION},
+        True,
         id="pendubot-balance-trig-skip3",
     ),
     pytest.param(
         "hpend-step",
         "raw",
         1,
-        {"horizon": 0.5, "torque_limit": torque_limit("hpend-step", 10)},
+        {"horizon": 0.5, "torque_limit": torque_limit("hpend-step", 10), **NO_REGION},
+        True,
         id="hpend-step",
     ),
-    pytest.param("pendubot-track", "trig", 2, {"horizon": 0.5}, id="pendubot-track-trig-skip2"),
-    pytest.param("dr106-step", "raw", 1, {"horizon": 0.5}, id="dr106-step-3-actuators"),
+    pytest.param(
+        "pendubot-track", "trig", 2, {"horizon": 0.5, **NO_REGION}, False, id="pendubot-track-trig-skip2"
+    ),
+    pytest.param("dr106-step", "raw", 1, {"horizon": 0.5}, False, id="dr106-step-3-actuators"),
+    pytest.param("pendubot-balance", "raw", 1, {"horizon": 0.15}, True, id="pendubot-balance-region"),
 ]
 
 
-@pytest.mark.parametrize(("task", "features", "frame_skip", "overrides"), CASES)
-def test_the_batched_vec_env_equals_dummy_vec_env_step_for_step(task, features, frame_skip, overrides):
+@pytest.mark.parametrize(("task", "features", "frame_skip", "overrides", "terminating"), CASES)
+def test_the_batched_vec_env_equals_dummy_vec_env_step_for_step(
+    task, features, frame_skip, overrides, terminating
+):
     n = 5
     reference, ours = (
         dummy(task, n, features, frame_skip, **overrides),
@@ -122,7 +131,7 @@ def test_the_batched_vec_env_equals_dummy_vec_env_step_for_step(task, features, 
             assert same(reference.reset(), ours.reset())
             assert_same_infos(reference.reset_infos, ours.reset_infos)
     assert ends["truncated"] >= 2 * n, ends
-    if "torque_limit" in overrides:
+    if terminating:
         assert ends["terminated"] >= n, ends
 
 
@@ -131,7 +140,7 @@ def test_seeds_are_per_copy_like_single_environments_seeded_s_plus_i():
     ours.seed(40)
     first = ours.reset()
     for i in range(3):
-        env = gym.make("fuzzygym/PendubotSwingup-v0")
+        env = gym.make("fuzzygym/PendubotSwingup-v1")
         obs, _ = env.reset(seed=40 + i)
         assert same(obs, first[i])
 

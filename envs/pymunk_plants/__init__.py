@@ -2,7 +2,7 @@
 
 Select it on any task whose plant has a build here with ``plant="pymunk"``::
 
-    gymnasium.make("fuzzygym/PendubotBalance-v0", plant="pymunk", viscous_friction=0.01)
+    gymnasium.make("fuzzygym/PendubotBalance-v1", plant="pymunk", viscous_friction=0.01)
 
 The environment is otherwise the same: observation, action, reward, goal, divergence, info and
 truncation are computed by the same compiled code as on the analytic engine
