@@ -34,7 +34,7 @@ def test_a_falling_pendubot_ends_the_balance_episode():
     assert terminated and info["left_region"] is True and info["diverged"] is False
     assert info["is_success"] is False
     error = info["state"][:2] - np.array([math.pi / 2, 0.0])
-    assert abs(error[0]) > 0.6 or abs(error[1]) > 1.0  # outside the documented region
+    assert abs(error[0]) > 0.8 or abs(error[1]) > 1.2  # outside the documented region
     assert info["time"] < 1.0  # about 0.4 s: it ends with the fall, not at the horizon
     # Without the region the same fall runs on to the horizon (the v0 episode end).
     _, info, terminated = episode(gym.make("fuzzygym/PendubotBalance-v1", termination_error=None))
