@@ -74,7 +74,8 @@ def test_training_writes_the_run_directory_with_its_configuration(trained):
     assert config["hyperparams"]["n_steps"] == 500 and config["hyperparams"]["features"] == "trig"
     assert config["versions"]["stable_baselines3"]
     assert config["evaluation"]["mean_return"] == pytest.approx(trained.mean_return)
-    assert np.isfinite(trained.mean_return) and trained.mean_return < 0  # costs are negative
+    task = get_task(TASK)  # v1 rewards lie in [-action cost, (1 + bonus)] per second
+    assert 0 < trained.mean_return <= task.horizon * (1 + task.success_bonus)
 
 
 @pytest.mark.slow

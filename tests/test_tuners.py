@@ -456,3 +456,27 @@ def test_the_resumable_sampler_proposes_what_optuna_alone_would_and_resumes_wher
     again = optuna.load_study(storage=storage, study_name="s", sampler=ResumableSampler(sampler, 3, 1))
     again.optimize(objective, n_trials=11)
     assert proposals(again) == proposals(plain)  # a new process continues the same sequence
+
+
+def test_only_worker_0_takes_the_enqueued_base_trial(tmp_path):
+    """On SQLite two workers could both pop the same waiting trial (no row lock), and the second
+    to finish it would crash on "Cannot tell a COMPLETE trial": another worker leaves it to 0."""
+    from fuzzygym.tuners.study import _prepare, run_trials
+
+    config = TuneConfig(
+        task="hpend-step",
+        controller="fpd",
+        trials=3,
+        storage=str(tmp_path / "s.db"),
+        progress=False,
+        timeout=1.0,
+    )
+    study0, objective0, parameters, base = _prepare(config, worker=0)
+    study0.enqueue_trial({p.name: base[p.name] for p in parameters})  # what tune() does: the paper set
+    study, objective, *_ = _prepare(config, worker=1)
+    assert [t.state for t in study.get_trials()] == [TrialState.WAITING]
+    run_trials(config, worker=1, prepared=(study, objective))
+    assert [t.state for t in study.get_trials()] == [TrialState.WAITING]  # untouched, nothing else ran
+    run_trials(dataclasses.replace(config, timeout=None), worker=0, prepared=(study0, objective0))
+    states = [t.state for t in study.get_trials()]
+    assert states[0] == TrialState.COMPLETE and states.count(TrialState.COMPLETE) == 3

@@ -479,6 +479,10 @@ class Budget:
         trials = self.study.get_trials(deepcopy=False)
         return sum(t.state in FINISHED for t in trials), sum(self._running(t) for t in trials)
 
+    def waiting(self) -> int:
+        """Enqueued trials not yet taken by a worker."""
+        return len(self.study.get_trials(deepcopy=False, states=(TrialState.WAITING,)))
+
     def check(self, trial: optuna.Trial) -> None:
         ahead = sum(
             1
@@ -595,6 +599,12 @@ def run_trials(
                 break
             if finished + running >= config.trials:
                 time.sleep(0.2)  # the last trials are running elsewhere; one may still fail
+                continue
+            if worker != 0 and budget.waiting():
+                # Worker 0 alone runs the enqueued trials: on SQLite (no SELECT ... FOR UPDATE)
+                # two workers can both pop the same waiting trial, and the second to finish it
+                # dies on "Cannot tell a COMPLETE trial" (seen with two workers on a loaded machine).
+                time.sleep(0.2)
                 continue
             study.optimize(objective, n_trials=1, catch=(OverBudget,), gc_after_trial=False)
         bar.n = min(finished_trials(study), config.trials)
