@@ -190,7 +190,7 @@ def bench_train_batched(steps: int) -> None:
     rollout = MANY_ENVS * MANY_N_STEPS
     budget = max(steps, 2 * rollout) // rollout * rollout
 
-    def rates(venv) -> tuple[float, float, float]:
+    def rates(venv) -> tuple[float, float, float, float]:
         model = PPO(
             "MlpPolicy", venv, seed=0, device="cpu", n_steps=MANY_N_STEPS, batch_size=MANY_BATCH, verbose=0
         )
@@ -206,6 +206,11 @@ def bench_train_batched(steps: int) -> None:
             start = time.perf_counter()
             model.collect_rollouts(model.env, callback, model.rollout_buffer, MANY_N_STEPS)
             collect = max(collect, rollout / (time.perf_counter() - start))
+        update = 0.0  # PPO's gradient steps on one full rollout buffer, as steps per second
+        for _ in range(3):
+            start = time.perf_counter()
+            model.train()
+            update = max(update, rollout / (time.perf_counter() - start))
         bank = np.random.default_rng(0).uniform(-1, 1, (MANY_N_STEPS, MANY_ENVS, 1)).astype(np.float32)
         step = 0.0
         for _ in range(3):
@@ -214,7 +219,7 @@ def bench_train_batched(steps: int) -> None:
                 venv.step(actions)
             step = max(step, rollout / (time.perf_counter() - start))
         venv.close()
-        return learn, collect, step
+        return learn, collect, step, update
 
     runs = [
         ("Pendulum-v1, DummyVecEnv", lambda: sb3_make_vec_env("Pendulum-v1", n_envs=MANY_ENVS, seed=0)),
@@ -235,13 +240,19 @@ def bench_train_batched(steps: int) -> None:
             " one thread)"
         )
     )
-    for column in ("run", "learn steps/s", "collection steps/s", "VecEnv.step steps/s"):
+    for column in ("run", "learn steps/s", "collection steps/s", "VecEnv.step steps/s", "update steps/s"):
         table.add_column(column, justify="left" if column == "run" else "right")
     for label, *figures in results:
         table.add_row(label, *(f"{figure:,.0f}" for figure in figures))
     ratios = [ours / dummy for dummy, ours in zip(results[1][1:], results[2][1:])]
-    table.add_row("batched / DummyVecEnv (target >= 3x)", *(f"{ratio:.2f}x" for ratio in ratios))
-    Console(width=140).print(table)
+    table.add_row("batched / DummyVecEnv (target >= 3x)", *(f"{ratio:.2f}x" for ratio in ratios[:3]), "")
+    Console(width=150).print(table)
+    # learn = collection + update: even a free collection leaves the update's time.
+    _, learn, _, _, update = results[1]
+    print(
+        f"PPO's update alone (n_epochs 10, batch_size {MANY_BATCH}) takes {learn / update:.0%} of the"
+        f" DummyVecEnv run's learn time: no VecEnv can make learn faster than {update / learn:.2f}x it."
+    )
 
 
 def bench_fuzzy(seconds: float, batch: int) -> None:
