@@ -26,8 +26,9 @@ default:
 
 pendubot-balance:
   # Near the upright a few volts of noise topple the Pendubot within half a second: start the
-  # exploration small (log_std_init -2: a standard deviation of 0.14, 1.3 V).
-  n_timesteps: !!float 2e6
+  # exploration small (log_std_init -2: a standard deviation of 0.14, 1.3 V). On v1 (episodes end
+  # outside |e1| <= 0.8, |e2| <= 1.2) 300k steps take 1.5 min.
+  n_timesteps: !!float 3e5
   frame_skip: 4
   policy: MlpPolicy
   n_envs: 8

@@ -1,10 +1,10 @@
 task: pendubot-balance
 algo: ppo
 seed: 0
-timesteps: 2000000
+timesteps: 300000
 n_envs: 8
 hyperparams:
-  n_timesteps: 2000000.0
+  n_timesteps: 300000.0
   frame_skip: 4
   policy: MlpPolicy
   n_envs: 8
@@ -25,10 +25,10 @@ hyperparams:
     activation_fn: tanh
     log_std_init: -2.0
 eval:
-  freq: 200000
+  freq: 30000
   episodes: 5
 command: python scripts/train_baseline.py --task pendubot-balance --algo ppo --seed
-  0 --timesteps 2000000 --n-envs 8
+  0 --timesteps 300000 --n-envs 8
 versions:
   python: 3.11.7
   stable_baselines3: 2.9.2
@@ -36,16 +36,16 @@ versions:
   gymnasium: 1.4.0
   numpy: 2.4.6
 status: finished
-wall_seconds: 2306.3
+wall_seconds: 83.7
 model: best_model.zip
 evaluation:
-  mean_return: 13.28698990677072
-  std_return: 1.0028416222862961
-  success_rate: 0.0
+  mean_return: 59.192712618015705
+  std_return: 0.30065784673193185
+  success_rate: 1.0
   seeds:
   - 20000
   - 20001
   - 20002
   - 20003
   - 20004
-published_from: runs/models-long/pendubot-balance/ppo/0
+published_from: runs/models/pendubot-balance/ppo/0
