@@ -124,9 +124,52 @@ dr106-step:
 
 vpend-gerber:
   # A unit standard deviation of exploration is 20 N m of noise on a 20 N m actuator: start at
-  # 0.37 (log_std_init -1), as on the DR-106.
-  n_timesteps: !!float 1e6
+  # 0.37 (log_std_init -1), as on the DR-106. On v1 300k steps (2 min) settle it within 6e-5 rad.
+  n_timesteps: !!float 3e5
   frame_skip: 2
+  policy: MlpPolicy
+  n_envs: 8
+  normalize: true
+  features: raw
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  learning_rate: !!float 3e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs:
+    net_arch: [64, 64]
+    activation_fn: tanh
+    log_std_init: -1.0
+
+vpend-step:
+  # From hanging at rest the reward's slope (1 - (e/pi)^2) barely rises over the last 0.5 rad and
+  # the bell is 0.02 rad wide: with the DR-106's settings PPO stops at 0.6 rad. A larger learning
+  # rate, a longer horizon (gamma 0.999) and a little entropy find the bell after ~200k steps.
+  n_timesteps: !!float 4e5
+  frame_skip: 2
+  policy: MlpPolicy
+  n_envs: 8
+  normalize: true
+  features: raw
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.999
+  gae_lambda: 0.98
+  learning_rate: !!float 1e-3
+  clip_range: 0.2
+  ent_coef: 0.001
+  policy_kwargs:
+    net_arch: [64, 64]
+    activation_fn: tanh
+    log_std_init: -1.0
+
+hpend-step:
+  # No gravity, 240 decisions of 0.05 s: exploration starts at 0.37 (log_std_init -1).
+  n_timesteps: !!float 2e5
   policy: MlpPolicy
   n_envs: 8
   normalize: true

@@ -1,10 +1,10 @@
 task: vpend-gerber
 algo: ppo
 seed: 0
-timesteps: 1000000
+timesteps: 300000
 n_envs: 8
 hyperparams:
-  n_timesteps: 1000000.0
+  n_timesteps: 300000.0
   frame_skip: 2
   policy: MlpPolicy
   n_envs: 8
@@ -25,10 +25,10 @@ hyperparams:
     activation_fn: tanh
     log_std_init: -1.0
 eval:
-  freq: 100000
+  freq: 30000
   episodes: 5
 command: python scripts/train_baseline.py --task vpend-gerber --algo ppo --seed 0
-  --timesteps 1000000 --n-envs 8
+  --timesteps 300000 --n-envs 8
 versions:
   python: 3.11.7
   stable_baselines3: 2.9.2
@@ -36,12 +36,12 @@ versions:
   gymnasium: 1.4.0
   numpy: 2.4.6
 status: finished
-wall_seconds: 852.6
+wall_seconds: 93.1
 model: best_model.zip
 evaluation:
-  mean_return: -0.41927847852937206
-  std_return: 5.551115123125783e-17
-  success_rate: 0.0
+  mean_return: 9.313482418103911
+  std_return: 0.0
+  success_rate: 1.0
   seeds:
   - 20000
   - 20001

@@ -1,0 +1,51 @@
+task: vpend-step
+algo: ppo
+seed: 0
+timesteps: 400000
+n_envs: 8
+hyperparams:
+  n_timesteps: 400000.0
+  frame_skip: 2
+  policy: MlpPolicy
+  n_envs: 8
+  normalize: true
+  features: raw
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.999
+  gae_lambda: 0.98
+  learning_rate: 0.001
+  clip_range: 0.2
+  ent_coef: 0.001
+  policy_kwargs:
+    net_arch:
+    - 64
+    - 64
+    activation_fn: tanh
+    log_std_init: -1.0
+eval:
+  freq: 40000
+  episodes: 5
+command: python scripts/train_baseline.py --task vpend-step --algo ppo --seed 0 --timesteps
+  400000 --n-envs 8
+versions:
+  python: 3.11.7
+  stable_baselines3: 2.9.2
+  torch: 2.13.0+cpu
+  gymnasium: 1.4.0
+  numpy: 2.4.6
+status: finished
+wall_seconds: 195.6
+model: best_model.zip
+evaluation:
+  mean_return: 10.840019884015627
+  std_return: 0.0
+  success_rate: 1.0
+  seeds:
+  - 20000
+  - 20001
+  - 20002
+  - 20003
+  - 20004
+published_from: runs/models/vpend-step/ppo/0
