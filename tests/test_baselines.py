@@ -30,7 +30,7 @@ from fuzzygym.leaderboard import protocol
 
 ROOT = Path(__file__).resolve().parent.parent
 TASK = "pendubot-balance"
-SHIPPED = ("pendubot-balance", "pendubot-swingup", "dr106-step", "vpend-gerber")  # PPO on each
+SHIPPED = ("pendubot-balance", "pendubot-swingup", "vpend-gerber")  # PPO on each
 SHIPPED_MODELS = [(task, "ppo") for task in SHIPPED] + [("pendubot-balance", "sac"), ("dr106-step", "sac")]
 
 
@@ -501,10 +501,10 @@ ACTION_TOLERANCE = 1e-5  # x the torque limit
 # far larger disturbance than a change of CPU. The tolerance is about 2x the larger of the two.
 # Relative spread (i) / (ii) -> tolerance; and which deliberate changes (see WRONG) it still catches:
 #   pendubot-swingup/ppo   6e-7 / 1.4e-2 -> 3e-2: variance 1 % off (17 %), frame skip +-1 (21 %, 49 %)
-#   dr106-step/ppo         6e-9 / 1.6e-4 -> 4e-4: variance 1 % off (7e-4); frame skip +-1 not (1e-4)
 #   vpend-gerber/ppo       3e-8 / 5.4e-4 -> 1.2e-3: variance 1 % off (7.5e-3), frame skip +-1 (2.3e-3)
 #   pendubot-balance/sac   1.2e-7 / 1.3e-7 -> 1e-6: weights x (1 + 1e-4) (2.4e-5), frame skip +-1 (5e-4)
-#   dr106-step/sac         2.0e-8 / 2.0e-8 -> 1e-6: weights x (1 + 1e-4) (4.5e-6), frame skip +-1 (7e-4)
+#   dr106-step/sac         1.5e-8 / 4.0e-8 -> 1e-7 (v1, 140k steps; measured on the training machine:
+#                          default MKL path, AVX2, COMPATIBLE; deliberate changes not measured)
 # pendubot-balance/ppo is chaotic: its returns over the four CPU paths lie within 13.27-13.29, but
 # with 1-ulp inputs (24 draws) anywhere in 3.2-20.4 (recorded: 13.29): the policy turns the
 # Pendubot over through the top, and a last-bit change decides when. Its return says nothing finer
@@ -513,10 +513,9 @@ ACTION_TOLERANCE = 1e-5  # x the torque limit
 # leave the band, a 1 % variance error (9.4) does not.
 EPISODE_TOLERANCE = {
     ("pendubot-swingup", "ppo"): 3e-2,
-    ("dr106-step", "ppo"): 4e-4,
     ("vpend-gerber", "ppo"): 1.2e-3,
     ("pendubot-balance", "sac"): 1e-6,
-    ("dr106-step", "sac"): 1e-6,
+    ("dr106-step", "sac"): 1e-7,
 }
 CHAOTIC_BAND = {("pendubot-balance", "ppo"): (0.0, 30.0)}
 

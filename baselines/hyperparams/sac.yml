@@ -40,15 +40,17 @@ pendubot-balance:
     activation_fn: relu
 
 dr106-step:
-  # frame_skip 2 as for PPO: 20,000 decisions are 40,000 control periods (40 episodes).
-  n_timesteps: !!float 2e4
+  # frame_skip 2 as for PPO. About 100 decisions/s on one shared core (one gradient step each):
+  # 140,000 decisions (280 episodes) in about 25 min. Short runs (16,000 steps) with VecNormalize
+  # or 4 environments learned no faster than this plain setting; the buffer keeps every step.
+  n_timesteps: !!float 1.4e5
   frame_skip: 2
   policy: MlpPolicy
   n_envs: 1
   normalize: false
   features: raw
   learning_rate: !!float 1e-3
-  buffer_size: 100000
+  buffer_size: 200000
   learning_starts: 1000
   batch_size: 256
   tau: 0.02

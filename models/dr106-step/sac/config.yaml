@@ -1,17 +1,17 @@
 task: dr106-step
 algo: sac
 seed: 0
-timesteps: 20000
+timesteps: 140000
 n_envs: 1
 hyperparams:
-  n_timesteps: 20000.0
+  n_timesteps: 140000.0
   frame_skip: 2
   policy: MlpPolicy
   n_envs: 1
   normalize: false
   features: raw
   learning_rate: 0.001
-  buffer_size: 100000
+  buffer_size: 200000
   learning_starts: 1000
   batch_size: 256
   tau: 0.02
@@ -24,10 +24,10 @@ hyperparams:
     - 64
     activation_fn: relu
 eval:
-  freq: 2000
+  freq: 14000
   episodes: 5
 command: python scripts/train_baseline.py --task dr106-step --algo sac --seed 0 --timesteps
-  20000 --n-envs 1
+  140000 --n-envs 1
 versions:
   python: 3.11.7
   stable_baselines3: 2.9.2
@@ -35,10 +35,10 @@ versions:
   gymnasium: 1.4.0
   numpy: 2.4.6
 status: finished
-wall_seconds: 301.2
+wall_seconds: 1102.6
 model: best_model.zip
 evaluation:
-  mean_return: -74.76845496078076
+  mean_return: 8.026601667110562
   std_return: 0.0
   success_rate: 0.0
   seeds:
