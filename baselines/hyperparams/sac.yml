@@ -60,3 +60,44 @@ dr106-step:
   policy_kwargs:
     net_arch: [64, 64]
     activation_fn: relu
+
+pendubot-swingup:
+  # The policy of sac-lqr (fuzzygym.baselines.catch): trained on CatchEnv, whose LQR takes over
+  # in the goal's basin. frame_skip 4: a decision every 20 ms, 500 per episode.
+  n_timesteps: !!float 4e4
+  frame_skip: 4
+  policy: MlpPolicy
+  n_envs: 1
+  normalize: false
+  features: trig
+  learning_rate: !!float 1e-3
+  buffer_size: 300000
+  learning_starts: 2000
+  batch_size: 256
+  tau: 0.02
+  gamma: 0.99
+  train_freq: 8
+  gradient_steps: 8
+  policy_kwargs:
+    net_arch: [128, 128]
+    activation_fn: relu
+
+realaigym-pendubot:
+  # As pendubot-swingup; frame_skip 5: a decision every 10 ms (RealAIGym's SAC dt), 1,000 per episode.
+  n_timesteps: !!float 6e4
+  frame_skip: 5
+  policy: MlpPolicy
+  n_envs: 1
+  normalize: false
+  features: trig
+  learning_rate: !!float 1e-3
+  buffer_size: 300000
+  learning_starts: 2000
+  batch_size: 256
+  tau: 0.02
+  gamma: 0.99
+  train_freq: 8
+  gradient_steps: 8
+  policy_kwargs:
+    net_arch: [128, 128]
+    activation_fn: relu
