@@ -24,6 +24,7 @@ LAZY_CONTROLLERS: dict[str, str] = {
     "sac": "fuzzygym.baselines.policy",
     "td3": "fuzzygym.baselines.policy",
     "a2c": "fuzzygym.baselines.policy",
+    "sac-lqr": "fuzzygym.baselines.catch",  # a SAC swing-up caught by LQR (RealAIGym's design)
 }
 
 
