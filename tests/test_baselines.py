@@ -30,8 +30,8 @@ from fuzzygym.leaderboard import protocol
 
 ROOT = Path(__file__).resolve().parent.parent
 TASK = "pendubot-balance"
-SHIPPED = ("pendubot-balance", "pendubot-swingup", "vpend-gerber")  # PPO on each
-SHIPPED_MODELS = [(task, "ppo") for task in SHIPPED] + [("pendubot-balance", "sac"), ("dr106-step", "sac")]
+SHIPPED = ("pendubot-balance", "pendubot-swingup", "vpend-gerber", "vpend-step", "hpend-step")
+SHIPPED_MODELS = [(task, "ppo") for task in SHIPPED] + [("dr106-step", "sac")]  # PPO on each of SHIPPED
 
 
 def small_run(run_dir: Path | None, seed: int = 0, **changes) -> TrainConfig:
@@ -222,7 +222,9 @@ def test_loading_never_unpickles_the_entries_a_model_zip_carries(trained, tmp_pa
 def test_hyperparameter_files_are_checked_and_name_the_bad_value(tmp_path):
     entry = hp.load("ppo", TASK)
     assert entry["features"] == "trig" and entry["policy_kwargs"]["activation_fn"] == "tanh"
-    assert hp.load("ppo", "hpend-step") == hp.load("ppo", "default")
+    bare = tmp_path / "bare.yml"  # a file without an entry for the task: its default applies
+    bare.write_text(yaml.safe_dump({"default": hp.load("ppo", "default")}))
+    assert hp.load("ppo", "hpend-step", bare) == hp.load("ppo", "default")
     with pytest.raises(ValueError, match=r"unknown key\(s\) \['n_step'\]"):
         hp.check("ppo", {"n_step": 512})
     with pytest.raises(ValueError, match="activation_fn = 'sigmoidal'"):
@@ -501,23 +503,28 @@ ACTION_TOLERANCE = 1e-5  # x the torque limit
 # far larger disturbance than a change of CPU. The tolerance is about 2x the larger of the two.
 # Relative spread (i) / (ii) -> tolerance; and which deliberate changes (see WRONG) it still catches:
 #   pendubot-swingup/ppo   6e-7 / 1.4e-2 -> 3e-2: variance 1 % off (17 %), frame skip +-1 (21 %, 49 %)
-#   vpend-gerber/ppo       3e-8 / 5.4e-4 -> 1.2e-3: variance 1 % off (7.5e-3), frame skip +-1 (2.3e-3)
-#   pendubot-balance/sac   1.2e-7 / 1.3e-7 -> 1e-6: weights x (1 + 1e-4) (2.4e-5), frame skip +-1 (5e-4)
+#   vpend-gerber/ppo       1.9e-9 / 1.4e-5 -> 3e-5: variance 1 % off (5e-3), frame skip +1 (4.8e-5);
+#                          -1 not (2.9e-5)
+#   vpend-step/ppo         3.9e-7 / 1.0e-4 -> 2e-4: variance 1 % off (3e-2); frame skip +-1 not (1e-4)
+#   hpend-step/ppo         2.4e-9 / 2.3e-5 -> 5e-5: frame skip +1 (53 %); variance 1 % off not (2.5e-5)
+#   pendubot-balance/ppo   3.4e-9 / 1.3e-3 -> 3e-3: frame skip +1 (9.7e-3); -1 (1.3e-4) and variance
+#                          1 % off (4.3e-4) not (the action test catches them). Its 1-ulp returns are
+#                          bimodal: 6 draws within 1.5e-5 of the recorded 59.193, 2 at 59.11.
+# (the four v1 models above measured on the recording machine, an Intel Xeon: default MKL path, AVX2,
+# COMPATIBLE.)
 #   dr106-step/sac         1.5e-8 / 4.0e-8 -> 1e-7 (v1, 140k steps; measured on the training machine:
 #                          default MKL path, AVX2, COMPATIBLE; deliberate changes not measured)
-# pendubot-balance/ppo is chaotic: its returns over the four CPU paths lie within 13.27-13.29, but
-# with 1-ulp inputs (24 draws) anywhere in 3.2-20.4 (recorded: 13.29): the policy turns the
-# Pendubot over through the top, and a last-bit change decides when. Its return says nothing finer
-# than its band, so its episode test checks the band (0 to 30, never a success) and the action
-# test above carries the comparison; a wrong frame skip (+1: -1.6) or swapped features (-558) still
-# leave the band, a 1 % variance error (9.4) does not.
+# A chaotic model (none shipped now; the v0 pendubot-balance/ppo was one) would get a band in
+# CHAOTIC_BAND instead: its episode test checks only that the return lies in the band.
 EPISODE_TOLERANCE = {
     ("pendubot-swingup", "ppo"): 3e-2,
-    ("vpend-gerber", "ppo"): 1.2e-3,
-    ("pendubot-balance", "sac"): 1e-6,
+    ("vpend-gerber", "ppo"): 3e-5,
+    ("vpend-step", "ppo"): 2e-4,
+    ("hpend-step", "ppo"): 5e-5,
+    ("pendubot-balance", "ppo"): 3e-3,
     ("dr106-step", "sac"): 1e-7,
 }
-CHAOTIC_BAND = {("pendubot-balance", "ppo"): (0.0, 30.0)}
+CHAOTIC_BAND: dict[tuple[str, str], tuple[float, float]] = {}
 
 
 def action_deviation(ctrl, reference) -> float:
@@ -627,10 +634,10 @@ def test_a_model_without_its_normalisation_statistics_is_refused(tmp_path):
     with pytest.raises(ValueError, match="says normalize: true but best_normalization.npz is missing"):
         controllers.make("ppo", TASK, model=missing)
     extra = tmp_path / "extra"  # statistics beside a model that was trained without them
-    shutil.copytree(REPO_MODELS_DIR / TASK / "sac", extra)
+    shutil.copytree(REPO_MODELS_DIR / "dr106-step" / "sac", extra)
     shutil.copy(directory / "best_normalization.npz", extra / "best_normalization.npz")
     with pytest.raises(ValueError, match="says normalize: false but best_normalization.npz is there"):
-        controllers.make("sac", TASK, model=extra)
+        controllers.make("sac", "dr106-step", model=extra)
 
 
 @pytest.mark.slow
