@@ -88,11 +88,13 @@ def test_training_logs_to_tensorboard_and_plots_its_curve(trained):
 
 def test_the_trained_model_acts_through_the_controller_adapter(trained):
     ctrl = controllers.make("ppo", TASK, model=trained.model_dir)
-    trace = controllers.run_episode(ctrl, FuzzyGymEnv(TASK, horizon=0.5), seed=3)
+    # Without the region: the barely trained policy may drop the Pendubot within the 0.5 s.
+    env = FuzzyGymEnv(TASK, horizon=0.5, termination_error=None)
+    trace = controllers.run_episode(ctrl, env, seed=3)
     limit = get_task(TASK).torque_limit[0]
     assert trace.torque.shape == (100, 1) and np.all(np.abs(trace.torque) <= limit)
     assert np.ptp(trace.torque) > 0  # the policy reacts to the state, it is not a constant
-    again = controllers.run_episode(ctrl, FuzzyGymEnv(TASK, horizon=0.5), seed=3)
+    again = controllers.run_episode(ctrl, env, seed=3)
     np.testing.assert_array_equal(trace.torque, again.torque)  # deterministic actions
 
 
