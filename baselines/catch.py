@@ -165,7 +165,7 @@ class CatchEnv(gym.Wrapper):
         self.catch, self.frame_skip = catch, int(frame_skip)
         self.random_starts = float(random_starts)
         self.limit = np.asarray(catch.task.torque_limit, dtype=np.float64)
-        self._state: np.ndarray | None = None
+        self._state = np.asarray(catch.task.initial_state, dtype=np.float64)
         self._rng = np.random.default_rng()
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
@@ -348,7 +348,7 @@ def _catch_training(
     ``EVAL_SEED_OFFSET`` on, starts where the task starts)."""
     import importlib
 
-    train_module = importlib.import_module("fuzzygym.baselines.train")  # the package re-exports train()
+    train_module: Any = importlib.import_module("fuzzygym.baselines.train")  # the package re-exports train()
     original = train_module.make_vec_env
 
     def make_vec_env(task, features, frame_skip, n_envs, seed, normalize, batched=False):
@@ -357,11 +357,11 @@ def _catch_training(
             task, features, frame_skip, n_envs, seed, normalize, catch_params, base_env, starts
         )
 
-    train_module.make_vec_env = make_vec_env  # type: ignore[assignment]
+    train_module.make_vec_env = make_vec_env
     try:
         yield
     finally:
-        train_module.make_vec_env = original  # type: ignore[assignment]
+        train_module.make_vec_env = original
 
 
 def catch_run_dir(save_dir: str | Path, task: str, name: str, seed: int) -> Path:
