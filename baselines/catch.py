@@ -39,9 +39,8 @@ the hyperparameters of ``baselines/hyperparams/<algo>.yml``, EvalCallback (on a 
 the best model is the best composite), the run directory's files. Runs go to
 ``runs/models/<task>/<algo>-lqr/<seed>[_<n>]/``; ``config.yaml`` adds ``controller``, ``catch``
 (the switch's parameters) and ``random_starts``, and its ``evaluation`` is the composite's.
-``train_catch`` patches ``make_vec_env`` of :mod:`fuzzygym.baselines.train` for the run (the
-training code has no hook for a wrapper of its environments); off-policy algorithms train on
-DummyVecEnv there anyway.
+``train_catch`` hands ``train`` its environments through ``vec_env_factory`` (DummyVecEnv of
+:class:`CatchEnv` copies; off-policy algorithms train on DummyVecEnv anyway).
 
 ``random_starts`` (a fraction of the training episodes that start from a random state; the
 evaluation copy always starts where the task does): hanging at rest is a local optimum of the
@@ -58,11 +57,10 @@ The shipped models (``models/<task>/sac-lqr/``) were trained with
 
 from __future__ import annotations
 
-import contextlib
 import itertools
 import shutil
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any, ClassVar
 
@@ -71,7 +69,13 @@ import numpy as np
 import yaml
 
 from fuzzygym.baselines.features import PolicyFeatures
-from fuzzygym.baselines.policy import ALGORITHM_CONTROLLERS, REPO_MODELS_DIR, RUNS_MODELS_DIR, model_files
+from fuzzygym.baselines.policy import (
+    ALGORITHM_CONTROLLERS,
+    REPO_MODELS_DIR,
+    RUNS_MODELS_DIR,
+    find_model,
+    model_files,
+)
 from fuzzygym.controllers.base import Controller, Parameter
 from fuzzygym.controllers.lqr import (
     goal_state,
@@ -240,7 +244,7 @@ class CaughtPolicy(Controller):
                 f"it supports {list(self.supported_tasks)}"
             )
         if model is None:
-            model = find_catch_model(spec.name, self.name)
+            model = find_model(spec.name, self.name)
             if model is None:
                 raise ValueError(
                     f"no trained {self.name} model for {spec.name}: train one with "
@@ -287,23 +291,6 @@ for _algo in ("sac",):  # the one trained and shipped; ppo and td3 would be one 
     )
 
 
-def find_catch_model(task: str, name: str) -> Path | None:
-    """The newest finished run in ``runs/models/<task>/<name>/``, else ``models/<task>/<name>/``."""
-    finished = []
-    runs = RUNS_MODELS_DIR / task / name
-    for config in runs.glob("*/config.yaml") if runs.is_dir() else ():
-        try:
-            status = (yaml.safe_load(config.read_text()) or {}).get("status")
-        except yaml.YAMLError:
-            continue
-        if status == "finished":
-            finished.append(config.parent)
-    if finished:
-        return max(finished, key=lambda p: (p / "config.yaml").stat().st_mtime)
-    shipped = REPO_MODELS_DIR / task / name
-    return shipped if (shipped / "config.yaml").is_file() else None
-
-
 EnvFactory = Callable[[str], gym.Env]
 
 
@@ -339,29 +326,18 @@ def make_catch_vec_env(
     return VecNormalize(venv, **normalize) if normalize is not None else venv
 
 
-@contextlib.contextmanager
-def _catch_training(
-    catch_params: dict[str, float], base_env: EnvFactory, random_starts: float = 0.0
-) -> Iterator[None]:
-    """:func:`fuzzygym.baselines.train.train` building :func:`make_catch_vec_env` environments
-    (``random_starts`` on the training copies only: the evaluation copy, seeded from
-    ``EVAL_SEED_OFFSET`` on, starts where the task starts)."""
-    import importlib
+def _catch_vec_env_factory(catch_params: dict[str, float], base_env: EnvFactory, random_starts: float = 0.0):
+    """The ``vec_env_factory`` of :func:`fuzzygym.baselines.train.train` that builds
+    :func:`make_catch_vec_env` environments (``random_starts`` on the training copies only: the
+    evaluation copy starts where the task starts)."""
 
-    train_module: Any = importlib.import_module("fuzzygym.baselines.train")  # the package re-exports train()
-    original = train_module.make_vec_env
-
-    def make_vec_env(task, features, frame_skip, n_envs, seed, normalize, batched=False):
-        starts = 0.0 if seed >= train_module.EVAL_SEED_OFFSET else random_starts
+    def factory(task, features, frame_skip, n_envs, seed, normalize, batched, evaluation: bool):
+        starts = 0.0 if evaluation else random_starts
         return make_catch_vec_env(
             task, features, frame_skip, n_envs, seed, normalize, catch_params, base_env, starts
         )
 
-    train_module.make_vec_env = make_vec_env
-    try:
-        yield
-    finally:
-        train_module.make_vec_env = original
+    return factory
 
 
 def catch_run_dir(save_dir: str | Path, task: str, name: str, seed: int) -> Path:
@@ -410,8 +386,8 @@ def train_catch(
         config = replace(config, run_dir=str(catch_run_dir(config.save_dir, spec.name, name, config.seed)))
     if not 0.0 <= random_starts <= 1.0:
         raise ValueError(f"random_starts = {random_starts!r} must be a fraction in [0, 1]")
-    with _catch_training(values, base_env, random_starts):
-        result = train(replace(config, score=False))
+    factory = _catch_vec_env_factory(values, base_env, random_starts)
+    result = train(replace(config, score=False), vec_env_factory=factory)
     directory = result.model_dir
     settings = yaml.safe_load((directory / "config.yaml").read_text())
     settings.update(controller=name, catch=values, random_starts=random_starts)
@@ -454,7 +430,6 @@ __all__ = [
     "Catch",
     "CatchEnv",
     "CaughtPolicy",
-    "find_catch_model",
     "make_catch_vec_env",
     "publish_catch",
     "train_catch",

@@ -142,14 +142,15 @@ def write_index(models_dir: Path = REPO_MODELS_DIR) -> Path:
         "holds the hyperparameters and library versions). Evaluation: mean episode return and success",
         "rate of the deterministic policy on five held-out seeds, through the controller adapter.",
         "",
-        "| task | algo | steps | frame skip | wall time | evaluation: mean return | success | command |",
+        "| task | controller | steps | frame skip | wall time | evaluation: mean return | success"
+        " | command |",
         "|---|---|---|---|---|---|---|---|",
     ]
     for config_path in sorted(models_dir.glob("*/*/config.yaml")):
         config = yaml.safe_load(config_path.read_text())
         score = config.get("evaluation", {})
         lines.append(
-            f"| `{config['task']}` | {config['algo']} | {config['timesteps']:,} "
+            f"| `{config['task']}` | {config.get('controller', config['algo'])} | {config['timesteps']:,} "
             f"| {config['hyperparams'].get('frame_skip', 1)} | {config.get('wall_seconds', 0):.0f} s "
             f"| {score.get('mean_return', float('nan')):.3f} ± {score.get('std_return', float('nan')):.3f} "
             f"| {score.get('success_rate', float('nan')):.0%} | `{config.get('command', '')}` |"

@@ -317,10 +317,13 @@ def versions() -> dict[str, str]:
     }
 
 
-def train(config: TrainConfig, after_eval=None) -> TrainResult:
+def train(config: TrainConfig, after_eval=None, vec_env_factory=None) -> TrainResult:
     """Train, save, evaluate. ``after_eval``: an SB3 callback run after each of EvalCallback's
     evaluations (its ``parent`` is the EvalCallback; returning ``False`` stops training — the
-    optimiser's pruning)."""
+    optimiser's pruning). ``vec_env_factory``: builds the training and evaluation VecEnvs in
+    place of :func:`make_vec_env`, with its arguments plus ``evaluation`` (``True`` for the
+    evaluation copy): rl-baselines3-zoo's env wrapper hook (a caught swing-up's
+    :func:`fuzzygym.baselines.catch.train_catch` wraps its environments so)."""
     import torch
 
     torch.set_num_threads(int(os.environ.get("OMP_NUM_THREADS", "1")))  # see README: shared cores
@@ -343,9 +346,16 @@ def train(config: TrainConfig, after_eval=None) -> TrainResult:
     _write_config(model_dir, settings)
 
     skip, batched = entry["frame_skip"], config.algo in ON_POLICY
-    venv = make_vec_env(task, entry["features"], skip, n_envs, config.seed, normalize, batched)
-    eval_env = make_vec_env(
-        task, entry["features"], skip, 1, config.seed + EVAL_SEED_OFFSET, normalize, batched
+    if vec_env_factory is None:
+
+        def vec_env_factory(*args, evaluation: bool):
+            return make_vec_env(*args)
+
+    venv = vec_env_factory(
+        task, entry["features"], skip, n_envs, config.seed, normalize, batched, evaluation=False
+    )
+    eval_env = vec_env_factory(
+        task, entry["features"], skip, 1, config.seed + EVAL_SEED_OFFSET, normalize, batched, evaluation=True
     )
     if normalize is not None:
         eval_env.training, eval_env.norm_reward = False, False

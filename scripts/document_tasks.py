@@ -347,7 +347,7 @@ def _arguments(task: TaskSpec) -> list[str]:
     lines = [
         "```python",
         f'gymnasium.make("{task.env_id}", params={{...}}, horizon=..., control_period=..., substeps=...,',
-        '               torque_limit=..., initial_state=..., initial_spread=..., termination_error=...,',
+        "               torque_limit=..., initial_state=..., initial_spread=..., termination_error=...,",
         '               render_mode="rgb_array", observation="rl")',
         "```",
         "",

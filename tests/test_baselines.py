@@ -30,7 +30,7 @@ from fuzzygym.leaderboard import protocol
 
 ROOT = Path(__file__).resolve().parent.parent
 TASK = "pendubot-balance"
-SHIPPED = ("pendubot-balance", "pendubot-swingup", "vpend-gerber", "vpend-step", "hpend-step")
+SHIPPED = ("pendubot-balance", "vpend-gerber", "vpend-step", "hpend-step")
 SHIPPED_MODELS = [(task, "ppo") for task in SHIPPED] + [("dr106-step", "sac")]  # PPO on each of SHIPPED
 
 
@@ -504,7 +504,6 @@ ACTION_TOLERANCE = 1e-5  # x the torque limit
 # float32 policy inputs moved by one ulp, up or down at random, at every decision (8 draws): a
 # far larger disturbance than a change of CPU. The tolerance is about 2x the larger of the two.
 # Relative spread (i) / (ii) -> tolerance; and which deliberate changes (see WRONG) it still catches:
-#   pendubot-swingup/ppo   6e-7 / 1.4e-2 -> 3e-2: variance 1 % off (17 %), frame skip +-1 (21 %, 49 %)
 #   vpend-gerber/ppo       1.9e-9 / 1.4e-5 -> 3e-5: variance 1 % off (5e-3), frame skip +1 (4.8e-5);
 #                          -1 not (2.9e-5)
 #   vpend-step/ppo         3.9e-7 / 1.0e-4 -> 2e-4: variance 1 % off (3e-2); frame skip +-1 not (1e-4)
@@ -519,7 +518,6 @@ ACTION_TOLERANCE = 1e-5  # x the torque limit
 # A chaotic model (none shipped now; the v0 pendubot-balance/ppo was one) would get a band in
 # CHAOTIC_BAND instead: its episode test checks only that the return lies in the band.
 EPISODE_TOLERANCE = {
-    ("pendubot-swingup", "ppo"): 3e-2,
     ("vpend-gerber", "ppo"): 3e-5,
     ("vpend-step", "ppo"): 2e-4,
     ("hpend-step", "ppo"): 5e-5,

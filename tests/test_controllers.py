@@ -164,5 +164,11 @@ def test_the_lazy_learned_names_are_the_algorithms_the_baselines_register():
     from fuzzygym.baselines import ALGORITHM_CONTROLLERS
     from fuzzygym.baselines.hyperparams import ALGORITHMS
 
-    assert set(controllers.registry.LAZY_CONTROLLERS) == set(ALGORITHMS) == set(ALGORITHM_CONTROLLERS)
+    lazy = controllers.registry.LAZY_CONTROLLERS
+    policies = {name for name, module in lazy.items() if module == "fuzzygym.baselines.policy"}
+    assert policies == set(ALGORITHMS) == set(ALGORITHM_CONTROLLERS)
     assert all(controllers.get_controller(name) is ALGORITHM_CONTROLLERS[name] for name in ALGORITHMS)
+    from fuzzygym.baselines.catch import CAUGHT_CONTROLLERS  # the caught swing-ups, one per name
+
+    assert {name for name in lazy if name not in policies} == set(CAUGHT_CONTROLLERS)
+    assert all(controllers.get_controller(name) is CAUGHT_CONTROLLERS[name] for name in CAUGHT_CONTROLLERS)

@@ -8,9 +8,9 @@ import pytest
 import yaml
 
 from fuzzygym import controllers
-from fuzzygym.baselines.catch import CAUGHT_CONTROLLERS, Catch, CatchEnv, catch_parameters, find_catch_model
+from fuzzygym.baselines.catch import CAUGHT_CONTROLLERS, Catch, CatchEnv, catch_parameters
 from fuzzygym.baselines.features import ActionRepeat, PolicyFeatures
-from fuzzygym.baselines.policy import ALGORITHM_CONTROLLERS, REPO_MODELS_DIR
+from fuzzygym.baselines.policy import ALGORITHM_CONTROLLERS, REPO_MODELS_DIR, find_model
 from fuzzygym.baselines.publish import reference_torques
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import get_task
@@ -132,7 +132,7 @@ def test_the_composite_acts_with_its_policy_outside_and_its_lqr_inside_the_basin
 @pytest.mark.parametrize("task", TASKS)
 def test_shipped_sac_lqr_models_act_as_recorded(task):
     directory = REPO_MODELS_DIR / task / "sac-lqr"
-    assert find_catch_model(task, "sac-lqr") is not None
+    assert find_model(task, "sac-lqr") is not None
     config = yaml.safe_load((directory / "config.yaml").read_text())
     assert config["controller"] == "sac-lqr" and config["algo"] == "sac" and config["wall_seconds"] <= 1800
     with np.load(directory / "reference_actions.npz", allow_pickle=False) as data:

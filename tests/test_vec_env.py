@@ -65,9 +65,10 @@ def torque_limit(task: str, factor: float) -> tuple[float, ...]:
     return tuple(factor * t for t in get_task(task).torque_limit)
 
 
-# (task, features, frame_skip, overrides, some episodes terminate): short horizons cross many episode ends; without
-# their regions, the larger torque limits make some episodes diverge (terminated) and others
-# reach the horizon (truncated); with its region, the Pendubot falls out of it (terminated).
+# (task, features, frame_skip, overrides, some episodes terminate): short horizons cross many
+# episode ends; without their regions, the larger torque limits make some episodes diverge
+# (terminated) and others reach the horizon (truncated); with its region, the Pendubot falls
+# out of it (terminated).
 NO_REGION = {"termination_error": None}
 CASES = [
     pytest.param(
