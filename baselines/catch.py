@@ -58,8 +58,6 @@ The shipped models (``models/<task>/sac-lqr/``) were trained with
 from __future__ import annotations
 
 import itertools
-import shutil
-import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any, ClassVar
@@ -402,27 +400,13 @@ def train_catch(
 
 def publish_catch(run_dir: str | Path, models_dir: Path = REPO_MODELS_DIR) -> Path:
     """Copy a finished :func:`train_catch` run to ``models_dir/<task>/<controller>/`` with its
-    ``reference_actions.npz`` (the policy's torques, as :func:`fuzzygym.baselines.publish.publish`
-    records them for the plain policies)."""
-    from fuzzygym.baselines.publish import record_reference
+    ``reference_actions.npz``, as :func:`fuzzygym.baselines.publish.publish` publishes any run."""
+    from fuzzygym.baselines.publish import publish
 
-    zip_path, directory, config = model_files(run_dir)
-    if config.get("status") != "finished" or "controller" not in config:
-        raise ValueError(f"run {str(run_dir)!r} is not a finished train_catch run")
-    target = models_dir / config["task"] / config["controller"]
-    if target.exists():
-        shutil.rmtree(target)
-    target.mkdir(parents=True)
-    shutil.copy2(zip_path, target / zip_path.name)
-    prefix = "best_" if zip_path.name.startswith("best_") else ""
-    for file in (f"{prefix}normalization.npz", "evaluations.npz"):
-        if (directory / file).is_file():
-            shutil.copy2(directory / file, target / file)
-    config["published_from"] = str(directory)
-    config["published_at"] = time.strftime("%Y-%m-%d")
-    (target / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
-    record_reference(target)
-    return target
+    _, _, config = model_files(run_dir)
+    if "controller" not in config:
+        raise ValueError(f"run {str(run_dir)!r} is not a train_catch run (its config names no controller)")
+    return publish(run_dir, models_dir)
 
 
 __all__ = [

@@ -23,11 +23,13 @@ REFERENCE_FILE = "reference_actions.npz"
 
 
 def publish(run_dir: str | Path, models_dir: Path = REPO_MODELS_DIR) -> Path:
-    """Copy the run in ``run_dir`` to ``models_dir/<task>/<algo>/`` (replacing what is there)."""
+    """Copy the run in ``run_dir`` to ``models_dir/<task>/<controller>/`` (replacing what is
+    there): ``<controller>`` is the run's ``controller`` (a caught swing-up's ``sac-lqr``) or else
+    its ``algo``."""
     zip_path, directory, config = model_files(run_dir)
     if config.get("status") != "finished":
         raise ValueError(f"run {str(run_dir)!r} has not finished (status {config.get('status')!r})")
-    target = models_dir / config["task"] / config["algo"]
+    target = models_dir / config["task"] / config.get("controller", config["algo"])
     if target.exists():
         shutil.rmtree(target)
     target.mkdir(parents=True)
