@@ -199,6 +199,15 @@ class TrainCommand:
 
     optimize: bool = option(False, "search hyperparameters with Optuna", action="store_true")
     publish: bool = option(False, "copy the run to models/<task>/<algo>/", action="store_true")
+    catch: bool = option(
+        False,
+        "train the swing-up policy caught by LQR inside its basin, the controller <algo>-lqr"
+        " (fuzzygym.baselines.catch); with --publish, publish its newest run",
+        action="store_true",
+    )
+    random_starts: float = option(
+        0.0, "with --catch: the fraction of training episodes started from random states", type=float
+    )
 
 
 @dataclass

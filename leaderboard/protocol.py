@@ -78,10 +78,8 @@ def _resolve_model(controller: str, task: str, params: str) -> tuple[str, dict[s
     if params == "trained":
         path = find_model(task, controller)
         if path is None:
-            how = (
-                f"python -m fuzzygym.baselines.catch --task {task} --algo {controller.removesuffix('-lqr')}"
-                if controller.endswith("-lqr")
-                else f"scripts/train_baseline.py --task {task} --algo {controller}"
+            how = f"scripts/train_baseline.py --task {task} --algo {controller.removesuffix('-lqr')}" + (
+                " --catch" if controller.endswith("-lqr") else ""
             )
             raise ValueError(f"no trained {controller} model for {task}: run {how}")
     elif params in ("paper", "tuned"):

@@ -5,6 +5,7 @@
     python scripts/train_baseline.py --task pendubot-balance --algo ppo --optimize --trials 20 \
         --timesteps 50000
     python scripts/train_baseline.py --task pendubot-balance --algo ppo --seed 0 --publish
+    python scripts/train_baseline.py --task pendubot-swingup --algo sac --catch --eval-episodes 1
 
 A run writes runs/models/<task>/<algo>/<seed>/ (config.yaml, best_model.zip, model.zip, the
 normalisation statistics, evaluations.npz, checkpoints/); a later run of the same seed goes to
@@ -19,6 +20,11 @@ steps, pruned on its intermediate evaluations) on ``--storage`` (default runs/op
 journal:file.log or postgresql://... where several workers share one study: start this command
 once per worker). A killed study resumes where it stopped; the best hyperparameters are written
 to runs/models/<task>/<algo>/optimize/hyperparams.yml.
+
+``--catch`` trains RealAIGym's SAC + LQR design (the controller ``<algo>-lqr``,
+fuzzygym.baselines.catch): the policy swings up and an LQR takes over inside its basin; it
+trains on that closed loop, its runs go to runs/models/<task>/<algo>-lqr/<seed>/ and
+``--catch --publish`` publishes the newest to models/<task>/<algo>-lqr/.
 
 ``--publish`` copies the newest finished run of ``--seed`` (its chosen model, configuration and a
 batch of reference actions) to models/<task>/<algo>/, the folder shipped with the repository that
@@ -37,6 +43,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
@@ -80,6 +87,8 @@ def main(argv: list[str] | None = None) -> int:
             print(f"best mean return {result.best_value:.3f} with {result.best_params}")
             print(f"hyperparameters written to {result.hyperparams_path}")
             return 0
+        if args.catch:
+            return _caught(config, args)
         if args.publish:
             from fuzzygym.baselines.publish import publish
 
@@ -98,6 +107,39 @@ def main(argv: list[str] | None = None) -> int:
         f"evaluation: mean return {result.mean_return:.3f} +/- {result.std_return:.3f}, "
         f"success {result.success_rate:.0%} ({config.eval_episodes} held-out episodes); "
         f"{result.timesteps} steps in {result.wall_seconds:.0f} s"
+    )
+    return 0
+
+
+def _caught(config, args) -> int:
+    """``--catch``: train (or with ``--publish`` publish) the policy of ``<algo>-lqr``."""
+    import yaml
+
+    from fuzzygym.baselines import catch
+
+    if args.optimize:
+        raise ValueError("--catch trains one run; --optimize searches the plain policy's hyperparameters")
+    name = f"{config.algo}-lqr"
+    if args.publish:
+        runs = Path(config.save_dir) / config.task / name
+        finished = [
+            p.parent
+            for p in runs.glob("*/config.yaml")
+            if (yaml.safe_load(p.read_text()) or {}).get("status") == "finished"
+        ]
+        if not finished:
+            raise ValueError(f"no finished {name} run under {runs}: train one with --catch first")
+        target = catch.publish_catch(max(finished, key=lambda p: (p / "config.yaml").stat().st_mtime))
+        print(f"published -> {target}")
+        return 0
+    config.command += " --catch" + (f" --random-starts {args.random_starts:g}" if args.random_starts else "")
+    if config.eval_episodes != 5:
+        config.command += f" --eval-episodes {config.eval_episodes}"
+    result = catch.train_catch(config, random_starts=args.random_starts)
+    print(f"model: {result.model_path}")
+    print(
+        f"evaluation of {name}: mean return {result.mean_return:.3f} +/- {result.std_return:.3f}, "
+        f"success {result.success_rate:.0%}; {result.timesteps} steps in {result.wall_seconds:.0f} s"
     )
     return 0
 

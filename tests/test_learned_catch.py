@@ -182,3 +182,24 @@ def test_train_catch_end_to_end(tmp_path):
     assert ctrl.catch.rho == 4.0
     with pytest.raises(ValueError, match="trained with one of"):
         train_catch(TrainConfig(task="pendubot-swingup", algo="a2c"))
+
+
+def test_train_baseline_catch_refuses_what_it_cannot_do_in_one_line(tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parent.parent / "scripts" / "train_baseline.py"
+
+    def run(*args):
+        return subprocess.run([sys.executable, str(script), *args], capture_output=True, text=True)
+
+    wrong_task = run("--task", "dr106-step", "--algo", "sac", "--catch", "--save-dir", str(tmp_path))
+    assert wrong_task.returncode == 2
+    assert "sac-lqr supports ['pendubot-swingup', 'realaigym-pendubot'], not dr106-step" in wrong_task.stderr
+    nothing = run(
+        "--task", "pendubot-swingup", "--algo", "sac", "--catch", "--publish", "--save-dir", str(tmp_path)
+    )
+    assert nothing.returncode == 2 and "no finished sac-lqr run under" in nothing.stderr
+    assert "Traceback" not in wrong_task.stderr + nothing.stderr
+    assert not any(tmp_path.iterdir())  # nothing was written
