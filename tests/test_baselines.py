@@ -30,8 +30,8 @@ from fuzzygym.leaderboard import protocol
 
 ROOT = Path(__file__).resolve().parent.parent
 TASK = "pendubot-balance"
-SHIPPED = ("pendubot-balance", "vpend-gerber", "vpend-step", "hpend-step")
-SHIPPED_MODELS = [(task, "ppo") for task in SHIPPED] + [("dr106-step", "sac")]  # PPO on each of SHIPPED
+SHIPPED = ("pendubot-balance", "vpend-gerber", "vpend-step", "hpend-step", "dr106-step")
+SHIPPED_MODELS = [(task, "ppo") for task in SHIPPED]  # PPO on each of SHIPPED
 
 
 def small_run(run_dir: Path | None, seed: int = 0, **changes) -> TrainConfig:
@@ -513,7 +513,7 @@ ACTION_TOLERANCE = 1e-5  # x the torque limit
 #                          bimodal: 6 draws within 1.5e-5 of the recorded 59.193, 2 at 59.11.
 # (the four v1 models above measured on the recording machine, an Intel Xeon: default MKL path, AVX2,
 # COMPATIBLE.)
-#   dr106-step/sac         1.5e-8 / 4.0e-8 -> 1e-7 (v1, 140k steps; measured on the training machine:
+#   dr106-step/ppo         2.0e-8 / 2.7e-8 -> 6e-8 (v1, 900k steps; measured on the training machine:
 #                          default MKL path, AVX2, COMPATIBLE; deliberate changes not measured)
 # A chaotic model (none shipped now; the v0 pendubot-balance/ppo was one) would get a band in
 # CHAOTIC_BAND instead: its episode test checks only that the return lies in the band.
@@ -522,7 +522,7 @@ EPISODE_TOLERANCE = {
     ("vpend-step", "ppo"): 2e-4,
     ("hpend-step", "ppo"): 5e-5,
     ("pendubot-balance", "ppo"): 3e-3,
-    ("dr106-step", "sac"): 1e-7,
+    ("dr106-step", "ppo"): 6e-8,
 }
 CHAOTIC_BAND: dict[tuple[str, str], tuple[float, float]] = {}
 
@@ -633,11 +633,13 @@ def test_a_model_without_its_normalisation_statistics_is_refused(tmp_path):
     (missing / "best_normalization.npz").unlink()
     with pytest.raises(ValueError, match="says normalize: true but best_normalization.npz is missing"):
         controllers.make("ppo", TASK, model=missing)
-    extra = tmp_path / "extra"  # statistics beside a model that was trained without them
-    shutil.copytree(REPO_MODELS_DIR / "dr106-step" / "sac", extra)
-    shutil.copy(directory / "best_normalization.npz", extra / "best_normalization.npz")
+    extra = tmp_path / "extra"  # statistics beside a model whose config says it trained without them
+    shutil.copytree(directory, extra)
+    config = yaml.safe_load((extra / "config.yaml").read_text())
+    config["hyperparams"]["normalize"] = False
+    (extra / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
     with pytest.raises(ValueError, match="says normalize: false but best_normalization.npz is there"):
-        controllers.make("sac", "dr106-step", model=extra)
+        controllers.make("ppo", TASK, model=extra)
 
 
 @pytest.mark.slow

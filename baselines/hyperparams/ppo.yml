@@ -102,25 +102,29 @@ realaigym-pendubot:
     log_std_init: -1.0
 
 dr106-step:
-  # 500 N m of unit-deviation noise spins the arm round: exploration starts at 0.37 (log_std_init -1).
-  n_timesteps: !!float 1e6
+  # 64 batched copies (one compiled call steps them all): 900k decisions in about 1 min. With
+  # lr 3e-4, gamma 0.995 and log_std_init -1.5 to -2.5 PPO settled one joint 0.6-1.3 rad short
+  # (the slope 1 - (e/pi)^2 pulls weakly); lr 1e-3, gamma 0.999, a little entropy, 128x128 and
+  # wider exploration (log_std_init -0.5) reach the bell. Longer (3M) it climbs to 9.58 but
+  # chatters at the goal (joint 3 at 0.42 rad/s every other period): not a success.
+  n_timesteps: !!float 9e5
   frame_skip: 2
   policy: MlpPolicy
-  n_envs: 8
+  n_envs: 64
   normalize: true
   features: raw
-  n_steps: 256
-  batch_size: 256
+  n_steps: 128
+  batch_size: 2048
   n_epochs: 10
-  gamma: 0.99
-  gae_lambda: 0.95
-  learning_rate: !!float 3e-4
+  gamma: 0.999
+  gae_lambda: 0.98
+  learning_rate: !!float 1e-3
   clip_range: 0.2
-  ent_coef: 0.0
+  ent_coef: 0.001
   policy_kwargs:
-    net_arch: [64, 64]
+    net_arch: [128, 128]
     activation_fn: tanh
-    log_std_init: -1.0
+    log_std_init: -0.5
 
 vpend-gerber:
   # A unit standard deviation of exploration is 20 N m of noise on a 20 N m actuator: start at
