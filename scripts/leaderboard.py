@@ -39,7 +39,8 @@ def jobs_for_all(suite: str) -> list[tuple[str, str, str, str]]:
     from fuzzygym.leaderboard.protocol import is_learned, tuned_file
 
     jobs = []
-    for name, cls in sorted(controllers.CONTROLLERS.items()):
+    for name in controllers.registry.names():  # the lazily registered learned ones too
+        cls = controllers.get_controller(name)
         for task in cls.supported_tasks:
             if is_learned(name):  # a learned policy gets a row where a trained model exists
                 if baselines.find_model(task, name) is not None:

@@ -667,6 +667,9 @@ def test_the_leaderboard_has_a_row_for_every_shipped_model():
     script = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(script)
     jobs = script.jobs_for_all("robust")
-    for task, algo in SHIPPED_MODELS:
-        assert (algo, task, "trained", "robust") in jobs
+    shipped = [(p.parent.name, p.parent.parent.name) for p in REPO_MODELS_DIR.glob("*/*/config.yaml")]
+    assert set(SHIPPED_MODELS) <= {(task, name) for name, task in shipped}
+    assert ("sac-lqr", "realaigym-pendubot") in shipped  # the caught swing-ups (lazily registered) too
+    for name, task in shipped:
+        assert (name, task, "trained", "robust") in jobs
     assert not [job for job in jobs if job[0] == "ppo" and job[2] != "trained"]  # no paper set
