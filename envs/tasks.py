@@ -148,6 +148,7 @@ class TaskSpec:
             build's default, :attr:`pymunk_substeps`).
         figures: the extra figures the task's leaderboard section shows (:class:`TaskFigure`).
         board_note: a paragraph the leaderboard page adds about the task's scores (Markdown).
+        reward_note: a sentence the Rewards section adds about this task's reward.
     """
 
     name: str
@@ -182,6 +183,7 @@ class TaskSpec:
     engine_substeps: int | None = None
     figures: tuple[TaskFigure, ...] = ()
     board_note: str = ""
+    reward_note: str = ""
 
     # --- derived ---------------------------------------------------------------------------
 
@@ -242,8 +244,9 @@ class TaskSpec:
                 raise ValueError(
                     f"figures: {figure!r} must be a TaskFigure of a kind in {FIGURE_KINDS} with a caption"
                 )
-        if not isinstance(self.board_note, str):
-            raise ValueError(f"board_note = {self.board_note!r} must be a string")
+        for name in ("board_note", "reward_note"):
+            if not isinstance(getattr(self, name), str):
+                raise ValueError(f"{name} = {getattr(self, name)!r} must be a string")
         why = "RK4 substeps per control period"
         checks.integer("substeps", self.substeps, 1, MAX_SUBSTEPS, why)
         if not self.control_period / self.substeps > 0:
@@ -445,7 +448,7 @@ region's bound, or pi: a slope that reaches every state); `a` the normalised act
 region has been held for the last {self.hold_time:g} s (what success means), never for passing
 through it; bonus = {self.success_bonus:g} per second. The step that diverges earns
 `-{self.divergence_penalty:g}` instead. Closeness is positive, so ending an episode early never
-pays.
+pays.{" " + self.reward_note if self.reward_note else ""}
 
 ## Starting State
 {dict(zip(plant.state_names, self.initial_state))}, each plus a uniform draw in
@@ -639,6 +642,12 @@ TASKS: dict[str, TaskSpec] = {
             position_bound=(1000.0, 1000.0),
             velocity_bound=(200.0, 200.0),
             tuning_metric="swingup",
+            reward_note=(
+                "On a swing-up the slope is the angle part of RealAIGym's published SAC reward (its"
+                " quadratic cost in the wrapped angle errors), normalised; that reward's velocity terms,"
+                " control-line bonus and LQR-basin bonus are not in it (the basin belongs to the catch"
+                " controller, `sac-lqr`), and the bonus pays only for holding the goal."
+            ),
         ),
         _task(
             name="pendubot-balance",
@@ -713,6 +722,12 @@ TASKS: dict[str, TaskSpec] = {
             position_bound=(1000.0, 1000.0),
             velocity_bound=(200.0, 200.0),
             tuning_metric="swingup",
+            reward_note=(
+                "On a swing-up the slope is the angle part of RealAIGym's published SAC reward (its"
+                " quadratic cost in the wrapped angle errors), normalised; that reward's velocity terms,"
+                " control-line bonus and LQR-basin bonus are not in it (the basin belongs to the catch"
+                " controller, `sac-lqr`), and the bonus pays only for holding the goal."
+            ),
             peer_scores=("realaigym",),
             board_note=(
                 "On `realaigym-pendubot` our scores are computed on the task's default plant, design C.1"

@@ -250,7 +250,8 @@ def _rewards(task: TaskSpec) -> list[str]:
         f" `held` 1 on the steps where the goal region has been held for the last {_num(task.hold_time)} s"
         f" (never for passing through it); the bonus is {_num(task.success_bonus)} per second. The reward"
         f" lies in [{_num(low)}, {_num(high)}] and closeness is positive, so ending early never pays.",
-        f"The step that diverges earns -{_num(task.divergence_penalty)} instead.",
+        f"The step that diverges earns -{_num(task.divergence_penalty)} instead."
+        + (f" {task.reward_note}" if task.reward_note else ""),
         "",
         *_table(["Joint", "w (normalised)", "g", "E", "w_a (its torque)", "position error"], body),
     ]
