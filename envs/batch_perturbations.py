@@ -1,0 +1,543 @@
+"""The robustness suite's perturbations on a batch: a batched counterpart of every wrapper of
+:mod:`fuzzygym.envs.perturbations`, acting on all N copies of a batched rollout at once, each
+copy with its own settings or none (an unperturbed copy).
+
+A layer is built from one setting per copy: the keyword arguments of its single wrapper (e.g.
+``{"steps": 3}`` for :class:`~fuzzygym.envs.perturbations.InputDelay`), or ``None`` where the
+copy does not have it; the values are checked as the single wrapper checks them. Copy ``i`` of
+a layer then does to its copy exactly what the single wrapper does to its environment, random
+draws included: each seeded layer seeds copy ``i``'s stream from copy ``i``'s reset seed as the
+wrapper does (``default_rng([seed, salt])``, the wrapper's salt), so a batched episode is, to
+the last bit, the episode of ``perturbation.make_env(task)`` with the same seed (test).
+
+- observation side: :class:`BatchObservationNoise`, :class:`BatchEncoderQuantization`;
+- action side: :class:`BatchInputDelay`, :class:`BatchTorqueNoise`,
+  :class:`BatchFirstOrderActuator`, :class:`BatchDisturbancePulses`;
+- start side: :class:`BatchInitialSpread`.
+
+:class:`BatchPerturbations` is a whole batch's perturbed worlds: the layers in wrapping order
+(innermost first, as a chain of wrappers), per-copy plant-parameter overrides (model mismatch)
+and per-copy engine options (``{"plant": "pymunk", ...}``). :func:`batch_from_suite` builds it
+from the leaderboard's ``Perturbation`` objects (one copy per entry); :func:`from_chains` from
+per-copy wrapper chains. :func:`fuzzygym.controllers.rollout.run_batch` runs it.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from collections.abc import Mapping, Sequence
+from typing import Any, ClassVar, Protocol
+
+import numpy as np
+
+from fuzzygym.envs import checks, perturbations
+from fuzzygym.envs.tasks import TaskSpec
+
+# Below this many finite differences numpy's mean over the first axis adds them in order
+# whatever the array's shape, so a whole group's velocities are one call; from it on, numpy
+# sums a single copy's (k, 1) history pairwise, so each copy is averaged as its own array.
+_VECTORISED_DIFFERENCES = 8
+
+
+class BatchLayer:
+    """One batched wrapper: ``settings[i]`` the wrapper's keyword arguments for copy ``i``, or
+    ``None`` (copy ``i`` passes through untouched). ``rows`` are the copies that have it.
+
+    A rollout calls :meth:`reset` with every copy's seed before the episode, :meth:`start` on
+    the seeded starts, :meth:`observe` on every observation (the reset's is step 0) and
+    :meth:`act` on every action; each works on the layer's rows only.
+    """
+
+    wrapper: ClassVar[str] = ""
+    salt: ClassVar[int | None] = None  # the single wrapper's salt (None: it draws nothing)
+
+    def __init__(self, task: TaskSpec, settings: Sequence[Mapping[str, Any] | None]):
+        self.task = task
+        self.settings = [None if s is None else dict(s) for s in settings]
+        self.n = len(self.settings)
+        self.rows = np.array([i for i, s in enumerate(self.settings) if s is not None], dtype=np.int64)
+        self.n_dof = task.n_dof
+        self.n_actuated = task.plant_model.n_actuated
+        self.dt = float(task.control_period)
+        chosen = [dict(s) for s in self.settings if s is not None]  # the checks may normalise them
+        for values in chosen:
+            self._check(values)
+        self._configure(chosen)
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({self.settings!r})"
+
+    # --- what a subclass defines ------------------------------------------------------------
+
+    def _check(self, values: dict[str, Any]) -> None:
+        """Refuse a copy's settings as the single wrapper does (unknown names included)."""
+
+    def _configure(self, chosen: list[dict[str, Any]]) -> None:
+        """Stack the checked settings of the layer's rows (in row order)."""
+
+    def reset(self, seeds: Sequence[int], horizon_steps: int) -> None:
+        """Start an episode of at most ``horizon_steps`` steps; ``seeds`` has every copy's seed."""
+
+    def start(self, starts: np.ndarray, fixed: np.ndarray) -> None:
+        """Change the starts ``(N, n_state)`` of the rows not yet ``fixed`` (start side only)."""
+
+    def observe(self, obs: np.ndarray, state: np.ndarray, step: int) -> None:
+        """Perturb the float32 observations ``(N, 4 n_dof)`` in place (``state``: the true one)."""
+
+    def act(self, actions: np.ndarray, step: int) -> np.ndarray:
+        """The actions ``(N, n_actuated)`` float64 this layer passes inward (rows changed)."""
+        return actions
+
+    # --- shared ---------------------------------------------------------------------------
+
+    def subset(self, copies: np.ndarray) -> BatchLayer | None:
+        """The layer on copies ``copies`` only (in that order), or ``None`` if none has it."""
+        settings = [self.settings[int(i)] for i in copies]
+        if all(s is None for s in settings):
+            return None
+        return type(self)(self.task, settings)
+
+    def _streams(self, seeds: Sequence[int]) -> list[np.random.Generator]:
+        """One generator per row, seeded from its reset seed as the single wrapper seeds its own."""
+        salt = int(self.salt or 0)
+        return [np.random.default_rng([int(seeds[i]), salt]) for i in self.rows]
+
+    @staticmethod
+    def _take(values: dict[str, Any], name: str, default: Any = None, required: bool = True) -> Any:
+        if name not in values:
+            if required:
+                raise ValueError(f"missing setting {name!r}")
+            return default
+        return values[name]
+
+
+def _only(values: Mapping[str, Any], allowed: Sequence[str], wrapper: str) -> None:
+    unknown = sorted(set(values) - set(allowed))
+    if unknown:
+        raise ValueError(f"unknown setting(s) {unknown} of {wrapper}; allowed: {list(allowed)}")
+
+
+# --- observation side ----------------------------------------------------------------------
+
+
+class BatchObservationNoise(BatchLayer):
+    """:class:`~fuzzygym.envs.perturbations.ObservationNoise` per copy: ``{"std": ...}``."""
+
+    wrapper = "ObservationNoise"
+    salt = 7919
+
+    def _check(self, values):
+        _only(values, ("std",), self.wrapper)
+
+    def _configure(self, chosen):
+        n_state = 2 * self.n_dof
+        stds = []
+        for values in chosen:
+            std = np.broadcast_to(np.asarray(self._take(values, "std"), dtype=np.float64), (n_state,)).copy()
+            if not np.all(np.isfinite(std)) or np.any(std < 0):
+                raise ValueError(f"noise std = {std.tolist()} must be finite and >= 0")
+            stds.append(std)
+        self.std = np.array(stds).reshape(len(chosen), n_state)
+        self._noise = np.zeros((0, len(chosen), n_state))
+
+    def reset(self, seeds, horizon_steps):
+        # Draw the whole episode's noise at once: one observation per step and the reset's.
+        draws = [rng.normal(0.0, 1.0, (horizon_steps + 1, self.std.shape[1])) for rng in self._streams(seeds)]
+        self._noise = np.stack(draws, axis=1) if draws else self._noise
+
+    def observe(self, obs, state, step):
+        noisy = obs[self.rows].astype(np.float64)
+        noisy[:, : self.std.shape[1]] += self._noise[step] * self.std
+        obs[self.rows] = noisy.astype(np.float32)
+
+
+class BatchEncoderQuantization(BatchLayer):
+    """:class:`~fuzzygym.envs.perturbations.EncoderQuantization` per copy:
+    ``{"counts_per_rev": ..., "velocity_window": ...}`` (defaults 1250 and 3, the wrapper's)."""
+
+    wrapper = "EncoderQuantization"
+
+    def _check(self, values):
+        _only(values, ("counts_per_rev", "velocity_window"), self.wrapper)
+        values["counts_per_rev"] = checks.integer("counts_per_rev", values.get("counts_per_rev", 1250), 1)
+        values["velocity_window"] = checks.integer("velocity_window", values.get("velocity_window", 3), 1)
+
+    def _configure(self, chosen):
+        self.resolution = np.array([2.0 * np.pi / v["counts_per_rev"] for v in chosen])
+        self.window = np.array([v["velocity_window"] for v in chosen], dtype=np.int64)
+        # Copies with one window share one history (positions into rows, and their copy rows).
+        self._groups = [(w, np.flatnonzero(self.window == w)) for w in sorted(set(self.window.tolist()))]
+        self._history: list[deque] = []
+
+    def reset(self, seeds, horizon_steps):
+        self._history = [deque(maxlen=w + 1) for w, _ in self._groups]
+
+    def observe(self, obs, state, step):
+        d = self.n_dof
+        for (_, members), history in zip(self._groups, self._history):
+            rows = self.rows[members]
+            resolution = self.resolution[members][:, None]
+            with np.errstate(invalid="ignore", over="ignore"):  # a diverged copy's state
+                history.append(
+                    np.floor(np.asarray(state[rows, :d], dtype=np.float64) / resolution) * resolution
+                )
+                angles = np.asarray(history)  # (samples, copies, n_dof)
+                if len(angles) == 1:
+                    velocity = np.zeros((len(rows), d))
+                elif len(angles) - 1 < _VECTORISED_DIFFERENCES:
+                    velocity = np.mean(np.diff(angles, axis=0) / self.dt, axis=0)
+                else:
+                    velocity = np.array(
+                        [
+                            np.mean(np.diff(np.ascontiguousarray(angles[:, j]), axis=0) / self.dt, axis=0)
+                            for j in range(len(rows))
+                        ]
+                    )
+            obs[rows, : 2 * d] = np.concatenate([angles[-1], velocity], axis=1)
+
+
+# --- action side ---------------------------------------------------------------------------
+
+
+class BatchInputDelay(BatchLayer):
+    """:class:`~fuzzygym.envs.perturbations.InputDelay` per copy: ``{"steps": ...}`` (the
+    delayed actions are float32, as the wrapper queues them)."""
+
+    wrapper = "InputDelay"
+
+    def _check(self, values):
+        _only(values, ("steps",), self.wrapper)
+        values["steps"] = checks.integer("delay steps", self._take(values, "steps"), 0)
+
+    def _configure(self, chosen):
+        self.steps = np.array([v["steps"] for v in chosen], dtype=np.int64)
+        self._length = int(self.steps.max(initial=0)) + 1
+        self._ring = np.zeros((self._length, len(chosen), self.n_actuated), dtype=np.float32)
+
+    def reset(self, seeds, horizon_steps):
+        self._ring[:] = 0.0
+
+    def act(self, actions, step):
+        ring, length = self._ring, self._length
+        ring[step % length] = actions[self.rows]  # float64 -> float32, as the wrapper's astype
+        late = ring[(step - self.steps) % length, np.arange(len(self.rows))]
+        late[step < self.steps] = 0.0
+        actions = actions.copy()
+        actions[self.rows] = late
+        return actions
+
+
+class BatchTorqueNoise(BatchLayer):
+    """:class:`~fuzzygym.envs.perturbations.TorqueNoise` per copy: ``{"std": ...}``."""
+
+    wrapper = "TorqueNoise"
+    salt = 6007
+
+    def _check(self, values):
+        _only(values, ("std",), self.wrapper)
+
+    def _configure(self, chosen):
+        shape = (self.n_actuated,)
+        self.std = np.array(
+            [perturbations._finite_nonneg("torque noise std", v.get("std"), shape) for v in chosen]
+        ).reshape(len(chosen), self.n_actuated)
+        self._noise = np.zeros((0, len(chosen), self.n_actuated))
+
+    def reset(self, seeds, horizon_steps):
+        draws = [rng.normal(0.0, 1.0, (horizon_steps + 1, self.n_actuated)) for rng in self._streams(seeds)]
+        self._noise = np.stack(draws, axis=1) if draws else self._noise
+
+    def act(self, actions, step):
+        actions = actions.copy()
+        actions[self.rows] = np.clip(actions[self.rows] + self._noise[step] * self.std, -1.0, 1.0)
+        return actions
+
+
+class BatchFirstOrderActuator(BatchLayer):
+    """:class:`~fuzzygym.envs.perturbations.FirstOrderActuator` per copy: ``{"k": ...}``."""
+
+    wrapper = "FirstOrderActuator"
+
+    def _check(self, values):
+        _only(values, ("k",), self.wrapper)
+        k = self._take(values, "k")
+        if not checks.is_real(k):
+            raise ValueError(f"actuator k = {k!r} must be a number in (0, 1]")
+        if not (0.0 < float(k) <= 1.0):
+            raise ValueError(f"actuator k = {k!r} must be in (0, 1]")
+
+    def _configure(self, chosen):
+        self.k = np.array([float(v["k"]) for v in chosen])[:, None]
+        self._previous = np.zeros((len(chosen), self.n_actuated))
+
+    def reset(self, seeds, horizon_steps):
+        self._previous = np.zeros((len(self.rows), self.n_actuated))
+
+    def act(self, actions, step):
+        commanded = np.clip(actions[self.rows], -1.0, 1.0)
+        self._previous = self._previous + self.k * (commanded - self._previous)
+        actions = actions.copy()
+        actions[self.rows] = self._previous
+        return actions
+
+
+class BatchDisturbancePulses(BatchLayer):
+    """:class:`~fuzzygym.envs.perturbations.DisturbancePulses` per copy:
+    ``{"magnitude": ..., "duration": ..., "period": ...}`` (each copy's phase drawn from its seed)."""
+
+    wrapper = "DisturbancePulses"
+    salt = 8111
+
+    def _check(self, values):
+        _only(values, ("magnitude", "duration", "period"), self.wrapper)
+        magnitude = self._take(values, "magnitude")
+        if not checks.is_real(magnitude) or not math.isfinite(magnitude):
+            raise ValueError(f"disturbance magnitude = {magnitude!r} must be a finite number")
+        duration = perturbations._seconds("disturbance duration", self._take(values, "duration"))
+        period = perturbations._seconds("disturbance period", self._take(values, "period"))
+        duration_steps = int(round(duration / self.dt))
+        period_steps = int(round(period / self.dt))
+        if duration_steps < 1:
+            raise ValueError(
+                f"disturbance duration = {values['duration']!r} is shorter than the control period {self.dt}"
+            )
+        if period_steps <= duration_steps:
+            raise ValueError(
+                f"disturbance period = {values['period']!r} must be longer than"
+                f" duration = {values['duration']!r}"
+            )
+        values.update(magnitude=float(magnitude), duration_steps=duration_steps, period_steps=period_steps)
+
+    def _configure(self, chosen):
+        self.magnitude = np.array([v["magnitude"] for v in chosen])
+        self.duration_steps = np.array([v["duration_steps"] for v in chosen], dtype=np.int64)
+        self.period_steps = np.array([v["period_steps"] for v in chosen], dtype=np.int64)
+        self.phase_steps = np.zeros(len(chosen), dtype=np.int64)
+
+    def reset(self, seeds, horizon_steps):
+        streams = self._streams(seeds)
+        self.phase_steps = np.array(
+            [int(rng.integers(0, p)) for rng, p in zip(streams, self.period_steps.tolist())], dtype=np.int64
+        )
+
+    def pulse(self, step: int) -> np.ndarray:
+        """Each row's disturbance (action units) during control period ``step`` (0 = first)."""
+        since = step - self.phase_steps
+        on = (since >= 0) & (since % self.period_steps < self.duration_steps)
+        return np.where(on, self.magnitude, 0.0)
+
+    def act(self, actions, step):
+        actions = actions.copy()
+        actions[self.rows] = np.clip(actions[self.rows] + self.pulse(step)[:, None], -1.0, 1.0)
+        return actions
+
+
+# --- start side ----------------------------------------------------------------------------
+
+
+class BatchInitialSpread(BatchLayer):
+    """:class:`~fuzzygym.envs.perturbations.InitialSpread` per copy: ``{"spread": ...}`` (the
+    nominal start plus each copy's seeded uniform draw; an explicit start still wins)."""
+
+    wrapper = "InitialSpread"
+    salt = 9173
+
+    def _check(self, values):
+        _only(values, ("spread",), self.wrapper)
+
+    def _configure(self, chosen):
+        self.nominal = np.asarray(self.task.initial_state, dtype=np.float64)
+        self.spread = np.array(
+            [
+                perturbations._finite_nonneg("initial spread", v.get("spread"), self.nominal.shape)
+                for v in chosen
+            ]
+        ).reshape(len(chosen), self.nominal.shape[0])
+        self._draws = np.zeros_like(self.spread)
+
+    def reset(self, seeds, horizon_steps):
+        self._draws = np.array(
+            [rng.uniform(-1.0, 1.0, self.nominal.shape) for rng in self._streams(seeds)]
+        ).reshape(self.spread.shape)
+
+    def start(self, starts, fixed):
+        free = ~fixed[self.rows]
+        rows = self.rows[free]
+        starts[rows] = self.nominal + self._draws[free] * self.spread[free]
+        fixed[rows] = True
+
+
+BATCH_LAYERS: dict[str, type[BatchLayer]] = {
+    cls.wrapper: cls
+    for cls in (
+        BatchInputDelay,
+        BatchObservationNoise,
+        BatchEncoderQuantization,
+        BatchTorqueNoise,
+        BatchFirstOrderActuator,
+        BatchDisturbancePulses,
+        BatchInitialSpread,
+    )
+}
+
+
+# --- a whole batch -------------------------------------------------------------------------
+
+
+class BatchPerturbations:
+    """The perturbed worlds of an N-copy batch.
+
+    Args:
+        n: the number of copies.
+        layers: batched layers of ``n`` settings each, in wrapping order (innermost first, as
+            ``Perturbation.wrappers``): observations pass them first to last, actions last to
+            first, starts last to first (an outer :class:`BatchInitialSpread` wins).
+        params: per copy, plant-parameter overrides (``None`` or ``{}``: nominal).
+        engines: per copy, engine options (``{}``: the task's engine; e.g. ``{"plant":
+            "pymunk", "coulomb_friction": 0.01}``, the keywords of ``FuzzyGymEnv``).
+    """
+
+    def __init__(
+        self,
+        n: int,
+        layers: Sequence[BatchLayer] = (),
+        params: Sequence[Mapping[str, Any] | None] | None = None,
+        engines: Sequence[Mapping[str, Any] | None] | None = None,
+    ):
+        self.n = checks.integer("n", n, 1)
+        self.layers = [layer for layer in layers if len(layer.rows)]  # a layer no copy has does nothing
+        for layer in self.layers:
+            if layer.n != self.n:
+                raise ValueError(f"{layer!r} has {layer.n} settings for a batch of {self.n} copies")
+        self.params = [dict(p or {}) for p in (params if params is not None else [None] * self.n)]
+        self.engines = [dict(e or {}) for e in (engines if engines is not None else [None] * self.n)]
+        self.spread_rows = np.zeros(0, dtype=np.int64)  # copies whose start a layer set (start())
+        if len(self.params) != self.n or len(self.engines) != self.n:
+            raise ValueError(
+                f"{len(self.params)} parameter sets and {len(self.engines)} engines"
+                f" for a batch of {self.n} copies"
+            )
+
+    def __repr__(self) -> str:
+        return (
+            f"BatchPerturbations(n={self.n}, layers={self.layers!r}, params={self.params!r},"
+            f" engines={self.engines!r})"
+        )
+
+    def engine_groups(self) -> list[tuple[dict[str, Any], np.ndarray]]:
+        """The copies by engine options, in order of first appearance: ``(options, copies)``."""
+        groups: dict[tuple, tuple[dict[str, Any], list[int]]] = {}
+        for i, engine in enumerate(self.engines):
+            key = tuple(sorted((k, repr(v)) for k, v in engine.items()))
+            groups.setdefault(key, (engine, []))[1].append(i)
+        return [(engine, np.array(copies, dtype=np.int64)) for engine, copies in groups.values()]
+
+    def subset(self, copies: Sequence[int] | np.ndarray) -> BatchPerturbations:
+        """The perturbations of copies ``copies`` only, in that order."""
+        copies = np.asarray(copies, dtype=np.int64)
+        layers = [sub for layer in self.layers if (sub := layer.subset(copies)) is not None]
+        return BatchPerturbations(
+            len(copies),
+            layers,
+            [self.params[int(i)] for i in copies],
+            [self.engines[int(i)] for i in copies],
+        )
+
+    def check_task(self, task: TaskSpec) -> None:
+        """Refuse a task whose joints or control period differ from the layers' task."""
+        for layer in self.layers:
+            if layer.n_dof != task.n_dof or layer.dt != float(task.control_period):
+                raise ValueError(
+                    f"{layer!r} was built for {layer.task.name} (n_dof {layer.n_dof}, control period"
+                    f" {layer.dt}); the batch runs {task.name}"
+                )
+
+    # --- the rollout's calls ------------------------------------------------------------------
+
+    def reset(self, seeds: Sequence[int], horizon_steps: int) -> None:
+        """Seed every layer's copies from ``seeds`` for an episode of at most ``horizon_steps``."""
+        seeds = [int(seed) for seed in seeds]  # Python ints: any seed >= 0 the environment takes
+        for layer in self.layers:
+            layer.reset(seeds, horizon_steps)
+
+    def start(self, starts: np.ndarray) -> np.ndarray:
+        """Starts with the start-side layers applied (outermost first); rows they set are marked."""
+        starts = np.array(starts, dtype=np.float64)
+        fixed = np.zeros(self.n, dtype=np.bool_)
+        for layer in reversed(self.layers):
+            layer.start(starts, fixed)
+        self.spread_rows = np.flatnonzero(fixed)
+        return starts
+
+    def observe(self, obs: np.ndarray, state: np.ndarray, step: int) -> np.ndarray:
+        obs = np.array(obs, dtype=np.float32)
+        for layer in self.layers:
+            layer.observe(obs, state, step)
+        return obs
+
+    def act(self, actions: np.ndarray, step: int) -> np.ndarray:
+        actions = np.asarray(actions, dtype=np.float64)
+        for layer in reversed(self.layers):
+            actions = layer.act(actions, step)
+        return actions
+
+
+def from_chains(
+    task: TaskSpec,
+    chains: Sequence[Sequence[tuple[str, Mapping[str, Any]]]],
+    params: Sequence[Mapping[str, Any] | None] | None = None,
+    engines: Sequence[Mapping[str, Any] | None] | None = None,
+) -> BatchPerturbations:
+    """The batch whose copy ``i`` is wrapped in ``chains[i]`` (``(wrapper name, kwargs)``,
+    innermost first, the names of :data:`BATCH_LAYERS`; ``()``: unwrapped).
+
+    The layers are the copies' chains merged in order: each copy's chain is matched, in its
+    order, against the layers so far and a layer is added where none fits, so every copy meets
+    its wrappers in its own order and no other.
+    """
+    n = len(chains)
+    kinds: list[str] = []
+    settings: list[list[Mapping[str, Any] | None]] = []
+    for i, chain in enumerate(chains):
+        at = 0
+        for entry in chain:
+            name, kwargs = entry
+            if name not in BATCH_LAYERS:
+                raise ValueError(f"unknown wrapper {name!r}; choose from {sorted(BATCH_LAYERS)}")
+            found = next((j for j in range(at, len(kinds)) if kinds[j] == name), None)
+            if found is None:
+                kinds.insert(at, name)
+                settings.insert(at, [None] * n)
+                found = at
+            settings[found][i] = dict(kwargs)
+            at = found + 1
+    layers = [BATCH_LAYERS[kind](task, values) for kind, values in zip(kinds, settings)]
+    return BatchPerturbations(n, layers, params, engines)
+
+
+class SuiteEntry(Protocol):
+    """What :func:`batch_from_suite` reads of a ``fuzzygym.leaderboard.robustness.Perturbation``."""
+
+    @property
+    def params(self) -> Mapping[str, Any]: ...
+
+    @property
+    def wrappers(self) -> Sequence[tuple[str, Mapping[str, Any]]]: ...
+
+    @property
+    def engine(self) -> Mapping[str, Any]: ...
+
+
+def batch_from_suite(entries: Sequence[SuiteEntry | None], task: TaskSpec) -> BatchPerturbations:
+    """One copy per entry of a robustness suite (``None``: an unperturbed copy): its plant
+    parameters, its wrappers as batched layers and its engine options, so that copy ``i`` of a
+    batched rollout is the episode of ``entries[i].make_env(task)``."""
+    if not entries:
+        raise ValueError("batch_from_suite needs at least one entry")
+    return from_chains(
+        task,
+        [() if e is None else tuple(e.wrappers) for e in entries],
+        params=[None if e is None else e.params for e in entries],
+        engines=[None if e is None else e.engine for e in entries],
+    )
