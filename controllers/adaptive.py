@@ -68,12 +68,17 @@ Measured (``tests/test_natural_adaptive.py`` checks the pass/fail parts):
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
+from typing import ClassVar, cast
 
 import numpy as np
+from numba import njit
 
 from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.batch import BatchController
 from fuzzygym.controllers.fpd import CENTRES, joint_names
 from fuzzygym.controllers.fuzzy import GridRuleBase
+from fuzzygym.controllers.fuzzy.rulebase import _infer
 from fuzzygym.controllers.registry import register
 from fuzzygym.envs.tasks import TaskSpec
 
@@ -94,6 +99,7 @@ class AdaptiveFuzzy(Controller):
 
     name = "adaptive"
     supported_tasks = tuple(PAPER_TMAX)
+    batch_class: ClassVar[type[BatchController]]  # AdaptiveFuzzyBatch, set below
 
     @classmethod
     def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
@@ -181,3 +187,105 @@ class AdaptiveFuzzy(Controller):
         qcea = np.clip(cea * self.qcea_scale, -6.0, 6.0)
         qi = np.array([rules(a, b) for rules, a, b in zip(self.rules, qe, qcea)])
         return qi * self.tmax / 6.0
+
+
+@njit(cache=True, error_model="numpy")
+def _infer_tables(x1, x2, terms, tables, and_op, out):  # pragma: no cover - compiled
+    """``out[k, j]``: the rule base with table ``tables[k, j]`` at ``(x1[k, j], x2[k, j])``, by
+    the single :class:`GridRuleBase`'s own compiled inference."""
+    for k in range(x1.shape[0]):
+        for j in range(x1.shape[1]):
+            out[k, j] = _infer(x1[k, j], x2[k, j], terms, tables[k, j], and_op)
+
+
+@njit(cache=True, error_model="numpy")
+def _infer_one_table(x1, terms, table, and_op, out):  # pragma: no cover - compiled
+    """``out[k, j]``: the one-input rule base ``table`` at ``x1[k, j]``."""
+    for k in range(x1.shape[0]):
+        for j in range(x1.shape[1]):
+            out[k, j] = _infer(x1[k, j], 0.0, terms, table, and_op)
+
+
+class AdaptiveFuzzyBatch(BatchController):
+    """:class:`AdaptiveFuzzy` on N copies: the running sums, ``d`` and the last error per copy
+    and joint in ``(N, n_dof)`` arrays; each step the copies' PD-plane tables ``(N, n_dof, 7, 7)``
+    are set from their ``d`` and all ``N n_dof`` inferences run in one compiled loop (the
+    single rule base's inference, term for term)."""
+
+    def __init__(self, singles: Sequence[Controller]):
+        super().__init__(singles)
+        first = cast(AdaptiveFuzzy, self.singles[0])
+        self.dt = first.dt
+        self.plane = self.stacked("plane")  # (N, 7, 7)
+        self.offset_slope = self.stacked("offset_slope")
+        self.tmax = self.stacked("tmax")  # (N, n_dof)
+        self.qe_scale = self.stacked("qe_scale")[:, None]
+        self.qcea_scale = self.stacked("qcea_scale")[:, None]
+        self.listing_defect = np.array([cast(AdaptiveFuzzy, s).listing_defect for s in self.singles])
+        self.lambda_, self.gamma, self.sse_range, self.max_dD, self.d_limit = (
+            np.array([single.params[name] for single in self.singles])[:, None]  # (N, 1)
+            for name in ("lambda_", "gamma", "sse_range", "max_dD", "d_limit")
+        )
+        rules = first.rules[0]  # every joint's and copy's terms are the same; the tables differ
+        self._terms, self._and = rules.terms, rules._and
+        self._adapter = (first.adapter.terms, first.adapter.table, first.adapter._and)
+        self.reset()
+
+    def reset(self, seeds: Sequence[int | None] | None = None) -> None:
+        shape = (self.n, self.n_dof)
+        self.d = np.zeros(shape)
+        self.error_sum = np.zeros(shape)
+        self.velocity_sum = np.zeros(shape)
+        self.sse = np.zeros(shape)
+        self.last_error = np.zeros(shape)
+        self.started = np.zeros(self.n, dtype=np.bool_)  # a copy has seen its first sample
+        self._set_tables()
+
+    def _set_tables(self) -> None:
+        offset = self.d[:, :, None, None] * self.offset_slope[:, None, None, None]
+        self.tables = np.clip(self.plane[:, None] + offset, -6.0, 6.0)
+
+    def steady_state_error(self, error: np.ndarray, velocity_error: np.ndarray) -> np.ndarray:
+        """:meth:`AdaptiveFuzzy.steady_state_error` for every copy (updates the running sums)."""
+        self.error_sum = error + self.lambda_ * self.error_sum
+        self.velocity_sum = velocity_error**2 + self.lambda_ * self.velocity_sum
+        e3 = self.error_sum**3
+        denominator = self.gamma * self.velocity_sum + self.error_sum**2
+        safe = np.where(denominator > 0.0, denominator, 1.0)
+        return np.where(denominator > 0.0, e3 / safe, 0.0)
+
+    def adapt(self, sse: np.ndarray) -> np.ndarray:
+        """``dD`` per copy and joint, ``(N, n_dof)``."""
+        qsse = np.clip(sse * 6.0 / self.sse_range, -6.0, 6.0)
+        out = np.empty_like(qsse)
+        _infer_one_table(qsse, *self._adapter, out)
+        return out * self.max_dD / 6.0
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        position, velocity, reference, reference_velocity = self.split(observations)
+        error = position - reference
+        started = self.started[:, None]
+        if self.started.any():
+            cea = np.where(started, np.arctan2(error - self.last_error, self.dt), 0.0)
+            sums = (self.error_sum, self.velocity_sum)
+            sse = self.steady_state_error(error, velocity - reference_velocity)
+            self.error_sum = np.where(started, self.error_sum, sums[0])
+            self.velocity_sum = np.where(started, self.velocity_sum, sums[1])
+            self.sse = np.where(started, sse, self.sse)
+            dd = self.adapt(self.sse)
+            dd = np.where(self.listing_defect[:, None], dd[:, -1:], dd)
+            d = np.clip(self.d + dd, -self.d_limit, self.d_limit)
+            self.d = np.where(started, d, self.d)
+            self._set_tables()
+        else:
+            cea = np.zeros_like(error)
+        self.started[:] = True
+        self.last_error = error
+        qe = np.clip(error * self.qe_scale, -6.0, 6.0)
+        qcea = np.clip(cea * self.qcea_scale, -6.0, 6.0)
+        qi = np.empty_like(qe)
+        _infer_tables(qe, qcea, self._terms, self.tables, self._and, qi)
+        return qi * self.tmax / 6.0
+
+
+AdaptiveFuzzy.batch_class = AdaptiveFuzzyBatch

@@ -14,10 +14,14 @@ they reach the plant only through ``task.plant_model`` and ``task.plant_params()
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import ClassVar
+
 import numpy as np
 import scipy.linalg
 
 from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.batch import BatchController
 from fuzzygym.controllers.registry import register
 from fuzzygym.envs.angles import wrap_angle
 from fuzzygym.envs.linearize import linearize
@@ -103,6 +107,22 @@ def lqr_gain(a: np.ndarray, b: np.ndarray, q: np.ndarray, r: np.ndarray) -> tupl
     return k, x
 
 
+def batch_matvec(matrices: np.ndarray, vectors: np.ndarray) -> np.ndarray:
+    """``matrices[i] @ vectors[i]`` for every copy ``i``: ``(N, m, n)`` times ``(N, n)`` -> ``(N, m)``.
+
+    One stacked ``matmul``, which hands each copy to the same BLAS call (``dot`` for one row,
+    ``gemv`` for several) that a single ``M @ v`` makes, so every row is the single product to
+    the last bit (an ``einsum`` or ``v @ M.T`` may sum in another order)."""
+    return np.matmul(matrices, vectors[:, :, None])[:, :, 0]
+
+
+def batch_quadratic(matrices: np.ndarray, vectors: np.ndarray) -> np.ndarray:
+    """``vectors[i] @ matrices[i] @ vectors[i]`` per copy, ``(N,)``, as the single ``v @ X @ v``
+    computes it (row vector times matrix, then a dot product)."""
+    rows = np.matmul(vectors[:, None, :], matrices)  # (N, 1, n): the single's ``v @ X``
+    return np.matmul(rows, vectors[:, :, None])[:, 0, 0]
+
+
 def linearize_task(task: TaskSpec, x0: np.ndarray, u0: np.ndarray | None = None):
     """``(A, B, u0)``: the task's plant linearised at ``x0`` under its holding torque."""
     x0 = np.asarray(x0, dtype=np.float64)
@@ -150,6 +170,7 @@ class LQR(Controller):
 
     name = "lqr"
     supported_tasks = ("pendubot-balance",)
+    batch_class: ClassVar[type[BatchController]]  # LQRBatch, set below
 
     @classmethod
     def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
@@ -168,3 +189,33 @@ class LQR(Controller):
         x = np.asarray(observation[: 2 * self.n_dof], dtype=np.float64)
         error = state_error(self.task, x, self.x_goal, self._mask)
         return self.u0 - self.K @ error
+
+
+def batch_state_error(x: np.ndarray, x_ref: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """:func:`state_error` for ``(N, n_state)`` states (``x_ref`` broadcast against them)."""
+    error = np.asarray(x, dtype=np.float64) - x_ref
+    error[:, mask] = wrap_angle(error[:, mask])
+    return error
+
+
+class LQRBatch(BatchController):
+    """:class:`LQR` on N copies: their gains ``K`` ``(N, m, n)`` (one per q/r set), holding
+    torques and goals stacked; ``u = u* - K x~`` per copy in one stacked product."""
+
+    def __init__(self, singles: Sequence[Controller]):
+        super().__init__(singles)
+        self.K = self.stacked("K")
+        self.u0 = self.stacked("u0")
+        self.x_goal = self.stacked("x_goal")
+        self._mask = wrap_mask(self.task)
+
+    def reset(self, seeds: Sequence[int | None] | None = None) -> None:
+        """Stateless: nothing to forget."""
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        x = np.asarray(observations, dtype=np.float64)[:, : 2 * self.n_dof]
+        error = batch_state_error(x, self.x_goal, self._mask)
+        return self.u0 - batch_matvec(self.K, error)
+
+
+LQR.batch_class = LQRBatch

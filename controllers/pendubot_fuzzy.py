@@ -60,10 +60,14 @@ near the printed shoulder numbers, with a larger ``G`` and an elbow term ten tim
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
+from typing import ClassVar, cast
 
 import numpy as np
+from numba import njit
 
 from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.batch import BatchController
 from fuzzygym.controllers.fuzzy.reasoning import tsukamoto_pair
 from fuzzygym.controllers.registry import register
 from fuzzygym.envs.angles import wrap_angle
@@ -144,6 +148,7 @@ class PendubotFuzzy(Controller):
 
     name = "pendubot-fuzzy"
     supported_tasks = ("pendubot-swingup", "pendubot-balance")
+    batch_class: ClassVar[type[BatchController]]  # PendubotFuzzyBatch, set below
 
     @classmethod
     def default_search(cls, task: TaskSpec) -> tuple[str, ...] | None:
@@ -188,3 +193,62 @@ class PendubotFuzzy(Controller):
         else:
             tau = float(swingup_torque(q1, q2, dq1, dq2, *self._swing))
         return np.array([tau])
+
+
+@njit(cache=True, error_model="numpy")
+def _sines(x):  # pragma: no cover - compiled
+    """``math.sin`` of every entry (the libm sine the single controller's ``math.sin`` calls;
+    a numpy ``sin`` may be a SIMD approximation that differs in the last bit)."""
+    out = np.empty_like(x)
+    for i in range(x.shape[0]):
+        out[i] = math.sin(x[i])
+    return out
+
+
+class PendubotFuzzyBatch(BatchController):
+    """:class:`PendubotFuzzy` on N copies: the swing-up, balancing and catch formulas on arrays
+    of the copies' states and parameters, the mode per copy in ``caught`` and the switch time
+    in ``catch_time`` (NaN until the catch). The single controllers' ``mode`` and
+    ``catch_time`` are not updated; read :attr:`modes` and :attr:`catch_time` here."""
+
+    def __init__(self, singles: Sequence[Controller]):
+        super().__init__(singles)
+        self.dt = cast(PendubotFuzzy, self.singles[0]).dt
+        column = {name: np.array([single.params[name] for single in self.singles]) for name in self.params[0]}
+        self._swing = tuple(column[name] for name in SWINGUP_NAMES)
+        self._balance = tuple(column[name] for name in BALANCE_NAMES)
+        self._catch = (column["catch_q1"], column["catch_q2"], column["catch_torque"])
+        self._dither = (column["dither_amplitude"], column["dither_frequency"], column["dither_offset"])
+        self._dither_band = column["dither_band"]
+        self._dithers = (column["dither_amplitude"] != 0.0) | (column["dither_offset"] != 0.0)
+        self.reset()
+
+    def reset(self, seeds: Sequence[int | None] | None = None) -> None:
+        self.caught = np.zeros(self.n, dtype=np.bool_)
+        self.catch_time = np.full(self.n, np.nan)
+        self._step = 0
+
+    @property
+    def modes(self) -> list[str]:
+        """Per copy, the single controller's ``mode``: ``"balance"`` or ``"swingup"``."""
+        return ["balance" if caught else "swingup" for caught in self.caught]
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        obs = np.asarray(observations, dtype=np.float64)
+        q1, q2, dq1, dq2 = obs[:, 0], obs[:, 1], obs[:, 2], obs[:, 3]
+        t = self._step * self.dt
+        self._step += 1
+        tau_bal = balance_torque(q1, q2, dq1, dq2, *self._balance)
+        catch = ~self.caught & in_catch_region(q1, q2, tau_bal, *self._catch)
+        self.caught |= catch
+        self.catch_time[catch] = t
+        tau = np.where(self.caught, tau_bal, swingup_torque(q1, q2, dq1, dq2, *self._swing))
+        dither = self.caught & self._dithers
+        if dither.any():
+            dither &= np.abs(wrap_angle(q1 - HALF_PI)) < self._dither_band
+            amplitude, frequency, offset = (value[dither] for value in self._dither)
+            tau[dither] += amplitude * _sines(frequency * t) + offset
+        return tau[:, None]
+
+
+PendubotFuzzy.batch_class = PendubotFuzzyBatch

@@ -30,10 +30,15 @@ are choices, all tunable.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import ClassVar, cast
+
 import numpy as np
 
 from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.batch import BatchController
 from fuzzygym.controllers.lqr import (
+    batch_matvec,
     equilibrium_torque,
     linearize_task,
     lqr_gain,
@@ -95,6 +100,7 @@ class PendubotTS(Controller):
 
     name = "pendubot-ts"
     supported_tasks = ("pendubot-track",)
+    batch_class: ClassVar[type[BatchController]]  # PendubotTSBatch, set below
 
     @classmethod
     def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
@@ -162,3 +168,67 @@ class PendubotTS(Controller):
             dx[:2] = wrap_angle(dx[:2])
             u += weights[i] * (self.u_eq[i] - float(self.K[i, 0] @ dx) + float(self.L[i, 0] @ w))
         return np.array([u])
+
+
+class PendubotTSBatch(BatchController):
+    """:class:`PendubotTS` on N copies. Copies may have different numbers of local models
+    (``n_side``): their centres, equilibria and gains are stacked and padded to the largest
+    count, the padding marked absent in ``present`` (weight 0). The blend adds the local laws
+    in model order, each copy skipping its zero weights as the single's loop does."""
+
+    def __init__(self, singles: Sequence[Controller]):
+        super().__init__(singles)
+        ts = [cast(PendubotTS, single) for single in self.singles]
+        self.omega, self.ref_centre = ts[0].omega, ts[0].ref_centre  # the task's reference
+        count = max(len(single.centres) for single in ts)
+        self.present = np.zeros((self.n, count), dtype=np.bool_)
+        self.centres = np.zeros((self.n, count))
+        self.x_eq = np.zeros((self.n, count, 2 * self.n_dof))
+        self.u_eq = np.zeros((self.n, count))
+        self.K = np.zeros((self.n, count) + ts[0].K.shape[1:])
+        self.L = np.zeros((self.n, count) + ts[0].L.shape[1:])
+        for i, single in enumerate(ts):
+            r = len(single.centres)
+            self.present[i, :r] = True
+            self.centres[i, :r], self.x_eq[i, :r], self.u_eq[i, :r] = single.centres, single.x_eq, single.u_eq
+            self.K[i, :r], self.L[i, :r] = single.K, single.L
+        self.first = np.array([single.centres[0] for single in ts])
+        self.last = np.array([single.centres[-1] for single in ts])
+        self.width = np.array([single.width for single in ts])
+
+    def reset(self, seeds: Sequence[int | None] | None = None) -> None:
+        """Stateless: nothing to forget."""
+
+    def weights(self, z: np.ndarray) -> np.ndarray:
+        """:func:`triangular_weights` per copy, ``(N, models)`` (0 on the padding)."""
+        z = np.minimum(np.maximum(z, self.first), self.last)
+        distance = np.abs(z[:, None] - self.centres)
+        mu = np.where(self.present, np.maximum(0.0, 1.0 - distance / self.width[:, None]), 0.0)
+        # At most two neighbouring terms are nonzero: any order of the sum gives the single's.
+        total = mu.sum(axis=1)
+        empty = total <= 0.0
+        if empty.any():  # the single's safety net (cannot happen with centres a width apart)
+            nearest = np.argmin(np.where(self.present, distance, np.inf), axis=1)
+            mu[empty] = 0.0
+            mu[empty, nearest[empty]] = 1.0
+            total[empty] = 1.0
+        return mu / total[:, None]
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        obs = np.asarray(observations, dtype=np.float64)
+        d = self.n_dof
+        x = obs[:, : 2 * d]
+        w = np.stack([obs[:, 2 * d] - self.ref_centre, obs[:, 3 * d] / self.omega, np.ones(self.n)], axis=1)
+        q1 = self.ref_centre + wrap_angle(x[:, 0] - self.ref_centre)
+        weights = self.weights(q1)
+        u = np.zeros(self.n)
+        for i in range(weights.shape[1]):  # over the local models, every copy at once
+            dx = x - self.x_eq[:, i]
+            dx[:, :2] = wrap_angle(dx[:, :2])
+            feedback = batch_matvec(self.K[:, i], dx)[:, 0]
+            local = self.u_eq[:, i] - feedback + batch_matvec(self.L[:, i], w)[:, 0]
+            u = np.where(weights[:, i] != 0.0, u + weights[:, i] * local, u)
+        return u[:, None]
+
+
+PendubotTS.batch_class = PendubotTSBatch

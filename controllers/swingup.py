@@ -40,11 +40,19 @@ The same defaults serve both tasks.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
+from typing import ClassVar, cast
+
 import numpy as np
+from numba import njit
 
 from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.batch import BatchController
 from fuzzygym.controllers.lqr import (
     PlantModel,
+    batch_matvec,
+    batch_quadratic,
+    batch_state_error,
     goal_state,
     linearize_task,
     lqr_gain,
@@ -73,6 +81,7 @@ class EnergyLQR(Controller):
 
     name = "energy-lqr"
     supported_tasks = ("pendubot-swingup", "realaigym-pendubot")
+    batch_class: ClassVar[type[BatchController]]  # EnergyLQRBatch, set below
 
     @classmethod
     def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
@@ -159,3 +168,103 @@ class EnergyLQR(Controller):
         if self.mode == "lqr":
             return self.u0 - self.K @ error
         return np.array([self.swingup_torque(x, error)])
+
+
+_AFFINE_KERNELS: dict[Callable, Callable] = {}
+
+
+def affine_kernel(derivative: Callable) -> Callable:
+    """A compiled ``kernel(x, p, f, g)`` writing, for every row of the states ``x`` ``(N, n)``,
+    ``f = dx/dt(x, 0)`` ``(N, n)`` and ``g[:, :, j] = dx/dt(x, e_j) - f`` ``(N, n, m)`` of the
+    plant ``derivative`` (parameters ``p``): :meth:`PlantModel.affine` row by row, the same
+    calls in the same order."""
+    if derivative not in _AFFINE_KERNELS:
+
+        @njit(error_model="numpy")
+        def kernel(x, p, f, g):  # pragma: no cover - compiled
+            n, m = x.shape[0], g.shape[2]
+            tau = np.zeros(m)
+            out = np.empty(x.shape[1])
+            for k in range(n):
+                tau[:] = 0.0
+                derivative(0.0, x[k], tau, p, f[k])
+                for j in range(m):
+                    tau[:] = 0.0
+                    tau[j] = 1.0
+                    derivative(0.0, x[k], tau, p, out)
+                    for i in range(x.shape[1]):
+                        g[k, i, j] = out[i] - f[k, i]
+
+        _AFFINE_KERNELS[derivative] = kernel
+    return _AFFINE_KERNELS[derivative]
+
+
+def batch_affine(model: PlantModel, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(f, G)`` of :meth:`PlantModel.affine` for states ``(N, n)``: ``(N, n)``, ``(N, n, m)``."""
+    x = np.ascontiguousarray(x, dtype=np.float64)
+    f = np.empty((x.shape[0], model.n_state))
+    g = np.empty((x.shape[0], model.n_state, model.n_act))
+    affine_kernel(model.plant.derivative)(x, model.p, f, g)
+    return f, g
+
+
+class EnergyLQRBatch(BatchController):
+    """:class:`EnergyLQR` on N copies. Per copy: the LQR ``K``, ``X`` (from its q/r), gains,
+    ``rho`` and ``release`` stacked; the catch state in arrays (``caught``, ``catch_time`` with
+    NaN for none yet, ``catches``). The single controllers' ``mode`` and ``catch_time`` are not
+    updated; read :attr:`modes` and :attr:`catch_time` here."""
+
+    def __init__(self, singles: Sequence[Controller]):
+        super().__init__(singles)
+        first = cast(EnergyLQR, self.singles[0])
+        self.model = first.model  # the task's nominal plant: one for every copy
+        self.dt = first.dt
+        self.x_goal = self.stacked("x_goal")
+        self.u0 = self.stacked("u0")
+        self.K = self.stacked("K")
+        self.X = self.stacked("X")
+        self.energy_goal = self.stacked("energy_goal")
+        self.energy_gap = self.stacked("energy_gap")
+        self.kp, self.kv, self.ke, self.rho, self.release = (
+            np.array([single.params[name] for single in self.singles])
+            for name in ("kp", "kv", "ke", "rho", "release")
+        )
+        self._mask = wrap_mask(self.task)
+        self.reset()
+
+    def reset(self, seeds: Sequence[int | None] | None = None) -> None:
+        self.caught = np.zeros(self.n, dtype=np.bool_)
+        self.catch_time = np.full(self.n, np.nan)
+        self.catches = np.zeros(self.n, dtype=np.int64)
+        self._step = 0
+
+    @property
+    def modes(self) -> list[str]:
+        """Per copy, the single controller's ``mode``: ``"lqr"`` or ``"swingup"``."""
+        return ["lqr" if caught else "swingup" for caught in self.caught]
+
+    def swingup_torque(self, x: np.ndarray, error: np.ndarray) -> np.ndarray:
+        """:meth:`EnergyLQR.swingup_torque` per row, ``(N,)``."""
+        f, g = batch_affine(self.model, x)
+        alpha, beta = g[:, 2, 0], f[:, 2]
+        energy = (self.model.plant.energy(x, self.model.params) - self.energy_goal) / self.energy_gap
+        v = -self.kp * error[:, 0] - self.kv * x[:, 2] + self.ke * energy * x[:, 3]
+        return (v - beta) / alpha
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        x = np.asarray(observations, dtype=np.float64)[:, : 2 * self.n_dof]
+        error = batch_state_error(x, self.x_goal, self._mask)
+        cost = batch_quadratic(self.X, error)
+        catch = ~self.caught & (cost < self.rho)
+        release = self.caught & (cost > self.release * self.rho)
+        self.caught = (self.caught | catch) & ~release
+        self.catch_time[catch] = self._step * self.dt
+        self.catches += catch
+        self._step += 1
+        with np.errstate(all="ignore"):  # the branch a copy does not take may overflow
+            lqr = self.u0 - batch_matvec(self.K, error)
+            swing = self.swingup_torque(x, error)
+        return np.where(self.caught[:, None], lqr, swing[:, None])
+
+
+EnergyLQR.batch_class = EnergyLQRBatch
