@@ -21,12 +21,15 @@ target has ``e < 0`` and needs more positive torque).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
+from typing import ClassVar, cast
 
 import numpy as np
 
 from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.batch import BatchController
 from fuzzygym.controllers.fuzzy import GridRuleBase
-from fuzzygym.controllers.natural import mass_matrix_function
+from fuzzygym.controllers.natural import batch_mass_matrix_function, mass_matrix_function
 from fuzzygym.controllers.registry import register
 from fuzzygym.envs.tasks import TaskSpec
 
@@ -82,6 +85,7 @@ class FuzzyPD(Controller):
 
     name = "fpd"
     supported_tasks = tuple(PAPER_TMAX)
+    batch_class: ClassVar[type[BatchController]]  # FuzzyPDBatch, set below
 
     @classmethod
     def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
@@ -129,6 +133,47 @@ class FuzzyPD(Controller):
         return self.quantised_output(error, cea, self.emax) * self.tmax / 6.0
 
 
+class FuzzyPDBatch(BatchController):
+    """N copies of :class:`FuzzyPD` at once, each with its own ``Emax``, ``CEAmax``, ``Tmax``
+    and ``mf_width``: one compiled rule-base call for all ``N x n_dof`` joints per step
+    (:meth:`GridRuleBase.batch` with a per-element width), copy for copy the single's torque."""
+
+    def __init__(self, singles: Sequence[Controller]):
+        super().__init__(singles)
+        first = cast(FuzzyPD, self.singles[0])
+        self.rules = first.rules  # centres, table, family and AND are the same in every copy
+        self.dt = first.dt
+        self.emax = self.stacked("emax")  # (N, n_dof)
+        self.ceamax = self.stacked("ceamax")
+        self.tmax = self.stacked("tmax")
+        widths = np.array([single.params["mf_width"] for single in self.singles])
+        self.width = np.repeat(widths[:, None], self.n_dof, axis=1)
+        self.reset()
+
+    def reset(self, seeds: Sequence[int | None] | None = None) -> None:
+        self.last_error = np.zeros((self.n, self.n_dof))
+        self.started = np.zeros(self.n, dtype=np.bool_)  # has a last error (not the first sample)
+
+    def errors(self, observations: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Errors and change-in-error angles ``(N, n_dof)``; updates the error memories."""
+        position, _, reference, _ = self.split(observations)
+        error = position - reference
+        cea = np.where(self.started[:, None], np.arctan2(error - self.last_error, self.dt), 0.0)
+        self.last_error = error
+        self.started = np.ones(self.n, dtype=np.bool_)
+        return error, cea
+
+    def quantised_output(self, error: np.ndarray, cea: np.ndarray, emax: np.ndarray) -> np.ndarray:
+        """QI ``(N, n_dof)`` for errors in rad, with the error grids ``emax`` (deg, ``(N, n_dof)``)."""
+        qe = np.clip(6.0 * np.degrees(error) / emax, -6.0, 6.0)
+        qcea = np.clip(6.0 * np.degrees(cea) / self.ceamax, -6.0, 6.0)
+        return self.rules.batch(qe, qcea, width=self.width)
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        error, cea = self.errors(observations)
+        return self.quantised_output(error, cea, self.emax) * self.tmax / 6.0
+
+
 @register
 class FuzzyPDCapture(FuzzyPD):
     """The capture method: the error grid narrows to ±``Emax_medium`` and then ±``Emax_fine``
@@ -136,6 +181,7 @@ class FuzzyPDCapture(FuzzyPD):
 
     name = "fpd-capture"
     supported_tasks = ("hpend-step", "vpend-step", "vpend-gerber")
+    batch_class: ClassVar[type[BatchController]]  # FuzzyPDCaptureBatch, set below
 
     @classmethod
     def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
@@ -163,6 +209,27 @@ class FuzzyPDCapture(FuzzyPD):
         else:
             emax, tmax = self.emax[0], self.tmax[0]
         return self.quantised_output(error, cea, np.array([emax])) * tmax / 6.0
+
+
+class FuzzyPDCaptureBatch(FuzzyPDBatch):
+    """N copies of :class:`FuzzyPDCapture` at once: each copy picks its own grid per step."""
+
+    def __init__(self, singles: Sequence[Controller]):
+        super().__init__(singles)
+        self.grids = {
+            name: np.array([single.params[name] for single in self.singles])
+            for name in ("Emax_medium", "Emax_fine", "Tmax_medium", "Tmax_fine")
+        }
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        error, cea = self.errors(observations)
+        error_deg = np.abs(np.degrees(error[:, 0]))
+        g = self.grids
+        fine = error_deg <= g["Emax_fine"]
+        medium = ~fine & (error_deg <= g["Emax_medium"])
+        emax = np.where(fine, g["Emax_fine"], np.where(medium, g["Emax_medium"], self.emax[:, 0]))
+        tmax = np.where(fine, g["Tmax_fine"], np.where(medium, g["Tmax_medium"], self.tmax[:, 0]))
+        return self.quantised_output(error, cea, emax[:, None]) * tmax[:, None] / 6.0
 
 
 # FPID integral gains, per joint, in 1/s^3 (they multiply the mass matrix): appendix 8.2's
@@ -215,6 +282,7 @@ class FuzzyPID(FuzzyPD):
 
     name = "fpid"
     supported_tasks = tuple(PAPER_KI)
+    batch_class: ClassVar[type[BatchController]]  # FuzzyPIDBatch, set below
 
     @classmethod
     def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
@@ -240,3 +308,34 @@ class FuzzyPID(FuzzyPD):
         position, velocity, _, _ = self.split(observation)
         mass = self.mass(np.concatenate([position, velocity]))
         return torque - self.ki * (mass @ self.integral)
+
+
+class FuzzyPIDBatch(FuzzyPDBatch):
+    """N copies of :class:`FuzzyPID` at once: the batched FPD plus each copy's integral, the
+    mass matrices of all copies in one call
+    (:func:`~fuzzygym.controllers.natural.batch_mass_matrix_function`) and ``M z`` by one
+    stacked matmul (per copy numpy's same matrix-vector product as the single's
+    ``mass @ integral``, to the bit; an ``einsum`` sums in another order and is not)."""
+
+    def __init__(self, singles: Sequence[Controller]):
+        super().__init__(singles)
+        self.ki = self.stacked("ki")  # (N, n_dof)
+        self.mass = batch_mass_matrix_function(self.task)  # the task's model: one for every copy
+
+    def reset(self, seeds: Sequence[int | None] | None = None) -> None:
+        super().reset(seeds)
+        self.integral = np.zeros((self.n, self.n_dof))
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        previous, had_previous = self.last_error, self.started
+        torque = super().act(observations)
+        step = 0.5 * (previous + self.last_error) * self.dt
+        self.integral = np.where(had_previous[:, None], self.integral + step, self.integral)
+        position, velocity, _, _ = self.split(observations)
+        mass = self.mass(np.concatenate([position, velocity], axis=1))  # (N, n_dof, n_dof)
+        return torque - self.ki * np.matmul(mass, self.integral[:, :, None])[:, :, 0]
+
+
+FuzzyPD.batch_class = FuzzyPDBatch
+FuzzyPDCapture.batch_class = FuzzyPDCaptureBatch
+FuzzyPID.batch_class = FuzzyPIDBatch

@@ -52,11 +52,13 @@ Measured with the defaults (``tests/test_natural_adaptive.py``):
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from typing import ClassVar, cast
 
 import numpy as np
 
 from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.batch import BatchController
 from fuzzygym.controllers.registry import register
 from fuzzygym.envs.linearize import linearize
 from fuzzygym.envs.tasks import TaskSpec
@@ -95,6 +97,30 @@ def mass_matrix_function(task: TaskSpec, overrides=None) -> Callable[[np.ndarray
     return lambda state: function(state, params)
 
 
+# Plants whose ``mass_matrix``, given a batch of states, returns to the bit the matrices it
+# returns for the states one at a time (``tests/test_batch_fuzzy.py`` checks it).
+BATCH_EXACT_MASS = ("horizontal-pendulum", "vertical-pendulum")
+
+
+def batch_mass_matrix_function(task: TaskSpec) -> Callable[[np.ndarray], np.ndarray]:
+    """``states (N, 2 n_dof) -> M (N, n_dof, n_dof)``: matrix ``i`` is, to the bit, what
+    :func:`mass_matrix_function` gives for ``states[i]`` alone.
+
+    The plants' ``mass_matrix`` takes a batch, but its arithmetic on arrays is not always its
+    arithmetic on one state: the DR-106's ``cos**2`` terms are ``pow(c, 2)`` on the numpy
+    scalars of one state and ``c * c`` on an array, which differ in the last bit about once in
+    a thousand. So only the plants of :data:`BATCH_EXACT_MASS` are evaluated on the whole batch;
+    any other (the DR-106 included) state by state.
+    """
+    single = mass_matrix_function(task)
+    plant, params = task.plant_model, task.plant_params()
+    function = plant.mass_matrix
+    assert function is not None  # mass_matrix_function refused the plant otherwise
+    if plant.name in BATCH_EXACT_MASS:
+        return lambda states: function(np.asarray(states, dtype=np.float64), params)
+    return lambda states: np.stack([single(state) for state in np.asarray(states, dtype=np.float64)])
+
+
 def linear_stiffness(task: TaskSpec, t: float = 0.0) -> np.ndarray:
     """``K = -M d(th'')/d(th)`` at the reference ``(th_d(t), 0)``, held there by its bias torque.
 
@@ -120,6 +146,7 @@ class NaturalControl(Controller):
     """Shared machinery of the natural-control PD and PID (see the module docstring)."""
 
     integral_action: bool = False
+    batch_class: ClassVar[type[BatchController]]  # NaturalControlBatch, set below
 
     @classmethod
     def coefficients(cls, alpha: float, beta: float) -> tuple[float, float, float]:
@@ -198,3 +225,50 @@ class NaturalPID(NaturalControl):
     name = "pid"
     supported_tasks = ("vpend-step", "vpend-gerber", "dr106-step")
     integral_action = True
+
+
+class NaturalControlBatch(BatchController):
+    """N copies of a natural-control PD or PID at once, each with its own ``alpha``, ``beta``,
+    ``linear_stiffness`` and ``Tmax``: the mass matrices of all copies in one call
+    (:func:`batch_mass_matrix_function`) and the gain products by stacked matmuls (per copy
+    numpy's same matrix-vector product as the single's ``G @ error``, to the bit; an ``einsum``
+    sums in another order and is not)."""
+
+    def __init__(self, singles: Sequence[Controller]):
+        super().__init__(singles)
+        first = cast(NaturalControl, self.singles[0])
+        self.integral_action = first.integral_action
+        self.mass = batch_mass_matrix_function(self.task)  # the task's model: one for every copy
+        self.dt = first.dt
+        self.g = self.stacked("g")[:, None, None]  # (N, 1, 1)
+        self.h = self.stacked("h")[:, None, None]
+        self.i = self.stacked("i")[:, :, None]  # (N, n_dof, 1)
+        self.stiffness = self.stacked("stiffness")  # (N, n_dof, n_dof)
+        self.tmax = self.stacked("tmax")  # (N, n_dof)
+        self.reset()
+
+    def reset(self, seeds: Sequence[int | None] | None = None) -> None:
+        self.integral = np.zeros((self.n, self.n_dof))
+        self.last_error = np.zeros((self.n, self.n_dof))
+        self.started = np.zeros(self.n, dtype=np.bool_)  # has a last error (not the first sample)
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        position, velocity, reference, reference_velocity = self.split(observations)
+        error = position - reference
+        if self.integral_action:
+            step = 0.5 * (self.last_error + error) * self.dt
+            self.integral = np.where(self.started[:, None], self.integral + step, self.integral)
+        self.last_error = error
+        self.started = np.ones(self.n, dtype=np.bool_)
+        mass = self.mass(np.concatenate([position, velocity], axis=1))  # (N, n_dof, n_dof)
+        G, H, I = self.g * mass - self.stiffness, self.h * mass, self.i * mass
+        torque = (
+            -np.matmul(G, error[:, :, None])
+            - np.matmul(H, (velocity - reference_velocity)[:, :, None])
+            - np.matmul(I, self.integral[:, :, None])
+        )[:, :, 0]
+        return np.clip(torque, -self.tmax, self.tmax)
+
+
+NaturalPD.batch_class = NaturalControlBatch
+NaturalPID.batch_class = NaturalControlBatch

@@ -7,7 +7,8 @@ terms. A rule fires with strength ``AND(mu_1, mu_2)`` (``min`` or ``product``) a
 divides by 1 instead when ``sum(w) < 1e-4``, as the listing does.
 
 Evaluation is compiled: :meth:`GridRuleBase.__call__` for one input (a few microseconds from
-Python) and :meth:`GridRuleBase.batch` for a whole array of inputs at once.
+Python) and :meth:`GridRuleBase.batch` for a whole array of inputs at once, optionally each
+element with its own term width (N copies of a controller that differ in it).
 """
 
 from __future__ import annotations
@@ -24,11 +25,12 @@ EMPTY_FIRING = 1e-4  # below this total strength the listing divides by 1
 
 
 @njit(cache=True, error_model="numpy")
-def _infer(x1, x2, terms, table, and_op):
-    """One inference. ``terms`` rows: (family, width, centre_0, centre_1, ...) per input."""
+def _infer_widths(x1, x2, terms, table, and_op, width1, width2):
+    """One inference with the half-widths ``width1``, ``width2`` of the two inputs' terms.
+    ``terms`` rows: (family, width, centre_0, centre_1, ...) per input (the width column unused)."""
     n1, n2 = table.shape
-    family1, width1 = terms[0, 0], terms[0, 1]
-    family2, width2 = terms[1, 0], terms[1, 1]
+    family1 = terms[0, 0]
+    family2 = terms[1, 0]
     numerator = 0.0
     denominator = 0.0
     for i in range(n1):
@@ -48,9 +50,21 @@ def _infer(x1, x2, terms, table, and_op):
 
 
 @njit(cache=True, error_model="numpy")
+def _infer(x1, x2, terms, table, and_op):
+    """One inference with the rule base's own widths (``terms[:, 1]``)."""
+    return _infer_widths(x1, x2, terms, table, and_op, terms[0, 1], terms[1, 1])
+
+
+@njit(cache=True, error_model="numpy")
 def _infer_batch(x1, x2, terms, table, and_op, out):
     for k in range(x1.shape[0]):
         out[k] = _infer(x1[k], x2[k], terms, table, and_op)
+
+
+@njit(cache=True, error_model="numpy")
+def _infer_batch_widths(x1, x2, widths, terms, table, and_op, out):
+    for k in range(x1.shape[0]):
+        out[k] = _infer_widths(x1[k], x2[k], terms, table, and_op, widths[k], widths[k])
 
 
 class GridRuleBase:
@@ -104,12 +118,29 @@ class GridRuleBase:
         """The output for one input pair (scalars)."""
         return _infer(float(x1), float(x2), self.terms, self.table, self._and)
 
-    def batch(self, x1: np.ndarray, x2: np.ndarray | None = None) -> np.ndarray:
-        """Outputs for arrays of inputs (any shape; ``x2`` broadcast against ``x1``)."""
+    def batch(
+        self, x1: np.ndarray, x2: np.ndarray | None = None, width: np.ndarray | float | None = None
+    ) -> np.ndarray:
+        """Outputs for arrays of inputs (any shape; ``x2`` broadcast against ``x1``).
+
+        ``width``: per element, the half-width of every term (both inputs), broadcast against
+        the inputs; element ``k`` is then what a rule base built with ``width=width[k]`` gives,
+        to the bit. ``None``: the rule base's own width.
+        """
         x1 = np.asarray(x1, dtype=np.float64)
         x2 = np.zeros_like(x1) if x2 is None else np.asarray(x2, dtype=np.float64)
-        x1, x2 = np.broadcast_arrays(x1, x2)
+        if width is None:
+            x1, x2 = np.broadcast_arrays(x1, x2)
+        else:
+            widths = np.asarray(width, dtype=np.float64)
+            if not (np.all(np.isfinite(widths)) and np.all(widths > 0)):
+                raise ValueError(f"width = {width!r}: every width must be > 0")
+            x1, x2, widths = np.broadcast_arrays(x1, x2, widths)
         flat1, flat2 = np.ascontiguousarray(x1).ravel(), np.ascontiguousarray(x2).ravel()
         out = np.empty(flat1.shape[0])
-        _infer_batch(flat1, flat2, self.terms, self.table, self._and, out)
+        if width is None:
+            _infer_batch(flat1, flat2, self.terms, self.table, self._and, out)
+        else:
+            flat_widths = np.ascontiguousarray(widths).ravel()
+            _infer_batch_widths(flat1, flat2, flat_widths, self.terms, self.table, self._and, out)
         return out.reshape(x1.shape)
