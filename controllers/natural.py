@@ -99,18 +99,18 @@ def mass_matrix_function(task: TaskSpec, overrides=None) -> Callable[[np.ndarray
 
 # Plants whose ``mass_matrix``, given a batch of states, returns to the bit the matrices it
 # returns for the states one at a time (``tests/test_batch_fuzzy.py`` checks it).
-BATCH_EXACT_MASS = ("horizontal-pendulum", "vertical-pendulum")
+BATCH_EXACT_MASS = ("horizontal-pendulum", "vertical-pendulum", "dr106")
 
 
 def batch_mass_matrix_function(task: TaskSpec) -> Callable[[np.ndarray], np.ndarray]:
     """``states (N, 2 n_dof) -> M (N, n_dof, n_dof)``: matrix ``i`` is, to the bit, what
     :func:`mass_matrix_function` gives for ``states[i]`` alone.
 
-    The plants' ``mass_matrix`` takes a batch, but its arithmetic on arrays is not always its
-    arithmetic on one state: the DR-106's ``cos**2`` terms are ``pow(c, 2)`` on the numpy
-    scalars of one state and ``c * c`` on an array, which differ in the last bit about once in
-    a thousand. So only the plants of :data:`BATCH_EXACT_MASS` are evaluated on the whole batch;
-    any other (the DR-106 included) state by state.
+    The plants' ``mass_matrix`` takes a batch, but its arithmetic on arrays need not be its
+    arithmetic on one state (an array's ``c**2`` is ``c * c``, a numpy scalar's is ``pow(c, 2)``:
+    a last bit apart about once in a thousand; the DR-106 squares with ``np.float_power`` for
+    that reason). So only the plants of :data:`BATCH_EXACT_MASS` are evaluated on the whole
+    batch; any other state by state.
     """
     single = mass_matrix_function(task)
     plant, params = task.plant_model, task.plant_params()

@@ -98,7 +98,10 @@ def mass_matrix(x: np.ndarray, p: DR106Params) -> np.ndarray:
     th2, th3 = x[..., 1], x[..., 2]
     c2, c3, c23 = np.cos(th2), np.cos(th3), np.cos(th2 + th3)
     m = np.zeros(x.shape[:-1] + (3, 3))
-    m[..., 0, 0] = p.m11_const + p.m11_c23sq * c23**2 + p.m11_c2sq * c2**2 + p.m11_c2c23 * c2 * c23
+    # float_power squares by pow() on an array as on one state's numpy scalars (an array's ``**2``
+    # is ``c * c``, a last bit apart about once in a thousand), so a batch gives each state's bits.
+    c23_sq, c2_sq = np.float_power(c23, 2), np.float_power(c2, 2)
+    m[..., 0, 0] = p.m11_const + p.m11_c23sq * c23_sq + p.m11_c2sq * c2_sq + p.m11_c2c23 * c2 * c23
     m[..., 1, 1] = p.m22_const + p.m22_c3 * c3
     m[..., 1, 2] = m[..., 2, 1] = p.m23_const + p.m23_c3 * c3
     m[..., 2, 2] = p.m33
