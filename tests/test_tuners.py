@@ -480,3 +480,29 @@ def test_only_worker_0_takes_the_enqueued_base_trial(tmp_path):
     run_trials(dataclasses.replace(config, timeout=None), worker=0, prepared=(study0, objective0))
     states = [t.state for t in study.get_trials()]
     assert states[0] == TrialState.COMPLETE and states.count(TrialState.COMPLETE) == 3
+
+
+def test_a_robust_trial_is_one_batched_rollout_equal_to_its_scenarios_one_by_one():
+    from fuzzygym import controllers
+    from fuzzygym.leaderboard import metrics
+    from fuzzygym.tuners.objective import Cost, TrialFailed, aggregate, evaluate
+
+    task = get_task("dr106-step")
+    scenarios = draw_scenarios(task, 6, seed=3)[:5]  # the sixth diverges with these gains
+    assert {s.delay for s in scenarios} != {0} and all(s.noise_std > 0 for s in scenarios)
+    params = {"Tmax_2": 420.0, "Ki_3": 6.0}
+    cost = Cost.parse("itae", task)
+    reported = []
+    totals, _ = evaluate(
+        "fpid", task, params, [cost], scenarios, "cvar", seed=1, report=lambda v, k: reported.append(v)
+    )
+    one_by_one = []
+    for scenario in scenarios:
+        trace = controllers.run_episode(
+            controllers.make("fpid", task, params), scenario.make_env(task), seed=1
+        )
+        one_by_one.append(cost(metrics.compute(trace, task), task))
+    assert totals == [aggregate(one_by_one, "cvar")]  # exactly: copy k is scenario k's episode
+    assert reported == [aggregate(one_by_one[: k + 1], "cvar") for k in range(5)]
+    with pytest.raises(TrialFailed, match=r"diverged at t = 0\.090 s \(scenario 5\)"):  # as one by one
+        evaluate("fpid", task, params, [cost], draw_scenarios(task, 6, seed=3), "cvar", seed=1)

@@ -20,6 +20,8 @@ import optuna
 
 from fuzzygym import controllers
 from fuzzygym.controllers.base import Parameter
+from fuzzygym.controllers.batch import make_batch
+from fuzzygym.controllers.rollout import run_batch
 from fuzzygym.envs.checks import integer
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.perturbations import InputDelay, ObservationNoise
@@ -119,14 +121,37 @@ class Scenario:
     noise_std: float = 0.0
 
     def make_env(self, task: TaskSpec) -> gym.Env:
-        nominal = task.plant_params().as_dict()
-        params = {name: nominal[name] * scale for name, scale in self.param_scale.items()}
-        env: gym.Env = FuzzyGymEnv(task, params=params)
+        env: gym.Env = FuzzyGymEnv(task, params=self.params(task))
         if self.delay:
             env = InputDelay(env, self.delay)
         if self.noise_std:
             env = ObservationNoise(env, self.noise_std)
         return env
+
+    def params(self, task: TaskSpec) -> dict[str, float]:
+        """The plant-parameter overrides of this world on ``task``."""
+        nominal = task.plant_params().as_dict()
+        return {name: nominal[name] * scale for name, scale in self.param_scale.items()}
+
+    def entry(self, task: TaskSpec) -> _BatchEntry:
+        """This world as one copy of a batched rollout (:func:`fuzzygym.controllers.rollout.run_batch`
+        with ``perturbations=``): the episode of ``make_env(task)``, to the last bit."""
+        wrappers: list[tuple[str, Mapping[str, Any]]] = []
+        if self.delay:
+            wrappers.append(("InputDelay", {"steps": self.delay}))
+        if self.noise_std:
+            wrappers.append(("ObservationNoise", {"std": self.noise_std}))
+        return _BatchEntry(self.params(task), tuple(wrappers))
+
+
+@dataclass(frozen=True)
+class _BatchEntry:
+    """What a batched rollout reads of a perturbed world (``SuiteEntry`` of
+    :mod:`fuzzygym.envs.batch_perturbations`)."""
+
+    params: Mapping[str, Any]
+    wrappers: tuple[tuple[str, Mapping[str, Any]], ...]
+    engine: Mapping[str, Any] = field(default_factory=dict)
 
 
 NOMINAL = Scenario()
@@ -187,17 +212,7 @@ def evaluate(
     """
     per_scenario: list[list[float]] = []
     first_metrics: dict[str, float] = {}
-    for k, scenario in enumerate(scenarios):
-        ctrl = controllers.make(controller, task, params)
-        hook = None
-        if report is not None and len(scenarios) == 1 and costs[0].accumulating:
-
-            def hook(partial, step, _cost=costs[0]):
-                report(_cost(metric_functions.compute(partial, task), task), step)
-
-        trace = controllers.run_episode(
-            ctrl, scenario.make_env(task), seed=seed, on_checkpoint=hook, checkpoints=CHECKPOINTS
-        )
+    for k, trace in enumerate(_rollouts(controller, task, params, costs, scenarios, seed, report)):
         if trace.diverged:
             raise TrialFailed(f"simulation diverged at t = {trace.time[-1]:.3f} s (scenario {k})")
         values = metric_functions.compute(trace, task)
@@ -211,6 +226,28 @@ def evaluate(
             report(aggregate([c[0] for c in per_scenario], how), k)
     totals = [aggregate([c[i] for c in per_scenario], how) for i in range(len(costs))]
     return totals, first_metrics
+
+
+def _rollouts(controller, task, params, costs, scenarios, seed, report):
+    """The episodes of ``params`` in each scenario, in order. One scenario is one episode, with
+    intermediate costs reported at its checkpoints (a swing-up may still catch late, so a
+    pruner reads the partial cost); several are one batched rollout, copy ``k`` the episode of
+    scenario ``k`` to the last bit (the per-scenario aggregates are reported after it)."""
+    if len(scenarios) > 1:
+        batch = make_batch(controller, task, [params] * len(scenarios))
+        entries = [scenario.entry(task) for scenario in scenarios]
+        return run_batch(batch, [seed] * len(scenarios), perturbations=entries)
+    hook = None
+    if report is not None and costs[0].accumulating:
+
+        def hook(partial, step, _cost=costs[0]):
+            report(_cost(metric_functions.compute(partial, task), task), step)
+
+    ctrl = controllers.make(controller, task, params)
+    trace = controllers.run_episode(
+        ctrl, scenarios[0].make_env(task), seed=seed, on_checkpoint=hook, checkpoints=CHECKPOINTS
+    )
+    return [trace]
 
 
 class Objective:
