@@ -18,7 +18,8 @@ from typing import Any
 import numpy as np
 
 from fuzzygym import controllers
-from fuzzygym.envs.env import FuzzyGymEnv
+from fuzzygym.controllers.batch import make_batch
+from fuzzygym.controllers.rollout import run_batch
 from fuzzygym.envs.tasks import TaskSpec, get_task
 from fuzzygym.leaderboard import metrics as metric_functions
 from fuzzygym.leaderboard.store import ResultRecord
@@ -112,7 +113,9 @@ def evaluate(
     seeds: Iterable[int] = NOMINAL_SEEDS,
 ) -> list[ResultRecord]:
     """Episodes of ``controller`` on ``task``: the nominal seeds, and with ``suite="robust"``
-    every perturbation of the robustness suite (the controller keeps its parameters)."""
+    every perturbation of the robustness suite (the controller keeps its parameters). Each set
+    of episodes is one batched rollout (:func:`fuzzygym.controllers.rollout.run_batch`), episode
+    for episode the one ``run_episode`` gives in the perturbed environment."""
     if suite not in ("nominal", "robust"):
         raise ValueError(f"suite = {suite!r}; choose 'nominal' or 'robust'")
     spec = get_task(task)
@@ -137,14 +140,17 @@ def evaluate(
             )
         )
 
-    ctrl = controllers.make(controller, spec, values)
-    for seed in seeds:
-        record(controllers.run_episode(ctrl, FuzzyGymEnv(spec), seed=seed), "nominal", "", None, seed)
+    seeds = list(seeds)
+    nominal = make_batch(controller, spec, [values] * len(seeds))
+    ctrl = nominal.singles[0]
+    for seed, trace in zip(seeds, run_batch(nominal, seeds)):
+        record(trace, "nominal", "", None, seed)
     if suite == "robust":
         from fuzzygym.leaderboard.robustness import suite as robustness_suite
 
-        for perturbation in robustness_suite(spec):
-            trace = controllers.run_episode(ctrl, perturbation.make_env(spec), seed=0)
+        entries = robustness_suite(spec)
+        batch = make_batch(controller, spec, [values] * len(entries))
+        for perturbation, trace in zip(entries, run_batch(batch, [0] * len(entries), perturbations=entries)):
             record(trace, "robust", perturbation.category, perturbation.level, 0)
     return records
 

@@ -1,6 +1,7 @@
 """The evaluation protocol and the leaderboard command."""
 
 import json
+import math
 import os
 import subprocess
 import sys
@@ -298,3 +299,31 @@ def test_evaluate_a_bad_parameter_file_is_one_line(text, fragment, tmp_path, mon
     argv += ["--params", "set.yaml"]
     assert load_script().main(argv) == 2
     one_error_line(capsys.readouterr().err, fragment)
+
+
+@pytest.mark.parametrize(
+    ("controller", "task"), [("fpd", "hpend-step"), ("pendubot-fuzzy", "pendubot-swingup")]
+)
+def test_the_batched_protocol_scores_every_episode_as_run_episode_does(controller, task):
+    """The nominal seeds and the robustness suite (engines included) run as batches; each
+    record's metrics equal those of the episode run alone in its perturbed environment."""
+    from fuzzygym.envs.env import FuzzyGymEnv
+    from fuzzygym.leaderboard import metrics
+    from fuzzygym.leaderboard.robustness import suite
+
+    spec = get_task(task)
+    records = evaluate(controller, task, "paper", "robust")
+    ctrl = controllers.make(controller, spec)
+    expected = [controllers.run_episode(ctrl, FuzzyGymEnv(spec), seed=s) for s in NOMINAL_SEEDS]
+    expected += [controllers.run_episode(ctrl, p.make_env(spec), seed=0) for p in suite(spec)]
+    assert len(records) == len(expected) and any(p.category == "engine" for p in suite(spec))
+    for record, trace in zip(records, expected):
+        want = metrics.compute(trace, spec)
+        assert record.metrics.keys() >= want.keys()
+        for key, value in want.items():
+            got = record.metrics[key]
+            assert got == value or (math.isnan(got) and math.isnan(value)), (
+                record.category,
+                record.level,
+                key,
+            )
