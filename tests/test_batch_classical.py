@@ -15,6 +15,7 @@ from fuzzygym.controllers.pendubot_fuzzy import PendubotFuzzyBatch
 from fuzzygym.controllers.pendubot_ts import PendubotTSBatch
 from fuzzygym.controllers.swingup import EnergyLQRBatch
 from fuzzygym.envs.tasks import get_task
+from tests.test_batch_controllers import parameter_sets as draw_parameter_sets
 
 N = 32
 VECTORISED = {
@@ -28,21 +29,7 @@ CASES = [(name, task) for name in VECTORISED for task in controllers.get_control
 
 
 def parameter_sets(name: str, task: str, n: int = N, seed: int = 0) -> list[dict[str, float]]:
-    """The paper set, then ``n - 1`` sets drawn inside the parameter space (log-uniform where
-    the parameter is searched on a log scale)."""
-    rng = np.random.default_rng(seed)
-    space = controllers.get_controller(name).parameter_space(get_task(task))
-    sets: list[dict[str, float]] = [{}]
-    for _ in range(n - 1):
-        sets.append(
-            {
-                p.name: float(np.exp(rng.uniform(np.log(p.low), np.log(p.high))))
-                if p.log
-                else float(rng.uniform(p.low, p.high))
-                for p in space
-            }
-        )
-    return sets
+    return draw_parameter_sets(name, task, n, seed)
 
 
 def pair(name: str, task: str, sets=None):

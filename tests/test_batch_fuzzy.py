@@ -12,6 +12,7 @@ from fuzzygym.controllers import fpd, natural
 from fuzzygym.controllers.batch import LoopBatch, make_batch
 from fuzzygym.controllers.fuzzy import GridRuleBase
 from fuzzygym.envs.tasks import get_task
+from tests.test_batch_controllers import parameter_sets
 
 VECTORISED = {
     "fpd": fpd.FuzzyPDBatch,
@@ -21,22 +22,6 @@ VECTORISED = {
     "pid": natural.NaturalControlBatch,
 }
 CASES = [(name, task) for name in VECTORISED for task in controllers.get_controller(name).supported_tasks]
-
-
-def random_sets(name: str, task: str, n: int, rng: np.random.Generator) -> list[dict[str, float]]:
-    """The paper set, then ``n - 1`` sets drawn in the parameter space (every value differs)."""
-    space = controllers.get_controller(name).parameter_space(get_task(task))
-    sets: list[dict[str, float]] = [{}]
-    for _ in range(n - 1):
-        sets.append(
-            {
-                p.name: float(np.exp(rng.uniform(np.log(p.low), np.log(p.high))))
-                if p.log
-                else float(rng.uniform(p.low, p.high))
-                for p in space
-            }
-        )
-    return sets
 
 
 def test_every_controller_of_the_two_modules_has_its_vectorised_batch():
@@ -53,7 +38,7 @@ def test_every_controller_of_the_two_modules_has_its_vectorised_batch():
 def test_a_vectorised_batch_acts_as_the_loop_to_the_bit(name, task):
     rng = np.random.default_rng(sum(map(ord, name + task)))
     n, spec = 64, get_task(task)
-    sets = random_sets(name, task, n, rng)
+    sets = parameter_sets(name, task, n, seed=int(rng.integers(2**31)))
     if "mf_width" in sets[1]:  # copies with the printed width, with round and with odd ones
         for i, width in zip(range(1, 5), (2.0, 1.0, 4.0, 3.0)):
             sets[i]["mf_width"] = width
