@@ -506,3 +506,29 @@ def test_a_robust_trial_is_one_batched_rollout_equal_to_its_scenarios_one_by_one
     assert reported == [aggregate(one_by_one[: k + 1], "cvar") for k in range(5)]
     with pytest.raises(TrialFailed, match=r"diverged at t = 0\.090 s \(scenario 5\)"):  # as one by one
         evaluate("fpid", task, params, [cost], draw_scenarios(task, 6, seed=3), "cvar", seed=1)
+
+
+def test_a_batched_study_asks_the_same_trials_and_scores_them_as_one_by_one(tmp_path):
+    """With a sampler that ignores the history (random), a study told in batches of 4 holds the
+    same parameter sets as one run trial by trial, and the same values where both completed
+    (the sequential study may prune; a batch does not). Its budget is exact and it repeats."""
+
+    def study_of(batch: int, name: str):
+        config = TuneConfig(
+            task="hpend-step",
+            controller="fpd",
+            trials=10,
+            sampler="random",
+            batch=batch,
+            storage=str(tmp_path / f"{name}.db"),
+            progress=False,
+        )
+        return tune(config).get_trials()
+
+    one, batched, again = study_of(1, "one"), study_of(4, "batched"), study_of(4, "again")
+    assert len(batched) == len(one) == 10
+    assert all(t.state == TrialState.COMPLETE for t in batched)
+    assert [t.params for t in batched] == [t.params for t in one] == [t.params for t in again]
+    assert [t.value for t in batched] == [t.value for t in again]
+    complete = [(a.value, b.value) for a, b in zip(one, batched) if a.state == TrialState.COMPLETE]
+    assert complete and all(a == b for a, b in complete)

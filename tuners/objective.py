@@ -210,9 +210,41 @@ def evaluate(
     swing-up may still catch late), or the running aggregate after each scenario of a robust
     set. Raises :class:`TrialFailed` on divergence or a NaN cost.
     """
+    traces = _rollouts(controller, task, params, costs, scenarios, seed, report)
+    return _score(traces, task, costs, how, report if len(scenarios) > 1 else None)
+
+
+def evaluate_many(
+    controller: str,
+    task: TaskSpec,
+    params: Sequence[Mapping[str, Any]],
+    costs: Sequence[Cost],
+    scenarios: Sequence[Scenario] = (NOMINAL,),
+    how: str = "mean",
+    seed: int = 0,
+) -> list[tuple[list[float], dict[str, float]] | TrialFailed]:
+    """:func:`evaluate` of every parameter set in ``params`` at once: one batched rollout of
+    ``len(params) x len(scenarios)`` copies. Per set, its ``(costs, metrics)`` or the
+    :class:`TrialFailed` that ``evaluate`` would raise (no intermediate values are reported)."""
+    copies = [values for values in params for _ in scenarios]
+    entries = [scenario.entry(task) for _ in params for scenario in scenarios]
+    traces = run_batch(make_batch(controller, task, copies), [seed] * len(copies), perturbations=entries)
+    results: list[tuple[list[float], dict[str, float]] | TrialFailed] = []
+    n = len(scenarios)
+    for i in range(len(params)):
+        try:
+            results.append(_score(traces[i * n : (i + 1) * n], task, costs, how, None))
+        except TrialFailed as failure:
+            results.append(failure)
+    return results
+
+
+def _score(traces, task, costs, how, report) -> tuple[list[float], dict[str, float]]:
+    """The aggregated costs of one parameter set's episodes (one per scenario, in order) and
+    the metrics of the first; ``report`` gets the running aggregate after each episode."""
     per_scenario: list[list[float]] = []
     first_metrics: dict[str, float] = {}
-    for k, trace in enumerate(_rollouts(controller, task, params, costs, scenarios, seed, report)):
+    for k, trace in enumerate(traces):
         if trace.diverged:
             raise TrialFailed(f"simulation diverged at t = {trace.time[-1]:.3f} s (scenario {k})")
         values = metric_functions.compute(trace, task)
@@ -222,7 +254,7 @@ def evaluate(
         per_scenario.append(scenario_costs)
         if k == 0:
             first_metrics = values
-        if report is not None and len(scenarios) > 1:
+        if report is not None:
             report(aggregate([c[0] for c in per_scenario], how), k)
     totals = [aggregate([c[i] for c in per_scenario], how) for i in range(len(costs))]
     return totals, first_metrics
@@ -286,11 +318,32 @@ class Objective:
         for constraint, value in zip(self.constraints, violations):
             trial.set_constraint(constraint.text, value)
 
-    def __call__(self, trial: optuna.Trial) -> float | tuple[float, ...]:
+    def begin(self, trial: optuna.Trial) -> dict[str, Any]:
+        """The trial's parameter set (the budget's guard first; it may raise :class:`OverBudget`)."""
         if self.guard is not None:
             self.guard(trial)
         params = {**self.fixed, **suggest(trial, self.parameters)}
         trial.set_user_attr("worker", self.worker)
+        return params
+
+    def finish(
+        self, trial: optuna.Trial, result: tuple[list[float], dict[str, float]] | TrialFailed
+    ) -> float | tuple[float, ...]:
+        """Record ``result`` (from :func:`evaluate_many`) on ``trial``; the value(s) to tell, or
+        :class:`optuna.TrialPruned` for a failed single-objective trial, as ``__call__`` does."""
+        if isinstance(result, TrialFailed):
+            trial.set_user_attr("failure", str(result))
+            self._constrain(trial, [1e9] * len(self.constraints))
+            if len(self.costs) == 1:
+                raise optuna.TrialPruned(str(result))
+            return tuple(float("nan") for _ in self.costs)
+        totals, values = result
+        trial.set_user_attr("metrics", {k: v for k, v in values.items() if math.isfinite(v)})
+        self._constrain(trial, [c.violation(values) for c in self.constraints])
+        return totals[0] if len(self.costs) == 1 else tuple(totals)
+
+    def __call__(self, trial: optuna.Trial) -> float | tuple[float, ...]:
+        params = self.begin(trial)
         single = len(self.costs) == 1
 
         def report(value: float, step: int) -> None:
@@ -310,11 +363,5 @@ class Objective:
                 report if single else None,
             )
         except TrialFailed as failure:
-            trial.set_user_attr("failure", str(failure))
-            self._constrain(trial, [1e9] * len(self.constraints))
-            if single:
-                raise optuna.TrialPruned(str(failure)) from None
-            return tuple(float("nan") for _ in self.costs)  # multi-objective: recorded as failed
-        trial.set_user_attr("metrics", {k: v for k, v in values.items() if math.isfinite(v)})
-        self._constrain(trial, [c.violation(values) for c in self.constraints])
-        return totals[0] if single else tuple(totals)
+            return self.finish(trial, failure)  # multi-objective: NaN values, recorded as failed
+        return self.finish(trial, (totals, values))

@@ -15,6 +15,7 @@ and resumed gives the same finished trials as one run straight through.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import datetime
 import json
@@ -27,6 +28,7 @@ import subprocess
 import sys
 import threading
 import time
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -41,7 +43,7 @@ from fuzzygym.controllers.base import Parameter, load_parameter_file
 from fuzzygym.envs import checks
 from fuzzygym.envs.cli_args import comma_list, integer, option, seconds
 from fuzzygym.envs.tasks import ENV_IDS, TaskSpec, get_task
-from fuzzygym.tuners.objective import NOMINAL, Constraint, Cost, Objective, draw_scenarios
+from fuzzygym.tuners.objective import NOMINAL, Constraint, Cost, Objective, draw_scenarios, evaluate_many
 from fuzzygym.tuners.space import select
 from fuzzygym.tuners.storage import DEFAULT_STORAGE, has_heartbeat, is_memory, open_storage
 
@@ -158,6 +160,13 @@ class TuneConfig:
     study_name: str | None = option(None, "default: task/controller/objective[/params][/robust]", group=RUN)
     workers: int = option(
         1, "processes sharing the storage (default: %(default)s)", type=integer("workers", 1), group=RUN
+    )
+    batch: int = option(
+        1,
+        "trials asked together and evaluated as one batched rollout, told when it ends (no pruning"
+        " inside a batch; default: %(default)s)",
+        type=integer("batch", 1),
+        group=RUN,
     )
     progress: bool = True  # a progress bar (tune.py: off with --json)
 
@@ -606,10 +615,59 @@ def run_trials(
                 # dies on "Cannot tell a COMPLETE trial" (seen with two workers on a loaded machine).
                 time.sleep(0.2)
                 continue
-            study.optimize(objective, n_trials=1, catch=(OverBudget,), gc_after_trial=False)
+            if config.batch > 1:
+                run_batch_of_trials(study, objective, min(config.batch, config.trials - finished - running))
+            else:
+                study.optimize(objective, n_trials=1, catch=(OverBudget,), gc_after_trial=False)
         bar.n = min(finished_trials(study), config.trials)
         bar.refresh()
     return study
+
+
+def run_batch_of_trials(study: optuna.Study, objective: Objective, size: int) -> None:
+    """Ask ``size`` trials, evaluate their parameter sets as one batched rollout
+    (:func:`fuzzygym.tuners.objective.evaluate_many`) and tell each its outcome, as
+    ``study.optimize`` would have recorded it: over-budget and aborted trials failed, a failed
+    single-objective trial pruned with its reason. Ctrl-C twice aborts the whole batch. On a
+    storage with heartbeats every trial of the batch beats while it runs (Optuna's own heartbeat
+    thread, as ``optimize`` runs one per trial), so a killed worker's batch is marked failed."""
+    from optuna.storages._heartbeat import get_heartbeat_thread
+
+    trials, params = [], []
+    for _ in range(size):
+        with warnings.catch_warnings():  # "heartbeat is supposed to be used with optimize": it beats below
+            warnings.filterwarnings("ignore", message="Heartbeat of storage")
+            trial = study.ask()
+        try:
+            params.append(objective.begin(trial))
+            trials.append(trial)
+        except OverBudget:
+            study.tell(trial, state=TrialState.FAIL)
+    if not trials:
+        return
+    try:
+        with contextlib.ExitStack() as beating:
+            for trial in trials:
+                beat = get_heartbeat_thread(trial._trial_id, study._storage)  # a context manager, untyped
+                beating.enter_context(cast(contextlib.AbstractContextManager[None], beat))
+            results = evaluate_many(
+                objective.controller,
+                objective.task,
+                params,
+                objective.costs,
+                objective.scenarios,
+                objective.how,
+                objective.seed,
+            )
+    except BaseException:
+        for trial in trials:
+            study.tell(trial, state=TrialState.FAIL)
+        raise
+    for trial, result in zip(trials, results):
+        try:
+            study.tell(trial, objective.finish(trial, result))
+        except optuna.TrialPruned:
+            study.tell(trial, state=TrialState.PRUNED)
 
 
 class WorkerFailed(RuntimeError):
