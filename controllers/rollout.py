@@ -68,8 +68,11 @@ def run_batch(
         raise ValueError(f"{len(seeds)} seeds for a batch of {n} copies")
     if plant_params is not None and len(plant_params) != n:
         raise ValueError(f"{len(plant_params)} plant parameter sets for a batch of {n} copies")
+    starts = None if initial_states is None else np.asarray(initial_states)
+    if starts is not None and starts.shape[0] != n:
+        raise ValueError(f"{starts.shape[0]} initial states for a batch of {n} copies")
     if perturbations is None:
-        return _run(controller, seeds, task, plant_params, initial_states, None)
+        return _run(controller, seeds, task, plant_params, starts, None)
     if not isinstance(perturbations, BatchPerturbations):
         perturbations = batch_from_suite(list(perturbations), task)
     if perturbations.n != n:
@@ -86,10 +89,7 @@ def run_batch(
             params[i] = mismatch
     groups = perturbations.engine_groups()
     if len(groups) == 1 and not groups[0][0]:
-        return _run(controller, seeds, task, params, initial_states, perturbations)
-    starts = None if initial_states is None else np.asarray(initial_states)
-    if starts is not None and starts.shape[0] != n:
-        raise ValueError(f"{starts.shape[0]} initial states for a batch of {n} copies")
+        return _run(controller, seeds, task, params, starts, perturbations)
     traces: list[EpisodeTrace | None] = [None] * n
     for engine, copies in groups:
         group = controller if len(copies) == n else type(controller)([controller.singles[i] for i in copies])
@@ -114,12 +114,11 @@ def _run(
     initial_states: np.ndarray | None,
     perturbations: BatchPerturbations | None,
 ) -> list[EpisodeTrace]:
-    """The batch on one simulator of ``task`` (every copy on its engine)."""
+    """The batch on one simulator of ``task`` (every copy on its engine); the arguments are
+    :func:`run_batch`'s, checked there."""
     n = controller.n
     sim = TaskSimulator(task, n)
     if plant_params is not None:
-        if len(plant_params) != n:
-            raise ValueError(f"{len(plant_params)} plant parameter sets for a batch of {n} copies")
         sim.params[:] = [task.plant_params(overrides).to_array() for overrides in plant_params]
     if perturbations is not None:
         perturbations.reset(seeds, task.horizon_steps)
@@ -131,8 +130,6 @@ def _run(
                 starts[i] = sim.check_state(starts[i])  # as the environment checks options["state"]
     else:
         starts = np.array([sim.check_state(state) for state in initial_states])
-        if starts.shape[0] != n:
-            raise ValueError(f"{starts.shape[0]} initial states for a batch of {n} copies")
     controller.reset(seeds)
     sim.set_state(np.arange(n), starts)
     d, limit = task.n_dof, np.asarray(task.torque_limit, dtype=np.float64)
