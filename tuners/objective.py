@@ -318,9 +318,10 @@ class Objective:
         for constraint, value in zip(self.constraints, violations):
             trial.set_constraint(constraint.text, value)
 
-    def begin(self, trial: optuna.Trial) -> dict[str, Any]:
-        """The trial's parameter set (the budget's guard first; it may raise :class:`OverBudget`)."""
-        if self.guard is not None:
+    def begin(self, trial: optuna.Trial, guard: bool = True) -> dict[str, Any]:
+        """The trial's parameter set (the budget's guard first, unless ``guard=False``; it may
+        raise :class:`OverBudget`)."""
+        if guard and self.guard is not None:
             self.guard(trial)
         params = {**self.fixed, **suggest(trial, self.parameters)}
         trial.set_user_attr("worker", self.worker)

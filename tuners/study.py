@@ -15,7 +15,7 @@ and resumed gives the same finished trials as one run straight through.
 
 from __future__ import annotations
 
-import contextlib
+import bisect
 import dataclasses
 import datetime
 import json
@@ -43,11 +43,12 @@ from fuzzygym.controllers.base import Parameter, load_parameter_file
 from fuzzygym.envs import checks
 from fuzzygym.envs.cli_args import comma_list, integer, option, seconds
 from fuzzygym.envs.tasks import ENV_IDS, TaskSpec, get_task
+from fuzzygym.tuners.batched import MirroredStudy
 from fuzzygym.tuners.objective import NOMINAL, Constraint, Cost, Objective, draw_scenarios, evaluate_many
 from fuzzygym.tuners.space import select
 from fuzzygym.tuners.storage import DEFAULT_STORAGE, has_heartbeat, is_memory, open_storage
 
-SAMPLERS = ("tpe", "cmaes", "random", "gp")
+SAMPLERS = ("tpe", "cmaes", "random", "qmc", "gp")
 FINISHED = (TrialState.COMPLETE, TrialState.PRUNED)
 SEED_LIMIT = 2**32  # numpy's and Optuna's samplers take seeds in [0, 2**32)
 SETTINGS_KEY = "fuzzygym.settings"
@@ -64,6 +65,7 @@ SETTING_FLAGS = {
     "aggregate": "--aggregate",
     "sampler": "--sampler",
     "seed": "--seed",
+    "batch": "--batch",
 }
 
 
@@ -276,6 +278,8 @@ class TuneConfig:
             "sampler": self.sampler,
             "seed": self.seed,
         }
+        if self.batch > 1:  # it shapes the trials (population samplers); absent means 1
+            value["batch"] = self.batch
         return json.loads(json.dumps(value))
 
     def to_json(self) -> str:
@@ -301,6 +305,8 @@ class TuneOutput:
 
 def describe_difference(key: str, stored: Any, wanted: Any) -> str:
     flag = SETTING_FLAGS[key]
+    if key == "batch":  # absent: a study told one trial at a time
+        return f"--batch: the study was asked {stored or 1} at a time, this command {wanted or 1}"
     if key == "base":
         name = sorted(k for k in set(stored) | set(wanted) if stored.get(k) != wanted.get(k))[0]
         return (
@@ -315,16 +321,27 @@ def describe_difference(key: str, stored: Any, wanted: Any) -> str:
     return f"{flag}: the study has {stored!r}, this command {wanted!r}"
 
 
-def make_sampler(name: str, seed: int, n_objectives: int) -> optuna.samplers.BaseSampler:
-    """Samplers read constraints from the trials themselves (``Trial.set_constraint``)."""
+def make_sampler(name: str, seed: int, n_objectives: int, batch: int = 1) -> optuna.samplers.BaseSampler:
+    """Samplers read constraints from the trials themselves (``Trial.set_constraint``).
+
+    A study asked ``batch`` trials at a time (``batch > 1``) gets the population version: TPE
+    with a constant liar (the running trials of the batch count as bad results, so it does not
+    ask the same point ``batch`` times), CMA-ES with one generation per batch; random, QMC
+    (scrambled Sobol) and NSGA-II draw populations as they are."""
     if n_objectives > 1:
         return optuna.samplers.NSGAIISampler(seed=seed)
     if name == "tpe":
-        return optuna.samplers.TPESampler(seed=seed, n_startup_trials=10)
+        return optuna.samplers.TPESampler(seed=seed, n_startup_trials=10, constant_liar=batch > 1)
     if name == "cmaes":
-        return optuna.samplers.CmaEsSampler(seed=seed, warn_independent_sampling=False)
+        return optuna.samplers.CmaEsSampler(
+            seed=seed, warn_independent_sampling=False, popsize=batch if batch > 1 else None
+        )
     if name == "random":
         return optuna.samplers.RandomSampler(seed=seed)
+    if name == "qmc":
+        with warnings.catch_warnings():  # "experimental since v3.0": its interface may change
+            warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+            return optuna.samplers.QMCSampler(seed=seed, scramble=True, warn_independent_sampling=False)
     return optuna.samplers.GPSampler(seed=seed)
 
 
@@ -356,8 +373,8 @@ class ResumableSampler(optuna.samplers.BaseSampler):
     unrun for being over the budget) does not save: the resumed study redraws it as the next one.
     """
 
-    def __init__(self, name: str, seed: int, n_objectives: int, worker: int = 0):
-        self._inner = make_sampler(name, seed + worker, n_objectives)
+    def __init__(self, name: str, seed: int, n_objectives: int, worker: int = 0, batch: int = 1):
+        self._inner = make_sampler(name, seed + worker, n_objectives, batch)
         self._key = f"fuzzygym.sampler.{worker}"
         self._restored = False
 
@@ -492,14 +509,17 @@ class Budget:
         """Enqueued trials not yet taken by a worker."""
         return len(self.study.get_trials(deepcopy=False, states=(TrialState.WAITING,)))
 
-    def check(self, trial: optuna.Trial) -> None:
-        ahead = sum(
-            1
+    def over(self, numbers: list[int]) -> list[bool]:
+        """Per trial number, whether that trial finds the budget filled by trials ahead of it."""
+        counted = sorted(
+            t.number
             for t in self.study.get_trials(deepcopy=False)
-            if t.number < trial.number
-            and (t.state in FINISHED or t.state == TrialState.WAITING or self._running(t))
+            if t.state in FINISHED or t.state == TrialState.WAITING or self._running(t)
         )
-        if ahead >= self.trials:
+        return [bisect.bisect_left(counted, number) >= self.trials for number in numbers]
+
+    def check(self, trial: optuna.Trial) -> None:
+        if self.over([trial.number])[0]:
             trial.set_user_attr("over_budget", True)
             raise OverBudget(f"trial {trial.number} would exceed the budget of {self.trials}")
 
@@ -532,9 +552,9 @@ def open_study(
                     " tune.py or another tool); choose another --study-name"
                 )
         else:
-            for key in settings:
-                if stored.get(key) != settings[key]:
-                    difference = describe_difference(key, stored.get(key), settings[key])
+            for key in [*settings, *(k for k in stored if k not in settings)]:
+                if stored.get(key) != settings.get(key):
+                    difference = describe_difference(key, stored.get(key), settings.get(key))
                     raise ValueError(
                         f"{where} was made with other settings ({difference});"
                         " repeat the study's settings to resume it, or choose another --study-name"
@@ -542,7 +562,7 @@ def open_study(
     study = optuna.create_study(
         study_name=name,
         storage=storage,
-        sampler=ResumableSampler(config.sampler, config.seed, n_objectives, worker),
+        sampler=ResumableSampler(config.sampler, config.seed, n_objectives, worker, config.batch),
         pruner=optuna.pruners.MedianPruner(n_startup_trials=5, n_warmup_steps=2),
         directions=["minimize"] * n_objectives,
         load_if_exists=True,
@@ -597,6 +617,7 @@ def run_trials(
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     deadline = time.monotonic() + config.timeout if config.timeout else math.inf
     show = config.progress if progress is None else progress
+    mirrored: MirroredStudy | None = None
     from tqdm import tqdm
 
     with tqdm(total=config.trials, desc=study.study_name, disable=not show) as bar:
@@ -616,7 +637,9 @@ def run_trials(
                 time.sleep(0.2)
                 continue
             if config.batch > 1:
-                run_batch_of_trials(study, objective, min(config.batch, config.trials - finished - running))
+                mirrored = mirrored or MirroredStudy(study, worker)
+                size = min(config.batch, config.trials - finished - running)
+                run_batch_of_trials(mirrored, objective, budget, size)
             else:
                 study.optimize(objective, n_trials=1, catch=(OverBudget,), gc_after_trial=False)
         bar.n = min(finished_trials(study), config.trials)
@@ -624,50 +647,43 @@ def run_trials(
     return study
 
 
-def run_batch_of_trials(study: optuna.Study, objective: Objective, size: int) -> None:
-    """Ask ``size`` trials, evaluate their parameter sets as one batched rollout
-    (:func:`fuzzygym.tuners.objective.evaluate_many`) and tell each its outcome, as
+def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: Budget, size: int) -> None:
+    """Ask ``size`` trials of the mirrored study, evaluate their parameter sets as one batched
+    rollout (:func:`fuzzygym.tuners.objective.evaluate_many`) and tell each its outcome as
     ``study.optimize`` would have recorded it: over-budget and aborted trials failed, a failed
-    single-objective trial pruned with its reason. Ctrl-C twice aborts the whole batch. On a
-    storage with heartbeats every trial of the batch beats while it runs (Optuna's own heartbeat
-    thread, as ``optimize`` runs one per trial), so a killed worker's batch is marked failed."""
-    from optuna.storages._heartbeat import get_heartbeat_thread
-
-    trials, params = [], []
-    for _ in range(size):
-        with warnings.catch_warnings():  # "heartbeat is supposed to be used with optimize": it beats below
-            warnings.filterwarnings("ignore", message="Heartbeat of storage")
-            trial = study.ask()
+    single-objective trial pruned with its reason. Ctrl-C twice aborts the whole batch. Every
+    trial of the batch beats while it runs, so a killed worker's batch is marked failed."""
+    mirrored.sync()
+    asked = [mirrored.ask(lambda trial: objective.begin(trial, guard=False)) for _ in range(size)]
+    batch = []
+    for pending, over in zip(asked, budget.over([pending.number for pending in asked])):
+        if over:
+            pending.trial.set_user_attr("over_budget", True)
+            mirrored.tell(pending, state=TrialState.FAIL)
+        else:
+            batch.append(pending)
+    if batch:
         try:
-            params.append(objective.begin(trial))
-            trials.append(trial)
-        except OverBudget:
-            study.tell(trial, state=TrialState.FAIL)
-    if not trials:
-        return
-    try:
-        with contextlib.ExitStack() as beating:
-            for trial in trials:
-                beat = get_heartbeat_thread(trial._trial_id, study._storage)  # a context manager, untyped
-                beating.enter_context(cast(contextlib.AbstractContextManager[None], beat))
-            results = evaluate_many(
-                objective.controller,
-                objective.task,
-                params,
-                objective.costs,
-                objective.scenarios,
-                objective.how,
-                objective.seed,
-            )
-    except BaseException:
-        for trial in trials:
-            study.tell(trial, state=TrialState.FAIL)
-        raise
-    for trial, result in zip(trials, results):
-        try:
-            study.tell(trial, objective.finish(trial, result))
-        except optuna.TrialPruned:
-            study.tell(trial, state=TrialState.PRUNED)
+            with mirrored.heartbeats(batch):
+                results = evaluate_many(
+                    objective.controller,
+                    objective.task,
+                    [pending.params for pending in batch],
+                    objective.costs,
+                    objective.scenarios,
+                    objective.how,
+                    objective.seed,
+                )
+        except BaseException:
+            for pending in batch:
+                mirrored.tell(pending, state=TrialState.FAIL)
+            raise
+        for pending, result in zip(batch, results):
+            try:
+                mirrored.tell(pending, objective.finish(pending.trial, result))
+            except optuna.TrialPruned:
+                mirrored.tell(pending, state=TrialState.PRUNED)
+    mirrored.save_study_attributes()
 
 
 class WorkerFailed(RuntimeError):

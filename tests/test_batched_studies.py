@@ -1,0 +1,106 @@
+"""Studies asked in batches (``--batch K``): real Optuna samplers on real storages, the mirror of
+:mod:`fuzzygym.tuners.batched` kept in step with the storage."""
+
+import dataclasses
+from collections import Counter
+
+import optuna
+import pytest
+from optuna.storages._cached_storage import _CachedStorage
+from optuna.trial import TrialState
+
+from fuzzygym.tuners import TuneConfig, tune
+from fuzzygym.tuners.study import make_sampler
+
+
+def config(tmp_path, storage: str, **changes) -> TuneConfig:
+    values = dict(task="hpend-step", controller="fpd", trials=12, batch=4, seed=3, progress=False)
+    spec = f"journal:{tmp_path / 'study.log'}" if storage == "journal" else str(tmp_path / "study.db")
+    return TuneConfig(storage=spec, **{**values, **changes})
+
+
+def trials_of(study: optuna.Study) -> list[tuple]:
+    return [(t.state, t.params, t.value, t.intermediate_values) for t in study.get_trials()]
+
+
+@pytest.mark.parametrize("storage", ["sqlite", "journal"])
+@pytest.mark.parametrize("sampler", ["tpe", "cmaes", "qmc"])
+def test_a_batched_study_stopped_between_batches_and_resumed_equals_one_run_straight_through(
+    tmp_path, sampler, storage
+):
+    """The population samplers (TPE with a constant liar, CMA-ES one generation per batch, QMC
+    counting its points in the study) take up where they stopped: their state lives in the
+    study, not in the process."""
+    straight = tune(config(tmp_path / "a", storage, sampler=sampler))
+    tune(config(tmp_path / "b", storage, sampler=sampler, trials=8))
+    resumed = tune(config(tmp_path / "b", storage, sampler=sampler))  # a new mirror and sampler
+    assert len(straight.get_trials()) == 12
+    assert trials_of(resumed) == trials_of(straight)
+    again = tune(config(tmp_path / "c", storage, sampler=sampler))
+    assert trials_of(again) == trials_of(straight)  # the same seed, the same study
+
+
+def test_the_population_samplers_are_the_batched_ones():
+    assert make_sampler("tpe", 0, 1, batch=4)._constant_liar
+    assert not make_sampler("tpe", 0, 1)._constant_liar  # a sequential study is as before
+    assert make_sampler("cmaes", 0, 1, batch=6)._popsize == 6
+    assert isinstance(make_sampler("qmc", 0, 1), optuna.samplers.QMCSampler)
+
+
+def test_a_batched_trial_is_written_once_with_its_parameters(tmp_path, monkeypatch):
+    """Per trial, the storage gets the trial with its parameters in one write, then its metrics
+    and its end; the sampler's state is saved once per batch, not once per trial."""
+    calls: Counter = Counter()
+    # counted on Optuna's cache, the storage a study of an RDB URL talks to
+    for method in ("create_new_trial", "set_trial_param", "set_trial_user_attr", "set_study_user_attr"):
+        original = getattr(_CachedStorage, method)
+
+        def counted(self, *args, _original=original, _name=method, **kwargs):
+            calls[_name] += 1
+            return _original(self, *args, **kwargs)
+
+        monkeypatch.setattr(_CachedStorage, method, counted)
+    study = tune(config(tmp_path, "sqlite", trials=12, batch=4))
+    trials = study.get_trials()
+    assert len(trials) == 12 and trials[0].user_attrs.get("set") == "paper"
+    n_params = len(trials[0].params)
+    assert calls["create_new_trial"] == 12  # the base set's enqueued trial and 11 asked ones
+    assert calls["set_trial_param"] == n_params  # the enqueued trial's alone: the others came whole
+    assert calls["set_trial_user_attr"] <= 12 * 2  # worker (enqueued trial only) and metrics
+    assert calls["set_study_user_attr"] <= 1 + 3  # the settings, then the sampler once per batch
+    assert all(t.user_attrs["worker"] == 0 and "metrics" in t.user_attrs for t in trials)
+
+
+def test_a_resume_with_another_batch_size_is_refused_naming_it(tmp_path):
+    first = config(tmp_path, "sqlite", trials=4)
+    tune(first)
+    for batch in (8, 1):
+        with pytest.raises(ValueError, match="--batch") as refused:
+            tune(dataclasses.replace(first, trials=8, batch=batch))
+        assert f"asked 4 at a time, this command {batch}" in str(refused.value)
+    one_by_one = dataclasses.replace(first, batch=1, study_name="sequential")
+    tune(one_by_one)
+    with pytest.raises(ValueError, match="asked 1 at a time, this command 4"):
+        tune(dataclasses.replace(one_by_one, trials=8, batch=4))
+
+
+def test_a_batched_study_keeps_an_exact_budget_and_a_failed_trial_goes_on(tmp_path):
+    """Random sets of fpid on dr106-step diverge now and then: each is recorded with its reason,
+    and the study still ends with exactly its budget of finished trials."""
+    study = tune(
+        TuneConfig(
+            task="dr106-step",
+            controller="fpid",
+            trials=10,
+            batch=4,
+            sampler="random",
+            seed=1,
+            storage=str(tmp_path / "s.db"),
+            progress=False,
+        )
+    )
+    states = Counter(t.state for t in study.get_trials())
+    assert states[TrialState.COMPLETE] + states[TrialState.PRUNED] == 10
+    assert states[TrialState.RUNNING] == states[TrialState.WAITING] == 0
+    failed = [t for t in study.get_trials() if "failure" in t.user_attrs]
+    assert all("diverged" in t.user_attrs["failure"] for t in failed)

@@ -1,0 +1,177 @@
+"""Studies in batches: trials asked together, evaluated as one batched rollout, told together.
+
+Optuna's own ask/tell on an RDB storage costs, per trial, one write per parameter, and every
+time the sampler looks at the study it re-reads every running trial; with a batch of trials
+running, the re-reads alone cost more than the rollouts (measured in ``scripts/bench.py tune``).
+So a batched run keeps a *mirror* of the study in this process — an Optuna study on
+:class:`~optuna.storages.InMemoryStorage` with the study's own sampler and pruner objects — where
+the trials are asked, pruned and told through Optuna's ask/tell, and the study's storage
+receives what Optuna needs of each trial:
+
+1. the trial, created running with its parameters and attributes in one write (so other
+   workers, the trial budget and optuna-dashboard see it run, and the heartbeat marks it failed
+   if this process dies);
+2. when it ends, the attributes set while it ran (metrics, constraints, the sampler's), its
+   intermediate values (only where a pruner reads them: they are reported only then), and its
+   state and values;
+3. once per batch, the sampler's random state and the study attributes samplers keep (QMC's
+   sample counter), so that a study stopped and resumed repeats the run straight through.
+
+Before each batch the mirror takes in the trials that other workers (or earlier runs) finished,
+so every sampler sees the whole study. Trials are told in the order they were asked; with one
+worker a batched study is as repeatable as a sequential one: same seed and batch size, same
+trials (test).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import copy
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any, cast
+
+import optuna
+from optuna.storages import InMemoryStorage
+from optuna.trial import FrozenTrial, TrialState
+
+FINISHED_OR_FAILED = (TrialState.COMPLETE, TrialState.PRUNED, TrialState.FAIL)
+
+
+@dataclass
+class Pending:
+    """A trial of the batch: its mirror trial, its id on the study's storage, its number there
+    and the parameter set it evaluates."""
+
+    trial: optuna.Trial
+    storage_id: int
+    number: int
+    params: dict[str, Any]
+    written: FrozenTrial  # what the storage holds of it so far
+
+
+class MirroredStudy:
+    """``study`` (on its storage) with a mirror in this process that its sampler and pruner
+    work on; :meth:`ask` and :meth:`tell` keep the two in step."""
+
+    def __init__(self, study: optuna.Study, worker: int = 0):
+        self.study, self.worker = study, worker
+        self.storage, self.study_id = study._storage, study._study_id
+        self.mirror = optuna.create_study(
+            storage=InMemoryStorage(),
+            sampler=study.sampler,
+            pruner=study.pruner,
+            directions=study.directions,
+        )
+        for key, value in self.storage.get_study_user_attrs(self.study_id).items():
+            self.mirror.set_user_attr(key, value)
+        self._study_system_attrs = dict(self.storage.get_study_system_attrs(self.study_id))
+        for key, value in self._study_system_attrs.items():
+            self.mirror._storage.set_study_system_attr(self.mirror._study_id, key, value)
+        self._known: set[int] = set()  # storage ids of the trials the mirror holds
+        self._waiting: list[int] = []  # storage ids of enqueued trials, as of the last sync
+        self.sync()
+
+    # --- reading the study -----------------------------------------------------------------
+
+    def sync(self) -> None:
+        """Take in the trials that ended on the storage and are not in the mirror yet, and note
+        the enqueued ones (worker 0 alone takes those: see ``run_trials``)."""
+        self._waiting = []
+        for trial in self.storage.get_all_trials(self.study_id, deepcopy=False):
+            if trial.state == TrialState.WAITING and self.worker == 0:
+                self._waiting.append(trial._trial_id)
+            elif trial.state in FINISHED_OR_FAILED and trial._trial_id not in self._known:
+                self._known.add(trial._trial_id)
+                self.mirror.add_trial(trial)
+
+    def _take_waiting(self) -> FrozenTrial | None:
+        """An enqueued trial of the storage, now running here (worker 0 alone takes them: see
+        ``run_trials``); None if there is none. Looked for once per batch (:meth:`sync`)."""
+        while self._waiting:
+            trial_id = self._waiting.pop(0)
+            if self.storage.set_trial_state_values(trial_id, state=TrialState.RUNNING):
+                return self.storage.get_trial(trial_id)
+        return None
+
+    # --- a batch ---------------------------------------------------------------------------
+
+    def ask(self, suggest: Callable[[optuna.Trial], dict[str, Any]]) -> Pending:
+        """One trial: asked of the mirror (an enqueued trial of the study first), its parameters
+        drawn by ``suggest(trial)``, then written to the storage as a running trial."""
+        waiting = self._take_waiting()
+        if waiting is not None:
+            fixed = waiting.system_attrs.get("fixed_params", {})
+            self.mirror.enqueue_trial(fixed, user_attrs=waiting.user_attrs)
+        trial = self.mirror.ask()
+        params = suggest(trial)
+        frozen = self._frozen(trial)
+        if waiting is not None:
+            storage_id = waiting._trial_id
+            for name, value in frozen.params.items():
+                distribution = frozen.distributions[name]
+                internal = distribution.to_internal_repr(value)
+                self.storage.set_trial_param(storage_id, name, internal, distribution)
+            self._write_attributes(storage_id, waiting, frozen)
+            written = self.storage.get_trial(storage_id)
+        else:
+            template = optuna.trial.create_trial(
+                state=TrialState.RUNNING,
+                params=frozen.params,
+                distributions=frozen.distributions,
+                user_attrs=frozen.user_attrs,
+                system_attrs=frozen.system_attrs,
+            )
+            storage_id = self.storage.create_new_trial(self.study_id, template_trial=template)
+            written = template
+        self._known.add(storage_id)
+        return Pending(trial, storage_id, self.storage.get_trial_number_from_id(storage_id), params, written)
+
+    def tell(
+        self,
+        pending: Pending,
+        values: float | Sequence[float] | None = None,
+        state: TrialState | None = None,
+    ) -> None:
+        """End ``pending`` as ``Study.tell`` would (a pruned trial takes its last intermediate
+        value), in the mirror, then on the storage."""
+        self.mirror.tell(pending.trial, values, state=state)
+        ended = self._frozen(pending.trial)
+        self._write_attributes(pending.storage_id, pending.written, ended)
+        for step, value in ended.intermediate_values.items():
+            if pending.written.intermediate_values.get(step) != value:
+                self.storage.set_trial_intermediate_value(pending.storage_id, step, value)
+        self.storage.set_trial_state_values(pending.storage_id, ended.state, ended.values)
+
+    def save_study_attributes(self) -> None:
+        """The study attributes the sampler set in the mirror (its random state, QMC's counter),
+        written where they changed."""
+        for key, value in self.mirror.user_attrs.items():
+            if self.study.user_attrs.get(key) != value:
+                self.study.set_user_attr(key, value)
+        for key, value in self.mirror._storage.get_study_system_attrs(self.mirror._study_id).items():
+            if self._study_system_attrs.get(key) != value:
+                self.storage.set_study_system_attr(self.study_id, key, value)
+                self._study_system_attrs[key] = value
+
+    def _frozen(self, trial: optuna.Trial) -> FrozenTrial:
+        return copy.deepcopy(self.mirror._storage.get_trial(trial._trial_id))
+
+    def _write_attributes(self, storage_id: int, before: FrozenTrial, after: FrozenTrial) -> None:
+        for key, value in after.user_attrs.items():
+            if key not in before.user_attrs or before.user_attrs[key] != value:
+                self.storage.set_trial_user_attr(storage_id, key, value)
+        for key, value in after.system_attrs.items():
+            if key not in before.system_attrs or before.system_attrs[key] != value:
+                self.storage.set_trial_system_attr(storage_id, key, value)
+
+    def heartbeats(self, batch: Sequence[Pending]) -> contextlib.ExitStack:
+        """Optuna's heartbeat thread for every trial of ``batch`` (on storages that have them),
+        as ``Study.optimize`` runs one per trial: a killed worker's batch is marked failed."""
+        from optuna.storages._heartbeat import get_heartbeat_thread
+
+        beating = contextlib.ExitStack()
+        for pending in batch:
+            beat = get_heartbeat_thread(pending.storage_id, self.storage)
+            beating.enter_context(cast(contextlib.AbstractContextManager[None], beat))
+        return beating
