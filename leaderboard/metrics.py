@@ -9,6 +9,8 @@ one number per joint where that applies. Errors are position minus reference, wr
 from __future__ import annotations
 
 import dataclasses
+import functools
+from collections.abc import Callable, Collection, Sequence
 
 import numpy as np
 
@@ -205,6 +207,246 @@ def compute(trace: EpisodeTrace, task: TaskSpec) -> dict[str, float]:
     result["swingup_time"] = swingup_time(trace, task)
     result["closest_approach"] = closest_approach(trace, task)
     return result
+
+
+# The metrics :func:`compute` returns, in its order: per joint, per actuator (each also as
+# ``<name>_<j>`` where there is more than one), then the episode's flags and goal metrics.
+PER_JOINT = ("iae", "ise", "itae", "overshoot", "rise_time", "settling_time", "steady_state_error")
+PER_ACTUATOR = ("effort", "peak_torque", "smoothness")
+NAMES = (*PER_JOINT, *PER_ACTUATOR, "success", "diverged", "left_region", "swingup_time", "closest_approach")
+# Traces stacked per pass of :func:`compute_many`: small enough that its arrays stay in cache.
+CHUNK = 64
+
+
+def compute_many(
+    traces: Sequence[EpisodeTrace], task: TaskSpec, names: Collection[str] | str | None = None
+) -> list[dict[str, float]]:
+    """``[compute(trace, task) for trace in traces]``, to the bit, computed for many at once.
+
+    The traces are grouped by shape (after :func:`held_to_horizon`), each group stacked into
+    ``(N, T+1, ...)`` arrays and every metric taken with array operations over the group;
+    each reduction runs over a trace's samples in the order :func:`compute`'s does, so the
+    results are its bits (tests). A trace of a single sample is left to :func:`compute`.
+
+    ``names``: only these metrics (and only the work they need), each one of :data:`NAMES`
+    or a per-joint key such as ``itae_2`` (standing for its metric, ``itae``); a single
+    string is one name. Each trace's dict then holds, in :func:`compute`'s order, exactly the
+    named metrics' keys: ``<name>``, and ``<name>_1``, ``<name>_2``, ... where :func:`compute`
+    gives them (a per-joint or per-actuator metric of more than one joint or actuator); so
+    ``{"itae"}`` on ``dr106-step`` gives ``itae, itae_1, itae_2, itae_3``. ``None``: all of them.
+    """
+    wanted = _wanted(names)
+    traces = list(traces)
+    steps = task.horizon_steps
+    padded = [
+        held_to_horizon(trace, task) if trace.left_region and len(trace.time) <= steps else trace
+        for trace in traces
+    ]
+    results: list[dict[str, float]] = [{} for _ in padded]
+    groups: dict[tuple, list[int]] = {}  # stacked together: the same shapes and dtypes
+    for i, trace in enumerate(padded):
+        if len(trace.time) < 2:
+            results[i] = _select(compute(traces[i], task), wanted)
+            continue
+        arrays = (trace.time, trace.state, trace.reference, trace.torque)
+        groups.setdefault(tuple((a.shape, a.dtype) for a in arrays), []).append(i)
+    for rows in groups.values():
+        for start in range(0, len(rows), CHUNK):
+            chunk = rows[start : start + CHUNK]
+            left = [traces[i].left_region for i in chunk]
+            results_of_chunk = _stacked_metrics([padded[i] for i in chunk], left, task, wanted)
+            for i, result in zip(chunk, results_of_chunk):
+                results[i] = result
+    return results
+
+
+def _wanted(names: Collection[str] | str | None) -> frozenset[str]:
+    """The metrics of :data:`NAMES` that ``names`` asks for (``itae_2`` asks for ``itae``)."""
+    if names is None:
+        return frozenset(NAMES)
+    wanted = set()
+    for name in (names,) if isinstance(names, str) else names:
+        base, _, joint = name.rpartition("_")
+        if name in NAMES:
+            wanted.add(name)
+        elif base in (*PER_JOINT, *PER_ACTUATOR) and joint.isdigit() and int(joint) > 0:
+            wanted.add(base)
+        else:
+            raise ValueError(
+                f"unknown metric {name!r}; choose from {list(NAMES)} or a per-joint key such as itae_1"
+            )
+    return frozenset(wanted)
+
+
+def _select(values: dict[str, float], wanted: frozenset[str]) -> dict[str, float]:
+    """The entries of ``values`` that belong to the ``wanted`` metrics."""
+    return {key: value for key, value in values.items() if key in wanted or key.rpartition("_")[0] in wanted}
+
+
+def _samples(arrays: list[np.ndarray]) -> np.ndarray:
+    """Per-trace ``(L,)`` or ``(L, k)`` arrays of one dtype as one ``(L, N)`` or ``(L, N, k)``:
+    samples on axis 0 as in each trace. (A sample's ``k`` values are copied as one item, which
+    numpy does much faster than ``k`` numbers at a time.)"""
+    first = arrays[0]
+    if (
+        first.ndim != 2
+        or not first.shape[1]
+        or first.dtype.hasobject
+        or any(a.strides[1] != a.itemsize for a in arrays)
+    ):
+        return np.stack(arrays, axis=1)
+    sample = np.dtype((np.void, first.itemsize * first.shape[1]))
+    rows = np.concatenate([a.view(sample) for a in arrays], axis=1)  # (L, N) of (L, 1) each
+    return rows.view(first.dtype).reshape(*rows.shape, first.shape[1])
+
+
+def _over_samples(reduce: Callable[..., np.ndarray], x: np.ndarray) -> np.ndarray:
+    """``reduce(..., axis=0)`` (``np.sum``, ``np.mean``, ``np.std``) of each trace's ``(L, k)``
+    samples in ``x`` ``(L, N, k)``, ``(N, k)``, in the order numpy takes it of that trace's own
+    contiguous ``(L, k)`` array: row after row where ``k > 1`` (which ``x`` gives as it is), and
+    pairwise along the trace's ``L`` samples where ``k = 1`` (which needs them contiguous)."""
+    if x.shape[2] > 1:
+        return reduce(x, axis=0)
+    return reduce(np.ascontiguousarray(x[:, :, 0].T), axis=1)[:, None]
+
+
+def _last(mask: np.ndarray) -> np.ndarray:
+    """The index of the last true sample of ``mask`` along axis 0 (where there is one)."""
+    return len(mask) - 1 - mask[::-1].argmax(axis=0)
+
+
+def _stacked_metrics(
+    traces: list[EpisodeTrace], left_region: list[bool], task: TaskSpec, wanted: frozenset[str]
+) -> list[dict[str, float]]:
+    """:func:`compute`, restricted to ``wanted``, of traces of one shape taken together.
+
+    Each step mirrors the single-trace function it stands for on ``(T+1, N, ...)`` arrays
+    (samples on axis 0 as there, traces on axis 1), each metric ``(N, joints)``."""
+    n, d = len(traces), traces[0].reference.shape[1]
+    time = _samples([trace.time for trace in traces])  # (T+1, N)
+    steps = len(time) - 1
+    dt = (time[1] - time[0])[:, None]
+    columns = np.arange(n)
+    values: dict[str, np.ndarray] = {}
+
+    goal = {"swingup_time", "closest_approach"} & wanted
+    on_error = wanted & {"iae", "ise", "itae", "settling_time", "steady_state_error"} or goal
+    on_step = wanted & {"overshoot", "rise_time", "settling_time"}
+    if on_error or on_step:
+        position = _samples([trace.state[:, :d] for trace in traces])
+    if on_error:  # wrapped_error
+        reference = _samples([trace.reference for trace in traces])
+        last_reference = reference[-1]
+        # into the references where neither they nor the positions are read again
+        error = np.subtract(position, reference, out=None if on_step else reference)
+        for j, wrap in enumerate(task.wrap or ()):
+            if wrap:
+                error[:, :, j] = wrap_angle(error[:, :, j])
+        if "ise" in wanted:
+            values["ise"] = _over_samples(np.sum, (error**2)[1:]) * dt
+        absolute = np.abs(error, out=error)
+        if "iae" in wanted:
+            values["iae"] = _over_samples(np.sum, absolute[1:]) * dt
+        if "itae" in wanted:
+            weighted = np.empty_like(absolute[1:])
+            for j in range(d):  # joint by joint: broadcast on the last axis makes numpy's loops short
+                np.multiply(time[1:], absolute[1:, :, j], out=weighted[:, :, j])
+            values["itae"] = _over_samples(np.sum, weighted) * dt
+    elif on_step:
+        last_reference = np.stack([trace.reference[-1] for trace in traces])
+
+    if on_step:  # _step_sizes
+        start = position[0]
+        step = last_reference - start
+    if wanted & {"overshoot", "rise_time"}:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            progress = (position - start) / step
+        if "overshoot" in wanted:
+            peak = np.nanmax(progress, axis=0)
+            values["overshoot"] = np.where(np.abs(step) > 1e-12, np.maximum(0.0, peak - 1.0) * 100.0, 0.0)
+        if "rise_time" in wanted:
+            low, high = progress >= RISE_LOW, progress >= RISE_HIGH
+            rise = time[high.argmax(axis=0), columns[:, None]] - time[low.argmax(axis=0), columns[:, None]]
+            reached = ~(np.abs(step) < 1e-12) & low.any(axis=0) & high.any(axis=0)
+            values["rise_time"] = np.where(reached, rise, np.nan)
+    if "settling_time" in wanted:
+        size = np.abs(step)
+        outside = absolute > np.where(size > 1e-12, SETTLING_BAND * size, SETTLING_BAND)  # (N, d): long loops
+        last = _last(outside)
+        settled = np.where(last < steps, time[np.minimum(last + 1, steps), columns[:, None]], np.nan)
+        values["settling_time"] = np.where(outside.any(axis=0), settled, 0.0)
+    if "steady_state_error" in wanted:
+        count = max(1, int(round(STEADY_STATE_FRACTION * steps)))
+        values["steady_state_error"] = _over_samples(np.mean, absolute[-count:])
+
+    if wanted & set(PER_ACTUATOR):
+        torque = _samples([trace.torque for trace in traces])  # (T, N, n_act)
+        if "effort" in wanted:
+            values["effort"] = _over_samples(np.sum, torque**2) * dt
+        if "peak_torque" in wanted:
+            values["peak_torque"] = np.abs(torque).max(axis=0)
+        if "smoothness" in wanted:
+            smooth = (
+                _over_samples(np.std, np.diff(torque, axis=0)) if steps >= 2 else np.zeros(torque.shape[1:])
+            )
+            values["smoothness"] = smooth
+
+    scalars: dict[str, list[float]] = {
+        "success": [float(trace.success) for trace in traces],
+        "diverged": [float(trace.diverged) for trace in traces],
+        "left_region": [float(left) for left in left_region],
+    }
+    if goal:  # joint by joint (the reductions over joints as elementwise ones, which numpy runs faster)
+        velocity = np.abs(_samples([trace.state[:, d : 2 * d] for trace in traces]))
+        tolerance = np.asarray(task.goal_position_tolerance)
+        velocity_tolerance = np.asarray(task.goal_velocity_tolerance, dtype=np.float64)
+    if "swingup_time" in wanted:  # in_goal
+        inside = np.ones(time.shape, dtype=bool)
+        for j in range(d):
+            inside &= (absolute[:, :, j] <= tolerance[j]) & (velocity[:, :, j] <= velocity_tolerance[j])
+        outside_goal = ~inside
+        entered = np.where(
+            outside_goal.any(axis=0), time[np.minimum(_last(outside_goal) + 1, steps), columns], 0.0
+        )
+        scalars["swingup_time"] = np.where(inside[-1], entered, np.nan).tolist()
+    if "closest_approach" in wanted:
+        distances = [absolute[:, :, j] / tolerance[j] for j in range(d)]
+        distances += [
+            velocity[:, :, j] / velocity_tolerance[j] for j in range(d) if np.isfinite(velocity_tolerance[j])
+        ]
+        scalars["closest_approach"] = functools.reduce(np.maximum, distances).min(axis=0).tolist()
+    return _rows(n, values, scalars, wanted)
+
+
+def _rows(
+    n: int, values: dict[str, np.ndarray], scalars: dict[str, list[float]], wanted: frozenset[str]
+) -> list[dict[str, float]]:
+    """The ``n`` traces' dicts as :func:`compute` gives them (restricted to ``wanted``), from
+    the metrics ``(n, joints)``, aggregated over joints here as there, and the one-number ones."""
+    columns = []  # (name, aggregate per trace, per-joint keys, per-joint values per trace)
+    for name in NAMES:
+        if name in values:
+            per = values[name]
+            if name in ("rise_time", "settling_time"):
+                aggregate = np.where(np.isnan(per).any(axis=1), np.nan, per.max(axis=1))
+            elif name == "overshoot":
+                aggregate = per.max(axis=1)
+            else:
+                aggregate = per.sum(axis=1)
+            keys = [f"{name}_{j + 1}" for j in range(per.shape[1])] if per.shape[1] > 1 else []
+            columns.append((name, aggregate.tolist(), keys, per.tolist()))
+    ones = [(name, scalars[name]) for name in NAMES if name in scalars and name in wanted]
+    results = []
+    for i in range(n):
+        result: dict[str, float] = {}
+        for name, aggregate, keys, per in columns:
+            result[name] = aggregate[i]
+            if keys:
+                result.update(zip(keys, per[i]))
+        for name, column in ones:
+            result[name] = column[i]
+        results.append(result)
+    return results
 
 
 METRICS = (
