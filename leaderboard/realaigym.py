@@ -43,7 +43,7 @@ Scores (``success`` in {0, 1}):
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -192,3 +192,81 @@ def scores(trace: EpisodeTrace, params: Any) -> dict[str, float]:
     result["score_v1"] = score_v1(result, success)
     result["score_v2"] = score_v2(result, success)
     return result
+
+
+CHUNK = 64  # episodes per pass of scores_many
+
+
+def scores_many(traces: Sequence[EpisodeTrace], params: Any) -> list[dict[str, float]]:
+    """``[scores(trace, params) for trace in traces]``, to the bit, computed for many at once.
+
+    ``params``: one plant-parameter record (or mapping) for every episode, or a sequence of them,
+    one per episode. The episodes are grouped by shape and each group's criteria taken with array
+    operations over it, each sum in the order :func:`costs` takes it of one episode (tests); an
+    episode of fewer than two control periods is left to :func:`scores`.
+    """
+    traces = list(traces)
+    if isinstance(params, Mapping) or hasattr(params, "l1"):
+        per_trace = [params] * len(traces)
+    else:
+        per_trace = list(params)
+        if len(per_trace) != len(traces):
+            raise ValueError(f"{len(per_trace)} plant-parameter sets for {len(traces)} episodes")
+    lengths = [_lengths(p) for p in per_trace]
+    results: list[dict[str, float]] = [{} for _ in traces]
+    arrays: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}  # as costs reads them
+    groups: dict[tuple, list[int]] = {}  # stacked together: the same shapes
+    for i, trace in enumerate(traces):
+        time = np.asarray(trace.time, dtype=np.float64)
+        if len(time) < 3:
+            results[i] = scores(trace, per_trace[i])
+            continue
+        state = np.asarray(trace.state, dtype=np.float64)
+        torque = np.asarray(trace.torque, dtype=np.float64).reshape(len(time) - 1, -1)
+        arrays[i] = (time, state, torque)
+        groups.setdefault((time.shape, state.shape, torque.shape), []).append(i)
+    for rows in groups.values():
+        for start in range(0, len(rows), CHUNK):
+            chunk = rows[start : start + CHUNK]
+            time, state, torque = (np.stack([arrays[i][k] for i in chunk]) for k in range(3))
+            for i, result in zip(
+                chunk, _stacked_scores(time, state, torque, np.array([lengths[i] for i in chunk]))
+            ):
+                results[i] = result
+    return results
+
+
+def _stacked_scores(
+    time: np.ndarray, state: np.ndarray, torque: np.ndarray, lengths: np.ndarray
+) -> list[dict[str, float]]:
+    """:func:`scores` of episodes of one shape: ``time`` ``(N, T+1)``, ``state`` ``(N, T+1, 2 n)``,
+    ``torque`` ``(N, T, n_act)``, ``lengths`` ``(N, 2)`` (``l1, l2``); each line mirrors
+    :func:`swingup` or :func:`costs` with the samples on axis 1."""
+    n_dof, n_act, steps = state.shape[2] // 2, torque.shape[2], time.shape[1] - 1
+    l1, l2 = lengths[:, :1], lengths[:, 1:]
+    dt = np.diff(time, axis=1)
+    q1, q2 = state[:, :, 0], state[:, :, 1]
+    up = -(l1 * np.cos(q1) + l2 * np.cos(q1 + q2)) > UP_FRACTION * (l1 + l2)  # is_up
+    success = up[:, -1] & up[:, -2]
+    down = ~up
+    first = np.where(down.any(axis=1), steps - down[:, ::-1].argmax(axis=1) + 1, 0)
+    entered = time[np.arange(len(time)), np.minimum(first, steps)] - time[:, 0]
+    velocity = state[:, :-1, n_dof : 2 * n_dof]
+    criteria = {
+        "swingup_time": np.where(success, entered, np.nan),
+        "max_tau": np.abs(torque).max(axis=(1, 2)),
+        "energy": np.abs(np.diff(state[:, :, :n_act], axis=1) * torque).sum(axis=(1, 2)),
+        "integ_tau": (np.abs(torque) * dt[:, :, None]).sum(axis=(1, 2)),
+        "tau_cost": ((torque**2) * dt[:, :, None]).sum(axis=(1, 2)),
+        "tau_smoothness": np.diff(torque, axis=1).std(axis=1).sum(axis=1),
+        "velocity_cost": ((velocity**2).sum(axis=2) * dt).sum(axis=1),
+    }
+    columns = {name: values.tolist() for name, values in criteria.items()}
+    results = []
+    for i, ok in enumerate(success.tolist()):
+        result = {name: column[i] for name, column in columns.items()}
+        result["success"] = float(ok)
+        result["score_v1"] = score_v1(result, ok)
+        result["score_v2"] = score_v2(result, ok)
+        results.append(result)
+    return results

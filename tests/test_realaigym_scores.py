@@ -133,13 +133,64 @@ def test_published_scores_table():
     assert len(realaigym.V2_NORMALISERS) == 5
 
 
-def test_energy_lqr_episode_scores():
+@pytest.fixture(scope="module")
+def energy_lqr_episode() -> EpisodeTrace:
+    return controllers.run_episode(controllers.make("energy-lqr", get_task("realaigym-pendubot")), seed=0)
+
+
+def test_energy_lqr_episode_scores(energy_lqr_episode):
     task = get_task("realaigym-pendubot")
-    controller = controllers.make("energy-lqr", task)
-    trace = controllers.run_episode(controller, seed=0)
+    trace = energy_lqr_episode
     result = realaigym.scores(trace, task.plant_params())
     assert result["success"] == 1.0, result
     assert 0.0 < result["score_v1"] <= 1.0, result
     assert 0.0 < result["score_v2"] <= 1.0, result
     assert 0.0 < result["swingup_time"] < task.horizon
     assert result["max_tau"] <= 6.0 + 1e-9
+
+
+def bits(results):
+    """Each dict as its keys in order with each value's type and bits (so NaN matches NaN)."""
+    return [[(key, type(value), np.float64(value).tobytes()) for key, value in r.items()] for r in results]
+
+
+def _prefix(trace: EpisodeTrace, steps: int) -> EpisodeTrace:
+    return _trace(trace.time[: steps + 1], trace.state[: steps + 1], trace.torque[:steps])
+
+
+def test_scores_many_is_scores_to_the_bit(energy_lqr_episode):
+    params = get_task("realaigym-pendubot").plant_params()
+    episode = energy_lqr_episode
+    worked = _worked_example()
+    falls, only_last = _worked_example(), _worked_example()
+    falls.state[-1, :2] = 0.0
+    only_last.state[1:4, :2] = 0.0
+    traces = [episode, worked, falls, only_last, _prefix(episode, 2), _prefix(episode, 1500), episode]
+    assert bits(realaigym.scores_many(traces, params)) == bits([realaigym.scores(t, params) for t in traces])
+    # one parameter record per episode (a mapping or a record)
+    each = [PARAMS, params, {"l1": 0.4, "l2": 0.1}]
+    assert bits(realaigym.scores_many([worked, episode, worked], each)) == bits(
+        [realaigym.scores(t, p) for t, p in zip([worked, episode, worked], each)]
+    )
+    assert realaigym.scores_many([], params) == []
+    with pytest.raises(ValueError, match="2 plant-parameter sets for 3 episodes"):
+        realaigym.scores_many([worked] * 3, [PARAMS, PARAMS])
+    with pytest.raises(ValueError, match="l1"):
+        realaigym.scores_many([worked], {"l1": -1.0, "l2": 0.3})
+
+
+def test_scores_many_sums_in_the_order_scores_does():
+    """Torques and velocities over sixteen orders of magnitude; tips up part of the time."""
+    rng = np.random.default_rng(3)
+    traces = []
+    for steps in (1, 2, 3, 8, 9, 17, 129, 1000):
+        for _ in range(3):
+            up_from = int(rng.integers(0, steps + 1))
+            state = rng.standard_normal((steps + 1, 4)) * 10.0 ** rng.integers(-8, 8, (steps + 1, 4))
+            state[up_from:, 0] = math.pi + rng.uniform(-0.1, 0.1, steps + 1 - up_from)
+            state[up_from:, 1] = rng.uniform(-0.1, 0.1, steps + 1 - up_from)
+            torque = rng.standard_normal(steps) * 10.0 ** rng.integers(-8, 8, steps)
+            traces.append(_trace(np.cumsum(rng.uniform(0.001, 0.01, steps + 1)), state, torque))
+    many = realaigym.scores_many(traces, PARAMS)
+    assert bits(many) == bits([realaigym.scores(t, PARAMS) for t in traces])
+    assert 0 < sum(result["success"] for result in many) < len(traces)
