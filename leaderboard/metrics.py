@@ -214,8 +214,9 @@ def compute(trace: EpisodeTrace, task: TaskSpec) -> dict[str, float]:
 PER_JOINT = ("iae", "ise", "itae", "overshoot", "rise_time", "settling_time", "steady_state_error")
 PER_ACTUATOR = ("effort", "peak_torque", "smoothness")
 NAMES = (*PER_JOINT, *PER_ACTUATOR, "success", "diverged", "left_region", "swingup_time", "closest_approach")
-# Traces stacked per pass of :func:`compute_many`: small enough that its arrays stay in cache.
-CHUNK = 64
+# Samples (traces x their length) stacked per pass of :func:`compute_many`: few enough that its
+# arrays stay in cache, enough that numpy's fixed cost per call is spread over many traces.
+CHUNK_SAMPLES = 2**16
 
 
 def compute_many(
@@ -242,17 +243,19 @@ def compute_many(
         held_to_horizon(trace, task) if trace.left_region and len(trace.time) <= steps else trace
         for trace in traces
     ]
-    results: list[dict[str, float]] = [{} for _ in padded]
+    results: list[dict[str, float]] = [{}] * len(padded)  # each replaced
     groups: dict[tuple, list[int]] = {}  # stacked together: the same shapes and dtypes
     for i, trace in enumerate(padded):
         if len(trace.time) < 2:
             results[i] = _select(compute(traces[i], task), wanted)
             continue
-        arrays = (trace.time, trace.state, trace.reference, trace.torque)
-        groups.setdefault(tuple((a.shape, a.dtype) for a in arrays), []).append(i)
-    for rows in groups.values():
-        for start in range(0, len(rows), CHUNK):
-            chunk = rows[start : start + CHUNK]
+        time, state, reference, torque = trace.time, trace.state, trace.reference, trace.torque
+        shapes = (time.shape, state.shape, reference.shape, torque.shape)
+        groups.setdefault((*shapes, time.dtype, state.dtype, reference.dtype, torque.dtype), []).append(i)
+    for key, rows in groups.items():
+        size = max(1, CHUNK_SAMPLES // key[0][0])  # traces per pass
+        for start in range(0, len(rows), size):
+            chunk = rows[start : start + size]
             left = [traces[i].left_region for i in chunk]
             results_of_chunk = _stacked_metrics([padded[i] for i in chunk], left, task, wanted)
             for i, result in zip(chunk, results_of_chunk):
@@ -391,11 +394,12 @@ def _stacked_metrics(
             )
             values["smoothness"] = smooth
 
-    scalars: dict[str, list[float]] = {
-        "success": [float(trace.success) for trace in traces],
-        "diverged": [float(trace.diverged) for trace in traces],
-        "left_region": [float(left) for left in left_region],
+    flags = {
+        "success": [t.success for t in traces],
+        "diverged": [t.diverged for t in traces],
+        "left_region": left_region,
     }
+    scalars = {name: np.array(flags[name], dtype=np.float64) for name in flags if name in wanted}
     if goal:  # joint by joint (the reductions over joints as elementwise ones, which numpy runs faster)
         velocity = np.abs(_samples([trace.state[:, d : 2 * d] for trace in traces]))
         tolerance = np.asarray(task.goal_position_tolerance)
@@ -408,22 +412,20 @@ def _stacked_metrics(
         entered = np.where(
             outside_goal.any(axis=0), time[np.minimum(_last(outside_goal) + 1, steps), columns], 0.0
         )
-        scalars["swingup_time"] = np.where(inside[-1], entered, np.nan).tolist()
+        scalars["swingup_time"] = np.where(inside[-1], entered, np.nan)
     if "closest_approach" in wanted:
         distances = [absolute[:, :, j] / tolerance[j] for j in range(d)]
         distances += [
             velocity[:, :, j] / velocity_tolerance[j] for j in range(d) if np.isfinite(velocity_tolerance[j])
         ]
-        scalars["closest_approach"] = functools.reduce(np.maximum, distances).min(axis=0).tolist()
-    return _rows(n, values, scalars, wanted)
+        scalars["closest_approach"] = functools.reduce(np.maximum, distances).min(axis=0)
+    return _rows(n, values, scalars)
 
 
-def _rows(
-    n: int, values: dict[str, np.ndarray], scalars: dict[str, list[float]], wanted: frozenset[str]
-) -> list[dict[str, float]]:
-    """The ``n`` traces' dicts as :func:`compute` gives them (restricted to ``wanted``), from
-    the metrics ``(n, joints)``, aggregated over joints here as there, and the one-number ones."""
-    columns = []  # (name, aggregate per trace, per-joint keys, per-joint values per trace)
+def _rows(n: int, values: dict[str, np.ndarray], scalars: dict[str, np.ndarray]) -> list[dict[str, float]]:
+    """Per trace (``n``), :func:`compute`'s dict from the metrics ``(n, joints)`` (aggregated over
+    the joints here as there) and the one-number ones ``(n,)``, each present one in its order."""
+    keys, columns = [], []
     for name in NAMES:
         if name in values:
             per = values[name]
@@ -433,20 +435,17 @@ def _rows(
                 aggregate = per.max(axis=1)
             else:
                 aggregate = per.sum(axis=1)
-            keys = [f"{name}_{j + 1}" for j in range(per.shape[1])] if per.shape[1] > 1 else []
-            columns.append((name, aggregate.tolist(), keys, per.tolist()))
-    ones = [(name, scalars[name]) for name in NAMES if name in scalars and name in wanted]
-    results = []
-    for i in range(n):
-        result: dict[str, float] = {}
-        for name, aggregate, keys, per in columns:
-            result[name] = aggregate[i]
-            if keys:
-                result.update(zip(keys, per[i]))
-        for name, column in ones:
-            result[name] = column[i]
-        results.append(result)
-    return results
+            keys.append(name)
+            columns.append(aggregate)
+            if per.shape[1] > 1:
+                keys += [f"{name}_{j + 1}" for j in range(per.shape[1])]
+                columns += list(per.T)
+        elif name in scalars:
+            keys.append(name)
+            columns.append(scalars[name])
+    if not keys:
+        return [{} for _ in range(n)]
+    return [dict(zip(keys, row)) for row in np.column_stack(columns).tolist()]
 
 
 METRICS = (
