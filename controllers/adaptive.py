@@ -212,6 +212,27 @@ class AdaptiveFuzzyBatch(BatchController):
     are set from their ``d`` and all ``N n_dof`` inferences run in one compiled loop (the
     single rule base's inference, term for term)."""
 
+    per_copy = (
+        "plane",
+        "offset_slope",
+        "tmax",
+        "qe_scale",
+        "qcea_scale",
+        "listing_defect",
+        "lambda_",
+        "gamma",
+        "sse_range",
+        "max_dD",
+        "d_limit",
+        "d",
+        "error_sum",
+        "velocity_sum",
+        "sse",
+        "last_error",
+        "started",
+        "tables",
+    )
+
     def __init__(self, singles: Sequence[Controller]):
         super().__init__(singles)
         first = cast(AdaptiveFuzzy, self.singles[0])
@@ -221,9 +242,11 @@ class AdaptiveFuzzyBatch(BatchController):
         self.tmax = self.stacked("tmax")  # (N, n_dof)
         self.qe_scale = self.stacked("qe_scale")[:, None]
         self.qcea_scale = self.stacked("qcea_scale")[:, None]
-        self.listing_defect = np.array([cast(AdaptiveFuzzy, s).listing_defect for s in self.singles])
+        self.listing_defect = np.array([cast(AdaptiveFuzzy, s).listing_defect for s in self.distinct])[
+            self.which
+        ]
         self.lambda_, self.gamma, self.sse_range, self.max_dD, self.d_limit = (
-            np.array([single.params[name] for single in self.singles])[:, None]  # (N, 1)
+            self.column(name)[:, None]  # (N, 1)
             for name in ("lambda_", "gamma", "sse_range", "max_dD", "d_limit")
         )
         rules = first.rules[0]  # every joint's and copy's terms are the same; the tables differ

@@ -138,6 +138,8 @@ class FuzzyPDBatch(BatchController):
     and ``mf_width``: one compiled rule-base call for all ``N x n_dof`` joints per step
     (:meth:`GridRuleBase.batch` with a per-element width), copy for copy the single's torque."""
 
+    per_copy: ClassVar[tuple[str, ...]] = ("emax", "ceamax", "tmax", "width", "last_error", "started")
+
     def __init__(self, singles: Sequence[Controller]):
         super().__init__(singles)
         first = cast(FuzzyPD, self.singles[0])
@@ -146,8 +148,7 @@ class FuzzyPDBatch(BatchController):
         self.emax = self.stacked("emax")  # (N, n_dof)
         self.ceamax = self.stacked("ceamax")
         self.tmax = self.stacked("tmax")
-        widths = np.array([single.params["mf_width"] for single in self.singles])
-        self.width = np.repeat(widths[:, None], self.n_dof, axis=1)
+        self.width = np.repeat(self.column("mf_width")[:, None], self.n_dof, axis=1)
         self.reset()
 
     def reset(self, seeds: Sequence[int | None] | None = None) -> None:
@@ -214,11 +215,12 @@ class FuzzyPDCapture(FuzzyPD):
 class FuzzyPDCaptureBatch(FuzzyPDBatch):
     """N copies of :class:`FuzzyPDCapture` at once: each copy picks its own grid per step."""
 
+    per_copy = FuzzyPDBatch.per_copy + ("grids",)
+
     def __init__(self, singles: Sequence[Controller]):
         super().__init__(singles)
         self.grids = {
-            name: np.array([single.params[name] for single in self.singles])
-            for name in ("Emax_medium", "Emax_fine", "Tmax_medium", "Tmax_fine")
+            name: self.column(name) for name in ("Emax_medium", "Emax_fine", "Tmax_medium", "Tmax_fine")
         }
 
     def act(self, observations: np.ndarray) -> np.ndarray:
@@ -316,6 +318,8 @@ class FuzzyPIDBatch(FuzzyPDBatch):
     (:func:`~fuzzygym.controllers.natural.batch_mass_matrix_function`) and ``M z`` by one
     stacked matmul (per copy numpy's same matrix-vector product as the single's
     ``mass @ integral``, to the bit; an ``einsum`` sums in another order and is not)."""
+
+    per_copy = FuzzyPDBatch.per_copy + ("ki", "integral")
 
     def __init__(self, singles: Sequence[Controller]):
         super().__init__(singles)

@@ -202,6 +202,8 @@ class LQRBatch(BatchController):
     """:class:`LQR` on N copies: their gains ``K`` ``(N, m, n)`` (one per q/r set), holding
     torques and goals stacked; ``u = u* - K x~`` per copy in one stacked product."""
 
+    per_copy = ("K", "u0", "x_goal")
+
     def __init__(self, singles: Sequence[Controller]):
         super().__init__(singles)
         self.K = self.stacked("K")

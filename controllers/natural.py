@@ -234,6 +234,17 @@ class NaturalControlBatch(BatchController):
     numpy's same matrix-vector product as the single's ``G @ error``, to the bit; an ``einsum``
     sums in another order and is not)."""
 
+    per_copy: ClassVar[tuple[str, ...]] = (
+        "g",
+        "h",
+        "i",
+        "stiffness",
+        "tmax",
+        "integral",
+        "last_error",
+        "started",
+    )
+
     def __init__(self, singles: Sequence[Controller]):
         super().__init__(singles)
         first = cast(NaturalControl, self.singles[0])

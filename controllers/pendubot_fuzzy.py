@@ -211,10 +211,12 @@ class PendubotFuzzyBatch(BatchController):
     in ``catch_time`` (NaN until the catch). The single controllers' ``mode`` and
     ``catch_time`` are not updated; read :attr:`modes` and :attr:`catch_time` here."""
 
+    per_copy = ("_swing", "_balance", "_catch", "_dither", "_dither_band", "_dithers", "caught", "catch_time")
+
     def __init__(self, singles: Sequence[Controller]):
         super().__init__(singles)
         self.dt = cast(PendubotFuzzy, self.singles[0]).dt
-        column = {name: np.array([single.params[name] for single in self.singles]) for name in self.params[0]}
+        column = {name: self.column(name) for name in self.params[0]}
         self._swing = tuple(column[name] for name in SWINGUP_NAMES)
         self._balance = tuple(column[name] for name in BALANCE_NAMES)
         self._catch = (column["catch_q1"], column["catch_q2"], column["catch_torque"])

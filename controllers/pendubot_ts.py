@@ -176,25 +176,36 @@ class PendubotTSBatch(BatchController):
     count, the padding marked absent in ``present`` (weight 0). The blend adds the local laws
     in model order, each copy skipping its zero weights as the single's loop does."""
 
+    per_copy = ("present", "centres", "x_eq", "u_eq", "K", "L", "first", "last", "width")
+
     def __init__(self, singles: Sequence[Controller]):
         super().__init__(singles)
-        ts = [cast(PendubotTS, single) for single in self.singles]
+        ts = [cast(PendubotTS, single) for single in self.distinct]  # stacked once, then per copy
         self.omega, self.ref_centre = ts[0].omega, ts[0].ref_centre  # the task's reference
         count = max(len(single.centres) for single in ts)
-        self.present = np.zeros((self.n, count), dtype=np.bool_)
-        self.centres = np.zeros((self.n, count))
-        self.x_eq = np.zeros((self.n, count, 2 * self.n_dof))
-        self.u_eq = np.zeros((self.n, count))
-        self.K = np.zeros((self.n, count) + ts[0].K.shape[1:])
-        self.L = np.zeros((self.n, count) + ts[0].L.shape[1:])
+        u = len(ts)
+        present = np.zeros((u, count), dtype=np.bool_)
+        centres = np.zeros((u, count))
+        x_eq = np.zeros((u, count, 2 * self.n_dof))
+        u_eq = np.zeros((u, count))
+        K = np.zeros((u, count) + ts[0].K.shape[1:])
+        L = np.zeros((u, count) + ts[0].L.shape[1:])
         for i, single in enumerate(ts):
             r = len(single.centres)
-            self.present[i, :r] = True
-            self.centres[i, :r], self.x_eq[i, :r], self.u_eq[i, :r] = single.centres, single.x_eq, single.u_eq
-            self.K[i, :r], self.L[i, :r] = single.K, single.L
-        self.first = np.array([single.centres[0] for single in ts])
-        self.last = np.array([single.centres[-1] for single in ts])
-        self.width = np.array([single.width for single in ts])
+            present[i, :r] = True
+            centres[i, :r], x_eq[i, :r], u_eq[i, :r] = single.centres, single.x_eq, single.u_eq
+            K[i, :r], L[i, :r] = single.K, single.L
+        which = self.which
+        self.present, self.centres, self.x_eq, self.u_eq = (
+            present[which],
+            centres[which],
+            x_eq[which],
+            u_eq[which],
+        )
+        self.K, self.L = K[which], L[which]
+        self.first = np.array([single.centres[0] for single in ts])[which]
+        self.last = np.array([single.centres[-1] for single in ts])[which]
+        self.width = np.array([single.width for single in ts])[which]
 
     def reset(self, seeds: Sequence[int | None] | None = None) -> None:
         """Stateless: nothing to forget."""

@@ -214,6 +214,23 @@ class EnergyLQRBatch(BatchController):
     NaN for none yet, ``catches``). The single controllers' ``mode`` and ``catch_time`` are not
     updated; read :attr:`modes` and :attr:`catch_time` here."""
 
+    per_copy = (
+        "x_goal",
+        "u0",
+        "K",
+        "X",
+        "energy_goal",
+        "energy_gap",
+        "kp",
+        "kv",
+        "ke",
+        "rho",
+        "release",
+        "caught",
+        "catch_time",
+        "catches",
+    )
+
     def __init__(self, singles: Sequence[Controller]):
         super().__init__(singles)
         first = cast(EnergyLQR, self.singles[0])
@@ -226,8 +243,7 @@ class EnergyLQRBatch(BatchController):
         self.energy_goal = self.stacked("energy_goal")
         self.energy_gap = self.stacked("energy_gap")
         self.kp, self.kv, self.ke, self.rho, self.release = (
-            np.array([single.params[name] for single in self.singles])
-            for name in ("kp", "kv", "ke", "rho", "release")
+            self.column(name) for name in ("kp", "kv", "ke", "rho", "release")
         )
         self._mask = wrap_mask(self.task)
         self.reset()
