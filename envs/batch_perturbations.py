@@ -24,12 +24,14 @@ per-copy wrapper chains. :func:`fuzzygym.controllers.rollout.run_batch` runs it.
 
 from __future__ import annotations
 
+import copy
 import math
 from collections import deque
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any, ClassVar, Protocol
 
 import numpy as np
+from numba import njit
 
 from fuzzygym.envs import checks, perturbations
 from fuzzygym.envs.tasks import TaskSpec
@@ -46,11 +48,18 @@ class BatchLayer:
 
     A rollout calls :meth:`reset` with every copy's seed before the episode, :meth:`start` on
     the seeded starts, :meth:`observe` on every observation (the reset's is step 0) and
-    :meth:`act` on every action; each works on the layer's rows only.
+    :meth:`act` on every action; each works on the layer's rows only. :meth:`take` is the layer
+    on some of its copies, their state included (a rollout drops the copies that have ended).
+
+    Equal settings are checked once (the checked dict is shared by the rows that have them), and
+    a seeded layer draws once per distinct seed (equal seeds draw equal streams).
     """
 
     wrapper: ClassVar[str] = ""
     salt: ClassVar[int | None] = None  # the single wrapper's salt (None: it draws nothing)
+    # Attributes with one entry per row along their first axis (settings and state): take() keeps
+    # the rows of the copies it keeps. State laid out otherwise is taken by _take_state.
+    per_row: ClassVar[tuple[str, ...]] = ()
 
     def __init__(self, task: TaskSpec, settings: Sequence[Mapping[str, Any] | None]):
         self.task = task
@@ -60,9 +69,19 @@ class BatchLayer:
         self.n_dof = task.n_dof
         self.n_actuated = task.plant_model.n_actuated
         self.dt = float(task.control_period)
-        chosen = [dict(s) for s in self.settings if s is not None]  # the checks may normalise them
-        for values in chosen:
-            self._check(values)
+        checked: dict[str, dict[str, Any]] = {}
+        chosen = []  # per row, its checked settings (the checks may normalise them)
+        for s in self.settings:
+            if s is None:
+                continue
+            key = _settings_key(s)
+            values = checked.get(key) if key is not None else None
+            if values is None:
+                values = dict(s)
+                self._check(values)
+                if key is not None:
+                    checked[key] = values
+            chosen.append(values)
         self._configure(chosen)
 
     def __repr__(self) -> str:
@@ -98,10 +117,44 @@ class BatchLayer:
             return None
         return type(self)(self.task, settings)
 
-    def _streams(self, seeds: Sequence[int]) -> list[np.random.Generator]:
-        """One generator per row, seeded from its reset seed as the single wrapper seeds its own."""
+    def take(self, keep: np.ndarray) -> BatchLayer:
+        """The layer on the copies at positions ``keep`` (increasing) of its batch, mid-episode:
+        each kept row with its settings and its state as they are now (this layer unchanged)."""
+        keep = np.asarray(keep, dtype=np.int64)
+        mask = np.isin(self.rows, keep)
+        new = copy.copy(self)
+        new.settings = [self.settings[int(i)] for i in keep]
+        new.n = len(keep)
+        new.rows = np.searchsorted(keep, self.rows[mask]).astype(np.int64)
+        for name in self.per_row:
+            setattr(new, name, getattr(self, name)[mask])
+        new._take_state(self, mask)
+        return new
+
+    def _take_state(self, old: BatchLayer, mask: np.ndarray) -> None:
+        """Keep rows ``mask`` of ``old``'s state that is not in :attr:`per_row` (self: the copy)."""
+
+    def _seeded(
+        self, seeds: Sequence[int], draw: Callable[..., Any], keys: Sequence[Any] | None = None
+    ) -> tuple[list, np.ndarray]:
+        """``draw(rng)`` once per distinct seed of the rows, ``rng`` seeded from it as the single
+        wrapper seeds its stream; with ``keys`` (one per row: a setting the draw depends on),
+        ``draw(rng, key)`` once per distinct (seed, key). Returns the draws in order of first
+        appearance and, per row, the index of its draw."""
         salt = int(self.salt or 0)
-        return [np.random.default_rng([int(seeds[i]), salt]) for i in self.rows]
+        index: dict[Any, int] = {}
+        draws: list = []
+        which = np.empty(len(self.rows), dtype=np.int64)
+        for r, i in enumerate(self.rows.tolist()):
+            seed = int(seeds[i])
+            key = seed if keys is None else (seed, keys[r])
+            k = index.get(key)
+            if k is None:
+                k = index[key] = len(draws)
+                rng = np.random.default_rng([seed, salt])
+                draws.append(draw(rng) if keys is None else draw(rng, keys[r]))
+            which[r] = k
+        return draws, which
 
     @staticmethod
     def _take(values: dict[str, Any], name: str, default: Any = None, required: bool = True) -> Any:
@@ -112,10 +165,58 @@ class BatchLayer:
         return values[name]
 
 
+def _settings_key(values: Mapping[str, Any]) -> str | None:
+    """A key equal for equal settings (``repr`` tells ``1``, ``1.0`` and ``True`` apart and writes a
+    float's every bit), or ``None`` where a name is not text (the check refuses it)."""
+    if not all(isinstance(name, str) for name in values):
+        return None
+    return repr(sorted(values.items()))
+
+
+def _per_setting(chosen: list[dict[str, Any]], function) -> list:
+    """``function(values)`` per row, computed once per distinct (shared) settings dict."""
+    done: dict[int, Any] = {}
+    out = []
+    for values in chosen:
+        key = id(values)
+        if key not in done:
+            done[key] = function(values)
+        out.append(done[key])
+    return out
+
+
 def _only(values: Mapping[str, Any], allowed: Sequence[str], wrapper: str) -> None:
     unknown = sorted(set(values) - set(allowed))
     if unknown:
         raise ValueError(f"unknown setting(s) {unknown} of {wrapper}; allowed: {list(allowed)}")
+
+
+# --- compiled inner loops (the wrappers' arithmetic, element for element) ------------------
+
+
+@njit(cache=True)
+def _add_noise(obs, rows, noise, which, std):  # pragma: no cover - compiled
+    """``obs[rows[r], j] += noise[which[r], j] * std[r, j]`` for the state columns ``j``, in
+    float64 and back to float32 (the wrapper's ``astype`` round trip)."""
+    for r in range(rows.shape[0]):
+        i, u = rows[r], which[r]
+        for j in range(std.shape[1]):
+            obs[i, j] = np.float32(np.float64(obs[i, j]) + noise[u, j] * std[r, j])
+
+
+@njit(cache=True)
+def _delay(actions, rows, steps, ring, step, out):  # pragma: no cover - compiled
+    """Queue the rows' actions (as float32) in slot ``step % len(ring)`` and write, per row, the
+    action of ``steps[r]`` periods ago (zero before the first arrives) into ``out``."""
+    length = ring.shape[0]
+    slot = step % length
+    for r in range(rows.shape[0]):
+        for k in range(actions.shape[1]):
+            ring[slot, r, k] = np.float32(actions[rows[r], k])
+    for r in range(rows.shape[0]):
+        late = step - steps[r]
+        for k in range(actions.shape[1]):
+            out[rows[r], k] = 0.0 if late < 0 else np.float64(ring[late % length, r, k])
 
 
 # --- observation side ----------------------------------------------------------------------
@@ -126,30 +227,33 @@ class BatchObservationNoise(BatchLayer):
 
     wrapper = "ObservationNoise"
     salt = 7919
+    per_row = ("std", "_which")
 
     def _check(self, values):
         _only(values, ("std",), self.wrapper)
 
     def _configure(self, chosen):
         n_state = 2 * self.n_dof
-        stds = []
-        for values in chosen:
+
+        def checked(values):
             std = np.broadcast_to(np.asarray(self._take(values, "std"), dtype=np.float64), (n_state,)).copy()
             if not np.all(np.isfinite(std)) or np.any(std < 0):
                 raise ValueError(f"noise std = {std.tolist()} must be finite and >= 0")
-            stds.append(std)
-        self.std = np.array(stds).reshape(len(chosen), n_state)
-        self._noise = np.zeros((0, len(chosen), n_state))
+            return std
+
+        self.std = np.array(_per_setting(chosen, checked)).reshape(len(chosen), n_state)
+        self._noise = np.zeros((0, len(chosen), n_state))  # (steps + 1, distinct seeds, n_state)
+        self._which = np.arange(len(chosen))  # per row, its seed's column of _noise
 
     def reset(self, seeds, horizon_steps):
-        # Draw the whole episode's noise at once: one observation per step and the reset's.
-        draws = [rng.normal(0.0, 1.0, (horizon_steps + 1, self.std.shape[1])) for rng in self._streams(seeds)]
+        # Draw the whole episode's noise at once (one observation per step and the reset's),
+        # once per distinct seed: rows with one seed read one column.
+        shape = (horizon_steps + 1, self.std.shape[1])
+        draws, self._which = self._seeded(seeds, lambda rng: rng.normal(0.0, 1.0, shape))
         self._noise = np.stack(draws, axis=1) if draws else self._noise
 
     def observe(self, obs, state, step):
-        noisy = obs[self.rows].astype(np.float64)
-        noisy[:, : self.std.shape[1]] += self._noise[step] * self.std
-        obs[self.rows] = noisy.astype(np.float32)
+        _add_noise(obs, self.rows, self._noise[step], self._which, self.std)
 
 
 class BatchEncoderQuantization(BatchLayer):
@@ -163,12 +267,26 @@ class BatchEncoderQuantization(BatchLayer):
         values["counts_per_rev"] = checks.integer("counts_per_rev", values.get("counts_per_rev", 1250), 1)
         values["velocity_window"] = checks.integer("velocity_window", values.get("velocity_window", 3), 1)
 
+    per_row = ("resolution", "window")
+
     def _configure(self, chosen):
         self.resolution = np.array([2.0 * np.pi / v["counts_per_rev"] for v in chosen])
         self.window = np.array([v["velocity_window"] for v in chosen], dtype=np.int64)
+        self._group()
+        self._history: list[deque] = []
+
+    def _group(self) -> None:
         # Copies with one window share one history (positions into rows, and their copy rows).
         self._groups = [(w, np.flatnonzero(self.window == w)) for w in sorted(set(self.window.tolist()))]
-        self._history: list[deque] = []
+
+    def _take_state(self, old, mask):
+        self._group()
+        histories = {w: (members, history) for (w, members), history in zip(old._groups, old._history)}
+        self._history = []
+        for w, _ in self._groups:
+            members, history = histories[w]
+            kept = mask[members]
+            self._history.append(deque((angles[kept] for angles in history), maxlen=history.maxlen))
 
     def reset(self, seeds, horizon_steps):
         self._history = [deque(maxlen=w + 1) for w, _ in self._groups]
@@ -210,22 +328,23 @@ class BatchInputDelay(BatchLayer):
         _only(values, ("steps",), self.wrapper)
         values["steps"] = checks.integer("delay steps", self._take(values, "steps"), 0)
 
+    per_row = ("steps",)
+
     def _configure(self, chosen):
         self.steps = np.array([v["steps"] for v in chosen], dtype=np.int64)
         self._length = int(self.steps.max(initial=0)) + 1
         self._ring = np.zeros((self._length, len(chosen), self.n_actuated), dtype=np.float32)
 
+    def _take_state(self, old, mask):
+        self._ring = old._ring[:, mask]  # the ring's length stays: the step indexes it
+
     def reset(self, seeds, horizon_steps):
         self._ring[:] = 0.0
 
     def act(self, actions, step):
-        ring, length = self._ring, self._length
-        ring[step % length] = actions[self.rows]  # float64 -> float32, as the wrapper's astype
-        late = ring[(step - self.steps) % length, np.arange(len(self.rows))]
-        late[step < self.steps] = 0.0
-        actions = actions.copy()
-        actions[self.rows] = late
-        return actions
+        out = actions.copy()  # the queue holds float32 actions, as the wrapper's astype
+        _delay(actions, self.rows, self.steps, self._ring, step, out)
+        return out
 
 
 class BatchTorqueNoise(BatchLayer):
@@ -233,6 +352,7 @@ class BatchTorqueNoise(BatchLayer):
 
     wrapper = "TorqueNoise"
     salt = 6007
+    per_row = ("std", "_which")
 
     def _check(self, values):
         _only(values, ("std",), self.wrapper)
@@ -240,17 +360,22 @@ class BatchTorqueNoise(BatchLayer):
     def _configure(self, chosen):
         shape = (self.n_actuated,)
         self.std = np.array(
-            [perturbations._finite_nonneg("torque noise std", v.get("std"), shape) for v in chosen]
+            _per_setting(
+                chosen, lambda v: perturbations._finite_nonneg("torque noise std", v.get("std"), shape)
+            )
         ).reshape(len(chosen), self.n_actuated)
-        self._noise = np.zeros((0, len(chosen), self.n_actuated))
+        self._noise = np.zeros((0, len(chosen), self.n_actuated))  # (steps + 1, distinct seeds, m)
+        self._which = np.arange(len(chosen))
 
     def reset(self, seeds, horizon_steps):
-        draws = [rng.normal(0.0, 1.0, (horizon_steps + 1, self.n_actuated)) for rng in self._streams(seeds)]
+        shape = (horizon_steps + 1, self.n_actuated)
+        draws, self._which = self._seeded(seeds, lambda rng: rng.normal(0.0, 1.0, shape))
         self._noise = np.stack(draws, axis=1) if draws else self._noise
 
     def act(self, actions, step):
         actions = actions.copy()
-        actions[self.rows] = np.clip(actions[self.rows] + self._noise[step] * self.std, -1.0, 1.0)
+        noise = self._noise[step][self._which]
+        actions[self.rows] = np.clip(actions[self.rows] + noise * self.std, -1.0, 1.0)
         return actions
 
 
@@ -266,6 +391,8 @@ class BatchFirstOrderActuator(BatchLayer):
             raise ValueError(f"actuator k = {k!r} must be a number in (0, 1]")
         if not (0.0 < float(k) <= 1.0):
             raise ValueError(f"actuator k = {k!r} must be in (0, 1]")
+
+    per_row = ("k", "_previous")
 
     def _configure(self, chosen):
         self.k = np.array([float(v["k"]) for v in chosen])[:, None]
@@ -309,6 +436,8 @@ class BatchDisturbancePulses(BatchLayer):
             )
         values.update(magnitude=float(magnitude), duration_steps=duration_steps, period_steps=period_steps)
 
+    per_row = ("magnitude", "duration_steps", "period_steps", "phase_steps")
+
     def _configure(self, chosen):
         self.magnitude = np.array([v["magnitude"] for v in chosen])
         self.duration_steps = np.array([v["duration_steps"] for v in chosen], dtype=np.int64)
@@ -316,10 +445,10 @@ class BatchDisturbancePulses(BatchLayer):
         self.phase_steps = np.zeros(len(chosen), dtype=np.int64)
 
     def reset(self, seeds, horizon_steps):
-        streams = self._streams(seeds)
-        self.phase_steps = np.array(
-            [int(rng.integers(0, p)) for rng, p in zip(streams, self.period_steps.tolist())], dtype=np.int64
-        )
+        # Once per distinct (seed, period): the draw depends on both.
+        periods = self.period_steps.tolist()
+        draws, which = self._seeded(seeds, lambda rng, period: int(rng.integers(0, period)), keys=periods)
+        self.phase_steps = np.array(draws, dtype=np.int64)[which]
 
     def pulse(self, step: int) -> np.ndarray:
         """Each row's disturbance (action units) during control period ``step`` (0 = first)."""
@@ -346,20 +475,21 @@ class BatchInitialSpread(BatchLayer):
     def _check(self, values):
         _only(values, ("spread",), self.wrapper)
 
+    per_row = ("spread", "_draws")
+
     def _configure(self, chosen):
         self.nominal = np.asarray(self.task.initial_state, dtype=np.float64)
+        shape = self.nominal.shape
         self.spread = np.array(
-            [
-                perturbations._finite_nonneg("initial spread", v.get("spread"), self.nominal.shape)
-                for v in chosen
-            ]
+            _per_setting(
+                chosen, lambda v: perturbations._finite_nonneg("initial spread", v.get("spread"), shape)
+            )
         ).reshape(len(chosen), self.nominal.shape[0])
         self._draws = np.zeros_like(self.spread)
 
     def reset(self, seeds, horizon_steps):
-        self._draws = np.array(
-            [rng.uniform(-1.0, 1.0, self.nominal.shape) for rng in self._streams(seeds)]
-        ).reshape(self.spread.shape)
+        draws, which = self._seeded(seeds, lambda rng: rng.uniform(-1.0, 1.0, self.nominal.shape))
+        self._draws = np.array(draws).reshape(len(draws), self.spread.shape[1])[which]
 
     def start(self, starts, fixed):
         free = ~fixed[self.rows]
@@ -443,6 +573,18 @@ class BatchPerturbations:
             [self.params[int(i)] for i in copies],
             [self.engines[int(i)] for i in copies],
         )
+
+    def take(self, keep: Sequence[int] | np.ndarray) -> BatchPerturbations:
+        """The batch's copies at positions ``keep`` (increasing) only, mid-episode: each layer
+        :meth:`BatchLayer.take` of them, state included (this batch unchanged)."""
+        keep = np.asarray(keep, dtype=np.int64)
+        new = copy.copy(self)
+        new.n = len(keep)
+        new.layers = [taken for layer in self.layers if len((taken := layer.take(keep)).rows)]
+        new.params = [self.params[int(i)] for i in keep]
+        new.engines = [self.engines[int(i)] for i in keep]
+        new.spread_rows = np.flatnonzero(np.isin(keep, self.spread_rows))
+        return new
 
     def check_task(self, task: TaskSpec) -> None:
         """Refuse a task whose joints or control period differ from the layers' task."""
