@@ -78,7 +78,7 @@ from fuzzygym.controllers.base import Controller, Parameter
 from fuzzygym.controllers.batch import BatchController
 from fuzzygym.controllers.fpd import CENTRES, joint_names
 from fuzzygym.controllers.fuzzy import GridRuleBase
-from fuzzygym.controllers.fuzzy.rulebase import _infer
+from fuzzygym.controllers.fuzzy.rulebase import infer_graded
 from fuzzygym.controllers.registry import register
 from fuzzygym.envs.tasks import TaskSpec
 
@@ -193,17 +193,21 @@ class AdaptiveFuzzy(Controller):
 def _infer_tables(x1, x2, terms, tables, and_op, out):  # pragma: no cover - compiled
     """``out[k, j]``: the rule base with table ``tables[k, j]`` at ``(x1[k, j], x2[k, j])``, by
     the single :class:`GridRuleBase`'s own compiled inference."""
+    mu2 = np.empty(tables.shape[3])
     for k in range(x1.shape[0]):
         for j in range(x1.shape[1]):
-            out[k, j] = _infer(x1[k, j], x2[k, j], terms, tables[k, j], and_op)
+            out[k, j] = infer_graded(
+                x1[k, j], x2[k, j], terms, tables[k, j], and_op, terms[0, 1], terms[1, 1], mu2
+            )
 
 
 @njit(cache=True, error_model="numpy")
 def _infer_one_table(x1, terms, table, and_op, out):  # pragma: no cover - compiled
     """``out[k, j]``: the one-input rule base ``table`` at ``x1[k, j]``."""
+    mu2 = np.empty(table.shape[1])
     for k in range(x1.shape[0]):
         for j in range(x1.shape[1]):
-            out[k, j] = _infer(x1[k, j], 0.0, terms, table, and_op)
+            out[k, j] = infer_graded(x1[k, j], 0.0, terms, table, and_op, terms[0, 1], terms[1, 1], mu2)
 
 
 class AdaptiveFuzzyBatch(BatchController):

@@ -25,10 +25,12 @@ from collections.abc import Sequence
 from typing import ClassVar, cast
 
 import numpy as np
+from numba import njit
 
 from fuzzygym.controllers.base import Controller, Parameter
 from fuzzygym.controllers.batch import BatchController
 from fuzzygym.controllers.fuzzy import GridRuleBase
+from fuzzygym.controllers.fuzzy.rulebase import infer_graded
 from fuzzygym.controllers.natural import batch_mass_matrix_function, mass_matrix_function
 from fuzzygym.controllers.registry import register
 from fuzzygym.envs.tasks import TaskSpec
@@ -133,10 +135,40 @@ class FuzzyPD(Controller):
         return self.quantised_output(error, cea, self.emax) * self.tmax / 6.0
 
 
+# numpy's degrees is ``x * (180 / pi)``, this constant (the same double as numpy's 180.0 / NPY_PI).
+RAD_TO_DEG = 180.0 / math.pi
+
+
+@njit(inline="always", error_model="numpy")
+def _clip6(v):
+    """``np.clip(v, -6.0, 6.0)`` of a float (NaN stays NaN)."""
+    if v < -6.0:
+        return -6.0
+    if v > 6.0:
+        return 6.0
+    return v
+
+
+@njit(cache=True, error_model="numpy")
+def _fpd_torques(
+    error, cea, emax, ceamax, width, tmax, terms, table, and_op, out
+):  # pragma: no cover - compiled
+    """``out[k, j]``: the single's ``quantised_output(...) * tmax / 6.0`` for element ``(k, j)``
+    (``QE = clip(6 deg(e) / Emax)``, ``QCEA`` alike, the rule base of half-width ``width[k, j]``),
+    operation for operation the single's numpy arithmetic, in one loop."""
+    mu2 = np.empty(table.shape[1])
+    for k in range(error.shape[0]):
+        for j in range(error.shape[1]):
+            qe = _clip6(6.0 * (error[k, j] * RAD_TO_DEG) / emax[k, j])
+            qcea = _clip6(6.0 * (cea[k, j] * RAD_TO_DEG) / ceamax[k, j])
+            w = width[k, j]
+            out[k, j] = infer_graded(qe, qcea, terms, table, and_op, w, w, mu2) * tmax[k, j] / 6.0
+
+
 class FuzzyPDBatch(BatchController):
     """N copies of :class:`FuzzyPD` at once, each with its own ``Emax``, ``CEAmax``, ``Tmax``
-    and ``mf_width``: one compiled rule-base call for all ``N x n_dof`` joints per step
-    (:meth:`GridRuleBase.batch` with a per-element width), copy for copy the single's torque."""
+    and ``mf_width``: one compiled call for all ``N x n_dof`` joints per step (quantisation,
+    the rule base with a per-element width, output scale), copy for copy the single's torque."""
 
     per_copy: ClassVar[tuple[str, ...]] = ("emax", "ceamax", "tmax", "width", "last_error", "started")
 
@@ -157,11 +189,19 @@ class FuzzyPDBatch(BatchController):
 
     def errors(self, observations: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Errors and change-in-error angles ``(N, n_dof)``; updates the error memories."""
-        position, _, reference, _ = self.split(observations)
-        error = position - reference
-        cea = np.where(self.started[:, None], np.arctan2(error - self.last_error, self.dt), 0.0)
+        obs = np.asarray(observations, dtype=np.float64)
+        d = self.n_dof
+        error = obs[:, :d] - obs[:, 2 * d : 3 * d]
+        started = self.started
+        if started.all():  # every copy past its first sample (the rollout's case)
+            cea = np.arctan2(error - self.last_error, self.dt)
+        elif not started.any():
+            cea = np.zeros_like(error)
+        else:
+            cea = np.where(started[:, None], np.arctan2(error - self.last_error, self.dt), 0.0)
         self.last_error = error
-        self.started = np.ones(self.n, dtype=np.bool_)
+        if not started.all():
+            self.started = np.ones(self.n, dtype=np.bool_)  # a new array: a caller may hold the old
         return error, cea
 
     def quantised_output(self, error: np.ndarray, cea: np.ndarray, emax: np.ndarray) -> np.ndarray:
@@ -170,9 +210,18 @@ class FuzzyPDBatch(BatchController):
         qcea = np.clip(6.0 * np.degrees(cea) / self.ceamax, -6.0, 6.0)
         return self.rules.batch(qe, qcea, width=self.width)
 
+    def torques(self, error: np.ndarray, cea: np.ndarray, emax: np.ndarray, tmax: np.ndarray) -> np.ndarray:
+        """``quantised_output(error, cea, emax) * tmax / 6.0`` in one compiled call (the same bits)."""
+        out = np.empty(error.shape)
+        rules = self.rules
+        _fpd_torques(
+            error, cea, emax, self.ceamax, self.width, tmax, rules.terms, rules.table, rules._and, out
+        )
+        return out
+
     def act(self, observations: np.ndarray) -> np.ndarray:
         error, cea = self.errors(observations)
-        return self.quantised_output(error, cea, self.emax) * self.tmax / 6.0
+        return self.torques(error, cea, self.emax, self.tmax)
 
 
 @register
@@ -231,7 +280,7 @@ class FuzzyPDCaptureBatch(FuzzyPDBatch):
         medium = ~fine & (error_deg <= g["Emax_medium"])
         emax = np.where(fine, g["Emax_fine"], np.where(medium, g["Emax_medium"], self.emax[:, 0]))
         tmax = np.where(fine, g["Tmax_fine"], np.where(medium, g["Tmax_medium"], self.tmax[:, 0]))
-        return self.quantised_output(error, cea, emax[:, None]) * tmax[:, None] / 6.0
+        return self.torques(error, cea, emax[:, None], tmax[:, None])  # one joint: (N, 1)
 
 
 # FPID integral gains, per joint, in 1/s^3 (they multiply the mass matrix): appendix 8.2's
@@ -331,12 +380,15 @@ class FuzzyPIDBatch(FuzzyPDBatch):
         self.integral = np.zeros((self.n, self.n_dof))
 
     def act(self, observations: np.ndarray) -> np.ndarray:
+        obs = np.asarray(observations, dtype=np.float64)  # once: the FPD part reads it as it is
         previous, had_previous = self.last_error, self.started
-        torque = super().act(observations)
+        torque = super().act(obs)
         step = 0.5 * (previous + self.last_error) * self.dt
-        self.integral = np.where(had_previous[:, None], self.integral + step, self.integral)
-        position, velocity, _, _ = self.split(observations)
-        mass = self.mass(np.concatenate([position, velocity], axis=1))  # (N, n_dof, n_dof)
+        if had_previous.all():
+            self.integral = self.integral + step
+        elif had_previous.any():
+            self.integral = np.where(had_previous[:, None], self.integral + step, self.integral)
+        mass = self.mass(obs[:, : 2 * self.n_dof])  # (N, n_dof, n_dof) at the positions and velocities
         return torque - self.ki * np.matmul(mass, self.integral[:, :, None])[:, :, 0]
 
 

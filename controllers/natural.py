@@ -264,14 +264,19 @@ class NaturalControlBatch(BatchController):
         self.started = np.zeros(self.n, dtype=np.bool_)  # has a last error (not the first sample)
 
     def act(self, observations: np.ndarray) -> np.ndarray:
-        position, velocity, reference, reference_velocity = self.split(observations)
+        obs = np.asarray(observations, dtype=np.float64)
+        position, velocity, reference, reference_velocity = self.split(obs)
         error = position - reference
         if self.integral_action:
             step = 0.5 * (self.last_error + error) * self.dt
-            self.integral = np.where(self.started[:, None], self.integral + step, self.integral)
+            if self.started.all():  # past every copy's first sample (the rollout's case)
+                self.integral = self.integral + step
+            elif self.started.any():
+                self.integral = np.where(self.started[:, None], self.integral + step, self.integral)
         self.last_error = error
-        self.started = np.ones(self.n, dtype=np.bool_)
-        mass = self.mass(np.concatenate([position, velocity], axis=1))  # (N, n_dof, n_dof)
+        if not self.started.all():
+            self.started = np.ones(self.n, dtype=np.bool_)
+        mass = self.mass(obs[:, : 2 * self.n_dof])  # (N, n_dof, n_dof) at the positions and velocities
         G, H, I = self.g * mass - self.stiffness, self.h * mass, self.i * mass
         torque = (
             -np.matmul(G, error[:, :, None])

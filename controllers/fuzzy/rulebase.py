@@ -24,13 +24,23 @@ AND_OPERATORS = {"min": AND_MIN, "product": AND_PRODUCT}
 EMPTY_FIRING = 1e-4  # below this total strength the listing divides by 1
 
 
-@njit(cache=True, error_model="numpy")
-def _infer_widths(x1, x2, terms, table, and_op, width1, width2):
+@njit(inline="always", error_model="numpy")
+def infer_graded(x1, x2, terms, table, and_op, width1, width2, mu2):
     """One inference with the half-widths ``width1``, ``width2`` of the two inputs' terms.
-    ``terms`` rows: (family, width, centre_0, centre_1, ...) per input (the width column unused)."""
+    ``terms`` rows: (family, width, centre_0, centre_1, ...) per input (the width column unused).
+
+    The second input's memberships are graded first, into the scratch ``mu2``
+    (``table.shape[1]`` floats), then every rule whose two terms fire is summed, rows of the
+    table in order: each grade computed once (a compiled loop over many inferences passes one
+    scratch for all)."""
     n1, n2 = table.shape
     family1 = terms[0, 0]
     family2 = terms[1, 0]
+    if n2 > 1:
+        for j in range(n2):
+            mu2[j] = grade(family2, x2, terms[1, 2 + j], width2)
+    else:
+        mu2[0] = 1.0
     numerator = 0.0
     denominator = 0.0
     for i in range(n1):
@@ -38,15 +48,21 @@ def _infer_widths(x1, x2, terms, table, and_op, width1, width2):
         if mu1 == 0.0:
             continue
         for j in range(n2):
-            mu2 = grade(family2, x2, terms[1, 2 + j], width2) if n2 > 1 else 1.0
-            if mu2 == 0.0:
+            m2 = mu2[j]
+            if m2 == 0.0:
                 continue
-            w = min(mu1, mu2) if and_op == AND_MIN else mu1 * mu2
+            w = min(mu1, m2) if and_op == AND_MIN else mu1 * m2
             numerator += w * table[i, j]
             denominator += w
     if denominator < EMPTY_FIRING:
         denominator = 1.0
     return numerator / denominator
+
+
+@njit(cache=True, error_model="numpy")
+def _infer_widths(x1, x2, terms, table, and_op, width1, width2):
+    """:func:`infer_graded` with a scratch of its own."""
+    return infer_graded(x1, x2, terms, table, and_op, width1, width2, np.empty(table.shape[1]))
 
 
 @njit(cache=True, error_model="numpy")
@@ -57,14 +73,16 @@ def _infer(x1, x2, terms, table, and_op):
 
 @njit(cache=True, error_model="numpy")
 def _infer_batch(x1, x2, terms, table, and_op, out):
+    mu2 = np.empty(table.shape[1])
     for k in range(x1.shape[0]):
-        out[k] = _infer(x1[k], x2[k], terms, table, and_op)
+        out[k] = infer_graded(x1[k], x2[k], terms, table, and_op, terms[0, 1], terms[1, 1], mu2)
 
 
 @njit(cache=True, error_model="numpy")
 def _infer_batch_widths(x1, x2, widths, terms, table, and_op, out):
+    mu2 = np.empty(table.shape[1])
     for k in range(x1.shape[0]):
-        out[k] = _infer_widths(x1[k], x2[k], terms, table, and_op, widths[k], widths[k])
+        out[k] = infer_graded(x1[k], x2[k], terms, table, and_op, widths[k], widths[k], mu2)
 
 
 class GridRuleBase:
