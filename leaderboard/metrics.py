@@ -4,6 +4,9 @@ Every function takes an :class:`~controllers.adapter.EpisodeTrace` (or its array
 one number per joint where that applies. Errors are position minus reference, wrapped to
 [-pi, pi) on joints the task wraps. Integrals are rectangle sums over the control periods
 (torques are held, so ``sum tau^2 dt`` is exact for the applied signal).
+
+:func:`compute` is the definition of an episode's metrics; :func:`compute_many` gives the same
+numbers, to the bit, for many episodes at once (a batched rollout's, a tuner's checkpoints).
 """
 
 from __future__ import annotations
@@ -224,17 +227,20 @@ def compute_many(
 ) -> list[dict[str, float]]:
     """``[compute(trace, task) for trace in traces]``, to the bit, computed for many at once.
 
-    The traces are grouped by shape (after :func:`held_to_horizon`), each group stacked into
-    ``(N, T+1, ...)`` arrays and every metric taken with array operations over the group;
-    each reduction runs over a trace's samples in the order :func:`compute`'s does, so the
-    results are its bits (tests). A trace of a single sample is left to :func:`compute`.
+    The traces are grouped by shape (after :func:`held_to_horizon`), each group stacked, about
+    :data:`CHUNK_SAMPLES` samples at a time, into ``(T+1, N, ...)`` arrays (samples first, as
+    in a trace) and every metric taken with array operations over the group; each reduction
+    runs over a trace's samples in the order :func:`compute`'s does, so the results are its
+    bits (tests). A trace of a single sample is left to :func:`compute`.
 
     ``names``: only these metrics (and only the work they need), each one of :data:`NAMES`
     or a per-joint key such as ``itae_2`` (standing for its metric, ``itae``); a single
-    string is one name. Each trace's dict then holds, in :func:`compute`'s order, exactly the
-    named metrics' keys: ``<name>``, and ``<name>_1``, ``<name>_2``, ... where :func:`compute`
-    gives them (a per-joint or per-actuator metric of more than one joint or actuator); so
-    ``{"itae"}`` on ``dr106-step`` gives ``itae, itae_1, itae_2, itae_3``. ``None``: all of them.
+    string is one name; anything else raises ``ValueError`` (the tuner's ``swingup`` cost is
+    not a metric: it reads ``success``, ``swingup_time`` and ``closest_approach``). Each trace's
+    dict then holds, in :func:`compute`'s order, exactly the named metrics' keys: ``<name>``,
+    and ``<name>_1``, ``<name>_2``, ... where :func:`compute` gives them (a per-joint or
+    per-actuator metric of more than one joint or actuator); so ``{"itae"}`` on ``dr106-step``
+    gives ``itae, itae_1, itae_2, itae_3``, and on ``hpend-step`` only ``itae``. ``None``: all.
     """
     wanted = _wanted(names)
     traces = list(traces)
