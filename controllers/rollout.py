@@ -7,26 +7,38 @@ one compiled call stepping every copy per control period.
 environment with the same seed — to the last bit (test) — so metrics, tuners and the
 leaderboard read batched episodes as they read single ones. Each copy may carry its own plant
 parameters and its own initial state; a copy whose episode has ended (horizon, region,
-divergence) stops being stepped while the others go on.
+divergence, or stopped by the caller) costs nothing from then on: the controller and the
+perturbations go on with the copies still running only (:meth:`BatchController.take`), and the
+simulator steps those rows only.
 
 With ``perturbations`` each copy runs in its own perturbed world of the robustness suite
 (:mod:`fuzzygym.envs.batch_perturbations`: the batched wrappers, plant mismatch, engines), and
 its trace is the one ``run_episode`` gives in ``perturbation.make_env(task)`` with its seed.
+
+Set-up is per distinct thing, not per copy: copies with equal plant-parameter overrides share
+one checked parameter record, copies with equal seeds one drawn start (and, in the seeded
+perturbations, one drawn stream), and :func:`~fuzzygym.controllers.batch.make_batch` builds one
+single controller per distinct parameter set.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+import operator
+from collections.abc import Callable, Collection, Hashable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
 from gymnasium.utils import seeding
+from numba import njit
 
-from fuzzygym.controllers.adapter import EpisodeTrace, torque_to_action
-from fuzzygym.controllers.batch import BatchController
+from fuzzygym.controllers.adapter import EpisodeTrace
+from fuzzygym.controllers.batch import BatchController, parameter_key
+from fuzzygym.envs import checks
 from fuzzygym.envs.batch_perturbations import BatchPerturbations, SuiteEntry, batch_from_suite
 from fuzzygym.envs.core import TaskSimulator
 from fuzzygym.envs.tasks import TaskSpec, configure
+
+CheckpointHook = Callable[[dict[int, EpisodeTrace], int], Collection[int] | None]
 
 
 def run_batch(
@@ -37,6 +49,9 @@ def run_batch(
     initial_states: np.ndarray | None = None,
     *,
     perturbations: BatchPerturbations | Sequence[SuiteEntry | None] | None = None,
+    checkpoints: int = 0,
+    on_checkpoint: CheckpointHook | None = None,
+    groups: Sequence[Hashable] | None = None,
 ) -> list[EpisodeTrace]:
     """One episode per copy of ``controller``; returns their traces in copy order.
 
@@ -60,6 +75,30 @@ def run_batch(
             need a simulator of their own: the batch is then run once per engine group, each
             group a batch of its copies' controllers (``type(controller)(singles)``), and the
             traces are put back in copy order.
+        checkpoints, on_checkpoint: the pruning hook. ``on_checkpoint(partial_traces, k)`` is
+            called where :func:`~fuzzygym.controllers.adapter.run_episode` calls its hook with
+            the same ``checkpoints``: after step ``s`` with ``s % every == 0``, ``every =
+            max(1, horizon_steps // max(1, checkpoints))``, ``k = s // every``, for the copies
+            still running after that step. ``partial_traces`` is ``{copy index: trace so far}``
+            of those copies, each trace what ``run_episode`` hands its hook at that step, to the
+            bit (``success``, ``diverged``, ``left_region`` all ``False``), its arrays read-only
+            views of the batch's logs. The hook returns ``None`` or a collection of copy indices
+            to stop: those copies end there, their returned trace that partial trace, and are
+            not stepped again (the other copies go on exactly as they would have). Indices of
+            copies that have already ended are ignored; an index that is not a copy raises
+            ``ValueError``. ``checkpoints=0`` (the default) calls no hook.
+        groups: per copy, a label (any hashable): copies with one label form a group, and when
+            one of them diverges, every copy of its group still running stops at that step (its
+            trace the partial trace up to it, as a stop by ``on_checkpoint``). E.g. the tuner's
+            ``len(params) x len(scenarios)`` copies with the parameter set's index as label: a
+            trial that fails in one scenario costs no more steps in the others.
+
+    A stopped copy's trace ends before the horizon with ``diverged``, ``left_region`` and
+    ``success`` all ``False`` (a copy that ran to the horizon has ``horizon_steps`` steps). When
+    the batch runs once per engine group, the hook is called per group (each call with that
+    group's copies, the groups one after the other) and a group of ``groups`` stops only within
+    an engine group. The controller's and the perturbations' own state after the call is
+    unspecified (they are reset before the episode).
     """
     task = task or controller.task
     n = controller.n
@@ -71,8 +110,20 @@ def run_batch(
     starts = None if initial_states is None else np.asarray(initial_states)
     if starts is not None and starts.shape[0] != n:
         raise ValueError(f"{starts.shape[0]} initial states for a batch of {n} copies")
+    checkpoints = checks.integer("checkpoints", checkpoints, 0)
+    if on_checkpoint is not None and not callable(on_checkpoint):
+        raise ValueError(f"on_checkpoint = {on_checkpoint!r} must be a function (partial_traces, k)")
+    hook = None if on_checkpoint is None or checkpoints == 0 else on_checkpoint
+    every = max(1, task.horizon_steps // max(1, checkpoints))
+    codes = None
+    if groups is not None:
+        if len(groups) != n:
+            raise ValueError(f"{len(groups)} group labels for a batch of {n} copies")
+        labels: dict[Hashable, int] = {}
+        codes = np.array([labels.setdefault(label, len(labels)) for label in groups], dtype=np.int64)
+    loop = _Loop(n, hook, every, codes)
     if perturbations is None:
-        return _run(controller, seeds, task, plant_params, starts, None)
+        return loop.run(controller, seeds, task, plant_params, starts, None, np.arange(n))
     if not isinstance(perturbations, BatchPerturbations):
         perturbations = batch_from_suite(list(perturbations), task)
     if perturbations.n != n:
@@ -87,94 +138,280 @@ def run_batch(
                     f" and from its perturbation ({mismatch!r}); give them in one place"
                 )
             params[i] = mismatch
-    groups = perturbations.engine_groups()
-    if len(groups) == 1 and not groups[0][0]:
-        return _run(controller, seeds, task, params, starts, perturbations)
+    engine_groups = perturbations.engine_groups()
+    if len(engine_groups) == 1 and not engine_groups[0][0]:
+        return loop.run(controller, seeds, task, params, starts, perturbations, np.arange(n))
     traces: list[EpisodeTrace | None] = [None] * n
-    for engine, copies in groups:
+    for engine, copies in engine_groups:
         group = controller if len(copies) == n else type(controller)([controller.singles[i] for i in copies])
-        group_traces = _run(
+        group_traces = loop.run(
             group,
             [seeds[i] for i in copies],
             configure(task, **engine) if engine else task,
             [params[i] for i in copies],
             None if starts is None else starts[copies],
             perturbations.subset(copies),
+            copies,
         )
         for i, trace in zip(copies, group_traces):
             traces[int(i)] = trace
     return [trace for trace in traces if trace is not None]
 
 
-def _run(
-    controller: BatchController,
-    seeds: list[int],
-    task: TaskSpec,
-    plant_params: Sequence[Mapping[str, Any] | None] | None,
-    initial_states: np.ndarray | None,
-    perturbations: BatchPerturbations | None,
-) -> list[EpisodeTrace]:
-    """The batch on one simulator of ``task`` (every copy on its engine); the arguments are
-    :func:`run_batch`'s, checked there."""
-    n = controller.n
-    sim = TaskSimulator(task, n)
-    if plant_params is not None:
-        sim.params[:] = [task.plant_params(overrides).to_array() for overrides in plant_params]
-    if perturbations is not None:
-        perturbations.reset(seeds, task.horizon_steps)
-    if initial_states is None:
-        starts = np.array([sim.sample_initial_state(seeding.np_random(seed)[0]) for seed in seeds])
+def plant_arrays(task: TaskSpec, plant_params: Sequence[Mapping[str, Any] | None]) -> np.ndarray:
+    """``(N, n_params)``: per copy, ``task.plant_params(overrides).to_array()``, each distinct
+    override set built and checked once."""
+    built: dict[tuple, np.ndarray] = {}
+    rows = []
+    for overrides in plant_params:
+        key = parameter_key(overrides)
+        row = built.get(key) if key is not None else None
+        if row is None:
+            row = task.plant_params(overrides).to_array()
+            if key is not None:
+                built[key] = row
+        rows.append(row)
+    return np.array(rows)
+
+
+@njit(cache=True)
+def _commands(torque, limit, rows, out):  # pragma: no cover - compiled
+    """``out[rows[r]]``: :func:`~fuzzygym.controllers.adapter.torque_to_action` of ``torque[r]``
+    (``clip(torque / limit, -1, 1)`` as float32; NaN stays NaN, for the simulator to refuse),
+    held as float64."""
+    for r in range(torque.shape[0]):
+        for k in range(torque.shape[1]):
+            a = torque[r, k] / limit[k]
+            if a < -1.0:
+                a = -1.0
+            elif a > 1.0:
+                a = 1.0
+            out[rows[r], k] = np.float64(np.float32(a))
+
+
+# Steps logged step-major into a chunk buffer, then moved into the copy-major logs a chunk at a
+# time: writing each step straight into N far-apart trace rows costs a cache miss per copy.
+CHUNK = 32
+
+
+@njit(cache=True)
+def _record(rows, slot, t, x, obs, torque, reward, buffers):  # pragma: no cover - compiled
+    """Write one step of the copies ``rows`` (time, state, the reference read from the float32
+    observation, the step's torque and reward) into slot ``slot`` of the chunk buffers."""
+    bt, bx, bref, btq, brw = buffers
+    d = bref.shape[2]
+    for i in rows:
+        bt[slot, i] = t[i]
+        for j in range(x.shape[1]):
+            bx[slot, i, j] = x[i, j]
+        for j in range(d):
+            bref[slot, i, j] = obs[i, 2 * d + j]
+        for j in range(torque.shape[1]):
+            btq[slot, i, j] = torque[i, j]
+        brw[slot, i] = reward[i]
+
+
+@njit(cache=True)
+def _flush(rows, first, count, buffers, logs):  # pragma: no cover - compiled
+    """Move slots ``0 .. count - 1`` (steps ``first .. first + count - 1``) of the copies ``rows``
+    from the chunk buffers into the logs (a step's torque and reward at index ``step - 1``)."""
+    bt, bx, bref, btq, brw = buffers
+    times, states, refs, torques, rewards = logs
+    for i in rows:
+        for s in range(count):
+            step = first + s
+            times[i, step] = bt[s, i]
+            for j in range(bx.shape[2]):
+                states[i, step, j] = bx[s, i, j]
+            for j in range(bref.shape[2]):
+                refs[i, step, j] = bref[s, i, j]
+            for j in range(btq.shape[2]):
+                torques[i, step - 1, j] = btq[s, i, j]
+            rewards[i, step - 1] = brw[s, i]
+
+
+class _Loop:
+    """The closed loop of :func:`run_batch` on one simulator, with the batch-wide settings:
+    ``n`` copies in all, the checkpoint hook and its period, the group codes (or ``None``)."""
+
+    def __init__(self, n: int, hook: CheckpointHook | None, every: int, codes: np.ndarray | None):
+        self.n, self.hook, self.every, self.codes = n, hook, every, codes
+
+    def run(
+        self,
+        controller: BatchController,
+        seeds: list[int],
+        task: TaskSpec,
+        plant_params: Sequence[Mapping[str, Any] | None] | None,
+        initial_states: np.ndarray | None,
+        perturbations: BatchPerturbations | None,
+        copies: np.ndarray,
+    ) -> list[EpisodeTrace]:
+        """The batch on one simulator of ``task`` (every copy on its engine); ``copies`` are the
+        copies' indices in the whole batch (what the hook sees and returns). The arguments are
+        :func:`run_batch`'s, checked there."""
+        n = controller.n
+        sim = TaskSimulator(task, n)
+        if plant_params is not None:
+            sim.params[:] = plant_arrays(task, plant_params)
         if perturbations is not None:
-            starts = perturbations.start(starts)
-            for i in perturbations.spread_rows:
-                starts[i] = sim.check_state(starts[i])  # as the environment checks options["state"]
-    else:
-        starts = np.array([sim.check_state(state) for state in initial_states])
-    controller.reset(seeds)
-    sim.set_state(np.arange(n), starts)
-    d, limit = task.n_dof, np.asarray(task.torque_limit, dtype=np.float64)
-    active = np.ones(n, dtype=np.bool_)
-    lengths = np.zeros(n, dtype=np.int64)
-    times, states, refs = [sim.time.copy()], [sim.state.copy()], [sim.obs[:, 2 * d : 3 * d].copy()]
-    torques, rewards = [], []
-    # float64: the float32 actions exactly, and what an action-side perturbation passes inward
-    commanded = np.zeros((n, task.plant_model.n_actuated))
-    actions = np.zeros((n, task.plant_model.n_actuated))
-    step = 0
-    obs = sim.obs.copy() if perturbations is None else perturbations.observe(sim.obs, sim.state, step)
-    while active.any():
-        torque = controller.act(obs)
-        commanded[active] = torque_to_action(torque[active], limit)
-        if perturbations is None:
-            actions[active] = commanded[active]
+            perturbations.reset(seeds, task.horizon_steps)
+        if initial_states is None:
+            drawn: dict[int, np.ndarray] = {}  # equal seeds draw equal starts
+            for seed in seeds:
+                if seed not in drawn:
+                    drawn[seed] = sim.sample_initial_state(seeding.np_random(seed)[0])
+            starts = np.array([drawn[seed] for seed in seeds])
+            if perturbations is not None:
+                starts = perturbations.start(starts)
+                for i in perturbations.spread_rows:
+                    starts[i] = sim.check_state(starts[i])  # as the environment checks options["state"]
         else:
-            actions[active] = perturbations.act(commanded, step)[active]
-        sim.step(actions, active)
-        step += 1
-        lengths[active] += 1
-        times.append(sim.time.copy())
-        states.append(sim.state.copy())
-        refs.append(sim.obs[:, 2 * d : 3 * d].copy())
-        torques.append(sim.torque.copy())
-        rewards.append(sim.reward.copy())
-        active &= ~(sim.diverged | sim.left_region | sim.truncated)
-        obs = sim.obs.copy()  # float32, as each single environment returns it
-        if perturbations is not None and active.any():
-            # the copies that go on see their perturbed observations; those that ended keep the
-            # simulator's (finite, clipped) ones, which no trace reads
-            obs[active] = perturbations.observe(sim.obs, sim.state, step)[active]
-    time, state, ref = np.array(times), np.array(states), np.array(refs, dtype=np.float64)
-    torque_log, reward_log = np.array(torques), np.array(rewards)
-    return [
-        EpisodeTrace(
-            time=time[: lengths[i] + 1, i],
-            state=state[: lengths[i] + 1, i],
-            reference=ref[: lengths[i] + 1, i],
-            torque=torque_log[: lengths[i], i],
-            reward=reward_log[: lengths[i], i],
-            success=bool(sim.success[i]),
-            diverged=bool(sim.diverged[i]),
-            left_region=bool(sim.left_region[i]),
+            starts = np.array([sim.check_state(state) for state in initial_states])
+        controller.reset(seeds)
+        sim.set_state(np.arange(n), starts)
+
+        d, m, steps = task.n_dof, task.plant_model.n_actuated, task.horizon_steps
+        limit = np.asarray(task.torque_limit, dtype=np.float64)
+        # The logs, copy-major: a copy's trace is a contiguous slice of each.
+        times = np.empty((n, steps + 1))
+        states = np.empty((n, steps + 1, sim.state.shape[1]))
+        refs = np.empty((n, steps + 1, d))
+        torques = np.empty((n, steps, m))
+        rewards = np.empty((n, steps))
+        times[:, 0], states[:, 0], refs[:, 0] = sim.time, sim.state, sim.obs[:, 2 * d : 3 * d]
+        logs = (times, states, refs, torques, rewards)
+        chunk = min(CHUNK, steps)
+        buffers = (
+            np.empty((chunk, n)),
+            np.empty((chunk, n, states.shape[2])),
+            np.empty((chunk, n, d)),
+            np.empty((chunk, n, m)),
+            np.empty((chunk, n)),
         )
-        for i in range(n)
-    ]
+        first = 1  # the first step in the buffers; chunk_rows: the copies running at it
+        lengths = np.full(n, steps, dtype=np.int64)
+        stopped = np.zeros(n, dtype=np.bool_)
+        active = np.ones(n, dtype=np.bool_)  # the simulator's rows still stepped
+        rows = np.arange(n)  # the copies still running, in order: row k of the controller is rows[k]
+        local = {int(c): i for i, c in enumerate(copies)}
+        codes = None if self.codes is None else self.codes[copies]
+        # float64: the float32 actions exactly, and what an action-side perturbation passes inward
+        actions = np.zeros((n, m))
+        commanded = np.zeros((n, m))  # the running copies' commanded actions, in their rows' order
+        positions = np.arange(n)
+        ctrl, pert = controller, perturbations
+        compact = type(controller).per_copy is not None  # else it acts on every row, as before
+        held = sim.obs.copy() if not compact else None  # such a controller's observations
+        step = 0
+        obs = sim.obs.copy() if pert is None else pert.observe(sim.obs, sim.state, step)
+        chunk_rows = rows
+        while rows.size:
+            everyone = rows.size == n
+            if held is None:
+                torque = ctrl.act(obs)
+            else:
+                held[rows] = obs
+                torque = ctrl.act(held)[rows]
+            torque = np.asarray(torque, dtype=np.float64)
+            if pert is None:
+                _commands(torque, limit, rows, actions)
+            else:
+                _commands(torque, limit, positions[: rows.size], commanded)
+                acted = pert.act(commanded[: rows.size], step)
+                if everyone:
+                    actions[:] = acted
+                else:
+                    actions[rows] = acted
+            sim.step(actions, active)
+            step += 1
+            _record(rows, step - first, sim.time, sim.state, sim.obs, sim.torque, sim.reward, buffers)
+            ended = sim.diverged | sim.left_region | sim.truncated
+            if not everyone:
+                ended = ended[rows]
+            checkpoint = self.hook is not None and step % self.every == 0
+            if step - first + 1 == chunk or checkpoint:
+                _flush(chunk_rows, first, step - first + 1, buffers, logs)
+                first, chunk_rows = step + 1, rows
+            stop = None
+            if codes is not None:
+                diverged = sim.diverged if everyone else sim.diverged[rows]
+                if diverged.any():
+                    row_codes = codes[rows]
+                    stop = np.isin(row_codes, row_codes[diverged]) & ~ended
+            if checkpoint:
+                running = ~ended if stop is None else ~(ended | stop)
+                if running.any():
+                    chosen = self._checkpoint(rows, running, local, copies, step, logs)
+                    stop = chosen if stop is None else stop | chosen
+            end = ended if stop is None else ended | stop
+            if end.any():
+                finished = rows[end]
+                lengths[finished] = step
+                if stop is not None:
+                    stopped[rows[stop]] = True
+                active[finished] = False
+                keep = np.flatnonzero(~end)
+                rows = rows[keep]
+                if not rows.size:
+                    break
+                if compact:
+                    ctrl = ctrl.take(keep)
+                if pert is not None:
+                    pert = pert.take(keep)
+            if rows.size == n:
+                obs = sim.obs.copy() if pert is None else pert.observe(sim.obs, sim.state, step)
+            else:
+                obs = sim.obs[rows]
+                if pert is not None:
+                    obs = pert.observe(obs, sim.state[rows], step)
+        if first <= step:
+            _flush(chunk_rows, first, step - first + 1, buffers, logs)
+        return [
+            EpisodeTrace(
+                time=times[i, : lengths[i] + 1],
+                state=states[i, : lengths[i] + 1],
+                reference=refs[i, : lengths[i] + 1],
+                torque=torques[i, : lengths[i]],
+                reward=rewards[i, : lengths[i]],
+                success=bool(sim.success[i]) and not stopped[i],
+                diverged=bool(sim.diverged[i]),
+                left_region=bool(sim.left_region[i]),
+            )
+            for i in range(n)
+        ]
+
+    def _checkpoint(self, rows, running, local, copies, step, logs) -> np.ndarray:
+        """Call the hook on the running copies' partial traces; the rows it stops (mask over rows)."""
+        times, states, refs, torques, rewards = logs
+        partial = {}
+        for i in rows[running].tolist():
+            views = (
+                times[i, : step + 1],
+                states[i, : step + 1],
+                refs[i, : step + 1],
+                torques[i, :step],
+                rewards[i, :step],
+            )
+            for view in views:
+                view.flags.writeable = False
+            partial[int(copies[i])] = EpisodeTrace(*views, success=False, diverged=False, left_region=False)
+        assert self.hook is not None
+        chosen = self.hook(partial, step // self.every)
+        stop = np.zeros(rows.size, dtype=np.bool_)
+        if chosen is None:
+            return stop
+        position = {i: k for k, i in enumerate(rows.tolist())}
+        for index in chosen:
+            try:
+                copy = operator.index(index)
+            except TypeError:
+                raise ValueError(f"on_checkpoint returned {index!r}; give copy indices (integers)") from None
+            if not 0 <= copy < self.n:
+                raise ValueError(
+                    f"on_checkpoint returned copy {copy}; the batch has copies 0 to {self.n - 1}"
+                )
+            k = position.get(local.get(copy, -1))
+            if k is not None and running[k]:
+                stop[k] = True
+        return stop

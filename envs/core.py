@@ -8,6 +8,12 @@ the analytic engine one compiled call does all three per copy, so the per-step w
 back to Python per element; the pymunk engine calls the same two compiled functions around
 its own integration, so the two engines differ in the physics only.
 
+The pymunk engine stays a Python loop over the copies: each copy is a pymunk space of its own,
+advanced one after the other (:meth:`fuzzygym.envs.pymunk_plants.PymunkBatch.advance`, the
+inactive ones skipped), so a batch of N pymunk copies costs about what N single environments
+do — only the compiled parts before and after the physics are batched. A batched rollout
+(:func:`fuzzygym.controllers.rollout.run_batch`) gives such copies a simulator of their own.
+
 What a task fixes (limits, weights, reference, goal, bounds) reaches the compiled code as one
 record, a numpy structured array of :func:`config_dtype` (one element; the kernels read
 ``config[0].field``); only the batch's state and the buffers a step fills are arrays of their
@@ -459,7 +465,8 @@ class TaskSimulator:
             raise ValueError(f"actions must be finite; got {bad.tolist()[:4]}")
 
     def _pymunk_step(self, actions: np.ndarray, active: np.ndarray) -> bool:
-        """The pymunk engine's step: the shared compiled code around pymunk's integration."""
+        """The pymunk engine's step: the shared compiled code around pymunk's integration, which
+        is a loop over the active copies in Python (one pymunk space per copy), not a kernel."""
         cost = self._action_cost
         cost[:] = 0.0
         if not apply_actions(self.config, active, actions, self.torque, cost):
