@@ -211,7 +211,9 @@ def evaluate(
     set. Raises :class:`TrialFailed` on divergence or a NaN cost.
     """
     traces = _rollouts(controller, task, params, costs, scenarios, seed, report)
-    return _score(traces, task, costs, how, report if len(scenarios) > 1 else None)
+    return _score(
+        traces, _metrics([traces], task, costs)[0], task, costs, how, report if len(scenarios) > 1 else None
+    )
 
 
 def evaluate_many(
@@ -227,37 +229,58 @@ def evaluate_many(
     ``len(params) x len(scenarios)`` copies. Per set, its ``(costs, metrics)`` or the
     :class:`TrialFailed` that ``evaluate`` would raise (no intermediate values are reported)."""
     copies = [values for values in params for _ in scenarios]
-    entries = [scenario.entry(task) for _ in params for scenario in scenarios]
+    worlds = [scenario.entry(task) for scenario in scenarios]
+    entries = [world for _ in params for world in worlds]
     traces = run_batch(make_batch(controller, task, copies), [seed] * len(copies), perturbations=entries)
-    results: list[tuple[list[float], dict[str, float]] | TrialFailed] = []
     n = len(scenarios)
-    for i in range(len(params)):
+    per_set = [traces[i * n : (i + 1) * n] for i in range(len(params))]
+    results: list[tuple[list[float], dict[str, float]] | TrialFailed] = []
+    for traces_, values in zip(per_set, _metrics(per_set, task, costs)):
         try:
-            results.append(_score(traces[i * n : (i + 1) * n], task, costs, how, None))
+            results.append(_score(traces_, values, task, costs, how, None))
         except TrialFailed as failure:
             results.append(failure)
     return results
 
 
-def _score(traces, task, costs, how, report) -> tuple[list[float], dict[str, float]]:
-    """The aggregated costs of one parameter set's episodes (one per scenario, in order) and
-    the metrics of the first; ``report`` gets the running aggregate after each episode."""
+def needed_metrics(costs: Sequence[Cost]) -> set[str]:
+    """The metrics the costs read (``swingup`` reads success, swingup time and closest approach)."""
+    names: set[str] = set()
+    for cost in costs:
+        for _, name in cost.terms:
+            names |= {"success", "swingup_time", "closest_approach"} if name in SPECIAL else {name}
+    return names
+
+
+def _metrics(per_set: Sequence[Sequence[Any]], task: TaskSpec, costs: Sequence[Cost]) -> list[list[dict]]:
+    """The metrics of each set's episodes, computed for all at once
+    (:func:`fuzzygym.leaderboard.metrics.compute_many`): every metric of a set's first scenario
+    (recorded with the trial), only what the costs read of the others."""
+    firsts = metric_functions.compute_many([traces[0] for traces in per_set], task)
+    others = iter(
+        metric_functions.compute_many(
+            [trace for traces in per_set for trace in traces[1:]], task, needed_metrics(costs)
+        )
+    )
+    return [[first] + [next(others) for _ in traces[1:]] for first, traces in zip(firsts, per_set)]
+
+
+def _score(traces, values, task, costs, how, report) -> tuple[list[float], dict[str, float]]:
+    """The aggregated costs of one parameter set's episodes (one per scenario, in order, with
+    their metrics ``values``) and the metrics of the first; ``report`` gets the running
+    aggregate after each episode."""
     per_scenario: list[list[float]] = []
-    first_metrics: dict[str, float] = {}
-    for k, trace in enumerate(traces):
+    for k, (trace, metrics) in enumerate(zip(traces, values)):
         if trace.diverged:
             raise TrialFailed(f"simulation diverged at t = {trace.time[-1]:.3f} s (scenario {k})")
-        values = metric_functions.compute(trace, task)
-        scenario_costs = [cost(values, task) for cost in costs]
+        scenario_costs = [cost(metrics, task) for cost in costs]
         if not all(math.isfinite(c) for c in scenario_costs):
             raise TrialFailed(f"cost is not finite ({scenario_costs}) in scenario {k}")
         per_scenario.append(scenario_costs)
-        if k == 0:
-            first_metrics = values
         if report is not None:
             report(aggregate([c[0] for c in per_scenario], how), k)
     totals = [aggregate([c[i] for c in per_scenario], how) for i in range(len(costs))]
-    return totals, first_metrics
+    return totals, values[0]
 
 
 def _rollouts(controller, task, params, costs, scenarios, seed, report):
