@@ -532,3 +532,21 @@ def test_a_batched_study_asks_the_same_trials_and_scores_them_as_one_by_one(tmp_
     assert [t.value for t in batched] == [t.value for t in again]
     complete = [(a.value, b.value) for a, b in zip(one, batched) if a.state == TrialState.COMPLETE]
     assert complete and all(a == b for a, b in complete)
+
+
+@pytest.mark.parametrize(("task", "controller"), [("dr106-step", "fpid"), ("pendubot-swingup", "energy-lqr")])
+def test_an_objective_names_only_metrics_an_episode_has(task, controller):
+    """A cost or constraint on a key the metrics never give (``success_1``; ``effort_2`` with one
+    actuator) is refused when parsed, not a KeyError after the first rollout."""
+    from fuzzygym import controllers
+    from fuzzygym.leaderboard import metrics
+    from fuzzygym.tuners.objective import Constraint, known_metrics
+
+    spec = get_task(task)
+    trace = controllers.run_episode(controllers.make(controller, spec))
+    assert set(known_metrics(spec)) - {"swingup"} == set(metrics.compute(trace, spec))
+    for bad in ("success_1", "effort_2" if spec.plant_model.n_actuated == 1 else "itae_9"):
+        with pytest.raises(ValueError, match=f"unknown metric '{bad}'"):
+            Cost.parse(bad, spec)
+        with pytest.raises(ValueError, match=f"unknown metric '{bad}'"):
+            Constraint.parse(f"{bad}<=1", spec)

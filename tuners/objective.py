@@ -39,8 +39,15 @@ CHECKPOINTS = 5
 
 
 def known_metrics(task: TaskSpec) -> list[str]:
-    names = list(metric_functions.METRICS) + ["closest_approach"]
-    names += [f"{m}_{j + 1}" for m in metric_functions.METRICS for j in range(task.n_dof)]
+    """The keys :func:`fuzzygym.leaderboard.metrics.compute` returns on ``task``: every metric,
+    and per joint (``itae_1``) or per actuator (``effort_2``) where the task has more than one."""
+    names = list(metric_functions.NAMES)
+    for group, count in (
+        (metric_functions.PER_JOINT, task.n_dof),
+        (metric_functions.PER_ACTUATOR, task.plant_model.n_actuated),
+    ):
+        if count > 1:
+            names += [f"{m}_{j + 1}" for m in group for j in range(count)]
     return names + list(SPECIAL)
 
 
