@@ -3,15 +3,18 @@ and the same robustness suite, so every row of the leaderboard is measured alike
 
 ``evaluate(controller, task, params, suite)`` runs a controller (the ``paper`` set, the
 ``tuned`` set or a file) and returns one :class:`~leaderboard.store.ResultRecord` per episode;
-``rows(records)`` condenses records into the rows the reports show.
+``rows(records)`` condenses records into the rows the reports show. Its episodes run as one
+batched rollout; :func:`evaluate_episodes` is the same protocol one episode at a time (the
+reference the batched one is tested against and timed against, ``scripts/bench.py leaderboard``).
 """
 
 from __future__ import annotations
 
 import json
 import math
+import time
 from collections import defaultdict
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -113,46 +116,125 @@ def evaluate(
     seeds: Iterable[int] = NOMINAL_SEEDS,
 ) -> list[ResultRecord]:
     """Episodes of ``controller`` on ``task``: the nominal seeds, and with ``suite="robust"``
-    every perturbation of the robustness suite (the controller keeps its parameters). Each set
-    of episodes is one batched rollout (:func:`fuzzygym.controllers.rollout.run_batch`), episode
-    for episode the one ``run_episode`` gives in the perturbed environment."""
-    if suite not in ("nominal", "robust"):
-        raise ValueError(f"suite = {suite!r}; choose 'nominal' or 'robust'")
+    every perturbation of the robustness suite (the controller keeps its parameters).
+
+    All of them are one batched rollout (:func:`fuzzygym.controllers.rollout.run_batch`: the
+    nominal copies unperturbed, the suite's copies in their perturbed worlds), each episode the
+    one :func:`evaluate_episodes` runs alone, to the bit (test), and scored by
+    :func:`fuzzygym.leaderboard.metrics.compute_many`. :func:`evaluate_sets` does the same for
+    several parameter sets of one controller at once."""
+    return evaluate_sets(controller, task, [params], suite, seeds)
+
+
+def evaluate_sets(
+    controller: str,
+    task: str,
+    params: Sequence[str] = ("paper",),
+    suite: str = "nominal",
+    seeds: Iterable[int] = NOMINAL_SEEDS,
+) -> list[ResultRecord]:
+    """:func:`evaluate` of each parameter set in ``params`` (``paper``, ``tuned``, a file, or a
+    learned policy's model), all of their episodes one batch; the records of ``params[0]`` first,
+    each set's in :func:`evaluate`'s order."""
+    _check_suite(suite)
+    if isinstance(params, str) or not params:
+        raise ValueError(f"params = {params!r}: give a list of parameter set names")
+    spec = get_task(task)
+    resolved = [resolve(controller, spec.name, label) for label in params]
+    episodes = _episodes(spec, suite, seeds)
+    entries = [perturbation for perturbation, _ in episodes]
+    batch = make_batch(controller, spec, [values for _, values, _ in resolved for _ in episodes])
+    traces = run_batch(
+        batch,
+        [seed for _ in resolved for _, seed in episodes],
+        perturbations=None if all(e is None for e in entries) else entries * len(resolved),
+    )
+    scored = _score(traces, spec)
+    records = []
+    for k, (name, _, provenance) in enumerate(resolved):
+        first = k * len(episodes)  # this set's copies: first, first + 1, ...
+        values = batch.singles[first].params
+        records += _records(controller, spec, name, values, provenance, episodes, scored[first:])
+    return records
+
+
+def evaluate_episodes(
+    controller: str,
+    task: str,
+    params: str = "paper",
+    suite: str = "nominal",
+    seeds: Iterable[int] = NOMINAL_SEEDS,
+) -> list[ResultRecord]:
+    """The reference :func:`evaluate` is measured against: the protocol as it was defined before
+    the batched rollouts, one episode at a time. One controller runs every episode through
+    :func:`fuzzygym.controllers.run_episode`: the nominal seeds each in a fresh environment of
+    the task, each perturbation of the suite in ``perturbation.make_env(task)`` with seed 0; each
+    trace is scored alone by :func:`fuzzygym.leaderboard.metrics.compute`. Its records are
+    :func:`evaluate`'s (test); ``scripts/bench.py leaderboard`` times the two."""
+    from fuzzygym.envs.env import FuzzyGymEnv
+
+    _check_suite(suite)
     spec = get_task(task)
     name, values, provenance = resolve(controller, spec.name, params)
-    headline = headline_metric(spec)
-    records = []
+    ctrl = controllers.make(controller, spec, values)
+    episodes = _episodes(spec, suite, seeds)
+    scored = []
+    for perturbation, seed in episodes:
+        env = FuzzyGymEnv(spec) if perturbation is None else perturbation.make_env(spec)
+        trace = controllers.run_episode(ctrl, env, seed=seed)
+        scored.append(metric_functions.compute(trace, spec) | extra_scores(trace, spec))
+    return _records(controller, spec, name, ctrl.params, provenance, episodes, scored)
 
-    def record(trace, suite_name, category, level, seed):
-        values_ = metric_functions.compute(trace, spec) | extra_scores(trace, spec)
-        records.append(
-            ResultRecord(
-                controller=controller,
-                task=spec.name,
-                metrics={**values_, **_cost_of(provenance)},
-                params_name=name,
-                params=dict(ctrl.params),
-                suite=suite_name,
-                category=category,
-                level=level,
-                seed=seed,
-                headline=headline,
-            )
-        )
 
-    seeds = list(seeds)
-    nominal = make_batch(controller, spec, [values] * len(seeds))
-    ctrl = nominal.singles[0]
-    for seed, trace in zip(seeds, run_batch(nominal, seeds)):
-        record(trace, "nominal", "", None, seed)
+def _check_suite(suite: str) -> None:
+    if suite not in ("nominal", "robust"):
+        raise ValueError(f"suite = {suite!r}; choose 'nominal' or 'robust'")
+
+
+def _episodes(spec: TaskSpec, suite: str, seeds: Iterable[int]) -> list[tuple[Any, int]]:
+    """The protocol's episodes in record order: ``(None, seed)`` per nominal seed, then with
+    ``suite="robust"`` ``(perturbation, 0)`` per entry of the robustness suite."""
+    episodes: list[tuple[Any, int]] = [(None, int(seed)) for seed in seeds]
     if suite == "robust":
         from fuzzygym.leaderboard.robustness import suite as robustness_suite
 
-        entries = robustness_suite(spec)
-        batch = make_batch(controller, spec, [values] * len(entries))
-        for perturbation, trace in zip(entries, run_batch(batch, [0] * len(entries), perturbations=entries)):
-            record(trace, "robust", perturbation.category, perturbation.level, 0)
-    return records
+        episodes += [(perturbation, 0) for perturbation in robustness_suite(spec)]
+    return episodes
+
+
+def _score(traces: Sequence[Any], spec: TaskSpec) -> list[dict[str, float]]:
+    """Every metric and peer score of each trace, in trace order (the metrics of all of them
+    at once, :func:`fuzzygym.leaderboard.metrics.compute_many`)."""
+    values = metric_functions.compute_many(traces, spec)
+    return [metrics | extra_scores(trace, spec) for trace, metrics in zip(traces, values)]
+
+
+def _records(
+    controller: str,
+    spec: TaskSpec,
+    name: str,
+    values: dict[str, Any],
+    provenance: dict[str, Any],
+    episodes: Sequence[tuple[Any, int]],
+    scored: Sequence[dict[str, float]],
+) -> list[ResultRecord]:
+    cost = _cost_of(provenance)
+    headline = headline_metric(spec)
+    return [
+        ResultRecord(
+            controller=controller,
+            task=spec.name,
+            metrics={**metrics, **cost},
+            params_name=name,
+            params=dict(values),
+            suite="nominal" if perturbation is None else "robust",
+            category="" if perturbation is None else perturbation.category,
+            level=None if perturbation is None else perturbation.level,
+            seed=seed,
+            headline=headline,
+        )
+        for (perturbation, seed), metrics in zip(episodes, scored)
+    ]
 
 
 def _cost_of(provenance: dict[str, Any]) -> dict[str, float]:
@@ -261,3 +343,36 @@ def _engine_comparison(nominal: list[dict], robust: list[dict], metric: str) -> 
                 "success": float(result["metrics"].get("success", 0.0)),
             }
     return comparison
+
+
+# run-all's workers (scripts/leaderboard.py): what a worker process runs, here so that a spawned
+# process can import it whoever started it.
+
+
+def evaluate_group(group: tuple[str, str, Sequence[str], str]) -> tuple[Any, list[ResultRecord], float]:
+    """``(group, records, seconds)``: the rows of one controller on one task, ``group =
+    (controller, task, params, suite)``, by :func:`evaluate_sets`, with the seconds it took."""
+    start = time.perf_counter()
+    controller, task, params, suite = group
+    records = evaluate_sets(controller, task, list(params), suite)
+    return group, records, time.perf_counter() - start
+
+
+def evaluate_job_episodes(job: tuple[str, str, str, str]) -> tuple[Any, list[ResultRecord]]:
+    """``(job, records)``: one row, ``job = (controller, task, params, suite)``, by the reference
+    :func:`evaluate_episodes` (run-all as it ran before the batched rollouts)."""
+    controller, task, params, suite = job
+    return job, evaluate_episodes(controller, task, params, suite)
+
+
+def run_all_worker(connection: Any) -> None:
+    """A run-all worker: evaluates the groups the parent sends through ``connection`` until it
+    sends ``None``; answers ``(True, evaluate_group(group))``, or ``(False, error)`` where the
+    evaluation raised (the parent raises it again)."""
+    while (group := connection.recv()) is not None:
+        try:
+            reply: tuple[bool, Any] = (True, evaluate_group(group))
+        except Exception as error:
+            reply = (False, error)
+        connection.send(reply)
+    connection.close()

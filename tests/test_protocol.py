@@ -301,29 +301,53 @@ def test_evaluate_a_bad_parameter_file_is_one_line(text, fragment, tmp_path, mon
     one_error_line(capsys.readouterr().err, fragment)
 
 
+def same_records(got, want):
+    """Records equal field for field, their metrics to the bit (NaN where NaN)."""
+    assert len(got) == len(want)
+    for a, b in zip(got, want):
+        where = (a.suite, a.category, a.level, a.seed)
+        assert (a.controller, a.task, a.params_name, a.params, a.headline) == (
+            b.controller,
+            b.task,
+            b.params_name,
+            b.params,
+            b.headline,
+        ), where
+        assert (a.suite, a.category, a.level, a.seed) == (b.suite, b.category, b.level, b.seed)
+        assert a.metrics.keys() == b.metrics.keys(), where
+        for key, value in b.metrics.items():
+            got_value = a.metrics[key]
+            assert got_value == value or (math.isnan(got_value) and math.isnan(value)), (*where, key)
+
+
 @pytest.mark.parametrize(
-    ("controller", "task"), [("fpd", "hpend-step"), ("pendubot-fuzzy", "pendubot-swingup")]
+    ("controller", "task", "params"),
+    [
+        ("fpd", "hpend-step", "paper"),
+        ("pendubot-fuzzy", "pendubot-swingup", "paper"),
+        ("energy-lqr", "realaigym-pendubot", "paper"),
+    ],
 )
-def test_the_batched_protocol_scores_every_episode_as_run_episode_does(controller, task):
-    """The nominal seeds and the robustness suite (engines included) run as batches; each
-    record's metrics equal those of the episode run alone in its perturbed environment."""
-    from fuzzygym.envs.env import FuzzyGymEnv
-    from fuzzygym.leaderboard import metrics
+def test_the_batched_protocol_scores_every_episode_as_the_episode_by_episode_one(controller, task, params):
+    """The nominal seeds and the robustness suite (engines included) run as one batch; each
+    record equals the one the reference path gives, each episode run alone through
+    run_episode in its perturbed environment and scored alone (the RealAIGym scores too)."""
+    from fuzzygym.leaderboard.protocol import evaluate_episodes
     from fuzzygym.leaderboard.robustness import suite
 
-    spec = get_task(task)
-    records = evaluate(controller, task, "paper", "robust")
-    ctrl = controllers.make(controller, spec)
-    expected = [controllers.run_episode(ctrl, FuzzyGymEnv(spec), seed=s) for s in NOMINAL_SEEDS]
-    expected += [controllers.run_episode(ctrl, p.make_env(spec), seed=0) for p in suite(spec)]
-    assert len(records) == len(expected) and any(p.category == "engine" for p in suite(spec))
-    for record, trace in zip(records, expected):
-        want = metrics.compute(trace, spec)
-        assert record.metrics.keys() >= want.keys()
-        for key, value in want.items():
-            got = record.metrics[key]
-            assert got == value or (math.isnan(got) and math.isnan(value)), (
-                record.category,
-                record.level,
-                key,
-            )
+    records = evaluate(controller, task, params, "robust")
+    assert any(r.category == "engine" for r in records) or not suite(task, categories=["engine"])
+    same_records(records, evaluate_episodes(controller, task, params, "robust"))
+
+
+def test_several_parameter_sets_in_one_batch_are_each_sets_own_evaluation():
+    from fuzzygym.leaderboard.protocol import evaluate_sets
+
+    both = evaluate_sets("fpid", "vpend-gerber", ["paper", "tuned"], "robust")
+    alone = evaluate("fpid", "vpend-gerber", "paper", "robust") + evaluate(
+        "fpid", "vpend-gerber", "tuned", "robust"
+    )
+    same_records(both, alone)
+    assert {r.params_name for r in both} == {"paper", "tuned"}
+    with pytest.raises(ValueError, match="give a list of parameter set names"):
+        evaluate_sets("fpid", "vpend-gerber", "paper")
