@@ -31,6 +31,7 @@ import numpy as np
 
 from fuzzygym.controllers.base import Controller
 from fuzzygym.controllers.registry import get_controller, make
+from fuzzygym.envs.batch_perturbations import values_key
 from fuzzygym.envs.tasks import TaskSpec, get_task
 
 
@@ -49,20 +50,15 @@ def take_rows(value: Any, rows: np.ndarray) -> Any:
 
 
 def parameter_key(values: Mapping[str, Any] | None) -> tuple | None:
-    """A hashable key equal for equal parameter sets (each value with its type, so ``1`` and
-    ``True`` stay apart), or ``None`` where a value is not hashable."""
+    """A hashable key equal for parameter sets of the same values bit for bit (``None`` and
+    ``{}`` alike: the paper set), or ``None`` where one cannot be made
+    (:func:`~fuzzygym.envs.batch_perturbations.values_key`; ``make`` refuses what is not a
+    mapping of numbers)."""
     if values is None:
         return ()
     if not isinstance(values, Mapping):
-        return None  # make() refuses it
-    try:
-        key = tuple(
-            sorted(((name, type(value), value) for name, value in values.items()), key=lambda e: e[0])
-        )
-        hash(key)
-    except TypeError:
         return None
-    return key
+    return values_key(values)
 
 
 class BatchController:

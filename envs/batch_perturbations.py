@@ -69,12 +69,12 @@ class BatchLayer:
         self.n_dof = task.n_dof
         self.n_actuated = task.plant_model.n_actuated
         self.dt = float(task.control_period)
-        checked: dict[str, dict[str, Any]] = {}
+        checked: dict[tuple, dict[str, Any]] = {}
         chosen = []  # per row, its checked settings (the checks may normalise them)
         for s in self.settings:
             if s is None:
                 continue
-            key = _settings_key(s)
+            key = values_key(s)
             values = checked.get(key) if key is not None else None
             if values is None:
                 values = dict(s)
@@ -165,12 +165,26 @@ class BatchLayer:
         return values[name]
 
 
-def _settings_key(values: Mapping[str, Any]) -> str | None:
-    """A key equal for equal settings (``repr`` tells ``1``, ``1.0`` and ``True`` apart and writes a
-    float's every bit), or ``None`` where a name is not text (the check refuses it)."""
+def values_key(values: Mapping[str, Any]) -> tuple | None:
+    """A hashable key equal only for mappings of the same values bit for bit (``1``, ``1.0``,
+    ``True``, ``0.0`` and ``-0.0`` stay apart; arrays by dtype, shape and bytes), or ``None``
+    where a name is not text or a value is of another kind (such a mapping shares nothing)."""
     if not all(isinstance(name, str) for name in values):
         return None
-    return repr(sorted(values.items()))
+    try:
+        return tuple(sorted((name, _frozen(value)) for name, value in values.items()))
+    except TypeError:
+        return None
+
+
+def _frozen(value: Any) -> tuple:
+    if isinstance(value, (bool, int, float, str, type(None), np.generic)):
+        return (type(value), repr(value))  # exact: a float's repr is its shortest round trip
+    if isinstance(value, np.ndarray) and value.dtype.kind != "O":
+        return (np.ndarray, value.dtype.str, value.shape, value.tobytes())
+    if isinstance(value, (list, tuple)):
+        return (type(value), tuple(_frozen(member) for member in value))
+    raise TypeError(type(value).__name__)
 
 
 def _per_setting(chosen: list[dict[str, Any]], function) -> list:

@@ -13,7 +13,7 @@ from fuzzygym.controllers.adapter import EpisodeTrace
 from fuzzygym.controllers.batch import BatchController, LoopBatch, make_batch
 from fuzzygym.controllers.natural import NaturalControlBatch
 from fuzzygym.controllers.rollout import run_batch
-from fuzzygym.envs.batch_perturbations import from_chains
+from fuzzygym.envs.batch_perturbations import BatchObservationNoise, from_chains
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import configure, get_task
 from fuzzygym.leaderboard.robustness import WRAPPERS, suite
@@ -253,6 +253,11 @@ def test_equal_seeds_and_settings_share_their_draws_and_give_the_single_episodes
         assert_same(trace, controllers.run_episode(controllers.make("pd", spec), env, seed=seed), repr(chain))
     (noise,) = [layer for layer in batch.layers if layer.wrapper == "ObservationNoise"]
     assert noise._noise.shape[1] == 1  # one seed among its rows: one stream drawn
+    # settings are shared only when equal bit for bit (an array's repr would round them)
+    close = BatchObservationNoise(
+        spec, [{"std": np.array([0.1234567891, 0.0])}, {"std": np.array([0.1234567892, 0.0])}]
+    )
+    assert close.std[0, 0] != close.std[1, 0]
 
 
 def test_make_batch_builds_each_distinct_parameter_set_once():
@@ -260,6 +265,8 @@ def test_make_batch_builds_each_distinct_parameter_set_once():
     batch = make_batch("fpd", "hpend-step", sets)
     ids = [id(single) for single in batch.singles]
     assert ids[0] == ids[2] == ids[4] and ids[1] == ids[3] and len(set(ids)) == 3  # 10 and 10.0 apart
+    signed = make_batch("fpid", "vpend-step", [{"Ki": 0.0}, {"Ki": -0.0}, {"Ki": 0.0}]).singles
+    assert signed[0] is signed[2] and signed[0] is not signed[1]  # 0.0 and -0.0 apart
     assert batch.stacked("tmax")[:, 0].tolist() == [15.0, 10.0, 15.0, 10.0, 15.0, 10.0]
     loop = make_batch("fpd", "hpend-step", sets, loop=True)
     assert isinstance(loop, LoopBatch) and len({id(single) for single in loop.singles}) == len(sets)
