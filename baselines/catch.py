@@ -58,9 +58,9 @@ The shipped models (``models/<task>/sac-lqr/``) were trained with
 from __future__ import annotations
 
 import itertools
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import Any, ClassVar, cast
 
 import gymnasium as gym
 import numpy as np
@@ -71,11 +71,17 @@ from fuzzygym.baselines.policy import (
     ALGORITHM_CONTROLLERS,
     REPO_MODELS_DIR,
     RUNS_MODELS_DIR,
+    PolicyBatch,
+    PolicyController,
     find_model,
     model_files,
 )
 from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.batch import BatchController
 from fuzzygym.controllers.lqr import (
+    batch_matvec,
+    batch_quadratic,
+    batch_state_error,
     goal_state,
     linearize_task,
     lqr_gain,
@@ -225,6 +231,7 @@ class CaughtPolicy(Controller):
     learned: ClassVar[bool] = True
     algo: ClassVar[str]
     supported_tasks = SUPPORTED
+    batch_class: ClassVar[type[BatchController]]  # CaughtBatch, set below
 
     @classmethod
     def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
@@ -272,6 +279,61 @@ class CaughtPolicy(Controller):
         if was:  # released: the policy decides afresh, as in training
             self.policy.reset()
         return self.policy.act(observation)
+
+
+class CaughtBatch(PolicyBatch):
+    """:class:`CaughtPolicy` on N copies: the policies as :class:`PolicyBatch` (one forward per
+    decision for the copies the LQR does not hold), each copy's switch in arrays (``lqr_active``,
+    ``catches``) with its own LQR (``K``, ``S``, ``u0``: one per parameter set) and thresholds;
+    the costs and LQR torques as the single :class:`Catch` computes them, row for row
+    (:func:`~fuzzygym.controllers.lqr.batch_quadratic`, :func:`~fuzzygym.controllers.lqr.batch_matvec`).
+    """
+
+    per_copy = PolicyBatch.per_copy + ("K", "S", "u0", "rho", "release", "lqr_active", "catches")
+
+    def __init__(self, singles: Sequence[Controller]):
+        super().__init__(singles)
+        catches = [cast(CaughtPolicy, single).catch for single in self.singles]
+        self.x_goal = catches[0].x_goal
+        self._mask = catches[0]._mask
+        self.K, self.S, self.u0 = (
+            np.stack([getattr(catch, name) for catch in catches]) for name in ("K", "S", "u0")
+        )
+        self.rho = np.array([catch.rho for catch in catches])
+        self.release = np.array([catch.release for catch in catches])
+        self.reset()
+
+    @staticmethod
+    def policy_of(single: Controller) -> PolicyController:
+        return cast(CaughtPolicy, single).policy
+
+    def reset(self, seeds: Sequence[int | None] | None = None) -> None:
+        super().reset(seeds)
+        self.lqr_active = np.zeros(self.n, dtype=np.bool_)
+        self.catches = np.zeros(self.n, dtype=np.int64)
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        state = np.asarray(observations, dtype=np.float64)[:, : 2 * self.n_dof]
+        error = batch_state_error(state, self.x_goal, self._mask)
+        cost = batch_quadratic(self.S, error)
+        was = self.lqr_active
+        catch = ~was & (cost < self.rho)
+        self.lqr_active = np.where(was, ~(cost > self.release * self.rho), catch)
+        self.catches += catch
+        released = np.flatnonzero(was & ~self.lqr_active)
+        if released.size:  # the policy decides afresh, as in training
+            self.release_policy(released)
+        torque = np.empty((self.n, self.task.plant_model.n_actuated))
+        lqr = np.flatnonzero(self.lqr_active)
+        if lqr.size:
+            torque[lqr] = self.u0[lqr] - batch_matvec(self.K[lqr], error[lqr])
+        policy = np.flatnonzero(~self.lqr_active)
+        if policy.size:
+            torque[policy] = self.policy_act(observations, policy)
+        return torque
+
+
+CaughtPolicy.batch_class = CaughtBatch
 
 
 CAUGHT_CONTROLLERS: dict[str, type[CaughtPolicy]] = {}

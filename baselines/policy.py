@@ -25,7 +25,9 @@ model, a corrupt archive) is refused with a ``ValueError`` saying why.
 from __future__ import annotations
 
 import json
+import weakref
 import zipfile
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, ClassVar, cast
 
@@ -35,6 +37,7 @@ import yaml
 from fuzzygym.baselines import hyperparams as hp
 from fuzzygym.baselines.features import FeatureMap
 from fuzzygym.controllers.base import Controller, Parameter
+from fuzzygym.controllers.batch import BatchController
 from fuzzygym.controllers.registry import register
 from fuzzygym.envs.tasks import TASKS, TaskSpec, get_task
 from fuzzygym.models import SHIPPED_MODELS_DIR
@@ -155,6 +158,7 @@ class PolicyController(Controller):
     learned: ClassVar[bool] = True
     algo: ClassVar[str]
     supported_tasks = tuple(TASKS)
+    batch_class: ClassVar[type[BatchController]]  # PolicyBatch, set below
 
     def __init__(
         self, task: TaskSpec | str, params: dict[str, Any] | None = None, model: str | Path | None = None
@@ -202,6 +206,234 @@ class PolicyController(Controller):
         self._held = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0) * self.torque_limit
         self._since = 1
         return self._held
+
+    def decide(self, observations: np.ndarray) -> np.ndarray:
+        """The policy's torques ``(N, n_actuated)`` for observations ``(N, 4 n_dof)``, every row
+        deciding now (no action repeat, no state): row ``i`` is, to the bit, what :meth:`act`
+        decides for ``observations[i]``, the network run once for all rows
+        (:func:`batch_predict`)."""
+        features = self.features(observations)
+        if self.normalizer is not None:
+            features = self.normalizer.normalize_obs(features)
+        return np.clip(batch_predict(self.model, features), -1.0, 1.0) * self.torque_limit
+
+
+# The shapes of torch's matrix products that ``baddbmm`` hands, one matrix of the batch at a time,
+# to the ``addmm`` a single row's ``nn.Linear`` calls (torch 2.x splits a batched product along the
+# batch when each product has at least this many multiply-adds, and below it sums in a loop of its
+# own; see ``bmm_out_or_baddbmm_`` in ATen's LinearAlgebra.cpp).
+ROWWISE_MIN_PRODUCT = 400
+
+
+def rowwise_linear(layer: Any, x: Any) -> Any:
+    """``layer(x[i : i + 1])`` for every row ``i`` of ``x`` ``(N, in)``, to the bit, as ``(N, out)``.
+
+    ``layer(x)`` on the whole batch is one matrix product whose kernel sums in another order than
+    the product of one row does (a few float32 ulps apart). A batched product of ``N`` one-row
+    matrices, ``baddbmm``, is one ``addmm`` per row: the single row's own call, without N trips
+    through Python. Products too small for that (the output layer of a policy: 64 inputs x 1
+    output) are called row by row."""
+    import torch
+
+    weight_t, bias = layer.weight.t(), layer.bias
+    n, (k, m) = x.shape[0], weight_t.shape
+    if k * m >= ROWWISE_MIN_PRODUCT:
+        rows = x.unsqueeze(1)
+        if bias is None:
+            return torch.bmm(rows, weight_t.expand(n, k, m)).squeeze(1)
+        return torch.baddbmm(bias.expand(n, 1, m), rows, weight_t.expand(n, k, m)).squeeze(1)
+    if bias is None:
+        return torch.cat([torch.mm(row, weight_t) for row in x.unsqueeze(1)])
+    return torch.cat([torch.addmm(bias, row, weight_t) for row in x.unsqueeze(1)])
+
+
+def _rowwise_elementwise(module: Any, x: Any) -> Any:
+    """An elementwise activation on every row as on one row alone. torch runs such an op in
+    vector registers over 16 (AVX2) or 32 (AVX-512) elements at a time and the rest of a tensor
+    one element at a time, and the two may round differently (``tanh``): rows whose width is a
+    multiple of 64 go through the vector path whole either way; rows narrower than 16 go through
+    the scalar path alone, which a strided view of the batch forces for all of them."""
+    import torch
+
+    width = x.shape[1]
+    if width % 64 == 0:
+        return module(x)
+    if width < 16:
+        spread = torch.empty(x.shape[0], 2 * width, dtype=x.dtype)[:, ::2]
+        spread.copy_(x)
+        return module(spread).contiguous()
+    return torch.cat([module(row) for row in x.unsqueeze(1)])
+
+
+def _rowwise_sequential(modules: Any, x: Any) -> Any:
+    from torch import nn
+
+    for module in modules:
+        if isinstance(module, nn.Linear):
+            x = rowwise_linear(module, x)
+        elif isinstance(module, (nn.Tanh, nn.ReLU, nn.ELU, nn.LeakyReLU, nn.Sigmoid, nn.Identity)):
+            x = _rowwise_elementwise(module, x)
+        else:
+            raise _NotRowwise(f"{type(module).__name__} in the network")
+    return x
+
+
+class _NotRowwise(Exception):
+    """A policy :func:`_rowwise_actions` does not know how to run row for row."""
+
+
+def _rowwise_actions(policy: Any, obs: Any) -> Any:
+    """The deterministic actions of SB3 ``policy`` for the float32 rows ``obs``, each row as
+    ``policy._predict`` computes it for that row alone: the MLP policies of PPO and A2C (the
+    Gaussian's mean), SAC (tanh of the squashed Gaussian's mean) and TD3 (its actor)."""
+    import torch
+    from stable_baselines3.common.distributions import DiagGaussianDistribution
+    from stable_baselines3.common.policies import ActorCriticPolicy
+    from stable_baselines3.common.torch_layers import FlattenExtractor
+
+    if isinstance(policy, ActorCriticPolicy):
+        extractor = policy.pi_features_extractor
+        if not isinstance(extractor, FlattenExtractor) or not isinstance(
+            policy.action_dist, DiagGaussianDistribution
+        ):
+            raise _NotRowwise("not an MLP policy with a Gaussian action")
+        latent = _rowwise_sequential(policy.mlp_extractor.policy_net, extractor(obs))
+        return rowwise_linear(policy.action_net, latent)
+    actor = getattr(policy, "actor", None)
+    if actor is None or not isinstance(actor.features_extractor, FlattenExtractor):
+        raise _NotRowwise(f"{type(policy).__name__}")
+    features = actor.features_extractor(obs)
+    if hasattr(actor, "latent_pi"):  # SAC: tanh of the mean of the squashed Gaussian
+        if getattr(actor, "use_sde", False):
+            raise _NotRowwise("gSDE")
+        mean = rowwise_linear(actor.mu, _rowwise_sequential(actor.latent_pi, features))
+        return _rowwise_elementwise(torch.nn.Tanh(), mean)
+    return _rowwise_sequential(actor.mu, features)  # TD3: the actor's MLP, tanh last
+
+
+def batch_predict(model: Any, observations: np.ndarray) -> np.ndarray:
+    """``model.predict(observations[i], deterministic=True)[0]`` for every row ``i``, to the bit,
+    as one array ``(N, n_actions)``, the network run once for all rows where it can be.
+
+    Why not ``model.predict(observations)``: a whole batch through ``nn.Linear`` is one matrix
+    product that sums in another order than a single row's (measured on the shipped models: a few
+    float32 ulps per action; over an episode the closed loops make up to a few percent of that in
+    their metrics, see ``tests/test_batch_learned.py``). The rows are run as
+    :func:`rowwise_linear` runs them instead. The first call for a model checks the row-wise
+    forward on probe rows against ``model.predict`` row by row; a model whose row-wise forward
+    is not its single forward to the bit there (a policy of another kind, another torch) acts
+    row by row through ``model.predict``, as N single controllers would."""
+    obs = np.asarray(observations)
+    rowwise = _rowwise_checked(model)
+    if not rowwise:
+        return np.stack([model.predict(row, deterministic=True)[0] for row in obs])
+    return _predict_rows(model, obs)
+
+
+def _predict_rows(model: Any, obs: np.ndarray) -> np.ndarray:
+    """What ``policy.predict`` does around ``_predict`` (tensor, no gradient, reshape, unscale
+    or clip), with :func:`_rowwise_actions` in place of ``_predict``."""
+    import torch
+    from gymnasium import spaces
+
+    policy = model.policy
+    policy.set_training_mode(False)
+    with torch.no_grad():
+        tensor = torch.as_tensor(np.asarray(obs)).float()  # preprocess_obs of a Box: .float()
+        actions = _rowwise_actions(policy, tensor).cpu().numpy()
+    actions = actions.reshape((-1, *policy.action_space.shape))
+    if isinstance(policy.action_space, spaces.Box):
+        if policy.squash_output:
+            return policy.unscale_action(actions)
+        return np.clip(actions, policy.action_space.low, policy.action_space.high)
+    return actions
+
+
+_ROWWISE: weakref.WeakKeyDictionary[Any, bool] = weakref.WeakKeyDictionary()
+PROBE_ROWS = (1, 3, 17)  # batch sizes of the check: one row, a few, more than the vector width
+
+
+def _rowwise_checked(model: Any) -> bool:
+    """Whether :func:`_predict_rows` is ``model.predict`` row by row, to the bit, on probe rows
+    (standard-normal inputs of the observation space's shape, fixed seed); decided once per model."""
+    verdict = _ROWWISE.get(model)
+    if verdict is None:
+        shape = model.observation_space.shape
+        probe = np.random.default_rng(0).standard_normal((max(PROBE_ROWS), *shape)).astype(np.float32)
+        try:
+            single = np.stack([model.predict(row, deterministic=True)[0] for row in probe])
+            verdict = all(np.array_equal(_predict_rows(model, probe[:n]), single[:n]) for n in PROBE_ROWS)
+        except _NotRowwise:
+            verdict = False
+        _ROWWISE[model] = verdict
+    return verdict
+
+
+class PolicyBatch(BatchController):
+    """:class:`PolicyController` on N copies: per decision one forward of the network for every
+    copy that decides (:meth:`PolicyController.decide`: the same features and normalisation per
+    row, deterministic actions), each copy's action repeat in arrays (``held``, ``since``,
+    ``holding``). Copies of different models (a ``model`` per parameter set) are one forward
+    per model.
+
+    Each copy acts, to the bit, as its single controller would (:func:`batch_predict`), so a
+    batched episode is the episode of :func:`~fuzzygym.controllers.adapter.run_episode` (test).
+    """
+
+    per_copy: ClassVar[tuple[str, ...]] = ("policy_index", "frame_skip", "held", "since", "holding")
+
+    def __init__(self, singles: Sequence[Controller]):
+        super().__init__(singles)
+        policies = [self.policy_of(single) for single in self.singles]
+        distinct: dict[int, int] = {}
+        self.policies: list[PolicyController] = []
+        index = []
+        for policy in policies:  # one network per loaded model (copies of one single share it)
+            if id(policy.model) not in distinct:
+                distinct[id(policy.model)] = len(self.policies)
+                self.policies.append(policy)
+            index.append(distinct[id(policy.model)])
+        self.policy_index = np.array(index, dtype=np.int64)
+        self.frame_skip = np.array([policy.frame_skip for policy in policies], dtype=np.int64)
+        self.torque_limit = np.asarray(self.task.torque_limit, dtype=np.float64)
+        self.reset()
+
+    @staticmethod
+    def policy_of(single: Controller) -> PolicyController:
+        """The :class:`PolicyController` that acts for ``single``."""
+        return cast(PolicyController, single)
+
+    def reset(self, seeds: Sequence[int | None] | None = None) -> None:
+        self.held = np.zeros((self.n, self.task.plant_model.n_actuated))
+        self.since = np.zeros(self.n, dtype=np.int64)
+        self.holding = np.zeros(self.n, dtype=np.bool_)
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        return self.policy_act(observations, np.arange(self.n))
+
+    def policy_act(self, observations: np.ndarray, rows: np.ndarray) -> np.ndarray:
+        """:meth:`PolicyController.act` of the copies ``rows`` (their action repeat advances;
+        the other copies' does not): torques ``(len(rows), n_actuated)``."""
+        deciding = ~self.holding[rows] | (self.since[rows] >= self.frame_skip[rows])
+        self.since[rows[~deciding]] += 1
+        decide = rows[deciding]
+        if decide.size:
+            obs = np.asarray(observations)
+            for k, policy in enumerate(self.policies):
+                which = decide if len(self.policies) == 1 else decide[self.policy_index[decide] == k]
+                if which.size:
+                    self.held[which] = policy.decide(obs[which])
+            self.since[decide] = 1
+            self.holding[decide] = True
+        return self.held[rows]
+
+    def release_policy(self, rows: np.ndarray) -> None:
+        """The copies ``rows`` decide afresh at their next action (as :meth:`PolicyController.reset`)."""
+        self.holding[rows] = False
+        self.since[rows] = 0
+
+
+PolicyController.batch_class = PolicyBatch
 
 
 def task_observation_space(task: TaskSpec):
