@@ -231,20 +231,46 @@ def rowwise_linear(layer: Any, x: Any) -> Any:
     ``layer(x)`` on the whole batch is one matrix product whose kernel sums in another order than
     the product of one row does (a few float32 ulps apart). A batched product of ``N`` one-row
     matrices, ``baddbmm``, is one ``addmm`` per row: the single row's own call, without N trips
-    through Python. Products too small for that (the output layer of a policy: 64 inputs x 1
-    output) are called row by row."""
+    through Python. A product too small for torch to split that way is made big enough with
+    outputs of zero weight where it has many outputs (a first layer of 4 inputs x 64: the kernel
+    that sums each of 64 outputs sums each of 100 the same way), and is called row by row where
+    it has few (an output layer of 64 inputs x 1: one output takes another kernel than several)."""
     import torch
 
     weight_t, bias = layer.weight.t(), layer.bias
     n, (k, m) = x.shape[0], weight_t.shape
-    if k * m >= ROWWISE_MIN_PRODUCT:
-        rows = x.unsqueeze(1)
-        if bias is None:
-            return torch.bmm(rows, weight_t.expand(n, k, m)).squeeze(1)
-        return torch.baddbmm(bias.expand(n, 1, m), rows, weight_t.expand(n, k, m)).squeeze(1)
     if bias is None:
-        return torch.cat([torch.mm(row, weight_t) for row in x.unsqueeze(1)])
-    return torch.cat([torch.addmm(bias, row, weight_t) for row in x.unsqueeze(1)])
+        bias = torch.zeros(m, dtype=weight_t.dtype)
+    if k * m < ROWWISE_MIN_PRODUCT and m < WIDE_OUTPUTS:
+        return torch.cat([torch.addmm(bias, row, weight_t) for row in x.unsqueeze(1)])
+    if k * m < ROWWISE_MIN_PRODUCT:
+        weight_t, bias = _widened(layer, weight_t, bias)
+    wide = weight_t.shape[1]
+    out = torch.baddbmm(bias.expand(n, 1, wide), x.unsqueeze(1), weight_t.expand(n, k, wide)).squeeze(1)
+    return out[:, :m] if wide > m else out
+
+
+WIDE_OUTPUTS = 16  # outputs from which a product's kernel is the same for more outputs (measured)
+_WIDENED: weakref.WeakKeyDictionary[Any, tuple[int, int, Any, Any]] = weakref.WeakKeyDictionary()
+
+
+def _widened(layer: Any, weight_t: Any, bias: Any) -> tuple[Any, Any]:
+    """``layer``'s transposed weights and bias with zero outputs appended up to
+    :data:`ROWWISE_MIN_PRODUCT` multiply-adds per row; kept until the layer's weights change."""
+    import torch
+
+    versions = (layer.weight._version, -1 if layer.bias is None else layer.bias._version)
+    kept = _WIDENED.get(layer)
+    if kept is None or kept[:2] != versions:
+        k, m = weight_t.shape
+        wide = -(-ROWWISE_MIN_PRODUCT // k)
+        padded_weight = torch.zeros(wide, k, dtype=weight_t.dtype)  # laid out as nn.Linear's weight
+        padded_weight[:m] = layer.weight
+        padded_bias = torch.zeros(wide, dtype=bias.dtype)
+        padded_bias[:m] = bias
+        kept = (*versions, padded_weight.t(), padded_bias)
+        _WIDENED[layer] = kept
+    return kept[2], kept[3]
 
 
 def _rowwise_elementwise(module: Any, x: Any) -> Any:
@@ -337,7 +363,8 @@ def _predict_rows(model: Any, obs: np.ndarray) -> np.ndarray:
     from gymnasium import spaces
 
     policy = model.policy
-    policy.set_training_mode(False)
+    if policy.training:
+        policy.set_training_mode(False)
     with torch.no_grad():
         tensor = torch.as_tensor(np.asarray(obs)).float()  # preprocess_obs of a Box: .float()
         actions = _rowwise_actions(policy, tensor).cpu().numpy()

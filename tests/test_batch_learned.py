@@ -56,6 +56,25 @@ def test_every_shipped_model_is_batched_natively():
     for name, task in SHIPPED:
         batch = make_batch(name, task, [{"model": str(model_dir(name, task))}] * 3)
         assert type(batch) is (CaughtBatch if name == "sac-lqr" else PolicyBatch), (name, task)
+        (policy,) = batch.policies
+        assert policy_module._rowwise_checked(policy.model), (name, task)  # one pass, not row by row
+
+
+@pytest.mark.parametrize(("inputs", "outputs"), [(4, 64), (6, 64), (12, 128), (64, 1), (128, 3)])
+def test_a_layer_run_row_for_row_is_each_row_alone(inputs, outputs):
+    """Every shape a policy layer has (the first layers of the pendulums' policies are too small
+    for torch to split them; the output layers too narrow to widen), before and after its weights
+    change in place (the widened copy is made again)."""
+    import torch
+
+    torch.manual_seed(0)
+    layer = torch.nn.Linear(inputs, outputs)
+    x = torch.randn(23, inputs)
+    with torch.no_grad():
+        for _ in range(2):
+            alone = torch.cat([layer(x[i : i + 1]) for i in range(len(x))])
+            assert torch.equal(policy_module.rowwise_linear(layer, x), alone)
+            layer.weight.mul_(1.5)
 
 
 @pytest.mark.parametrize(("name", "task"), SHIPPED)
