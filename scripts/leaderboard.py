@@ -19,6 +19,7 @@ import argparse
 import os
 import sys
 import time
+from collections.abc import Iterable
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -27,11 +28,8 @@ ROOT = Path(__file__).resolve().parent.parent
 SHIPPED_BOARD = ROOT / "docs" / "leaderboard.json"
 
 
-def _evaluate_job(job: tuple[str, str, str, str]):
-    from fuzzygym.leaderboard.protocol import evaluate
-
-    controller, task, params, suite = job
-    return job, evaluate(controller, task, params, suite)
+Job = tuple[str, str, str, str]  # (controller, task, params, suite): one row of the board
+Group = tuple[str, str, tuple[str, ...], str]  # a controller's rows on one task: one batch
 
 
 def jobs_for_all(suite: str) -> list[tuple[str, str, str, str]]:
@@ -52,22 +50,213 @@ def jobs_for_all(suite: str) -> list[tuple[str, str, str, str]]:
     return jobs
 
 
-def run_jobs(jobs, store, workers: int, progress: bool = True) -> None:
+def job_groups(jobs: list[Job]) -> list[Group]:
+    """The jobs of one controller on one task as one group (in the order of their first job)."""
+    groups: dict[tuple[str, str, str], list[str]] = {}
+    for controller, task, params, suite in jobs:
+        groups.setdefault((controller, task, suite), []).append(params)
+    return [(controller, task, tuple(params), suite) for (controller, task, suite), params in groups.items()]
+
+
+# What the scheduler assumes, in seconds on this project's 2 shared cores (fitted to the group
+# times `scripts/bench.py leaderboard` prints): a batch's control period (Python around the
+# compiled step) per engine it runs on, an analytic copy's period, a pymunk copy's engine substep,
+# a learned policy's decision; and what a worker pays once: numba compiling a plant's step kernels
+# (analytic; pymunk) and importing torch with Stable-Baselines3.
+STEP_COST, COPY_COST, PYMUNK_COST, DECISION_COST = 3e-4, 3e-6, 1e-5, 5e-4
+SETUP_COST = {"analytic": 4.0, "pymunk": 2.0, "torch": 3.0}
+
+
+def _engine_copies(group: Group) -> int:
+    from fuzzygym.envs.tasks import get_task
+    from fuzzygym.leaderboard.robustness import suite as robustness_suite
+
+    controller, task, params, suite = group
+    if suite != "robust":
+        return 0
+    return sum(p.category == "engine" for p in robustness_suite(get_task(task))) * len(params)
+
+
+def group_cost(group: Group) -> float:
+    """The estimated seconds of ``group``'s batch in a worker that has paid its set-up."""
+    from fuzzygym.envs.tasks import get_task
+    from fuzzygym.leaderboard.protocol import NOMINAL_SEEDS, is_learned
+    from fuzzygym.leaderboard.robustness import suite as robustness_suite
+
+    controller, task, params, suite = group
+    spec = get_task(task)
+    entries = robustness_suite(spec) if suite == "robust" else []
+    moved = _engine_copies(group)
+    copies = (len(NOMINAL_SEEDS) + len(entries)) * len(params) - moved
+    engines = 1 + (moved > 0)
+    steps = spec.horizon_steps
+    cost = steps * (STEP_COST * engines + COPY_COST * copies)
+    if moved:
+        cost += moved * steps * spec.pymunk_substeps * PYMUNK_COST
+    if is_learned(controller):
+        cost += steps * DECISION_COST * engines
+    return cost
+
+
+def needs(group: Group) -> frozenset[str]:
+    """What a worker sets up for ``group``: its plant's step kernels (one compilation serves
+    every task on the plant), the pymunk build's where it has engine copies, torch where learned."""
+    from fuzzygym.envs.tasks import get_task
+    from fuzzygym.leaderboard.protocol import is_learned
+
+    items = {_plant(group)}
+    if _engine_copies(group):
+        items.add(f"{get_task(group[1]).plant}/pymunk")
+    if is_learned(group[0]):
+        items.add("torch")
+    return frozenset(items)
+
+
+def setup_cost(items: Iterable[str]) -> float:
+    return sum(SETUP_COST[item.rpartition("/")[2]] for item in items)
+
+
+def next_group(
+    remaining: list[Group], costs: dict[Group, float], mine: set[str], others: set[str]
+) -> Group | None:
+    """The group an idle worker takes (``mine``: what it has set up; ``others``: what the other
+    workers have), the longest first within each rule: one it has everything for; else one of
+    a plant it has compiled; else one of a plant nobody has, from the plant with the most work
+    left; else one of another worker's plants where taking it over ends that plant's work sooner
+    (its set-up and cost below the rest of that plant's work); else none (the worker stops)."""
+    plant = {g: _plant(g) for g in remaining}
+    left: dict[str, float] = {}
+    for g in remaining:
+        left[plant[g]] = left.get(plant[g], 0.0) + costs[g]
+    fresh = [g for g in remaining if plant[g] not in others | mine]
+    most = max({plant[g] for g in fresh}, key=lambda p: left[p]) if fresh else None
+    for candidates in (
+        [g for g in remaining if needs(g) <= mine],
+        [g for g in remaining if plant[g] in mine],
+        [g for g in fresh if plant[g] == most],
+        [g for g in remaining if setup_cost(needs(g) - mine) + costs[g] < left[plant[g]]],
+    ):
+        if candidates:
+            return max(candidates, key=lambda g: costs[g])
+    return None
+
+
+def _plant(group: Group) -> str:
+    from fuzzygym.envs.tasks import get_task
+
+    return f"{get_task(group[1]).plant}/analytic"
+
+
+def run_jobs(
+    jobs, store, workers: int, progress: bool = True, reference: bool = False
+) -> dict[Group, tuple[int, float]]:
+    """Evaluate ``jobs`` into ``store`` with ``workers`` processes; returns, per group, the
+    worker that ran it and its seconds there.
+
+    Each controller's rows on a task are one batched evaluation (:func:`job_groups`,
+    :func:`~fuzzygym.leaderboard.protocol.evaluate_sets`). The parent hands the groups out one
+    at a time to whichever worker is idle (:func:`next_group`: longest first, preferring groups
+    the worker has set up for, so that each worker compiles few plants' step kernels). With
+    ``reference=True``: run-all as it ran before the batches, for ``scripts/bench.py
+    leaderboard`` to time against: one job at a time by the episode-by-episode protocol, in the
+    jobs' order, through a spawn pool's ``imap_unordered``."""
     from tqdm import tqdm
 
+    from fuzzygym.leaderboard.protocol import evaluate_group, run_all_worker
+
     bar = tqdm(total=len(jobs), desc="evaluations", disable=not progress)
+    seconds: dict[Group, tuple[int, float]] = {}
+    if reference:
+        _run_reference(jobs, store, workers, bar)
+        bar.close()
+        return seconds
+    groups = job_groups(jobs)
+    costs = {group: group_cost(group) for group in groups}
+
+    def done(group, records, wall, worker=0) -> None:
+        store.add_many(records)
+        seconds[group] = (worker, wall)
+        bar.set_postfix_str(f"{group[0]} on {group[1]} ({', '.join(group[2])})")
+        bar.update(len(group[2]))
+
     if workers == 1:
-        results = map(_evaluate_job, jobs)
+        for group in sorted(groups, key=lambda g: -costs[g]):
+            done(*evaluate_group(group))
+        bar.close()
+        return seconds
+    import multiprocessing
+    from multiprocessing.connection import wait
+
+    context = multiprocessing.get_context("spawn")
+    pipes, processes = [], []
+    setups: list[set[str]] = []
+    for _ in range(min(workers, len(groups))):
+        parent, child = context.Pipe()
+        process = context.Process(target=run_all_worker, args=(child,), daemon=True)
+        process.start()
+        child.close()
+        pipes.append(parent)
+        processes.append(process)
+        setups.append(set())
+    remaining = list(groups)
+    busy = {}
+
+    def hand_out(k: int) -> None:
+        others = set().union(*(setups[j] for j in range(len(pipes)) if j != k))
+        group = next_group(remaining, costs, setups[k], others)
+        if group is None:
+            return
+        remaining.remove(group)
+        setups[k].update(needs(group))
+        pipes[k].send(group)
+        busy[k] = group
+
+    try:
+        for k in range(len(pipes)):
+            hand_out(k)
+        while busy:
+            for connection in wait([pipes[k] for k in busy]):
+                k = pipes.index(connection)
+                try:
+                    ok, result = connection.recv()
+                except EOFError:
+                    raise RuntimeError(f"a run-all worker died evaluating {busy[k]}") from None
+                del busy[k]
+                if not ok:
+                    raise result
+                done(*result, k)
+                hand_out(k)
+                if not busy and remaining:  # every worker stopped: one takes the rest
+                    setups[k].update(*(needs(g) for g in remaining))
+                    hand_out(k)
+    finally:
+        for connection in pipes:
+            try:
+                connection.send(None)
+            except (BrokenPipeError, OSError):
+                pass
+        for process in processes:
+            process.join(timeout=10)
+            if process.is_alive():
+                process.terminate()
+        bar.close()
+    return seconds
+
+
+def _run_reference(jobs, store, workers: int, bar) -> None:
+    from fuzzygym.leaderboard.protocol import evaluate_job_episodes
+
+    if workers == 1:
+        results = map(evaluate_job_episodes, jobs)
     else:
         import multiprocessing
 
         pool = multiprocessing.get_context("spawn").Pool(workers)
-        results = pool.imap_unordered(_evaluate_job, jobs)
+        results = pool.imap_unordered(evaluate_job_episodes, jobs)
     for job, records in results:
         store.add_many(records)
         bar.set_postfix_str(f"{job[0]} on {job[1]} ({job[2]})")
         bar.update()
-    bar.close()
     if workers != 1:
         pool.close()
         pool.join()

@@ -351,3 +351,50 @@ def test_several_parameter_sets_in_one_batch_are_each_sets_own_evaluation():
     assert {r.params_name for r in both} == {"paper", "tuned"}
     with pytest.raises(ValueError, match="give a list of parameter set names"):
         evaluate_sets("fpid", "vpend-gerber", "paper")
+
+
+def test_run_all_hands_each_worker_the_plants_it_has_compiled_longest_first():
+    cli = load_script()
+    groups = cli.job_groups(cli.jobs_for_all("robust"))
+    assert len(groups) < len(cli.jobs_for_all("robust"))  # paper and tuned sets share a batch
+    assert ("fpd", "vpend-step", ("paper", "tuned"), "robust") in groups
+    costs = {group: cli.group_cost(group) for group in groups}
+    # Two workers taking groups as they go idle, each clocked by the estimates.
+    remaining, setups, clocks, taken = list(groups), [set(), set()], [0.0, 0.0], [[], []]
+    while remaining:
+        k = min((0, 1), key=lambda j: clocks[j])
+        group = cli.next_group(remaining, costs, setups[k], setups[1 - k])
+        if group is None:
+            clocks[k] = float("inf")
+            continue
+        remaining.remove(group)
+        clocks[k] += costs[group] + cli.setup_cost(cli.needs(group) - setups[k])
+        setups[k] |= cli.needs(group)
+        taken[k].append(group)
+    assert sorted(taken[0] + taken[1]) == sorted(groups)
+    plants = [{item for item in setup if item.endswith("/analytic")} for setup in setups]
+    assert not plants[0] & plants[1]  # no plant compiled twice
+    for mine in taken:  # longest first within each plant
+        for plant in {get_task(g[1]).plant for g in mine}:
+            seq = [costs[g] for g in mine if get_task(g[1]).plant == plant]
+            assert seq == sorted(seq, reverse=True)
+    busy = [sum(costs[g] for g in mine) for mine in taken]  # estimated work, set-ups aside
+    assert max(busy) < 1.5 * min(busy)
+
+
+@pytest.mark.slow
+def test_run_all_batched_and_episode_by_episode_store_the_same_rows(tmp_path):
+    cli = load_script()
+    jobs = [
+        ("fpd", "hpend-step", "paper", "nominal"),
+        ("fpd", "hpend-step", "tuned", "nominal"),
+        ("pd", "vpend-step", "paper", "nominal"),
+        ("lqr", "pendubot-balance", "paper", "nominal"),
+    ]
+    tables = []
+    for reference in (True, False):
+        with ResultStore(tmp_path / f"{reference}.db") as store:
+            seconds = cli.run_jobs(jobs, store, workers=2, progress=False, reference=reference)
+            tables.append(rows(store.query()))
+    assert json.dumps(tables[0], sort_keys=True) == json.dumps(tables[1], sort_keys=True)
+    assert len(tables[1]) == 4 and len(seconds) == 3 and {w for w, _ in seconds.values()} == {0, 1}
