@@ -10,6 +10,7 @@ from optuna.storages._cached_storage import _CachedStorage
 from optuna.trial import TrialState
 
 from fuzzygym.tuners import TuneConfig, tune
+from fuzzygym.tuners.objective import CHECKPOINTS
 from fuzzygym.tuners.study import make_sampler
 
 
@@ -68,7 +69,8 @@ def test_a_batched_trial_is_written_once_with_its_parameters(tmp_path, monkeypat
     assert calls["set_trial_param"] == n_params  # the enqueued trial's alone: the others came whole
     assert calls["set_trial_user_attr"] <= 12 * 2  # worker (enqueued trial only) and metrics
     assert calls["set_study_user_attr"] <= 1 + 3  # the settings, then the sampler once per batch
-    assert all(t.user_attrs["worker"] == 0 and "metrics" in t.user_attrs for t in trials)
+    assert all(t.user_attrs["worker"] == 0 for t in trials)
+    assert all("metrics" in t.user_attrs for t in trials if t.state == TrialState.COMPLETE)
 
 
 def test_a_resume_with_another_batch_size_is_refused_naming_it(tmp_path):
@@ -104,3 +106,28 @@ def test_a_batched_study_keeps_an_exact_budget_and_a_failed_trial_goes_on(tmp_pa
     assert states[TrialState.RUNNING] == states[TrialState.WAITING] == 0
     failed = [t for t in study.get_trials() if "failure" in t.user_attrs]
     assert all("diverged" in t.user_attrs["failure"] for t in failed)
+
+
+def test_a_batched_study_prunes_inside_its_batches(tmp_path):
+    """ITAE only grows, so at each checkpoint of a batch's episodes a trial already worse than
+    the median of the finished ones stops there, pruned, with its partial cost as its value."""
+    study = tune(
+        TuneConfig(
+            task="vpend-step",
+            controller="fpd",
+            trials=24,
+            batch=6,
+            sampler="random",
+            seed=2,
+            storage=str(tmp_path / "s.db"),
+            progress=False,
+        )
+    )
+    trials = study.get_trials()
+    pruned = [t for t in trials if t.state == TrialState.PRUNED and "failure" not in t.user_attrs]
+    assert pruned and all(t.number >= 6 for t in pruned)  # the first batch has no median to beat
+    for t in pruned:
+        assert t.value == t.intermediate_values[max(t.intermediate_values)]
+    complete = [t for t in trials if t.state == TrialState.COMPLETE]
+    # the pruner's reads are stored: one per checkpoint before the horizon, as run_episode's
+    assert all(sorted(t.intermediate_values) == list(range(1, CHECKPOINTS)) for t in complete)

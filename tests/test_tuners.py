@@ -511,7 +511,8 @@ def test_a_robust_trial_is_one_batched_rollout_equal_to_its_scenarios_one_by_one
 def test_a_batched_study_asks_the_same_trials_and_scores_them_as_one_by_one(tmp_path):
     """With a sampler that ignores the history (random), a study told in batches of 4 holds the
     same parameter sets as one run trial by trial, and the same values where both completed
-    (the sequential study may prune; a batch does not). Its budget is exact and it repeats."""
+    (each may prune others: a batch's pruner sees fewer finished trials). Its budget is exact
+    and it repeats."""
 
     def study_of(batch: int, name: str):
         config = TuneConfig(
@@ -527,9 +528,8 @@ def test_a_batched_study_asks_the_same_trials_and_scores_them_as_one_by_one(tmp_
 
     one, batched, again = study_of(1, "one"), study_of(4, "batched"), study_of(4, "again")
     assert len(batched) == len(one) == 10
-    assert all(t.state == TrialState.COMPLETE for t in batched)
     assert [t.params for t in batched] == [t.params for t in one] == [t.params for t in again]
-    assert [t.value for t in batched] == [t.value for t in again]
+    assert [(t.state, t.value) for t in batched] == [(t.state, t.value) for t in again]
     complete = [(a.value, b.value) for a, b in zip(one, batched) if a.state == TrialState.COMPLETE]
     assert complete and all(a == b for a, b in complete)
 

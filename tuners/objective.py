@@ -231,20 +231,68 @@ def evaluate_many(
     scenarios: Sequence[Scenario] = (NOMINAL,),
     how: str = "mean",
     seed: int = 0,
-) -> list[tuple[list[float], dict[str, float]] | TrialFailed]:
+    prune: Callable[[int, float, int], bool] | None = None,
+) -> list[tuple[list[float], dict[str, float]] | TrialFailed | optuna.TrialPruned]:
     """:func:`evaluate` of every parameter set in ``params`` at once: one batched rollout of
-    ``len(params) x len(scenarios)`` copies. Per set, its ``(costs, metrics)`` or the
-    :class:`TrialFailed` that ``evaluate`` would raise (no intermediate values are reported)."""
+    ``len(params) x len(scenarios)`` copies. Per set, its ``(costs, metrics)``, the
+    :class:`TrialFailed` that ``evaluate`` would raise, or ``optuna.TrialPruned``.
+
+    A set that diverges in one scenario stops in all (it has failed). With ``prune`` and a cost
+    that only accumulates, at each of ``CHECKPOINTS`` points of the episode every set whose
+    copies are all still running gets ``prune(i, value, k)``: ``value`` the aggregate of its
+    scenarios' partial first costs, a lower bound of its final cost, as a sequential nominal
+    trial reports it; when it returns True the set stops there, pruned."""
+    n = len(scenarios)
     copies = [values for values in params for _ in scenarios]
     worlds = [scenario.entry(task) for scenario in scenarios]
     entries = [world for _ in params for world in worlds]
-    traces = run_batch(make_batch(controller, task, copies), [seed] * len(copies), perturbations=entries)
-    n = len(scenarios)
+    pruned: dict[int, optuna.TrialPruned] = {}
+    hook = None
+    if prune is not None and costs[0].accumulating:
+        names = needed_metrics(costs[:1])
+
+        def hook(partial: dict[int, Any], k: int) -> list[int]:
+            complete = sorted(
+                i for i in {copy // n for copy in partial} if all(i * n + j in partial for j in range(n))
+            )
+            values = iter(
+                metric_functions.compute_many(
+                    [partial[i * n + j] for i in complete for j in range(n)], task, names
+                )
+            )
+            stop = []
+            for i in complete:
+                value = aggregate([costs[0](next(values), task) for _ in range(n)], how)
+                if prune(i, value, k):
+                    pruned[i] = optuna.TrialPruned(f"pruned at step {k} with intermediate cost {value:.4g}")
+                    stop.extend(range(i * n, (i + 1) * n))
+            return stop
+
+    traces = run_batch(
+        make_batch(controller, task, copies),
+        [seed] * len(copies),
+        perturbations=entries,
+        checkpoints=CHECKPOINTS if hook is not None else 0,
+        on_checkpoint=hook,
+        groups=[i for i in range(len(params)) for _ in range(n)],
+    )
     per_set = [traces[i * n : (i + 1) * n] for i in range(len(params))]
-    results: list[tuple[list[float], dict[str, float]] | TrialFailed] = []
-    for traces_, values in zip(per_set, _metrics(per_set, task, costs)):
+    scored = [i for i in range(len(params)) if i not in pruned and not any(t.diverged for t in per_set[i])]
+    metrics = dict(zip(scored, _metrics([per_set[i] for i in scored], task, costs)))
+    results: list[tuple[list[float], dict[str, float]] | TrialFailed | optuna.TrialPruned] = []
+    for i, traces_ in enumerate(per_set):
+        diverged = [k for k, trace in enumerate(traces_) if trace.diverged]
+        if i in pruned:
+            results.append(pruned[i])
+            continue
+        if diverged:  # the set's other scenarios were stopped where it diverged: not scored
+            trace = traces_[diverged[0]]
+            results.append(
+                TrialFailed(f"simulation diverged at t = {trace.time[-1]:.3f} s (scenario {diverged[0]})")
+            )
+            continue
         try:
-            results.append(_score(traces_, values, task, costs, how, None))
+            results.append(_score(traces_, metrics[i], task, costs, how, None))
         except TrialFailed as failure:
             results.append(failure)
     return results
@@ -272,6 +320,10 @@ def _metrics(per_set: Sequence[Sequence[Any]], task: TaskSpec, costs: Sequence[C
     return [[first] + [next(others) for _ in traces[1:]] for first, traces in zip(firsts, per_set)]
 
 
+def _divergence(trace, k: int) -> TrialFailed:
+    return TrialFailed(f"simulation diverged at t = {trace.time[-1]:.3f} s (scenario {k})")
+
+
 def _score(traces, values, task, costs, how, report) -> tuple[list[float], dict[str, float]]:
     """The aggregated costs of one parameter set's episodes (one per scenario, in order, with
     their metrics ``values``) and the metrics of the first; ``report`` gets the running
@@ -279,7 +331,7 @@ def _score(traces, values, task, costs, how, report) -> tuple[list[float], dict[
     per_scenario: list[list[float]] = []
     for k, (trace, metrics) in enumerate(zip(traces, values)):
         if trace.diverged:
-            raise TrialFailed(f"simulation diverged at t = {trace.time[-1]:.3f} s (scenario {k})")
+            raise _divergence(trace, k)
         scenario_costs = [cost(metrics, task) for cost in costs]
         if not all(math.isfinite(c) for c in scenario_costs):
             raise TrialFailed(f"cost is not finite ({scenario_costs}) in scenario {k}")

@@ -45,6 +45,7 @@ from fuzzygym.envs.cli_args import comma_list, integer, option, seconds
 from fuzzygym.envs.tasks import ENV_IDS, TaskSpec, get_task
 from fuzzygym.tuners.batched import MirroredStudy
 from fuzzygym.tuners.objective import NOMINAL, Constraint, Cost, Objective, draw_scenarios, evaluate_many
+from fuzzygym.tuners.pruner import LatestMedianPruner
 from fuzzygym.tuners.space import select
 from fuzzygym.tuners.storage import DEFAULT_STORAGE, has_heartbeat, is_memory, open_storage
 
@@ -165,8 +166,8 @@ class TuneConfig:
     )
     batch: int = option(
         1,
-        "trials asked together and evaluated as one batched rollout, told when it ends (no pruning"
-        " inside a batch; default: %(default)s)",
+        "trials asked together and evaluated as one batched rollout (TPE with a constant liar,"
+        " CMA-ES one generation per batch; default: %(default)s)",
         type=integer("batch", 1),
         group=RUN,
     )
@@ -563,7 +564,7 @@ def open_study(
         study_name=name,
         storage=storage,
         sampler=ResumableSampler(config.sampler, config.seed, n_objectives, worker, config.batch),
-        pruner=optuna.pruners.MedianPruner(n_startup_trials=5, n_warmup_steps=2),
+        pruner=LatestMedianPruner(n_startup_trials=5, n_warmup_steps=2),
         directions=["minimize"] * n_objectives,
         load_if_exists=True,
     )
@@ -649,9 +650,10 @@ def run_trials(
 
 def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: Budget, size: int) -> None:
     """Ask ``size`` trials of the mirrored study, evaluate their parameter sets as one batched
-    rollout (:func:`fuzzygym.tuners.objective.evaluate_many`) and tell each its outcome as
-    ``study.optimize`` would have recorded it: over-budget and aborted trials failed, a failed
-    single-objective trial pruned with its reason. Ctrl-C twice aborts the whole batch. Every
+    rollout (:func:`fuzzygym.tuners.objective.evaluate_many`, which prunes a single-objective
+    trial at the checkpoints of its episodes as the study's pruner decides) and tell each its
+    outcome as ``study.optimize`` would have recorded it: over-budget and aborted trials failed,
+    a failed single-objective trial pruned with its reason. Ctrl-C twice aborts the whole batch. Every
     trial of the batch beats while it runs, so a killed worker's batch is marked failed."""
     mirrored.sync()
     asked = [mirrored.ask(lambda trial: objective.begin(trial, guard=False)) for _ in range(size)]
@@ -663,6 +665,11 @@ def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: B
         else:
             batch.append(pending)
     if batch:
+
+        def prune(i: int, value: float, step: int) -> bool:
+            batch[i].trial.report(value, step)
+            return batch[i].trial.should_prune()
+
         try:
             with mirrored.heartbeats(batch):
                 results = evaluate_many(
@@ -673,6 +680,7 @@ def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: B
                     objective.scenarios,
                     objective.how,
                     objective.seed,
+                    prune if len(objective.costs) == 1 else None,
                 )
         except BaseException:
             for pending in batch:
@@ -680,6 +688,8 @@ def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: B
             raise
         for pending, result in zip(batch, results):
             try:
+                if isinstance(result, optuna.TrialPruned):
+                    raise result
                 mirrored.tell(pending, objective.finish(pending.trial, result))
             except optuna.TrialPruned:
                 mirrored.tell(pending, state=TrialState.PRUNED)
