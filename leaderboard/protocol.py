@@ -132,10 +132,12 @@ def evaluate_sets(
     params: Sequence[str] = ("paper",),
     suite: str = "nominal",
     seeds: Iterable[int] = NOMINAL_SEEDS,
+    traces: dict[str, Any] | None = None,
 ) -> list[ResultRecord]:
     """:func:`evaluate` of each parameter set in ``params`` (``paper``, ``tuned``, a file, or a
     learned policy's model), all of their episodes one batch; the records of ``params[0]`` first,
-    each set's in :func:`evaluate`'s order."""
+    each set's in :func:`evaluate`'s order. ``traces``: a dict to receive, per set, the trace of
+    its nominal episode of seed 0 (where ``seeds`` has 0), the episode the leaderboard plots."""
     _check_suite(suite)
     if isinstance(params, str) or not params:
         raise ValueError(f"params = {params!r}: give a list of parameter set names")
@@ -144,17 +146,20 @@ def evaluate_sets(
     episodes = _episodes(spec, suite, seeds)
     entries = [perturbation for perturbation, _ in episodes]
     batch = make_batch(controller, spec, [values for _, values, _ in resolved for _ in episodes])
-    traces = run_batch(
+    episode_traces = run_batch(
         batch,
         [seed for _ in resolved for _, seed in episodes],
         perturbations=None if all(e is None for e in entries) else entries * len(resolved),
     )
-    scored = _score(traces, spec)
+    scored = _score(episode_traces, spec)
+    plotted = episodes.index((None, 0)) if (None, 0) in episodes else None
     records = []
     for k, (name, _, provenance) in enumerate(resolved):
         first = k * len(episodes)  # this set's copies: first, first + 1, ...
         values = batch.singles[first].params
         records += _records(controller, spec, name, values, provenance, episodes, scored[first:])
+        if traces is not None and plotted is not None:
+            traces[params[k]] = episode_traces[first + plotted]
     return records
 
 
@@ -349,13 +354,17 @@ def _engine_comparison(nominal: list[dict], robust: list[dict], metric: str) -> 
 # process can import it whoever started it.
 
 
-def evaluate_group(group: tuple[str, str, Sequence[str], str]) -> tuple[Any, list[ResultRecord], float]:
-    """``(group, records, seconds)``: the rows of one controller on one task, ``group =
-    (controller, task, params, suite)``, by :func:`evaluate_sets`, with the seconds it took."""
+def evaluate_group(
+    group: tuple[str, str, Sequence[str], str],
+) -> tuple[Any, list[ResultRecord], float, dict[str, Any]]:
+    """``(group, records, seconds, traces)``: the rows of one controller on one task, ``group =
+    (controller, task, params, suite)``, by :func:`evaluate_sets`, the seconds it took, and per
+    parameter set the trace of nominal seed 0 (the leaderboard's figures plot it)."""
     start = time.perf_counter()
     controller, task, params, suite = group
-    records = evaluate_sets(controller, task, list(params), suite)
-    return group, records, time.perf_counter() - start
+    traces: dict[str, Any] = {}
+    records = evaluate_sets(controller, task, list(params), suite, traces=traces)
+    return group, records, time.perf_counter() - start, traces
 
 
 def evaluate_job_episodes(job: tuple[str, str, str, str]) -> tuple[Any, list[ResultRecord]]:

@@ -148,10 +148,11 @@ def _plant(group: Group) -> str:
 
 
 def run_jobs(
-    jobs, store, workers: int, progress: bool = True, reference: bool = False
+    jobs, store, workers: int, progress: bool = True, reference: bool = False, traces: dict | None = None
 ) -> dict[Group, tuple[int, float]]:
     """Evaluate ``jobs`` into ``store`` with ``workers`` processes; returns, per group, the
-    worker that ran it and its seconds there.
+    worker that ran it and its seconds there. ``traces``: a dict to receive each row's nominal
+    episode of seed 0, keyed ``(controller, task, params)`` (what :func:`figures_for` plots).
 
     Each controller's rows on a task are one batched evaluation (:func:`job_groups`,
     :func:`~fuzzygym.leaderboard.protocol.evaluate_sets`). The parent hands the groups out one
@@ -173,9 +174,11 @@ def run_jobs(
     groups = job_groups(jobs)
     costs = {group: group_cost(group) for group in groups}
 
-    def done(group, records, wall, worker=0) -> None:
+    def done(group, records, wall, plotted, worker=0) -> None:
         store.add_many(records)
         seconds[group] = (worker, wall)
+        if traces is not None:
+            traces.update({(group[0], group[1], label): trace for label, trace in plotted.items()})
         bar.set_postfix_str(f"{group[0]} on {group[1]} ({', '.join(group[2])})")
         bar.update(len(group[2]))
 
@@ -262,14 +265,25 @@ def _run_reference(jobs, store, workers: int, bar) -> None:
         pool.join()
 
 
-def figures_for(rows, folder: Path) -> dict[str, str]:
+def figures_for(rows, folder: Path, traces: dict | None = None) -> dict[str, str]:
     """The plots of the page: per task the nominal responses and torques of every row (seed 0),
     its robustness per category; then the extra figures each task of the rows names
-    (``TaskSpec.figures``: a controller's phase portrait or control surface)."""
+    (``TaskSpec.figures``: a controller's phase portrait or control surface). ``traces``: the
+    seed-0 episodes already run (``run_jobs``'s), keyed ``(controller, task, params)``; the
+    others are run here."""
     from fuzzygym import controllers
     from fuzzygym.envs.tasks import get_task
     from fuzzygym.leaderboard import plots
     from fuzzygym.leaderboard.protocol import resolve
+
+    run = dict(traces or {})
+
+    def seed_0(name: str, task: str, params: str):
+        """The row's nominal episode of seed 0: run-all's, else run now."""
+        if (name, task, params) not in run:
+            _, values, _ = resolve(name, task, params)
+            run[name, task, params] = controllers.run_episode(controllers.make(name, task, values), seed=0)
+        return run[name, task, params]
 
     folder.mkdir(parents=True, exist_ok=True)
     figures: dict[str, str] = {}
@@ -277,15 +291,13 @@ def figures_for(rows, folder: Path) -> dict[str, str]:
     for task in tasks:
         spec = get_task(task)
         task_rows = [row for row in rows if row["task"] == task]
-        traces = []
+        plotted = []
         for row in task_rows:
             if row["params"] not in ("paper", "tuned", "trained"):
                 continue  # a row evaluated from a named file: the file may be gone
-            _, values, _ = resolve(row["controller"], task, row["params"])
-            ctrl = controllers.make(row["controller"], spec, values)
-            traces.append((plots.row_label(row), controllers.run_episode(ctrl, seed=0)))
-        figures[f"{task}: responses"] = plots.step_responses(traces, folder / f"{task}-responses.png", spec)
-        figures[f"{task}: torques"] = plots.torque_traces(traces, folder / f"{task}-torques.png", spec)
+            plotted.append((plots.row_label(row), seed_0(row["controller"], task, row["params"])))
+        figures[f"{task}: responses"] = plots.step_responses(plotted, folder / f"{task}-responses.png", spec)
+        figures[f"{task}: torques"] = plots.torque_traces(plotted, folder / f"{task}-torques.png", spec)
         if any(row["robustness_by_category"] for row in task_rows):
             figures[f"{task}: robustness"] = plots.robustness_bars(
                 task_rows, folder / f"{task}-robustness.png"
@@ -296,7 +308,7 @@ def figures_for(rows, folder: Path) -> dict[str, str]:
             path = folder / f"{figure.controller}-{figure.kind}.png"
             title = f"{task}: {figure.caption}"
             if figure.kind == "phase-portrait":
-                trace = controllers.run_episode(ctrl, seed=0)
+                trace = seed_0(figure.controller, task, "paper")
                 figures[title] = plots.phase_portrait(trace, ctrl, path, task)
             elif figure.kind == "control-surface":
                 figures[title] = plots.control_surface(ctrl.rules, path)
@@ -315,7 +327,7 @@ def versions_of(rows) -> str:
     return ", ".join(sorted(versions))
 
 
-def write_docs(rows, folder: Path, command: str) -> list[Path]:
+def write_docs(rows, folder: Path, command: str, traces: dict | None = None) -> list[Path]:
     """docs/LEADERBOARD.md, docs/leaderboard.json (the rows as data, which ``show`` reads when
     there is no local store) and docs/leaderboard.html with their figures; the Markdown adds the
     board note of each task of the rows (``TaskSpec.board_note``)."""
@@ -330,7 +342,7 @@ def write_docs(rows, folder: Path, command: str) -> list[Path]:
         "code_version": versions_of(rows) or code_version(),
         "date": time.strftime("%Y-%m-%d"),
     }
-    figures = figures_for(rows, folder / "leaderboard")
+    figures = figures_for(rows, folder / "leaderboard", traces)
     relative = {
         title: str(Path(path).resolve().relative_to(folder.resolve())) for title, path in figures.items()
     }
@@ -477,14 +489,15 @@ def main(argv: list[str] | None = None) -> int:
         else:
             if args.workers < 1:
                 raise ValueError(f"--workers {args.workers} must be >= 1")
-            run_jobs(jobs_for_all(args.suite), store, args.workers)
+            traces: dict = {}  # each row's seed-0 episode, for the figures
+            run_jobs(jobs_for_all(args.suite), store, args.workers, traces=traces)
             rows = protocol.rows(store.query())
             report.table(rows)
             if args.docs:
                 command = "python scripts/leaderboard.py run-all" + (
                     f" --suite {args.suite}" if args.suite != "robust" else ""
                 )
-                for path in write_docs(rows, Path(args.docs), command):
+                for path in write_docs(rows, Path(args.docs), command, traces):
                     print(f"wrote {path}")
     except ValueError as error:
         print(f"leaderboard.py: error: {one_line(error)}", file=sys.stderr)

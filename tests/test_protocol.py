@@ -398,3 +398,20 @@ def test_run_all_batched_and_episode_by_episode_store_the_same_rows(tmp_path):
             tables.append(rows(store.query()))
     assert json.dumps(tables[0], sort_keys=True) == json.dumps(tables[1], sort_keys=True)
     assert len(tables[1]) == 4 and len(seconds) == 3 and {w for w, _ in seconds.values()} == {0, 1}
+
+
+@pytest.mark.parametrize(
+    ("controller", "task", "params"), [("fpd", "hpend-step", "tuned"), ("ppo", "pendubot-balance", "trained")]
+)
+def test_the_seed_0_trace_run_all_hands_the_figures_is_the_episode_they_plotted(controller, task, params):
+    """run-all's figures plot each row's nominal seed-0 episode from its batch instead of running
+    it again: it is the episode figures_for ran, run_episode in gym.make's environment, to the bit."""
+    from fuzzygym.leaderboard.protocol import evaluate_sets
+
+    traces = {}
+    evaluate_sets(controller, task, [params], "nominal", traces=traces)
+    _, values, _ = resolve(controller, task, params)
+    alone = controllers.run_episode(controllers.make(controller, task, values), seed=0)
+    for field in ("time", "state", "reference", "torque", "reward"):
+        assert (getattr(traces[params], field) == getattr(alone, field)).all(), field
+    assert (traces[params].success, traces[params].left_region) == (alone.success, alone.left_region)
