@@ -108,15 +108,18 @@ def test_a_batched_study_keeps_an_exact_budget_and_a_failed_trial_goes_on(tmp_pa
     assert all("diverged" in t.user_attrs["failure"] for t in failed)
 
 
-def test_a_batched_study_prunes_inside_its_batches(tmp_path):
-    """ITAE only grows, so at each checkpoint of a batch's episodes a trial already worse than
-    the median of the finished ones stops there, pruned, with its partial cost as its value."""
+@pytest.mark.parametrize("batch", [1, 6])
+def test_a_study_prunes_on_partial_costs_sequential_or_in_batches(tmp_path, batch):
+    """ITAE only grows, so at each checkpoint of a trial's episode (of a batch's episodes) a
+    trial already worse than the median of the completed ones at that checkpoint stops there,
+    pruned, with its partial cost as its value. (With Optuna's MedianPruner, which compares a
+    trial's best = first report, none ever was.)"""
     study = tune(
         TuneConfig(
             task="vpend-step",
             controller="fpd",
             trials=24,
-            batch=6,
+            batch=batch,
             sampler="random",
             seed=2,
             storage=str(tmp_path / "s.db"),
@@ -125,7 +128,7 @@ def test_a_batched_study_prunes_inside_its_batches(tmp_path):
     )
     trials = study.get_trials()
     pruned = [t for t in trials if t.state == TrialState.PRUNED and "failure" not in t.user_attrs]
-    assert pruned and all(t.number >= 6 for t in pruned)  # the first batch has no median to beat
+    assert pruned and all(t.number >= max(batch, 5) for t in pruned)  # 5 completed before any
     for t in pruned:
         assert t.value == t.intermediate_values[max(t.intermediate_values)]
     complete = [t for t in trials if t.state == TrialState.COMPLETE]
