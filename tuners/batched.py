@@ -12,8 +12,9 @@ receives what Optuna needs of each trial:
    workers, the trial budget and optuna-dashboard see it run, and the heartbeat marks it failed
    if this process dies);
 2. when it ends, the attributes set while it ran (metrics, constraints, the sampler's), its
-   intermediate values (only where a pruner reads them: they are reported only then), and its
-   state and values;
+   intermediate values where something reads them — all of a completed trial's (the pruner
+   compares later trials with them), only the last of a pruned one's (TPE ranks pruned trials
+   by it) — and its state and values;
 3. once per batch, the sampler's random state and the study attributes samplers keep (QMC's
    sample counter), so that a study stopped and resumed repeats the run straight through.
 
@@ -138,7 +139,10 @@ class MirroredStudy:
         self.mirror.tell(pending.trial, values, state=state)
         ended = self._frozen(pending.trial)
         self._write_attributes(pending.storage_id, pending.written, ended)
-        for step, value in ended.intermediate_values.items():
+        reports = ended.intermediate_values
+        if ended.state == TrialState.PRUNED and reports:  # samplers rank it by its last report alone
+            reports = {max(reports): reports[max(reports)]}
+        for step, value in reports.items():
             if pending.written.intermediate_values.get(step) != value:
                 self.storage.set_trial_intermediate_value(pending.storage_id, step, value)
         self.storage.set_trial_state_values(pending.storage_id, ended.state, ended.values)
