@@ -48,6 +48,7 @@ bench: $(STAMP)
 	$(PY) scripts/bench.py envs
 	$(PY) scripts/bench.py fuzzy
 	$(PY) scripts/bench.py tune
+	$(PY) scripts/bench.py leaderboard
 	$(PY) scripts/bench.py pymunk
 
 clean:

@@ -3,7 +3,7 @@
     python scripts/bench.py            # environments (the default)
     python scripts/bench.py envs --seconds 3
     python scripts/bench.py fuzzy      # the 49-rule FPD next to simpful and scikit-fuzzy
-    python scripts/bench.py tune       # trials/s of an fpid study per storage; 2 workers vs 1
+    python scripts/bench.py tune       # batched studies beside one trial at a time; 2 workers vs 1
     python scripts/bench.py pymunk     # the pymunk engine next to the analytic one
     python scripts/bench.py train      # SB3 PPO and SAC training steps/s, next to Pendulum-v1
 
@@ -345,100 +345,157 @@ def _skfuzzy_fpd():
     return step
 
 
-def bench_tune(trials: int) -> None:
-    """Trials per second of an ``fpid`` study on ``dr106-step`` per storage, and 2 workers vs 1
-    on PostgreSQL; beside it Optuna's own per-trial cost on each storage (a trivial objective),
-    so the table says whether the rollout or the storage dominates."""
+def bench_tune(trials: int, batch: int, quick: bool) -> None:
+    """The tuner's targets, each new path timed beside its reference in this run (SQLite file
+    storage unless the row says otherwise).
+
+    1. The robust study ``--task dr106-step --controller fpid --robust 16 --trials 100``: its
+       episodes (every trial's parameter set in every scenario) run one by one through
+       ``run_episode``, against the study's wall time asked in batches; beside it the same study
+       told one trial at a time.
+    2. A nominal 300-trial ``dr106-step`` ``fpid`` study: trials/s asked in batches against one at
+       a time (``study.optimize``), TPE (with a constant liar in batches) and CMA-ES.
+    3. Two PostgreSQL workers against one, on the batched nominal study.
+    4. Per storage, what Optuna's own writes cost per trial (a trivial objective), the floor under
+       any study on that storage.
+    """
     import tempfile
     from pathlib import Path
 
     import optuna
+    from optuna.trial import TrialState
 
+    from fuzzygym import controllers
+    from fuzzygym.envs import get_task
     from fuzzygym.tuners import TuneConfig, tune
     from fuzzygym.tuners.local_postgres import local_postgres, postgres_bin
+    from fuzzygym.tuners.objective import draw_scenarios
+    from fuzzygym.tuners.storage import open_storage
 
     optuna.logging.set_verbosity(optuna.logging.ERROR)
     folder = Path(tempfile.mkdtemp(prefix="fuzzygym-bench-"))
+    task = get_task("dr106-step")
+    robust_trials, nominal_trials = (20, 60) if quick else (100, trials)
 
-    def study_rate(storage: str, workers: int = 1) -> float:
+    def study(label: str, storage: str | None = None, **settings) -> tuple[float, optuna.Study]:
         config = TuneConfig(
             task="dr106-step",
             controller="fpid",
-            trials=trials,
-            storage=storage,
-            workers=workers,
+            storage=storage or str(folder / f"{label}.db"),
+            study_name=label,
             progress=False,
-            study_name=f"bench-{workers}",
+            **settings,
         )
         start = time.perf_counter()
-        tune(config)
-        return trials / (time.perf_counter() - start)
+        result = tune(config)
+        return time.perf_counter() - start, result
 
-    def overhead(storage: str) -> float:
-        from fuzzygym.tuners.storage import open_storage
+    study("warm-up", ":memory:", trials=2, batch=2)  # numba's compilation, not timed
+    table = Table(title="Tuning: the new path beside its reference in this run (OMP_NUM_THREADS=1)")
+    for column in ("what", "reference", "new", "ratio", "target"):
+        table.add_column(column, justify="left" if column in ("what", "target") else "right")
 
-        study = optuna.create_study(storage=open_storage(storage), study_name=f"trivial-{time.time()}")
-        start = time.perf_counter()
-        study.optimize(lambda t: t.suggest_float("x", 0, 1) ** 2, n_trials=50)
-        return (time.perf_counter() - start) / 50
-
-    # One trial first, so that numba's compilation is not timed.
-    tune(
-        TuneConfig(
-            task="dr106-step",
-            controller="fpid",
-            trials=1,
-            storage=":memory:",
-            progress=False,
-            study_name="warm-up",
-        )
+    # 1. the robust study
+    new_wall, robust = study("robust", trials=robust_trials, robust=16, batch=batch)
+    seq_wall, _ = study("robust-sequential", trials=robust_trials, robust=16)
+    scenarios = draw_scenarios(task, 16, 0)
+    fixed = controllers.make("fpid", task).params
+    start = time.perf_counter()
+    for trial in robust.get_trials():
+        ctrl = controllers.make("fpid", task, {**fixed, **trial.params})
+        for scenario in scenarios:
+            controllers.run_episode(ctrl, scenario.make_env(task), seed=0)
+    one_by_one = time.perf_counter() - start
+    episodes = 16 * len(robust.get_trials())
+    table.add_row(
+        f"robust study, {robust_trials} trials x 16 scenarios: {episodes} episodes one by one vs"
+        f" the study in batches of {batch}",
+        f"{one_by_one:.1f} s",
+        f"{new_wall:.1f} s",
+        f"{one_by_one / new_wall:.1f}x",
+        ">= 20x",
     )
-    storages = {
-        "in memory": ":memory:",
-        "SQLite file": str(folder / "bench.db"),
-        "journal file": f"journal:{folder / 'bench.log'}",
-    }
-    table = Table(title=f"{trials}-trial fpid study on dr106-step (OMP_NUM_THREADS=1 per process)")
-    for column in ("storage", "trials/s", "per trial", "Optuna alone per trial", "storage share", "dominant"):
-        table.add_column(column, justify="left" if column in ("storage", "dominant") else "right")
-    memory_rate = None
-    for label, spec in storages.items():
-        rate_ = study_rate(spec)
-        memory_rate = memory_rate or rate_
-        alone = overhead(spec)
-        share = max(0.0, 1.0 - rate_ / memory_rate)  # the time beyond the in-memory run's
-        dominant = "rollout" if share < 0.5 else "storage"
+    table.add_row(
+        "  the same study told one trial at a time (prunes after each scenario) vs in batches",
+        f"{seq_wall:.1f} s",
+        f"{new_wall:.1f} s",
+        f"{seq_wall / new_wall:.1f}x",
+        "",
+    )
+
+    # 2. the nominal study
+    for sampler in ("tpe", "cmaes"):
+        old, _ = study(f"nominal-{sampler}-1", trials=nominal_trials, sampler=sampler)
+        new, _ = study(f"nominal-{sampler}-{batch}", trials=nominal_trials, sampler=sampler, batch=batch)
         table.add_row(
-            label,
-            f"{rate_:.2f}",
-            f"{1000 / rate_:.0f} ms",
-            f"{alone * 1000:.1f} ms",
-            f"{share:.0%}",
-            dominant,
+            f"nominal {nominal_trials}-trial study, {sampler}: trials/s one at a time vs in batches"
+            f" of {batch}",
+            f"{nominal_trials / old:.1f}/s",
+            f"{nominal_trials / new:.1f}/s",
+            f"{old / new:.1f}x",
+            ">= 10x",
         )
+    journal_old, _ = study("journal-1", f"journal:{folder / 'j1.log'}", trials=nominal_trials)
+    journal_new, _ = study("journal-b", f"journal:{folder / 'jb.log'}", trials=nominal_trials, batch=batch)
+    table.add_row(
+        f"  the same, tpe on Optuna's journal file: one at a time vs in batches of {batch}",
+        f"{nominal_trials / journal_old:.1f}/s",
+        f"{nominal_trials / journal_new:.1f}/s",
+        f"{journal_old / journal_new:.1f}x",
+        "",
+    )
+
+    # 3. PostgreSQL workers
+    def span_rate(result: optuna.Study) -> float:
+        """Finished trials per second from the first trial's start to the last one's end: the
+        workers' process start (imports, numba's cache) is not the storage's doing."""
+        done = [t for t in result.get_trials() if t.state in (TrialState.COMPLETE, TrialState.PRUNED)]
+        first = min(t.datetime_start for t in result.get_trials() if t.datetime_start is not None)
+        last = max(t.datetime_complete for t in done if t.datetime_complete is not None)
+        return len(done) / (last - first).total_seconds()
+
     if postgres_bin() is not None:
         with local_postgres() as url:
-            one = study_rate(url, 1)
-            share = max(0.0, 1.0 - one / memory_rate)
-            table.add_row(
-                "PostgreSQL, 1 worker",
-                f"{one:.2f}",
-                f"{1000 / one:.0f} ms",
-                f"{overhead(url) * 1000:.1f} ms",
-                f"{share:.0%}",
-                "rollout" if share < 0.5 else "storage",
-            )
-            two = study_rate(url, 2)
-            table.add_row(
-                "PostgreSQL, 2 workers",
-                f"{two:.2f}",
-                f"{1000 / two:.0f} ms",
-                "",
-                f"{two / one:.2f}x of 1 worker",
-            )
+            one = span_rate(study("pg-1", url, trials=nominal_trials, batch=batch)[1])
+            two = span_rate(study("pg-2", url, trials=nominal_trials, batch=batch, workers=2)[1])
+        table.add_row(
+            "PostgreSQL, batched nominal study: trials/s of 1 worker vs 2 (first start to last end)",
+            f"{one:.1f}/s",
+            f"{two:.1f}/s",
+            f"{two / one:.2f}x",
+            ">= 1.8x",
+        )
     else:
-        table.add_row("PostgreSQL", "-", "-", "-", "server binaries not installed")
-    Console(width=120).print(table)
+        table.add_row("PostgreSQL workers", "-", "-", "-", "server binaries not installed")
+    Console(width=160).print(table)
+
+    # 4. what a storage costs per trial, whatever the study does
+    floor = Table(title="Optuna's own cost per trial (13 parameters, a trivial objective)")
+    for column in ("storage", "study.optimize", "one write of a whole trial"):
+        floor.add_column(column, justify="left" if column == "storage" else "right")
+    names = [f"x{i}" for i in range(13)]
+    for label, spec in {
+        "SQLite file": str(folder / "floor.db"),
+        "journal file": f"journal:{folder / 'floor.log'}",
+    }.items():
+        storage = open_storage(spec)
+        plain = optuna.create_study(storage=storage, study_name="plain")
+        start = time.perf_counter()
+        plain.optimize(lambda t: sum(t.suggest_float(n, 0, 1) for n in names), n_trials=30)
+        per_trial = (time.perf_counter() - start) / 30
+        whole = optuna.create_study(storage=storage, study_name="whole")
+        distributions = {n: optuna.distributions.FloatDistribution(0, 1) for n in names}
+        start = time.perf_counter()
+        for _ in range(30):
+            whole.add_trial(
+                optuna.trial.create_trial(
+                    params={n: 0.5 for n in names}, distributions=distributions, value=1.0
+                )
+            )
+        floor.add_row(
+            label, f"{per_trial * 1000:.1f} ms", f"{(time.perf_counter() - start) / 30 * 1000:.1f} ms"
+        )
+    Console(width=160).print(floor)
 
 
 def bench_leaderboard(workers: int, suite: str) -> None:
@@ -561,7 +618,7 @@ def main() -> None:
     sub = parser.add_subparsers(dest="what")
     envs_parser = sub.add_parser("envs", help="environment steps per second (default)")
     fuzzy_parser = sub.add_parser("fuzzy", help="fuzzy inference evaluations per second")
-    tune_parser = sub.add_parser("tune", help="tuning trials per second per storage")
+    tune_parser = sub.add_parser("tune", help="tuning: batched studies beside one trial at a time")
     pymunk_parser = sub.add_parser(
         "pymunk", help="pymunk engine steps per second next to the analytic engine"
     )
@@ -572,7 +629,9 @@ def main() -> None:
         "--suite", default="robust", choices=("nominal", "robust"), help="run-all's suite"
     )
     train_parser.add_argument("--steps", type=int, default=8192, help="PPO steps per run (SAC: 1/20)")
-    tune_parser.add_argument("--trials", type=int, default=100, help="trials per study")
+    tune_parser.add_argument("--trials", type=int, default=300, help="trials of the nominal study")
+    tune_parser.add_argument("--batch", type=int, default=25, help="trials asked together")
+    tune_parser.add_argument("--quick", action="store_true", help="smaller studies (a smoke run)")
     for p in (parser, envs_parser, fuzzy_parser, tune_parser, pymunk_parser):
         p.add_argument("--seconds", type=float, default=2.0, help="length of each timed run")
     for p in (parser, envs_parser):
@@ -592,7 +651,9 @@ def main() -> None:
     elif args.what == "tune":
         if args.trials < 1:
             parser.error("--trials must be >= 1")
-        bench_tune(args.trials)
+        if args.batch < 2:
+            parser.error("--batch must be >= 2")
+        bench_tune(args.trials, args.batch, args.quick)
     elif args.what == "pymunk":
         bench_pymunk(args.seconds)
     elif args.what == "fuzzy":
