@@ -222,7 +222,7 @@ def run_jobs(
                 k = pipes.index(connection)
                 try:
                     ok, result = connection.recv()
-                except EOFError:
+                except (EOFError, OSError):
                     raise RuntimeError(f"a run-all worker died evaluating {busy[k]}") from None
                 del busy[k]
                 if not ok:
