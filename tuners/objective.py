@@ -260,7 +260,7 @@ def evaluate_many(
                     [partial[i * n + j] for i in complete for j in range(n)], task, names
                 )
             )
-            stop = []
+            stop: list[int] = []
             for i in complete:
                 value = aggregate([costs[0](next(values), task) for _ in range(n)], how)
                 if prune(i, value, k):
