@@ -33,6 +33,7 @@ from numba import njit
 
 from fuzzygym.envs import checks
 from fuzzygym.envs.integrate import rk4_batch
+from fuzzygym.envs.plants.kernels import plant_kernel, unbound
 from fuzzygym.envs.pymunk_plants import PymunkBatch, get_build
 from fuzzygym.envs.tasks import TaskSpec
 
@@ -135,7 +136,7 @@ def _write_observation(c, x, i, ref_pos, ref_vel, obs):
         obs[i, j] = clip_into(v, obs_high[j])
 
 
-@njit(error_model="numpy")
+@njit(cache=True, error_model="numpy")
 def observe(config, rows, t, x, obs):
     """Fill the observations of copies ``rows`` from their state and time (no step taken)."""
     c = config[0]
@@ -149,7 +150,7 @@ def observe(config, rows, t, x, obs):
 # inline="always": the analytic kernel then compiles one function, as fast as before the split
 # (measured: a plain call cost ~0.5 us per single-environment step); the pymunk engine calls
 # these two directly from Python.
-@njit(inline="always", error_model="numpy")
+@njit(inline="always", cache=True, error_model="numpy")
 def apply_actions(config, active, actions, torque, action_cost):
     """The part of a step before the physics, for every engine.
 
@@ -173,7 +174,7 @@ def apply_actions(config, active, actions, torque, action_cost):
     return True
 
 
-@njit(inline="always", error_model="numpy")
+@njit(inline="always", cache=True, error_model="numpy")
 def finish_step(
     config,
     active,
@@ -242,21 +243,38 @@ def finish_step(
         _write_observation(c, x, i, ref_pos, ref_vel, obs)
 
 
-@functools.cache
-def step_kernel(derivative: Callable) -> Callable:
-    """Compile the whole per-step update of the analytic engine for one plant's ``derivative``:
-    :func:`apply_actions`, RK4 over the control period, :func:`finish_step`, in one call."""
-    integrate = rk4_batch(derivative)
+_integrate = unbound("_integrate")  # RK4 for the plant: bound per plant by step_kernel
 
-    @njit(error_model="numpy")
-    def step(
+
+def _step(
+    config,
+    active,
+    t,
+    x,
+    steps,
+    actions,
+    params,
+    obs,
+    reward,
+    diverged,
+    left,
+    truncated,
+    in_goal,
+    goal_since,
+    success,
+    torque,
+):  # pragma: no cover - compiled
+    """The analytic engine's whole step (:func:`step_kernel`), with ``_integrate`` bound."""
+    action_cost = np.zeros(x.shape[0])
+    if not apply_actions(config, active, actions, torque, action_cost):
+        return False
+    _integrate(active, t, x, torque, params, config[0].h, config[0].substeps)
+    finish_step(
         config,
         active,
         t,
         x,
         steps,
-        actions,
-        params,
         obs,
         reward,
         diverged,
@@ -265,31 +283,20 @@ def step_kernel(derivative: Callable) -> Callable:
         in_goal,
         goal_since,
         success,
-        torque,
-    ):
-        action_cost = np.zeros(x.shape[0])
-        if not apply_actions(config, active, actions, torque, action_cost):
-            return False
-        integrate(active, t, x, torque, params, config[0].h, config[0].substeps)
-        finish_step(
-            config,
-            active,
-            t,
-            x,
-            steps,
-            obs,
-            reward,
-            diverged,
-            left,
-            truncated,
-            in_goal,
-            goal_since,
-            success,
-            action_cost,
-        )
-        return True
+        action_cost,
+    )
+    return True
 
-    return step
+
+@functools.cache
+def step_kernel(derivative: Callable) -> Callable:
+    """Compile the whole per-step update of the analytic engine for one plant's ``derivative``:
+    :func:`apply_actions`, RK4 over the control period, :func:`finish_step`, in one call.
+
+    One module-level template, compiled per plant with its RK4 bound
+    (:func:`~fuzzygym.envs.plants.kernels.plant_kernel`): a new process loads it from numba's
+    cache instead of compiling it again (about 4 s per plant here)."""
+    return plant_kernel(_step, {"_integrate": rk4_batch(derivative)}, error_model="numpy")
 
 
 class TaskSimulator:
