@@ -40,11 +40,11 @@ The same defaults serve both tasks.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Sequence
 from typing import ClassVar, cast
 
 import numpy as np
-from numba import njit
 
 from fuzzygym.controllers.base import Controller, Parameter
 from fuzzygym.controllers.batch import BatchController
@@ -62,6 +62,7 @@ from fuzzygym.controllers.lqr import (
     wrap_mask,
 )
 from fuzzygym.controllers.registry import register
+from fuzzygym.envs.plants.kernels import plant_kernel, unbound
 from fuzzygym.envs.tasks import TaskSpec
 
 # Defaults per task (see the module docstring for how they were found).
@@ -170,33 +171,33 @@ class EnergyLQR(Controller):
         return np.array([self.swingup_torque(x, error)])
 
 
-_AFFINE_KERNELS: dict[Callable, Callable] = {}
+_derivative = unbound("_derivative")  # the plant's: bound per plant by affine_kernel
 
 
+def _affine(x, p, f, g):  # pragma: no cover - compiled
+    """:func:`affine_kernel`'s kernel, with ``_derivative`` bound."""
+    n, m = x.shape[0], g.shape[2]
+    tau = np.zeros(m)
+    out = np.empty(x.shape[1])
+    for k in range(n):
+        tau[:] = 0.0
+        _derivative(0.0, x[k], tau, p, f[k])
+        for j in range(m):
+            tau[:] = 0.0
+            tau[j] = 1.0
+            _derivative(0.0, x[k], tau, p, out)
+            for i in range(x.shape[1]):
+                g[k, i, j] = out[i] - f[k, i]
+
+
+@functools.cache
 def affine_kernel(derivative: Callable) -> Callable:
     """A compiled ``kernel(x, p, f, g)`` writing, for every row of the states ``x`` ``(N, n)``,
     ``f = dx/dt(x, 0)`` ``(N, n)`` and ``g[:, :, j] = dx/dt(x, e_j) - f`` ``(N, n, m)`` of the
     plant ``derivative`` (parameters ``p``): :meth:`PlantModel.affine` row by row, the same
-    calls in the same order."""
-    if derivative not in _AFFINE_KERNELS:
-
-        @njit(error_model="numpy")
-        def kernel(x, p, f, g):  # pragma: no cover - compiled
-            n, m = x.shape[0], g.shape[2]
-            tau = np.zeros(m)
-            out = np.empty(x.shape[1])
-            for k in range(n):
-                tau[:] = 0.0
-                derivative(0.0, x[k], tau, p, f[k])
-                for j in range(m):
-                    tau[:] = 0.0
-                    tau[j] = 1.0
-                    derivative(0.0, x[k], tau, p, out)
-                    for i in range(x.shape[1]):
-                        g[k, i, j] = out[i] - f[k, i]
-
-        _AFFINE_KERNELS[derivative] = kernel
-    return _AFFINE_KERNELS[derivative]
+    calls in the same order. Compiled per plant from one template and cached on disk
+    (:func:`~fuzzygym.envs.plants.kernels.plant_kernel`)."""
+    return plant_kernel(_affine, {"_derivative": derivative}, error_model="numpy")
 
 
 def batch_affine(model: PlantModel, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
