@@ -177,7 +177,10 @@ def test_robust_and_multi_objective_studies_from_the_command_line(tmp_path):
 
 
 @pytest.mark.slow
-def test_kill_9_mid_study_loses_no_finished_trial_and_the_restart_finishes_the_budget(tmp_path):
+@pytest.mark.parametrize("batch", ["1", "4"])
+def test_kill_9_mid_study_loses_no_finished_trial_and_the_restart_finishes_the_budget(tmp_path, batch):
+    """Also in batches: the killed worker's running batch is failed by the heartbeat (one thread
+    beats the whole batch), and the restart runs the missing trials."""
     storage = tmp_path / "kill.db"
     url = f"sqlite:///{storage}"
     args = [
@@ -193,6 +196,8 @@ def test_kill_9_mid_study_loses_no_finished_trial_and_the_restart_finishes_the_b
         str(tmp_path / "out"),  # not the developer's runs/tuned, which the leaderboard reads
         "--no-plots",
         "--json",
+        "--batch",
+        batch,
     ]
     worker = subprocess.Popen(
         TUNE + args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=ENV, cwd=ROOT

@@ -28,12 +28,14 @@ from __future__ import annotations
 
 import contextlib
 import copy
-from collections.abc import Callable, Sequence
+import threading
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any, cast
 
 import optuna
 from optuna.storages import InMemoryStorage
+from optuna.storages._heartbeat import BaseHeartbeat, is_heartbeat_enabled
 from optuna.trial import FrozenTrial, TrialState
 
 FINISHED_OR_FAILED = (TrialState.COMPLETE, TrialState.PRUNED, TrialState.FAIL)
@@ -126,6 +128,8 @@ class MirroredStudy:
             storage_id = self.storage.create_new_trial(self.study_id, template_trial=template)
             written = template
         self._known.add(storage_id)
+        if is_heartbeat_enabled(self.storage):  # from its first moment: a trial never beaten never goes stale
+            cast(BaseHeartbeat, self.storage).record_heartbeat(storage_id)
         return Pending(trial, storage_id, self.storage.get_trial_number_from_id(storage_id), params, written)
 
     def tell(
@@ -169,13 +173,28 @@ class MirroredStudy:
             if key not in before.system_attrs or before.system_attrs[key] != value:
                 self.storage.set_trial_system_attr(storage_id, key, value)
 
-    def heartbeats(self, batch: Sequence[Pending]) -> contextlib.ExitStack:
-        """Optuna's heartbeat thread for every trial of ``batch`` (on storages that have them),
-        as ``Study.optimize`` runs one per trial: a killed worker's batch is marked failed."""
-        from optuna.storages._heartbeat import get_heartbeat_thread
+    @contextlib.contextmanager
+    def heartbeats(self, batch: Sequence[Pending]) -> Iterator[None]:
+        """The batch's trials beat while it runs, on storages with heartbeats, as ``Study.optimize``
+        beats its trial: a killed worker's batch is then marked failed. One thread beats them all
+        (a thread per trial, as Optuna runs them, held 25 of PostgreSQL's pooled connections)."""
+        if not is_heartbeat_enabled(self.storage):
+            yield
+            return
+        heartbeat = cast(BaseHeartbeat, self.storage)
+        interval = heartbeat.get_heartbeat_interval() or 1
+        ids = [pending.storage_id for pending in batch]  # each beat once when asked
+        stop = threading.Event()
 
-        beating = contextlib.ExitStack()
-        for pending in batch:
-            beat = get_heartbeat_thread(pending.storage_id, self.storage)
-            beating.enter_context(cast(contextlib.AbstractContextManager[None], beat))
-        return beating
+        def beat() -> None:
+            while not stop.wait(interval):
+                for trial_id in ids:
+                    heartbeat.record_heartbeat(trial_id)
+
+        thread = threading.Thread(target=beat, daemon=True)
+        thread.start()
+        try:
+            yield
+        finally:
+            stop.set()
+            thread.join()

@@ -245,8 +245,11 @@ def open_storage(spec: str) -> optuna.storages.BaseStorage:
 
 
 def has_heartbeat(storage: optuna.storages.BaseStorage) -> bool:
-    """Whether a dead worker's running trial is eventually marked failed (RDB storages)."""
-    return isinstance(storage, RDBStorage)
+    """Whether a dead worker's running trial is eventually marked failed (RDB storages, also
+    behind the cache a study puts in front of them)."""
+    from optuna.storages._heartbeat import BaseHeartbeat, is_heartbeat_enabled
+
+    return isinstance(storage, BaseHeartbeat) and is_heartbeat_enabled(storage)
 
 
 __all__ = [

@@ -502,7 +502,9 @@ class Budget:
     def counts(self) -> tuple[int, int]:
         """(finished, running) trials now."""
         if self.heartbeat:
-            optuna.storages.fail_stale_trials(self.study)
+            with warnings.catch_warnings():  # "experimental since v2.9": Optuna's own optimize calls it
+                warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+                optuna.storages.fail_stale_trials(self.study)
         trials = self.study.get_trials(deepcopy=False)
         return sum(t.state in FINISHED for t in trials), sum(self._running(t) for t in trials)
 
@@ -696,6 +698,12 @@ def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: B
     mirrored.save_study_attributes()
 
 
+# The progress bar of several workers reads the study every PROGRESS_POLLS x 0.2 s: a read of an
+# RDB study re-reads every running trial (a batch of them), which on PostgreSQL took a third of
+# a core from the workers when it ran every 0.2 s (measured with two batched workers).
+PROGRESS_POLLS = 5
+
+
 class WorkerFailed(RuntimeError):
     """A worker process exited with an error."""
 
@@ -748,13 +756,16 @@ def _run_workers(config: TuneConfig, study: optuna.Study, run_started: datetime.
     stopping = False
     try:
         with tqdm(total=config.trials, desc=f"{config.workers} workers", disable=not config.progress) as bar:
+            polls = 0
             while any(p.poll() is None for p in processes):
                 any_failed = any(p.returncode not in (None, 0) for p in processes)
                 if (STOP.is_set() or any_failed) and not stopping:
                     stopping = True  # a failed worker's running trial may never end: stop them all
                     _signal_all(processes, signal.SIGINT)
-                bar.n = min(config.trials, finished_trials(study))
-                bar.refresh()
+                if polls % PROGRESS_POLLS == 0:  # each read re-reads every running trial
+                    bar.n = min(config.trials, finished_trials(study))
+                    bar.refresh()
+                polls += 1
                 time.sleep(0.2)
             bar.n = min(config.trials, finished_trials(study))
             bar.refresh()
