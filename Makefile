@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 export OMP_NUM_THREADS ?= 1
 export MKL_NUM_THREADS ?= 1
 
-.PHONY: setup test test-fast lint typecheck bench tune clean
+.PHONY: setup test test-fast lint typecheck bench tune clean clean-kernels
 
 setup: $(STAMP)
 
@@ -19,7 +19,7 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 test: $(STAMP)
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q --durations=15
 
 # The main job: the default study (Pendubot fuzzy swing-up) on the embedded SQLite runs/optuna.db.
 # Pass options through ARGS, e.g. make tune ARGS="--task dr106-step --controller fpid".
@@ -51,5 +51,11 @@ bench: $(STAMP)
 	$(PY) scripts/bench.py leaderboard
 	$(PY) scripts/bench.py pymunk
 
-clean:
+clean: clean-kernels
 	rm -rf $(VENV) .pytest_cache
+
+# numba's compiled kernels in __pycache__: a cached kernel does not notice edits to other files
+# that it calls, so a developer's checkout can run stale machine code (seen once, as a failing
+# exactness test): run this after editing compiled code.
+clean-kernels:
+	find . -path ./$(VENV) -prune -o \( -name '*.nbi' -o -name '*.nbc' \) -print0 | xargs -0 rm -f

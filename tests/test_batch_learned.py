@@ -177,11 +177,18 @@ def test_copies_of_two_models_in_one_batch_each_act_as_their_own(tmp_path):
     )
 
 
+# The whole suite for three of the seven models keeps the suite inside its time budget (all
+# seven took 178 s): the chaotic balance PPO, the DR-106 PPO and the caught SAC swing-up. Every
+# model's batch is checked against its single controllers on one perturbation per category above.
+FULL_PROTOCOL = [("ppo", "pendubot-balance"), ("ppo", "dr106-step"), ("sac-lqr", "pendubot-swingup")]
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize(("name", "task"), SHIPPED)
+@pytest.mark.parametrize(("name", "task"), FULL_PROTOCOL)
 def test_a_learned_row_is_the_episode_by_episode_protocols_row(name, task):
     """The whole protocol (nominal seeds and robustness suite as one batch) against the
     reference path (every episode alone through run_episode): the same records, to the bit."""
+    assert (name, task) in SHIPPED
     from tests.test_protocol import same_records
 
     same_records(
