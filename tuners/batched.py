@@ -154,9 +154,10 @@ class MirroredStudy:
     def save_study_attributes(self) -> None:
         """The study attributes the sampler set in the mirror (its random state, QMC's counter),
         written where they changed."""
+        stored = self.storage.get_study_user_attrs(self.study_id)
         for key, value in self.mirror.user_attrs.items():
-            if self.study.user_attrs.get(key) != value:
-                self.study.set_user_attr(key, value)
+            if stored.get(key) != value:
+                self.storage.set_study_user_attr(self.study_id, key, value)
         for key, value in self.mirror._storage.get_study_system_attrs(self.mirror._study_id).items():
             if self._study_system_attrs.get(key) != value:
                 self.storage.set_study_system_attr(self.study_id, key, value)
