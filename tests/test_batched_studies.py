@@ -6,6 +6,7 @@ from collections import Counter
 
 import optuna
 import pytest
+from optuna.storages import RDBStorage
 from optuna.storages._cached_storage import _CachedStorage
 from optuna.trial import TrialState
 
@@ -48,29 +49,95 @@ def test_the_population_samplers_are_the_batched_ones():
     assert isinstance(make_sampler("qmc", 0, 1), optuna.samplers.QMCSampler)
 
 
-def test_a_batched_trial_is_written_once_with_its_parameters(tmp_path, monkeypatch):
-    """Per trial, the storage gets the trial with its parameters in one write, then its metrics
-    and its end; the sampler's state is saved once per batch, not once per trial."""
+def test_a_batch_of_trials_is_written_in_one_transaction_and_ended_in_another(tmp_path, monkeypatch):
+    """Per batch, the storage gets the new trials with their parameters and attributes in one
+    write transaction and their ends in another; the sampler's state is saved once per batch.
+    Counted on SQLite itself: transactions of this thread that wrote something (the heartbeat
+    thread beats on its own clock)."""
+    import threading
+
+    from sqlalchemy import event
+    from sqlalchemy.engine import Engine
+
+    main = threading.get_ident()
+    wrote: dict[int, bool] = {}
+    writes = Counter()
+
+    def statement(conn, cursor, sql, parameters, context, executemany):
+        if threading.get_ident() == main and sql.lstrip().split(" ", 1)[0].upper() in (
+            "INSERT",
+            "UPDATE",
+            "DELETE",
+        ):
+            wrote[id(conn)] = True
+
+    def commit(conn):
+        if wrote.pop(id(conn), False):
+            writes["transactions"] += 1
+
+    event.listen(Engine, "before_cursor_execute", statement)
+    event.listen(Engine, "commit", commit)
     calls: Counter = Counter()
-    # counted on Optuna's cache, the storage a study of an RDB URL talks to
-    for method in ("create_new_trial", "set_trial_param", "set_trial_user_attr", "set_study_user_attr"):
-        original = getattr(_CachedStorage, method)
+    # counted on Optuna's cache, the storage a study of an RDB URL talks to, and on the RDB
+    # storage behind it (the enqueued trial's parameters go past the cache)
+    for cls, method in (
+        (_CachedStorage, "create_new_trial"),
+        (RDBStorage, "set_trial_param"),
+        (_CachedStorage, "set_trial_param"),
+        (_CachedStorage, "set_trial_state_values"),
+    ):
+        original = getattr(cls, method)
 
         def counted(self, *args, _original=original, _name=method, **kwargs):
             calls[_name] += 1
             return _original(self, *args, **kwargs)
 
-        monkeypatch.setattr(_CachedStorage, method, counted)
-    study = tune(config(tmp_path, "sqlite", trials=12, batch=4))
+        monkeypatch.setattr(cls, method, counted)
+    try:
+        counts = []
+        for trials in (12, 24):
+            writes.clear()
+            calls.clear()
+            study = tune(config(tmp_path / str(trials), "sqlite", trials=trials, batch=4))
+            counts.append(writes["transactions"])
+            assert len(study.get_trials()) == trials
+    finally:
+        event.remove(Engine, "before_cursor_execute", statement)
+        event.remove(Engine, "commit", commit)
     trials = study.get_trials()
-    assert len(trials) == 12 and trials[0].user_attrs.get("set") == "paper"
-    n_params = len(trials[0].params)
-    assert calls["create_new_trial"] == 12  # the base set's enqueued trial and 11 asked ones
-    assert calls["set_trial_param"] == n_params  # the enqueued trial's alone: the others came whole
-    assert calls["set_trial_user_attr"] <= 12 * 2  # worker (enqueued trial only) and metrics
-    assert calls["set_study_user_attr"] <= 1 + 3  # the settings, then the sampler once per batch
+    assert trials[0].user_attrs.get("set") == "paper"
+    # Optuna's per-trial calls: only for the base set's enqueued trial, which Optuna creates
+    assert calls["create_new_trial"] == 1
+    assert calls["set_trial_param"] == len(trials[0].params)
+    assert calls["set_trial_state_values"] == 1  # the enqueued trial taken to running
+    # three more batches of four trials: a creation, an ending and the sampler's state each
+    assert counts[1] - counts[0] <= 3 * 3, counts
     assert all(t.user_attrs["worker"] == 0 for t in trials)
     assert all("metrics" in t.user_attrs for t in trials if t.state == TrialState.COMPLETE)
+
+
+def test_a_batched_study_stores_on_sqlite_what_optunas_own_calls_store_on_a_journal(tmp_path):
+    """The one-transaction path (RDB storages) and Optuna's public per-trial calls (the journal)
+    hold the same study: parameters, values, states, reports, attributes."""
+
+    def stored(study: optuna.Study) -> list[tuple]:
+        return [
+            (
+                t.number,
+                t.state,
+                t.params,
+                t.distributions,
+                t.values,
+                t.intermediate_values,
+                t.user_attrs,
+                t.system_attrs,
+            )
+            for t in study.get_trials()
+        ]
+
+    on_sqlite = tune(config(tmp_path / "s", "sqlite", trials=12, batch=4))
+    on_journal = tune(config(tmp_path / "j", "journal", trials=12, batch=4))
+    assert stored(on_sqlite) == stored(on_journal)
 
 
 def test_a_resume_with_another_batch_size_is_refused_naming_it(tmp_path):

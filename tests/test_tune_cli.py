@@ -204,10 +204,13 @@ def test_ctrl_c_stops_cleanly_keeps_the_trials_and_the_resume_equals_a_straight_
     assert [(t.params, t.value) for t in after] == expected
 
 
-def test_two_workers_finish_exactly_the_budget(tmp_path):
+@pytest.mark.parametrize("batch", [1, 3])
+def test_two_workers_finish_exactly_the_budget(tmp_path, batch):
     storage = tmp_path / "w.db"
     result = run_cli(
-        *FPD, "--trials", "10", "--workers", "2", "--storage", str(storage), "--out", str(tmp_path / "o")
+        *FPD,
+        *("--trials", "10", "--workers", "2", "--batch", str(batch)),
+        *("--storage", str(storage), "--out", str(tmp_path / "o")),
     )
     assert result.returncode == 0, result.stderr
     study, done = finished(f"sqlite:///{storage}")

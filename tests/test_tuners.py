@@ -410,8 +410,11 @@ def test_bad_input_is_one_line_and_exit_code_2(args, fragment, tmp_path):
 
 
 @pytest.mark.slow
-def test_two_workers_on_postgresql_share_one_study(postgres_url, tmp_path):
+@pytest.mark.parametrize("batch", ["1", "4"])
+def test_two_workers_on_postgresql_share_one_study(postgres_url, tmp_path, batch):
     result = run_cli(
+        "--batch",
+        batch,
         "--task",
         "hpend-step",
         "--controller",

@@ -27,7 +27,6 @@ trials (test).
 from __future__ import annotations
 
 import contextlib
-import copy
 import threading
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
@@ -37,6 +36,8 @@ import optuna
 from optuna.storages import InMemoryStorage
 from optuna.storages._heartbeat import BaseHeartbeat, is_heartbeat_enabled
 from optuna.trial import FrozenTrial, TrialState
+
+from fuzzygym.tuners import rdb_batch
 
 FINISHED_OR_FAILED = (TrialState.COMPLETE, TrialState.PRUNED, TrialState.FAIL)
 
@@ -51,6 +52,10 @@ class Pending:
     number: int
     params: dict[str, Any]
     written: FrozenTrial  # what the storage holds of it so far
+
+
+# A trial's end as ``Study.tell`` takes it: the pending trial, its value(s), its state.
+Outcome = tuple[Pending, float | Sequence[float] | None, TrialState | None]
 
 
 class MirroredStudy:
@@ -80,6 +85,13 @@ class MirroredStudy:
     def sync(self) -> None:
         """Take in the trials that ended on the storage and are not in the mirror yet, and note
         the enqueued ones (worker 0 alone takes those: see ``run_trials``)."""
+        if rdb_batch.supports(self.storage):  # a light query, then only the trials it lacks
+            ended, waiting = rdb_batch.trials_to_take_in(self.storage, self.study_id, self._known)
+            self._waiting = waiting if self.worker == 0 else []
+            for trial in ended:
+                self._known.add(trial._trial_id)
+                self.mirror.add_trial(trial)
+            return
         self._waiting = []
         for trial in self.storage.get_all_trials(self.study_id, deepcopy=False):
             if trial.state == TrialState.WAITING and self.worker == 0:
@@ -102,35 +114,64 @@ class MirroredStudy:
     def ask(self, suggest: Callable[[optuna.Trial], dict[str, Any]]) -> Pending:
         """One trial: asked of the mirror (an enqueued trial of the study first), its parameters
         drawn by ``suggest(trial)``, then written to the storage as a running trial."""
-        waiting = self._take_waiting()
-        if waiting is not None:
-            fixed = waiting.system_attrs.get("fixed_params", {})
-            self.mirror.enqueue_trial(fixed, user_attrs=waiting.user_attrs)
-        trial = self.mirror.ask()
-        params = suggest(trial)
-        frozen = self._frozen(trial)
-        if waiting is not None:
-            storage_id = waiting._trial_id
-            for name, value in frozen.params.items():
-                distribution = frozen.distributions[name]
-                internal = distribution.to_internal_repr(value)
-                self.storage.set_trial_param(storage_id, name, internal, distribution)
-            self._write_attributes(storage_id, waiting, frozen)
-            written = self.storage.get_trial(storage_id)
-        else:
-            template = optuna.trial.create_trial(
+        return self.ask_many(suggest, 1)[0]
+
+    def ask_many(self, suggest: Callable[[optuna.Trial], dict[str, Any]], size: int) -> list[Pending]:
+        """``size`` trials asked of the mirror one after another, then written to the storage as
+        running trials: on an RDB storage all new ones in one transaction (:mod:`rdb_batch`)."""
+        asked = []
+        for _ in range(size):
+            waiting = self._take_waiting()
+            if waiting is not None:
+                fixed = waiting.system_attrs.get("fixed_params", {})
+                self.mirror.enqueue_trial(fixed, user_attrs=waiting.user_attrs)
+            trial = self.mirror.ask()
+            params = suggest(trial)
+            asked.append((trial, params, self._frozen(trial), waiting))
+        beats = is_heartbeat_enabled(self.storage)
+        templates = [
+            optuna.trial.create_trial(
                 state=TrialState.RUNNING,
                 params=frozen.params,
                 distributions=frozen.distributions,
                 user_attrs=frozen.user_attrs,
                 system_attrs=frozen.system_attrs,
             )
+            for _, _, frozen, waiting in asked
+            if waiting is None
+        ]
+        if rdb_batch.supports(self.storage):
+            created = iter(rdb_batch.create_running_trials(self.storage, self.study_id, templates, beats))
+        else:
+            created = iter(self._create_one_by_one(templates, beats))
+        new = iter(templates)
+        batch = []
+        for trial, params, frozen, waiting in asked:
+            if waiting is None:
+                storage_id, number = next(created)
+                written = next(new)
+            else:
+                storage_id, number = waiting._trial_id, waiting.number
+                # past Optuna's cache where there is one: it knows only the trials it has read
+                writer = rdb_batch.backend(self.storage) or self.storage
+                for name, value in frozen.params.items():
+                    distribution = frozen.distributions[name]
+                    internal = distribution.to_internal_repr(value)
+                    writer.set_trial_param(storage_id, name, internal, distribution)
+                self._write_attributes(storage_id, waiting, frozen)
+                written = self.storage.get_trial(storage_id)
+                if beats:  # from its first moment: a trial never beaten never goes stale
+                    cast(BaseHeartbeat, self.storage).record_heartbeat(storage_id)
+            self._known.add(storage_id)
+            batch.append(Pending(trial, storage_id, number, params, written))
+        return batch
+
+    def _create_one_by_one(self, templates: Sequence[FrozenTrial], beats: bool) -> Iterator[tuple[int, int]]:
+        for template in templates:
             storage_id = self.storage.create_new_trial(self.study_id, template_trial=template)
-            written = template
-        self._known.add(storage_id)
-        if is_heartbeat_enabled(self.storage):  # from its first moment: a trial never beaten never goes stale
-            cast(BaseHeartbeat, self.storage).record_heartbeat(storage_id)
-        return Pending(trial, storage_id, self.storage.get_trial_number_from_id(storage_id), params, written)
+            if beats:
+                cast(BaseHeartbeat, self.storage).record_heartbeat(storage_id)
+            yield storage_id, self.storage.get_trial_number_from_id(storage_id)
 
     def tell(
         self,
@@ -140,16 +181,40 @@ class MirroredStudy:
     ) -> None:
         """End ``pending`` as ``Study.tell`` would (a pruned trial takes its last intermediate
         value), in the mirror, then on the storage."""
-        self.mirror.tell(pending.trial, values, state=state)
-        ended = self._frozen(pending.trial)
-        self._write_attributes(pending.storage_id, pending.written, ended)
-        reports = ended.intermediate_values
-        if ended.state == TrialState.PRUNED and reports:  # samplers rank it by its last report alone
-            reports = {max(reports): reports[max(reports)]}
-        for step, value in reports.items():
-            if pending.written.intermediate_values.get(step) != value:
-                self.storage.set_trial_intermediate_value(pending.storage_id, step, value)
-        self.storage.set_trial_state_values(pending.storage_id, ended.state, ended.values)
+        self.tell_many([(pending, values, state)])
+
+    def tell_many(self, outcomes: Sequence[Outcome]) -> None:
+        """End each ``(pending, values, state)`` as :meth:`tell` does, in the mirror in order, then
+        on the storage: on an RDB storage in one transaction."""
+        endings = []
+        for pending, values, state in outcomes:
+            self.mirror.tell(pending.trial, values, state=state)
+            ended = self._frozen(pending.trial)
+            before = pending.written
+            reports = ended.intermediate_values
+            if ended.state == TrialState.PRUNED and reports:  # samplers rank it by its last report alone
+                reports = {max(reports): reports[max(reports)]}
+            endings.append(
+                rdb_batch.Ending(
+                    pending.storage_id,
+                    ended.state,
+                    ended.values,
+                    _changed(before.user_attrs, ended.user_attrs),
+                    _changed(before.system_attrs, ended.system_attrs),
+                    _changed(before.intermediate_values, reports),
+                )
+            )
+        if rdb_batch.supports(self.storage):
+            rdb_batch.end_trials(self.storage, endings)
+            return
+        for ending in endings:
+            for key, value in ending.user_attrs.items():
+                self.storage.set_trial_user_attr(ending.trial_id, key, value)
+            for key, value in ending.system_attrs.items():
+                self.storage.set_trial_system_attr(ending.trial_id, key, value)
+            for step, value in ending.intermediate_values.items():
+                self.storage.set_trial_intermediate_value(ending.trial_id, step, value)
+            self.storage.set_trial_state_values(ending.trial_id, ending.state, ending.values)
 
     def save_study_attributes(self) -> None:
         """The study attributes the sampler set in the mirror (its random state, QMC's counter),
@@ -164,15 +229,15 @@ class MirroredStudy:
                 self._study_system_attrs[key] = value
 
     def _frozen(self, trial: optuna.Trial) -> FrozenTrial:
-        return copy.deepcopy(self.mirror._storage.get_trial(trial._trial_id))
+        # Not copied: Optuna's in-memory storage replaces a trial on every change (copy on
+        # write), so the object returned stays as it was.
+        return self.mirror._storage.get_trial(trial._trial_id)
 
     def _write_attributes(self, storage_id: int, before: FrozenTrial, after: FrozenTrial) -> None:
-        for key, value in after.user_attrs.items():
-            if key not in before.user_attrs or before.user_attrs[key] != value:
-                self.storage.set_trial_user_attr(storage_id, key, value)
-        for key, value in after.system_attrs.items():
-            if key not in before.system_attrs or before.system_attrs[key] != value:
-                self.storage.set_trial_system_attr(storage_id, key, value)
+        for key, value in _changed(before.user_attrs, after.user_attrs).items():
+            self.storage.set_trial_user_attr(storage_id, key, value)
+        for key, value in _changed(before.system_attrs, after.system_attrs).items():
+            self.storage.set_trial_system_attr(storage_id, key, value)
 
     @contextlib.contextmanager
     def heartbeats(self, batch: Sequence[Pending]) -> Iterator[None]:
@@ -187,8 +252,13 @@ class MirroredStudy:
         ids = [pending.storage_id for pending in batch]  # each beat once when asked
         stop = threading.Event()
 
+        together = rdb_batch.supports(self.storage)
+
         def beat() -> None:
             while not stop.wait(interval):
+                if together:
+                    rdb_batch.beat(self.storage, ids)
+                    continue
                 for trial_id in ids:
                     heartbeat.record_heartbeat(trial_id)
 
@@ -199,3 +269,8 @@ class MirroredStudy:
         finally:
             stop.set()
             thread.join()
+
+
+def _changed(before: dict, after: dict) -> dict:
+    """The entries of ``after`` that ``before`` lacks or holds otherwise."""
+    return {key: value for key, value in after.items() if key not in before or before[key] != value}

@@ -29,7 +29,7 @@ import sys
 import threading
 import time
 import warnings
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, cast
@@ -43,7 +43,8 @@ from fuzzygym.controllers.base import Parameter, load_parameter_file
 from fuzzygym.envs import checks
 from fuzzygym.envs.cli_args import comma_list, integer, option, seconds
 from fuzzygym.envs.tasks import ENV_IDS, TaskSpec, get_task
-from fuzzygym.tuners.batched import MirroredStudy
+from fuzzygym.tuners import rdb_batch
+from fuzzygym.tuners.batched import MirroredStudy, Outcome, Pending
 from fuzzygym.tuners.objective import NOMINAL, Constraint, Cost, Objective, draw_scenarios, evaluate_many
 from fuzzygym.tuners.pruner import LatestMedianPruner
 from fuzzygym.tuners.space import select
@@ -492,7 +493,14 @@ class Budget:
         self.study, self.trials, self.run_started = study, trials, run_started
         self.heartbeat = has_heartbeat(study._storage)
 
-    def _running(self, trial: FrozenTrial) -> bool:
+    def _trials(self) -> Sequence[FrozenTrial | rdb_batch.TrialSummary]:
+        """Every trial's number, state and start; on an RDB storage without its parameters and
+        attributes (a read of the whole study would fetch each new batch of running trials)."""
+        if rdb_batch.supports(self.study._storage):
+            return rdb_batch.trial_summaries(self.study._storage, self.study._study_id)
+        return self.study.get_trials(deepcopy=False)
+
+    def _running(self, trial: FrozenTrial | rdb_batch.TrialSummary) -> bool:
         if trial.state != TrialState.RUNNING:
             return False
         return self.heartbeat or (
@@ -505,7 +513,7 @@ class Budget:
             with warnings.catch_warnings():  # "experimental since v2.9": Optuna's own optimize calls it
                 warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
                 optuna.storages.fail_stale_trials(self.study)
-        trials = self.study.get_trials(deepcopy=False)
+        trials = self._trials()
         return sum(t.state in FINISHED for t in trials), sum(self._running(t) for t in trials)
 
     def waiting(self) -> int:
@@ -516,7 +524,7 @@ class Budget:
         """Per trial number, whether that trial finds the budget filled by trials ahead of it."""
         counted = sorted(
             t.number
-            for t in self.study.get_trials(deepcopy=False)
+            for t in self._trials()
             if t.state in FINISHED or t.state == TrialState.WAITING or self._running(t)
         )
         return [bisect.bisect_left(counted, number) >= self.trials for number in numbers]
@@ -581,6 +589,8 @@ def inside(parameters: list[Parameter], values: Mapping[str, float]) -> bool:
 
 
 def finished_trials(study: optuna.Study) -> int:
+    if rdb_batch.supports(study._storage):  # counted without fetching every trial whole
+        return sum(t.state in FINISHED for t in rdb_batch.trial_summaries(study._storage, study._study_id))
     return len(study.get_trials(deepcopy=False, states=FINISHED))
 
 
@@ -658,14 +668,16 @@ def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: B
     a failed single-objective trial pruned with its reason. Ctrl-C twice aborts the whole batch. Every
     trial of the batch beats while it runs, so a killed worker's batch is marked failed."""
     mirrored.sync()
-    asked = [mirrored.ask(lambda trial: objective.begin(trial, guard=False)) for _ in range(size)]
-    batch = []
+    asked = mirrored.ask_many(lambda trial: objective.begin(trial, guard=False), size)
+    batch: list[Pending] = []
+    over_budget: list[Outcome] = []
     for pending, over in zip(asked, budget.over([pending.number for pending in asked])):
         if over:
             pending.trial.set_user_attr("over_budget", True)
-            mirrored.tell(pending, state=TrialState.FAIL)
+            over_budget.append((pending, None, TrialState.FAIL))
         else:
             batch.append(pending)
+    mirrored.tell_many(over_budget)
     if batch:
 
         def prune(i: int, value: float, step: int) -> bool:
@@ -685,22 +697,24 @@ def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: B
                     prune if len(objective.costs) == 1 else None,
                 )
         except BaseException:
-            for pending in batch:
-                mirrored.tell(pending, state=TrialState.FAIL)
+            mirrored.tell_many([(pending, None, TrialState.FAIL) for pending in batch])
             raise
+        outcomes: list[Outcome] = []
         for pending, result in zip(batch, results):
             try:
                 if isinstance(result, optuna.TrialPruned):
                     raise result
-                mirrored.tell(pending, objective.finish(pending.trial, result))
+                outcomes.append((pending, objective.finish(pending.trial, result), None))
             except optuna.TrialPruned:
-                mirrored.tell(pending, state=TrialState.PRUNED)
+                outcomes.append((pending, None, TrialState.PRUNED))
+        mirrored.tell_many(outcomes)
     mirrored.save_study_attributes()
 
 
-# The progress bar of several workers reads the study every PROGRESS_POLLS x 0.2 s: a read of an
-# RDB study re-reads every running trial (a batch of them), which on PostgreSQL took a third of
-# a core from the workers when it ran every 0.2 s (measured with two batched workers).
+# The progress bar of several workers reads the study every PROGRESS_POLLS x 0.2 s: on a journal
+# file a read replays the log, and on PostgreSQL a whole read of the study (every running trial
+# of a batch) took a third of a core from the workers when it ran every 0.2 s (measured with two
+# batched workers; RDB storages now count trials in one light query).
 PROGRESS_POLLS = 5
 
 

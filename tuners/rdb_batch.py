@@ -1,0 +1,322 @@
+"""A batch of trials written to an Optuna RDB storage (SQLite, PostgreSQL) in one transaction.
+
+Optuna's RDB storage writes a trial one parameter at a time: for each parameter it looks the
+trial up, looks for an earlier use of the name in the study (to check the distributions agree)
+and flushes. Measured here (``scripts/bench.py tune``, the per-trial floor), creating one
+13-parameter trial costs 27 ms on SQLite, more than the trial's batched rollouts; ending it
+costs another transaction per attribute, report and value. A batched study knows the whole
+batch at once, so it creates the batch in one transaction and ends it in another, through
+Optuna's own table models and its own ``*_without_commit`` helpers, with the same locking as
+Optuna's ``create_new_trial`` (the study row ``FOR UPDATE``, the numbers counted after the
+insert) and the same checks (a parameter's distribution against the study's earlier one, a
+trial updatable only while it runs).
+
+:func:`supports` says whether a storage can take this path; other storages (journal, memory)
+and Optuna versions without these internals take Optuna's public per-trial calls, which give the
+same stored study.
+"""
+
+from __future__ import annotations
+
+import datetime
+import json
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import optuna
+import sqlalchemy
+from optuna import distributions
+from optuna.trial import FrozenTrial, TrialState
+
+try:  # Optuna's internals; without them (another Optuna) batches take the public calls
+    from optuna.storages._rdb import models
+    from optuna.storages._rdb.storage import RDBStorage, _create_scoped_session
+except ImportError:  # pragma: no cover - depends on the installed Optuna
+    models = None  # type: ignore[assignment]
+    RDBStorage = None  # type: ignore[assignment,misc]
+
+_HELPERS = (
+    "_set_trial_attr_without_commit",
+    "_set_trial_intermediate_value_without_commit",
+    "_set_trial_value_without_commit",
+    "check_trial_is_updatable",
+)
+
+
+def backend(storage: optuna.storages.BaseStorage) -> Any:
+    """The RDB storage behind ``storage`` (a study wraps it in Optuna's cache), or None."""
+    inner = getattr(storage, "_backend", storage)
+    if RDBStorage is None or not isinstance(inner, RDBStorage):
+        return None
+    if not all(hasattr(inner, name) for name in _HELPERS):
+        return None
+    return inner
+
+
+def _rdb(storage: optuna.storages.BaseStorage) -> Any:
+    rdb = backend(storage)
+    if rdb is None:
+        raise TypeError(f"{type(storage).__name__} is not an RDB storage that takes batches")
+    return rdb
+
+
+def supports(storage: optuna.storages.BaseStorage) -> bool:
+    """Whether ``storage`` takes a batch in one transaction."""
+    return backend(storage) is not None
+
+
+def create_running_trials(
+    storage: optuna.storages.BaseStorage, study_id: int, templates: Sequence[FrozenTrial], heartbeat: bool
+) -> list[tuple[int, int]]:
+    """Create one running trial per template (its parameters, user and system attributes), with
+    a first heartbeat where ``heartbeat``; returns each trial's ``(trial_id, number)`` in order.
+
+    ``ValueError`` (Optuna's) if a parameter's distribution is incompatible with the study's
+    earlier one, as ``create_new_trial`` raises; nothing is written then.
+    """
+    rdb = _rdb(storage)
+    if not templates:
+        return []
+    names = sorted({name for template in templates for name in template.params})
+    with _create_scoped_session(rdb.scoped_session) as session:
+        models.StudyModel.find_or_raise_by_id(study_id, session, for_update=True)
+        # The study's earlier distribution of each name: what Optuna checks per parameter.
+        seen: dict[str, distributions.BaseDistribution] = {}
+        rows = (
+            session.query(models.TrialParamModel.param_name, models.TrialParamModel.distribution_json)
+            .join(models.TrialModel)
+            .filter(models.TrialModel.study_id == study_id)
+            .filter(models.TrialParamModel.param_name.in_(names))
+            .distinct()
+        )
+        for name, distribution_json in rows:
+            seen.setdefault(name, distributions.json_to_distribution(distribution_json))
+        for template in templates:
+            for name, distribution in template.distributions.items():
+                if name in seen:
+                    distributions.check_distribution_compatibility(seen[name], distribution)
+                else:
+                    seen[name] = distribution
+
+        now = datetime.datetime.now()
+        trials = [
+            models.TrialModel(study_id=study_id, number=None, state=TrialState.RUNNING, datetime_start=now)
+            for _ in templates
+        ]
+        session.add_all(trials)
+        session.flush()  # the ids, and the write lock, before the numbers are counted
+        first = min(trial.trial_id for trial in trials)
+        before = (
+            session.query(models.TrialModel)
+            .filter(models.TrialModel.study_id == study_id, models.TrialModel.trial_id < first)
+            .count()
+        )
+        for rank, trial in enumerate(sorted(trials, key=lambda t: t.trial_id)):
+            trial.number = before + rank
+        params, user_attrs, system_attrs = [], [], []
+        for trial, template in zip(trials, templates):
+            for name, value in template.params.items():
+                distribution = template.distributions[name]
+                params.append(
+                    {
+                        "trial_id": trial.trial_id,
+                        "param_name": name,
+                        "param_value": distribution.to_internal_repr(value),
+                        "distribution_json": distributions.distribution_to_json(distribution),
+                    }
+                )
+            user_attrs += _attribute_rows(trial.trial_id, template.user_attrs)
+            system_attrs += _attribute_rows(trial.trial_id, template.system_attrs)
+        _insert(session, models.TrialParamModel, params)
+        _insert(session, models.TrialUserAttributeModel, user_attrs)
+        _insert(session, models.TrialSystemAttributeModel, system_attrs)
+        if heartbeat:
+            _insert(session, models.TrialHeartbeatModel, [{"trial_id": trial.trial_id} for trial in trials])
+        return [(trial.trial_id, trial.number) for trial in trials]
+
+
+def beat(storage: optuna.storages.BaseStorage, trial_ids: Sequence[int]) -> None:
+    """Record a heartbeat of every trial in ``trial_ids`` (each has its first beat from
+    :func:`create_running_trials`) in one statement, at the server's time as Optuna's
+    ``record_heartbeat`` does."""
+    rdb = _rdb(storage)
+    with _create_scoped_session(rdb.scoped_session, True) as session:
+        session.query(models.TrialHeartbeatModel).filter(
+            models.TrialHeartbeatModel.trial_id.in_(list(trial_ids))
+        ).update({models.TrialHeartbeatModel.heartbeat: sqlalchemy.func.now()}, synchronize_session=False)
+
+
+@dataclass(frozen=True)
+class TrialSummary:
+    """A trial's number, state and start (local time, as a ``FrozenTrial`` gives it)."""
+
+    number: int
+    state: TrialState
+    datetime_start: datetime.datetime | None
+
+
+def trial_summaries(storage: optuna.storages.BaseStorage, study_id: int) -> list[TrialSummary]:
+    """Every trial of the study, without its parameters and attributes: one light query where
+    Optuna's read of the study would fetch whole trials (a batch of running ones each time)."""
+    rdb = _rdb(storage)
+    trial = models.TrialModel
+    with _create_scoped_session(rdb.scoped_session) as session:
+        rows = session.execute(
+            sqlalchemy.select(trial.number, trial.state, trial._datetime_start_utc).where(
+                trial.study_id == study_id
+            )
+        ).all()
+    return [TrialSummary(number, state, _local(start)) for number, state, start in rows]
+
+
+def trials_to_take_in(
+    storage: optuna.storages.BaseStorage, study_id: int, known: set[int]
+) -> tuple[list[FrozenTrial], list[int]]:
+    """The study's ended trials (complete, pruned, failed) whose ids are not in ``known``, whole,
+    and the ids of its waiting trials, in id order: what a mirror of the study lacks, without
+    re-reading the trials it holds."""
+    rdb = _rdb(storage)
+    trial = models.TrialModel
+    with _create_scoped_session(rdb.scoped_session) as session:
+        rows = session.execute(
+            sqlalchemy.select(trial.trial_id, trial.state)
+            .where(trial.study_id == study_id)
+            .order_by(trial.trial_id)
+        ).all()
+    ended = {TrialState.COMPLETE, TrialState.PRUNED, TrialState.FAIL}
+    new = {trial_id for trial_id, state in rows if state in ended and trial_id not in known}
+    waiting = [trial_id for trial_id, state in rows if state == TrialState.WAITING]
+    if not new:
+        return [], waiting
+    fetched = rdb._get_trials(study_id, states=None, included_trial_ids=new, trial_id_greater_than=max(new))
+    return [t for t in fetched if t._trial_id in new and t.state in ended], waiting
+
+
+def _local(utc: datetime.datetime | None) -> datetime.datetime | None:
+    """Optuna's conversion of a stored naive-UTC time to naive local time."""
+    if utc is None:
+        return None
+    return utc.replace(tzinfo=datetime.UTC).astimezone().replace(tzinfo=None)
+
+
+@dataclass
+class Ending:
+    """What a running trial's end writes: attributes set or changed while it ran, intermediate
+    values to store, its final state and values."""
+
+    trial_id: int
+    state: TrialState
+    values: Sequence[float] | None = None
+    user_attrs: dict[str, Any] = field(default_factory=dict)
+    system_attrs: dict[str, Any] = field(default_factory=dict)
+    intermediate_values: dict[int, float] = field(default_factory=dict)
+
+
+def end_trials(storage: optuna.storages.BaseStorage, endings: Sequence[Ending]) -> None:
+    """Write every ending in one transaction; a trial that no longer runs (a stale one that
+    another worker failed) raises Optuna's ``UpdateFinishedTrialError``, as ``Study.tell`` does,
+    and nothing of the batch is written."""
+    rdb = _rdb(storage)
+    if not endings:
+        return
+    ids = [ending.trial_id for ending in endings]
+    with _create_scoped_session(rdb.scoped_session) as session:
+        states = dict(
+            session.execute(
+                sqlalchemy.select(models.TrialModel.trial_id, models.TrialModel.state)
+                .where(models.TrialModel.trial_id.in_(ids))
+                .with_for_update()
+            ).all()
+        )
+        for trial_id in ids:
+            if trial_id not in states:
+                raise KeyError(f"no trial with id {trial_id}")  # as Optuna's find_or_raise_by_id
+            rdb.check_trial_is_updatable(trial_id, states[trial_id])
+        for model, attribute in (
+            (models.TrialUserAttributeModel, "user_attrs"),
+            (models.TrialSystemAttributeModel, "system_attrs"),
+        ):
+            rows = [row for e in endings for row in _attribute_rows(e.trial_id, getattr(e, attribute))]
+            _replace(session, model, model.key, [(row["trial_id"], row["key"]) for row in rows], rows)
+        reports: list[dict[str, Any]] = []
+        for ending in endings:
+            for step, report in ending.intermediate_values.items():
+                stored, report_type = models.TrialIntermediateValueModel.intermediate_value_to_stored_repr(
+                    report
+                )
+                reports.append(
+                    {
+                        "trial_id": ending.trial_id,
+                        "step": step,
+                        "intermediate_value": stored,
+                        "intermediate_value_type": report_type,
+                    }
+                )
+        intermediate = models.TrialIntermediateValueModel
+        _replace(
+            session, intermediate, intermediate.step, [(r["trial_id"], r["step"]) for r in reports], reports
+        )
+        values: list[dict[str, Any]] = []
+        for ending in endings:
+            for objective, value in enumerate(ending.values or ()):
+                stored, value_type = models.TrialValueModel.value_to_stored_repr(value)
+                values.append(
+                    {
+                        "trial_id": ending.trial_id,
+                        "objective": objective,
+                        "value": stored,
+                        "value_type": value_type,
+                    }
+                )
+        value_model = models.TrialValueModel
+        _replace(
+            session,
+            value_model,
+            value_model.objective,
+            [(r["trial_id"], r["objective"]) for r in values],
+            values,
+        )
+        now = datetime.datetime.now(datetime.UTC).replace(tzinfo=None)  # stored as naive UTC
+        session.execute(
+            sqlalchemy.update(models.TrialModel),
+            [{"trial_id": e.trial_id, "state": e.state, "_datetime_complete_utc": now} for e in endings],
+        )
+
+
+def _attribute_rows(trial_id: int, attributes: dict[str, Any]) -> list[dict[str, Any]]:
+    return [
+        {"trial_id": trial_id, "key": key, "value_json": json.dumps(value)}
+        for key, value in attributes.items()
+    ]
+
+
+def _insert(session: Any, model: Any, rows: list[dict[str, Any]]) -> None:
+    """The rows in one executemany (nothing when there are none). Neither a hand-built
+    multi-row ``VALUES`` list (compiled anew each time) nor SQLAlchemy's batching of them
+    ("insertmanyvalues", asked for by ``RETURNING``) measured faster, on SQLite or PostgreSQL."""
+    if rows:
+        session.execute(sqlalchemy.insert(model), rows)
+
+
+def _replace(
+    session: Any, model: Any, column: Any, keys: list[tuple[int, Any]], rows: list[dict[str, Any]]
+) -> None:
+    """Set ``rows``, unique by ``(trial_id, column)``: the old rows of those keys go first."""
+    if not rows:
+        return
+    session.execute(sqlalchemy.delete(model).where(sqlalchemy.tuple_(model.trial_id, column).in_(keys)))
+    _insert(session, model, rows)
+
+
+__all__ = [
+    "Ending",
+    "TrialSummary",
+    "backend",
+    "beat",
+    "trial_summaries",
+    "trials_to_take_in",
+    "create_running_trials",
+    "end_trials",
+    "supports",
+]
