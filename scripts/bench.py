@@ -32,6 +32,8 @@ from __future__ import annotations
 
 import argparse
 import os
+import subprocess
+import sys
 import time
 from collections.abc import Callable
 
@@ -367,7 +369,7 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
 
     from fuzzygym import controllers
     from fuzzygym.envs import get_task
-    from fuzzygym.tuners import TuneConfig, tune
+    from fuzzygym.tuners import TuneConfig, rdb_batch, tune
     from fuzzygym.tuners.local_postgres import local_postgres, postgres_bin
     from fuzzygym.tuners.objective import draw_scenarios
     from fuzzygym.tuners.storage import open_storage
@@ -390,7 +392,9 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
         result = tune(config)
         return time.perf_counter() - start, result
 
-    study("warm-up", ":memory:", trials=2, batch=2)  # numba's compilation, not timed
+    # numba's compilation and the imports an RDB storage makes (alembic), on neither side's clock
+    study("warm-up", trials=2, batch=2)
+    study("warm-up-robust", trials=2, batch=2, robust=16)
     table = Table(title="Tuning: the new path beside its reference in this run (OMP_NUM_THREADS=1)")
     for column in ("what", "reference", "new", "ratio", "target"):
         table.add_column(column, justify="left" if column in ("what", "target") else "right")
@@ -454,6 +458,17 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
         last = max(t.datetime_complete for t in done if t.datetime_complete is not None)
         return len(done) / (last - first).total_seconds()
 
+    # What two processes can gain on this machine at all: two CPU-bound loops at once against
+    # one alone (vCPUs shared with other tenants gave 1.5x to 1.9x here).
+    spin = [sys.executable, "-c", "x = 0\nfor i in range(6_000_000): x += i * i % 7"]
+    start = time.perf_counter()
+    subprocess.run(spin, check=True)
+    alone = time.perf_counter() - start
+    start = time.perf_counter()
+    pair = [subprocess.Popen(spin) for _ in range(2)]
+    for process in pair:
+        process.wait()
+    together = time.perf_counter() - start
     if postgres_bin() is not None:
         with local_postgres() as url:
             one = span_rate(study("pg-1", url, trials=nominal_trials, batch=batch)[1])
@@ -467,11 +482,23 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
         )
     else:
         table.add_row("PostgreSQL workers", "-", "-", "-", "server binaries not installed")
+    table.add_row(
+        "  this machine's ceiling: 2 CPU-bound loops at once vs 1 (work done per second)",
+        f"{alone:.2f} s",
+        f"{together:.2f} s",
+        f"{2 * alone / together:.2f}x",
+        "",
+    )
     Console(width=160).print(table)
 
     # 4. what a storage costs per trial, whatever the study does
     floor = Table(title="Optuna's own cost per trial (13 parameters, a trivial objective)")
-    for column in ("storage", "study.optimize", "one write of a whole trial"):
+    for column in (
+        "storage",
+        "study.optimize",
+        "one write of a whole trial",
+        "a batch of 25 created and ended together",
+    ):
         floor.add_column(column, justify="left" if column == "storage" else "right")
     names = [f"x{i}" for i in range(13)]
     for label, spec in {
@@ -492,9 +519,25 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
                     params={n: 0.5 for n in names}, distributions=distributions, value=1.0
                 )
             )
-        floor.add_row(
-            label, f"{per_trial * 1000:.1f} ms", f"{(time.perf_counter() - start) / 30 * 1000:.1f} ms"
-        )
+        one_write = (time.perf_counter() - start) / 30
+        together = "- (journal: Optuna's calls)"
+        if rdb_batch.supports(storage):
+            batched = optuna.create_study(storage=storage, study_name="batched")
+            template = optuna.trial.create_trial(
+                state=TrialState.RUNNING, params={n: 0.5 for n in names}, distributions=distributions
+            )
+            start = time.perf_counter()
+            for _ in range(4):
+                ids = rdb_batch.create_running_trials(storage, batched._study_id, [template] * 25, True)
+                rdb_batch.end_trials(
+                    storage,
+                    [
+                        rdb_batch.Ending(i, TrialState.COMPLETE, [1.0], {"metrics": {"itae": 1.0}})
+                        for i, _ in ids
+                    ],
+                )
+            together = f"{(time.perf_counter() - start) / 100 * 1000:.1f} ms"
+        floor.add_row(label, f"{per_trial * 1000:.1f} ms", f"{one_write * 1000:.1f} ms", together)
     Console(width=160).print(floor)
 
 
