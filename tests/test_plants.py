@@ -134,12 +134,125 @@ def test_realaigym_follows_the_printed_equations_with_friction():
         )
 
 
-def test_realaigym_presets_select_the_designs():
+# The reference's model_parameters.yml (double_pendulum@1e8544e,
+# data/system_identification/identified_parameters/design_<design>/model_<model>/), as printed.
+REALAIGYM_YML = {
+    "C.1": {  # model_1.0
+        "I1": 0.031887199591513114,
+        "I2": 0.05086984812807257,
+        "Ir": 6.287203962819607e-05,
+        "b1": 0.001,
+        "b2": 0.001,
+        "cf1": 0.16,
+        "cf2": 0.12,
+        "g": 9.81,
+        "gr": 6.0,
+        "l1": 0.2,
+        "l2": 0.3,
+        "m1": 0.5234602302310271,
+        "m2": 0.6255677234174437,
+        "r1": 0.2,
+        "r2": 0.25569305436052964,
+    },
+    "A.0": {  # model_2.0
+        "I1": 0.053470810264216295,
+        "I2": 0.02392374528789766,
+        "Ir": 7.659297952841183e-05,
+        "b1": 0.001,
+        "b2": 0.001,
+        "cf1": 0.093,
+        "cf2": 0.078,
+        "g": 9.81,
+        "gr": 6.0,
+        "l1": 0.3,
+        "l2": 0.2,
+        "m1": 0.5593806151425046,
+        "m2": 0.6043459469186889,
+        "r1": 0.3,
+        "r2": 0.18377686083653508,
+    },
+}
+# What the boards' sim_parameters.py set after loading the file.
+REALAIGYM_BOARD_ZEROS = {"Ir": 0.0, "b1": 0.0, "b2": 0.0, "cf1": 0.0, "cf2": 0.0}
+
+
+def test_realaigym_presets_are_the_reference_files_with_the_boards_zeros():
     plant = get_plant("realaigym-pendubot")
-    assert plant.params().l1 == 0.2 and plant.params().I2 == 0.05087
-    a0 = plant.params({"preset": "A.0"})
-    assert (a0.m1, a0.l1, a0.r2, a0.I1) == (0.5594, 0.3, 0.1838, 0.05347)
+    for design, yml in REALAIGYM_YML.items():
+        assert plant.params({"preset": design}).as_dict() == {**yml, **REALAIGYM_BOARD_ZEROS}, design
+        assert plant.params({"preset": f"{design}-identified"}).as_dict() == yml, design
+    assert plant.params() == plant.params({"preset": "C.1"})  # the defaults are the v2 board's
     assert plant.params({"preset": "A.0", "m1": 0.6}).m1 == 0.6
+
+
+def _reference_rhs(x, u, p):
+    """The reference's ``DoublePendulumPlant.rhs`` (double_pendulum@1e8544e,
+    src/python/double_pendulum/model/plant.py, formulas "UnderactuatedLecture"), operation for
+    operation: ``M``, ``C``, ``G``, ``F`` as written there, then ``inv(M) . (B u - C q' + G - F)``."""
+    m, l, com, inertia = (p.m1, p.m2), (p.l1, p.l2), (p.r1, p.r2), (p.I1, p.I2)
+    b, cf = (p.b1, p.b2), (p.cf1, p.cf2)
+    pos, vel = x[:2], x[2:]
+    m00 = (
+        inertia[0]
+        + inertia[1]
+        + m[1] * l[0] ** 2.0
+        + 2 * m[1] * l[0] * com[1] * np.cos(pos[1])
+        + p.gr**2.0 * p.Ir
+        + p.Ir
+    )
+    m01 = inertia[1] + m[1] * l[0] * com[1] * np.cos(pos[1]) - p.gr * p.Ir
+    m11 = inertia[1] + p.gr**2.0 * p.Ir
+    mass = np.array([[m00, m01], [m01, m11]])
+    c00 = -2 * m[1] * l[0] * com[1] * np.sin(pos[1]) * vel[1]
+    c01 = -m[1] * l[0] * com[1] * np.sin(pos[1]) * vel[1]
+    c10 = m[1] * l[0] * com[1] * np.sin(pos[1]) * vel[0]
+    coriolis = np.array([[c00, c01], [c10, 0]])
+    g0 = -m[0] * p.g * com[0] * np.sin(pos[0]) - m[1] * p.g * (
+        l[0] * np.sin(pos[0]) + com[1] * np.sin(pos[0] + pos[1])
+    )
+    g1 = -m[1] * p.g * com[1] * np.sin(pos[0] + pos[1])
+    friction = np.array([b[i] * vel[i] + cf[i] * np.arctan(100 * vel[i]) for i in range(2)])
+    force = np.dot(np.eye(2), u) - np.dot(coriolis, vel) + np.array([g0, g1]) - friction
+    acc = np.linalg.inv(mass).dot(force)
+    return np.array([vel[0], vel[1], acc[0], acc[1]])
+
+
+def _reference_free_motion(p, x0, steps, dt):
+    """The reference's ``Simulator.step`` with ``integrator="runge_kutta"`` and zero torque:
+    ``x += dt * (k1 + 2 (k2 + k3) + k4) / 6`` (simulation/simulation.py)."""
+    x, u, out = np.array(x0, dtype=float), np.zeros(2), [np.array(x0, dtype=float)]
+    for _ in range(steps):
+        k1 = _reference_rhs(x, u, p)
+        k2 = _reference_rhs(x + 0.5 * dt * k1, u, p)
+        k3 = _reference_rhs(x + 0.5 * dt * k2, u, p)
+        k4 = _reference_rhs(x + dt * k3, u, p)
+        x = x + dt * ((k1 + 2.0 * (k2 + k3) + k4) / 6.0)
+        out.append(x)
+    return np.array(out)
+
+
+# The 4-significant-digit values the plant had before it took the reference's files.
+REALAIGYM_ROUNDED = {
+    "C.1": {"m1": 0.5235, "m2": 0.6256, "r2": 0.2557, "I1": 0.03189, "I2": 0.05087},
+    "A.0": {"m1": 0.5594, "m2": 0.6043, "r2": 0.1838, "I1": 0.05347, "I2": 0.02392},
+}
+
+
+@pytest.mark.parametrize("design", ["C.1", "A.0"])
+def test_realaigym_free_motion_is_the_references(design):
+    """From (0.5, -0.3, 0, 0) at rest, 2 s of free motion at the boards' 2 ms RK4: our plant
+    and the reference's equations agree to round-off (measured 3.6e-15 on C.1, 1.2e-14 on A.0);
+    the rounded parameters drift 3.2e-4 rad (C.1) and 2.0e-3 rad (A.0) away."""
+    plant = get_plant("realaigym-pendubot")
+    x0, steps, dt = (0.5, -0.3, 0.0, 0.0), 1000, 0.002
+    params = plant.params({"preset": design})
+    reference = _reference_free_motion(params, x0, steps, dt)
+    ours = simulate(plant, params, np.array(x0), np.zeros((steps, 1)), dt)
+    assert np.abs(reference[-1, :2] - np.array(x0[:2])).max() > 0.1, "the pendulum did not swing"
+    assert np.abs(ours - reference).max() <= 1e-12
+    rounded_params = plant.params({"preset": design, **REALAIGYM_ROUNDED[design]})
+    rounded = simulate(plant, rounded_params, np.array(x0), np.zeros((steps, 1)), dt)
+    assert np.abs(rounded[:, :2] - reference[:, :2]).max() > 1e-4
 
 
 @pytest.mark.parametrize("tau", [0.0, 1.0, -1.5])

@@ -9,9 +9,24 @@ sit beside that benchmark's published leaderboard. ``q = 0`` hangs straight down
     F_i = b_i q_i' + cf_i atan(100 q_i')
     q'' = M^-1 ([u, 0] - C q' + G - F)
 
-Defaults are design C.1 / model 1.0 (the v2 simulation board) with ``Ir``, ``b`` and ``cf``
-zero, as on the simulation boards; ``params={"preset": "A.0"}`` gives design A.0 / model 2.0
-(the v1 board). Inertias ``I`` are about the joint axes.
+Parameters are the reference's own, to the last digit: :data:`IDENTIFIED` copies
+``data/system_identification/identified_parameters/design_*/model_*/model_parameters.yml`` of
+``dfki-ric-underactuated-lab/double_pendulum`` (commit 1e8544e). The simulation boards load
+that file and then zero the motor inertia, the damping and the Coulomb friction
+(``leaderboard/pendubot/simulation_v1/sim_parameters.py`` and ``simulation_v2/...``:
+``set_motor_inertia(0.0)``, ``set_damping([0, 0])``, ``set_cfric([0, 0])``; with ``Ir = 0`` the gear
+ratio ``gr = 6`` has no effect) and limit the torque to ``[6, 0]`` N m (the task's
+``torque_limit``; the file's ``tl = 10`` N m is the hardware's). The presets are those board
+plants (:data:`SIMULATION_BOARD`): ``"C.1"`` (design C.1 / model 1.0, the v2 board; also the
+defaults) and ``"A.0"`` (design A.0 / model 2.0, the v1 board). ``"C.1-identified"`` and
+``"A.0-identified"`` keep the file's ``Ir``, ``b`` and ``cf``, for robustness studies.
+
+Free motion from ``(0.5, -0.3, 0, 0)`` over 2 s at 2 ms: within 1.2e-14 (state) of the
+reference's ``plant.py`` equations under its ``Simulator`` RK4, re-implemented in
+``tests/test_plants.py``; within 2.6e-14 rad (angles) and 1.9e-13 rad/s (velocities) of its
+sympy plant (``SymbolicDoublePendulum``, which the boards simulate with, its constants folded
+by sympy). The 4-significant-digit values used before drifted 3.2e-4 rad (C.1) and 2.0e-3 rad
+(A.0) from it. Inertias ``I`` are about the joint axes.
 """
 
 from __future__ import annotations
@@ -25,46 +40,74 @@ from numba import njit
 
 from fuzzygym.envs.plants.base import NONNEGATIVE, Plant, PlantParams, param
 
+# The reference's identified parameters, exactly as its model_parameters.yml gives them
+# (double_pendulum@1e8544e, data/system_identification/identified_parameters/); both files also
+# give tl1 = tl2 = 10.0 N m, the hardware's torque limits, which no board here uses.
+IDENTIFIED: dict[str, dict[str, float]] = {
+    "C.1": {  # design_C.1/model_1.0: the v2 simulation board's plant
+        "m1": 0.5234602302310271,
+        "m2": 0.6255677234174437,
+        "l1": 0.2,
+        "l2": 0.3,
+        "r1": 0.2,
+        "r2": 0.25569305436052964,
+        "I1": 0.031887199591513114,
+        "I2": 0.05086984812807257,
+        "Ir": 6.287203962819607e-05,
+        "gr": 6.0,
+        "b1": 0.001,
+        "b2": 0.001,
+        "cf1": 0.16,
+        "cf2": 0.12,
+        "g": 9.81,
+    },
+    "A.0": {  # design_A.0/model_2.0: the v1 simulation board's plant
+        "m1": 0.5593806151425046,
+        "m2": 0.6043459469186889,
+        "l1": 0.3,
+        "l2": 0.2,
+        "r1": 0.3,
+        "r2": 0.18377686083653508,
+        "I1": 0.053470810264216295,
+        "I2": 0.02392374528789766,
+        "Ir": 7.659297952841183e-05,
+        "gr": 6.0,
+        "b1": 0.001,
+        "b2": 0.001,
+        "cf1": 0.093,
+        "cf2": 0.078,
+        "g": 9.81,
+    },
+}
+# What the simulation boards' sim_parameters.py change after loading the file: no motor inertia,
+# no damping, no Coulomb friction (the torque limit [6, 0] N m is the task's torque_limit).
+SIMULATION_BOARD: dict[str, float] = {"Ir": 0.0, "b1": 0.0, "b2": 0.0, "cf1": 0.0, "cf2": 0.0}
+_C1 = {**IDENTIFIED["C.1"], **SIMULATION_BOARD}  # the defaults
+
 
 @dataclass(frozen=True)
 class RealAIGymPendubotParams(PlantParams):
-    m1: float = param(0.5235, "kg", "mass of link 1")
-    m2: float = param(0.6256, "kg", "mass of link 2")
-    l1: float = param(0.2, "m", "length of link 1")
-    l2: float = param(0.3, "m", "length of link 2")
-    r1: float = param(0.2, "m", "joint 1 to centre of mass of link 1")
-    r2: float = param(0.2557, "m", "joint 2 to centre of mass of link 2")
-    I1: float = param(0.03189, "kg m^2", "inertia of link 1 about joint 1")
-    I2: float = param(0.05087, "kg m^2", "inertia of link 2 about joint 2")
-    Ir: float = param(0.0, "kg m^2", "motor rotor inertia", NONNEGATIVE)
-    gr: float = param(6.0, "1", "gear ratio")
-    b1: float = param(0.0, "N m s", "viscous friction of joint 1", NONNEGATIVE)
-    b2: float = param(0.0, "N m s", "viscous friction of joint 2", NONNEGATIVE)
-    cf1: float = param(0.0, "N m", "Coulomb friction of joint 1", NONNEGATIVE)
-    cf2: float = param(0.0, "N m", "Coulomb friction of joint 2", NONNEGATIVE)
-    g: float = param(9.81, "m/s^2", "gravitational acceleration")
+    m1: float = param(_C1["m1"], "kg", "mass of link 1")
+    m2: float = param(_C1["m2"], "kg", "mass of link 2")
+    l1: float = param(_C1["l1"], "m", "length of link 1")
+    l2: float = param(_C1["l2"], "m", "length of link 2")
+    r1: float = param(_C1["r1"], "m", "joint 1 to centre of mass of link 1")
+    r2: float = param(_C1["r2"], "m", "joint 2 to centre of mass of link 2")
+    I1: float = param(_C1["I1"], "kg m^2", "inertia of link 1 about joint 1")
+    I2: float = param(_C1["I2"], "kg m^2", "inertia of link 2 about joint 2")
+    Ir: float = param(_C1["Ir"], "kg m^2", "motor rotor inertia", NONNEGATIVE)
+    gr: float = param(_C1["gr"], "1", "gear ratio")
+    b1: float = param(_C1["b1"], "N m s", "viscous friction of joint 1", NONNEGATIVE)
+    b2: float = param(_C1["b2"], "N m s", "viscous friction of joint 2", NONNEGATIVE)
+    cf1: float = param(_C1["cf1"], "N m", "Coulomb friction of joint 1", NONNEGATIVE)
+    cf2: float = param(_C1["cf2"], "N m", "Coulomb friction of joint 2", NONNEGATIVE)
+    g: float = param(_C1["g"], "m/s^2", "gravitational acceleration")
 
     presets: ClassVar = {
-        "C.1": {
-            "m1": 0.5235,
-            "m2": 0.6256,
-            "l1": 0.2,
-            "l2": 0.3,
-            "r1": 0.2,
-            "r2": 0.2557,
-            "I1": 0.03189,
-            "I2": 0.05087,
-        },
-        "A.0": {
-            "m1": 0.5594,
-            "m2": 0.6043,
-            "l1": 0.3,
-            "l2": 0.2,
-            "r1": 0.3,
-            "r2": 0.1838,
-            "I1": 0.05347,
-            "I2": 0.02392,
-        },
+        "C.1": {**IDENTIFIED["C.1"], **SIMULATION_BOARD},
+        "A.0": {**IDENTIFIED["A.0"], **SIMULATION_BOARD},
+        "C.1-identified": IDENTIFIED["C.1"],
+        "A.0-identified": IDENTIFIED["A.0"],
     }
 
 
