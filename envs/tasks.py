@@ -35,6 +35,12 @@ MAX_SUBSTEPS = 10**6  # RK4 substeps (or pymunk engine substeps) per control per
 # 2000.0000000000002 periods in floating point, which is 2000.
 PERIODS_TOLERANCE = 1e-9
 
+# The peer benchmarks' boards a task can declare in ``peer_scores``: each is one published
+# board whose score the leaderboard computes for the task's episodes (RealAIGym's Pendubot
+# simulation boards: ``realaigym-v1`` scores ``score_v1`` on design A.0, ``realaigym-v2``
+# ``score_v2`` on design C.1; :mod:`fuzzygym.leaderboard.realaigym`).
+PEER_SCORES = ("realaigym-v1", "realaigym-v2")
+
 # What changed between a task's id versions (every task's docstring shows it).
 VERSION_HISTORY = """\
 - v1: the reward is bounded and positive (closeness to the reference: a bell as wide as the
@@ -138,7 +144,9 @@ class TaskSpec:
         position_bound, velocity_bound: beyond these (or on a non-finite state) the simulation has
             diverged and the episode terminates; they also bound the observation space.
         tuning_metric: the metric a tuner minimises by default.
-        peer_scores: other benchmarks' scores the leaderboard also computes (``realaigym``).
+        peer_scores: the peer benchmarks' boards the leaderboard also scores the task on (names
+            in :data:`PEER_SCORES`), each on its own plant: declare only a board whose plant is
+            the task's.
         engine: ``"analytic"`` (RK4 on the plant's equations; ``substeps`` RK4 steps per control
             period) or ``"pymunk"`` (the plant's rigid-body build, :mod:`fuzzygym.envs.pymunk_plants`);
             set through ``configure(task, plant=...)`` / ``gymnasium.make(id, plant=...)``.
@@ -247,6 +255,8 @@ class TaskSpec:
         for name in ("board_note", "reward_note"):
             if not isinstance(getattr(self, name), str):
                 raise ValueError(f"{name} = {getattr(self, name)!r} must be a string")
+        if not isinstance(self.peer_scores, tuple) or not set(self.peer_scores) <= set(PEER_SCORES):
+            raise ValueError(f"peer_scores = {self.peer_scores!r} must be a tuple of names in {PEER_SCORES}")
         why = "RK4 substeps per control period"
         checks.integer("substeps", self.substeps, 1, MAX_SUBSTEPS, why)
         if not self.control_period / self.substeps > 0:
@@ -702,10 +712,12 @@ TASKS: dict[str, TaskSpec] = {
             name="realaigym-pendubot",
             env_id="fuzzygym/RealAIGymPendubot-v1",
             description=(
-                "The RealAIGym Pendubot swing-up: from hanging at rest to (pi, 0), 6 N m on joint 1."
-                " Design C.1 (v2 board) by default; params={'preset': 'A.0'} for the v1 board."
+                "The RealAIGym Pendubot swing-up on the v2 simulation board's plant (design C.1 /"
+                " model 1.0, the reference's exact parameters): from hanging at rest to (pi, 0), 6 N m"
+                " on joint 1, 10 s at 2 ms under RK4 as the board simulates it. Scored on the v2 board;"
+                " the v1 board is `realaigym-pendubot-a0`."
             ),
-            source="RealAIGym double_pendulum simulation leaderboards",
+            source="RealAIGym double_pendulum simulation leaderboard v2 (leaderboard/pendubot/simulation_v2)",
             plant="realaigym-pendubot",
             initial_state=(0.0, 0.0, 0.0, 0.0),
             reference=Reference(offset=(PI, 0.0)),
@@ -728,15 +740,36 @@ TASKS: dict[str, TaskSpec] = {
                 " control-line bonus and LQR-basin bonus are not in it (the basin belongs to the catch"
                 " controller, `sac-lqr`), and the bonus pays only for holding the goal."
             ),
-            peer_scores=("realaigym",),
+            peer_scores=("realaigym-v2",),
             board_note=(
-                "On `realaigym-pendubot` our scores are computed on the task's default plant, design C.1"
-                " (the v2 board's); the published v1 board uses design A.0 (`params={'preset': 'A.0'}`),"
-                " so our v1 number is the v1 formula on another plant, not a v1 board entry."
+                "On `realaigym-pendubot` our rows are scored on the v2 board only, on its own plant:"
+                " design C.1 / model 1.0 with the reference's exact parameters, `Ir`, `b` and `cf` zero,"
+                " 6 N m on joint 1. The v1 board's plant, design A.0 / model 2.0, is the task"
+                " `realaigym-pendubot-a0`, scored on the v1 board only."
             ),
         ),
     )
 }
+# The v1 board: the same swing-up on its own plant (its sim_parameters.py: design A.0 / model 2.0,
+# Ir, b and cf zero, torque limit [6, 0] N m, 10 s at 2 ms, RK4, from rest at (0, 0, 0, 0)).
+TASKS["realaigym-pendubot-a0"] = TASKS["realaigym-pendubot"].replace(
+    name="realaigym-pendubot-a0",
+    env_id="fuzzygym/RealAIGymPendubotA0-v1",
+    description=(
+        "The RealAIGym Pendubot swing-up on the v1 simulation board's plant (design A.0 / model 2.0,"
+        " the reference's exact parameters): from hanging at rest to (pi, 0), 6 N m on joint 1, 10 s"
+        " at 2 ms under RK4 as the board simulates it. Scored on the v1 board; the v2 board is"
+        " `realaigym-pendubot`."
+    ),
+    source="RealAIGym double_pendulum simulation leaderboard v1 (leaderboard/pendubot/simulation_v1)",
+    params={"preset": "A.0"},
+    peer_scores=("realaigym-v1",),
+    board_note=(
+        "On `realaigym-pendubot-a0` our rows are scored on the v1 board only, on its own plant:"
+        " design A.0 / model 2.0 with the reference's exact parameters, `Ir`, `b` and `cf` zero,"
+        " 6 N m on joint 1."
+    ),
+)
 
 ENV_IDS: dict[str, str] = {task.env_id: name for name, task in TASKS.items()}
 

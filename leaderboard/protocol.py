@@ -98,14 +98,16 @@ def _resolve_model(controller: str, task: str, params: str) -> tuple[str, dict[s
 
 
 def extra_scores(trace, task: TaskSpec) -> dict[str, float]:
-    """Scores of peer benchmarks the task declares (RealAIGym's v1 and v2)."""
-    scores: dict[str, float] = {}
-    if "realaigym" in task.peer_scores:
-        from fuzzygym.leaderboard import realaigym
+    """The score of each peer board the task declares, and of no other: ``score_v1`` for
+    ``realaigym-v1``, ``score_v2`` for ``realaigym-v2`` (each board is scored on its own plant,
+    so a task declares only the board of its design)."""
+    from fuzzygym.leaderboard import realaigym
 
-        result = realaigym.scores(trace, task.plant_params())
-        scores.update({"score_v1": result["score_v1"], "score_v2": result["score_v2"]})
-    return scores
+    keys = [f"score_{realaigym.BOARDS[board]}" for board in task.peer_scores if board in realaigym.BOARDS]
+    if not keys:
+        return {}
+    result = realaigym.scores(trace, task.plant_params())
+    return {key: result[key] for key in keys}
 
 
 def evaluate(

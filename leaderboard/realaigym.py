@@ -88,6 +88,11 @@ V2_NORMALISERS: dict[str, float] = {
     "velocity_cost": 400.0,
 }
 
+# The boards a task declares in ``TaskSpec.peer_scores`` (fuzzygym.envs.tasks.PEER_SCORES) ->
+# the board's score version: its published scores are PUBLISHED_SCORES[version], its score is
+# the key ``score_<version>`` of :func:`scores` (and of the leaderboard's metrics).
+BOARDS: dict[str, str] = {"realaigym-v1": "v1", "realaigym-v2": "v2"}
+
 PUBLISHED_SCORES: dict[str, dict[str, float]] = {
     "v1": {
         "MC-PILCO": 0.891,

@@ -21,6 +21,7 @@ EXPECTED_IDS = {
     "pendubot-balance": "fuzzygym/PendubotBalance-v1",
     "pendubot-track": "fuzzygym/PendubotTrack-v1",
     "realaigym-pendubot": "fuzzygym/RealAIGymPendubot-v1",
+    "realaigym-pendubot-a0": "fuzzygym/RealAIGymPendubotA0-v1",
 }
 
 

@@ -54,8 +54,28 @@ def test_the_shipped_tuned_set_is_found_and_carries_its_cost():
 
 
 def test_realaigym_rows_carry_the_peer_scores():
+    """Each RealAIGym task carries its own board's score and not the other board's."""
     table = rows(as_dicts(evaluate("energy-lqr", "realaigym-pendubot", "paper", seeds=(0,))))
-    assert 0 < table[0]["extra"]["score_v1"] <= 1 and 0 < table[0]["extra"]["score_v2"] <= 1
+    assert 0 < table[0]["extra"]["score_v2"] <= 1 and "score_v1" not in table[0]["extra"]
+    import numpy as np
+
+    from fuzzygym.controllers.adapter import EpisodeTrace
+    from fuzzygym.leaderboard.protocol import extra_scores
+
+    steps = 20  # held upright from the start: a success on either board
+    held = EpisodeTrace(
+        time=np.arange(steps + 1) * 0.002,
+        state=np.tile([math.pi, 0.0, 0.0, 0.0], (steps + 1, 1)),
+        reference=np.tile([math.pi, 0.0], (steps + 1, 1)),
+        torque=np.zeros((steps, 1)),
+        reward=np.zeros(steps),
+        success=True,
+        diverged=False,
+        left_region=False,
+    )
+    on_a0 = extra_scores(held, get_task("realaigym-pendubot-a0"))
+    assert set(on_a0) == {"score_v1"} and on_a0["score_v1"] > 0.9
+    assert set(extra_scores(held, get_task("realaigym-pendubot"))) == {"score_v2"}
 
 
 def run_cli(*args):

@@ -77,8 +77,14 @@ def make_rows():
     ]
 
 
+def a0_row():
+    """A row of the RealAIGym v1 board's task: its section ranks the v1 board (the
+    ``realaigym-pendubot`` row's section ranks the v2 board)."""
+    return dict(make_rows()[3], task="realaigym-pendubot-a0", extra={"score_v1": 0.733})
+
+
 def test_markdown_has_every_row_and_published_scores():
-    rows = make_rows()
+    rows = make_rows() + [a0_row()]
     md = report.markdown(rows, HEADER)
     for task in ("hpend-step", "vpend-step", "realaigym-pendubot"):
         assert f"## {task}" in md
@@ -90,7 +96,7 @@ def test_markdown_has_every_row_and_published_scores():
         for name, score in board.items():
             assert f"{score:.3f}" in md
             assert report.md_escape(name) in md
-    assert "0.512" in md and "0.401" in md
+    assert "0.512" in md and "0.401" in md and "0.733" in md
     assert HEADER["code_version"] in md and HEADER["date"] in md
     # every table line of a section has the same number of cells
     for block in md.split("\n\n"):
@@ -149,7 +155,8 @@ def write_figures(tmp_path: Path) -> dict[str, str]:
 
 def test_html_escapes_and_has_no_external_resources(tmp_path):
     figures = write_figures(tmp_path)
-    page = Path(report.html(make_rows(), dict(HEADER, note="<b>x</b>"), figures, tmp_path / "index.html"))
+    rows = make_rows() + [a0_row()]
+    page = Path(report.html(rows, dict(HEADER, note="<b>x</b>"), figures, tmp_path / "index.html"))
     src = page.read_text(encoding="utf-8")
     assert "&lt;script&gt;alert(1)&lt;/script&gt;" in src
     assert "<script>alert" not in src and EVIL not in src
@@ -157,7 +164,7 @@ def test_html_escapes_and_has_no_external_resources(tmp_path):
     assert 'alt="Robustness &lt;per&gt; category"' in src and 'alt="Step &amp; response"' in src
     assert not re.search(r"""(src|href)\s*=\s*["']?(https?:)?//""", src)
     assert "http://" not in src and "https://" not in src
-    assert src.count("<table") >= 3  # leaderboard + two RealAIGym boards
+    assert src.count("<table") >= 3  # leaderboard + two RealAIGym boards, one per task
     for name in PUBLISHED_SCORES["v1"]:
         assert html.escape(name, quote=True) in src
     # only the page's own two inline scripts
@@ -335,7 +342,8 @@ def test_html_gives_each_task_its_section_with_best_cells_and_shading(tmp_path):
     hpend = _section(src, "hpend-step")
     assert 'alt="hpend-step: responses"' in hpend and 'alt="hpend-step: robustness"' in hpend
     assert 'alt="hpend-step' not in _section(src, "vpend-step")
-    assert "score v1" in _section(src, "realaigym-pendubot") and "score v1" not in hpend
+    assert "score v2" in _section(src, "realaigym-pendubot") and "score v2" not in hpend
+    assert "score v1" not in _section(src, "realaigym-pendubot")  # the v1 board is another task's
     best = re.findall(r'<td class="num best"[^>]*>([^<]*)</td>', hpend.split("Robustness by category")[0])
     assert sorted(best) == ["0.0567", "0.75", "100%"]  # lower itae, higher success and robustness
     shaded = re.findall(r'data-value="([^"]*)"[^>]*style="background-color: hsl\((\d+)', hpend)
@@ -516,7 +524,7 @@ def test_the_published_boards_follow_the_tasks_peer_scores(monkeypatch, tmp_path
     real = _common.get_task
 
     def get_task(name):
-        return SimpleNamespace(peer_scores=("realaigym",)) if name == "my-pendubot" else real(name)
+        return SimpleNamespace(peer_scores=("realaigym-v1",)) if name == "my-pendubot" else real(name)
 
     monkeypatch.setattr(_common, "get_task", get_task)
     ours = dict(make_rows()[3], task="my-pendubot")

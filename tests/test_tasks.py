@@ -1,4 +1,5 @@
-"""The task registry: the eight tasks of BENCHMARK.md as data, each documented."""
+"""The task registry: the tasks of BENCHMARK.md as data (its eight, and the RealAIGym v1 board's
+plant as a task of its own), each documented."""
 
 import math
 
@@ -29,11 +30,13 @@ def test_the_benchmark_tasks_and_their_settings():
         "pendubot-balance": ("pendubot", 10.0, 0.005),
         "pendubot-track": ("pendubot", 10.0, 0.005),
         "realaigym-pendubot": ("realaigym-pendubot", 10.0, 0.002),
+        "realaigym-pendubot-a0": ("realaigym-pendubot", 10.0, 0.002),
     }
     assert {n: (t.plant, t.horizon, t.control_period) for n, t in TASKS.items()} == expected
     assert get_task("dr106-step").torque_limit == (500.0, 500.0, 150.0)
     assert get_task("pendubot-swingup").torque_limit == (9.95,)
     assert get_task("realaigym-pendubot").torque_limit == (6.0,)
+    assert get_task("realaigym-pendubot-a0").torque_limit == (6.0,)
     assert get_task("vpend-gerber").initial_state == (2.0, -1.0)
     assert get_task("pendubot-swingup").initial_state == (-math.pi / 2, 0.0, 0.0, 0.0)
     assert get_task("fuzzygym/PendubotSwingup-v1") is get_task("pendubot-swingup")
@@ -45,6 +48,39 @@ def test_every_task_is_documented_in_the_classic_control_sections(name):
     for section in SECTIONS:
         assert section in doc, f"{name} lacks {section}"
     assert get_task(name).env_id in doc
+
+
+def test_each_realaigym_board_is_its_own_task_on_its_own_design():
+    """v2 board: design C.1 (the plant's defaults); v1 board: design A.0. Both as the boards'
+    sim_parameters.py set them: from rest at 0 to (pi, 0), 6 N m on joint 1, 10 s at 2 ms, one
+    RK4 step per control period; each declares its own board's score and no other."""
+    from fuzzygym.envs import get_plant
+
+    plant = get_plant("realaigym-pendubot")
+    v2, v1 = get_task("realaigym-pendubot"), get_task("fuzzygym/RealAIGymPendubotA0-v1")
+    assert v1.name == "realaigym-pendubot-a0"
+    assert v2.plant_params() == plant.params({"preset": "C.1"})
+    assert v1.plant_params() == plant.params({"preset": "A.0"})
+    assert (v2.peer_scores, v1.peer_scores) == (("realaigym-v2",), ("realaigym-v1",))
+    for task in (v1, v2):
+        assert task.initial_state == (0.0, 0.0, 0.0, 0.0) and task.initial_spread is None
+        assert task.reference.offset == (math.pi, 0.0)
+        assert (task.horizon, task.control_period, task.substeps) == (10.0, 0.002, 1)
+        assert task.horizon_steps == 5000
+        assert task.engine == "analytic"
+    assert "design A.0" in v1.board_note and "design C.1" in v2.board_note
+    assert "realaigym-pendubot-a0" in v2.board_note  # where the other board went
+    # a mismatch perturbation keeps the task's design under the overridden parameter
+    assert gym.make(v1.env_id, params={"m1": 0.6}).unwrapped.sim.plant_params.l1 == 0.3
+
+
+def test_a_task_declares_only_known_peer_boards():
+    task = get_task("realaigym-pendubot")
+    with pytest.raises(ValueError, match=r"peer_scores = \('realaigym',\) must be a tuple of names in"):
+        task.replace(peer_scores=("realaigym",))
+    with pytest.raises(ValueError, match="peer_scores = 'realaigym-v2'"):
+        task.replace(peer_scores="realaigym-v2")
+    assert task.replace(peer_scores=()).peer_scores == ()
 
 
 def test_sinusoidal_reference_positions_and_velocities():

@@ -17,14 +17,10 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from fuzzygym.envs.tasks import get_task
+from fuzzygym.leaderboard.realaigym import BOARDS
 
 Row = Mapping[str, Any]
 ARROW_UP, ARROW_DOWN = "\u2191", "\u2193"
-# The peer benchmark whose published boards (``published``, by default
-# :data:`~leaderboard.realaigym.PUBLISHED_SCORES`) are ranked beside a task's rows: a task that
-# declares it in ``TaskSpec.peer_scores`` gets them, as :func:`leaderboard.protocol.extra_scores`
-# computes its scores.
-PUBLISHED_PEER = "realaigym"
 
 
 # --- numbers -----------------------------------------------------------------------------------
@@ -157,17 +153,21 @@ def moved(task_rows: Sequence[Row]) -> tuple[list[Row], list[str]]:
 # --- the peer benchmark's published boards -----------------------------------------------------
 
 
-def shows_published(task: str, published: Mapping[str, Mapping[str, float]] | None) -> bool:
-    """Whether ``task``'s section ranks the published boards: there are some, and the task
-    declares the peer benchmark in its ``peer_scores`` (a task the registry does not know
-    declares none)."""
+def published_boards(
+    task: str, published: Mapping[str, Mapping[str, float]] | None
+) -> dict[str, Mapping[str, float]]:
+    """The published boards ``task``'s section ranks its rows beside (score version -> board):
+    those of the boards the task declares in its ``peer_scores`` (each board on its own design,
+    as :func:`leaderboard.protocol.extra_scores` scores only those), in that order; none for a
+    task the registry does not know."""
     if not published:
-        return False
+        return {}
     try:
         peers = get_task(task).peer_scores
     except ValueError:
-        return False
-    return PUBLISHED_PEER in peers
+        return {}
+    versions = [BOARDS[peer] for peer in peers if peer in BOARDS]
+    return {version: published[version] for version in versions if version in published}
 
 
 def ranking(task_rows: Sequence[Row], version: str, board: Mapping[str, float]) -> list[tuple]:

@@ -30,10 +30,10 @@ from fuzzygym.leaderboard.render._common import (
     metrics_of,
     moved,
     number,
+    published_boards,
     ranking,
     relative_change,
     rows_of_task,
-    shows_published,
     tasks_of,
 )
 
@@ -409,8 +409,8 @@ def html(
     One section per task, reached from a bar of links at the top: its table (headline,
     success, robustness, peer scores, cost) with its figures beside it, its robustness by
     category beside the robustness figure, what it loses on another engine, and for a task
-    that declares RealAIGym among its ``peer_scores`` the RealAIGym published boards (``published``, default
-    :data:`~leaderboard.realaigym.PUBLISHED_SCORES`) with our scores ranked among them. The
+    that declares a RealAIGym board among its ``peer_scores`` that published board (``published``,
+    default :data:`~leaderboard.realaigym.PUBLISHED_SCORES`) with our scores ranked among it. The
     best value of each column is marked (bold, a star, ``class="best"``); success and
     robustness cells are shaded from red (0) to green (1). Narrow screens get one column,
     wide tables scroll inside their box, not the page.
@@ -488,8 +488,9 @@ def html(
                 parts.append("</div>")
             parts.append("</div>")
         parts += _engine_html(task_rows)
-        if shows_published(task, published):
-            parts += _published_html(task_rows, published)
+        boards = published_boards(task, published)
+        if boards:
+            parts += _published_html(task_rows, boards)
         parts.append("</section>")
     if other_figures:
         parts.append('<section class="other-figures" id="other-figures"><h2>Other figures</h2>')

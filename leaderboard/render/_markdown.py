@@ -19,10 +19,10 @@ from fuzzygym.leaderboard.render._common import (
     keys_of,
     metrics_of,
     moved,
+    published_boards,
     ranking,
     relative_change,
     rows_of_task,
-    shows_published,
     tasks_of,
 )
 
@@ -101,9 +101,9 @@ def markdown(
     figures: Mapping[str, str] | None = None,
 ) -> str:
     """The leaderboard as Markdown: the header, then one section per task. The section of a
-    task that declares RealAIGym among its ``peer_scores`` also ranks the published RealAIGym
-    scores (``published``, by default :data:`~leaderboard.realaigym.PUBLISHED_SCORES`) beside
-    ours (``extra``'s ``score_v1`` / ``score_v2``). ``figures`` (title -> path) whose title
+    task that declares a RealAIGym board among its ``peer_scores`` also ranks that board's
+    published scores (``published``, by default :data:`~leaderboard.realaigym.PUBLISHED_SCORES`)
+    beside ours (``extra``'s ``score_v1`` or ``score_v2``). ``figures`` (title -> path) whose title
     starts with ``"<task>: "`` close that task's section; the others follow under "Figures"."""
     published = PUBLISHED_SCORES if published is None else published
     per_task, other_figures = figures_by_task(figures, tasks_of(rows))
@@ -147,8 +147,9 @@ def markdown(
             )
         lines += _md_table(head, body)
         lines += _engine_section(task_rows)
-        if shows_published(task, published):
-            lines += _published_section(task_rows, published)
+        boards = published_boards(task, published)
+        if boards:
+            lines += _published_section(task_rows, boards)
         for fig_title, src in per_task[task].items():
             lines += ["", _md_image(fig_title, src)]
     if other_figures:
