@@ -1,43 +1,57 @@
-"""The RealAIGym (``double_pendulum`` project) leaderboard scores of one Pendubot episode.
+"""The RealAIGym (``double_pendulum`` project) leaderboard scores of one Pendubot episode,
+computed the way its simulation boards compute them.
 
 So that the project's controllers can be placed beside that benchmark's published simulation
-entries (BENCHMARK.md, Metrics). The criteria follow the public definitions of
-``double_pendulum.analysis.leaderboard`` (``get_energy``, ``get_integrated_torque``, ...), mapped
-onto an :class:`~controllers.adapter.EpisodeTrace`: ``time`` ``(T+1,)``, ``state`` ``(T+1, 4)``
-and ``torque`` ``(T, n_act)`` where ``torque[k]`` is held over ``[time[k], time[k+1])``. Their
-CSVs carry one torque per time row and drop the last one (``U[:-1]``); here the trace's ``T``
-applied torques are exactly those. Unactuated joints have zero torque and add nothing.
+entries (BENCHMARK.md, Metrics). Reference: ``dfki-ric-underactuated-lab/double_pendulum`` at
+1e8544e, ``src/python/double_pendulum/analysis/leaderboard.py`` (``leaderboard_scores`` and its
+``get_*`` criteria), applied to the CSV each board keeps of an entry's simulated episode
+(``sim_swingup.csv`` in ``real_ai_gym_leaderboard/data/pendubot/simulation*/``).
 
-Criteria (``dt_k = time[k+1] - time[k]``, sums over ``k = 0 .. T-1`` and over actuated joints):
+**The board's bookkeeping, exactly.** An :class:`~controllers.adapter.EpisodeTrace` holds
+``time`` ``t_0 .. t_T`` ``(T+1,)``, ``state`` ``x_0 .. x_T`` ``(T+1, 4)`` and ``torque``
+``u_0 .. u_{T-1}`` ``(T, n_act)``, ``u_k`` held over ``[t_k, t_{k+1})``. A board's CSV has ``T``
+rows, and the two boards' CSVs pair them differently (checked on all 15 published CSVs: each
+row's state is one RK4 step of our plant, 9e-16 .. 4e-15, from the row before under the torque
+:func:`board_samples` pairs with it):
 
-- ``swingup_time``: the time of entering "up" for good (see :func:`swingup`); ``nan`` if the
-  episode does not end up.
-- ``max_tau``: ``max |u|``.
-- ``energy``: ``sum_k sum_i |(q_i[k+1] - q_i[k]) u_i[k]|``, the mechanical work the motor does
-  counted unsigned. **Choice**: the public ``get_energy`` multiplies the *position increment*
-  by the torque (no ``dt``, no velocity) and so does this; that equals ``sum |q_i' u_i| dt`` to
-  first order in ``dt`` (J).
-- ``integ_tau``: ``sum_k |u[k]| dt_k`` (N m s).
-- ``tau_cost``: ``sum_k u[k]^T u[k] dt_k`` (R = identity).
-- ``tau_smoothness``: ``std(diff(u))`` per actuated joint (population std, ``ddof = 0``), summed
-  over joints.
-- ``velocity_cost``: ``sum_k q'[k]^T q'[k] dt_k`` over the first ``T`` states (Q = identity).
+- v1 (design A.0, ``data/pendubot/simulation/``): rows ``(t_{k+1}, x_{k+1}, u_k)``,
+  ``k = 0 .. T-1``: from the state after the first step to the final state; ``x_0`` is not in it.
+- v2 (design C.1, ``data/pendubot/simulation_v2/``): rows ``(t_k, x_k, u_k)``: from the initial
+  state; the final state ``x_T`` is not in it (``save_trajectory`` cuts every column to the
+  ``T`` torques).
 
-"Up": the end-effector height above the shoulder pivot, ``-(l1 cos q1 + l2 cos(q1 + q2))``
-(``q = 0`` hangs, tip at ``-(l1 + l2)``), strictly greater than ``0.9 (l1 + l2)``. Success: the
-last sample is up; the swing-up time is the time of the first sample of the final unbroken run
-of up samples (0 if every sample is up). **Choice**: the public ``get_swingup_time`` scans from
-the second-to-last sample and never looks at the last one (an episode that drops out on the very
-last sample still counts there); here, as BENCHMARK.md says, the last sample must be up too. Its
-success test ``swingup_time < T[-1]`` means an episode up only at its final sample fails; the
-same holds here (a run of one final sample is not "staying up").
+On those rows (``n = T``; ``dt = diff(T)``; sums over joints, the unactuated one's torque 0):
 
-Scores (``success`` in {0, 1}):
+- ``swingup_time``: ``T[i]`` for the first row ``i >= 1`` of the final unbroken run of "up" rows
+  ending at row ``n - 2``: the reference's loop runs ``i = n-2, ..., 1`` and never reads the last
+  row (nor row 0). ``T[n-1]`` if row ``n - 2`` is not up; ``inf`` if ``T[-1] < 0.99 t_final``
+  (an episode that ended early). ``success``: ``swingup_time < T[-1]``.
+- ``max_tau``: ``max |U|`` over all ``n`` torques.
+- ``energy``: ``sum_{i < n-1} |(X_q[i+1] - X_q[i]) U[i]|``: the position increment between rows
+  times the torque of the first row (no ``dt``); on v1 that is the increment of step ``k + 1``
+  times ``u_k``, one step apart.
+- ``integ_tau``: ``sum_{i < n-1} |U[i]| dt_i``; ``tau_cost``: ``sum_{i < n-1} U[i]^2 dt_i``
+  (``R = I``): ``T - 1`` torques, the last one dropped.
+- ``tau_smoothness``: ``std(diff(U))`` over all ``n`` torques (population std), per joint, summed
+  (0 for fewer than two torques).
+- ``velocity_cost``: ``sum_{i < n-1} |X_dq[i]|^2 dt_i`` (``Q = I``).
+
+"Up": the end-effector height above the shoulder pivot, ``-(l1 cos q1 + l2 cos(q1 + q2))``,
+strictly above ``0.9 (l1 + l2)``. Scores (``success`` in {0, 1}):
 
 - v1: ``S = success * (1 - sum_i w_i c_i / n_i)`` with :data:`V1_WEIGHTS` and
-  :data:`V1_NORMALISERS` (design A.0 / model 2.0 on the v1 board).
+  :data:`V1_NORMALISERS` (design A.0 / model 2.0).
 - v2: ``S = success * (1 - 1/5 sum_i tanh(pi c_i / n_i))`` over the five criteria of
-  :data:`V2_NORMALISERS` (design C.1 / model 1.0 on the v2 board).
+  :data:`V2_NORMALISERS` (design C.1 / model 1.0).
+
+Re-scored this way, the 15 published CSVs give their published scores (``scores.csv`` beside
+each, to full precision) to 8.9e-16 (``tests/test_realaigym_reference.py`` re-scores the ones
+committed under ``leaderboard/realaigym_reference/``). The way this
+module scored before (every step paired ``(x_k -> x_{k+1}, u_k)``, all ``T`` velocities and
+torques in the sums, "up" read at every sample including the final one) gives, on the same
+episodes (the CSV rows plus the state each board leaves out), scores off by up to 9.0e-5 on
+v1 (iLQR MPC; all of it the energy, whose v1 pairing is one step apart) and 1.4e-7 on v2,
+none enough to change the 3 decimals the boards publish.
 """
 
 from __future__ import annotations
@@ -51,6 +65,10 @@ import numpy as np
 from fuzzygym.controllers.adapter import EpisodeTrace
 
 UP_FRACTION = 0.9
+# The boards' t_final (leaderboard_scores' default; sim_parameters.py's t_final = 10.0): an
+# episode whose last row is before 0.99 t_final fails.
+BOARD_T_FINAL = 10.0
+VERSIONS = ("v1", "v2")
 
 CRITERIA = (
     "swingup_time",
@@ -136,79 +154,163 @@ def is_up(state: np.ndarray, params: Any, fraction: float = UP_FRACTION) -> np.n
     return end_effector_height(state, params) > fraction * (l1 + l2)
 
 
-def swingup(trace: EpisodeTrace, params: Any) -> tuple[bool, float]:
-    """``(success, swing-up time)``: up at the end and staying up; the time of entering up for
-    good (``nan`` on failure). A final run of a single sample does not count as staying up."""
-    up = is_up(trace.state, params)
-    if len(up) < 2 or not up[-1] or not up[-2]:
-        return False, float("nan")
-    down = np.flatnonzero(~up)
-    first = int(down[-1]) + 1 if down.size else 0
-    return True, float(trace.time[first] - trace.time[0])
+def _version(version: str) -> str:
+    if version not in VERSIONS:
+        raise ValueError(f"board version {version!r} is not one of {VERSIONS}")
+    return version
 
 
-def costs(trace: EpisodeTrace, params: Any) -> dict[str, float]:
-    """The seven RealAIGym criteria of one episode (module docstring for the definitions)."""
+def _arrays(trace: EpisodeTrace) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``time`` ``(T+1,)``, ``state`` ``(T+1, 2 n_dof)``, ``torque`` ``(T, n_act)`` of a trace of
+    at least one control period, checked."""
     time = np.asarray(trace.time, dtype=np.float64)
     state = np.asarray(trace.state, dtype=np.float64)
+    if time.ndim != 1 or len(time) < 2 or state.shape[0] != len(time) or state.ndim != 2:
+        raise ValueError(
+            f"an episode of time {time.shape} and state {state.shape} is not one of T >= 1 control"
+            " periods: time (T+1,), state (T+1, 2 n_dof)"
+        )
     torque = np.asarray(trace.torque, dtype=np.float64).reshape(len(time) - 1, -1)
-    n_dof = state.shape[1] // 2
-    n_act = torque.shape[1]
-    dt = np.diff(time)
-    # actuated joints come first (the Pendubot drives joint 1)
-    dq_pos = np.diff(state[:, :n_act], axis=0)
-    velocity = state[:-1, n_dof : 2 * n_dof]
-    _, swingup_time = swingup(trace, params)
-    return {
+    return time, state, torque
+
+
+# The rows of an episode's samples ``t_0 .. t_T``, ``x_0 .. x_T`` that each board's CSV holds
+# (module docstring): v1 from the first step's end to the final state, v2 up to the last step's start.
+BOARD_ROWS = {"v1": slice(1, None), "v2": slice(None, -1)}
+
+
+def board_samples(trace: EpisodeTrace, version: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The episode as board ``version``'s CSV holds it (module docstring): ``(T, X, U)`` with
+    ``T`` ``(n,)`` s, ``X`` ``(n, 2 n_dof)`` (rad, rad/s) and ``U`` ``(n, n_dof)`` N m, one torque
+    column per joint (the actuated joints first, as the Pendubot drives joint 1; the others 0)."""
+    time, state, torque = _arrays(trace)
+    rows = BOARD_ROWS[_version(version)]
+    padded = np.zeros((len(torque), state.shape[1] // 2))
+    padded[:, : torque.shape[1]] = torque
+    return time[rows], state[rows], padded
+
+
+def criteria(
+    time: np.ndarray, state: np.ndarray, torque: np.ndarray, params: Any, t_final: float = BOARD_T_FINAL
+) -> dict[str, float]:
+    """The reference's seven criteria and ``success`` (0/1) of one board CSV's rows: ``time``
+    ``(n,)`` s, ``state`` ``(n, 2 n_dof)``, ``torque`` ``(n, n_dof)`` N m (as
+    :func:`board_samples` gives them, or as a published ``sim_swingup.csv`` has them)."""
+    time = np.asarray(time, dtype=np.float64)
+    state = np.asarray(state, dtype=np.float64)
+    torque = np.asarray(torque, dtype=np.float64)
+    if not (time.ndim == 1 and len(time) >= 1 and state.shape[:1] == torque.shape[:1] == time.shape):
+        raise ValueError(
+            f"time {time.shape}, state {state.shape} and torque {torque.shape} must have the same n >= 1 rows"
+        )
+    columns = _criteria(
+        time[None].copy(), state.T[None].copy(), torque.T[None].copy(), np.array([_lengths(params)]), t_final
+    )
+    return {name: values[0] for name, values in columns.items()}
+
+
+def _criteria(
+    time: np.ndarray, state: np.ndarray, torque: np.ndarray, lengths: np.ndarray, t_final: float
+) -> dict[str, list[float]]:
+    """:func:`criteria` of ``N`` CSVs of ``n`` rows at once, time on the last, contiguous axis:
+    ``time`` ``(N, n)``, ``state`` ``(N, 2 n_dof, n)``, ``torque`` ``(N, n_dof, n)``, ``lengths``
+    ``(N, 2)``. Every sum runs along one episode's contiguous rows, per joint, the joints added
+    in order, as the reference's 1-D sums do; so an episode's criteria do not depend on which
+    others are stacked with it (tests)."""
+    n_dof, n = torque.shape[1], time.shape[1]
+    dt = np.diff(time, axis=1)
+    l1, l2 = lengths[:, :1], lengths[:, 1:]
+    q1, q2 = state[:, 0], state[:, 1]
+    up = -(l1 * np.cos(q1) + l2 * np.cos(q1 + q2)) > UP_FRACTION * (l1 + l2)  # is_up
+    # get_swingup_time: time_index = n - 1; for i in n-2 .. 1: if up[i]: time_index = i, else stop
+    read = up[:, 1 : n - 1]
+    index = np.full(len(time), n - 1)
+    if read.shape[1]:
+        down = ~read
+        last_down = read.shape[1] - 1 - down[:, ::-1].argmax(axis=1)
+        first_of_run = np.where(down.any(axis=1), last_down + 1, 0) + 1
+        index = np.where(read[:, -1], first_of_run, n - 1)
+    swingup_time = np.where(time[:, -1] < 0.99 * t_final, np.inf, time[np.arange(len(time)), index])
+    energy = integ_tau = tau_cost = tau_smoothness = velocity_cost = np.zeros(len(time))
+    for j in range(n_dof):
+        u, v = torque[:, j], state[:, n_dof + j, :-1]
+        energy = energy + np.abs(np.diff(state[:, j], axis=1) * u[:, :-1]).sum(axis=1)
+        integ_tau = integ_tau + (np.abs(u[:, :-1]) * dt).sum(axis=1)
+        tau_cost = tau_cost + (u[:, :-1] * u[:, :-1] * dt).sum(axis=1)
+        if n >= 2:
+            tau_smoothness = tau_smoothness + np.diff(u, axis=1).std(axis=1)
+        velocity_cost = velocity_cost + (v * v * dt).sum(axis=1)
+    columns = {
         "swingup_time": swingup_time,
-        "max_tau": float(np.abs(torque).max()) if torque.size else 0.0,
-        "energy": float(np.abs(dq_pos * torque).sum()),
-        "integ_tau": float((np.abs(torque) * dt[:, None]).sum()),
-        "tau_cost": float(((torque**2) * dt[:, None]).sum()),
-        "tau_smoothness": float(np.diff(torque, axis=0).std(axis=0).sum()) if len(torque) >= 2 else 0.0,
-        "velocity_cost": float(((velocity**2).sum(axis=1) * dt).sum()),
+        "max_tau": np.abs(torque).max(axis=(1, 2)),
+        "energy": energy,
+        "integ_tau": integ_tau,
+        "tau_cost": tau_cost,
+        "tau_smoothness": tau_smoothness,
+        "velocity_cost": velocity_cost,
+        "success": (swingup_time < time[:, -1]).astype(np.float64),
     }
+    return {name: values.tolist() for name, values in columns.items()}
 
 
 def score_v1(criteria: Mapping[str, float], success: bool) -> float:
+    """``success * (1 - sum w_i c_i / n_i)``, the terms added in :data:`V1_WEIGHTS` order as the
+    reference writes them."""
     if not success:
         return 0.0
     return float(1.0 - sum(V1_WEIGHTS[k] * criteria[k] / V1_NORMALISERS[k] for k in V1_WEIGHTS))
 
 
 def score_v2(criteria: Mapping[str, float], success: bool) -> float:
+    """``success * (1 - 1/5 sum tanh(pi c_i / n_i))`` with the reference's ``np.tanh`` and its
+    ``1.0 / 5 * (...)``."""
     if not success:
         return 0.0
-    total = sum(math.tanh(math.pi * criteria[k] / n) for k, n in V2_NORMALISERS.items())
-    return float(1.0 - total / len(V2_NORMALISERS))
+    total = sum(float(np.tanh(np.pi * criteria[k] / n)) for k, n in V2_NORMALISERS.items())
+    return float(1.0 - 1.0 / len(V2_NORMALISERS) * total)
 
 
-def scores(trace: EpisodeTrace, params: Any) -> dict[str, float]:
-    """Criteria, ``success`` (0/1), ``score_v1`` and ``score_v2`` of one episode.
+SCORE = {"v1": score_v1, "v2": score_v2}
+
+
+def _result(per_board: Mapping[str, Mapping[str, float]]) -> dict[str, float]:
+    """One flat record: each board's criteria and success as ``<name>_<version>``, then its
+    score as ``score_<version>``."""
+    result: dict[str, float] = {}
+    for version, values in per_board.items():
+        result.update({f"{name}_{version}": value for name, value in values.items()})
+    for version, values in per_board.items():
+        result[f"score_{version}"] = SCORE[version](values, bool(values["success"]))
+    return result
+
+
+def scores(trace: EpisodeTrace, params: Any, t_final: float = BOARD_T_FINAL) -> dict[str, float]:
+    """Both boards' criteria, ``success`` (0/1) and scores of one episode, each computed on the
+    rows that board's CSV would hold (:func:`board_samples`): ``swingup_time_v1`` ...
+    ``success_v1``, ``swingup_time_v2`` ... ``success_v2``, then ``score_v1`` and ``score_v2``.
 
     ``params``: the episode's plant parameters (a ``RealAIGymPendubotParams`` such as
-    ``task.plant_params()`` or a mapping with ``l1`` and ``l2``). Both scores are computed from
-    the same trace; each board uses its own design (A.0 for v1, C.1 for v2), so run the episode
-    on the matching plant for a comparable number.
+    ``task.plant_params()`` or a mapping with ``l1`` and ``l2``). Each board uses its own design
+    (A.0 for v1, C.1 for v2): only the score of the board whose plant ran the episode is a board
+    entry (``TaskSpec.peer_scores`` names it). ``t_final``: the boards' 10 s (an episode that
+    ends before 0.99 of it fails).
     """
-    success, _ = swingup(trace, params)
-    result = costs(trace, params)
-    result["success"] = float(success)
-    result["score_v1"] = score_v1(result, success)
-    result["score_v2"] = score_v2(result, success)
-    return result
+    return _result(
+        {version: criteria(*board_samples(trace, version), params, t_final) for version in VERSIONS}
+    )
 
 
 CHUNK = 64  # episodes per pass of scores_many
 
 
-def scores_many(traces: Sequence[EpisodeTrace], params: Any) -> list[dict[str, float]]:
+def scores_many(
+    traces: Sequence[EpisodeTrace], params: Any, t_final: float = BOARD_T_FINAL
+) -> list[dict[str, float]]:
     """``[scores(trace, params) for trace in traces]``, to the bit, computed for many at once.
 
     ``params``: one plant-parameter record (or mapping) for every episode, or a sequence of them,
-    one per episode. The episodes are grouped by shape and each group's criteria taken with array
-    operations over it, each sum in the order :func:`costs` takes it of one episode (tests); an
-    episode of fewer than two control periods is left to :func:`scores`.
+    one per episode. The episodes are grouped by shape and each group's criteria taken by
+    :func:`_criteria` over it, the very code :func:`scores` runs on one (tests).
     """
     traces = list(traces)
     if isinstance(params, Mapping) or hasattr(params, "l1"):
@@ -218,60 +320,26 @@ def scores_many(traces: Sequence[EpisodeTrace], params: Any) -> list[dict[str, f
         if len(per_trace) != len(traces):
             raise ValueError(f"{len(per_trace)} plant-parameter sets for {len(traces)} episodes")
     lengths = [_lengths(p) for p in per_trace]
-    results: list[dict[str, float]] = [{} for _ in traces]
-    arrays: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}  # as costs reads them
+    samples = [{version: board_samples(trace, version) for version in VERSIONS} for trace in traces]
     groups: dict[tuple, list[int]] = {}  # stacked together: the same shapes
     for i, trace in enumerate(traces):
-        time = np.asarray(trace.time, dtype=np.float64)
-        if len(time) < 3:
-            results[i] = scores(trace, per_trace[i])
-            continue
-        state = np.asarray(trace.state, dtype=np.float64)
-        torque = np.asarray(trace.torque, dtype=np.float64).reshape(len(time) - 1, -1)
-        arrays[i] = (time, state, torque)
-        groups.setdefault((time.shape, state.shape, torque.shape), []).append(i)
+        groups.setdefault((np.shape(trace.time), np.shape(trace.state), np.shape(trace.torque)), []).append(i)
+    results: list[dict[str, float]] = [{} for _ in traces]
     for rows in groups.values():
         for start in range(0, len(rows), CHUNK):
             chunk = rows[start : start + CHUNK]
-            time, state, torque = (np.stack([arrays[i][k] for i in chunk]) for k in range(3))
-            for i, result in zip(
-                chunk, _stacked_scores(time, state, torque, np.array([lengths[i] for i in chunk]))
-            ):
-                results[i] = result
-    return results
-
-
-def _stacked_scores(
-    time: np.ndarray, state: np.ndarray, torque: np.ndarray, lengths: np.ndarray
-) -> list[dict[str, float]]:
-    """:func:`scores` of episodes of one shape: ``time`` ``(N, T+1)``, ``state`` ``(N, T+1, 2 n)``,
-    ``torque`` ``(N, T, n_act)``, ``lengths`` ``(N, 2)`` (``l1, l2``); each line mirrors
-    :func:`swingup` or :func:`costs` with the samples on axis 1."""
-    n_dof, n_act, steps = state.shape[2] // 2, torque.shape[2], time.shape[1] - 1
-    l1, l2 = lengths[:, :1], lengths[:, 1:]
-    dt = np.diff(time, axis=1)
-    q1, q2 = state[:, :, 0], state[:, :, 1]
-    up = -(l1 * np.cos(q1) + l2 * np.cos(q1 + q2)) > UP_FRACTION * (l1 + l2)  # is_up
-    success = up[:, -1] & up[:, -2]
-    down = ~up
-    first = np.where(down.any(axis=1), steps - down[:, ::-1].argmax(axis=1) + 1, 0)
-    entered = time[np.arange(len(time)), np.minimum(first, steps)] - time[:, 0]
-    velocity = state[:, :-1, n_dof : 2 * n_dof]
-    criteria = {
-        "swingup_time": np.where(success, entered, np.nan),
-        "max_tau": np.abs(torque).max(axis=(1, 2)),
-        "energy": np.abs(np.diff(state[:, :, :n_act], axis=1) * torque).sum(axis=(1, 2)),
-        "integ_tau": (np.abs(torque) * dt[:, :, None]).sum(axis=(1, 2)),
-        "tau_cost": ((torque**2) * dt[:, :, None]).sum(axis=(1, 2)),
-        "tau_smoothness": np.diff(torque, axis=1).std(axis=1).sum(axis=1),
-        "velocity_cost": ((velocity**2).sum(axis=2) * dt).sum(axis=1),
-    }
-    columns = {name: values.tolist() for name, values in criteria.items()}
-    results = []
-    for i, ok in enumerate(success.tolist()):
-        result = {name: column[i] for name, column in columns.items()}
-        result["success"] = float(ok)
-        result["score_v1"] = score_v1(result, ok)
-        result["score_v2"] = score_v2(result, ok)
-        results.append(result)
+            per_board = {}
+            for version in VERSIONS:
+                # as criteria lays out one episode: time on the last, contiguous axis
+                time, state, torque = (np.stack([samples[i][version][k].T for i in chunk]) for k in range(3))
+                per_board[version] = _criteria(
+                    time, state, torque, np.array([lengths[i] for i in chunk]), t_final
+                )
+            for position, i in enumerate(chunk):
+                results[i] = _result(
+                    {
+                        version: {name: column[position] for name, column in columns.items()}
+                        for version, columns in per_board.items()
+                    }
+                )
     return results

@@ -23,8 +23,9 @@ Categories and levels:
 - ``engine``: the same task on the pymunk rigid-body build of its plant (:mod:`fuzzygym.envs.pymunk_plants`),
   without and with joint friction on every joint: Coulomb 0.5 % of the actuator's torque limit
   and viscous 0.05 % of it per rad/s. On the Pendubot the passive elbow's Coulomb torque is
-  then 8 % of its gravity torque theta5 g, near what RealAIGym measured on its Pendubot's
-  passive joint (C.1: 0.078 N m against m2 g r2 of about 1.2 N m). Only tasks whose plant has a
+  then 8 % of its gravity torque theta5 g, near what RealAIGym identified on its Pendubots'
+  passive joints (cf2 against m2 g r2: A.0 0.078 N m against 1.09 N m, 7.2 %; C.1 0.12 N m
+  against 1.57 N m, 7.6 %). Only tasks whose plant has a
   pymunk build (the pendulums and the Pendubot) have this category.
 """
 

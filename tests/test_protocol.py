@@ -62,7 +62,7 @@ def test_realaigym_rows_carry_the_peer_scores():
     from fuzzygym.controllers.adapter import EpisodeTrace
     from fuzzygym.leaderboard.protocol import extra_scores
 
-    steps = 20  # held upright from the start: a success on either board
+    steps = 5000  # the boards' 10 s, held upright from the start: a success on either board
     held = EpisodeTrace(
         time=np.arange(steps + 1) * 0.002,
         state=np.tile([math.pi, 0.0, 0.0, 0.0], (steps + 1, 1)),

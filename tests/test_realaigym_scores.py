@@ -1,5 +1,6 @@
 """The RealAIGym v1/v2 scores (leaderboard.realaigym) on hand-computed and real episodes."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -44,26 +45,54 @@ def _worked_example() -> EpisodeTrace:
     )
 
 
+# The worked example's last row is at 1.5 s (v2) or 2 s (v1): the boards' early-end test
+# (T[-1] < 0.99 t_final fails) against a 1.5 s t_final passes both.
+T_FINAL = 1.5
+
+
+def test_each_board_holds_the_episode_as_its_csv_does():
+    """v1 rows (t_{k+1}, x_{k+1}, u_k); v2 rows (t_k, x_k, u_k); T rows each, the torque column of
+    the unactuated joint zero."""
+    trace = _worked_example()
+    t1, x1, u1 = realaigym.board_samples(trace, "v1")
+    t2, x2, u2 = realaigym.board_samples(trace, "v2")
+    np.testing.assert_array_equal(t1, trace.time[1:])
+    np.testing.assert_array_equal(x1, trace.state[1:])
+    np.testing.assert_array_equal(t2, trace.time[:-1])
+    np.testing.assert_array_equal(x2, trace.state[:-1])
+    for u in (u1, u2):
+        np.testing.assert_array_equal(u, [[2.0, 0.0], [-1.0, 0.0], [3.0, 0.0], [0.0, 0.0]])
+    with pytest.raises(ValueError, match="board version 'v3' is not one of"):
+        realaigym.board_samples(trace, "v3")
+
+
 def test_worked_example_costs_and_scores():
-    result = realaigym.scores(_worked_example(), PARAMS)
+    result = realaigym.scores(_worked_example(), PARAMS, t_final=T_FINAL)
     # by hand: dt = 0.5, u = (2, -1, 3, 0), dq1 increments (1, pi - 1, 0, 0)
-    smoothness = math.sqrt(98 / 9)  # du = (-3, 4, -3): mean -2/3, variance 98/9
-    expected = {
-        "swingup_time": 1.0,
+    smoothness = math.sqrt(98 / 9)  # du = (-3, 4, -3): mean -2/3, variance 98/9, all four torques
+    common = {
         "max_tau": 3.0,
-        "energy": 2.0 + (math.pi - 1.0),  # |1 * 2| + |(pi - 1) * (-1)|
-        "integ_tau": (2 + 1 + 3 + 0) * 0.5,
-        "tau_cost": (4 + 1 + 9 + 0) * 0.5,
+        "integ_tau": (2 + 1 + 3) * 0.5,  # the last torque is not summed
+        "tau_cost": (4 + 1 + 9) * 0.5,
         "tau_smoothness": smoothness,
-        "velocity_cost": (0 + 4 + 2 + 4) * 0.5,  # |q'|^2 over the first four states
     }
-    for name, value in expected.items():
-        assert result[name] == pytest.approx(value, rel=1e-12), name
-    assert result["success"] == 1.0
+    expected = {
+        # v2 rows x0..x3: up from x2 (t = 1); increments x0->x1->x2->x3 times u0, u1, u2
+        "v2": common
+        | {"swingup_time": 1.0, "energy": 2.0 + (math.pi - 1.0), "velocity_cost": (0 + 4 + 2) * 0.5},
+        # v1 rows x1..x4: up from x2 (t = 1); increments x1->x2->x3->x4 times u0, u1, u2
+        "v1": common
+        | {"swingup_time": 1.0, "energy": 2.0 * (math.pi - 1.0), "velocity_cost": (4 + 2 + 4) * 0.5},
+    }
+    for version, values in expected.items():
+        for name, value in values.items():
+            assert result[f"{name}_{version}"] == pytest.approx(value, rel=1e-12), (version, name)
+        assert result[f"success_{version}"] == 1.0
+    v1_energy, v2_energy = expected["v1"]["energy"], expected["v2"]["energy"]
     v1 = 1.0 - (
         0.2 * 1.0 / 10
         + 0.1 * 3.0 / 6
-        + 0.1 * (1.0 + math.pi) / 100
+        + 0.1 * v1_energy / 100
         + 0.1 * 3.0 / 60
         + 0.1 * 7.0 / 360
         + 0.2 * smoothness / 12
@@ -71,33 +100,55 @@ def test_worked_example_costs_and_scores():
     )
     v2 = 1.0 - 0.2 * (
         math.tanh(math.pi * 1.0 / 20)
-        + math.tanh(math.pi * (1.0 + math.pi) / 60)
+        + math.tanh(math.pi * v2_energy / 60)
         + math.tanh(math.pi * 7.0 / 20)
         + math.tanh(math.pi * smoothness / 0.1)
-        + math.tanh(math.pi * 5.0 / 400)
+        + math.tanh(math.pi * 3.0 / 400)
     )
     assert result["score_v1"] == pytest.approx(v1, rel=1e-12)
     assert result["score_v2"] == pytest.approx(v2, rel=1e-12)
     assert 0.0 < result["score_v2"] < result["score_v1"] < 1.0
 
 
-def test_failure_scores_zero():
-    trace = _worked_example()
-    trace.state[-1, :2] = 0.0  # falls on the last sample: not up at the end
-    result = realaigym.scores(trace, PARAMS)
-    assert result["success"] == 0.0
-    assert math.isnan(result["swingup_time"])
-    assert result["score_v1"] == 0.0 and result["score_v2"] == 0.0
-    # the other criteria are still reported
-    assert result["max_tau"] == 3.0
+def test_success_as_the_boards_read_it():
+    """The reference's loop reads the rows n-2 .. 1 only: neither board looks at the last row of
+    its CSV, and v2's CSV lacks the final state; an episode that ends early fails."""
+    falls_last = _worked_example()
+    falls_last.state[-1, :2] = 0.0  # x4 down: no board reads it
+    result = realaigym.scores(falls_last, PARAMS, t_final=T_FINAL)
+    assert result["success_v1"] == result["success_v2"] == 1.0 and result["score_v1"] > 0
+
+    falls_before = _worked_example()
+    falls_before.state[3, :2] = 0.0  # x3 down: v1 reads it (row 2), v2 reads x1, x2 only
+    result = realaigym.scores(falls_before, PARAMS, t_final=T_FINAL)
+    assert (result["success_v1"], result["success_v2"]) == (0.0, 1.0)
+    assert result["score_v1"] == 0.0 and result["score_v2"] > 0
+    assert result["swingup_time_v1"] == falls_before.time[-1]  # the reference's T[-1]: a failure
+    assert result["max_tau_v1"] == 3.0  # the other criteria are still reported
 
     only_last = _worked_example()
     only_last.state[1:4, :2] = 0.0  # up at the final sample only: never stayed up
-    assert realaigym.scores(only_last, PARAMS)["success"] == 0.0
+    result = realaigym.scores(only_last, PARAMS, t_final=T_FINAL)
+    assert result["success_v1"] == result["success_v2"] == 0.0
 
     never = _worked_example()
     never.state[:, :2] = 0.0
-    assert realaigym.scores(never, PARAMS)["score_v1"] == 0.0
+    result = realaigym.scores(never, PARAMS, t_final=T_FINAL)
+    assert result["score_v1"] == result["score_v2"] == 0.0
+
+    # the boards' t_final = 10 s: this 2 s episode ended early, so it fails with infinite time
+    result = realaigym.scores(_worked_example(), PARAMS)
+    assert result["success_v1"] == result["success_v2"] == 0.0
+    assert result["swingup_time_v1"] == result["swingup_time_v2"] == math.inf
+
+
+def test_bad_episodes_are_refused_naming_their_shapes():
+    no_step = {"time": np.zeros(1), "state": np.zeros((1, 4)), "torque": np.zeros((0, 1))}
+    empty = dataclasses.replace(_worked_example(), **no_step)
+    with pytest.raises(ValueError, match=r"time \(1,\) and state \(1, 4\) is not one of T >= 1"):
+        realaigym.scores(empty, PARAMS)
+    with pytest.raises(ValueError, match=r"time \(3,\), state \(2, 4\) and torque \(3, 2\)"):
+        realaigym.criteria(np.zeros(3), np.zeros((2, 4)), np.zeros((3, 2)), PARAMS)
 
 
 def test_up_criterion_at_the_boundary():
@@ -142,11 +193,14 @@ def test_energy_lqr_episode_scores(energy_lqr_episode):
     task = get_task("realaigym-pendubot")
     trace = energy_lqr_episode
     result = realaigym.scores(trace, task.plant_params())
-    assert result["success"] == 1.0, result
-    assert 0.0 < result["score_v1"] <= 1.0, result
+    assert result["success_v2"] == 1.0, result
     assert 0.0 < result["score_v2"] <= 1.0, result
-    assert 0.0 < result["swingup_time"] < task.horizon
-    assert result["max_tau"] <= 6.0 + 1e-9
+    assert 0.0 < result["swingup_time_v2"] < task.horizon
+    assert result["max_tau_v2"] <= 6.0 + 1e-9
+    # the boards' t_final: the same episode cut at 9 s ended early and fails
+    cut = _prefix(trace, 4500)
+    assert realaigym.scores(cut, task.plant_params())["success_v2"] == 0.0
+    assert realaigym.scores(cut, task.plant_params(), t_final=9.0)["success_v2"] == 1.0
 
 
 def bits(results):
@@ -191,6 +245,8 @@ def test_scores_many_sums_in_the_order_scores_does():
             state[up_from:, 1] = rng.uniform(-0.1, 0.1, steps + 1 - up_from)
             torque = rng.standard_normal(steps) * 10.0 ** rng.integers(-8, 8, steps)
             traces.append(_trace(np.cumsum(rng.uniform(0.001, 0.01, steps + 1)), state, torque))
-    many = realaigym.scores_many(traces, PARAMS)
-    assert bits(many) == bits([realaigym.scores(t, PARAMS) for t in traces])
-    assert 0 < sum(result["success"] for result in many) < len(traces)
+    # t_final = 0: these short episodes are not failed for ending before the boards' 10 s
+    many = realaigym.scores_many(traces, PARAMS, t_final=0.0)
+    assert bits(many) == bits([realaigym.scores(t, PARAMS, t_final=0.0) for t in traces])
+    for version in realaigym.VERSIONS:
+        assert 0 < sum(result[f"success_{version}"] for result in many) < len(traces)
