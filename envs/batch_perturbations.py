@@ -697,3 +697,154 @@ def batch_from_suite(entries: Sequence[SuiteEntry | None], task: TaskSpec) -> Ba
         params=[None if e is None else e.params for e in entries],
         engines=[None if e is None else e.engine for e in entries],
     )
+
+
+# --- layers of RealAIGym's robustness protocol ---------------------------------------------
+#
+# The perturbations of RealAIGym's robustness leaderboard (fuzzygym.leaderboard.realaigym_robustness,
+# after the double_pendulum project's Simulator at 1e8544e) that no wrapper above models: its
+# measurement delay, its motor responsiveness (which may overshoot) and its perturbation pulses
+# (added after the actuator's limit). No Gymnasium wrapper of fuzzygym.envs.perturbations stands
+# behind them; tests/test_realaigym_robustness.py checks each copy against a re-implementation of
+# that Simulator's step, one copy at a time.
+
+
+class BatchMeasurementDelay(BatchLayer):
+    """The measured state ``steps`` control periods old: at step ``k`` the controller sees the
+    state of step ``max(k - steps, 0)`` (the start until that many periods have passed), as
+    RealAIGym's ``Simulator.get_measurement`` (``x_values[max(-n_delay, -len_X)]`` with
+    ``n_delay = steps + 1``). ``{"steps": ..., "mode": "posvel"}``: ``steps`` an integer >= 0;
+    ``mode`` ``"posvel"`` delays positions and velocities, ``"vel"`` the velocities only (the
+    reference's two modes). The reference part of the observation stays current."""
+
+    wrapper = "MeasurementDelay"
+    MODES = ("posvel", "vel")
+    per_row = ("steps", "first", "_ring")
+
+    def _check(self, values):
+        _only(values, ("steps", "mode"), self.wrapper)
+        values["steps"] = checks.integer("measurement delay steps", self._take(values, "steps"), 0)
+        mode = values.get("mode", "posvel")
+        if mode not in self.MODES:
+            raise ValueError(f"measurement delay mode = {mode!r}; choose one of {list(self.MODES)}")
+        values["mode"] = mode
+
+    def _configure(self, chosen):
+        d = self.n_dof
+        self.steps = np.array([v["steps"] for v in chosen], dtype=np.int64)
+        self.first = np.array([0 if v["mode"] == "posvel" else d for v in chosen], dtype=np.int64)
+        self._length = int(self.steps.max(initial=0)) + 1
+        self._ring = np.zeros((len(chosen), self._length, 2 * d), dtype=np.float32)
+
+    def reset(self, seeds, horizon_steps):
+        self._ring[:] = 0.0
+
+    def observe(self, obs, state, step):
+        n_state = 2 * self.n_dof
+        self._ring[:, step % self._length] = obs[self.rows, :n_state]
+        late = np.maximum(step - self.steps, 0) % self._length
+        delayed = self._ring[np.arange(len(self.rows)), late]
+        columns = np.arange(n_state)[None, :] >= self.first[:, None]  # the columns each row delays
+        obs[self.rows, :n_state] = np.where(columns, delayed, obs[self.rows, :n_state])
+
+
+class BatchTorqueResponse(BatchLayer):
+    """RealAIGym's motor responsiveness: the applied action ``a = clip(a_prev + k (a_cmd - a_prev),
+    -1, 1)``, ``a_prev`` this layer's action one control period before (0 at the start), as
+    ``Simulator.get_real_applied_u`` (``nu = last_u + u_responsiveness * (u - last_u)``, clipped
+    to the torque limit; ``last_u`` the torque applied last, the same where no layer inside this
+    one changes the action). ``{"k": ...}`` with ``0 < k <= 2``: ``k = 1`` passes the command
+    through, ``k < 1`` lags (for ``k <= 1`` this is :class:`BatchFirstOrderActuator`'s filter),
+    ``k > 1`` overshoots (beyond 2 the filter's own pole ``1 - k`` leaves the unit circle).
+    In action units (torque / torque limit); the command is clipped to ``[-1, 1]`` first."""
+
+    wrapper = "TorqueResponse"
+    per_row = ("k", "_previous")
+
+    def _check(self, values):
+        _only(values, ("k",), self.wrapper)
+        k = self._take(values, "k")
+        if not checks.is_real(k) or not math.isfinite(k):
+            raise ValueError(f"torque responsiveness k = {k!r} must be a number in (0, 2]")
+        if not (0.0 < float(k) <= 2.0):
+            raise ValueError(f"torque responsiveness k = {k!r} must be in (0, 2]")
+        values["k"] = float(k)
+
+    def _configure(self, chosen):
+        self.k = np.array([v["k"] for v in chosen])[:, None]
+        self._previous = np.zeros((len(chosen), self.n_actuated))
+
+    def reset(self, seeds, horizon_steps):
+        self._previous = np.zeros((len(self.rows), self.n_actuated))
+
+    def act(self, actions, step):
+        commanded = np.clip(actions[self.rows], -1.0, 1.0)
+        self._previous = np.clip(self._previous + self.k * (commanded - self._previous), -1.0, 1.0)
+        actions = actions.copy()
+        actions[self.rows] = self._previous
+        return actions
+
+
+class BatchAddedTorque(BatchLayer):
+    """A torque added to the actuated joints after the actuator's own limit, which does not cut
+    it: RealAIGym's perturbation pulses (``Simulator.get_real_applied_u`` clips the motor torque
+    to its limit, then adds ``perturbation_array[j][int(t / dt)]``, "can exceed joint limits").
+
+    ``{"torque": ..., "limit": ...}``: ``torque`` the added torque (plant unit) per control period,
+    ``(T,)`` or ``(T, n_actuated)``, zero after its last period; ``limit`` the actuator's limit
+    (plant unit, a number or one per actuated joint). The command is clipped to ``±limit``, the
+    torque added, and the sum passed on as an action of the task's ``torque_limit``, which must
+    leave room for it: ``limit + max |torque| <= torque_limit`` on every joint (else refused: the
+    simulator's own clip would cut the pulse). Run such copies on the task with its
+    ``torque_limit`` widened (``configure(task, torque_limit=...)``)."""
+
+    wrapper = "AddedTorque"
+    per_row = ("torque", "limit")
+
+    def _check(self, values):
+        _only(values, ("torque", "limit"), self.wrapper)
+        m = self.n_actuated
+        torque = checks.real_array(self._take(values, "torque"))
+        if (
+            torque is None
+            or torque.ndim not in (1, 2)
+            or (torque.ndim == 2 and torque.shape[1] != m)
+            or (torque.ndim == 1 and m != 1)
+        ):
+            raise ValueError(
+                f"added torque = {values['torque']!r} must be numbers, one per control period"
+                f" ((T,) or (T, {m}))"
+            )
+        torque = np.asarray(torque, dtype=np.float64).reshape(len(torque), m)
+        if not np.all(np.isfinite(torque)):
+            raise ValueError("added torque must be finite")
+        limit = perturbations._finite_nonneg("actuator limit", self._take(values, "limit"), (m,))
+        room = np.asarray(self.task.torque_limit, dtype=np.float64)
+        peak = np.abs(torque).max(axis=0, initial=0.0)
+        if np.any(limit + peak > room):
+            raise ValueError(
+                f"actuator limit {limit.tolist()} plus the added torque's peak {peak.tolist()} exceeds"
+                f" the task's torque_limit {room.tolist()}: widen it (configure(task, torque_limit=...))"
+            )
+        values.update(torque=torque, limit=limit)
+
+    def _configure(self, chosen):
+        length = max((len(v["torque"]) for v in chosen), default=0)
+        self.torque = np.zeros((len(chosen), length, self.n_actuated))
+        for r, v in enumerate(chosen):
+            self.torque[r, : len(v["torque"])] = v["torque"]
+        self.limit = np.array([v["limit"] for v in chosen]).reshape(len(chosen), self.n_actuated)
+        self._room = np.asarray(self.task.torque_limit, dtype=np.float64)
+
+    def act(self, actions, step):
+        commanded = np.clip(actions[self.rows] * self._room, -self.limit, self.limit)
+        if step < self.torque.shape[1]:
+            commanded = commanded + self.torque[:, step]
+        actions = actions.copy()
+        actions[self.rows] = commanded / self._room
+        return actions
+
+
+BATCH_LAYERS.update(
+    {cls.wrapper: cls for cls in (BatchMeasurementDelay, BatchTorqueResponse, BatchAddedTorque)}
+)

@@ -1,0 +1,643 @@
+"""RealAIGym's robustness leaderboard, ``robustness_v2`` (Pendubot), as a leaderboard suite.
+
+The protocol of the public ``double_pendulum`` project (:data:`REFERENCE`), as data
+(:class:`Protocol`, :data:`V2`) and code: :func:`robustness_v2` runs every episode of it as
+batched rollouts (:func:`fuzzygym.controllers.rollout.run_batch`) and scores them as the
+reference does; :func:`robustness_v2_score` is the overall score alone, for a tuner. The
+published board sits beside it in :data:`PUBLISHED_BOARD`.
+
+What the reference does (``leaderboard/pendubot/robustness_v2/benchmark_controller.py`` and
+``sim_parameters.py``, ``src/python/double_pendulum/analysis/benchmark.py`` (``benchmarker``),
+``analysis/benchmark_scores.py``, ``simulation/simulation.py`` (``Simulator``),
+``simulation/perturbations.py``, ``model/plant.py``, ``analysis/utils.py``), and how it is done here:
+
+- Plant: design C.1 / model 1.0 with ``Ir``, ``b``, ``cf`` zero and torque limit ``[6, 0]`` N m,
+  RK4 at ``dt = 0.002`` s for ``t_final = 10`` s from ``x0 = (0, 0, 0, 0)`` (5000 steps: the
+  reference's ``while t < tf`` with ``t += dt`` stops there too). Here: the task's own plant
+  (``realaigym-pendubot``; its nominal parameters are read from the task when the suite runs),
+  which must have that period, horizon, start and limit.
+- Success (``check_only_final_state=True``): the final state, angles wrapped as its
+  ``wrap_angles_top`` (``q1 mod 2 pi``, ``q2`` into ``[-pi, pi)``), strictly within
+  ``epsilon = (0.35, 0.35, 1, 1)`` of ``goal = (pi, 0, 0, 0)`` (:func:`final_state_success`).
+  An episode that the simulator ends early (the state left the task's bounds: diverged) fails.
+- ``model``: 10 parameters, 21 levels each, one episode per level, the others nominal:
+  ``Ir`` in ``linspace(0, 1e-4)``; ``m1r1``, ``I1``, ``m2r2``, ``m2``, ``I2`` at
+  ``linspace(0.75, 1.25)`` times nominal (``get_par_list``; ``m1r1`` and ``m2r2`` change
+  ``r1 = m1r1 / m1`` and ``r2 = m2r2 / m2``, the masses kept); ``b1``, ``b2`` in
+  ``linspace(-0.1, 0.1)``; ``cf1``, ``cf2`` in ``linspace(-0.2, 0.2)``. The negative damping and
+  friction the reference sweeps through are outside this project's plant checks: these episodes
+  run on a copy of the task whose parameter record lets ``b`` and ``cf`` take any finite value
+  (same dynamics, same compiled step; :func:`sweep_task`). The Ir sweep uses the reference
+  plant's gear ratio, ``DoublePendulumPlant(gear_ratio=6)`` (its benchmarker passes none): the
+  task's ``gr``, which is 6.
+- ``measurement_noise``: Gaussian noise on the measured velocities (``meas_noise_mode="vel"``),
+  sigma in ``linspace(0, 0.5)`` rad/s, 10 repetitions a level (the benchmarker's default
+  ``repetitions``); a level passes when more than half of them succeed. Here: the observation
+  noise layer (:class:`~fuzzygym.envs.batch_perturbations.BatchObservationNoise`) with std
+  ``(0, 0, sigma, sigma)``.
+- ``u_noise``: Gaussian noise on the applied torque of joint 1 (``u_noise_sigmas`` is sigma
+  where the torque limit is not 0), sigma in ``linspace(0, 1.1)`` N m, then clipped to the
+  limit; 10 repetitions, a level passes above half. Here: the torque-noise layer with std
+  ``sigma / 6`` (action units).
+- ``u_responsiveness``: ``nu = last + k (u - last)`` clipped to the limit, ``last`` the torque
+  applied one step before, k in ``linspace(0.1, 2.0)``; one episode a level. Here:
+  :class:`~fuzzygym.envs.batch_perturbations.BatchTorqueResponse`.
+- ``delay``: the measured state (``delay_mode="posvel"``: positions and velocities) delayed by
+  ``int(delay / dt)`` steps, the start until then, delay in ``linspace(0, 0.04)`` s (0 to 20
+  steps); one episode a level. Here: :class:`~fuzzygym.envs.batch_perturbations.BatchMeasurementDelay`.
+- ``perturbation``: 50 episodes, each with 3 Gaussian torque pulses per joint
+  (``get_random_gauss_perturbation_array``: 6 centres at least ``min_t_dist = 1`` s apart,
+  shuffled over the joints; widths sigma uniform in ``[0.05, 0.1]`` s, amplitudes of magnitude
+  uniform in ``[0.5, 5]`` N m with a random sign), sampled on ``arange(0, 10, dt)`` and added
+  after the torque limit at index ``int(t / dt)`` of the simulator's accumulated time (which
+  lags the step index by one over much of the episode: reproduced). The pulses drawn for joint
+  2 reach no joint: the Pendubot's input matrix ``B = [[1, 0], [0, 0]]`` (``torque_limit[1] ==
+  0``) drops them. Here: :class:`~fuzzygym.envs.batch_perturbations.BatchAddedTorque` on a copy
+  of the task whose torque limit is widened by :data:`PERTURBATION_ROOM` (the controller's
+  command is still clipped at 6 N m).
+- Score per category: ``model`` the fraction of its 210 successes, the noise categories the
+  fraction of passing levels, the others the fraction of successes; overall
+  ``1/6 model + 1/6 measurement_noise + ... + 1/6 perturbation`` (``create_leaderboard.py``).
+
+Where the project's conventions differ from the reference's arithmetic (not its model): the
+controller reads a float32 observation and its torque reaches the plant as a float32 action
+clipped to the limit (so the responsiveness filter sees the clipped command; the reference's
+controllers clip their own outputs); random draws come from seeded streams
+(``numpy.random.default_rng``) instead of the reference's unseeded global ``numpy.random``, so
+a seed gives the same score every time. Episode ``r`` of a repeated category has the seed
+``seed * SEED_STRIDE + r`` (the same noise stream, scaled, at every level of a category); the
+perturbation pulses of episode ``r`` are drawn from ``default_rng([seed, PERTURBATION_SALT, r])``.
+
+Measured here (one core, ``OMP_NUM_THREADS=1``): ``energy-lqr`` (paper defaults, seed 0) scores
+:data:`ENERGY_LQR_V2` (0.736 overall: model 73.8 %, velocity noise 47.6 %, torque noise 85.7 %,
+torque response 95.2 %, delay 57.1 %, perturbations 82 %); its 722 episodes, as two batches, took 12 s
+with a core to themselves and 20 to 28 s with this machine's two cores shared.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+import time
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from fuzzygym.controllers import load_parameter_file, make
+from fuzzygym.controllers.adapter import EpisodeTrace
+from fuzzygym.controllers.batch import make_batch
+from fuzzygym.controllers.rollout import run_batch
+from fuzzygym.envs import checks
+from fuzzygym.envs.batch_perturbations import from_chains
+from fuzzygym.envs.plants import Plant, get_plant
+from fuzzygym.envs.plants.base import FINITE
+from fuzzygym.envs.tasks import TaskSpec, configure, get_task
+
+REFERENCE = {
+    "repo": "dfki-ric-underactuated-lab/double_pendulum",
+    "commit": "1e8544e67f3da72a51ee52fbbb278e131ce2a43f",
+    "files": (
+        "leaderboard/pendubot/robustness_v2/benchmark_controller.py",
+        "leaderboard/pendubot/robustness_v2/sim_parameters.py",
+        "leaderboard/pendubot/robustness_v2/create_leaderboard.py",
+        "src/python/double_pendulum/analysis/benchmark.py",
+        "src/python/double_pendulum/analysis/benchmark_scores.py",
+        "src/python/double_pendulum/analysis/utils.py",
+        "src/python/double_pendulum/simulation/simulation.py",
+        "src/python/double_pendulum/simulation/perturbations.py",
+        "src/python/double_pendulum/model/plant.py",
+    ),
+}
+"""Where the protocol comes from."""
+
+# The categories, in the order of the reference's score dict and of create_leaderboard.py's sum.
+CATEGORIES = ("model", "measurement_noise", "u_noise", "u_responsiveness", "delay", "perturbation")
+# The published board's column titles for them (create_leaderboard.py's header).
+BOARD_COLUMNS = {
+    "model": "Model [%]",
+    "measurement_noise": "Velocity Noise [%]",
+    "u_noise": "Torque Noise [%]",
+    "u_responsiveness": "Torque Step Response [%]",
+    "delay": "Time delay [%]",
+    "perturbation": "Perturbations [%]",
+}
+MODEL_PARAMETERS = ("Ir", "m1r1", "I1", "b1", "cf1", "m2r2", "m2", "I2", "b2", "cf2")
+SIGNED_PARAMETERS = ("b1", "b2", "cf1", "cf2")  # swept through negative values
+SEED_STRIDE = 1000  # episode r of a repeated category: seed * SEED_STRIDE + r
+PERTURBATION_SALT = 4243
+ACTUATOR_LIMIT = 6.0  # N m, sim_parameters.py: mpar.set_torque_limit([6.0, 0.0])
+
+
+@dataclasses.dataclass(frozen=True)
+class Protocol:
+    """The robustness_v2 protocol's settings (:data:`V2`; the defaults are the reference's).
+
+    Grids are ``numpy.linspace(low, high, n_var)``, the relative model grids ``get_par_list``
+    (``n_var`` made odd). A smaller protocol (``dataclasses.replace(V2, n_var=3, ...)``) runs
+    the same code on fewer episodes."""
+
+    n_var: int = 21
+    model_parameters: tuple[str, ...] = MODEL_PARAMETERS
+    relative: tuple[float, float] = (0.75, 1.25)
+    ir_range: tuple[float, float] = (0.0, 1e-4)
+    b_range: tuple[float, float] = (-0.1, 0.1)
+    cf_range: tuple[float, float] = (-0.2, 0.2)
+    meas_noise_mode: str = "vel"
+    meas_noise_range: tuple[float, float] = (0.0, 0.5)
+    u_noise_range: tuple[float, float] = (0.0, 1.1)
+    u_response_range: tuple[float, float] = (0.1, 2.0)
+    delay_mode: str = "posvel"
+    delay_range: tuple[float, float] = (0.0, 0.04)
+    repetitions: int = 10
+    perturbation_repetitions: int = 50
+    perturbations_per_joint: int = 3
+    perturbation_min_t_dist: float = 1.0
+    perturbation_sigma_minmax: tuple[float, float] = (0.05, 0.1)
+    perturbation_amp_minmax: tuple[float, float] = (0.5, 5.0)
+    epsilon: tuple[float, float, float, float] = (0.35, 0.35, 1.0, 1.0)
+    goal: tuple[float, float, float, float] = (math.pi, 0.0, 0.0, 0.0)
+    dt: float = 0.002
+    t_final: float = 10.0
+    x0: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+
+    def __post_init__(self) -> None:
+        checks.integer("n_var", self.n_var, 1)
+        checks.integer("repetitions", self.repetitions, 1, SEED_STRIDE)
+        checks.integer("perturbation_repetitions", self.perturbation_repetitions, 1, SEED_STRIDE)
+        checks.integer("perturbations_per_joint", self.perturbations_per_joint, 1)
+        unknown = sorted(set(self.model_parameters) - set(MODEL_PARAMETERS))
+        if unknown:
+            raise ValueError(f"unknown model parameter(s) {unknown}; choose from {list(MODEL_PARAMETERS)}")
+        if self.meas_noise_mode not in ("vel", "posvel"):
+            raise ValueError(f"meas_noise_mode = {self.meas_noise_mode!r}; choose 'vel' or 'posvel'")
+        if self.delay_mode not in ("vel", "posvel"):
+            raise ValueError(f"delay_mode = {self.delay_mode!r}; choose 'vel' or 'posvel'")
+
+    def _grid(self, bounds: tuple[float, float]) -> np.ndarray:
+        return np.linspace(bounds[0], bounds[1], self.n_var)
+
+    def model_levels(self, nominal: Mapping[str, float]) -> dict[str, np.ndarray]:
+        """Per swept parameter, its values (``benchmark_controller.py``'s ``modelpar_var_lists``)."""
+        lo, hi = self.relative
+        m1r1 = nominal["m1"] * nominal["r1"]
+        m2r2 = nominal["m2"] * nominal["r2"]
+        grids = {
+            "Ir": self._grid(self.ir_range),
+            "m1r1": par_list(m1r1, lo, hi, self.n_var),
+            "I1": par_list(nominal["I1"], lo, hi, self.n_var),
+            "b1": self._grid(self.b_range),
+            "cf1": self._grid(self.cf_range),
+            "m2r2": par_list(m2r2, lo, hi, self.n_var),
+            "m2": par_list(nominal["m2"], lo, hi, self.n_var),
+            "I2": par_list(nominal["I2"], lo, hi, self.n_var),
+            "b2": self._grid(self.b_range),
+            "cf2": self._grid(self.cf_range),
+        }
+        return {name: grids[name] for name in self.model_parameters}
+
+    def meas_noise_sigmas(self) -> np.ndarray:
+        return self._grid(self.meas_noise_range)
+
+    def u_noise_sigmas(self) -> np.ndarray:
+        return self._grid(self.u_noise_range)
+
+    def u_responses(self) -> np.ndarray:
+        return self._grid(self.u_response_range)
+
+    def delays(self) -> np.ndarray:
+        return self._grid(self.delay_range)
+
+    def delay_steps(self) -> list[int]:
+        """Steps of delay per level: the reference's ``n_delay - 1 = int(delay / dt)``."""
+        return [int(delay / self.dt) for delay in self.delays()]
+
+    @property
+    def horizon_steps(self) -> int:
+        """The reference's step count: ``t += dt`` while ``t < t_final``."""
+        t, steps = 0.0, 0
+        while t < self.t_final:
+            t += self.dt
+            steps += 1
+        return steps
+
+
+V2 = Protocol()
+"""robustness_v2 as the reference runs it (722 episodes)."""
+
+PERTURBATION_ROOM = 2.0 * V2.perturbation_amp_minmax[1]  # N m the perturbation copies' limit is widened by
+
+
+def par_list(x0: float, min_rel: float, max_rel: float, n: int) -> np.ndarray:
+    """The reference's ``get_par_list`` (``analysis/utils.py``): ``linspace(min_rel, max_rel, n)
+    * x0`` with ``n`` made odd, or ``linspace(0, max_rel, n) * x0`` where ``x0`` is 0."""
+    if x0 != 0:
+        if n % 2 == 0:
+            n = n + 1
+        li = np.linspace(min_rel, max_rel, n)
+    else:
+        li = np.linspace(0, max_rel, n)
+    return li * x0
+
+
+def final_state_success(state: np.ndarray, protocol: Protocol = V2) -> bool:
+    """The reference's ``check_goal_success`` with ``check_only_final_state``: ``state`` (the
+    final one) wrapped as ``wrap_angles_top`` and strictly within ``epsilon`` of ``goal``."""
+    x = np.asarray(state, dtype=np.float64)
+    y = np.copy(x)
+    y[0] = x[0] % (2 * np.pi)
+    y[1] = (x[1] + np.pi) % (2 * np.pi) - np.pi
+    return bool(all(abs(y[j] - protocol.goal[j]) < protocol.epsilon[j] for j in range(4)))
+
+
+def gauss_perturbation(rng: np.random.Generator, protocol: Protocol = V2) -> dict[str, np.ndarray]:
+    """One draw of the reference's ``get_random_gauss_perturbation_array(t_final, dt,
+    n_per_joint, min_t_dist, sigma_minmax, amplitude_min_max)``, the same operations on a seeded
+    ``Generator``: ``{"array": (2, len(arange(0, t_final, dt))), "mu", "sigma", "amplitude":
+    (2, n_per_joint)}`` (N m, s)."""
+    n_per_joint, min_t_dist = protocol.perturbations_per_joint, protocol.perturbation_min_t_dist
+    n = 2 * n_per_joint
+    wiggle_room = (protocol.t_final - (n + 1) * min_t_dist) / n
+    mu: list[float] = []
+    for i in range(n):
+        if i == 0:
+            mu.append(min_t_dist + rng.random() * wiggle_room)
+        else:
+            mu.append(mu[-1] + min_t_dist + rng.random() * wiggle_room)
+    rng.shuffle(mu)
+    mus = np.reshape(mu, (2, n_per_joint))
+    smin, smax = protocol.perturbation_sigma_minmax
+    sigma = smin + rng.random((2, n_per_joint)) * (smax - smin)
+    amin, amax = protocol.perturbation_amp_minmax
+    amp_range = amax - amin
+    amplitude = rng.uniform(-amp_range, amp_range, size=(2, n_per_joint))
+    amplitude += amin * np.sign(amplitude)
+    t = np.arange(0, protocol.t_final, protocol.dt)
+    rows = []
+    for j in range(2):
+        gauss = [
+            amplitude[j][i] * np.exp(-np.power(t - mus[j][i], 2.0) / (2 * sigma[j][i] ** 2.0))
+            for i in range(n_per_joint)
+        ]
+        rows.append(np.sum(gauss, axis=0))
+    return {"array": np.asarray(rows), "mu": mus, "sigma": sigma, "amplitude": amplitude}
+
+
+def perturbation_torque(array: np.ndarray, protocol: Protocol = V2) -> np.ndarray:
+    """The torque ``(steps, 1)`` added to joint 1 in each step: the reference's
+    ``perturbation_array[0][int(t / dt)]`` with ``t`` its accumulated time (``t += dt``), 0 past
+    the array's end. Joint 2's row is dropped by the Pendubot's input matrix."""
+    torque = np.zeros((protocol.horizon_steps, 1))
+    t = 0.0
+    for k in range(protocol.horizon_steps):
+        index = int(t / protocol.dt)
+        if index < array.shape[1]:
+            torque[k, 0] = array[0][index]
+        t += protocol.dt
+    return torque
+
+
+# --- the plant the model sweep needs -------------------------------------------------------
+
+
+@functools.cache
+def _signed_plant(plant: Plant) -> Plant:
+    """``plant`` whose parameter record lets :data:`SIGNED_PARAMETERS` take any finite value
+    (same fields in the same order, same defaults, same derivative)."""
+    base = plant.params_type
+    fields = []
+    for f in dataclasses.fields(base):
+        if f.name in SIGNED_PARAMETERS:
+            metadata = {**f.metadata, "check": FINITE}
+            fields.append((f.name, float, dataclasses.field(default=f.default, metadata=metadata)))
+    signed = dataclasses.make_dataclass(f"{base.__name__}Signed", fields, bases=(base,), frozen=True)
+    return dataclasses.replace(plant, params_type=signed)
+
+
+@dataclasses.dataclass(frozen=True)
+class SweepTask(TaskSpec):
+    """A task whose plant parameters ``b1, b2, cf1, cf2`` may be negative (the reference's
+    model sweep); everything else, the compiled step included, is the task's."""
+
+    @property
+    def plant_model(self) -> Plant:
+        return _signed_plant(get_plant(self.plant))
+
+
+def sweep_task(task: TaskSpec) -> SweepTask:
+    """``task`` as a :class:`SweepTask`."""
+    if isinstance(task, SweepTask):
+        return task
+    swept = SweepTask(**{f.name: getattr(task, f.name) for f in dataclasses.fields(TaskSpec)})
+    swept.validate()
+    return swept
+
+
+def check_task(task: TaskSpec, protocol: Protocol = V2, horizon: bool = True) -> None:
+    """Refuse a task the protocol is not defined on (``sim_parameters.py``), naming what differs."""
+    expected = {
+        "plant": "realaigym-pendubot",
+        "engine": "analytic",
+        "control_period": protocol.dt,
+        "substeps": 1,
+        "initial_state": tuple(protocol.x0),
+        "torque_limit": (ACTUATOR_LIMIT,),
+        "reference offset": tuple(protocol.goal[:2]),
+    }
+    if horizon:
+        expected["horizon"] = protocol.t_final
+    actual = {name: getattr(task, name) for name in expected if name != "reference offset"}
+    actual["reference offset"] = tuple(task.reference.offset)
+    for name, value in expected.items():
+        got = actual[name]
+        if isinstance(value, tuple):
+            same = len(got) == len(value) and all(float(a) == float(b) for a, b in zip(got, value))
+        else:
+            same = got == value
+        if not same:
+            raise ValueError(
+                f"task {task.name!r} has {name} = {got!r}; RealAIGym's robustness_v2 is defined for"
+                f" {name} = {value!r} (the Pendubot of its sim_parameters.py)"
+            )
+    if task.horizon_steps != protocol.horizon_steps and horizon:
+        raise ValueError(
+            f"task {task.name!r} runs {task.horizon_steps} steps; the protocol {protocol.horizon_steps}"
+        )
+
+
+# --- the episodes ----------------------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class Episode:
+    """One episode of the protocol: its category, level (index into the category's grid; for
+    ``model`` into ``parameter``'s), the level's value, repetition, seed, plant-parameter
+    overrides and perturbation layer (``(name, settings)`` of
+    :data:`~fuzzygym.envs.batch_perturbations.BATCH_LAYERS`, or ``None``)."""
+
+    category: str
+    level: int
+    value: float
+    repetition: int
+    seed: int
+    parameter: str | None = None
+    params: Mapping[str, float] = dataclasses.field(default_factory=dict)
+    layer: tuple[str, Mapping[str, Any]] | None = None
+
+
+def episodes(task: TaskSpec, seed: int = 0, protocol: Protocol = V2) -> list[Episode]:
+    """Every episode of ``protocol`` on ``task``, in category order."""
+    seed = checks.integer("seed", seed, 0)
+    nominal = task.plant_params().as_dict()
+    out: list[Episode] = []
+    for name, values in protocol.model_levels(nominal).items():
+        for level, value in enumerate(values):
+            value = float(value)
+            if name == "m1r1":
+                params = {"r1": value / nominal["m1"]}
+            elif name == "m2r2":
+                params = {"r2": value / nominal["m2"]}
+            else:
+                params = {name: value}
+            out.append(Episode("model", level, value, 0, seed * SEED_STRIDE, name, params))
+    limit = float(task.torque_limit[0])
+    layer: tuple[str, dict[str, Any]]
+    for level, sigma in enumerate(protocol.meas_noise_sigmas()):
+        sigma = float(sigma)
+        std = [0.0, 0.0, sigma, sigma] if protocol.meas_noise_mode == "vel" else [sigma] * 4
+        for r in range(protocol.repetitions):
+            layer = ("ObservationNoise", {"std": std})
+            out.append(Episode("measurement_noise", level, sigma, r, seed * SEED_STRIDE + r, layer=layer))
+    for level, sigma in enumerate(protocol.u_noise_sigmas()):
+        sigma = float(sigma)
+        for r in range(protocol.repetitions):
+            layer = ("TorqueNoise", {"std": [sigma / limit]})
+            out.append(Episode("u_noise", level, sigma, r, seed * SEED_STRIDE + r, layer=layer))
+    for level, k in enumerate(protocol.u_responses()):
+        layer = ("TorqueResponse", {"k": float(k)})
+        out.append(Episode("u_responsiveness", level, float(k), 0, seed * SEED_STRIDE, layer=layer))
+    for level, (delay, steps) in enumerate(zip(protocol.delays(), protocol.delay_steps())):
+        layer = ("MeasurementDelay", {"steps": steps, "mode": protocol.delay_mode})
+        out.append(Episode("delay", level, float(delay), 0, seed * SEED_STRIDE, layer=layer))
+    for r in range(protocol.perturbation_repetitions):
+        drawn = gauss_perturbation(np.random.default_rng([seed, PERTURBATION_SALT, r]), protocol)
+        layer = ("AddedTorque", {"torque": perturbation_torque(drawn["array"], protocol), "limit": limit})
+        out.append(Episode("perturbation", r, float(r), r, seed * SEED_STRIDE + r, layer=layer))
+    return out
+
+
+def _resolve_params(params: Mapping[str, Any] | str | Path | None) -> dict[str, Any]:
+    if params is None:
+        return {}
+    if isinstance(params, Mapping):
+        return dict(params)
+    if isinstance(params, (str, Path)):
+        return load_parameter_file(params)
+    raise ValueError(f"params = {params!r}: give None (the paper set), a dict of values or a parameter file")
+
+
+def run_episodes(
+    controller_name: str,
+    task: TaskSpec,
+    params: Mapping[str, Any] | None,
+    chosen: Sequence[Episode],
+    horizon: float | None = None,
+) -> list[EpisodeTrace]:
+    """The traces of ``chosen`` episodes, batched: the perturbation episodes as one batch on
+    the task with its limit widened by :data:`PERTURBATION_ROOM`, all others as one batch on
+    :func:`sweep_task` (``horizon``: a shorter episode, for tests)."""
+    swept: TaskSpec = sweep_task(task)
+    if horizon is not None:
+        swept = configure(swept, horizon=horizon)
+    groups: dict[bool, list[int]] = {False: [], True: []}
+    for i, episode in enumerate(chosen):
+        groups[episode.category == "perturbation"].append(i)
+    traces: list[EpisodeTrace | None] = [None] * len(chosen)
+    for widened, indices in groups.items():
+        if not indices:
+            continue
+        group_task = swept
+        if widened:
+            group_task = configure(swept, torque_limit=(float(task.torque_limit[0]) + PERTURBATION_ROOM,))
+        members = [chosen[i] for i in indices]
+        batch = make_batch(controller_name, task, [params] * len(members))
+        perturbations = from_chains(
+            group_task,
+            [() if e.layer is None else (e.layer,) for e in members],
+            params=[e.params for e in members],
+        )
+        for i, trace in zip(
+            indices,
+            run_batch(batch, [e.seed for e in members], task=group_task, perturbations=perturbations),
+        ):
+            traces[i] = trace
+    return [trace for trace in traces if trace is not None]
+
+
+def episode_success(trace: EpisodeTrace, steps: int, protocol: Protocol = V2) -> bool:
+    """Success of one episode of ``steps`` steps: it ran to the end and its final state passes
+    :func:`final_state_success`."""
+    return (
+        len(trace.time) == steps + 1 and not trace.diverged and final_state_success(trace.state[-1], protocol)
+    )
+
+
+# --- the score -------------------------------------------------------------------------------
+
+
+def category_scores(successes: Mapping[str, Any]) -> dict[str, float]:
+    """The reference's ``get_scores`` (``benchmark_scores.py``) of per-level successes shaped as
+    :attr:`RobustnessResult.successes`: ``model`` all successes over all episodes; the noise
+    categories the fraction of levels whose repetitions succeed on average more than half; the
+    others the fraction of successes."""
+    scores = {}
+    model = [bool(s) for values in successes["model"].values() for s in values]
+    scores["model"] = float(np.sum(model) / len(model))
+    for name in ("measurement_noise", "u_noise"):
+        passed = np.where(np.average(np.asarray(successes[name], dtype=float), axis=1) > 0.5, True, False)
+        scores[name] = float(np.sum(passed) / len(passed))
+    for name in ("u_responsiveness", "delay", "perturbation"):
+        values = np.asarray(successes[name], dtype=bool)
+        scores[name] = float(np.sum(values) / len(values))
+    return scores
+
+
+def overall_score(scores: Mapping[str, float]) -> float:
+    """``create_leaderboard.py``'s ``final_score``: ``1/6`` of each category, summed in order."""
+    total = 0.0
+    for name in CATEGORIES:
+        total = total + 1.0 / 6.0 * scores[name]
+    return float(total)
+
+
+@dataclasses.dataclass(frozen=True)
+class RobustnessResult:
+    """One robustness_v2 evaluation.
+
+    ``categories``: the six scores (0 to 1); ``score``: their overall; ``successes`` and
+    ``levels`` per category: ``model`` ``{parameter: (per level)}``, the noise categories
+    ``(per level, per repetition)``, ``u_responsiveness`` and ``delay`` per level,
+    ``perturbation`` per repetition (``levels`` there: the pulses' centres, widths and
+    amplitudes on joint 1)."""
+
+    controller: str
+    task: str
+    params: dict[str, Any]
+    seed: int
+    categories: dict[str, float]
+    score: float
+    successes: dict[str, Any]
+    levels: dict[str, Any]
+    episodes: int
+    seconds: float
+
+    def as_dict(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+
+def robustness_v2(
+    controller_name: str,
+    task: TaskSpec | str = "realaigym-pendubot",
+    params: Mapping[str, Any] | str | Path | None = None,
+    *,
+    seed: int = 0,
+    protocol: Protocol = V2,
+) -> RobustnessResult:
+    """RealAIGym's robustness_v2 of controller ``controller_name`` (built on ``task`` with
+    ``params``: ``None`` the paper set, a dict, or a parameter file) on ``task``
+    (``realaigym-pendubot``: design C.1), every episode batched (module docstring)."""
+    start = time.perf_counter()
+    spec = get_task(task) if isinstance(task, str) else task
+    if not isinstance(spec, TaskSpec):
+        raise ValueError(f"task = {task!r}: give a task's name or a TaskSpec")
+    check_task(spec, protocol)
+    if not isinstance(protocol, Protocol):
+        raise ValueError(f"protocol = {protocol!r} must be a Protocol (e.g. V2)")
+    values = _resolve_params(params)
+    make(controller_name, spec, values)  # an unknown controller or a bad value fails here, not mid-run
+    chosen = episodes(spec, seed, protocol)
+    traces = run_episodes(controller_name, spec, values, chosen)
+    steps = protocol.horizon_steps
+    won = [episode_success(trace, steps, protocol) for trace in traces]
+    successes: dict[str, Any] = {"model": {}}
+    levels: dict[str, Any] = {"model": {}}
+    for name in protocol.model_parameters:
+        picked = [(e, s) for e, s in zip(chosen, won) if e.category == "model" and e.parameter == name]
+        successes["model"][name] = tuple(s for _, s in picked)
+        levels["model"][name] = tuple(e.value for e, _ in picked)
+    for name in ("measurement_noise", "u_noise"):
+        picked = [(e, s) for e, s in zip(chosen, won) if e.category == name]
+        n_levels = max(e.level for e, _ in picked) + 1
+        successes[name] = tuple(tuple(s for e, s in picked if e.level == k) for k in range(n_levels))
+        levels[name] = tuple(next(e.value for e, _ in picked if e.level == k) for k in range(n_levels))
+    for name in ("u_responsiveness", "delay", "perturbation"):
+        picked = [(e, s) for e, s in zip(chosen, won) if e.category == name]
+        successes[name] = tuple(s for _, s in picked)
+        levels[name] = tuple(e.value for e, _ in picked)
+    levels["delay_steps"] = tuple(protocol.delay_steps())
+    scores = category_scores(successes)
+    return RobustnessResult(
+        controller=controller_name,
+        task=spec.name,
+        params=values,
+        seed=int(seed),
+        categories=scores,
+        score=overall_score(scores),
+        successes=successes,
+        levels=levels,
+        episodes=len(chosen),
+        seconds=time.perf_counter() - start,
+    )
+
+
+def robustness_v2_score(
+    controller_name: str,
+    task: TaskSpec | str,
+    params: Mapping[str, Any] | str | Path | None,
+    seed: int = 0,
+    *,
+    protocol: Protocol = V2,
+) -> float:
+    """The overall robustness_v2 score of one parameter set (0 to 1, higher is better), for a
+    tuner's objective: :func:`robustness_v2`'s ``score``."""
+    return robustness_v2(controller_name, task, params, seed=seed, protocol=protocol).score
+
+
+# --- the published board ---------------------------------------------------------------------
+
+PUBLISHED_SOURCE = {
+    "repo": "dfki-ric-underactuated-lab/real_ai_gym_leaderboard",
+    "commit": "81ea5bc877d4371d6d938b711a27e0c3fbb923f2",
+    "file": "leaderboards/pendubot_simulation_robustness_leaderboard_v2.csv",
+}
+_BOARD_ROWS = (
+    # controller, username, the six categories in % (CATEGORIES order), overall, as the file has them
+    ("AR-EAPO", "rnilva", (87.6, 81.0, 100.0, 100.0, 81.0, 98.0), 0.913),
+    ("evolsac", "AlbertoSinigaglia", (75.2, 57.1, 100.0, 100.0, 71.4, 68.0), 0.786),
+    ("History SAC", "tfaust", (68.1, 47.6, 100.0, 100.0, 100.0, 46.0), 0.770),
+    ("TVLQR", "fwiebe", (62.9, 90.5, 100.0, 100.0, 42.9, 64.0), 0.767),
+    ("iLQR MPC stabilization", "fwiebe", (31.9, 90.5, 100.0, 100.0, 38.1, 44.0), 0.674),
+    ("mcpilco", "turcato-niccolo", (24.8, 76.2, 61.9, 95.2, 28.6, 82.0), 0.614),
+    ("iLQR Riccati Gains", "fwiebe", (5.2, 38.1, 9.5, 85.7, 14.3, 0.0), 0.255),
+)
+PUBLISHED_BOARD: tuple[dict[str, Any], ...] = tuple(
+    {"controller": name, "username": user, "percent": percent, "score": score}
+    for name, user, percent, score in _BOARD_ROWS
+)
+"""The published Pendubot robustness_v2 board (:data:`PUBLISHED_SOURCE`), best first."""
+
+ENERGY_LQR_V2: dict[str, Any] = {
+    "score": 0.7358730158730158,
+    "categories": {
+        "model": 0.7380952380952381,
+        "measurement_noise": 0.47619047619047616,
+        "u_noise": 0.8571428571428571,
+        "u_responsiveness": 0.9523809523809523,
+        "delay": 0.5714285714285714,
+        "perturbation": 0.82,
+    },
+}
+"""``robustness_v2("energy-lqr", "realaigym-pendubot", seed=0)`` (paper defaults) as measured
+here on the reference's C.1 parameters (tests/test_realaigym_robustness.py holds it to a tolerance)."""
