@@ -519,8 +519,8 @@ class RobustnessResult:
     ``categories``: the six scores (0 to 1); ``score``: their overall; ``successes`` and
     ``levels`` per category: ``model`` ``{parameter: (per level)}``, the noise categories
     ``(per level, per repetition)``, ``u_responsiveness`` and ``delay`` per level,
-    ``perturbation`` per repetition (``levels`` there: the pulses' centres, widths and
-    amplitudes on joint 1)."""
+    ``perturbation`` per repetition (``levels`` there: the repetition's index); ``levels``
+    also has ``delay_steps``, the delay levels in control periods."""
 
     controller: str
     task: str
