@@ -58,6 +58,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -69,6 +70,15 @@ UP_FRACTION = 0.9
 # episode whose last row is before 0.99 t_final fails.
 BOARD_T_FINAL = 10.0
 VERSIONS = ("v1", "v2")
+# The robustness_v2 board's categories, as its CSV's columns (percent of runs that succeed).
+ROBUSTNESS_CATEGORIES = (
+    "model",
+    "velocity_noise",
+    "torque_noise",
+    "torque_step_response",
+    "time_delay",
+    "perturbations",
+)
 
 CRITERIA = (
     "swingup_time",
@@ -111,21 +121,116 @@ V2_NORMALISERS: dict[str, float] = {
 # the key ``score_<version>`` of :func:`scores` (and of the leaderboard's metrics).
 BOARDS: dict[str, str] = {"realaigym-v1": "v1", "realaigym-v2": "v2"}
 
-PUBLISHED_SCORES: dict[str, dict[str, float]] = {
-    "v1": {
-        "MC-PILCO": 0.891,
-        "SAC + LQR": 0.876,
-        "iLQR-MPC": 0.861,
-        "TVLQR": 0.827,
-        "energy shaping + PFL": 0.594,
-    },
-    "v2": {
-        "History-SAC": 0.682,
-        "AR-EAPO": 0.659,
-        "TVLQR": 0.526,
-    },
+LEADERBOARD_REPO = "dfki-ric-underactuated-lab/real_ai_gym_leaderboard"
+LEADERBOARD_COMMIT = "81ea5bc877d4371d6d938b711a27e0c3fbb923f2"
+
+
+@dataclass(frozen=True)
+class PublishedBoard:
+    """One published RealAIGym Pendubot board as data, with its source: ``file`` of ``repo`` at
+    ``commit``; ``design`` is the plant its entries ran on. ``entries`` in the file's order,
+    each the controller's name as the board prints it, its ``username``, its data ``folder`` in
+    ``repo`` and the board's numbers as printed (criteria keyed as :data:`CRITERIA`, in the
+    file's units and rounding; a robustness board's categories in %; ``score``)."""
+
+    title: str
+    design: str
+    file: str
+    entries: tuple[Mapping[str, Any], ...]
+    repo: str = LEADERBOARD_REPO
+    commit: str = LEADERBOARD_COMMIT
+
+    def scores(self) -> dict[str, float]:
+        """Controller name -> published score."""
+        return {entry["controller"]: entry["score"] for entry in self.entries}
+
+
+def _entries(folder: str, columns: Sequence[str], rows: Sequence[tuple]) -> tuple[dict[str, Any], ...]:
+    """Board entries from ``(controller, username, data folder, *numbers)`` rows: the numbers
+    keyed by ``columns``, the folder under ``folder``."""
+    return tuple(
+        {
+            "controller": name,
+            "username": user,
+            "folder": folder + sub,
+            **dict(zip(columns, numbers, strict=True)),
+        }
+        for name, user, sub, *numbers in rows
+    )
+
+
+# Each board's rows as its CSV lists them: controller, username, data folder, then its numbers.
+_V1_ROWS = (  # CRITERIA, then score
+    (
+        "iLQR MPC stabilization",
+        "fwiebe",
+        "ilqr_ilqrmpc_lqr",
+        4.19,
+        1.75,
+        9.14,
+        2.8,
+        2.04,
+        0.019,
+        136.95,
+        0.845,
+    ),
+    ("SAC LQR", "chiniklas", "sac_lqr", 0.66, 5.0, 9.29, 2.14, 8.51, 0.174, 44.99, 0.876),
+    ("iLQR Riccati Gains", "fwiebe", "ilqr_riccati_lqr", 4.2, 1.66, 9.06, 2.64, 1.97, 0.008, 137.2, 0.847),
+    ("mcpilco", "turcato-niccolo", "mcpilco", 1.43, 2.4, 12.67, 3.48, 7.77, 0.07, 94.68, 0.891),
+    ("Energy PFL", "fwiebe", "pflcol_lqr", 4.8, 3.0, 53.75, 12.28, 33.06, 0.136, 870.16, 0.594),
+    ("DQN LQR", "theovincent", "dqn_lqr", 1.95, 5.0, 14.44, 5.92, 25.44, 1.452, 34.79, 0.815),
+    ("iLQR MPC", "fwiebe", "ilqrfree", 0.65, 6.0, 9.98, 2.39, 10.56, 0.026, 44.16, 0.861),
+    ("TVLQR", "fwiebe", "ilqr_tvlqr_lqr", 4.2, 2.82, 9.06, 2.57, 2.0, 0.031, 137.31, 0.827),
+)
+_V2_ROWS = (  # V2_NORMALISERS' criteria, then score
+    ("mcpilco", "turcato-niccolo", "mcpilco", 1.14, 8.35, 2.42, 0.054, 114.26, 0.48),
+    ("History SAC", "tfaust", "history_sac", 1.15, 7.67, 2.36, 0.007, 62.07, 0.682),
+    ("AR-EAPO", "rnilva", "ar_eapo", 1.15, 7.72, 2.43, 0.01, 64.33, 0.659),
+    ("iLQR Riccati Gains", "fwiebe", "ilqr_riccati_lqr", 4.13, 9.53, 1.25, 0.005, 211.34, 0.536),
+    ("evolsac", "AlbertoSinigaglia", "evolsac", 0.71, 9.83, 4.37, 0.014, 58.15, 0.596),
+    ("TVLQR", "fwiebe", "ilqr_tvlqr_lqr", 4.13, 9.53, 1.26, 0.007, 211.12, 0.526),
+    ("iLQR MPC stabilization", "fwiebe", "ilqr_ilqrmpc_lqr", 4.12, 9.91, 1.77, 0.083, 211.98, 0.353),
+)
+_ROBUSTNESS_V2_ROWS = (  # ROBUSTNESS_CATEGORIES (%), then score
+    ("mcpilco", "turcato-niccolo", "mcpilco", 24.8, 76.2, 61.9, 95.2, 28.6, 82.0, 0.614),
+    ("History SAC", "tfaust", "history_sac", 68.1, 47.6, 100.0, 100.0, 100.0, 46.0, 0.77),
+    ("AR-EAPO", "rnilva", "ar_eapo", 87.6, 81.0, 100.0, 100.0, 81.0, 98.0, 0.913),
+    ("iLQR Riccati Gains", "fwiebe", "ilqr_riccati_lqr", 5.2, 38.1, 9.5, 85.7, 14.3, 0.0, 0.255),
+    ("evolsac", "AlbertoSinigaglia", "evolsac", 75.2, 57.1, 100.0, 100.0, 71.4, 68.0, 0.786),
+    ("TVLQR", "fwiebe", "ilqr_tvlqr_lqr", 62.9, 90.5, 100.0, 100.0, 42.9, 64.0, 0.767),
+    ("iLQR MPC stabilization", "fwiebe", "ilqr_ilqrmpc_lqr", 31.9, 90.5, 100.0, 100.0, 38.1, 44.0, 0.674),
+)
+PUBLISHED_BOARDS: dict[str, PublishedBoard] = {
+    "v1": PublishedBoard(
+        title="Pendubot simulation performance leaderboard v1 (archived)",
+        design="A.0 / model 2.0",
+        file="archived_leaderboards/pendubot_simulation_performance_leaderboard_v1.csv",
+        entries=_entries("data/pendubot/simulation/", (*CRITERIA, "score"), _V1_ROWS),
+    ),
+    "v2": PublishedBoard(
+        title="Pendubot simulation performance leaderboard v2",
+        design="C.1 / model 1.0",
+        file="leaderboards/pendubot_simulation_performance_leaderboard_v2.csv",
+        entries=_entries("data/pendubot/simulation_v2/", (*V2_NORMALISERS, "score"), _V2_ROWS),
+    ),
+    "robustness_v2": PublishedBoard(
+        title="Pendubot simulation robustness leaderboard v2",
+        design="C.1 / model 1.0",
+        file="leaderboards/pendubot_simulation_robustness_leaderboard_v2.csv",
+        entries=_entries(
+            "data/pendubot/robustness_v2/", (*ROBUSTNESS_CATEGORIES, "score"), _ROBUSTNESS_V2_ROWS
+        ),
+    ),
 }
-"""RealAIGym simulation-board Pendubot scores as BENCHMARK.md quotes them (for comparison only)."""
+"""The published RealAIGym Pendubot simulation boards, complete: the performance boards v1 (on
+A.0) and v2 (on C.1), and the robustness_v2 board (on C.1; its protocol is
+:mod:`fuzzygym.leaderboard.realaigym_robustness`'s)."""
+
+PUBLISHED_SCORES: dict[str, dict[str, float]] = {
+    version: PUBLISHED_BOARDS[version].scores() for version in VERSIONS
+}
+"""Per performance board (``v1``, ``v2``), controller -> published score: what the leaderboard
+pages rank our rows among (:data:`PUBLISHED_BOARDS` has their sources and criteria)."""
 
 
 def _lengths(params: Any) -> tuple[float, float]:

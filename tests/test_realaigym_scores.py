@@ -2,6 +2,7 @@
 
 import dataclasses
 import math
+import re
 
 import numpy as np
 import pytest
@@ -176,12 +177,126 @@ def test_up_criterion_at_the_boundary():
         realaigym.is_up(upright, {"l1": 0.0, "l2": 0.3})
 
 
-def test_published_scores_table():
-    assert realaigym.PUBLISHED_SCORES["v1"]["MC-PILCO"] == 0.891
-    assert realaigym.PUBLISHED_SCORES["v1"]["energy shaping + PFL"] == 0.594
-    assert realaigym.PUBLISHED_SCORES["v2"]["TVLQR"] == 0.526
+# The published boards as their files print them (real_ai_gym_leaderboard at 81ea5bc): per
+# entry the controller, its data folder and the score column, in the file's order.
+REFERENCE_BOARDS = {
+    "v1": (  # archived_leaderboards/pendubot_simulation_performance_leaderboard_v1.csv
+        "archived_leaderboards/pendubot_simulation_performance_leaderboard_v1.csv",
+        [
+            ("iLQR MPC stabilization", "data/pendubot/simulation/ilqr_ilqrmpc_lqr", 0.845),
+            ("SAC LQR", "data/pendubot/simulation/sac_lqr", 0.876),
+            ("iLQR Riccati Gains", "data/pendubot/simulation/ilqr_riccati_lqr", 0.847),
+            ("mcpilco", "data/pendubot/simulation/mcpilco", 0.891),
+            ("Energy PFL", "data/pendubot/simulation/pflcol_lqr", 0.594),
+            ("DQN LQR", "data/pendubot/simulation/dqn_lqr", 0.815),
+            ("iLQR MPC", "data/pendubot/simulation/ilqrfree", 0.861),
+            ("TVLQR", "data/pendubot/simulation/ilqr_tvlqr_lqr", 0.827),
+        ],
+    ),
+    "v2": (
+        "leaderboards/pendubot_simulation_performance_leaderboard_v2.csv",
+        [
+            ("mcpilco", "data/pendubot/simulation_v2/mcpilco", 0.48),
+            ("History SAC", "data/pendubot/simulation_v2/history_sac", 0.682),
+            ("AR-EAPO", "data/pendubot/simulation_v2/ar_eapo", 0.659),
+            ("iLQR Riccati Gains", "data/pendubot/simulation_v2/ilqr_riccati_lqr", 0.536),
+            ("evolsac", "data/pendubot/simulation_v2/evolsac", 0.596),
+            ("TVLQR", "data/pendubot/simulation_v2/ilqr_tvlqr_lqr", 0.526),
+            ("iLQR MPC stabilization", "data/pendubot/simulation_v2/ilqr_ilqrmpc_lqr", 0.353),
+        ],
+    ),
+    "robustness_v2": (
+        "leaderboards/pendubot_simulation_robustness_leaderboard_v2.csv",
+        [
+            ("mcpilco", "data/pendubot/robustness_v2/mcpilco", 0.614),
+            ("History SAC", "data/pendubot/robustness_v2/history_sac", 0.770),
+            ("AR-EAPO", "data/pendubot/robustness_v2/ar_eapo", 0.913),
+            ("iLQR Riccati Gains", "data/pendubot/robustness_v2/ilqr_riccati_lqr", 0.255),
+            ("evolsac", "data/pendubot/robustness_v2/evolsac", 0.786),
+            ("TVLQR", "data/pendubot/robustness_v2/ilqr_tvlqr_lqr", 0.767),
+            ("iLQR MPC stabilization", "data/pendubot/robustness_v2/ilqr_ilqrmpc_lqr", 0.674),
+        ],
+    ),
+}
+# Two entries' every number as the files print them (criteria, robustness categories in %).
+REFERENCE_ROWS = {
+    (
+        "v1",
+        "DQN LQR",
+    ): {  # swing-up time, energy, max torque, integrated torque, torque cost, smoothness, velocity cost
+        "swingup_time": 1.95,
+        "energy": 14.44,
+        "max_tau": 5.0,
+        "integ_tau": 5.92,
+        "tau_cost": 25.44,
+        "tau_smoothness": 1.452,
+        "velocity_cost": 34.79,
+    },
+    ("v2", "evolsac"): {
+        "swingup_time": 0.71,
+        "energy": 9.83,
+        "tau_cost": 4.37,
+        "tau_smoothness": 0.014,
+        "velocity_cost": 58.15,
+    },
+    ("robustness_v2", "AR-EAPO"): {
+        "model": 87.6,
+        "velocity_noise": 81.0,
+        "torque_noise": 100.0,
+        "torque_step_response": 100.0,
+        "time_delay": 81.0,
+        "perturbations": 98.0,
+    },
+}
+
+
+def test_the_published_boards_are_the_reference_files():
+    boards = realaigym.PUBLISHED_BOARDS
+    assert set(boards) == set(REFERENCE_BOARDS)
+    for version, (file, entries) in REFERENCE_BOARDS.items():
+        board = boards[version]
+        assert (board.repo, board.commit, board.file) == (
+            "dfki-ric-underactuated-lab/real_ai_gym_leaderboard",
+            "81ea5bc877d4371d6d938b711a27e0c3fbb923f2",
+            file,
+        )
+        assert [(e["controller"], e["folder"], e["score"]) for e in board.entries] == entries, version
+    assert [boards[v].design for v in ("v1", "v2", "robustness_v2")] == [
+        "A.0 / model 2.0",
+        *["C.1 / model 1.0"] * 2,
+    ]
+    for (version, controller), numbers in REFERENCE_ROWS.items():
+        (entry,) = [e for e in boards[version].entries if e["controller"] == controller]
+        assert {key: entry[key] for key in numbers} == numbers
+    # what the leaderboard pages rank our rows among: the two performance boards, complete
+    assert realaigym.PUBLISHED_SCORES == {
+        v: {name: score for name, _, score in REFERENCE_BOARDS[v][1]} for v in ("v1", "v2")
+    }
     assert sum(realaigym.V1_WEIGHTS.values()) == pytest.approx(1.0)
     assert len(realaigym.V2_NORMALISERS) == 5
+
+
+def test_each_task_section_ranks_its_own_board_complete_with_its_source():
+    from fuzzygym.leaderboard import report
+
+    def row(task, key, score):
+        return {"controller": "ours", "params": "paper", "task": task, "extra": {key: score}}
+
+    md = report.markdown(
+        [row("realaigym-pendubot", "score_v2", 0.6), row("realaigym-pendubot-a0", "score_v1", 0.85)]
+    )
+    v2, v1 = md.split("## realaigym-pendubot-a0")
+    for section, version, other in ((v1, "v1", "v2"), (v2, "v2", "v1")):
+        assert f"RealAIGym score {version}" in section and f"RealAIGym score {other}" not in section
+        assert report.md_escape(REFERENCE_BOARDS[version][0]) in section  # its source file
+        ranked = re.findall(r"^\| (\d+) \| (.*?) \| ([0-9.]+) \| (published|ours) \|$", section, re.M)
+        published = [(report.md_escape(n), f"{s:.3f}") for n, _, s in REFERENCE_BOARDS[version][1]]
+        assert sorted((name, score) for _, name, score, src in ranked if src == "published") == sorted(
+            published
+        )
+        assert [int(rank) for rank, *_ in ranked] == list(range(1, len(published) + 2))
+    # ours ranked among them by score: 0.85 between iLQR MPC (0.861) and iLQR Riccati Gains (0.847)
+    assert re.search(r"\| 3 \| iLQR MPC \| 0\.861 .*\n\| 4 \| ours \(paper\) \| 0\.850 \| ours \|", v1)
 
 
 @pytest.fixture(scope="module")

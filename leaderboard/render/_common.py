@@ -17,7 +17,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from fuzzygym.envs.tasks import get_task
-from fuzzygym.leaderboard.realaigym import BOARDS
+from fuzzygym.leaderboard.realaigym import BOARDS, PUBLISHED_BOARDS
 
 Row = Mapping[str, Any]
 ARROW_UP, ARROW_DOWN = "\u2191", "\u2193"
@@ -168,6 +168,18 @@ def published_boards(
         return {}
     versions = [BOARDS[peer] for peer in peers if peer in BOARDS]
     return {version: published[version] for version in versions if version in published}
+
+
+def board_source(version: str, board: Mapping[str, float]) -> str | None:
+    """Where published board ``version`` comes from, as one line of text (its title, design and
+    file at its commit), when ``board`` is that board's scores as shipped; ``None`` otherwise
+    (a board passed in from elsewhere has no known source)."""
+    shipped = PUBLISHED_BOARDS.get(version)
+    if shipped is None or dict(board) != shipped.scores():
+        return None
+    return (
+        f"{shipped.title}, design {shipped.design}: {shipped.file} of {shipped.repo} at {shipped.commit[:7]}"
+    )
 
 
 def ranking(task_rows: Sequence[Row], version: str, board: Mapping[str, float]) -> list[tuple]:

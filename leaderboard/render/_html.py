@@ -20,6 +20,7 @@ from fuzzygym.leaderboard.render._common import (
     ARROW_UP,
     Row,
     best_flags,
+    board_source,
     direction,
     figures_by_task,
     fmt_fraction,
@@ -372,9 +373,12 @@ def _published_html(task_rows: Sequence[Row], published: Mapping[str, Mapping[st
     ]
     for version, board in published.items():
         entries = ranking(task_rows, version, board)
+        source = board_source(version, board)
         parts.append(
             '<div class="scroll"><table class="leaderboard sortable published">'
-            f"<caption>score {_e(version)}</caption>"
+            f"<caption>score {_e(version)}"
+            + (f"<br><small>{_e(source)}</small>" if source else "")
+            + "</caption>"
         )
         parts.append(
             '<thead><tr><th scope="col">rank</th><th scope="col">controller</th><th scope="col">score</th>'

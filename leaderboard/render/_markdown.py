@@ -11,6 +11,7 @@ from typing import Any
 from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES
 from fuzzygym.leaderboard.render._common import (
     Row,
+    board_source,
     figures_by_task,
     fmt_fraction,
     fmt_percent,
@@ -48,6 +49,9 @@ def _published_section(task_rows: Sequence[Row], published: Mapping[str, Mapping
     for version, board in published.items():
         entries = ranking(task_rows, version, board)
         lines += ["", f"RealAIGym score {md_escape(version)} (higher is better), published and ours:", ""]
+        source = board_source(version, board)
+        if source:
+            lines += [f"Published: {md_escape(source)}.", ""]
         lines += _md_table(
             ["rank", "controller", "score", "source"],
             [
