@@ -4,7 +4,7 @@ The protocol of the public ``double_pendulum`` project (:data:`REFERENCE`), as d
 (:class:`Protocol`, :data:`V2`) and code: :func:`robustness_v2` runs every episode of it as
 batched rollouts (:func:`fuzzygym.controllers.rollout.run_batch`) and scores them as the
 reference does; :func:`robustness_v2_score` is the overall score alone, for a tuner. The
-published board sits beside it in :data:`PUBLISHED_BOARD`.
+published board is :data:`PUBLISHED` (``realaigym.PUBLISHED_BOARDS["robustness_v2"]``).
 
 What the reference does (``leaderboard/pendubot/robustness_v2/benchmark_controller.py`` and
 ``sim_parameters.py``, ``src/python/double_pendulum/analysis/benchmark.py`` (``benchmarker``),
@@ -95,6 +95,7 @@ from fuzzygym.envs.batch_perturbations import from_chains
 from fuzzygym.envs.plants import Plant, get_plant
 from fuzzygym.envs.plants.base import FINITE
 from fuzzygym.envs.tasks import TaskSpec, configure, get_task
+from fuzzygym.leaderboard import realaigym
 
 REFERENCE = {
     "repo": "dfki-ric-underactuated-lab/double_pendulum",
@@ -607,26 +608,19 @@ def robustness_v2_score(
 
 # --- the published board ---------------------------------------------------------------------
 
-PUBLISHED_SOURCE = {
-    "repo": "dfki-ric-underactuated-lab/real_ai_gym_leaderboard",
-    "commit": "81ea5bc877d4371d6d938b711a27e0c3fbb923f2",
-    "file": "leaderboards/pendubot_simulation_robustness_leaderboard_v2.csv",
-}
-_BOARD_ROWS = (
-    # controller, username, the six categories in % (CATEGORIES order), overall, as the file has them
-    ("AR-EAPO", "rnilva", (87.6, 81.0, 100.0, 100.0, 81.0, 98.0), 0.913),
-    ("evolsac", "AlbertoSinigaglia", (75.2, 57.1, 100.0, 100.0, 71.4, 68.0), 0.786),
-    ("History SAC", "tfaust", (68.1, 47.6, 100.0, 100.0, 100.0, 46.0), 0.770),
-    ("TVLQR", "fwiebe", (62.9, 90.5, 100.0, 100.0, 42.9, 64.0), 0.767),
-    ("iLQR MPC stabilization", "fwiebe", (31.9, 90.5, 100.0, 100.0, 38.1, 44.0), 0.674),
-    ("mcpilco", "turcato-niccolo", (24.8, 76.2, 61.9, 95.2, 28.6, 82.0), 0.614),
-    ("iLQR Riccati Gains", "fwiebe", (5.2, 38.1, 9.5, 85.7, 14.3, 0.0), 0.255),
-)
-PUBLISHED_BOARD: tuple[dict[str, Any], ...] = tuple(
-    {"controller": name, "username": user, "percent": percent, "score": score}
-    for name, user, percent, score in _BOARD_ROWS
-)
-"""The published Pendubot robustness_v2 board (:data:`PUBLISHED_SOURCE`), best first."""
+PUBLISHED = realaigym.PUBLISHED_BOARDS["robustness_v2"]
+"""The published Pendubot robustness_v2 board, with its source (``repo``, ``commit``, ``file``):
+:data:`fuzzygym.leaderboard.realaigym.PUBLISHED_BOARDS`'s, the one copy of it."""
+# Each of CATEGORIES -> the key of that category's percentage in a PUBLISHED entry (the board's
+# CSV column; realaigym.ROBUSTNESS_CATEGORIES, in the same order).
+BOARD_KEYS = dict(zip(CATEGORIES, realaigym.ROBUSTNESS_CATEGORIES, strict=True))
+
+
+def published_percent(entry: Mapping[str, Any]) -> tuple[float, ...]:
+    """A :data:`PUBLISHED` entry's six categories in % (the board's rounding), in
+    :data:`CATEGORIES` order."""
+    return tuple(float(entry[BOARD_KEYS[name]]) for name in CATEGORIES)
+
 
 ENERGY_LQR_V2: dict[str, Any] = {
     "score": 0.7358730158730158,

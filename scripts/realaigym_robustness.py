@@ -43,15 +43,19 @@ def board_table(result: rr.RobustnessResult) -> str:
         "percent": tuple(100.0 * result.categories[name] for name in rr.CATEGORIES),
         "score": result.score,
     }
-    rows = sorted([*rr.PUBLISHED_BOARD, ours], key=lambda row: -row["score"])
+    published = [
+        {"controller": entry["controller"], "percent": rr.published_percent(entry), "score": entry["score"]}
+        for entry in rr.PUBLISHED.entries
+    ]
+    rows = sorted([*published, ours], key=lambda row: -row["score"])
     titles = ["Controller", *(rr.BOARD_COLUMNS[name] for name in rr.CATEGORIES), "Overall"]
     width = max(len(row["controller"]) for row in rows)
     lines = ["  ".join([titles[0].ljust(width), *titles[1:]])]
     for row in rows:
         cells = [f"{value:>{len(title)}.1f}" for value, title in zip(row["percent"], titles[1:-1])]
         lines.append("  ".join([row["controller"].ljust(width), *cells, f"{row['score']:>7.3f}"]))
-    source = rr.PUBLISHED_SOURCE
-    lines.append(f"published: {source['repo']}@{source['commit'][:7]} {source['file']}")
+    board = rr.PUBLISHED
+    lines.append(f"published: {board.repo}@{board.commit[:7]} {board.file}")
     return "\n".join(lines)
 
 
@@ -64,7 +68,11 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     if args.json:
         payload: dict[str, Any] = result.as_dict()
-        payload["published"] = {"source": rr.PUBLISHED_SOURCE, "board": list(rr.PUBLISHED_BOARD)}
+        board = rr.PUBLISHED
+        payload["published"] = {
+            "source": {"repo": board.repo, "commit": board.commit, "file": board.file},
+            "board": [dict(entry) for entry in board.entries],
+        }
         print(json.dumps(payload, indent=1))
         return 0
     print(

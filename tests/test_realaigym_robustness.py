@@ -172,14 +172,37 @@ def test_scores_are_get_scores():
     assert rr.overall_score(scores) == pytest.approx((0.5 * 4 + 0.75 * 2) / 6, abs=1e-15)
 
 
-def test_published_board_rows_add_up():
-    assert rr.PUBLISHED_SOURCE["repo"] == "dfki-ric-underactuated-lab/real_ai_gym_leaderboard"
-    scores = [row["score"] for row in rr.PUBLISHED_BOARD]
-    assert scores == sorted(scores, reverse=True) and len(scores) == 7
-    for row in rr.PUBLISHED_BOARD:
-        assert len(row["percent"]) == 6
+# leaderboards/pendubot_simulation_robustness_leaderboard_v2.csv of real_ai_gym_leaderboard@81ea5bc,
+# its rows in the file's order: controller, username, the six categories in % (the file's columns:
+# Model, Velocity Noise, Torque Noise, Torque Step Response, Time delay, Perturbations), overall.
+PUBLISHED_FILE = (
+    ("mcpilco", "turcato-niccolo", (24.8, 76.2, 61.9, 95.2, 28.6, 82.0), 0.614),
+    ("History SAC", "tfaust", (68.1, 47.6, 100.0, 100.0, 100.0, 46.0), 0.770),
+    ("AR-EAPO", "rnilva", (87.6, 81.0, 100.0, 100.0, 81.0, 98.0), 0.913),
+    ("iLQR Riccati Gains", "fwiebe", (5.2, 38.1, 9.5, 85.7, 14.3, 0.0), 0.255),
+    ("evolsac", "AlbertoSinigaglia", (75.2, 57.1, 100.0, 100.0, 71.4, 68.0), 0.786),
+    ("TVLQR", "fwiebe", (62.9, 90.5, 100.0, 100.0, 42.9, 64.0), 0.767),
+    ("iLQR MPC stabilization", "fwiebe", (31.9, 90.5, 100.0, 100.0, 38.1, 44.0), 0.674),
+)
+
+
+def test_the_published_board_is_the_reference_files_one_copy():
+    from fuzzygym.leaderboard import realaigym
+
+    board = rr.PUBLISHED
+    assert board is realaigym.PUBLISHED_BOARDS["robustness_v2"]  # one copy, shared
+    assert (board.repo, board.commit, board.file) == (
+        "dfki-ric-underactuated-lab/real_ai_gym_leaderboard",
+        "81ea5bc877d4371d6d938b711a27e0c3fbb923f2",
+        "leaderboards/pendubot_simulation_robustness_leaderboard_v2.csv",
+    )
+    assert board.design == "C.1 / model 1.0"
+    got = [(e["controller"], e["username"], rr.published_percent(e), e["score"]) for e in board.entries]
+    assert got == list(PUBLISHED_FILE)
+    assert list(rr.BOARD_KEYS) == list(rr.CATEGORIES) == list(rr.BOARD_COLUMNS)
+    for name, _, percent, score in PUBLISHED_FILE:
         # each overall is the mean of its six categories (their one-decimal rounding aside)
-        assert abs(sum(row["percent"]) / 600 - row["score"]) <= 0.0006, row["controller"]
+        assert abs(sum(percent) / 600 - score) <= 0.0006, name
 
 
 # --- each perturbation against the reference's Simulator step --------------------------------
