@@ -25,6 +25,7 @@ from fuzzygym.controllers.batch import make_batch
 from fuzzygym.controllers.rollout import run_batch
 from fuzzygym.envs.tasks import TaskSpec, get_task
 from fuzzygym.leaderboard import metrics as metric_functions
+from fuzzygym.leaderboard import realaigym_robustness as rr
 from fuzzygym.leaderboard.store import ResultRecord
 from fuzzygym.tuned import SHIPPED_TUNED_DIR
 
@@ -110,22 +111,64 @@ def extra_scores(trace, task: TaskSpec) -> dict[str, float]:
     return {key: result[key] for key in keys}
 
 
+def robustness_v2_metrics(
+    controller: str, spec: TaskSpec, values: Sequence[dict[str, Any]], protocol: Any = None
+) -> list[dict[str, float]]:
+    """Per parameter set (``values``, as :func:`resolve` gives them: a learned policy's
+    ``{"model": path}``), RealAIGym's robustness_v2 scores as metrics (``score_robustness_v2``,
+    ``robustness_v2_<category>``: :func:`~fuzzygym.leaderboard.realaigym_robustness.as_metrics`
+    of :func:`~fuzzygym.leaderboard.realaigym_robustness.robustness_v2` with seed 0) where the
+    task is scored on it (it declares the v2 board, whose design robustness_v2 runs on:
+    :func:`~fuzzygym.leaderboard.realaigym_robustness.applies`); ``{}`` per set elsewhere.
+    ``protocol``: ``None`` for the reference's (``V2``)."""
+    if not rr.applies(spec):
+        return [{} for _ in values]
+    protocol = rr.V2 if protocol is None else protocol
+    return [
+        rr.as_metrics(
+            rr.robustness_v2(controller, spec, set_values, seed=rr.LEADERBOARD_SEED, protocol=protocol)
+        )
+        for set_values in values
+    ]
+
+
+def _add_per_set(
+    scored: list[dict[str, float]], episodes: Sequence[tuple[Any, int]], per_set: Sequence[dict[str, float]]
+) -> None:
+    """Add each set's own metrics (``per_set``) to the metrics of its first nominal episode
+    (its first episode where it has no nominal one); set ``k``'s episodes are ``scored[k *
+    len(episodes):]``, in ``episodes``' order."""
+    if not episodes:
+        return
+    first = next((i for i, (perturbation, _) in enumerate(episodes) if perturbation is None), 0)
+    for k, metrics in enumerate(per_set):
+        if metrics:
+            scored[k * len(episodes) + first] = scored[k * len(episodes) + first] | metrics
+
+
 def evaluate(
     controller: str,
     task: str,
     params: str = "paper",
     suite: str = "nominal",
     seeds: Iterable[int] = NOMINAL_SEEDS,
+    *,
+    robustness_v2_protocol: Any = None,
 ) -> list[ResultRecord]:
     """Episodes of ``controller`` on ``task``: the nominal seeds, and with ``suite="robust"``
-    every perturbation of the robustness suite (the controller keeps its parameters).
+    every perturbation of the robustness suite (the controller keeps its parameters). On a
+    task scored on RealAIGym's robustness_v2 (:func:`robustness_v2_metrics`), its scores too.
 
     All of them are one batched rollout (:func:`fuzzygym.controllers.rollout.run_batch`: the
     nominal copies unperturbed, the suite's copies in their perturbed worlds), each episode the
     one :func:`evaluate_episodes` runs alone, to the bit (test), and scored by
     :func:`fuzzygym.leaderboard.metrics.compute_many`. :func:`evaluate_sets` does the same for
-    several parameter sets of one controller at once."""
-    return evaluate_sets(controller, task, [params], suite, seeds)
+    several parameter sets of one controller at once. ``robustness_v2_protocol``: the
+    robustness_v2 protocol to run (``None``: the reference's,
+    :data:`~fuzzygym.leaderboard.realaigym_robustness.V2`; a smaller one for tests)."""
+    return evaluate_sets(
+        controller, task, [params], suite, seeds, robustness_v2_protocol=robustness_v2_protocol
+    )
 
 
 def evaluate_sets(
@@ -135,11 +178,15 @@ def evaluate_sets(
     suite: str = "nominal",
     seeds: Iterable[int] = NOMINAL_SEEDS,
     traces: dict[str, Any] | None = None,
+    *,
+    robustness_v2_protocol: Any = None,
 ) -> list[ResultRecord]:
     """:func:`evaluate` of each parameter set in ``params`` (``paper``, ``tuned``, a file, or a
     learned policy's model), all of their episodes one batch; the records of ``params[0]`` first,
     each set's in :func:`evaluate`'s order. ``traces``: a dict to receive, per set, the trace of
-    its nominal episode of seed 0 (where ``seeds`` has 0), the episode the leaderboard plots."""
+    its nominal episode of seed 0 (where ``seeds`` has 0), the episode the leaderboard plots.
+    On a task scored on robustness_v2, each set's scores of it (:func:`robustness_v2_metrics`)
+    are in the metrics of its first nominal record (its first record without nominal seeds)."""
     _check_suite(suite)
     if isinstance(params, str) or not params:
         raise ValueError(f"params = {params!r}: give a list of parameter set names")
@@ -154,6 +201,10 @@ def evaluate_sets(
         perturbations=None if all(e is None for e in entries) else entries * len(resolved),
     )
     scored = _score(episode_traces, spec)
+    per_set = robustness_v2_metrics(
+        controller, spec, [values for _, values, _ in resolved], robustness_v2_protocol
+    )
+    _add_per_set(scored, episodes, per_set)
     plotted = episodes.index((None, 0)) if (None, 0) in episodes else None
     records = []
     for k, (name, _, provenance) in enumerate(resolved):
@@ -171,13 +222,17 @@ def evaluate_episodes(
     params: str = "paper",
     suite: str = "nominal",
     seeds: Iterable[int] = NOMINAL_SEEDS,
+    *,
+    robustness_v2_protocol: Any = None,
 ) -> list[ResultRecord]:
     """The reference :func:`evaluate` is measured against: the protocol as it was defined before
     the batched rollouts, one episode at a time. One controller runs every episode through
     :func:`fuzzygym.controllers.run_episode`: the nominal seeds each in a fresh environment of
     the task, each perturbation of the suite in ``perturbation.make_env(task)`` with seed 0; each
     trace is scored alone by :func:`fuzzygym.leaderboard.metrics.compute`. Its records are
-    :func:`evaluate`'s (test); ``scripts/bench.py leaderboard`` times the two."""
+    :func:`evaluate`'s (test); ``scripts/bench.py leaderboard`` times the two. A set's
+    robustness_v2 scores are the same call's as :func:`evaluate`'s (the protocol is its own
+    batched rollouts)."""
     from fuzzygym.envs.env import FuzzyGymEnv
 
     _check_suite(suite)
@@ -190,6 +245,7 @@ def evaluate_episodes(
         env = FuzzyGymEnv(spec) if perturbation is None else perturbation.make_env(spec)
         trace = controllers.run_episode(ctrl, env, seed=seed)
         scored.append(metric_functions.compute(trace, spec) | extra_scores(trace, spec))
+    _add_per_set(scored, episodes, robustness_v2_metrics(controller, spec, [values], robustness_v2_protocol))
     return _records(controller, spec, name, ctrl.params, provenance, episodes, scored)
 
 
@@ -312,6 +368,9 @@ def rows(results: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
             value = _mean([r["metrics"].get(key) for r in nominal])
             if value is not None:
                 extra[key] = value
+        robustness_v2 = _robustness_v2(group)
+        if robustness_v2:
+            extra[rr.METRIC] = robustness_v2.pop(rr.METRIC)
         table.append(
             {
                 "controller": controller,
@@ -326,11 +385,24 @@ def rows(results: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
                 "robustness_by_category": categories,
                 "cost": cost,
                 "extra": extra,
+                "robustness_v2_by_category": robustness_v2,
                 "engine": engine,
                 "code_version": ", ".join(versions),
             }
         )
     return table
+
+
+def _robustness_v2(group: list[dict[str, Any]]) -> dict[str, float]:
+    """A row's robustness_v2 from its records (the one record of its set that carries it):
+    ``{"score_robustness_v2": overall, category: score, ...}``, or ``{}``."""
+    carrying = [r["metrics"] for r in group if rr.METRIC in r["metrics"]]
+    if not carrying:
+        return {}
+    found = {rr.METRIC: _mean([m[rr.METRIC] for m in carrying])}
+    for name in rr.CATEGORIES:
+        found[name] = _mean([m.get(rr.METRIC_PREFIX + name) for m in carrying])
+    return {key: value for key, value in found.items() if value is not None}
 
 
 def _engine_comparison(nominal: list[dict], robust: list[dict], metric: str) -> dict[str, dict[str, Any]]:

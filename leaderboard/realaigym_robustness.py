@@ -5,6 +5,9 @@ The protocol of the public ``double_pendulum`` project (:data:`REFERENCE`), as d
 batched rollouts (:func:`fuzzygym.controllers.rollout.run_batch`) and scores them as the
 reference does; :func:`robustness_v2_score` is the overall score alone, for a tuner. The
 published board is :data:`PUBLISHED` (``realaigym.PUBLISHED_BOARDS["robustness_v2"]``).
+On the leaderboard (:func:`fuzzygym.leaderboard.protocol.robustness_v2_metrics`), every row of
+a task that declares the v2 board (:func:`applies`) carries its robustness_v2 of seed 0 as
+metrics (:func:`as_metrics`), ranked in that task's section among :data:`PUBLISHED`.
 
 What the reference does (``leaderboard/pendubot/robustness_v2/benchmark_controller.py`` and
 ``sim_parameters.py``, ``src/python/double_pendulum/analysis/benchmark.py`` (``benchmarker``),
@@ -620,6 +623,35 @@ def published_percent(entry: Mapping[str, Any]) -> tuple[float, ...]:
     """A :data:`PUBLISHED` entry's six categories in % (the board's rounding), in
     :data:`CATEGORIES` order."""
     return tuple(float(entry[BOARD_KEYS[name]]) for name in CATEGORIES)
+
+
+# --- on the leaderboard ----------------------------------------------------------------------
+
+# The board whose declaration (TaskSpec.peer_scores) puts robustness_v2 on a task's rows: the v2
+# performance board, whose plant (design C.1, sim_parameters.py's) is the one robustness_v2 runs on.
+DECLARED_BY = "realaigym-v2"
+LEADERBOARD_SEED = 0  # the seed of every leaderboard row's robustness_v2
+METRIC = "score_robustness_v2"  # a record's overall robustness_v2; each category: METRIC_PREFIX + name
+METRIC_PREFIX = "robustness_v2_"
+
+
+def applies(task: TaskSpec) -> bool:
+    """Whether the leaderboard scores ``task``'s rows on robustness_v2: the task declares the v2
+    board (:data:`DECLARED_BY` in its ``peer_scores``), so it is that board's plant, design C.1
+    (:func:`check_task` then holds it to the protocol's settings)."""
+    return DECLARED_BY in tuple(getattr(task, "peer_scores", ()))
+
+
+def as_metrics(result: RobustnessResult) -> dict[str, float]:
+    """A result as leaderboard metrics: :data:`METRIC` the overall score, ``robustness_v2_<category>``
+    each of :data:`CATEGORIES` (0 to 1)."""
+    return {METRIC: result.score, **{METRIC_PREFIX + name: result.categories[name] for name in CATEGORIES}}
+
+
+def episode_count(task: TaskSpec, protocol: Protocol = V2) -> int:
+    """How many episodes :func:`robustness_v2` runs on ``task`` (``len(episodes(task))``)."""
+    model = sum(len(values) for values in protocol.model_levels(task.plant_params().as_dict()).values())
+    return model + 2 * protocol.n_var * (protocol.repetitions + 1) + protocol.perturbation_repetitions
 
 
 ENERGY_LQR_V2: dict[str, Any] = {

@@ -6,7 +6,8 @@ them from. A row is a dict::
 
     {"controller": str, "params": str, "task": str, "headline_metric": str,
      "headline": float | None, "success": float, "robustness": float | None,
-     "robustness_by_category": {category: float}, "cost": str, "extra": {str: float}}
+     "robustness_by_category": {category: float}, "cost": str, "extra": {str: float},
+     "robustness_v2_by_category": {category: float}}  # the last: RealAIGym's robustness_v2, if run
 
 and a header ``{"command": str, "code_version": str, "date": str}``.
 

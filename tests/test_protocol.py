@@ -1,5 +1,6 @@
 """The evaluation protocol and the leaderboard command."""
 
+import dataclasses
 import json
 import math
 import os
@@ -11,6 +12,7 @@ import pytest
 
 from fuzzygym import controllers
 from fuzzygym.envs.tasks import get_task
+from fuzzygym.leaderboard import realaigym_robustness as rr
 from fuzzygym.leaderboard.metrics import compute
 from fuzzygym.leaderboard.protocol import NOMINAL_SEEDS, evaluate, resolve, rows
 from fuzzygym.leaderboard.store import ResultRecord, ResultStore
@@ -53,9 +55,24 @@ def test_the_shipped_tuned_set_is_found_and_carries_its_cost():
         resolve("pd", "vpend-gerber", "tuned")  # classical baselines ship no tuned set
 
 
+# A reduced robustness_v2 protocol for the RealAIGym rows (51 episodes instead of 722): the same
+# code on fewer levels, repetitions and perturbation draws.
+SMALL_ROBUSTNESS_V2 = dataclasses.replace(rr.V2, n_var=3, repetitions=2, perturbation_repetitions=3)
+
+
 def test_realaigym_rows_carry_the_peer_scores():
     """Each RealAIGym task carries its own board's score and not the other board's."""
-    table = rows(as_dicts(evaluate("energy-lqr", "realaigym-pendubot", "paper", seeds=(0,))))
+    table = rows(
+        as_dicts(
+            evaluate(
+                "energy-lqr",
+                "realaigym-pendubot",
+                "paper",
+                seeds=(0,),
+                robustness_v2_protocol=SMALL_ROBUSTNESS_V2,
+            )
+        )
+    )
     assert 0 < table[0]["extra"]["score_v2"] <= 1 and "score_v1" not in table[0]["extra"]
     import numpy as np
 
@@ -76,6 +93,48 @@ def test_realaigym_rows_carry_the_peer_scores():
     on_a0 = extra_scores(held, get_task("realaigym-pendubot-a0"))
     assert set(on_a0) == {"score_v1"} and on_a0["score_v1"] > 0.9
     assert set(extra_scores(held, get_task("realaigym-pendubot"))) == {"score_v2"}
+
+
+def test_a_realaigym_row_carries_the_robustness_v2_that_the_protocol_gives():
+    """A row of the v2 board's task carries RealAIGym's robustness_v2 (overall and the six
+    categories) as robustness_v2 computes it directly, seed 0, held by the first nominal record
+    of its set; a task not on that design carries none."""
+    records = evaluate(
+        "energy-lqr", "realaigym-pendubot", "paper", seeds=(3, 0), robustness_v2_protocol=SMALL_ROBUSTNESS_V2
+    )
+    direct = rr.robustness_v2("energy-lqr", "realaigym-pendubot", {}, seed=0, protocol=SMALL_ROBUSTNESS_V2)
+    assert direct.episodes == 51 and 0 < direct.score < 1
+    carrying = [r for r in records if rr.METRIC in r.metrics]
+    assert carrying == [records[0]] and records[0].seed == 3  # the first nominal record, only
+    assert records[0].metrics[rr.METRIC] == direct.score
+    assert {name: records[0].metrics[f"robustness_v2_{name}"] for name in rr.CATEGORIES} == direct.categories
+    (row,) = rows(as_dicts(records))
+    assert row["extra"]["score_robustness_v2"] == direct.score
+    assert row["robustness_v2_by_category"] == direct.categories
+    assert "score_v2" in row["extra"]
+    other = rows(as_dicts(evaluate("energy-lqr", "pendubot-swingup", "paper", seeds=(0,))))[0]
+    assert "score_robustness_v2" not in other["extra"] and other["robustness_v2_by_category"] == {}
+    from fuzzygym.leaderboard.protocol import robustness_v2_metrics
+
+    # the v1 board's design, A.0, is not robustness_v2's: no run there (nor a controller needed)
+    assert robustness_v2_metrics("no-such-controller", get_task("realaigym-pendubot-a0"), [{}, {}]) == [
+        {},
+        {},
+    ]
+
+
+@pytest.mark.slow
+def test_a_learned_realaigym_row_carries_its_robustness_v2():
+    """The learned row (sac-lqr, its model in models/) is scored by the same protocol: its
+    policy acts on the protocol's perturbed observations with the task's own torque limit."""
+    tiny = dataclasses.replace(SMALL_ROBUSTNESS_V2, n_var=1, repetitions=1, perturbation_repetitions=1)
+    records = evaluate("sac-lqr", "realaigym-pendubot", "trained", seeds=(0,), robustness_v2_protocol=tiny)
+    _, values, _ = resolve("sac-lqr", "realaigym-pendubot", "trained")
+    direct = rr.robustness_v2("sac-lqr", "realaigym-pendubot", values, protocol=tiny)
+    assert direct.episodes == 15
+    (row,) = rows(as_dicts(records))
+    assert row["extra"]["score_robustness_v2"] == direct.score and direct.score > 0
+    assert row["robustness_v2_by_category"] == direct.categories
 
 
 def run_cli(*args):
@@ -355,9 +414,10 @@ def test_the_batched_protocol_scores_every_episode_as_the_episode_by_episode_one
     from fuzzygym.leaderboard.protocol import evaluate_episodes
     from fuzzygym.leaderboard.robustness import suite
 
-    records = evaluate(controller, task, params, "robust")
+    small = {"robustness_v2_protocol": SMALL_ROBUSTNESS_V2}  # on the RealAIGym v2 task
+    records = evaluate(controller, task, params, "robust", **small)
     assert any(r.category == "engine" for r in records) or not suite(task, categories=["engine"])
-    same_records(records, evaluate_episodes(controller, task, params, "robust"))
+    same_records(records, evaluate_episodes(controller, task, params, "robust", **small))
 
 
 def test_several_parameter_sets_in_one_batch_are_each_sets_own_evaluation():

@@ -562,6 +562,27 @@ _Still.batch_class = _StillBatch  # type: ignore[attr-defined]
 SMALL = dataclasses.replace(rr.V2, n_var=3, repetitions=2, perturbation_repetitions=3)
 
 
+def test_the_leaderboard_runs_it_on_the_v2_boards_task_only(task):
+    """robustness_v2 is on the rows of the task that declares the v2 board (design C.1), not on
+    the v1 board's task (A.0) nor a task of no board; its episode count is the protocol's."""
+    assert rr.applies(get_task("realaigym-pendubot")) and rr.applies(task)
+    assert not rr.applies(get_task("realaigym-pendubot-a0")) and not rr.applies(get_task("pendubot-swingup"))
+    assert rr.episode_count(task) == len(rr.episodes(task)) == 722
+    assert rr.episode_count(task, SMALL) == len(rr.episodes(task, 0, SMALL)) == 51
+    result = rr.RobustnessResult(
+        "c", "t", {}, 0, dict(zip(rr.CATEGORIES, [0.5, 0, 1, 1, 0.25, 0.75])), 0.6, {}, {}, 1, 0.0
+    )
+    assert rr.as_metrics(result) == {
+        "score_robustness_v2": 0.6,
+        "robustness_v2_model": 0.5,
+        "robustness_v2_measurement_noise": 0,
+        "robustness_v2_u_noise": 1,
+        "robustness_v2_u_responsiveness": 1,
+        "robustness_v2_delay": 0.25,
+        "robustness_v2_perturbation": 0.75,
+    }
+
+
 def test_a_controller_that_never_moves_scores_zero(task, monkeypatch):
     monkeypatch.setitem(CONTROLLERS, _Still.name, _Still)
     result = rr.robustness_v2(_Still.name, task, protocol=SMALL)

@@ -537,6 +537,98 @@ def test_the_published_boards_follow_the_tasks_peer_scores(monkeypatch, tmp_path
         assert ("published scores beside ours" in page) is shown, row["task"]
 
 
+# RealAIGym's robustness_v2 board (leaderboards/pendubot_simulation_robustness_leaderboard_v2.csv
+# of real_ai_gym_leaderboard@81ea5bc): controller, the six categories in %, overall.
+ROBUSTNESS_V2_FILE = {
+    "AR-EAPO": ("87.6", "81.0", "100.0", "100.0", "81.0", "98.0", "0.913"),
+    "evolsac": ("75.2", "57.1", "100.0", "100.0", "71.4", "68.0", "0.786"),
+    "History SAC": ("68.1", "47.6", "100.0", "100.0", "100.0", "46.0", "0.770"),
+    "TVLQR": ("62.9", "90.5", "100.0", "100.0", "42.9", "64.0", "0.767"),
+    "iLQR MPC stabilization": ("31.9", "90.5", "100.0", "100.0", "38.1", "44.0", "0.674"),
+    "mcpilco": ("24.8", "76.2", "61.9", "95.2", "28.6", "82.0", "0.614"),
+    "iLQR Riccati Gains": ("5.2", "38.1", "9.5", "85.7", "14.3", "0.0", "0.255"),
+}
+
+
+def robustness_v2_row():
+    """A row of the v2 board's task scored on robustness_v2 (0.8: second, after AR-EAPO)."""
+    categories = {
+        "model": 0.738,
+        "measurement_noise": 0.5,
+        "u_noise": 1.0,
+        "u_responsiveness": 0.95,
+        "delay": 0.612,
+        "perturbation": 1.0,
+    }
+    return dict(
+        make_rows()[3],
+        extra={"score_v2": 0.401, "score_robustness_v2": 0.8},
+        robustness_v2_by_category=categories,
+    )
+
+
+def test_the_v2_task_section_ranks_our_robustness_v2_among_the_published_board(tmp_path):
+    rows = [robustness_v2_row(), dict(robustness_v2_row(), params="paper", extra={"score_v2": 0.3})] + [
+        a0_row()
+    ]
+    md = report.markdown(rows, HEADER)
+    v2, a0 = md.split("## realaigym-pendubot-a0")
+    assert "RealAIGym robustness_v2" in v2 and "robustness_v2" not in a0  # the v1 board's task: none
+    assert (
+        "Published: Pendubot simulation robustness leaderboard v2, design C.1 / model 1.0:"
+        " leaderboards/pendubot\\_simulation\\_robustness\\_leaderboard\\_v2.csv of"
+        " dfki-ric-underactuated-lab/real\\_ai\\_gym\\_leaderboard at 81ea5bc." in v2
+    )
+    columns = ["Model [%]", "Velocity Noise [%]", "Torque Noise [%]", "Torque Step Response [%]"]
+    columns += ["Time delay [%]", "Perturbations [%]"]  # the board's own column titles
+    head = ["rank", "controller", *map(report.md_escape, columns), "overall", "source"]
+    assert "| " + " | ".join(head) + " |" in v2
+    ranked = re.findall(
+        r"^\| (\d+) \| ([^|]*?) \| ((?:[0-9.-]+ \| ){6})([0-9.]+) \| (published|ours) \|$", v2, re.M
+    )
+    table = [
+        (int(rank), name, *cells.split(" | ")[:-1], overall, src)
+        for rank, name, cells, overall, src in ranked
+    ]
+    assert [t[0] for t in table] == list(range(1, 9))  # 7 published entries and our one scored row
+    published = {
+        name.replace("\\", ""): tuple(numbers) for _, name, *numbers, src in table if src == "published"
+    }
+    assert published == ROBUSTNESS_V2_FILE
+    # ours, 0.8, between AR-EAPO (0.913) and evolsac (0.786), its categories in %
+    assert table[:3] == [
+        (1, "AR-EAPO", *ROBUSTNESS_V2_FILE["AR-EAPO"], "published"),
+        (2, "pendubot-fuzzy (tuned)", "73.8", "50.0", "100.0", "95.0", "61.2", "100.0", "0.800", "ours"),
+        (3, "evolsac", *ROBUSTNESS_V2_FILE["evolsac"], "published"),
+    ]
+    assert "pendubot-fuzzy (paper)" not in "".join(t[1] for t in table)  # no score, no entry
+    page = Path(report.html(rows, HEADER, {}, tmp_path / "p.html")).read_text(encoding="utf-8")
+    section = _section(page, "realaigym-pendubot")
+    assert "robustness_v2" in section and "robustness_v2" not in _section(page, "realaigym-pendubot-a0")
+    assert "pendubot_simulation_robustness_leaderboard_v2.csv" in section
+    robustness_rows = section.split("<caption>robustness_v2")[1].split("</table>")[0]
+    cells = [
+        re.findall(r"<td[^>]*>([^<]*)</td>", tr)
+        for tr in re.findall(r"<tr[^>]*>(.*?)</tr>", robustness_rows.split("<tbody>")[1])
+    ]
+    assert len(cells) == 8 and cells[1] == [
+        "2",
+        "pendubot-fuzzy (tuned)",
+        "73.8",
+        "50.0",
+        "100.0",
+        "95.0",
+        "61.2",
+        "100.0",
+        "0.800",
+        "ours",
+    ]
+    assert sorted(c[1] for c in cells if c[-1] == "published") == sorted(
+        html.escape(n) for n in ROBUSTNESS_V2_FILE
+    )
+    assert robustness_rows.count('<tr class="ours">') == 1  # our scored row, shaded as ours
+
+
 TASKS_MD = Path(__file__).resolve().parent.parent / "docs" / "TASKS.md"
 GYMNASIUM_SECTIONS = [
     "Description",

@@ -1,11 +1,13 @@
 """What the renderers share: a task's rows and their order, number formats, the best value of
-a column, figures per task, the engine comparison and the peer benchmark's published boards.
+a column, figures per task, the engine comparison and the peer benchmark's published boards
+(its performance boards and its robustness_v2 board).
 
 A row is a dict::
 
     {"controller": str, "params": str, "task": str, "headline_metric": str,
      "headline": float | None, "success": float, "robustness": float | None,
-     "robustness_by_category": {category: float}, "cost": str, "extra": {str: float}}
+     "robustness_by_category": {category: float}, "cost": str, "extra": {str: float},
+     "robustness_v2_by_category": {category: float}}  # the last: RealAIGym's robustness_v2, if run
 
 and a header ``{"command": str, "code_version": str, "date": str}``.
 """
@@ -17,7 +19,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from fuzzygym.envs.tasks import get_task
-from fuzzygym.leaderboard.realaigym import BOARDS, PUBLISHED_BOARDS
+from fuzzygym.leaderboard.realaigym import BOARDS, PUBLISHED_BOARDS, PublishedBoard
 
 Row = Mapping[str, Any]
 ARROW_UP, ARROW_DOWN = "\u2191", "\u2193"
@@ -190,3 +192,59 @@ def ranking(task_rows: Sequence[Row], version: str, board: Mapping[str, float]) 
         if score is not None:
             entries.append((score, f"{row.get('controller', '')} ({row.get('params', '')})", "ours"))
     return sorted(entries, key=lambda e: -e[0])
+
+
+# --- RealAIGym's robustness_v2 board -----------------------------------------------------------
+
+
+def robustness_v2_board(task: str) -> PublishedBoard | None:
+    """The published robustness_v2 board when ``task``'s rows are scored on it (the task
+    declares the board of its design, :func:`leaderboard.realaigym_robustness.applies`); ``None``
+    otherwise, and for a task the registry does not know."""
+    from fuzzygym.leaderboard import realaigym_robustness
+
+    try:
+        spec = get_task(task)
+    except ValueError:
+        return None
+    return realaigym_robustness.PUBLISHED if realaigym_robustness.applies(spec) else None
+
+
+def robustness_v2_source(board: PublishedBoard) -> str:
+    """Where the robustness_v2 board comes from, as one line (as :func:`board_source`)."""
+    return f"{board.title}, design {board.design}: {board.file} of {board.repo} at {board.commit[:7]}"
+
+
+def robustness_v2_ranking(
+    task_rows: Sequence[Row], board: PublishedBoard
+) -> list[tuple[float, str, tuple[float | None, ...], str]]:
+    """``(overall, name, six category percentages, "published" | "ours")`` of the published
+    robustness_v2 entries and our rows that carry the score (``extra``'s
+    ``score_robustness_v2``, ``robustness_v2_by_category`` as fractions), best first; a
+    category a row lacks is ``None``."""
+    from fuzzygym.leaderboard import realaigym_robustness as rr
+
+    entries: list[tuple[float, str, tuple[float | None, ...], str]] = [
+        (float(entry["score"]), str(entry["controller"]), rr.published_percent(entry), "published")
+        for entry in board.entries
+    ]
+    for row in task_rows:
+        score = number((row.get("extra") or {}).get(rr.METRIC))
+        if score is None:
+            continue
+        by_category = row.get("robustness_v2_by_category") or {}
+        percent: list[float | None] = []
+        for name in rr.CATEGORIES:
+            value = number(by_category.get(name))
+            percent.append(None if value is None else 100.0 * value)
+        entries.append(
+            (score, f"{row.get('controller', '')} ({row.get('params', '')})", tuple(percent), "ours")
+        )
+    return sorted(entries, key=lambda e: -e[0])
+
+
+def robustness_v2_columns() -> list[str]:
+    """The robustness_v2 board's category column titles, in :data:`CATEGORIES` order."""
+    from fuzzygym.leaderboard import realaigym_robustness as rr
+
+    return [rr.BOARD_COLUMNS[name] for name in rr.CATEGORIES]

@@ -34,6 +34,10 @@ from fuzzygym.leaderboard.render._common import (
     published_boards,
     ranking,
     relative_change,
+    robustness_v2_board,
+    robustness_v2_columns,
+    robustness_v2_ranking,
+    robustness_v2_source,
     rows_of_task,
     tasks_of,
 )
@@ -399,6 +403,33 @@ def _published_html(task_rows: Sequence[Row], published: Mapping[str, Mapping[st
     return parts
 
 
+def _robustness_v2_html(task_rows: Sequence[Row], board: Any) -> list[str]:
+    """The published robustness_v2 board with our rows that carry its score ranked among it."""
+    parts = [
+        "<h3>RealAIGym Pendubot robustness_v2: the published board beside ours</h3>",
+        "<p>Higher is better; each category is the % of its episodes or levels that end within the"
+        " goal, the overall their mean; our protocol run has seed 0; our rows are shaded blue.</p>",
+        '<div class="scroll"><table class="leaderboard sortable published">'
+        f"<caption>robustness_v2<br><small>{_e(robustness_v2_source(board))}</small></caption>",
+        '<thead><tr><th scope="col">rank</th><th scope="col">controller</th>'
+        + "".join(f'<th scope="col">{_e(c)}</th>' for c in robustness_v2_columns())
+        + '<th scope="col">overall</th><th scope="col">source</th></tr></thead><tbody>',
+    ]
+    for rank, (score, name, percent, src) in enumerate(robustness_v2_ranking(task_rows, board), 1):
+        cls = ' class="ours"' if src == "ours" else ""
+        parts.append(
+            f"<tr{cls}>"
+            + _td(str(rank), rank, True)
+            + _td(name)
+            + "".join(_td("-" if p is None else f"{p:.1f}", p, True) for p in percent)
+            + _td(f"{score:.3f}", score, True)
+            + _td(src)
+            + "</tr>"
+        )
+    parts.append("</tbody></table></div>")
+    return parts
+
+
 def html(
     rows: Sequence[Row],
     header: Mapping[str, Any] | None,
@@ -414,7 +445,8 @@ def html(
     success, robustness, peer scores, cost) with its figures beside it, its robustness by
     category beside the robustness figure, what it loses on another engine, and for a task
     that declares a RealAIGym board among its ``peer_scores`` that published board (``published``,
-    default :data:`~leaderboard.realaigym.PUBLISHED_SCORES`) with our scores ranked among it. The
+    default :data:`~leaderboard.realaigym.PUBLISHED_SCORES`) with our scores ranked among it, and
+    for a task scored on RealAIGym's robustness_v2 that board with our rows ranked among it. The
     best value of each column is marked (bold, a star, ``class="best"``); success and
     robustness cells are shaded from red (0) to green (1). Narrow screens get one column,
     wide tables scroll inside their box, not the page.
@@ -495,6 +527,9 @@ def html(
         boards = published_boards(task, published)
         if boards:
             parts += _published_html(task_rows, boards)
+        robustness_board = robustness_v2_board(task)
+        if robustness_board is not None:
+            parts += _robustness_v2_html(task_rows, robustness_board)
         parts.append("</section>")
     if other_figures:
         parts.append('<section class="other-figures" id="other-figures"><h2>Other figures</h2>')

@@ -23,6 +23,10 @@ from fuzzygym.leaderboard.render._common import (
     published_boards,
     ranking,
     relative_change,
+    robustness_v2_board,
+    robustness_v2_columns,
+    robustness_v2_ranking,
+    robustness_v2_source,
     rows_of_task,
     tasks_of,
 )
@@ -60,6 +64,27 @@ def _published_section(task_rows: Sequence[Row], published: Mapping[str, Mapping
             ],
         )
     return lines
+
+
+def _robustness_v2_section(task_rows: Sequence[Row], board: Any) -> list[str]:
+    """The published robustness_v2 board and our rows that carry its score, in one ranking."""
+    entries = robustness_v2_ranking(task_rows, board)
+    lines = [
+        "",
+        "RealAIGym robustness_v2 (higher is better; each category the % of its episodes or levels that"
+        " end within the goal, the overall their mean), published and ours (our protocol run: seed 0):",
+        "",
+        f"Published: {md_escape(robustness_v2_source(board))}.",
+        "",
+    ]
+    head = ["rank", "controller", *(md_escape(c) for c in robustness_v2_columns()), "overall", "source"]
+    body = [
+        [str(i + 1), md_escape(name)]
+        + ["-" if p is None else f"{p:.1f}" for p in percent]
+        + [f"{score:.3f}", src]
+        for i, (score, name, percent, src) in enumerate(entries)
+    ]
+    return lines + _md_table(head, body)
 
 
 def _md_image(fig_title: str, src: str) -> str:
@@ -107,8 +132,11 @@ def markdown(
     """The leaderboard as Markdown: the header, then one section per task. The section of a
     task that declares a RealAIGym board among its ``peer_scores`` also ranks that board's
     published scores (``published``, by default :data:`~leaderboard.realaigym.PUBLISHED_SCORES`)
-    beside ours (``extra``'s ``score_v1`` or ``score_v2``). ``figures`` (title -> path) whose title
-    starts with ``"<task>: "`` close that task's section; the others follow under "Figures"."""
+    beside ours (``extra``'s ``score_v1`` or ``score_v2``), and the section of a task scored on
+    RealAIGym's robustness_v2 (it declares the v2 board) ranks that board's published entries
+    and ours (``extra``'s ``score_robustness_v2``, ``robustness_v2_by_category``). ``figures``
+    (title -> path) whose title starts with ``"<task>: "`` close that task's section; the others
+    follow under "Figures"."""
     published = PUBLISHED_SCORES if published is None else published
     per_task, other_figures = figures_by_task(figures, tasks_of(rows))
     header = header or {}
@@ -154,6 +182,9 @@ def markdown(
         boards = published_boards(task, published)
         if boards:
             lines += _published_section(task_rows, boards)
+        robustness_board = robustness_v2_board(task)
+        if robustness_board is not None:
+            lines += _robustness_v2_section(task_rows, robustness_board)
         for fig_title, src in per_task[task].items():
             lines += ["", _md_image(fig_title, src)]
     if other_figures:
