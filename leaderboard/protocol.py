@@ -117,19 +117,18 @@ def robustness_v2_metrics(
     """Per parameter set (``values``, as :func:`resolve` gives them: a learned policy's
     ``{"model": path}``), RealAIGym's robustness_v2 scores as metrics (``score_robustness_v2``,
     ``robustness_v2_<category>``: :func:`~fuzzygym.leaderboard.realaigym_robustness.as_metrics`
-    of :func:`~fuzzygym.leaderboard.realaigym_robustness.robustness_v2` with seed 0) where the
+    of :func:`~fuzzygym.leaderboard.realaigym_robustness.robustness_v2` with seed 0, all sets'
+    episodes one batch: :func:`~fuzzygym.leaderboard.realaigym_robustness.robustness_v2_results`) where the
     task is scored on it (it declares the v2 board, whose design robustness_v2 runs on:
     :func:`~fuzzygym.leaderboard.realaigym_robustness.applies`); ``{}`` per set elsewhere.
     ``protocol``: ``None`` for the reference's (``V2``)."""
     if not rr.applies(spec):
         return [{} for _ in values]
     protocol = rr.V2 if protocol is None else protocol
-    return [
-        rr.as_metrics(
-            rr.robustness_v2(controller, spec, set_values, seed=rr.LEADERBOARD_SEED, protocol=protocol)
-        )
-        for set_values in values
-    ]
+    results = rr.robustness_v2_results(
+        controller, spec, list(values), seed=rr.LEADERBOARD_SEED, protocol=protocol
+    )
+    return [rr.as_metrics(result) for result in results]
 
 
 def _add_per_set(

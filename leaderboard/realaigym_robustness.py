@@ -3,7 +3,8 @@
 The protocol of the public ``double_pendulum`` project (:data:`REFERENCE`), as data
 (:class:`Protocol`, :data:`V2`) and code: :func:`robustness_v2` runs every episode of it as
 batched rollouts (:func:`fuzzygym.controllers.rollout.run_batch`) and scores them as the
-reference does; :func:`robustness_v2_score` is the overall score alone, for a tuner. The
+reference does; :func:`robustness_v2_score` is the overall score alone, for a tuner, and
+:func:`robustness_v2_scores` (:func:`robustness_v2_results`) that of many sets in one batch. The
 published board is :data:`PUBLISHED` (``realaigym.PUBLISHED_BOARDS["robustness_v2"]``).
 On the leaderboard (:func:`fuzzygym.leaderboard.protocol.robustness_v2_metrics`), every row of
 a task that declares the v2 board (:func:`applies`) carries its robustness_v2 of seed 0 as
@@ -91,7 +92,7 @@ import numpy as np
 
 from fuzzygym.controllers import load_parameter_file, make
 from fuzzygym.controllers.adapter import EpisodeTrace
-from fuzzygym.controllers.batch import make_batch
+from fuzzygym.controllers.batch import make_batch, parameter_key
 from fuzzygym.controllers.rollout import run_batch
 from fuzzygym.envs import checks
 from fuzzygym.envs.batch_perturbations import from_chains
@@ -448,10 +449,18 @@ def run_episodes(
     params: Mapping[str, Any] | None,
     chosen: Sequence[Episode],
     horizon: float | None = None,
+    *,
+    per_episode: Sequence[Mapping[str, Any] | None] | None = None,
 ) -> list[EpisodeTrace]:
     """The traces of ``chosen`` episodes, batched: the perturbation episodes as one batch on
     the task with its limit widened by :data:`PERTURBATION_ROOM`, all others as one batch on
-    :func:`sweep_task` (``horizon``: a shorter episode, for tests)."""
+    :func:`sweep_task` (``horizon``: a shorter episode, for tests). The controller has
+    ``params`` in every episode, or ``per_episode[i]`` in episode ``i`` (several parameter sets'
+    episodes in the same two batches)."""
+    if per_episode is None:
+        per_episode = [params] * len(chosen)
+    elif len(per_episode) != len(chosen):
+        raise ValueError(f"{len(per_episode)} parameter sets for {len(chosen)} episodes")
     swept: TaskSpec = sweep_task(task)
     if horizon is not None:
         swept = configure(swept, horizon=horizon)
@@ -466,7 +475,7 @@ def run_episodes(
         if widened:
             group_task = configure(swept, torque_limit=(float(task.torque_limit[0]) + PERTURBATION_ROOM,))
         members = [chosen[i] for i in indices]
-        batch = make_batch(controller_name, task, [params] * len(members))
+        batch = make_batch(controller_name, task, [per_episode[i] for i in indices])
         perturbations = from_chains(
             group_task,
             [() if e.layer is None else (e.layer,) for e in members],
@@ -552,17 +561,74 @@ def robustness_v2(
     """RealAIGym's robustness_v2 of controller ``controller_name`` (built on ``task`` with
     ``params``: ``None`` the paper set, a dict, or a parameter file) on ``task``
     (``realaigym-pendubot``: design C.1), every episode batched (module docstring)."""
+    values = _resolve_params(params)  # a bad one named as itself, not as a list's entry
+    return robustness_v2_results(controller_name, task, [values], seed=seed, protocol=protocol)[0]
+
+
+def robustness_v2_results(
+    controller_name: str,
+    task: TaskSpec | str,
+    params_list: Sequence[Mapping[str, Any] | str | Path | None],
+    *,
+    seed: int = 0,
+    protocol: Protocol = V2,
+) -> list[RobustnessResult]:
+    """:func:`robustness_v2` of each parameter set of ``params_list`` (each ``None``, a dict
+    or a parameter file), every episode of every set in the same two batched rollouts; each
+    result, ``seconds`` aside (the whole call's), is the one :func:`robustness_v2` gives that set
+    alone (each copy runs as it runs alone: tests). Memory grows with the sets, by about
+    250 MB a set of the full protocol (its 722 traces; measured: 426 MB peak for one set of
+    energy-lqr, 678 MB for two); time less than in proportion (10.3 s for one, 17.6 s for two,
+    one core)."""
     start = time.perf_counter()
+    if not isinstance(protocol, Protocol):
+        raise ValueError(f"protocol = {protocol!r} must be a Protocol (e.g. V2)")
     spec = get_task(task) if isinstance(task, str) else task
     if not isinstance(spec, TaskSpec):
         raise ValueError(f"task = {task!r}: give a task's name or a TaskSpec")
     check_task(spec, protocol)
-    if not isinstance(protocol, Protocol):
-        raise ValueError(f"protocol = {protocol!r} must be a Protocol (e.g. V2)")
-    values = _resolve_params(params)
-    make(controller_name, spec, values)  # an unknown controller or a bad value fails here, not mid-run
+    if isinstance(params_list, (str, Path, Mapping)) or not isinstance(params_list, Sequence):
+        raise ValueError(f"params_list = {params_list!r}: give a list of parameter sets")
+    if not params_list:
+        raise ValueError("params_list = []: give at least one parameter set")
+    sets = []
+    for k, params in enumerate(params_list):
+        try:
+            sets.append(_resolve_params(params))
+        except ValueError as error:
+            raise ValueError(f"params_list[{k}]: {error}") from None
+    checked: set[tuple] = set()
+    for values in sets:  # an unknown controller or a bad value fails here, not mid-run
+        key = parameter_key(values)
+        if key is None or key not in checked:
+            make(controller_name, spec, values)
+        if key is not None:
+            checked.add(key)
     chosen = episodes(spec, seed, protocol)
-    traces = run_episodes(controller_name, spec, values, chosen)
+    traces = run_episodes(
+        controller_name, spec, None, chosen * len(sets), per_episode=[v for v in sets for _ in chosen]
+    )
+    seconds = time.perf_counter() - start
+    n = len(chosen)
+    return [
+        _result(
+            controller_name, spec, values, int(seed), protocol, chosen, traces[k * n : (k + 1) * n], seconds
+        )
+        for k, values in enumerate(sets)
+    ]
+
+
+def _result(
+    controller_name: str,
+    spec: TaskSpec,
+    values: dict[str, Any],
+    seed: int,
+    protocol: Protocol,
+    chosen: Sequence[Episode],
+    traces: Sequence[EpisodeTrace],
+    seconds: float,
+) -> RobustnessResult:
+    """One set's result from the traces of its episodes ``chosen``."""
     steps = protocol.horizon_steps
     won = [episode_success(trace, steps, protocol) for trace in traces]
     successes: dict[str, Any] = {"model": {}}
@@ -586,13 +652,13 @@ def robustness_v2(
         controller=controller_name,
         task=spec.name,
         params=values,
-        seed=int(seed),
+        seed=seed,
         categories=scores,
         score=overall_score(scores),
         successes=successes,
         levels=levels,
         episodes=len(chosen),
-        seconds=time.perf_counter() - start,
+        seconds=seconds,
     )
 
 
@@ -607,6 +673,23 @@ def robustness_v2_score(
     """The overall robustness_v2 score of one parameter set (0 to 1, higher is better), for a
     tuner's objective: :func:`robustness_v2`'s ``score``."""
     return robustness_v2(controller_name, task, params, seed=seed, protocol=protocol).score
+
+
+def robustness_v2_scores(
+    controller_name: str,
+    task: TaskSpec | str,
+    params_list: Sequence[Mapping[str, Any] | str | Path | None],
+    seed: int = 0,
+    *,
+    protocol: Protocol = V2,
+) -> list[float]:
+    """The overall robustness_v2 score of each parameter set of ``params_list``, all their
+    episodes in one batched rollout (:func:`robustness_v2_results`), for a tuner: set ``k``'s is
+    ``robustness_v2_score(controller_name, task, params_list[k], seed)``, copy for copy."""
+    return [
+        r.score
+        for r in robustness_v2_results(controller_name, task, params_list, seed=seed, protocol=protocol)
+    ]
 
 
 # --- the published board ---------------------------------------------------------------------

@@ -99,8 +99,8 @@ def group_cost(group: Group) -> float:
 
 
 def robustness_v2_cost(group: Group) -> float:
-    """The estimated seconds of ``group``'s RealAIGym robustness_v2 runs (none off its tasks):
-    per parameter set two batches (the perturbation episodes and the others) of its episodes."""
+    """The estimated seconds of ``group``'s RealAIGym robustness_v2 (none off its tasks): two
+    batches (the perturbation episodes and the others) of every parameter set's episodes."""
     from fuzzygym.envs.tasks import get_task
     from fuzzygym.leaderboard import realaigym_robustness as rr
     from fuzzygym.leaderboard.protocol import is_learned
@@ -110,10 +110,10 @@ def robustness_v2_cost(group: Group) -> float:
     if not rr.applies(spec):
         return 0.0
     batches = 2
-    per_step = STEP_COST * batches + COPY_COST * rr.episode_count(spec)
+    per_step = STEP_COST * batches + COPY_COST * rr.episode_count(spec) * len(params)
     if is_learned(controller):
         per_step += DECISION_COST * batches
-    return len(params) * rr.V2.horizon_steps * per_step
+    return rr.V2.horizon_steps * per_step
 
 
 def needs(group: Group) -> frozenset[str]:

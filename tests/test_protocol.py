@@ -123,6 +123,27 @@ def test_a_realaigym_row_carries_the_robustness_v2_that_the_protocol_gives():
     ]
 
 
+def test_realaigym_rows_of_several_sets_each_carry_their_own_robustness_v2(tmp_path):
+    """A group's sets (run-all's paper and tuned) are one robustness_v2 batch; each row carries
+    its own set's scores, robustness_v2_scores' of them."""
+    from fuzzygym.leaderboard.protocol import evaluate_sets
+
+    other = tmp_path / "weak.yaml"
+    other.write_text("ke: 3.0\n")
+    records = evaluate_sets(
+        "energy-lqr",
+        "realaigym-pendubot",
+        ["paper", str(other)],
+        seeds=(0,),
+        robustness_v2_protocol=SMALL_ROBUSTNESS_V2,
+    )
+    by_set = {row["params"]: row["extra"]["score_robustness_v2"] for row in rows(as_dicts(records))}
+    want = rr.robustness_v2_scores(
+        "energy-lqr", "realaigym-pendubot", [None, {"ke": 3.0}], protocol=SMALL_ROBUSTNESS_V2
+    )
+    assert by_set == {"paper": want[0], "weak.yaml": want[1]} and want[0] != want[1]
+
+
 @pytest.mark.slow
 def test_a_learned_realaigym_row_carries_its_robustness_v2():
     """The learned row (sac-lqr, its model in models/) is scored by the same protocol: its

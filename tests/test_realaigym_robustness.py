@@ -592,6 +592,37 @@ def test_a_controller_that_never_moves_scores_zero(task, monkeypatch):
     assert rr.robustness_v2_score(_Still.name, task, None, 3, protocol=tiny) == 0.0
 
 
+def test_many_parameter_sets_in_one_batch_are_each_sets_own_evaluation(task, monkeypatch):
+    """robustness_v2_results / robustness_v2_scores: three sets of energy-lqr (three different
+    scores), every episode of the three in the same two batched rollouts; each set's result is
+    the one robustness_v2 gives it alone, episode for episode."""
+    sets = [None, {"ke": 3.0}, {"kp": 20.0, "kv": 3.0}]
+    sizes = []
+    real = rr.run_batch
+
+    def counted(batch, *args, **kwargs):
+        sizes.append(batch.n)
+        return real(batch, *args, **kwargs)
+
+    monkeypatch.setattr(rr, "run_batch", counted)
+    together = rr.robustness_v2_results("energy-lqr", task, sets, seed=2, protocol=SMALL)
+    assert sizes == [48 * 3, 3 * 3]  # the non-perturbation episodes of all three, then the perturbation ones
+    alone = [rr.robustness_v2("energy-lqr", task, params, seed=2, protocol=SMALL) for params in sets]
+    assert len({r.score for r in alone}) == 3  # the sets differ: the test can tell them apart
+    for got, want in zip(together, alone, strict=True):
+        assert {**got.as_dict(), "seconds": 0} == {**want.as_dict(), "seconds": 0}
+    scores = rr.robustness_v2_scores("energy-lqr", task, sets, 2, protocol=SMALL)
+    assert scores == [r.score for r in alone]
+    with pytest.raises(ValueError, match=r"params_list\[1\]: params = 3"):
+        rr.robustness_v2_scores("energy-lqr", task, [None, 3], protocol=SMALL)
+    with pytest.raises(ValueError, match="params_list = \\[\\]"):
+        rr.robustness_v2_scores("energy-lqr", task, [], protocol=SMALL)
+    with pytest.raises(ValueError, match="params_list = 'paper.yaml': give a list"):
+        rr.robustness_v2_scores("energy-lqr", task, "paper.yaml", protocol=SMALL)
+    with pytest.raises(ValueError, match="kp"):  # a bad value of one set fails before any episode
+        rr.robustness_v2_scores("energy-lqr", task, [None, {"kp": -1.0}], protocol=SMALL)
+
+
 # energy-lqr (paper defaults, seed 0) on the C.1 plant, measured here. The tolerance allows a few
 # episodes to come out the other way on another machine's floating point (a swing-up is chaotic):
 # one episode moves the full protocol's score by at most 1/6 * 1/21 = 0.008 (the small one's by
