@@ -289,7 +289,8 @@ def test_each_task_section_ranks_its_own_board_complete_with_its_source():
     for section, version, other in ((v1, "v1", "v2"), (v2, "v2", "v1")):
         assert f"RealAIGym score {version}" in section and f"RealAIGym score {other}" not in section
         assert report.md_escape(REFERENCE_BOARDS[version][0]) in section  # its source file
-        ranked = re.findall(r"^\| (\d+) \| (.*?) \| ([0-9.]+) \| (published|ours) \|$", section, re.M)
+        board = section.split("RealAIGym robustness_v2")[0]  # the v2 section's robustness table follows
+        ranked = re.findall(r"^\| (\d+) \| (.*?) \| ([0-9.]+) \| (published|ours) \|$", board, re.M)
         published = [(report.md_escape(n), f"{s:.3f}") for n, _, s in REFERENCE_BOARDS[version][1]]
         assert sorted((name, score) for _, name, score, src in ranked if src == "published") == sorted(
             published
