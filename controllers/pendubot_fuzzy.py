@@ -55,6 +55,47 @@ the first at sample 363. One of them, rounded (the test's ``TUNED``): ``k1 = 0.8
 k2 = 0.159, k3 = 0.0922, k4 = 0.0102, mu1 = 0.616, mu2 = 0.646, lambda = 0.756, G = 57.8``
 catches at 2.12 s and holds, also from 8 of 8 starts perturbed by up to 0.05 rad / 0.1 rad/s:
 near the printed shoulder numbers, with a larger ``G`` and an elbow term ten times weaker.
+
+**On the RealAIGym Pendubot** (``realaigym-pendubot``, design C.1, the v2 board;
+``realaigym-pendubot-a0``, design A.0, the v1 board; MODELS.md §5): the same three parts, in
+N m within the task's 6 N m.
+
+- Angles: the plant hangs at ``q1 = 0`` with the goal ``(pi, 0)``; the controller reads
+  ``q1 - pi/2`` (the seed's angle from the horizontal), so every formula above applies as
+  printed. Both plants turn ``q1`` the same way under a positive torque.
+- Swing-up defaults, the seed's numbers scaled (:func:`plant_scales`): ``G`` by the ratio of the
+  gravity torques of the arm held straight out horizontally (1.69 on A.0, 1.43 on C.1: 33 V
+  becomes 55.9 and 47.3 N m, saturated at 6 N m as the seed's 33 V is at 9.95 V), the rate gains
+  ``k2``, ``k4`` (s/rad) by the ratio of the time scales ``sqrt(inertia / torque)`` of that arm
+  (1.39 and 1.41: the RealAIGym arms swing slower), ``k1``, ``k3``, ``mu1``, ``mu2``, ``lam``
+  unchanged; the catch torque test 6 V of 9.95 V becomes 3.62 N m of 6, its angle windows stay.
+  Scaled so, the paper set swings A.0 up at 2.60 s and holds it (v1 score 0.764) and does not
+  catch C.1 in 10 s.
+- Balancing, derived the way the thesis picked its gains ("from a controller designed by LQR"):
+  the plant linearised at the top (:func:`fuzzygym.envs.linearize.linearize`, zero holding torque),
+  the LQR gain ``u = -K dx`` for ``Q = diag(lqr_q1, lqr_q2, lqr_dq1, lqr_dq2)``, ``R = 1``
+  (:func:`balance_lqr`), written as the four gains of (5.1) with ``lambda_b = 0.75``
+  (:func:`derived_balance_gains`: four gains, four state weights, one-to-one for any
+  ``lambda_b`` in (0, 1)); so the balancing is the seed's law and always stabilising at the
+  top. ``Q = I``: ``kp1, kd1, kp2, kd2 = 1.63, 10.48, 59.85, 10.62`` on C.1 (poles -53.6,
+  -4.76 +- 0.57j, -1.81) and ``1.12, 12.27, 43.60, 6.29`` on A.0 (-44.7, -4.97 +- 1.01j,
+  -2.38). The tuner searches the four weights, not the gains.
+- Hand-over, the one addition: the boards price torque jumps (v2's ``tau_smoothness`` with its
+  normaliser 0.1 N m: one 3 N m step in 5,000 adds 0.042 to ``std(diff(u))``), and the switch
+  to balancing is one. After the catch the torque is ``(1 - w) tau_swing + w tau_bal`` with
+  ``w = 3 s^2 - 2 s^3``, ``s`` the time since the catch over ``handover`` (s): the controller's
+  membership in "balancing" grows from 0 to 1 along a smooth fuzzy ramp instead of jumping (0,
+  the default, is the seed's hard switch). ``torque_rate`` (N m/s, 0 = off) can limit
+  ``|d tau/dt|`` too, the first torque excepted (the boards do not difference it); the tuned
+  sets leave it off (it slows the balancing). The dither stays available, off.
+- Tuned by the boards' own scores (``scripts/tune.py --objective v1`` / ``v2``; the commands and
+  costs in ``tuned/realaigym-pendubot*/pendubot-fuzzy.yaml``): v1 0.898 on A.0 (the board's
+  first place, MC-PILCO, has 0.891) and v2 0.625 on C.1 (evolsac 0.596, History-SAC 0.682).
+  Both swing up in one swing (up for good at 0.71 s and 0.76 s); A.0 is caught at 0.58 s with
+  the shoulder still 0.75 rad short of the top and handed over in 0.17 s, C.1 at 1.02 s, 0.23
+  rad past it, handed over in 0.32 s. ``scripts/realaigym_recheck.py`` re-simulates them in a
+  re-implementation of the reference's simulator and scoring (float64 states) and gets the
+  same scores to 3e-8.
 """
 
 from __future__ import annotations
@@ -71,12 +112,26 @@ from fuzzygym.controllers.batch import BatchController
 from fuzzygym.controllers.fuzzy.reasoning import tsukamoto_pair
 from fuzzygym.controllers.registry import register
 from fuzzygym.envs.angles import wrap_angle
-from fuzzygym.envs.tasks import TaskSpec
+from fuzzygym.envs.linearize import linearize
+from fuzzygym.envs.plants.pendubot import PendubotParams
+from fuzzygym.envs.plants.realaigym_pendubot import RealAIGymPendubotParams
+from fuzzygym.envs.tasks import TaskSpec, get_task
 
 HALF_PI = 0.5 * math.pi
 
 SWINGUP_NAMES = ("k1", "k2", "k3", "k4", "mu1", "mu2", "lam", "G")
 BALANCE_NAMES = ("kp1", "kd1", "kp2", "kd2", "lambda_b")
+LQR_NAMES = ("lqr_q1", "lqr_q2", "lqr_dq1", "lqr_dq2")
+
+SEED_TASKS = ("pendubot-swingup", "pendubot-balance")
+# The RealAIGym boards' tasks (their plant is ``realaigym-pendubot``): design C.1 for the v2
+# board, design A.0 for v1.
+REALAIGYM_TASKS = ("realaigym-pendubot", "realaigym-pendubot-a0")
+REALAIGYM_PLANT = "realaigym-pendubot"
+SEED_TORQUE_LIMIT = 9.95  # V, the seed's amplifier (pendubot-swingup's torque limit)
+# On the RealAIGym plant the balancing gains come from an LQR and are written in the seed's
+# form with this elbow weight (any weight in (0, 1) gives the same law, see derived_balance_gains).
+REALAIGYM_LAMBDA_B = 0.75
 
 
 def swingup_torque(q1, q2, dq1, dq2, k1, k2, k3, k4, mu1, mu2, lam, G):
@@ -108,7 +163,73 @@ def in_catch_region(q1, q2, tau_bal, catch_q1, catch_q2, catch_torque):
     )
 
 
+def handover_weight(s):
+    """The balancing torque's share ``3 s^2 - 2 s^3`` at ``s`` in [0, 1] of the hand-over window
+    (smoothstep: 0 and 1 with zero slope at the ends; scalars or arrays)."""
+    return s * s * (3.0 - 2.0 * s)
+
+
+def is_realaigym(task: TaskSpec) -> bool:
+    return task.plant == REALAIGYM_PLANT
+
+
+def stretched_arm(task: TaskSpec) -> tuple[float, float]:
+    """``(gravity torque, inertia)`` of the arm held straight out horizontally, about the
+    shoulder: the torque scale (torque unit) and, with it, the time scale
+    ``sqrt(inertia / torque)`` (s) of a Pendubot; the seed's plant for the seed's tasks."""
+    if is_realaigym(task):
+        p = cast(RealAIGymPendubotParams, task.plant_params())
+        torque = p.g * (p.m1 * p.r1 + p.m2 * (p.l1 + p.r2))
+        inertia = p.I1 + p.I2 + p.m2 * p.l1**2 + 2.0 * p.m2 * p.l1 * p.r2 + (p.gr**2 + 1.0) * p.Ir
+        return float(torque), float(inertia)
+    s = PendubotParams() if task.name in SEED_TASKS else cast(PendubotParams, task.plant_params())
+    return float(s.g * (s.theta4 + s.theta5)), float(s.theta1 + s.theta2 + 2.0 * s.theta3)
+
+
+def plant_scales(task: TaskSpec) -> tuple[float, float]:
+    """``(torque ratio, time ratio)`` of the task's plant to the seed's (both 1 on the seed's):
+    the torque ratio multiplies the swing-up's output gain ``G``; the rate gains ``k2``, ``k4``
+    (s/rad) are multiplied by the time ratio, so that ``tanh(k q')`` sees the same fraction of
+    a swing's speed on the slower or faster plant."""
+    seed_torque, seed_inertia = stretched_arm(get_task("pendubot-swingup"))
+    torque, inertia = stretched_arm(task)
+    return torque / seed_torque, math.sqrt((inertia / torque) / (seed_inertia / seed_torque))
+
+
+def derived_balance_gains(
+    k: np.ndarray, lambda_b: float = REALAIGYM_LAMBDA_B
+) -> tuple[float, float, float, float]:
+    """``(kp1, kd1, kp2, kd2)`` of the seed's balancing law (5.1) that equal ``u = -k dx``.
+
+    With ``ee = -(dq1 + dq2)``, ``se = -dq1`` (deviations from the top) the law (5.1) is
+    ``u = (lambda_b kp2 + (1 - lambda_b) kp1) dq1 + lambda_b kp2 dq2 + (lambda_b kd2 +
+    (1 - lambda_b) kd1) dq1' + lambda_b kd2 dq2'``: four free gains, so every full-state
+    feedback has exactly one such form for a given ``lambda_b`` in (0, 1)."""
+    if not 0.0 < lambda_b < 1.0:
+        raise ValueError(f"lambda_b = {lambda_b!r} must lie strictly between 0 and 1")
+    a1, a2, a3, a4 = (-float(v) for v in np.asarray(k, dtype=np.float64).reshape(4))
+    kp2, kd2 = a2 / lambda_b, a4 / lambda_b
+    kp1, kd1 = (a1 - a2) / (1.0 - lambda_b), (a3 - a4) / (1.0 - lambda_b)
+    return kp1, kd1, kp2, kd2
+
+
+def balance_lqr(task: TaskSpec, weights: Sequence[float]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(K, A, B)``: the LQR gain ``u = -K dx`` of the task's plant linearised at its upright
+    goal ``(reference offset, 0, 0)`` (:func:`fuzzygym.envs.linearize.linearize`, zero
+    holding torque: the top is an equilibrium of the unforced Pendubot), with
+    ``Q = diag(weights)`` on ``(dq1, dq2, dq1', dq2')`` and ``R = 1`` (1/torque unit^2)."""
+    import scipy.linalg
+
+    goal = np.concatenate([np.asarray(task.reference.offset, dtype=np.float64), np.zeros(2)])
+    a, b = linearize(task.plant_model, task.plant_params(), goal, 0.0)
+    q = np.diag(np.asarray(weights, dtype=np.float64))
+    r = np.eye(1)
+    x = scipy.linalg.solve_continuous_are(a, b, q, r)
+    return np.linalg.solve(r, b.T @ x), a, b
+
+
 def fuzzy_parameters() -> tuple[Parameter, ...]:
+    """The parameter space on the seed's Pendubot (its units: volts)."""
     return (
         # swing-up (4.19), (4.24), (4.27)
         Parameter("k1", 1.0, 0.05, 5.0, "swing-up scaling of the shoulder error se (1/rad)", log=True),
@@ -137,6 +258,58 @@ def fuzzy_parameters() -> tuple[Parameter, ...]:
     )
 
 
+def realaigym_parameters(task: TaskSpec) -> tuple[Parameter, ...]:
+    """The parameter space on a RealAIGym task (N m): the seed's swing-up numbers with ``G``
+    and the rate gains scaled to the plant (:func:`plant_scales`), the balancing as LQR
+    weights (the seed's four gains derived from them), the seed's catch with its torque test
+    scaled by the torque limits, the hand-over and the rate limit (0 = off: the seed's hard
+    switch), and the dither (off)."""
+    torque, time = plant_scales(task)
+    limit = float(task.torque_limit[0])
+    return (
+        Parameter("k1", 1.0, 0.05, 5.0, "swing-up scaling of the shoulder error se (1/rad)", log=True),
+        Parameter(
+            "k2", 0.167 * time, 0.005, 2.0, "swing-up scaling of the shoulder rate rse (s/rad)", log=True
+        ),
+        Parameter("k3", 1.0, 0.05, 5.0, "swing-up scaling of the elbow error ee (1/rad)", log=True),
+        Parameter("k4", 0.1 * time, 0.005, 2.0, "swing-up scaling of the elbow rate ree (s/rad)", log=True),
+        Parameter("mu1", 0.5, 0.0, 1.0, "swing-up weight of se against rse in S (quasi-linear mean)"),
+        Parameter("mu2", 0.5, 0.0, 1.0, "swing-up weight of ee against ree in E (quasi-linear mean)"),
+        Parameter("lam", 0.7, 0.0, 1.0, "swing-up weight of the shoulder S against the elbow E ('> 0.5')"),
+        Parameter("G", 33.0 * torque, 0.5, 100.0, "swing-up output scaling G (N m); the seed's 33 V scaled"),
+        *(
+            Parameter(name, 1.0, 1e-3, 1e3, f"balancing LQR weight on {what} (1/{unit}^2)", log=True)
+            for name, what, unit in (
+                ("lqr_q1", "the shoulder deviation dq1", "rad"),
+                ("lqr_q2", "the elbow deviation dq2", "rad"),
+                ("lqr_dq1", "the shoulder rate dq1'", "(rad/s)"),
+                ("lqr_dq2", "the elbow rate dq2'", "(rad/s)"),
+            )
+        ),
+        Parameter("catch_q1", 0.1, 0.01, 1.0, "catch window on |q1 - pi| (rad)"),
+        Parameter("catch_q2", 0.2, 0.01, 1.5, "catch window on |q2| (rad)"),
+        Parameter(
+            "catch_torque",
+            6.0 * limit / SEED_TORQUE_LIMIT,
+            0.1,
+            2.0 * limit,
+            "catch only while |tau_bal| is below this (N m); the seed's 6 V of 9.95 V scaled",
+        ),
+        Parameter(
+            "handover",
+            0.0,
+            0.0,
+            2.0,
+            "after the catch, blend swing-up into balancing over so long (s); 0: switch",
+        ),
+        Parameter("torque_rate", 0.0, 0.0, 2000.0, "limit on |d tau/dt| (N m/s); 0 = none"),
+        Parameter("dither_amplitude", 0.0, 0.0, 0.5 * limit, "dither amplitude A (N m); 0 = off"),
+        Parameter("dither_frequency", 20.0, 0.0, 200.0, "dither angular frequency w (rad/s); not printed"),
+        Parameter("dither_offset", 0.0, 0.0, 0.5 * limit, "dither constant offset (N m)"),
+        Parameter("dither_band", 0.2, 0.0, 1.0, "dither only while |q1 - pi| is below this (rad)"),
+    )
+
+
 @register
 class PendubotFuzzy(Controller):
     """Seed 002's fuzzy swing-up + fuzzy balancing with the §7.2 catch switch.
@@ -144,39 +317,64 @@ class PendubotFuzzy(Controller):
     On pendubot-balance it balances from the first sample if the start is inside the catch
     region (the same test as after a swing-up), else it swings up first. ``mode`` is
     ``"swingup"`` or ``"balance"``; ``catch_time`` the time of the switch (s), or ``None``.
+
+    On the RealAIGym tasks (module docstring): the state is read in the seed's angles
+    (``q1 - pi/2``), the balancing gains ``kp1 .. kd2`` (attributes, with ``lambda_b``) come
+    from the LQR weights, the torque is limited to the task's, blended over ``handover`` s
+    after the catch and rate-limited by ``torque_rate``.
     """
 
     name = "pendubot-fuzzy"
-    supported_tasks = ("pendubot-swingup", "pendubot-balance")
+    supported_tasks = SEED_TASKS + REALAIGYM_TASKS
     batch_class: ClassVar[type[BatchController]]  # PendubotFuzzyBatch, set below
 
     @classmethod
     def default_search(cls, task: TaskSpec) -> tuple[str, ...] | None:
         """On the swing-up, the eight swing-up numbers the thesis set by hand (its §10.3 asks
-        for them to be tuned automatically); balancing, catch and dither keep their values."""
+        for them to be tuned automatically); balancing, catch and dither keep their values.
+        On a RealAIGym task also the balancing's LQR weights, the catch test and the hand-over
+        (what the tuned sets searched: the boards price the catch's transient)."""
         if task.name == "pendubot-swingup":
-            return ("k1", "k2", "k3", "k4", "mu1", "mu2", "lam", "G")
+            return SWINGUP_NAMES
+        if is_realaigym(task):
+            return (*SWINGUP_NAMES, *LQR_NAMES, "catch_q1", "catch_q2", "catch_torque", "handover")
         return None
 
     @classmethod
     def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
-        return fuzzy_parameters()
+        return realaigym_parameters(task) if is_realaigym(task) else fuzzy_parameters()
 
     def __init__(self, task, params=None):
         super().__init__(task, params)
         p = self.params
         self._swing = tuple(p[n] for n in SWINGUP_NAMES)
-        self._balance = tuple(p[n] for n in BALANCE_NAMES)
+        if is_realaigym(self.task):
+            # the seed's angles: q1 = pi/2 upright, hanging at -pi/2 (RealAIGym: pi and 0)
+            self.offset = HALF_PI - float(self.task.reference.offset[0])
+            self.K, self.A, self.B = balance_lqr(self.task, [p[n] for n in LQR_NAMES])
+            self.kp1, self.kd1, self.kp2, self.kd2 = derived_balance_gains(self.K)
+            self._balance = (self.kp1, self.kd1, self.kp2, self.kd2, REALAIGYM_LAMBDA_B)
+            self.limit: float | None = float(self.task.torque_limit[0])
+            self.handover, self.torque_rate = p["handover"], p["torque_rate"]
+        else:
+            self.offset = 0.0
+            self._balance = tuple(p[n] for n in BALANCE_NAMES)
+            self.limit, self.handover, self.torque_rate = None, 0.0, 0.0
         self.reset()
 
     def reset(self, seed: int | None = None) -> None:
         self.mode = "swingup"
         self.catch_time: float | None = None
+        self._catch_step = 0
         self._step = 0
+        self._last = 0.0  # the last torque: the rate limit's memory (the first one is free)
 
     def act(self, observation: np.ndarray) -> np.ndarray:
         q1, q2, dq1, dq2 = (float(v) for v in observation[:4])
-        t = self._step * self.dt
+        if self.offset:
+            q1 += self.offset
+        step = self._step
+        t = step * self.dt
         self._step += 1
         p = self.params
         tau_bal = float(balance_torque(q1, q2, dq1, dq2, *self._balance))
@@ -185,13 +383,25 @@ class PendubotFuzzy(Controller):
         ):
             self.mode = "balance"
             self.catch_time = t
+            self._catch_step = step
         if self.mode == "balance":
             tau = tau_bal
             if p["dither_amplitude"] or p["dither_offset"]:
                 if abs(float(wrap_angle(q1 - HALF_PI))) < p["dither_band"]:
                     tau += p["dither_amplitude"] * math.sin(p["dither_frequency"] * t) + p["dither_offset"]
+            if self.handover > 0.0:
+                s = (step - self._catch_step) * self.dt / self.handover
+                if s < 1.0:
+                    w = handover_weight(s)
+                    tau = (1.0 - w) * float(swingup_torque(q1, q2, dq1, dq2, *self._swing)) + w * tau
         else:
             tau = float(swingup_torque(q1, q2, dq1, dq2, *self._swing))
+        if self.limit is not None:
+            tau = min(max(tau, -self.limit), self.limit)
+            if self.torque_rate > 0.0 and step > 0:
+                most = self.torque_rate * self.dt
+                tau = self._last + min(max(tau - self._last, -most), most)
+            self._last = tau
         return np.array([tau])
 
 
@@ -208,26 +418,47 @@ def _sines(x):  # pragma: no cover - compiled
 class PendubotFuzzyBatch(BatchController):
     """:class:`PendubotFuzzy` on N copies: the swing-up, balancing and catch formulas on arrays
     of the copies' states and parameters, the mode per copy in ``caught`` and the switch time
-    in ``catch_time`` (NaN until the catch). The single controllers' ``mode`` and
-    ``catch_time`` are not updated; read :attr:`modes` and :attr:`catch_time` here."""
+    in ``catch_time`` (NaN until the catch); on the RealAIGym tasks the hand-over, the limit
+    and the rate limit per copy too. The single controllers' ``mode`` and ``catch_time`` are
+    not updated; read :attr:`modes` and :attr:`catch_time` here."""
 
-    per_copy = ("_swing", "_balance", "_catch", "_dither", "_dither_band", "_dithers", "caught", "catch_time")
+    per_copy = (
+        "_swing",
+        "_balance",
+        "_catch",
+        "_dither",
+        "_dither_band",
+        "_dithers",
+        "_handover",
+        "_rate",
+        "caught",
+        "catch_time",
+        "_catch_step",
+        "_last",
+    )
 
     def __init__(self, singles: Sequence[Controller]):
         super().__init__(singles)
-        self.dt = cast(PendubotFuzzy, self.singles[0]).dt
+        first = cast(PendubotFuzzy, self.singles[0])
+        self.dt = first.dt
+        self.offset, self.limit = first.offset, first.limit  # the task's: one for every copy
         column = {name: self.column(name) for name in self.params[0]}
         self._swing = tuple(column[name] for name in SWINGUP_NAMES)
-        self._balance = tuple(column[name] for name in BALANCE_NAMES)
+        balance = np.array([cast(PendubotFuzzy, s)._balance for s in self.distinct], dtype=np.float64)
+        self._balance = tuple(balance[self.which, j].copy() for j in range(len(BALANCE_NAMES)))
         self._catch = (column["catch_q1"], column["catch_q2"], column["catch_torque"])
         self._dither = (column["dither_amplitude"], column["dither_frequency"], column["dither_offset"])
         self._dither_band = column["dither_band"]
         self._dithers = (column["dither_amplitude"] != 0.0) | (column["dither_offset"] != 0.0)
+        self._handover = self.stacked("handover")
+        self._rate = self.stacked("torque_rate")
         self.reset()
 
     def reset(self, seeds: Sequence[int | None] | None = None) -> None:
         self.caught = np.zeros(self.n, dtype=np.bool_)
         self.catch_time = np.full(self.n, np.nan)
+        self._catch_step = np.zeros(self.n, dtype=np.int64)
+        self._last = np.zeros(self.n)
         self._step = 0
 
     @property
@@ -238,18 +469,39 @@ class PendubotFuzzyBatch(BatchController):
     def act(self, observations: np.ndarray) -> np.ndarray:
         obs = np.asarray(observations, dtype=np.float64)
         q1, q2, dq1, dq2 = obs[:, 0], obs[:, 1], obs[:, 2], obs[:, 3]
-        t = self._step * self.dt
+        if self.offset:
+            q1 = q1 + self.offset
+        step = self._step
+        t = step * self.dt
         self._step += 1
         tau_bal = balance_torque(q1, q2, dq1, dq2, *self._balance)
         catch = ~self.caught & in_catch_region(q1, q2, tau_bal, *self._catch)
         self.caught |= catch
         self.catch_time[catch] = t
-        tau = np.where(self.caught, tau_bal, swingup_torque(q1, q2, dq1, dq2, *self._swing))
+        self._catch_step[catch] = step
+        swing = swingup_torque(q1, q2, dq1, dq2, *self._swing)
+        tau = np.where(self.caught, tau_bal, swing)
         dither = self.caught & self._dithers
         if dither.any():
             dither &= np.abs(wrap_angle(q1 - HALF_PI)) < self._dither_band
             amplitude, frequency, offset = (value[dither] for value in self._dither)
             tau[dither] += amplitude * _sines(frequency * t) + offset
+        blending = self.caught & (self._handover > 0.0)
+        if blending.any():
+            rows = np.flatnonzero(blending)
+            s = (step - self._catch_step[rows]) * self.dt / self._handover[rows]
+            inside = s < 1.0
+            rows, s = rows[inside], s[inside]
+            w = handover_weight(s)
+            tau[rows] = (1.0 - w) * swing[rows] + w * tau[rows]
+        if self.limit is not None:
+            tau = np.clip(tau, -self.limit, self.limit)
+            limited = self._rate > 0.0
+            if step > 0 and limited.any():
+                most = self._rate[limited] * self.dt
+                last = self._last[limited]
+                tau[limited] = last + np.clip(tau[limited] - last, -most, most)
+            self._last = tau.copy()
         return tau[:, None]
 
 

@@ -4,6 +4,17 @@ The cost is built from the metrics of :mod:`fuzzygym.leaderboard.metrics`: one m
 weighted sum (``itae+0.01*effort``), or ``swingup`` — the swing-up time when the episode ends
 caught and held, otherwise the horizon plus how close it came (so failing costs more than any
 success, and nearly catching less than never getting close). Each task names its default.
+
+On a task scored on a RealAIGym board (its ``peer_scores``), ``v1`` (board ``realaigym-v1``,
+task ``realaigym-pendubot-a0``) or ``v2`` (``realaigym-v2``, ``realaigym-pendubot``) is that
+board's score as a cost: ``1 - score`` (:func:`fuzzygym.leaderboard.realaigym.scores`
+of the episode on the episode's own plant parameters; a failed swing-up scores 0 and so costs 1,
+and an episode that ends before the horizon fails, as the reference's ``T[-1] < 0.99 t_final``
+test fails it). The scores are computed for a whole batch at once
+(:func:`~fuzzygym.leaderboard.realaigym.scores_many`) and recorded with the trial's metrics as
+``score_v1`` / ``score_v2``. A board score is known only at the end of an episode (it is no
+sum that only grows), so a study on one is not pruned on partial costs; an episode that
+diverges (the arm spun past the task's velocity bound) is a failed trial, as on every cost.
 """
 
 from __future__ import annotations
@@ -27,9 +38,23 @@ from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.perturbations import InputDelay, ObservationNoise
 from fuzzygym.envs.tasks import TaskSpec
 from fuzzygym.leaderboard import metrics as metric_functions
+from fuzzygym.leaderboard import realaigym
 from fuzzygym.tuners.space import suggest
 
-SPECIAL = ("swingup",)
+# Per-episode board scores as objectives: objective name -> (the board a task declares in its
+# peer_scores, the key of leaderboard.realaigym.scores and of the trial's recorded metrics it
+# reads); the cost is 1 - score.
+# The place for RealAIGym's robustness board (robustness_v2, on the task that declares
+# realaigym-v2): it scores a parameter set over its own suite of perturbed episodes, not the
+# trial's episode, so it is not an entry here but a third kind of term beside these, evaluated
+# per parameter set in evaluate_many with the rollout (leaderboard.realaigym_robustness's
+# batched robustness_v2_scores(controller, task, params_list, seed)) and merged into each set's
+# metrics as board_scores' results are.
+BOARD_SCORES: dict[str, tuple[str, str]] = {
+    "v1": ("realaigym-v1", "score_v1"),
+    "v2": ("realaigym-v2", "score_v2"),
+}
+SPECIAL = ("swingup", *BOARD_SCORES)
 # Metrics that only grow as an episode goes on: their partial value is a lower bound of the
 # final one, so a trial already worse than the median can be pruned early.
 ACCUMULATING = ("iae", "ise", "itae", "effort")
@@ -38,9 +63,17 @@ ACCUMULATING = ("iae", "ise", "itae", "effort")
 CHECKPOINTS = 5
 
 
+def board_objectives(task: TaskSpec) -> list[str]:
+    """The board-score objectives (:data:`BOARD_SCORES`) of the boards ``task`` declares in its
+    ``peer_scores``: ``["v1"]`` on ``realaigym-pendubot-a0``, ``["v2"]`` on ``realaigym-pendubot``."""
+    return [name for name, (board, _) in BOARD_SCORES.items() if board in task.peer_scores]
+
+
 def known_metrics(task: TaskSpec) -> list[str]:
     """The keys :func:`fuzzygym.leaderboard.metrics.compute` returns on ``task``: every metric,
-    and per joint (``itae_1``) or per actuator (``effort_2``) where the task has more than one."""
+    and per joint (``itae_1``) or per actuator (``effort_2``) where the task has more than one;
+    then the special costs (``swingup``; ``v1`` or ``v2`` on a task scored on that RealAIGym
+    board)."""
     names = list(metric_functions.NAMES)
     for group, count in (
         (metric_functions.PER_JOINT, task.n_dof),
@@ -48,7 +81,7 @@ def known_metrics(task: TaskSpec) -> list[str]:
     ):
         if count > 1:
             names += [f"{m}_{j + 1}" for m in group for j in range(count)]
-    return names + list(SPECIAL)
+    return names + ["swingup"] + board_objectives(task)
 
 
 @dataclass(frozen=True)
@@ -69,10 +102,18 @@ class Cost:
                 raise ValueError(f"objective term {part!r} is not METRIC or WEIGHT*METRIC")
             weight = float(match.group(1)) if match.group(1) else 1.0
             name = match.group(2)
+            if name in BOARD_SCORES and name not in board_objectives(task):
+                board = BOARD_SCORES[name][0]
+                raise ValueError(
+                    f"objective {name!r} is the RealAIGym {board} board's score; task {task.name!r} is not"
+                    f" scored on that board (its peer_scores: {list(task.peer_scores)})"
+                )
             if name not in known_metrics(task):
+                boards = board_objectives(task)
+                hint = f", or the board score {boards[0]!r}" if boards else ""
                 raise ValueError(
                     f"unknown metric {name!r}; choose from {known_metrics(task)[:14]}"
-                    " (or per joint, e.g. itae_1)"
+                    f" (or per joint, e.g. itae_1){hint}"
                 )
             terms.append((weight, name))
         return cls(text, tuple(terms))
@@ -87,6 +128,8 @@ class Cost:
             if name == "swingup":
                 caught = values["success"] > 0 and math.isfinite(values["swingup_time"])
                 value = values["swingup_time"] if caught else task.horizon + values["closest_approach"]
+            elif name in BOARD_SCORES:
+                value = 1.0 - values[BOARD_SCORES[name][1]]
             else:
                 value = values[name]
             total += weight * value
@@ -219,7 +262,12 @@ def evaluate(
     """
     traces = _rollouts(controller, task, params, costs, scenarios, seed, report)
     return _score(
-        traces, _metrics([traces], task, costs)[0], task, costs, how, report if len(scenarios) > 1 else None
+        traces,
+        _metrics([traces], task, costs, scenarios)[0],
+        task,
+        costs,
+        how,
+        report if len(scenarios) > 1 else None,
     )
 
 
@@ -278,7 +326,7 @@ def evaluate_many(
     )
     per_set = [traces[i * n : (i + 1) * n] for i in range(len(params))]
     scored = [i for i in range(len(params)) if i not in pruned and not any(t.diverged for t in per_set[i])]
-    metrics = dict(zip(scored, _metrics([per_set[i] for i in scored], task, costs)))
+    metrics = dict(zip(scored, _metrics([per_set[i] for i in scored], task, costs, scenarios)))
     results: list[tuple[list[float], dict[str, float]] | TrialFailed | optuna.TrialPruned] = []
     for i, traces_ in enumerate(per_set):
         diverged = [k for k, trace in enumerate(traces_) if trace.diverged]
@@ -299,25 +347,69 @@ def evaluate_many(
 
 
 def needed_metrics(costs: Sequence[Cost]) -> set[str]:
-    """The metrics the costs read (``swingup`` reads success, swingup time and closest approach)."""
+    """The metrics the costs read (``swingup`` reads success, swingup time and closest approach;
+    a board score reads none of them: :func:`board_scores` gives it)."""
     names: set[str] = set()
     for cost in costs:
         for _, name in cost.terms:
+            if name in BOARD_SCORES:
+                continue
             names |= {"success", "swingup_time", "closest_approach"} if name in SPECIAL else {name}
     return names
 
 
-def _metrics(per_set: Sequence[Sequence[Any]], task: TaskSpec, costs: Sequence[Cost]) -> list[list[dict]]:
+def needed_boards(costs: Sequence[Cost]) -> list[str]:
+    """The board scores (:data:`BOARD_SCORES` names) the costs read, in order of first use."""
+    return list(dict.fromkeys(name for cost in costs for _, name in cost.terms if name in BOARD_SCORES))
+
+
+def board_scores(
+    traces: Sequence[Any], task: TaskSpec, scenarios: Sequence[Scenario], names: Sequence[str]
+) -> list[dict[str, float]]:
+    """Per episode, the board scores ``names`` as :data:`BOARD_SCORES` keys them (``score_v1``):
+    :func:`fuzzygym.leaderboard.realaigym.scores_many` on each episode's own plant (the task's
+    with its scenario's parameter overrides; ``traces[i]`` ran in ``scenarios[i]``), 0 for an
+    episode that ended before the horizon (it left the task's region: the reference counts only
+    a full-length run as a success)."""
+    if not names or not traces:
+        return [{} for _ in traces]
+    plants = [task.plant_params(scenario.params(task) or None) for scenario in scenarios]
+    results = realaigym.scores_many(traces, plants)
+    keys = [BOARD_SCORES[name][1] for name in names]
+    return [
+        {key: 0.0 if trace.left_region or trace.diverged else float(result[key]) for key in keys}
+        for trace, result in zip(traces, results)
+    ]
+
+
+def _metrics(
+    per_set: Sequence[Sequence[Any]],
+    task: TaskSpec,
+    costs: Sequence[Cost],
+    scenarios: Sequence[Scenario] = (NOMINAL,),
+) -> list[list[dict]]:
     """The metrics of each set's episodes, computed for all at once
     (:func:`fuzzygym.leaderboard.metrics.compute_many`): every metric of a set's first scenario
-    (recorded with the trial), only what the costs read of the others."""
+    (recorded with the trial), only what the costs read of the others; and the board scores
+    the costs read (:func:`board_scores`; set ``k``'s episode ``j`` ran in ``scenarios[j]``)."""
     firsts = metric_functions.compute_many([traces[0] for traces in per_set], task)
     others = iter(
         metric_functions.compute_many(
             [trace for traces in per_set for trace in traces[1:]], task, needed_metrics(costs)
         )
     )
-    return [[first] + [next(others) for _ in traces[1:]] for first, traces in zip(firsts, per_set)]
+    boards = iter(
+        board_scores(
+            [trace for traces in per_set for trace in traces],
+            task,
+            [scenarios[j] for traces in per_set for j in range(len(traces))],
+            needed_boards(costs),
+        )
+    )
+    return [
+        [{**values, **next(boards)} for values in [first] + [next(others) for _ in traces[1:]]]
+        for first, traces in zip(firsts, per_set)
+    ]
 
 
 def _divergence(trace, k: int) -> TrialFailed:

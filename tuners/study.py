@@ -121,7 +121,10 @@ class TuneConfig:
         convert=parse_ranges,
     )
     objective: str | None = option(
-        None, "metric or weighted sum, e.g. itae or itae+0.01*effort (default: the task's)", group=COST
+        None,
+        "metric or weighted sum, e.g. itae or itae+0.01*effort; on a RealAIGym task v1 or v2, that"
+        " board's score (cost 1 - score) (default: the task's)",
+        group=COST,
     )
     objectives: list[str] = option(
         [],
