@@ -95,25 +95,7 @@ def group_cost(group: Group) -> float:
         cost += moved * steps * spec.pymunk_substeps * PYMUNK_COST
     if is_learned(controller):
         cost += steps * DECISION_COST * engines
-    return cost + robustness_v2_cost(group)
-
-
-def robustness_v2_cost(group: Group) -> float:
-    """The estimated seconds of ``group``'s RealAIGym robustness_v2 (none off its tasks): two
-    batches (the perturbation episodes and the others) of every parameter set's episodes."""
-    from fuzzygym.envs.tasks import get_task
-    from fuzzygym.leaderboard import realaigym_robustness as rr
-    from fuzzygym.leaderboard.protocol import is_learned
-
-    controller, task, params, _ = group
-    spec = get_task(task)
-    if not rr.applies(spec):
-        return 0.0
-    batches = 2
-    per_step = STEP_COST * batches + COPY_COST * rr.episode_count(spec) * len(params)
-    if is_learned(controller):
-        per_step += DECISION_COST * batches
-    return rr.V2.horizon_steps * per_step
+    return cost
 
 
 def needs(group: Group) -> frozenset[str]:

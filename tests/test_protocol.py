@@ -475,9 +475,11 @@ def test_run_all_hands_each_worker_the_plants_it_has_compiled_longest_first():
     assert sorted(taken[0] + taken[1]) == sorted(groups)
     plants = [{item for item in setup if item.endswith("/analytic")} for setup in setups]
     assert not plants[0] & plants[1]  # no plant compiled twice
-    for mine in taken:  # longest first within each plant
-        for plant in {get_task(g[1]).plant for g in mine}:
-            seq = [costs[g] for g in mine if get_task(g[1]).plant == plant]
+    # longest first among the groups of a plant that need the same set-up (next_group takes a
+    # group the worker has everything for first: a learned one once torch is loaded)
+    for mine in taken:
+        for kind in {cli.needs(g) for g in mine}:
+            seq = [costs[g] for g in mine if cli.needs(g) == kind]
             assert seq == sorted(seq, reverse=True)
     busy = [sum(costs[g] for g in mine) for mine in taken]  # estimated work, set-ups aside
     assert max(busy) < 1.5 * min(busy)
