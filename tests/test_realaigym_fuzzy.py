@@ -5,6 +5,7 @@ the reference's simulation (scripts/realaigym_recheck.py)."""
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.util
 import math
 from pathlib import Path
@@ -21,8 +22,8 @@ from fuzzygym.controllers.rollout import run_batch
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.plants.pendubot import PendubotParams
 from fuzzygym.envs.tasks import get_task
-from fuzzygym.leaderboard import realaigym
-from fuzzygym.tuners import TuneConfig, tune
+from fuzzygym.leaderboard import realaigym, realaigym_robustness
+from fuzzygym.tuners import TuneConfig, objective, tune
 from fuzzygym.tuners.objective import Constraint, Cost, evaluate, evaluate_many, known_metrics
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -176,7 +177,7 @@ def test_the_batch_is_its_singles_through_catches_handovers_and_rate_limits(task
 
 def test_board_objectives_are_refused_where_the_task_has_no_such_board():
     assert known_metrics(get_task(A0))[-2:] == ["swingup", "v1"]
-    assert known_metrics(get_task(C1))[-2:] == ["swingup", "v2"]
+    assert known_metrics(get_task(C1))[-3:] == ["swingup", "v2", "robustness_v2"]
     assert "v1" not in known_metrics(get_task("pendubot-swingup"))
     with pytest.raises(ValueError, match=r"objective 'v1' is the RealAIGym realaigym-v1 board's score; task"):
         Cost.parse("v1", get_task(C1))
@@ -186,6 +187,9 @@ def test_board_objectives_are_refused_where_the_task_has_no_such_board():
         Cost.parse("v1", get_task("pendubot-swingup"))
     with pytest.raises(ValueError, match=r"unknown metric 'v3'; .*or the board score 'v2'"):
         Cost.parse("v3", get_task(C1))
+    refused = r"objective 'robustness_v2' is .*realaigym-v2.* task 'realaigym-pendubot-a0'"
+    with pytest.raises(ValueError, match=refused):
+        Cost.parse("robustness_v2", get_task(A0))
     with pytest.raises(ValueError, match=r"unknown metric 'v1' in constraint"):
         Constraint.parse("v1<=0.2", get_task(A0))
     with pytest.raises(ValueError, match=r"objective 'v2' is the RealAIGym realaigym-v2 board's score"):
@@ -239,6 +243,53 @@ def test_a_batched_study_on_v1_tells_optuna_one_minus_the_score(tmp_path):
             assert trial.value == 1.0 - trial.user_attrs["metrics"]["score_v1"]
     assert values[0] == pytest.approx(1.0 - RECORDED[A0], abs=5e-9)  # the base set, trial 0 (below)
     assert values.count(1.0) == 2 and values.count(None) == 1  # measured: two fail, one spins up
+
+
+# A smaller robustness_v2 (51 episodes): the same code as the board's 722, in a test's time.
+SMALL_V2 = dataclasses.replace(realaigym_robustness.V2, n_var=3, repetitions=2, perturbation_repetitions=3)
+
+
+def test_the_robustness_objective_is_one_minus_the_sets_robustness_v2(monkeypatch):
+    """``robustness_v2`` costs 1 - robustness_v2_scores of the set (at the study's seed), batched
+    and one by one, alone and weighted beside ``v2``; it is recorded as score_robustness_v2."""
+    monkeypatch.setattr(objective, "ROBUSTNESS_V2_PROTOCOL", SMALL_V2)
+    monkeypatch.setattr(objective, "SETS_PER_ROBUSTNESS_RUN", 2)  # three sets: two runs
+    spec = get_task(C1)
+    sets = [tuned(C1), {}, {**tuned(C1), "handover": 0.2}]
+    costs = [Cost.parse("robustness_v2", spec), Cost.parse("v2+0.5*robustness_v2", spec)]
+    expected = realaigym_robustness.robustness_v2_scores("pendubot-fuzzy", spec, sets, 3, protocol=SMALL_V2)
+    assert expected[0] > 0.3 and expected[1] == 0.0  # measured: 0.506 and 0 (the paper set fails)
+    results = evaluate_many("pendubot-fuzzy", spec, sets, costs, seed=3)
+    for values, result, score in zip(sets, results, expected):
+        assert isinstance(result, tuple)
+        assert result[1]["score_robustness_v2"] == score
+        assert result[0] == [1.0 - score, 1.0 - result[1]["score_v2"] + 0.5 * (1.0 - score)]
+        assert evaluate("pendubot-fuzzy", spec, values, costs, seed=3)[0] == result[0]
+
+
+def test_a_study_on_robustness_v2_tells_optuna_one_minus_the_score(tmp_path, monkeypatch):
+    monkeypatch.setattr(objective, "ROBUSTNESS_V2_PROTOCOL", SMALL_V2)
+    config = TuneConfig(
+        task=C1,
+        controller="pendubot-fuzzy",
+        objective="robustness_v2",
+        search=["handover"],
+        base_params=str(ROOT / "tuned" / C1 / "pendubot-fuzzy.yaml"),
+        trials=2,
+        batch=2,
+        sampler="random",
+        storage=str(tmp_path / "rv2.db"),
+        progress=False,
+    )
+    trials = tune(config).trials
+    assert len(trials) == 2
+    for trial in trials:
+        score = trial.user_attrs["metrics"]["score_robustness_v2"]
+        assert trial.value == 1.0 - score
+        again = realaigym_robustness.robustness_v2_scores(
+            "pendubot-fuzzy", get_task(C1), [{**tuned(C1), **trial.params}], 0, protocol=SMALL_V2
+        )
+        assert again == [score]
 
 
 # --- the shipped tuned sets ------------------------------------------------------------------

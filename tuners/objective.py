@@ -15,6 +15,13 @@ test fails it). The scores are computed for a whole batch at once
 ``score_v1`` / ``score_v2``. A board score is known only at the end of an episode (it is no
 sum that only grows), so a study on one is not pruned on partial costs; an episode that
 diverges (the arm spun past the task's velocity bound) is a failed trial, as on every cost.
+
+``robustness_v2`` (on a task that declares the v2 board) is RealAIGym's robustness board as a
+cost: ``1 - score`` of the parameter set over that board's own 722 perturbed episodes
+(:func:`fuzzygym.leaderboard.realaigym_robustness.robustness_v2_scores`, at the study's seed),
+not of the trial's episode; it is recorded as ``score_robustness_v2``. A few sets share one
+batched run of the protocol (:data:`SETS_PER_ROBUSTNESS_RUN`: each set's traces take about 250
+MB), and a term may be weighted beside the others (``v2+robustness_v2``).
 """
 
 from __future__ import annotations
@@ -38,23 +45,28 @@ from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.perturbations import InputDelay, ObservationNoise
 from fuzzygym.envs.tasks import TaskSpec
 from fuzzygym.leaderboard import metrics as metric_functions
-from fuzzygym.leaderboard import realaigym
+from fuzzygym.leaderboard import realaigym, realaigym_robustness
 from fuzzygym.tuners.space import suggest
 
 # Per-episode board scores as objectives: objective name -> (the board a task declares in its
 # peer_scores, the key of leaderboard.realaigym.scores and of the trial's recorded metrics it
 # reads); the cost is 1 - score.
-# The place for RealAIGym's robustness board (robustness_v2, on the task that declares
-# realaigym-v2): it scores a parameter set over its own suite of perturbed episodes, not the
-# trial's episode, so it is not an entry here but a third kind of term beside these, evaluated
-# per parameter set in evaluate_many with the rollout (leaderboard.realaigym_robustness's
-# batched robustness_v2_scores(controller, task, params_list, seed)) and merged into each set's
-# metrics as board_scores' results are.
 BOARD_SCORES: dict[str, tuple[str, str]] = {
     "v1": ("realaigym-v1", "score_v1"),
     "v2": ("realaigym-v2", "score_v2"),
 }
-SPECIAL = ("swingup", *BOARD_SCORES)
+# Per-parameter-set board scores: RealAIGym's robustness board scores a set over its own suite of
+# perturbed episodes, not the trial's episode. Objective name -> (the board a task declares, the
+# recorded metric); the cost is 1 - score.
+SET_SCORES: dict[str, tuple[str, str]] = {
+    "robustness_v2": (realaigym_robustness.DECLARED_BY, realaigym_robustness.METRIC),
+}
+# Sets per batched run of robustness_v2: memory grows by about 250 MB a set (its 722 traces),
+# time less than in proportion (10.3 s for one set, 17.6 s for two).
+SETS_PER_ROBUSTNESS_RUN = 4
+# The protocol robustness_v2 objectives run (the reference's; a test runs a smaller one).
+ROBUSTNESS_V2_PROTOCOL = realaigym_robustness.V2
+SPECIAL = ("swingup", *BOARD_SCORES, *SET_SCORES)
 # Metrics that only grow as an episode goes on: their partial value is a lower bound of the
 # final one, so a trial already worse than the median can be pruned early.
 ACCUMULATING = ("iae", "ise", "itae", "effort")
@@ -64,16 +76,18 @@ CHECKPOINTS = 5
 
 
 def board_objectives(task: TaskSpec) -> list[str]:
-    """The board-score objectives (:data:`BOARD_SCORES`) of the boards ``task`` declares in its
-    ``peer_scores``: ``["v1"]`` on ``realaigym-pendubot-a0``, ``["v2"]`` on ``realaigym-pendubot``."""
-    return [name for name, (board, _) in BOARD_SCORES.items() if board in task.peer_scores]
+    """The board-score objectives (:data:`BOARD_SCORES`, :data:`SET_SCORES`) of the boards
+    ``task`` declares in its ``peer_scores``: ``["v1"]`` on ``realaigym-pendubot-a0``, ``["v2",
+    "robustness_v2"]`` on ``realaigym-pendubot``."""
+    boards = {**BOARD_SCORES, **SET_SCORES}
+    return [name for name, (board, _) in boards.items() if board in task.peer_scores]
 
 
 def known_metrics(task: TaskSpec) -> list[str]:
     """The keys :func:`fuzzygym.leaderboard.metrics.compute` returns on ``task``: every metric,
     and per joint (``itae_1``) or per actuator (``effort_2``) where the task has more than one;
     then the special costs (``swingup``; ``v1`` or ``v2`` on a task scored on that RealAIGym
-    board)."""
+    board, and ``robustness_v2`` on the one scored on RealAIGym's robustness board)."""
     names = list(metric_functions.NAMES)
     for group, count in (
         (metric_functions.PER_JOINT, task.n_dof),
@@ -102,8 +116,9 @@ class Cost:
                 raise ValueError(f"objective term {part!r} is not METRIC or WEIGHT*METRIC")
             weight = float(match.group(1)) if match.group(1) else 1.0
             name = match.group(2)
-            if name in BOARD_SCORES and name not in board_objectives(task):
-                board = BOARD_SCORES[name][0]
+            declared = {**BOARD_SCORES, **SET_SCORES}
+            if name in declared and name not in board_objectives(task):
+                board = declared[name][0]
                 raise ValueError(
                     f"objective {name!r} is the RealAIGym {board} board's score; task {task.name!r} is not"
                     f" scored on that board (its peer_scores: {list(task.peer_scores)})"
@@ -130,6 +145,8 @@ class Cost:
                 value = values["swingup_time"] if caught else task.horizon + values["closest_approach"]
             elif name in BOARD_SCORES:
                 value = 1.0 - values[BOARD_SCORES[name][1]]
+            elif name in SET_SCORES:
+                value = 1.0 - values[SET_SCORES[name][1]]
             else:
                 value = values[name]
             total += weight * value
@@ -261,9 +278,12 @@ def evaluate(
     set. Raises :class:`TrialFailed` on divergence or a NaN cost.
     """
     traces = _rollouts(controller, task, params, costs, scenarios, seed, report)
+    metrics = _metrics([traces], task, costs, scenarios)[0]
+    if not any(trace.diverged for trace in traces):
+        metrics = _with_set_scores(metrics, set_scores(controller, task, [params], costs, seed)[0])
     return _score(
         traces,
-        _metrics([traces], task, costs, scenarios)[0],
+        metrics,
         task,
         costs,
         how,
@@ -327,6 +347,8 @@ def evaluate_many(
     per_set = [traces[i * n : (i + 1) * n] for i in range(len(params))]
     scored = [i for i in range(len(params)) if i not in pruned and not any(t.diverged for t in per_set[i])]
     metrics = dict(zip(scored, _metrics([per_set[i] for i in scored], task, costs, scenarios)))
+    extra = set_scores(controller, task, [params[i] for i in scored], costs, seed)
+    metrics = {i: _with_set_scores(metrics[i], scores) for i, scores in zip(scored, extra)}
     results: list[tuple[list[float], dict[str, float]] | TrialFailed | optuna.TrialPruned] = []
     for i, traces_ in enumerate(per_set):
         diverged = [k for k, trace in enumerate(traces_) if trace.diverged]
@@ -348,11 +370,11 @@ def evaluate_many(
 
 def needed_metrics(costs: Sequence[Cost]) -> set[str]:
     """The metrics the costs read (``swingup`` reads success, swingup time and closest approach;
-    a board score reads none of them: :func:`board_scores` gives it)."""
+    a board score reads none of them: :func:`board_scores` or :func:`set_scores` gives it)."""
     names: set[str] = set()
     for cost in costs:
         for _, name in cost.terms:
-            if name in BOARD_SCORES:
+            if name in BOARD_SCORES or name in SET_SCORES:
                 continue
             names |= {"success", "swingup_time", "closest_approach"} if name in SPECIAL else {name}
     return names
@@ -380,6 +402,35 @@ def board_scores(
         {key: 0.0 if trace.left_region or trace.diverged else float(result[key]) for key in keys}
         for trace, result in zip(traces, results)
     ]
+
+
+def set_scores(
+    controller: str,
+    task: TaskSpec,
+    params: Sequence[Mapping[str, Any]],
+    costs: Sequence[Cost],
+    seed: int,
+) -> list[dict[str, float]]:
+    """Per parameter set, the per-set board scores (:data:`SET_SCORES`) the costs read, keyed as
+    recorded (``score_robustness_v2``): robustness_v2 of each set on ``task`` at ``seed``,
+    :data:`SETS_PER_ROBUSTNESS_RUN` sets to a batched run of the protocol."""
+    names = list(dict.fromkeys(n for cost in costs for _, n in cost.terms if n in SET_SCORES))
+    out: list[dict[str, float]] = [{} for _ in params]
+    if "robustness_v2" in names:
+        key = SET_SCORES["robustness_v2"][1]
+        for start in range(0, len(params), SETS_PER_ROBUSTNESS_RUN):
+            chunk = list(params[start : start + SETS_PER_ROBUSTNESS_RUN])
+            scores = realaigym_robustness.robustness_v2_scores(
+                controller, task, chunk, seed, protocol=ROBUSTNESS_V2_PROTOCOL
+            )
+            for k, score in enumerate(scores):
+                out[start + k][key] = float(score)
+    return out
+
+
+def _with_set_scores(metrics: list[dict], scores: Mapping[str, float]) -> list[dict]:
+    """A set's per-scenario metrics with its per-set scores added to each scenario's."""
+    return [{**values, **scores} for values in metrics]
 
 
 def _metrics(

@@ -123,7 +123,8 @@ class TuneConfig:
     objective: str | None = option(
         None,
         "metric or weighted sum, e.g. itae or itae+0.01*effort; on a RealAIGym task v1 or v2, that"
-        " board's score (cost 1 - score) (default: the task's)",
+        " board's score, or robustness_v2, RealAIGym's robustness board (each cost 1 - score)"
+        " (default: the task's)",
         group=COST,
     )
     objectives: list[str] = option(
