@@ -1,9 +1,12 @@
 """What a finished study leaves behind: the best parameters where ``controllers.make`` loads
-them, a comparison with the ``paper`` set, and plots."""
+them, a table of its trials beside them, a comparison with the ``paper`` set, and plots."""
 
 from __future__ import annotations
 
+import csv
 import math
+import warnings
+from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -14,9 +17,9 @@ from optuna.trial import TrialState
 
 from fuzzygym import controllers
 from fuzzygym.controllers.adapter import EpisodeTrace
-from fuzzygym.tuners.objective import NOMINAL, Cost, draw_scenarios, evaluate
+from fuzzygym.tuners.objective import NOMINAL, Cost, evaluate
 from fuzzygym.tuners.storage import folder_problem
-from fuzzygym.tuners.study import TuneConfig, inside
+from fuzzygym.tuners.study import SETTINGS_KEY, TuneConfig, inside
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -40,6 +43,77 @@ def tuned_path(task: str, controller: str, root: Path = TUNED_DIR) -> Path:
     return root / task / f"{controller}.yaml"
 
 
+def trials_path(task: str, controller: str, root: Path = TUNED_DIR) -> Path:
+    """The study's trials table, written beside the saved set (:func:`write_trials_csv`)."""
+    return root / task / f"{controller}.trials.csv"
+
+
+def write_trials_csv(study: optuna.Study, path: Path) -> Path:
+    """One row per trial of ``study``: ``number,state,value_0[,value_1...]``, then
+    ``metric:<name>`` for every name in any trial's ``user_attrs["metrics"]`` (sorted; an empty
+    cell where a trial lacks it, and empty values for a trial that has none, pruned or failed).
+    Robust studies record there the nominal metrics and ``robustness``/``robustness_<category>``.
+    """
+    trials = sorted(study.get_trials(deepcopy=False), key=lambda t: t.number)
+    n_values = len(study.directions)
+    names = sorted({str(k) for t in trials for k in (t.user_attrs.get("metrics") or {})})
+    with path.open("w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(
+            ["number", "state", *(f"value_{i}" for i in range(n_values)), *(f"metric:{n}" for n in names)]
+        )
+        for t in trials:
+            values = list(t.values) if t.values is not None else []
+            values = (values + [""] * n_values)[:n_values]
+            metrics = t.user_attrs.get("metrics") or {}
+            writer.writerow([t.number, t.state.name, *values, *(metrics.get(n, "") for n in names)])
+    return path
+
+
+def nsga2_budget(config: TuneConfig, study: optuna.Study) -> dict[str, Any] | None:
+    """What a multi-objective study's budget buys: NSGA-II's ``population`` (the study's stored
+    one, else ``config``'s), the ``generations`` its ``trials`` make (the first random; a
+    ``remainder`` of trials starts one more), and the generations its trials ``reached`` (from
+    Optuna's generation mark on each trial; failed trials count in none). ``None`` for a
+    single-objective study."""
+    if len(study.directions) < 2:
+        return None
+    settings = study.user_attrs.get(SETTINGS_KEY) or {}
+    population = settings.get("population") or config.population_size()
+    if not population:
+        return None
+    key = optuna.samplers.NSGAIISampler._get_generation_key()
+    marks = [t.system_attrs.get(key) for t in study.get_trials(deepcopy=False)]
+    reached = max((m for m in marks if isinstance(m, int)), default=None)
+    return {
+        "population": int(population),
+        "trials": config.trials,
+        "generations": config.trials // population,
+        "remainder": config.trials % population,
+        "reached": None if reached is None else reached + 1,
+    }
+
+
+def nsga2_text(budget: dict[str, Any]) -> str:
+    """E.g. ``NSGA-II: population 8, 40 trials = 5 generations (the first random)``."""
+    population, trials, generations = budget["population"], budget["trials"], budget["generations"]
+    head = f"NSGA-II: population {population}, {trials} trials = "
+    if generations == 0:
+        text = head + "less than one generation: random sampling only"
+    else:
+        text = head + f"{generations} generation{'s' if generations > 1 else ''} (the first random"
+        if generations == 1:
+            text += ": random sampling only"
+        text += ")"
+        if budget["remainder"]:
+            text += f" and {budget['remainder']} trial(s) of one more"
+    reached = budget.get("reached")
+    wanted = generations + (1 if budget["remainder"] else 0)
+    if reached is not None and reached != max(1, wanted):
+        text += f"; the trials reached {reached}"
+    return text
+
+
 def check_out(root: Path, task: str, controller: str) -> None:
     """``ValueError`` unless the tuned set and its plots can be written under ``root``
     (checked before the study runs; creates nothing)."""
@@ -58,10 +132,17 @@ def check_out(root: Path, task: str, controller: str) -> None:
 def study_evaluate(config: TuneConfig, task, params, costs):
     """The study's costs of ``params`` (its scenarios, aggregate and seed); the metrics its
     constraints read (the first scenario's, as in the trials); the nominal plant's metrics."""
-    scenarios = draw_scenarios(task, config.robust, config.seed) if config.robust else [NOMINAL]
+    scenarios = config.robust_worlds(task)
     try:
         totals, values = evaluate(
-            config.controller, task, params, costs, scenarios, config.aggregate, config.seed
+            config.controller,
+            task,
+            params,
+            costs,
+            scenarios,
+            config.aggregate,
+            config.seed,
+            failure_cost=config.resolved_failure_cost(task, costs),
         )
         shown = values
         if config.robust:
@@ -109,6 +190,9 @@ def summarize(
         if t.datetime_complete and t.datetime_start and "over_budget" not in t.user_attrs
     ]
     summary["trial_seconds_total"] = float(sum(durations))
+    budget = nsga2_budget(config, study)
+    if budget is not None:
+        summary["nsga2"] = budget
     if not completed:
         summary["best"] = None
         return summary
@@ -171,8 +255,11 @@ def summarize(
         )
     )
     summary["saved"] = str(path)
+    summary["trials_csv"] = str(write_trials_csv(study, trials_path(task.name, config.controller, root)))
     if plots:
-        summary["plots"] = draw(config, study, best, paper, path.parent / config.controller)
+        chosen = source if source.startswith("trial") else f"the {config.base_params} set"
+        marks = {f"{config.base_params} set": paper_costs, f"saved set ({chosen})": best_costs}
+        summary["plots"] = draw(config, study, best, paper, path.parent / config.controller, marks)
     return summary
 
 
@@ -190,8 +277,17 @@ def _main(values: dict[str, Any]) -> dict[str, Any]:
     )
 
 
-def draw(config: TuneConfig, study: optuna.Study, best: dict, paper: dict, folder: Path) -> list[str]:
-    """Optimisation history, parameter importances, and the responses of best vs paper."""
+def draw(
+    config: TuneConfig,
+    study: optuna.Study,
+    best: dict,
+    paper: dict,
+    folder: Path,
+    marks: dict[str, Sequence[float]] | None = None,
+) -> list[str]:
+    """Optimisation history and parameter importances (one objective) or the Pareto front
+    (several, with ``marks``: label -> costs, see :func:`pareto_figure`), and the responses of
+    best vs paper."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -222,7 +318,12 @@ def draw(config: TuneConfig, study: optuna.Study, best: dict, paper: dict, folde
                 plt.close(fig)
                 written.append(str(folder / "importances.png"))
     else:
-        fig = _figure_of(optuna_plots.plot_pareto_front(study))
+        fig = pareto_figure(
+            study,
+            config.cost_texts(),
+            marks or {},
+            f"{config.controller} on {config.resolved_task().name}",
+        )
         fig.savefig(folder / "pareto.png", dpi=110)
         plt.close(fig)
         written.append(str(folder / "pareto.png"))
@@ -235,6 +336,59 @@ def draw(config: TuneConfig, study: optuna.Study, best: dict, paper: dict, folde
     plt.close(figure)
     written.append(str(folder / "response.png"))
     return written
+
+
+MARK_STYLES: tuple[dict[str, Any], ...] = (
+    {"marker": "*", "s": 260, "color": "black", "zorder": 5},
+    {"marker": "o", "s": 170, "facecolors": "none", "edgecolors": "tab:green", "linewidths": 2, "zorder": 6},
+)
+
+
+def pareto_figure(
+    study: optuna.Study, names: Sequence[str], marks: dict[str, Sequence[float]], title: str = ""
+) -> Figure:
+    """The trials of a multi-objective ``study`` on axes named by its objectives (``names``),
+    its Pareto front, and each of ``marks`` (label -> its costs: the base set first, a black
+    star, then the saved set, a green ring; a set whose costs are not finite is named in the
+    legend, not drawn). Two objectives on a plane (an axis whose values span more than two
+    decades is logarithmic, and its label says so), three in 3-D; of more, the first two."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from optuna.visualization import matplotlib as optuna_plots
+
+    names = list(names)
+    shown = len(names) if len(names) <= 3 else 2
+    targets = None if len(names) <= 3 else (lambda t: tuple(t.values[:2]))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        ax = optuna_plots.plot_pareto_front(study, target_names=names[:shown], targets=targets)
+    relabel = {"Trial": "trial", "Feasible Trial": "feasible trial", "Best Trial": "Pareto front"}
+    relabel["Infeasible Trial"] = "infeasible trial"
+    for collection in ax.collections:
+        collection.set_label(relabel.get(str(collection.get_label()), collection.get_label()))
+    for i, (label, costs) in enumerate(marks.items()):
+        style = MARK_STYLES[min(i, len(MARK_STYLES) - 1)]
+        point = [float(c) for c in list(costs)[:shown]]
+        if len(point) < shown or not all(math.isfinite(c) for c in point):
+            ax.plot([], [], " ", label=f"{label}: no finite cost, not drawn")
+            continue
+        ax.scatter(*([c] for c in point), label=label, **style)
+    if shown == 2:
+        groups = [np.asarray(c.get_offsets(), dtype=float).reshape(-1, 2) for c in ax.collections]
+        points = np.concatenate([np.empty((0, 2)), *groups])
+        for axis, name in enumerate(names[:2]):
+            values = points[np.isfinite(points[:, axis]), axis]
+            if values.size and values.min() > 0 and values.max() / values.min() > 100:
+                (ax.set_xscale if axis == 0 else ax.set_yscale)("log")
+                (ax.set_xlabel if axis == 0 else ax.set_ylabel)(f"{name} (log scale)")
+    extra = f" (the first two of {len(names)} objectives)" if len(names) > 3 else ""
+    ax.set_title(f"Pareto front{': ' + title if title else ''}{extra}")
+    ax.legend(loc="best", fontsize=8)
+    figure = _figure_of(ax)
+    figure.set_size_inches(8, 5.5)
+    figure.tight_layout()
+    return figure
 
 
 def _figure_of(ax: Axes) -> Figure:
@@ -294,6 +448,8 @@ def print_summary(summary: dict[str, Any]) -> None:
     console = Console(width=110)
     counts = ", ".join(f"{n} {k}" for k, n in summary["trials"].items() if n)
     console.print(f"study [bold]{summary['study']}[/] on {summary['storage']}: {counts}")
+    if "nsga2" in summary:
+        console.print(nsga2_text(summary["nsga2"]))
     if not summary.get("best"):
         console.print("no completed trial yet")
         return
@@ -339,8 +495,9 @@ def print_summary(summary: dict[str, Any]) -> None:
             " may cost more than it"
         )
     console.print(f"saved: {summary['best'].get('source', 'the best trial')}")
+    trials = f" (its trials: {summary['trials_csv']})" if "trials_csv" in summary else ""
     console.print(
-        f"best parameters saved to {summary['saved']}; plots: {', '.join(summary.get('plots', []))}"
+        f"best parameters saved to {summary['saved']}{trials}; plots: {', '.join(summary.get('plots', []))}"
     )
 
 
