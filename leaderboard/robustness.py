@@ -37,6 +37,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import gymnasium as gym
+import numpy as np
 
 from fuzzygym.envs import perturbations
 from fuzzygym.envs.env import FuzzyGymEnv
@@ -150,6 +151,81 @@ def _all(task: TaskSpec) -> list[Perturbation]:
     ]
     out += [_wrapped("initial_state", f"±{s:g}", "InitialSpread", spread=s) for s in INITIAL_SPREADS]
     return out + _engines(task)
+
+
+# The categories drawn_suite draws from: all but ``engine``, whose pymunk plant runs one copy
+# after another in a batched rollout (it stays in the suite: a category a robust study never sees).
+DRAWN_CATEGORIES = tuple(name for name in CATEGORIES if name != "engine")
+
+
+def _drawn_level(task: TaskSpec, category: str, rng: np.random.Generator) -> Perturbation:
+    """One world of ``category`` at a level drawn within the span of the suite's levels."""
+    wrapped = _wrapped
+    if category == "mismatch":
+        nominal = task.plant_params().as_dict()
+        named = [  # the seeds' cases (hpend J, vpend inertia schedules) as the suite has them
+            p for p in _mismatch(task) if not p.level.rsplit("x", 1)[-1][:1].isdigit()
+        ]
+        scaled = [n for n, v in nominal.items() if not isinstance(v, bool) and isinstance(v, float) and v > 0]
+        pick = int(rng.integers(len(scaled) + len(named)))
+        if pick >= len(scaled):
+            return named[pick - len(scaled)]
+        name, scale = scaled[pick], float(rng.uniform(*MISMATCH_SCALES))
+        return Perturbation("mismatch", f"{name}x{scale:.3f}", {name: nominal[name] * scale})
+    if category == "delay":
+        steps = int(rng.integers(min(DELAYS), max(DELAYS) + 1))
+        return wrapped("delay", f"{steps}T", "InputDelay", steps=steps)
+    if category == "noise":
+        low, high = min(NOISE_STDS), max(NOISE_STDS)
+        std = float(np.exp(rng.uniform(np.log(low), np.log(high))))
+        return wrapped("noise", f"std={std:.4f}", "ObservationNoise", std=std)
+    if category == "encoder":
+        counts, window = ENCODER[0]
+        counts = int(rng.integers(counts, 2 * counts + 1))  # at least the suite's 1250 counts
+        window = int(rng.integers(2, window + 2))
+        return wrapped(
+            "encoder",
+            f"{counts}cpr/{window}",
+            "EncoderQuantization",
+            counts_per_rev=counts,
+            velocity_window=window,
+        )
+    if category == "torque_noise":
+        std = float(rng.uniform(min(TORQUE_NOISE_STDS), max(TORQUE_NOISE_STDS)))
+        return wrapped("torque_noise", f"std={std:.3f}", "TorqueNoise", std=std)
+    if category == "actuator":
+        k = float(rng.uniform(min(ACTUATOR_KS), max(ACTUATOR_KS)))
+        return wrapped("actuator", f"k={k:.3f}", "FirstOrderActuator", k=k)
+    if category == "disturbance":
+        (low, duration, period), (high, _, _) = DISTURBANCES
+        m = float(rng.uniform(low, high))
+        return wrapped(
+            "disturbance",
+            f"{m:.3f}x{duration:g}s/{period:g}s",
+            "DisturbancePulses",
+            magnitude=m,
+            duration=duration,
+            period=period,
+        )
+    if category == "initial_state":
+        spread = float(rng.uniform(min(INITIAL_SPREADS), max(INITIAL_SPREADS)))
+        return wrapped("initial_state", f"±{spread:.3f}", "InitialSpread", spread=spread)
+    raise ValueError(f"category {category!r} is not drawn; choose from {list(DRAWN_CATEGORIES)}")
+
+
+def drawn_suite(task: TaskSpec | str, n: int, seed: int) -> list[Perturbation]:
+    """``n`` worlds of the suite's kinds at drawn levels (a robust study's worlds, and other
+    draws for a check on worlds a study never saw): category ``k % 8`` of
+    :data:`DRAWN_CATEGORIES` for world ``k`` (16 worlds are two a category), each at a level
+    drawn within the span of the suite's levels of it: mismatch one plant parameter x U(0.75,
+    1.25) or one of the seeds' cases, delay 1-10 periods, noise log-uniform 0.001-0.05, encoder
+    1250-2500 counts/rev with a 2-4 sample velocity window, torque noise 0.05-0.2, actuator k
+    0.1-0.5, disturbance 0.2-0.5 torque limits, initial spread 0.05-0.2."""
+    task = get_task(task) if isinstance(task, str) else task
+    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
+        raise ValueError(f"n = {n!r} must be an integer >= 1")
+    rng = np.random.default_rng([seed, 2027])
+    return [_drawn_level(task, DRAWN_CATEGORIES[k % len(DRAWN_CATEGORIES)], rng) for k in range(n)]
 
 
 def suite(

@@ -46,6 +46,7 @@ from fuzzygym.envs.perturbations import InputDelay, ObservationNoise
 from fuzzygym.envs.tasks import TaskSpec
 from fuzzygym.leaderboard import metrics as metric_functions
 from fuzzygym.leaderboard import realaigym, realaigym_robustness
+from fuzzygym.leaderboard import robustness as suite_module
 from fuzzygym.tuners.space import suggest
 
 # Per-episode board scores as objectives: objective name -> (the board a task declares in its
@@ -245,6 +246,60 @@ def draw_scenarios(task: TaskSpec, n: int, seed: int) -> list[Scenario]:
     ]
 
 
+NOMINAL_CATEGORY = "nominal"
+
+
+@dataclass(frozen=True)
+class SuiteScenario:
+    """One world of the robustness suite's kind (a :class:`fuzzygym.leaderboard.robustness.Perturbation`)
+    as a robust study's scenario; category ``nominal`` is the unperturbed task."""
+
+    perturbation: suite_module.Perturbation
+
+    @property
+    def category(self) -> str:
+        return self.perturbation.category
+
+    def make_env(self, task: TaskSpec) -> gym.Env:
+        return self.perturbation.make_env(task)
+
+    def params(self, task: TaskSpec) -> dict[str, Any]:
+        return dict(self.perturbation.params)
+
+    def entry(self, task: TaskSpec) -> suite_module.Perturbation:
+        return self.perturbation
+
+
+SUITE_NOMINAL = SuiteScenario(suite_module.Perturbation(NOMINAL_CATEGORY, "nominal"))
+
+
+def draw_suite_scenarios(task: TaskSpec, n: int, seed: int) -> list[SuiteScenario]:
+    """The nominal task, then the ``n`` worlds of the robustness suite's kinds that
+    :func:`fuzzygym.leaderboard.robustness.drawn_suite` draws from ``seed`` (the categories in
+    turn, each at a level drawn within the span of the suite's levels), the same for every trial
+    (common random numbers). Another ``seed`` draws other worlds: the check on perturbations a
+    study never saw."""
+    integer("robust", n, 1)
+    return [SUITE_NOMINAL, *(SuiteScenario(world) for world in suite_module.drawn_suite(task, n, seed))]
+
+
+def robustness_share(scenarios: Sequence[Any], successes: Sequence[float]) -> dict[str, float]:
+    """The leaderboard's robustness score on a robust study's worlds: per category (the
+    scenarios' ``category``; ``nominal`` left out) the share of successful episodes, ``robustness``
+    their mean, as ``robustness`` and ``robustness_<category>``; ``{}`` for worlds without
+    categories."""
+    by_category: dict[str, list[float]] = {}
+    for scenario, success in zip(scenarios, successes):
+        category = getattr(scenario, "category", None)
+        if category is None or category == NOMINAL_CATEGORY:
+            continue
+        by_category.setdefault(category, []).append(1.0 if success > 0 else 0.0)
+    if not by_category:
+        return {}
+    shares = {f"robustness_{name}": float(np.mean(values)) for name, values in by_category.items()}
+    return {"robustness": float(np.mean(list(shares.values()))), **shares}
+
+
 def aggregate(costs: Sequence[float], how: str) -> float:
     """``mean``, or ``cvar`` (the mean of the worst 25 %)."""
     ordered = np.sort(np.asarray(costs, dtype=np.float64))
@@ -269,8 +324,13 @@ def evaluate(
     how: str = "mean",
     seed: int = 0,
     report: Callable[[float, int], None] | None = None,
+    failure_cost: float | None = None,
 ) -> tuple[list[float], dict[str, float]]:
     """Costs (one per objective) of ``params``, and the metrics of the first scenario.
+
+    ``failure_cost``: added to a scenario's costs where its episode fails the task's success
+    test (a robust study on the suite's worlds, :func:`draw_suite_scenarios`); the metrics then
+    also carry the share of successes per category (:func:`robustness_share`).
 
     ``report(value, step)`` receives intermediate values of the first cost: the partial cost
     at ``CHECKPOINTS`` points of a nominal episode (for costs that only accumulate, such as ITAE: a
@@ -282,12 +342,7 @@ def evaluate(
     if not any(trace.diverged for trace in traces):
         metrics = _with_set_scores(metrics, set_scores(controller, task, [params], costs, seed)[0])
     return _score(
-        traces,
-        metrics,
-        task,
-        costs,
-        how,
-        report if len(scenarios) > 1 else None,
+        traces, metrics, task, costs, how, report if len(scenarios) > 1 else None, scenarios, failure_cost
     )
 
 
@@ -300,6 +355,7 @@ def evaluate_many(
     how: str = "mean",
     seed: int = 0,
     prune: Callable[[int, float, int], bool] | None = None,
+    failure_cost: float | None = None,
 ) -> list[tuple[list[float], dict[str, float]] | TrialFailed | optuna.TrialPruned]:
     """:func:`evaluate` of every parameter set in ``params`` at once: one batched rollout of
     ``len(params) x len(scenarios)`` copies. Per set, its ``(costs, metrics)``, the
@@ -362,7 +418,7 @@ def evaluate_many(
             )
             continue
         try:
-            results.append(_score(traces_, metrics[i], task, costs, how, None))
+            results.append(_score(traces_, metrics[i], task, costs, how, None, scenarios, failure_cost))
         except TrialFailed as failure:
             results.append(failure)
     return results
@@ -444,10 +500,9 @@ def _metrics(
     (recorded with the trial), only what the costs read of the others; and the board scores
     the costs read (:func:`board_scores`; set ``k``'s episode ``j`` ran in ``scenarios[j]``)."""
     firsts = metric_functions.compute_many([traces[0] for traces in per_set], task)
+    names = needed_metrics(costs) | ({"success"} if _categorised(scenarios) else set())
     others = iter(
-        metric_functions.compute_many(
-            [trace for traces in per_set for trace in traces[1:]], task, needed_metrics(costs)
-        )
+        metric_functions.compute_many([trace for traces in per_set for trace in traces[1:]], task, names)
     )
     boards = iter(
         board_scores(
@@ -463,25 +518,37 @@ def _metrics(
     ]
 
 
+def _categorised(scenarios: Sequence[Any]) -> bool:
+    """Whether the worlds are the suite's kinds (they have categories: success is scored)."""
+    return any(getattr(scenario, "category", None) is not None for scenario in scenarios)
+
+
 def _divergence(trace, k: int) -> TrialFailed:
     return TrialFailed(f"simulation diverged at t = {trace.time[-1]:.3f} s (scenario {k})")
 
 
-def _score(traces, values, task, costs, how, report) -> tuple[list[float], dict[str, float]]:
+def _score(
+    traces, values, task, costs, how, report, scenarios=(NOMINAL,), failure_cost=None
+) -> tuple[list[float], dict[str, float]]:
     """The aggregated costs of one parameter set's episodes (one per scenario, in order, with
-    their metrics ``values``) and the metrics of the first; ``report`` gets the running
-    aggregate after each episode."""
+    their metrics ``values``) and the metrics of the first (with the shares of successes per
+    category where the worlds have categories); ``report`` gets the running aggregate after each
+    episode; ``failure_cost`` is added to the costs of a failed episode."""
     per_scenario: list[list[float]] = []
     for k, (trace, metrics) in enumerate(zip(traces, values)):
         if trace.diverged:
             raise _divergence(trace, k)
         scenario_costs = [cost(metrics, task) for cost in costs]
+        if failure_cost is not None and not metrics["success"] > 0:
+            scenario_costs = [c + failure_cost for c in scenario_costs]
         if not all(math.isfinite(c) for c in scenario_costs):
             raise TrialFailed(f"cost is not finite ({scenario_costs}) in scenario {k}")
         per_scenario.append(scenario_costs)
         if report is not None:
             report(aggregate([c[0] for c in per_scenario], how), k)
     totals = [aggregate([c[i] for c in per_scenario], how) for i in range(len(costs))]
+    if _categorised(scenarios):
+        return totals, {**values[0], **robustness_share(scenarios, [v["success"] for v in values])}
     return totals, values[0]
 
 
@@ -522,8 +589,10 @@ class Objective:
         seed: int = 0,
         worker: int = 0,
         constraints: Sequence[Constraint] = (),
+        failure_cost: float | None = None,
     ):
         self.worker = worker
+        self.failure_cost = failure_cost
         # Called first with each trial (the study's budget check); may raise to skip the trial.
         self.guard: Callable[[optuna.Trial], None] | None = None
         self.constraints = list(constraints)
@@ -587,6 +656,7 @@ class Objective:
                 self.how,
                 self.seed,
                 report if single else None,
+                self.failure_cost,
             )
         except TrialFailed as failure:
             return self.finish(trial, failure)  # multi-objective: NaN values, recorded as failed

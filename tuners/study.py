@@ -45,7 +45,17 @@ from fuzzygym.envs.cli_args import comma_list, integer, option, seconds
 from fuzzygym.envs.tasks import ENV_IDS, TaskSpec, get_task
 from fuzzygym.tuners import rdb_batch
 from fuzzygym.tuners.batched import MirroredStudy, Outcome, Pending
-from fuzzygym.tuners.objective import NOMINAL, Constraint, Cost, Objective, draw_scenarios, evaluate_many
+from fuzzygym.tuners.objective import (
+    NOMINAL,
+    Constraint,
+    Cost,
+    Objective,
+    TrialFailed,
+    draw_scenarios,
+    draw_suite_scenarios,
+    evaluate,
+    evaluate_many,
+)
 from fuzzygym.tuners.pruner import LatestMedianPruner
 from fuzzygym.tuners.space import select
 from fuzzygym.tuners.storage import DEFAULT_STORAGE, has_heartbeat, is_memory, open_storage
@@ -68,6 +78,9 @@ SETTING_FLAGS = {
     "sampler": "--sampler",
     "seed": "--seed",
     "batch": "--batch",
+    "worlds": "--worlds",
+    "failure_cost": "--failure-cost",
+    "population": "--population",
 }
 
 
@@ -146,6 +159,21 @@ class TuneConfig:
         0, "score every trial on N perturbed plants", type=integer("robust", 0), metavar="N", group=COST
     )
     aggregate: str = option("mean", "how robust scores combine", choices=("mean", "cvar"), group=COST)
+    worlds: str = option(
+        "mixed",
+        "the robust plants: mixed (every one a mismatch, a delay and noise at once) or suite (the"
+        " nominal plant, then the robustness suite's categories in turn at drawn levels; a failed"
+        " episode costs --failure-cost more) (default: %(default)s)",
+        choices=("mixed", "suite"),
+        group=COST,
+    )
+    failure_cost: float | None = option(
+        None,
+        "with --worlds suite, what an episode that fails the task's success test adds to its cost"
+        " (default: the base set's nominal cost)",
+        type=float,
+        group=COST,
+    )
     trials: int = option(
         150,
         "finished trials the study should hold (default: %(default)s)",
@@ -176,7 +204,24 @@ class TuneConfig:
         type=integer("batch", 1),
         group=RUN,
     )
+    population: int | None = option(
+        None,
+        "NSGA-II's population per generation in a multi-objective study (default: trials // 5,"
+        " 4 to 50, so that the budget buys at least five generations where it can)",
+        type=integer("population", 2),
+        group=RUN,
+    )
     progress: bool = True  # a progress bar (tune.py: off with --json)
+
+    def population_size(self) -> int | None:
+        """NSGA-II's population of this (multi-objective) study: ``population``, or the budget's
+        fifth within 4 to 50 (Optuna's default is 50: a 40-trial study would never leave its
+        first, random, generation); ``None`` for a single-objective study."""
+        if len(self.cost_texts()) < 2:
+            return None
+        if self.population is not None:
+            return self.population
+        return min(50, max(4, self.trials // 5))
 
     def __post_init__(self) -> None:
         if isinstance(self.task, str) and self.task in ENV_IDS:  # a Gymnasium id names its task
@@ -201,8 +246,37 @@ class TuneConfig:
         if self.constraints:
             parts.append("s.t. " + ",".join(self.constraints))
         if self.robust:
-            parts.append(f"robust{self.robust}-{self.aggregate}")
+            parts.append(
+                f"robust{self.robust}-{self.aggregate}" + ("-suite" if self.worlds == "suite" else "")
+            )
         return "/".join(parts)
+
+    def robust_worlds(self, task: TaskSpec) -> list[Any]:
+        """The scenarios every trial is scored on: the nominal plant alone, or ``robust``
+        perturbed worlds (:func:`~fuzzygym.tuners.objective.draw_scenarios`, or with ``worlds =
+        "suite"`` the nominal plant and the suite's kinds,
+        :func:`~fuzzygym.tuners.objective.draw_suite_scenarios`), drawn from the study's seed."""
+        if not self.robust:
+            return [NOMINAL]
+        if self.worlds == "suite":
+            return list(draw_suite_scenarios(task, self.robust, self.seed))
+        return list(draw_scenarios(task, self.robust, self.seed))
+
+    def resolved_failure_cost(self, task: TaskSpec, costs: Sequence[Cost]) -> float | None:
+        """What a failed episode adds to its cost: ``None`` unless ``worlds == "suite"``;
+        ``failure_cost`` if given, else the base set's nominal first cost (1 where that
+        episode diverges or costs nothing)."""
+        if self.worlds != "suite" or not self.robust:
+            return None
+        if self.failure_cost is not None:
+            return float(self.failure_cost)
+        try:
+            value = evaluate(self.controller, task, self.base_set(task), list(costs)[:1], seed=self.seed)[0][
+                0
+            ]
+        except TrialFailed:
+            return 1.0
+        return float(value) if math.isfinite(value) and value > 0 else 1.0
 
     def parsed_constraints(self) -> list[Constraint]:
         task = self.resolved_task()
@@ -259,8 +333,28 @@ class TuneConfig:
             isinstance(self.timeout, (int, float)) and math.isfinite(self.timeout) and self.timeout > 0
         ):
             raise ValueError(f"timeout = {self.timeout!r} must be a finite number of seconds > 0")
+        if self.population is not None:
+            checks.integer("population", self.population, 2)
+            if len(costs) < 2:
+                raise ValueError(
+                    f"population = {self.population!r} is NSGA-II's: it needs a multi-objective study"
+                    " (--objectives)"
+                )
         if self.aggregate not in ("mean", "cvar"):
             raise ValueError(f"aggregate = {self.aggregate!r}; choose 'mean' or 'cvar'")
+        if self.worlds != "mixed" and not self.robust:
+            raise ValueError(f"worlds = {self.worlds!r} draws the robust plants: it needs robust >= 1")
+        if self.worlds not in ("mixed", "suite"):
+            raise ValueError(f"worlds = {self.worlds!r}; choose 'mixed' or 'suite'")
+        if self.failure_cost is not None and (
+            self.worlds != "suite"
+            or not isinstance(self.failure_cost, (int, float))
+            or not math.isfinite(self.failure_cost)
+            or self.failure_cost < 0
+        ):
+            raise ValueError(
+                f"failure_cost = {self.failure_cost!r} must be a finite number >= 0, with worlds = 'suite'"
+            )
         if self.aggregate != "mean" and not self.robust:
             raise ValueError(f"aggregate = {self.aggregate!r} combines robust scores: it needs robust >= 1")
         if self.workers > 1 and is_memory(self.storage):
@@ -286,6 +380,11 @@ class TuneConfig:
         }
         if self.batch > 1:  # it shapes the trials (population samplers); absent means 1
             value["batch"] = self.batch
+        if self.worlds != "mixed":  # absent means mixed: older studies resume
+            value["worlds"] = self.worlds
+            value["failure_cost"] = self.failure_cost
+        if self.population_size() is not None:
+            value["population"] = self.population_size()
         return json.loads(json.dumps(value))
 
     def to_json(self) -> str:
@@ -327,15 +426,18 @@ def describe_difference(key: str, stored: Any, wanted: Any) -> str:
     return f"{flag}: the study has {stored!r}, this command {wanted!r}"
 
 
-def make_sampler(name: str, seed: int, n_objectives: int, batch: int = 1) -> optuna.samplers.BaseSampler:
+def make_sampler(
+    name: str, seed: int, n_objectives: int, batch: int = 1, population: int | None = None
+) -> optuna.samplers.BaseSampler:
     """Samplers read constraints from the trials themselves (``Trial.set_constraint``).
 
     A study asked ``batch`` trials at a time (``batch > 1``) gets the population version: TPE
     with a constant liar (the running trials of the batch count as bad results, so it does not
     ask the same point ``batch`` times), CMA-ES with one generation per batch; random, QMC
-    (scrambled Sobol) and NSGA-II draw populations as they are."""
+    (scrambled Sobol) and NSGA-II draw populations as they are. ``population``: NSGA-II's per
+    generation (Optuna's default, 50, where not given)."""
     if n_objectives > 1:
-        return optuna.samplers.NSGAIISampler(seed=seed)
+        return optuna.samplers.NSGAIISampler(seed=seed, population_size=population or 50)
     if name == "tpe":
         return optuna.samplers.TPESampler(seed=seed, n_startup_trials=10, constant_liar=batch > 1)
     if name == "cmaes":
@@ -379,8 +481,16 @@ class ResumableSampler(optuna.samplers.BaseSampler):
     unrun for being over the budget) does not save: the resumed study redraws it as the next one.
     """
 
-    def __init__(self, name: str, seed: int, n_objectives: int, worker: int = 0, batch: int = 1):
-        self._inner = make_sampler(name, seed + worker, n_objectives, batch)
+    def __init__(
+        self,
+        name: str,
+        seed: int,
+        n_objectives: int,
+        worker: int = 0,
+        batch: int = 1,
+        population: int | None = None,
+    ):
+        self._inner = make_sampler(name, seed + worker, n_objectives, batch, population)
         self._key = f"fuzzygym.sampler.{worker}"
         self._restored = False
 
@@ -567,6 +677,8 @@ def open_study(
                     " tune.py or another tool); choose another --study-name"
                 )
         else:
+            if config.population is None and "population" in stored and "population" in settings:
+                settings = {**settings, "population": stored["population"]}  # a resume with more trials
             for key in [*settings, *(k for k in stored if k not in settings)]:
                 if stored.get(key) != settings.get(key):
                     difference = describe_difference(key, stored.get(key), settings.get(key))
@@ -577,7 +689,9 @@ def open_study(
     study = optuna.create_study(
         study_name=name,
         storage=storage,
-        sampler=ResumableSampler(config.sampler, config.seed, n_objectives, worker, config.batch),
+        sampler=ResumableSampler(
+            config.sampler, config.seed, n_objectives, worker, config.batch, settings.get("population")
+        ),
         pruner=LatestMedianPruner(n_startup_trials=5, n_warmup_steps=2),
         directions=["minimize"] * n_objectives,
         load_if_exists=True,
@@ -603,7 +717,7 @@ def _prepare(config: TuneConfig, worker: int = 0) -> tuple[optuna.Study, Objecti
     base = config.base_set(task)
     storage = open_storage(config.storage)
     study = open_study(config, storage, config.settings(task, parameters, base), worker)
-    scenarios = draw_scenarios(task, config.robust, config.seed) if config.robust else [NOMINAL]
+    scenarios = config.robust_worlds(task)
     objective = Objective(
         config.controller,
         task,
@@ -615,6 +729,7 @@ def _prepare(config: TuneConfig, worker: int = 0) -> tuple[optuna.Study, Objecti
         config.seed,
         worker,
         config.parsed_constraints(),
+        config.resolved_failure_cost(task, costs),
     )
     return study, objective, parameters, base
 
@@ -699,6 +814,7 @@ def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: B
                     objective.how,
                     objective.seed,
                     prune if len(objective.costs) == 1 else None,
+                    objective.failure_cost,
                 )
         except BaseException:
             mirrored.tell_many([(pending, None, TrialState.FAIL) for pending in batch])

@@ -1,0 +1,142 @@
+"""Robust studies on the robustness suite's kinds of world (``--robust N --worlds suite``): the
+drawn worlds, the failure cost, and the share of successes per category each trial records."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from fuzzygym import controllers
+from fuzzygym.envs.tasks import get_task
+from fuzzygym.leaderboard import metrics as metric_functions
+from fuzzygym.leaderboard import robustness
+from fuzzygym.tuners import TuneConfig, tune
+from fuzzygym.tuners.objective import (
+    NOMINAL_CATEGORY,
+    Cost,
+    aggregate,
+    draw_suite_scenarios,
+    evaluate,
+    evaluate_many,
+    robustness_share,
+)
+
+TASK = "dr106-step"
+
+
+def test_drawn_worlds_take_the_categories_in_turn_within_the_suites_levels():
+    task = get_task(TASK)
+    worlds = robustness.drawn_suite(task, 24, seed=5)
+    assert worlds == robustness.drawn_suite(task, 24, seed=5)
+    assert worlds != robustness.drawn_suite(task, 24, seed=6)
+    categories = robustness.DRAWN_CATEGORIES
+    assert "engine" not in categories and len(categories) == len(robustness.CATEGORIES) - 1
+    assert [w.category for w in worlds] == [categories[k % len(categories)] for k in range(24)]
+    nominal = task.plant_params().as_dict()
+    for world in worlds:
+        kwargs = dict(world.wrappers[0][1]) if world.wrappers else {}
+        if world.category == "mismatch":
+            ((name, value),) = world.params.items()
+            assert 0.75 <= value / nominal[name] <= 1.25
+        elif world.category == "delay":
+            assert 1 <= kwargs["steps"] <= 10
+        elif world.category == "noise":
+            assert 0.001 <= kwargs["std"] <= 0.05
+        elif world.category == "encoder":
+            assert 1250 <= kwargs["counts_per_rev"] <= 2500 and 2 <= kwargs["velocity_window"] <= 4
+        elif world.category == "torque_noise":
+            assert 0.05 <= kwargs["std"] <= 0.2
+        elif world.category == "actuator":
+            assert 0.1 <= kwargs["k"] <= 0.5
+        elif world.category == "disturbance":
+            assert 0.2 <= kwargs["magnitude"] <= 0.5
+        else:
+            assert world.category == "initial_state" and 0.05 <= kwargs["spread"] <= 0.2
+    scenarios = draw_suite_scenarios(task, 24, 5)
+    assert scenarios[0].category == NOMINAL_CATEGORY and [s.perturbation for s in scenarios[1:]] == worlds
+    with pytest.raises(ValueError, match="n = 0 must be an integer >= 1"):
+        robustness.drawn_suite(task, 0, seed=0)
+
+
+def test_the_seeds_cases_are_drawn_among_the_mismatches():
+    levels = {
+        w.level
+        for w in robustness.drawn_suite(get_task("vpend-step"), 400, seed=0)
+        if w.category == "mismatch"
+    }
+    assert {"inertia=switch", "inertia=oscillate", "inertia=angle"} <= levels
+
+
+def test_a_failed_world_costs_the_failure_cost_more_and_shares_are_counted_per_category():
+    """Batched and one by one, each world's episode is the one its own environment gives; a
+    failed episode's cost gets ``failure_cost`` added; the recorded robustness is the
+    per-category share of successes over the perturbed worlds (the nominal one left out)."""
+    task = get_task(TASK)
+    scenarios = draw_suite_scenarios(task, 8, seed=0)
+    cost = Cost.parse("itae", task)
+    sets = [{}, {"Tmax_1": 200.0, "Tmax_2": 200.0}]
+    failure = 3.0
+    for values, result in zip(
+        sets, evaluate_many("adaptive", task, sets, [cost], scenarios, failure_cost=failure)
+    ):
+        assert isinstance(result, tuple)
+        singles = []
+        for scenario in scenarios:
+            trace = controllers.run_episode(
+                controllers.make("adaptive", task, values), scenario.make_env(task)
+            )
+            singles.append(metric_functions.compute(trace, task))
+        expected = [m["itae"] + (0.0 if m["success"] > 0 else failure) for m in singles]
+        assert result[0][0] == pytest.approx(aggregate(expected, "mean"), rel=1e-12)
+        shares = robustness_share(scenarios, [m["success"] for m in singles])
+        for key, share in shares.items():
+            assert result[1][key] == share
+        per_category = [m["success"] > 0 for m in singles[1:]]  # one world a category
+        assert shares["robustness"] == pytest.approx(np.mean(per_category))
+        assert evaluate("adaptive", task, values, [cost], scenarios, failure_cost=failure)[0] == result[0]
+    assert robustness_share([scenarios[0]], [1.0]) == {}  # the nominal world alone scores nothing
+
+
+def test_a_suite_study_records_robustness_and_its_settings(tmp_path):
+    config = TuneConfig(
+        task=TASK,
+        controller="adaptive",
+        search=["lambda_", "gamma"],
+        robust=8,
+        worlds="suite",
+        trials=6,
+        batch=3,
+        sampler="random",
+        storage=str(tmp_path / "s.db"),
+        progress=False,
+    )
+    study = tune(config)
+    settings = study.user_attrs["fuzzygym.settings"]
+    assert settings["worlds"] == "suite" and settings["failure_cost"] is None
+    task = get_task(TASK)
+    base_cost = evaluate("adaptive", task, config.base_set(task), [Cost.parse("itae", task)])[0][0]
+    assert config.resolved_failure_cost(task, [Cost.parse("itae", task)]) == base_cost
+    for trial in study.trials:
+        if trial.value is not None:
+            metrics = trial.user_attrs["metrics"]
+            assert 0.0 <= metrics["robustness"] <= 1.0
+            assert {k for k in metrics if k.startswith("robustness_")} == {
+                f"robustness_{c}" for c in robustness.DRAWN_CATEGORIES
+            }
+    other = TuneConfig(**{**config.__dict__, "worlds": "mixed", "study_name": study.study_name})
+    with pytest.raises(ValueError, match="other settings"):
+        tune(other)
+
+
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        ({"robust": 0}, "worlds = 'suite' draws the robust plants: it needs robust >= 1"),
+        ({"failure_cost": -1.0}, "failure_cost = -1.0 must be a finite number >= 0"),
+        ({"failure_cost": float("nan")}, "failure_cost = nan must be"),
+    ],
+)
+def test_bad_robust_settings_are_refused(change, message):
+    settings = {"task": TASK, "controller": "adaptive", "robust": 4, "worlds": "suite", **change}
+    with pytest.raises(ValueError, match=message):
+        TuneConfig(**settings).validate()
