@@ -59,6 +59,9 @@ def test_the_population_is_sized_to_the_budget_and_the_study_leaves_the_random_g
     assert max(g for g in generations if g is not None) == 4  # generations 0..4: 5 of 8
     # bred, not random: 31 (32 if the enqueued paper set, which NSGA-II leaves unmarked, counted)
     assert sum(1 for g in generations if g is not None and g >= 1) >= 31
+    # the enqueued paper set (every parameter fixed, never sampled) is marked too, so that it
+    # can be a parent of the next generations
+    assert generations[0] == 0 and None not in generations
 
 
 def test_the_summary_says_what_the_budget_buys(multi, capsys):

@@ -507,6 +507,10 @@ class ResumableSampler(optuna.samplers.BaseSampler):
         if not self._restored:
             self._restore(study)
         self._inner.before_trial(study, trial)
+        if isinstance(self._inner, optuna.samplers.NSGAIISampler):
+            # An enqueued trial (the base set) has every parameter fixed, so NSGA-II never
+            # samples it and never marks its generation; unmarked, it would never be a parent.
+            self._inner.get_trial_generation(study, trial)
 
     def infer_relative_search_space(self, study, trial):
         return self._inner.infer_relative_search_space(study, trial)
