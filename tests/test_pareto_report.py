@@ -196,3 +196,20 @@ def test_the_command_refuses_population_1_in_one_line(tmp_path):
     assert result.returncode == 2, result.stderr
     assert "population" in result.stderr and "Traceback" not in result.stderr
     assert not (tmp_path / "s.db").exists()
+
+
+def test_trial_seconds_count_overlapping_trials_once():
+    """A batch's trials run together: the study's trial seconds are the time some trial ran."""
+    from datetime import datetime, timedelta
+
+    from fuzzygym.tuners.report import busy_seconds
+
+    t0 = datetime(2026, 12, 18)
+
+    def at(a, b):
+        return (t0 + timedelta(seconds=a), t0 + timedelta(seconds=b))
+
+    assert busy_seconds([at(0, 2), at(3, 4)]) == 3.0  # one after the other: their sum
+    assert busy_seconds([at(0, 2), at(0, 2), at(0, 2)]) == 2.0  # one batch of three
+    assert busy_seconds([at(0, 5), at(1, 2), at(4, 7), at(9, 10)]) == 8.0  # nested, overlapping, apart
+    assert busy_seconds([]) == 0.0

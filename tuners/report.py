@@ -162,6 +162,21 @@ def _better(a: tuple[list[float], bool], b: tuple[list[float], bool]) -> bool:
     return not math.isfinite(cost_b[0]) or cost_a[0] < cost_b[0]
 
 
+def busy_seconds(intervals: list[tuple[Any, Any]]) -> float:
+    """The seconds during which at least one of the ``(start, end)`` datetimes' trials ran: a
+    sequential study's summed trial durations, a batched (or parallel) study's trials counted
+    once where they overlap (the trials of a batch run together)."""
+    total, reach = 0.0, None
+    for start, end in sorted(intervals):
+        if reach is None or start > reach:
+            total += (end - start).total_seconds()
+            reach = end
+        elif end > reach:
+            total += (end - reach).total_seconds()
+            reach = end
+    return float(total)
+
+
 def summarize(
     config: TuneConfig, study: optuna.Study, root: Path = TUNED_DIR, plots: bool = True
 ) -> dict[str, Any]:
@@ -184,12 +199,12 @@ def summarize(
         "objectives": config.cost_texts(),
         "trials": {s.name.lower(): states.count(s) for s in TrialState},
     }
-    durations = [
-        (t.datetime_complete - t.datetime_start).total_seconds()
+    intervals = [
+        (t.datetime_start, t.datetime_complete)
         for t in study.get_trials(deepcopy=False)
         if t.datetime_complete and t.datetime_start and "over_budget" not in t.user_attrs
     ]
-    summary["trial_seconds_total"] = float(sum(durations))
+    summary["trial_seconds_total"] = busy_seconds(intervals)
     budget = nsga2_budget(config, study)
     if budget is not None:
         summary["nsga2"] = budget
