@@ -1,0 +1,73 @@
+"""scripts/robust_retune.py: the plan, and the choice between a set's two robust studies on
+validation worlds."""
+
+from __future__ import annotations
+
+import importlib.util
+import math
+from pathlib import Path
+
+import pytest
+import yaml
+
+from fuzzygym import controllers
+from fuzzygym.envs.tasks import get_task
+from fuzzygym.leaderboard import metrics as metric_functions
+from fuzzygym.leaderboard.robustness import drawn_suite
+from fuzzygym.tuners.objective import robustness_share
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _script():
+    spec = importlib.util.spec_from_file_location("robust_retune", ROOT / "scripts" / "robust_retune.py")
+    module = importlib.util.module_from_spec(spec)
+    assert spec.loader is not None
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_plan_names_every_shipped_fuzzy_set_but_the_board_tuned_ones():
+    plan = yaml.safe_load((ROOT / "tuned" / "robust_plan.yaml").read_text())
+    planned = {(e["task"], e["controller"]) for e in plan}
+    shipped = {(p.parent.name, p.stem) for p in (ROOT / "tuned").glob("*/*.yaml")}
+    assert planned == {s for s in shipped if not s[0].startswith("realaigym")}
+    for entry in plan:
+        assert entry["failure_cost"] > 0 and "<=" in entry["constraint"]
+
+
+def test_validation_scores_each_world_as_its_own_episode():
+    """The batched validation equals every validation world run alone through its own
+    environment; its worlds are none of a study's."""
+    script = _script()
+    task = get_task("hpend-step")
+    result = script.validate({"task": "hpend-step", "controller": "fpd"}, {"paper": {}})
+    worlds = drawn_suite(task, script.VALIDATION_WORLDS, script.VALIDATION_SEED)
+    assert worlds != drawn_suite(task, script.VALIDATION_WORLDS, 0)  # a study's (seed 0)
+    nominal = controllers.run_episode(controllers.make("fpd", task, {}))
+    assert result["paper"]["headline"] == metric_functions.compute(nominal, task)["itae"]
+    successes = []
+    for world in worlds:
+        trace = controllers.run_episode(controllers.make("fpd", task, {}), world.make_env(task))
+        successes.append(0.0 if trace.diverged else metric_functions.compute(trace, task)["success"])
+    assert result["paper"]["robustness"] == robustness_share(worlds, successes)["robustness"]
+
+
+def test_the_choice_prefers_robustness_then_the_headline():
+    choose = _script().choose
+    assert (
+        choose({"a": {"robustness": 0.5, "headline": 1.0}, "b": {"robustness": 0.6, "headline": 9.0}}) == "b"
+    )
+    assert (
+        choose({"a": {"robustness": 0.5, "headline": 2.0}, "b": {"robustness": 0.5, "headline": 1.0}}) == "b"
+    )
+    assert (
+        choose({"a": {"robustness": 0.5, "headline": math.nan}, "b": {"robustness": 0.5, "headline": 9.0}})
+        == "b"
+    )
+
+
+def test_a_set_outside_the_plan_is_refused(capsys):
+    with pytest.raises(SystemExit):
+        _script().main(["--only", "hpend-step/nope"])
+    assert "--only 'hpend-step/nope' is not in" in capsys.readouterr().err
