@@ -8,16 +8,19 @@
   controller's ``Emax`` / ``CEAmax`` and the task's control period);
 * :func:`control_surface` - QI(QE, QCEA) of the 49-rule Fuzzy-PD over [-6, 6]^2, as seed 000
   Fig. 4.6 (filled contour or 3-D surface);
-* :func:`robustness_bars` - grouped bars of the leaderboard rows' robustness per category.
+* :func:`robustness_bars` - grouped bars of the leaderboard rows' robustness per category;
+* :func:`pareto_plot` - a robust study's trials, nominal headline against robustness, with its
+  front and the board's rows marked (:class:`~leaderboard.pareto.ParetoData`).
 """
 
 from __future__ import annotations
 
+import itertools
 import math
 import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import matplotlib
 
@@ -29,6 +32,9 @@ import numpy as np  # noqa: E402
 
 from fuzzygym.controllers.adapter import EpisodeTrace  # noqa: E402
 from fuzzygym.envs.tasks import TaskSpec, get_task  # noqa: E402
+
+if TYPE_CHECKING:
+    from fuzzygym.leaderboard.pareto import ParetoData
 
 QMAX = 6.0
 RULE_CENTRES = (-6.0, -4.0, -2.0, 0.0, 2.0, 4.0, 6.0)
@@ -255,8 +261,108 @@ def robustness_bars(
     return _save(fig, path)
 
 
+# The marked rows of a Pareto plot: a marker per kind; paper and tuned in their study's colour.
+MARK_STYLES: dict[str, dict[str, Any]] = {
+    "paper": {"marker": "*", "s": 230, "edgecolors": "black", "linewidths": 0.8},
+    "tuned": {"marker": "D", "s": 90, "edgecolors": "black", "linewidths": 1.2},
+    "classical": {"marker": "s", "s": 80, "edgecolors": "black", "linewidths": 0.8},
+    "learned": {"marker": "^", "s": 100, "edgecolors": "black", "linewidths": 0.8},
+}
+STUDY_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:pink")
+OTHER_COLOURS = ("dimgrey", "tab:red", "tab:olive", "tab:cyan", "black", "tab:gray")
+
+
+def pareto_plot(data: ParetoData, path: str | Path, title: str | None = None) -> str:
+    """The trials of ``data``'s studies (finished ones with both numbers; failed and pruned
+    trials are left out), nominal headline (x) against robustness on the study's worlds (y), one
+    colour per studied controller, each study's non-dominated front a step line; the marked rows
+    (paper, tuned, classical, learned: a marker each) at their headline and robustness on the
+    study's worlds, with a hollow twin at their robustness on the unseen worlds. The axes are
+    named by metric; x is logarithmic where the headlines span more than two decades. A row
+    without a finite headline is named in the legend, not drawn."""
+    from fuzzygym.leaderboard.pareto import study_front
+
+    fig, ax = plt.subplots(figsize=(8.6, 5.6))
+    colours = {s.controller: STUDY_COLOURS[i % len(STUDY_COLOURS)] for i, s in enumerate(data.studies)}
+    xs: list[float] = []
+    for study in data.studies:
+        points = study.plotted()
+        colour = colours[study.controller]
+        left_out = len(study.trials) - len(points)
+        label = f"{study.controller}: {len(points)} trials" + (f" ({left_out} left out)" if left_out else "")
+        ax.scatter(
+            [t.headline for t in points],
+            [t.robustness for t in points],
+            s=14,
+            alpha=0.45,
+            color=colour,
+            label=label,
+        )
+        xs += [t.headline for t in points]
+        edge = study_front(data, study)
+        if edge:
+            fx, fy = zip(*edge)
+            ax.step(
+                fx,
+                fy,
+                where="post",
+                color=colour,
+                lw=1.4,
+                marker="o",
+                ms=6,
+                mfc="none",
+                mec=colour,
+                label=f"{study.controller}: non-dominated front ({len(edge)})",
+            )
+    others = itertools.cycle(OTHER_COLOURS)
+    twins = False
+    for mark in data.marks:
+        style = dict(MARK_STYLES.get(mark.kind, MARK_STYLES["classical"]))
+        studied = colours.get(mark.controller) if mark.kind in ("paper", "tuned") else None
+        shade: str = studied or next(others)
+        label = f"{mark.kind}: {mark.label}"
+        if not math.isfinite(mark.headline):
+            ax.scatter([], [], color=shade, label=f"{label}: no nominal {data.metric}, not drawn", **style)
+            continue
+        mark_y = mark.robustness if math.isfinite(mark.robustness) else 0.0
+        ax.scatter([mark.headline], [mark_y], color=shade, label=label, zorder=5, **style)
+        xs.append(mark.headline)
+        if math.isfinite(mark.unseen):
+            twins = True
+            ax.plot([mark.headline] * 2, [mark_y, mark.unseen], color=shade, lw=0.8, ls=":", zorder=4)
+            hollow = {**style, "s": style["s"] * 0.6, "linewidths": 1.3}
+            hollow.pop("edgecolors", None)
+            ax.scatter(
+                [mark.headline], [mark.unseen], facecolors="none", edgecolors=shade, zorder=5, **hollow
+            )
+    if twins:
+        ax.scatter(
+            [],
+            [],
+            facecolors="none",
+            edgecolors="black",
+            marker="o",
+            s=50,
+            label=f"hollow: the row on {data.unseen_worlds} unseen worlds",
+        )
+    positive = [x for x in xs if math.isfinite(x) and x > 0]
+    x_label = data.x_label
+    if positive and min(positive) > 0 and max(positive) / min(positive) > 100:
+        ax.set_xscale("log")
+        x_label += " (log scale)"
+    ax.set_xlabel(x_label)
+    ax.set_ylabel(data.y_label)
+    ax.set_ylim(-0.04, 1.04)
+    ax.grid(True, alpha=0.3)
+    ax.set_title(title or f"{data.task}: nominal {data.metric} vs robustness")
+    ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=7.5, frameon=False)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
 __all__ = [
     "control_surface",
+    "pareto_plot",
     "phase_portrait",
     "quantised_inputs",
     "robustness_bars",

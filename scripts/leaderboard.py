@@ -9,8 +9,11 @@ Results go to the SQLite store runs/leaderboard.db (``--store``); re-running an 
 evaluation replaces its rows. ``show`` reads that store when it exists, else the board shipped
 with the repository (docs/leaderboard.json, written by ``run-all``), and says which. ``run-all``
 also writes docs/LEADERBOARD.md, docs/leaderboard.json and the HTML page beside them, with their
-figures in docs/leaderboard/ (``--docs``). ``--params tuned`` loads runs/tuned/<task>/<controller>.yaml,
-else the set shipped in tuned/.
+figures in docs/leaderboard/ (``--docs``); a task whose tuned sets came from robust studies on
+the suite's worlds (``tune.py --robust N --worlds suite``, with their ``<controller>.trials.csv``)
+also gets the studies' Pareto plot, nominal headline against robustness, with the board's rows
+marked and checked on worlds no study saw (:mod:`fuzzygym.leaderboard.pareto`). ``--params
+tuned`` loads runs/tuned/<task>/<controller>.yaml, else the set shipped in tuned/.
 """
 
 from __future__ import annotations
@@ -327,10 +330,30 @@ def versions_of(rows) -> str:
     return ", ".join(sorted(versions))
 
 
-def write_docs(rows, folder: Path, command: str, traces: dict | None = None) -> list[Path]:
+def pareto_plots(pareto: dict, folder: Path, docs: Path) -> dict:
+    """Each task's Pareto plot (:func:`fuzzygym.leaderboard.plots.pareto_plot`) saved in
+    ``folder`` as ``<task>-pareto.png`` (``-pareto-<k>.png`` for a task's further sets of
+    worlds); returns ``pareto`` with each data's ``figure`` its path relative to ``docs``."""
+    from fuzzygym.leaderboard import plots
+    from fuzzygym.leaderboard.pareto import figure_name, with_figure
+
+    placed = {}
+    for task, items in pareto.items():
+        placed[task] = []
+        for k, data in enumerate(items):
+            path = Path(plots.pareto_plot(data, folder / figure_name(data, k)))
+            placed[task].append(with_figure(data, str(path.resolve().relative_to(docs.resolve()))))
+    return placed
+
+
+def write_docs(
+    rows, folder: Path, command: str, traces: dict | None = None, pareto: dict | None = None
+) -> list[Path]:
     """docs/LEADERBOARD.md, docs/leaderboard.json (the rows as data, which ``show`` reads when
     there is no local store) and docs/leaderboard.html with their figures; the Markdown adds the
-    board note of each task of the rows (``TaskSpec.board_note``)."""
+    board note of each task of the rows (``TaskSpec.board_note``). ``pareto`` (task -> its
+    :class:`~fuzzygym.leaderboard.pareto.ParetoData`, :func:`pareto_data`): each such task's
+    section also gets its robust studies' Pareto plot and the marked rows' table."""
     from fuzzygym.envs.tasks import get_task
     from fuzzygym.leaderboard import report
     from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES
@@ -346,7 +369,8 @@ def write_docs(rows, folder: Path, command: str, traces: dict | None = None) -> 
     relative = {
         title: str(Path(path).resolve().relative_to(folder.resolve())) for title, path in figures.items()
     }
-    text = report.markdown(rows, header, published=PUBLISHED_SCORES, figures=relative)
+    pareto = pareto_plots(pareto, folder / "leaderboard", folder) if pareto else {}
+    text = report.markdown(rows, header, published=PUBLISHED_SCORES, figures=relative, pareto=pareto)
     for task in sorted({row["task"] for row in rows}):
         note = get_task(task).board_note
         if note:
@@ -357,9 +381,32 @@ def write_docs(rows, folder: Path, command: str, traces: dict | None = None) -> 
         " section per task with its figures beside its table, and sortable columns.\n"
     )
     (folder / "LEADERBOARD.md").write_text(text)
-    (folder / "leaderboard.json").write_text(report.board_json(rows, header))
-    report.html(rows, header, relative, folder / "leaderboard.html", published=PUBLISHED_SCORES)
+    (folder / "leaderboard.json").write_text(report.board_json(rows, header, pareto=pareto))
+    report.html(
+        rows, header, relative, folder / "leaderboard.html", published=PUBLISHED_SCORES, pareto=pareto
+    )
     return [folder / "LEADERBOARD.md", folder / "leaderboard.json", folder / "leaderboard.html"]
+
+
+def pareto_data(rows, progress: bool = True) -> dict:
+    """The robust studies' trade-off of every task of ``rows`` that has a robust study on the
+    suite's worlds (:func:`fuzzygym.leaderboard.pareto.pareto_for_rows`); ``{}`` when none has.
+    With ``progress``, a line per task on stderr with the seconds its marked rows took."""
+    from fuzzygym.leaderboard.pareto import pareto_for_rows
+
+    started = time.perf_counter()
+    found = pareto_for_rows(rows)
+    if progress and found:
+        for task, items in found.items():
+            for data in items:
+                studied = ", ".join(s.controller for s in data.studies)
+                print(
+                    f"pareto: {task}: {studied} ({data.worlds} worlds, seed {data.seed}), {len(data.marks)}"
+                    f" rows marked in {data.seconds:.1f} s",
+                    file=sys.stderr,
+                )
+        print(f"pareto: {time.perf_counter() - started:.1f} s in all", file=sys.stderr)
+    return found
 
 
 def one_line(error: BaseException) -> str:
@@ -497,7 +544,8 @@ def main(argv: list[str] | None = None) -> int:
                 command = "python scripts/leaderboard.py run-all" + (
                     f" --suite {args.suite}" if args.suite != "robust" else ""
                 )
-                for path in write_docs(rows, Path(args.docs), command, traces):
+                pareto = pareto_data(rows)
+                for path in write_docs(rows, Path(args.docs), command, traces, pareto):
                     print(f"wrote {path}")
     except ValueError as error:
         print(f"leaderboard.py: error: {one_line(error)}", file=sys.stderr)

@@ -9,10 +9,11 @@ are inline, the figures are ``<img>`` with paths relative to the page (or data U
 from __future__ import annotations
 
 import base64
+import dataclasses
 import html as _html
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES
 from fuzzygym.leaderboard.render._common import (
@@ -41,6 +42,9 @@ from fuzzygym.leaderboard.render._common import (
     rows_of_task,
     tasks_of,
 )
+
+if TYPE_CHECKING:
+    from fuzzygym.leaderboard.pareto import ParetoData
 
 # A column of :func:`_numeric_table`: ``(header, tooltip, getter(row) -> (text, value),
 # higher_is_better (None: no best marked), shaded, kind)``.
@@ -75,6 +79,8 @@ section.task p.metric { margin: 0.2rem 0 0.6rem; color: #444; }
 figure { margin: 0; min-width: 0; }
 figure img { width: 100%; max-width: 720px; height: auto; border: 1px solid #ddd; display: block; }
 figcaption { font-size: 13px; color: #555; }
+.figs.pareto { grid-template-columns: minmax(0, 860px); margin-top: 0.6rem; }
+.figs.pareto img { max-width: 860px; }
 .boards { display: flex; flex-wrap: wrap; gap: 1.5rem; align-items: flex-start; }
 table.leaderboard { border-collapse: collapse; margin: 0.3rem 0; font-size: 14px; }
 table.leaderboard caption { text-align: left; font-weight: 600; padding: 0.2rem 0; }
@@ -369,6 +375,75 @@ def _engine_html(task_rows: Sequence[Row]) -> list[str]:
     return parts
 
 
+def _pareto_html(sections: Sequence[ParetoData], base: Path, embed: bool) -> list[str]:
+    """Per set of worlds a task's robust studies used: what the plot shows, the marked rows'
+    table (headline, robustness on the study's worlds, on unseen worlds, on the suite) beside the
+    plot."""
+    from fuzzygym.leaderboard.pareto import describe
+
+    parts: list[str] = []
+    for data in sections:
+        rows = [dataclasses.asdict(m) for m in data.marks]
+
+        def field(key: str, fmt: Callable[[Any], str]) -> Callable[[Row], tuple[str, float | None]]:
+            return lambda row: (fmt(row.get(key)), number(row.get(key)))
+
+        columns: list[Column] = [
+            (
+                "kind",
+                "paper, tuned, classical or learned",
+                lambda row: (str(row["kind"]), None),
+                None,
+                False,
+                "text",
+            ),
+            (
+                f"nominal {data.metric} {ARROW_UP if data.higher_is_better else ARROW_DOWN}",
+                f"the nominal episode of seed {data.seed}, as a trial of the study; {direction(data.metric)}",
+                field("headline", fmt_value),
+                data.higher_is_better,
+                False,
+                "num",
+            ),
+            (
+                f"study's {data.worlds} worlds",
+                "robustness on the study's worlds: per category the share of successful episodes, their mean",
+                field("robustness", fmt_fraction),
+                True,
+                True,
+                "num",
+            ),
+            (
+                f"{data.unseen_worlds} unseen worlds",
+                f"robustness on worlds drawn from seed {data.unseen_seed}, which no study saw",
+                field("unseen", fmt_fraction),
+                True,
+                True,
+                "num",
+            ),
+            (
+                "suite",
+                "robustness on the board's suite (its robustness column, the suite's levels)",
+                field("suite", fmt_fraction),
+                True,
+                True,
+                "num",
+            ),
+            ("note", "", lambda row: (str(row.get("note") or ""), None), None, False, "text"),
+        ]
+        title = f"{data.task}: nominal {data.metric} vs robustness"
+        parts.append(f'<h3 class="pareto">Nominal {_e(data.metric)} vs robustness: the robust studies</h3>')
+        parts.append(f'<p class="pareto">{_e(describe(data))}</p>')
+        parts.append(
+            '<p class="legend">Robustness (the share of successes per category, their mean) of'
+            " each row on the study's worlds, on unseen worlds and on the board's suite.</p>"
+        )
+        parts += _numeric_table(rows, columns, "leaderboard sortable pareto")
+        if data.figure:  # below the table: the plot's legend needs the width
+            parts += ['<div class="figs pareto">', _figure_html(title, data.figure, base, embed), "</div>"]
+    return parts
+
+
 def _published_html(task_rows: Sequence[Row], published: Mapping[str, Mapping[str, float]]) -> list[str]:
     parts = [
         "<h3>RealAIGym Pendubot: published scores beside ours</h3>",
@@ -438,6 +513,7 @@ def html(
     published: Mapping[str, Mapping[str, float]] | None = None,
     embed: bool = False,
     title: str = "fuzzygym leaderboard",
+    pareto: Mapping[str, Sequence[ParetoData]] | None = None,
 ) -> str:
     """Write the leaderboard as one static HTML page to ``path`` and return the path.
 
@@ -456,6 +532,10 @@ def html(
     naming "robustness" beside the robustness table), the rest to "Other figures". Tables sort
     on a header click (inline script, no external resources). Every string that comes from
     the rows, the header or ``figures`` is escaped.
+
+    ``pareto`` (task -> :class:`~fuzzygym.leaderboard.pareto.ParetoData` of its robust studies,
+    ``figure`` the plot's path relative to the page) adds to that task's section the marked
+    rows' table beside the Pareto plot; a task without one has none.
     """
     path = Path(path)
     header = header or {}
@@ -523,6 +603,7 @@ def html(
                 parts += [_figure_html(t, s, path.parent, embed) for t, s in rob_figs.items()]
                 parts.append("</div>")
             parts.append("</div>")
+        parts += _pareto_html((pareto or {}).get(task) or [], path.parent, embed)
         parts += _engine_html(task_rows)
         boards = published_boards(task, published)
         if boards:

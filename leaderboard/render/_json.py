@@ -40,15 +40,24 @@ def json_rows(rows: Sequence[Row]) -> str:
 BOARD_FORMAT = "fuzzygym-leaderboard"
 
 
-def board_json(rows: Sequence[Row], header: Mapping[str, Any]) -> str:
+def board_json(
+    rows: Sequence[Row], header: Mapping[str, Any], pareto: Mapping[str, Sequence[Any]] | None = None
+) -> str:
     """The committed board as data: ``{"format", "version", "header", "rows"}``, the rows as
-    :func:`json_rows` writes them (``show`` reads it back with :func:`load_board`)."""
-    data = {
+    :func:`json_rows` writes them (``show`` reads it back with :func:`load_board`); with
+    ``pareto`` (task -> :class:`~fuzzygym.leaderboard.pareto.ParetoData`), also ``"pareto"``:
+    per task the robust studies' trade-off as :func:`fuzzygym.leaderboard.pareto.to_json` has it
+    (their fronts and the marked rows)."""
+    data: dict[str, Any] = {
         "format": BOARD_FORMAT,
         "version": 1,
         "header": _jsonable(dict(header)),
         "rows": _jsonable(list(rows)),
     }
+    if pareto:
+        from fuzzygym.leaderboard.pareto import to_json
+
+        data["pareto"] = _jsonable({task: [to_json(d) for d in items] for task, items in pareto.items()})
     return json.dumps(data, indent=1, allow_nan=False, sort_keys=False) + "\n"
 
 

@@ -6,7 +6,7 @@ In Markdown, ``|``, backticks, brackets and angle brackets in names are escaped.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES
 from fuzzygym.leaderboard.render._common import (
@@ -30,6 +30,9 @@ from fuzzygym.leaderboard.render._common import (
     rows_of_task,
     tasks_of,
 )
+
+if TYPE_CHECKING:
+    from fuzzygym.leaderboard.pareto import ParetoData
 
 
 def md_escape(value: Any) -> str:
@@ -123,11 +126,61 @@ def _engine_section(task_rows: Sequence[Row]) -> list[str]:
     ] + _md_table(head, body)
 
 
+def pareto_cells(data: ParetoData) -> tuple[list[str], list[list[str]]]:
+    """The head and body of a task's Pareto table (shared with the HTML page): per marked row
+    its label, kind, nominal headline, robustness on the study's worlds, on the unseen worlds
+    and on the suite (the board's column), and a note (episodes that diverged)."""
+    head = [
+        "row",
+        "kind",
+        f"nominal {data.metric} (seed {data.seed})",
+        f"robustness, study's {data.worlds} worlds",
+        f"robustness, {data.unseen_worlds} unseen worlds",
+        "robustness, suite",
+        "note",
+    ]
+    body = [
+        [
+            mark.label,
+            mark.kind,
+            fmt_value(mark.headline),
+            fmt_fraction(mark.robustness),
+            fmt_fraction(mark.unseen),
+            fmt_fraction(mark.suite),
+            mark.note,
+        ]
+        for mark in data.marks
+    ]
+    return head, body
+
+
+def _pareto_section(sections: Sequence[ParetoData]) -> list[str]:
+    """Per set of worlds a task's robust studies used: what the plot shows, the marked rows'
+    table, the plot."""
+    from fuzzygym.leaderboard.pareto import describe
+
+    lines: list[str] = []
+    for data in sections:
+        lines += [
+            "",
+            f"### Nominal {md_escape(data.metric)} vs robustness: the robust studies' trials and the rows",
+            "",
+            md_escape(describe(data)),
+            "",
+        ]
+        head, body = pareto_cells(data)
+        lines += _md_table([md_escape(h) for h in head], [[md_escape(c) for c in row] for row in body])
+        if data.figure:
+            lines += ["", _md_image(f"{data.task}: nominal {data.metric} vs robustness", data.figure)]
+    return lines
+
+
 def markdown(
     rows: Sequence[Row],
     header: Mapping[str, Any] | None = None,
     published: Mapping[str, Mapping[str, float]] | None = None,
     figures: Mapping[str, str] | None = None,
+    pareto: Mapping[str, Sequence[ParetoData]] | None = None,
 ) -> str:
     """The leaderboard as Markdown: the header, then one section per task. The section of a
     task that declares a RealAIGym board among its ``peer_scores`` also ranks that board's
@@ -136,7 +189,9 @@ def markdown(
     RealAIGym's robustness_v2 (it declares the v2 board) ranks that board's published entries
     and ours (``extra``'s ``score_robustness_v2``, ``robustness_v2_by_category``). ``figures``
     (title -> path) whose title starts with ``"<task>: "`` close that task's section; the others
-    follow under "Figures"."""
+    follow under "Figures". ``pareto`` (task -> :class:`~fuzzygym.leaderboard.pareto.ParetoData`
+    of its robust studies, with ``figure`` the plot's path) adds to a task's section its robust
+    studies' trade-off: the marked rows' table and the plot; a task without one has none."""
     published = PUBLISHED_SCORES if published is None else published
     per_task, other_figures = figures_by_task(figures, tasks_of(rows))
     header = header or {}
@@ -187,6 +242,7 @@ def markdown(
             lines += _robustness_v2_section(task_rows, robustness_board)
         for fig_title, src in per_task[task].items():
             lines += ["", _md_image(fig_title, src)]
+        lines += _pareto_section((pareto or {}).get(task) or [])
     if other_figures:
         lines += ["", "## Figures"]
         for fig_title, src in other_figures.items():
