@@ -140,3 +140,31 @@ def test_bad_robust_settings_are_refused(change, message):
     settings = {"task": TASK, "controller": "adaptive", "robust": 4, "worlds": "suite", **change}
     with pytest.raises(ValueError, match=message):
         TuneConfig(**settings).validate()
+
+
+def test_a_perturbed_world_that_diverges_is_a_failed_world_no_better_than_the_worst():
+    """On the suite's worlds, a perturbed world whose episode diverges (the arm spun past the
+    task's bound) costs the set's highest other cost plus the failure cost and counts as a
+    failure; only the nominal world's divergence fails the trial. Batched or one by one alike."""
+    task = get_task("pendubot-swingup")
+    scenarios = draw_suite_scenarios(task, 16, seed=0)
+    cost = Cost.parse("swingup", task)
+    from fuzzygym.controllers.batch import make_batch
+    from fuzzygym.controllers.rollout import run_batch
+
+    batch = make_batch("pendubot-fuzzy", task, [{}] * len(scenarios))
+    traces = run_batch(batch, [0] * len(scenarios), perturbations=[s.entry(task) for s in scenarios])
+    diverged = [k for k, trace in enumerate(traces) if trace.diverged]
+    assert diverged and 0 not in diverged  # measured: worlds 4, 5, 12, 13 (the paper set)
+    values = metric_functions.compute_many(traces, task)
+    ran = [
+        cost(v, task) + (0.0 if v["success"] > 0 else 5.0) for k, v in enumerate(values) if k not in diverged
+    ]
+    expected = aggregate(ran + [max(ran) + 5.0] * len(diverged), "mean")
+    (result,) = evaluate_many("pendubot-fuzzy", task, [{}], [cost], scenarios, failure_cost=5.0)
+    assert isinstance(result, tuple) and result[0][0] == pytest.approx(expected, rel=1e-12)
+    successes = [0.0 if k in diverged else v["success"] for k, v in enumerate(values)]
+    assert result[1]["robustness"] == robustness_share(scenarios, successes)["robustness"]
+    assert evaluate("pendubot-fuzzy", task, {}, [cost], scenarios, failure_cost=5.0)[0] == result[0]
+    (mixed,) = evaluate_many("pendubot-fuzzy", task, [{}], [cost], scenarios)  # no failure cost
+    assert str(mixed).startswith("simulation diverged at t = ")

@@ -398,10 +398,16 @@ def evaluate_many(
         perturbations=entries,
         checkpoints=CHECKPOINTS if hook is not None else 0,
         on_checkpoint=hook,
-        groups=[i for i in range(len(params)) for _ in range(n)],
+        # a divergence fails the whole set (its other copies stop there), but on the suite's
+        # worlds only the nominal one's does: a perturbed world that diverges is a failed world
+        groups=[i for i in range(len(params)) for _ in range(n)] if failure_cost is None else None,
     )
     per_set = [traces[i * n : (i + 1) * n] for i in range(len(params))]
-    scored = [i for i in range(len(params)) if i not in pruned and not any(t.diverged for t in per_set[i])]
+
+    def failed(traces_: Sequence[Any]) -> bool:
+        return traces_[0].diverged or (failure_cost is None and any(t.diverged for t in traces_))
+
+    scored = [i for i in range(len(params)) if i not in pruned and not failed(per_set[i])]
     metrics = dict(zip(scored, _metrics([per_set[i] for i in scored], task, costs, scenarios)))
     extra = set_scores(controller, task, [params[i] for i in scored], costs, seed)
     metrics = {i: _with_set_scores(metrics[i], scores) for i, scores in zip(scored, extra)}
@@ -411,7 +417,7 @@ def evaluate_many(
         if i in pruned:
             results.append(pruned[i])
             continue
-        if diverged:  # the set's other scenarios were stopped where it diverged: not scored
+        if failed(traces_):  # the set's other scenarios were stopped where it diverged: not scored
             trace = traces_[diverged[0]]
             results.append(
                 TrialFailed(f"simulation diverged at t = {trace.time[-1]:.3f} s (scenario {diverged[0]})")
@@ -533,22 +539,35 @@ def _score(
     """The aggregated costs of one parameter set's episodes (one per scenario, in order, with
     their metrics ``values``) and the metrics of the first (with the shares of successes per
     category where the worlds have categories); ``report`` gets the running aggregate after each
-    episode; ``failure_cost`` is added to the costs of a failed episode."""
-    per_scenario: list[list[float]] = []
+    episode.
+
+    With ``failure_cost``, a failed episode's costs get it added, and a perturbed world whose
+    episode diverges has failed: its costs are the highest of the set's other worlds' plus
+    ``failure_cost`` (no better than any failure). Otherwise, and always on the first world, a
+    divergence fails the set (:class:`TrialFailed`)."""
+    per_scenario: list[list[float] | None] = []
     for k, (trace, metrics) in enumerate(zip(traces, values)):
         if trace.diverged:
-            raise _divergence(trace, k)
+            if failure_cost is None or k == 0:
+                raise _divergence(trace, k)
+            per_scenario.append(None)
+            continue
         scenario_costs = [cost(metrics, task) for cost in costs]
         if failure_cost is not None and not metrics["success"] > 0:
             scenario_costs = [c + failure_cost for c in scenario_costs]
         if not all(math.isfinite(c) for c in scenario_costs):
             raise TrialFailed(f"cost is not finite ({scenario_costs}) in scenario {k}")
         per_scenario.append(scenario_costs)
-        if report is not None:
-            report(aggregate([c[0] for c in per_scenario], how), k)
-    totals = [aggregate([c[i] for c in per_scenario], how) for i in range(len(costs))]
+    ran = [c for c in per_scenario if c is not None]
+    worst = [max(c[i] for c in ran) for i in range(len(costs))]
+    filled = [c if c is not None else [w + failure_cost for w in worst] for c in per_scenario]
+    if report is not None:
+        for k in range(len(filled)):
+            report(aggregate([c[0] for c in filled[: k + 1]], how), k)
+    totals = [aggregate([c[i] for c in filled], how) for i in range(len(costs))]
     if _categorised(scenarios):
-        return totals, {**values[0], **robustness_share(scenarios, [v["success"] for v in values])}
+        successes = [0.0 if t.diverged else v["success"] for t, v in zip(traces, values)]
+        return totals, {**values[0], **robustness_share(scenarios, successes)}
     return totals, values[0]
 
 
