@@ -468,26 +468,169 @@ def _suite_robustness(board_rows: Sequence[Mapping[str, Any]], row: _Row) -> flo
     return None
 
 
-def _evaluate_rows(
-    task: TaskSpec, rows: Sequence[_Row], scenarios: Sequence[Any], seed: int
-) -> dict[tuple[str, str], _Outcome]:
-    """Every row on ``scenarios``: one batched evaluation per controller."""
+@dataclass(frozen=True)
+class _Unit:
+    """One controller's rows on one draw of worlds: one :func:`evaluate_sets` call (picklable,
+    for a worker process): ``worlds`` drawn from ``draw`` (``draw_suite_scenarios``, the
+    study's worlds as :meth:`TuneConfig.robust_worlds` draws them), every episode of ``seed``."""
+
+    task: str
+    controller: str
+    sets: tuple[tuple[tuple[str, Any], ...], ...]  # each set's values as sorted items
+    worlds: int
+    draw: int
+    seed: int
+
+    def cost(self) -> float:
+        """A guess of its seconds (control periods x (a batch's period + its copies)), for the
+        longest first."""
+        from fuzzygym.envs.tasks import get_task
+
+        return get_task(self.task).horizon_steps * (1.0 + 0.01 * len(self.sets) * (self.worlds + 1))
+
+
+def run_unit(unit: _Unit) -> tuple[list[_Outcome], float]:
+    """The outcomes of ``unit``'s sets, and the seconds they took."""
+    from fuzzygym.envs.tasks import get_task
+    from fuzzygym.tuners.objective import draw_suite_scenarios
+
+    started = time.perf_counter()
+    spec = get_task(unit.task)
+    scenarios = draw_suite_scenarios(spec, unit.worlds, unit.draw)
+    outcomes = evaluate_sets(unit.controller, spec, [dict(v) for v in unit.sets], scenarios, unit.seed)
+    return outcomes, time.perf_counter() - started
+
+
+def _units(task: str, rows: Sequence[_Row], worlds: int, draw: int, seed: int) -> dict[_Unit, list[_Row]]:
+    """The rows as units: one per controller."""
     by_controller: dict[str, list[_Row]] = {}
     for row in rows:
         by_controller.setdefault(row.controller, []).append(row)
-    out: dict[tuple[str, str], _Outcome] = {}
-    for controller, group in by_controller.items():
-        outcomes = evaluate_sets(controller, task, [r.values for r in group], scenarios, seed)
-        out.update({(r.controller, r.params): o for r, o in zip(group, outcomes)})
-    return out
+    return {
+        _Unit(
+            task, controller, tuple(tuple(sorted(r.values.items())) for r in group), worlds, draw, seed
+        ): group
+        for controller, group in by_controller.items()
+    }
+
+
+def run_units(units: Iterable[_Unit], workers: int = 1) -> dict[_Unit, tuple[list[_Outcome], float]]:
+    """Every unit's outcomes: in this process, or with ``workers > 1`` in that many spawned
+    processes (the longest first, one unit at a time to whichever is idle)."""
+    order = sorted(set(units), key=lambda u: -u.cost())
+    if workers <= 1 or len(order) <= 1:
+        return {unit: run_unit(unit) for unit in order}
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(min(workers, len(order)), mp_context=context) as pool:
+        return dict(zip(order, pool.map(run_unit, order)))
 
 
 def unseen_scenarios(task: TaskSpec, n: int = UNSEEN_WORLDS, seed: int = UNSEEN_SEED) -> list[Any]:
     """The nominal world and ``n`` worlds of the suite's kinds drawn from ``seed``: other draws
-    and levels than a study's (:func:`~fuzzygym.tuners.objective.draw_suite_scenarios`)."""
+    and levels than a study's (:func:`~fuzzygym.tuners.objective.draw_suite_scenarios`); the
+    unseen check runs its episodes with the same seed."""
     from fuzzygym.tuners.objective import draw_suite_scenarios
 
     return list(draw_suite_scenarios(task, n, seed))
+
+
+@dataclass
+class _Plan:
+    """A task's studies on one draw of worlds, its rows, and their units (on the study's worlds,
+    on the unseen ones)."""
+
+    task: TaskSpec
+    robust: int
+    seed: int
+    studies: list[Study]
+    rows: list[_Row]
+    seen: dict[_Unit, list[_Row]]
+    unseen: dict[_Unit, list[_Row]]
+
+
+def _plans(
+    spec: TaskSpec, roots: Iterable[str | Path] | None, unseen_worlds: int, unseen_seed: int, learned: bool
+) -> list[_Plan]:
+    studies = find_studies(spec, roots)
+    groups: dict[tuple[int, int], list[Study]] = {}
+    for study in studies:
+        if study.seed == unseen_seed:
+            raise ValueError(
+                f"{study.tuned}: its study's seed {study.seed} draws the worlds the unseen check uses;"
+                f" check on another seed (unseen_seed) or re-tune with another --seed"
+            )
+        groups.setdefault((study.robust, study.seed), []).append(study)
+    plans = []
+    for (robust, seed), members in groups.items():
+        rows = rows_to_mark(spec, members, learned)
+        plans.append(
+            _Plan(
+                spec,
+                robust,
+                seed,
+                members,
+                rows,
+                _units(spec.name, rows, robust, seed, seed),
+                _units(spec.name, rows, unseen_worlds, unseen_seed, unseen_seed),
+            )
+        )
+    return plans
+
+
+def _assemble(
+    plan: _Plan,
+    results: Mapping[_Unit, tuple[list[_Outcome], float]],
+    board_rows: Sequence[Mapping[str, Any]],
+    unseen_worlds: int,
+    unseen_seed: int,
+) -> ParetoData:
+    from fuzzygym.leaderboard.protocol import headline_metric
+    from fuzzygym.leaderboard.render._common import higher_is_better
+
+    def outcomes(units: Mapping[_Unit, list[_Row]]) -> dict[tuple[str, str], _Outcome]:
+        out: dict[tuple[str, str], _Outcome] = {}
+        for unit, group in units.items():
+            out.update({(r.controller, r.params): o for r, o in zip(group, results[unit][0])})
+        return out
+
+    seen, unseen = outcomes(plan.seen), outcomes(plan.unseen)
+    task_rows = [r for r in board_rows if r.get("task") == plan.task.name]
+    marks = []
+    for row in plan.rows:
+        on_study, on_unseen = seen[row.controller, row.params], unseen[row.controller, row.params]
+        note = "; ".join(
+            f"{where}: {o.note}" for where, o in (("study", on_study), ("unseen", on_unseen)) if o.note
+        )
+        marks.append(
+            Mark(
+                row.controller,
+                row.params,
+                row.kind,
+                on_study.headline,
+                on_study.robustness,
+                on_unseen.robustness,
+                _suite_robustness(task_rows, row),
+                on_study.by_category,
+                on_unseen.by_category,
+                note,
+            )
+        )
+    metric = headline_metric(plan.task)
+    return ParetoData(
+        plan.task.name,
+        metric,
+        higher_is_better(metric),
+        plan.robust,
+        plan.seed,
+        unseen_worlds,
+        unseen_seed,
+        tuple(plan.studies),
+        tuple(marks),
+        sum(results[u][1] for u in [*plan.seen, *plan.unseen]),
+    )
 
 
 def pareto_for_task(
@@ -497,84 +640,44 @@ def pareto_for_task(
     unseen_worlds: int = UNSEEN_WORLDS,
     unseen_seed: int = UNSEEN_SEED,
     learned: bool = True,
+    workers: int = 1,
 ) -> list[ParetoData]:
     """Per set of worlds the robust studies of ``task`` used (``--robust`` and ``--seed``; one
     in the usual case), their trials and the rows to mark (:func:`rows_to_mark`) evaluated on
-    those worlds and on the unseen ones; ``[]`` when the task has no robust study on the suite's
-    worlds with a trials table. ``board_rows``: the leaderboard's rows, whose ``robustness``
-    (the suite's) each mark carries. ``ValueError`` when a study's seed is ``unseen_seed``."""
+    those worlds (at the study's seed) and on the unseen ones (at ``unseen_seed``); ``[]`` when
+    the task has no robust study on the suite's worlds with a trials table. ``board_rows``: the
+    leaderboard's rows, whose ``robustness`` (the suite's) each mark carries. ``workers``: the
+    processes the evaluations share (:func:`run_units`). ``ValueError`` when a study's seed is
+    ``unseen_seed``."""
     from fuzzygym.envs.tasks import get_task
-    from fuzzygym.leaderboard.protocol import headline_metric
-    from fuzzygym.leaderboard.render._common import higher_is_better
 
     spec = get_task(task) if isinstance(task, str) else task
-    studies = find_studies(spec, roots)
-    if not studies:
-        return []
-    groups: dict[tuple[int, int], list[Study]] = {}
-    for study in studies:
-        if study.seed == unseen_seed:
-            raise ValueError(
-                f"{study.tuned}: its study's seed {study.seed} draws the worlds the unseen check uses;"
-                f" check on another seed (unseen_seed) or re-tune with another --seed"
-            )
-        groups.setdefault((study.robust, study.seed), []).append(study)
-    metric = headline_metric(spec)
-    unseen = unseen_scenarios(spec, unseen_worlds, unseen_seed)
-    task_rows = [r for r in board_rows if r.get("task") == spec.name]
-    checked: dict[tuple[str, str], _Outcome] = {}  # the unseen worlds are every group's
-    out = []
-    for (robust, seed), members in groups.items():
-        started = time.perf_counter()
-        rows = rows_to_mark(spec, members, learned)
-        seen = _evaluate_rows(spec, rows, members[0].config.robust_worlds(spec), seed)
-        missing = [r for r in rows if (r.controller, r.params) not in checked]
-        checked.update(_evaluate_rows(spec, missing, unseen, seed))
-        marks = []
-        for row in rows:
-            on_study, on_unseen = seen[row.controller, row.params], checked[row.controller, row.params]
-            note = "; ".join(
-                f"{where}: {o.note}" for where, o in (("study", on_study), ("unseen", on_unseen)) if o.note
-            )
-            marks.append(
-                Mark(
-                    row.controller,
-                    row.params,
-                    row.kind,
-                    on_study.headline,
-                    on_study.robustness,
-                    on_unseen.robustness,
-                    _suite_robustness(task_rows, row),
-                    on_study.by_category,
-                    on_unseen.by_category,
-                    note,
-                )
-            )
-        out.append(
-            ParetoData(
-                spec.name,
-                metric,
-                higher_is_better(metric),
-                robust,
-                seed,
-                unseen_worlds,
-                unseen_seed,
-                tuple(members),
-                tuple(marks),
-                time.perf_counter() - started,
-            )
-        )
-    return out
+    return pareto_for_rows(
+        [*board_rows, {"task": spec.name}], roots, learned, workers, unseen_worlds, unseen_seed
+    ).get(spec.name, [])
 
 
 def pareto_for_rows(
-    rows: Sequence[Mapping[str, Any]], roots: Iterable[str | Path] | None = None, learned: bool = True
+    rows: Sequence[Mapping[str, Any]],
+    roots: Iterable[str | Path] | None = None,
+    learned: bool = True,
+    workers: int = 1,
+    unseen_worlds: int = UNSEEN_WORLDS,
+    unseen_seed: int = UNSEEN_SEED,
 ) -> dict[str, list[ParetoData]]:
     """:func:`pareto_for_task` of every task of the board's ``rows`` that has a robust study
-    (the others are left out)."""
-    tasks = list(dict.fromkeys(str(r.get("task", "")) for r in rows))
-    found = {task: pareto_for_task(task, rows, roots, learned=learned) for task in tasks}
-    return {task: data for task, data in found.items() if data}
+    (the others are left out), every task's evaluations shared among ``workers`` processes."""
+    from fuzzygym.envs.tasks import get_task
+
+    tasks = [t for t in dict.fromkeys(str(r.get("task", "")) for r in rows) if t]
+    plans = {task: _plans(get_task(task), roots, unseen_worlds, unseen_seed, learned) for task in tasks}
+    units = [u for items in plans.values() for plan in items for u in (*plan.seen, *plan.unseen)]
+    results = run_units(units, workers)
+    return {
+        task: [_assemble(plan, results, rows, unseen_worlds, unseen_seed) for plan in items]
+        for task, items in plans.items()
+        if items
+    }
 
 
 # --- the front, and the data as JSON ---------------------------------------------------------
@@ -674,6 +777,8 @@ __all__ = [
     "pareto_for_rows",
     "pareto_for_task",
     "read_study",
+    "run_unit",
+    "run_units",
     "read_trials",
     "rows_to_mark",
     "study_config",

@@ -388,24 +388,25 @@ def write_docs(
     return [folder / "LEADERBOARD.md", folder / "leaderboard.json", folder / "leaderboard.html"]
 
 
-def pareto_data(rows, progress: bool = True) -> dict:
+def pareto_data(rows, workers: int = 1, progress: bool = True) -> dict:
     """The robust studies' trade-off of every task of ``rows`` that has a robust study on the
-    suite's worlds (:func:`fuzzygym.leaderboard.pareto.pareto_for_rows`); ``{}`` when none has.
-    With ``progress``, a line per task on stderr with the seconds its marked rows took."""
+    suite's worlds (:func:`fuzzygym.leaderboard.pareto.pareto_for_rows`, its evaluations shared
+    among ``workers`` processes); ``{}`` when none has. With ``progress``, a line per task on
+    stderr with the seconds its marked rows took, and the wall time of it all."""
     from fuzzygym.leaderboard.pareto import pareto_for_rows
 
     started = time.perf_counter()
-    found = pareto_for_rows(rows)
+    found = pareto_for_rows(rows, workers=workers)
     if progress and found:
         for task, items in found.items():
             for data in items:
                 studied = ", ".join(s.controller for s in data.studies)
                 print(
                     f"pareto: {task}: {studied} ({data.worlds} worlds, seed {data.seed}), {len(data.marks)}"
-                    f" rows marked in {data.seconds:.1f} s",
+                    f" rows marked ({data.seconds:.1f} s of evaluation)",
                     file=sys.stderr,
                 )
-        print(f"pareto: {time.perf_counter() - started:.1f} s in all", file=sys.stderr)
+        print(f"pareto: {time.perf_counter() - started:.1f} s in all (wall)", file=sys.stderr)
     return found
 
 
@@ -544,7 +545,7 @@ def main(argv: list[str] | None = None) -> int:
                 command = "python scripts/leaderboard.py run-all" + (
                     f" --suite {args.suite}" if args.suite != "robust" else ""
                 )
-                pareto = pareto_data(rows)
+                pareto = pareto_data(rows, args.workers)
                 for path in write_docs(rows, Path(args.docs), command, traces, pareto):
                     print(f"wrote {path}")
     except ValueError as error:

@@ -160,6 +160,16 @@ def test_diverged_episodes_count_as_failures_and_never_crash(data, monkeypatch):
     assert others == {c: v for c, v in clean.by_category.items() if c != first}
 
 
+def test_units_shared_among_worker_processes_give_what_one_process_gives():
+    units = [
+        pareto._Unit(TASK, "pd", ((),), 4, 5, 5),
+        pareto._Unit(TASK, CONTROLLER, ((), (("Tmax", 30.0),)), 4, 5, 5),
+    ]
+    alone = {u: outcomes for u, (outcomes, _) in pareto.run_units(units, 1).items()}
+    shared = {u: outcomes for u, (outcomes, _) in pareto.run_units(units, 2).items()}
+    assert alone == shared and len(alone[units[1]]) == 2
+
+
 def test_unseen_worlds_are_other_draws_than_the_studys(data):
     spec = get_task(TASK)
     study = data.studies[0].config.robust_worlds(spec)
