@@ -10,8 +10,8 @@ Per set of the plan (``tuned/robust_plan.yaml``), the tuner runs two studies (``
 suite's kinds, six a category, engine aside, at levels drawn within the suite's spans; TPE with a
 constant liar in batches of 25, 500 trials), one with ``--aggregate mean`` and one with ``cvar``
 (the mean of the worst quarter of the worlds' costs). Both use the plan's ``failure_cost`` (what a
-world whose episode fails the task's success test adds to its cost: ten times the paper set's
-nominal cost, so failures count before speed) and its ``constraint`` (the nominal headline below
+world whose episode fails the task's success test adds to its cost: a hundred times the paper set's
+nominal cost: the number of failed worlds decides before speed) and its ``constraint`` (the nominal headline below
 the paper set's, or where the paper set fails, below the classical baseline's), so the saved set
 of each study is the best robust cost among the sets that beat that headline.
 
