@@ -23,9 +23,10 @@ and levels of the same kinds: the check on perturbations the study never saw):
   board's classical baselines: they have no tunable set of their own);
 * ``learned``: every learned policy with a trained model for the task.
 
-A set whose episode diverges in one world is stopped in all of them by ``evaluate_many``; such
-a set is run again episode by episode, where a diverged episode counts as a failure
-(robustness) and a diverged nominal episode leaves the headline NaN. Nothing here raises for a
+A perturbed world whose episode diverges is a failed world there, as in the study; a set whose
+nominal episode diverges (which ``evaluate_many`` reports as failed) is run again episode by
+episode, where a diverged episode counts as a failure (robustness) and the diverged nominal
+episode leaves the headline NaN. Nothing here raises for a
 controller's behaviour; a trials table that cannot be read, or a study command that does not
 parse, raises ``ValueError`` naming the file.
 """
@@ -114,7 +115,7 @@ class Mark:
     suite: float | None = None
     robustness_by_category: dict[str, float] = field(default_factory=dict)
     unseen_by_category: dict[str, float] = field(default_factory=dict)
-    note: str = ""  # e.g. "2 of 17 episodes diverged"
+    note: str = ""  # where the nominal episode diverged: "2 of 17 episodes diverged"
 
     @property
     def label(self) -> str:
@@ -380,14 +381,18 @@ def evaluate_sets(
 ) -> list[_Outcome]:
     """Each of ``sets`` of ``controller`` on ``scenarios`` (the nominal world first) at ``seed``:
     one :func:`~fuzzygym.tuners.objective.evaluate_many` call (the task's tuning cost, which
-    reads what a trial reads); a set it reports failed (an episode diverged) is run again
-    episode by episode (:func:`_episode_by_episode`)."""
+    reads what a trial reads; a failure cost, so that a perturbed world that diverges is a
+    failed world, as in a study on the suite's worlds: the cost itself is not read); a set it
+    reports failed (its nominal episode diverged) is run again episode by episode
+    (:func:`_episode_by_episode`)."""
     from fuzzygym.leaderboard.protocol import headline_metric
     from fuzzygym.tuners.objective import Cost, evaluate_many
 
     metric = headline_metric(task)
     cost = Cost.parse(task.tuning_metric, task)
-    results = evaluate_many(controller, task, list(sets), [cost], list(scenarios), seed=seed)
+    results = evaluate_many(
+        controller, task, list(sets), [cost], list(scenarios), seed=seed, failure_cost=0.0
+    )
     outcomes = []
     for values, result in zip(sets, results):
         if isinstance(result, tuple):

@@ -159,6 +159,19 @@ def test_diverged_episodes_count_as_failures_and_never_crash(data, monkeypatch):
     others = {c: v for c, v in outcome.by_category.items() if c != first}
     assert others == {c: v for c, v in clean.by_category.items() if c != first}
 
+    def world_diverging(*args, **kwargs):  # only a perturbed world: a failed world, as in the study
+        traces = real(*args, **kwargs)
+        return [
+            dataclasses.replace(t, diverged=True, success=False) if i == 1 else t
+            for i, t in enumerate(traces)
+        ]
+
+    monkeypatch.setattr(objective, "run_batch", world_diverging)
+    monkeypatch.setattr(rollout, "run_batch", real)  # not run again episode by episode
+    (outcome,) = pareto.evaluate_sets(CONTROLLER, spec, [{}], worlds, data.seed)
+    assert outcome.headline == clean.headline and outcome.note == "" and outcome.by_category[first] == 0.0
+    assert {c: v for c, v in outcome.by_category.items() if c != first} == others
+
 
 def test_units_shared_among_worker_processes_give_what_one_process_gives():
     units = [
@@ -265,12 +278,15 @@ def test_the_renderers_show_the_plot_and_table_only_where_there_is_data(data, tm
 def test_a_task_without_a_robust_study_gets_no_pareto_section(tuned_root, tmp_path):
     root = tmp_path / "tuned"
     (root / TASK).mkdir(parents=True)
-    shutil.copy(ROOT / "tuned" / TASK / "fpd.yaml", root / TASK / "fpd.yaml")  # a nominal study's set
+    text = (tuned_root / TASK / "fpd.yaml").read_text()
+    nominal = (
+        text[: text.index("command:")] + f"command: python scripts/tune.py --task {TASK} --controller fpd\n"
+    )
+    (root / TASK / "fpd.yaml").write_text(nominal)  # a nominal study's set
     shutil.copy(tuned_root / TASK / "fpd.trials.csv", root / TASK / "fpd.trials.csv")
     assert pareto.find_studies(TASK, [root]) == []
     assert pareto.pareto_for_rows(board_rows(), roots=[root]) == {}
     # robust, but on mixed worlds; or on the suite's with no trials table: none either
-    text = (tuned_root / TASK / "fpd.yaml").read_text()
     (root / TASK / "fpd.yaml").write_text(text.replace("--worlds suite", "--worlds mixed"))
     assert pareto.find_studies(TASK, [root]) == []
     (root / TASK / "fpd.yaml").write_text(text)
