@@ -18,8 +18,14 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet -e ".[dev]"
 	touch $(STAMP)
 
+# The suite on both cores (pytest-xdist, from the dev extras); TEST_WORKERS=0 runs it in one
+# process. A test file stays on one worker (--dist loadfile): its module fixtures (a PPO training,
+# a 40-trial study, a batch of tune.py processes) then run once, not once per worker.
+TEST_WORKERS ?= 2
+PYTEST_XDIST := -n $(TEST_WORKERS) --dist loadfile
+
 test: $(STAMP)
-	$(PY) -m pytest -q --durations=15
+	$(PY) -m pytest -q $(PYTEST_XDIST) --durations=15
 
 # The main job: the default study (Pendubot fuzzy swing-up) on the embedded SQLite runs/optuna.db.
 # Pass options through ARGS, e.g. make tune ARGS="--task dr106-step --controller fpid".
@@ -28,7 +34,7 @@ tune: $(STAMP)
 
 # The quick half of the suite (everything not marked slow): under a minute here.
 test-fast: $(STAMP)
-	$(PY) -m pytest -q -m "not slow"
+	$(PY) -m pytest -q $(PYTEST_XDIST) -m "not slow"
 
 lint: $(STAMP) typecheck
 	$(VENV)/bin/ruff check .
