@@ -545,7 +545,10 @@ def main(argv: list[str] | None = None) -> int:
                 command = "python scripts/leaderboard.py run-all" + (
                     f" --suite {args.suite}" if args.suite != "robust" else ""
                 )
-                pareto = pareto_data(rows, args.workers)
+                # In this process: spawned workers each pay the imports, torch and the plants'
+                # kernels again, which cost more than they share out (measured: 36 s here
+                # against 55 s with two workers, for three tasks' robust studies).
+                pareto = pareto_data(rows)
                 for path in write_docs(rows, Path(args.docs), command, traces, pareto):
                     print(f"wrote {path}")
     except ValueError as error:
