@@ -5,14 +5,15 @@ study saw, and the chosen set shipped.
     python scripts/robust_retune.py --only hpend-step/adaptive --jobs 1
     python scripts/robust_retune.py --ship                   # and copy the chosen sets into tuned/
 
-Per set of the plan (``tuned/robust_plan.yaml``), the tuner runs two studies (``scripts/tune.py
+Per set of the plan (``tuned/robust_plan.yaml``; an entry may name the ``params`` to search,
+else the controller's default, and ``trials``), the tuner runs two studies (``scripts/tune.py
 --robust 48 --worlds suite``: every trial on the nominal plant and 48 worlds of the robustness
 suite's kinds, six a category, engine aside, at levels drawn within the suite's spans; TPE with a
 constant liar in batches of 25, 500 trials), one with ``--aggregate mean`` and one with ``cvar``
-(the mean of the worst quarter of the worlds' costs). Both use the plan's ``failure_cost`` (what a
-world whose episode fails the task's success test adds to its cost: a hundred times the paper set's
-nominal cost: the number of failed worlds decides before speed) and its ``constraint`` (the nominal headline below
-the paper set's, or where the paper set fails, below the classical baseline's), so the saved set
+(the mean of the worst quarter of the worlds' costs). Both use the plan's ``failure_cost`` (what
+a world whose episode fails the task's success test adds to its cost: a hundred times the paper
+set's nominal cost, so that the number of failed worlds decides before speed) and its
+``constraint`` (the nominal headline below the paper set's, or where the paper set fails, below the classical baseline's), so the saved set
 of each study is the best robust cost among the sets that beat that headline.
 
 The choice between the two uses neither the study's worlds nor the leaderboard's suite: 64
@@ -61,7 +62,8 @@ def study_command(entry: dict[str, Any], aggregate: str, storage: str, out: str)
         "--failure-cost", f"{entry['failure_cost']:g}",
         "--constraint", entry["constraint"],
         "--batch", str(BATCH),
-        "--trials", str(TRIALS),
+        "--trials", str(entry.get("trials", TRIALS)),
+        *(["--params", ",".join(entry["params"])] if "params" in entry else []),
         "--storage", storage,
         "--out", f"{out}-{aggregate}",
         "--no-plots",
