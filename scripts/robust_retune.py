@@ -13,8 +13,9 @@ constant liar in batches of 25, 500 trials), one with ``--aggregate mean`` and o
 (the mean of the worst quarter of the worlds' costs). Both use the plan's ``failure_cost`` (what
 a world whose episode fails the task's success test adds to its cost: a hundred times the paper
 set's nominal cost, so that the number of failed worlds decides before speed) and its
-``constraint`` (the nominal headline below the paper set's, or where the paper set fails, below the classical baseline's), so the saved set
-of each study is the best robust cost among the sets that beat that headline.
+``constraint`` (the nominal headline below the paper set's, or where the paper set fails, below
+the classical baseline's), so the saved set of each study is the best robust cost among the sets
+that beat that headline.
 
 The choice between the two uses neither the study's worlds nor the leaderboard's suite: 64
 worlds of another draw (:data:`VALIDATION_SEED`), the higher share of successes per category,
