@@ -282,14 +282,16 @@ def pareto_plot(data: ParetoData, path: str | Path, title: str | None = None) ->
     without a finite headline is named in the legend, not drawn."""
     from fuzzygym.leaderboard.pareto import study_front
 
-    fig, ax = plt.subplots(figsize=(8.6, 5.6))
+    fig, ax = plt.subplots(figsize=(9.0, 5.6))
     colours = {s.controller: STUDY_COLOURS[i % len(STUDY_COLOURS)] for i, s in enumerate(data.studies)}
     xs: list[float] = []
     for study in data.studies:
         points = study.plotted()
         colour = colours[study.controller]
         left_out = len(study.trials) - len(points)
-        label = f"{study.controller}: {len(points)} trials" + (f" ({left_out} left out)" if left_out else "")
+        label = f"{study.controller}: {len(points)} trials" + (
+            f"\n({left_out} pruned, failed or without a {data.metric}: left out)" if left_out else ""
+        )
         ax.scatter(
             [t.headline for t in points],
             [t.robustness for t in points],
@@ -322,7 +324,7 @@ def pareto_plot(data: ParetoData, path: str | Path, title: str | None = None) ->
         shade: str = studied or next(others)
         label = f"{mark.kind}: {mark.label}"
         if not math.isfinite(mark.headline):
-            ax.scatter([], [], color=shade, label=f"{label}: no nominal {data.metric}, not drawn", **style)
+            ax.scatter([], [], color=shade, label=f"{label}\n(no nominal {data.metric}: not drawn)", **style)
             continue
         mark_y = mark.robustness if math.isfinite(mark.robustness) else 0.0
         ax.scatter([mark.headline], [mark_y], color=shade, label=label, zorder=5, **style)
