@@ -17,9 +17,13 @@ set's nominal cost, so that the number of failed worlds decides before speed) an
 the classical baseline's), so the saved set of each study is the best robust cost among the sets
 that beat that headline.
 
-The choice between the two uses neither the study's worlds nor the leaderboard's suite: 64
-worlds of another draw (:data:`VALIDATION_SEED`), the higher share of successes per category,
-then the better nominal headline. The leaderboard then scores the shipped set on its suite, and
+The choice uses neither the studies' worlds nor the leaderboard's suite: the ten best trials of
+each study that meet its constraint are scored on 64 worlds of another draw
+(:data:`VALIDATION_SEED`) and on the leaderboard's five nominal seeds, and among those that beat
+the paper set's nominal headline there the higher share of successes per category wins, then
+the better headline. (Choosing by the studies' own worlds overfits them: on dr106-step adaptive
+and pendubot-balance the studies' best sets were less robust than the paper set on other worlds,
+0.70 against 0.72 and 0.48 against 0.63.) The leaderboard then scores the shipped set on its suite, and
 :mod:`fuzzygym.leaderboard.pareto` on a third draw, so both checks are on worlds the choice
 never saw. A second run of the same command resumes the studies (nothing new to run) and
 chooses again, to the same result. Progress: a bar over the sets; each line of the table as its
@@ -49,6 +53,7 @@ TRIALS = 500
 BATCH = 25
 VALIDATION_SEED = 7  # the choice's worlds: neither a study's (seed 0) nor the Pareto check's
 VALIDATION_WORLDS = 64
+CANDIDATES = 10  # the best trials of each study the choice validates
 
 
 def study_command(entry: dict[str, Any], aggregate: str, storage: str, out: str) -> list[str]:
@@ -89,13 +94,14 @@ def _quoted(arg: str) -> str:
 
 
 def validate(entry: dict[str, Any], candidates: dict[str, dict[str, float]]) -> dict[str, dict[str, float]]:
-    """Each candidate's nominal headline and share of successes per category on the validation
-    worlds, every world its own episode (one that diverges fails that world alone)."""
+    """Each candidate's nominal headline (the mean over the leaderboard's nominal seeds, as its
+    row has it) and share of successes per category on the validation worlds, every world its
+    own episode (one that diverges fails that world alone)."""
     from fuzzygym.controllers.batch import make_batch
     from fuzzygym.controllers.rollout import run_batch
     from fuzzygym.envs.tasks import get_task
     from fuzzygym.leaderboard import metrics as metric_functions
-    from fuzzygym.leaderboard.protocol import headline_metric
+    from fuzzygym.leaderboard.protocol import NOMINAL_SEEDS, headline_metric
     from fuzzygym.leaderboard.robustness import drawn_suite
     from fuzzygym.tuners.objective import robustness_share
 
@@ -103,64 +109,108 @@ def validate(entry: dict[str, Any], candidates: dict[str, dict[str, float]]) -> 
     worlds = drawn_suite(task, VALIDATION_WORLDS, VALIDATION_SEED)
     headline = headline_metric(task)
     names = list(candidates)
-    per_set = [None, *worlds]  # the nominal world first
+    per_set = [None] * len(NOMINAL_SEEDS) + list(worlds)  # the nominal episodes first
+    seeds = [*NOMINAL_SEEDS, *[0] * len(worlds)]
     batch = make_batch(entry["controller"], task, [candidates[n] for n in names for _ in per_set])
-    traces = run_batch(batch, [0] * len(batch.singles), perturbations=per_set * len(names))
+    traces = run_batch(batch, seeds * len(names), perturbations=per_set * len(names))
     values = metric_functions.compute_many(traces, task)
     out = {}
+    n = len(NOMINAL_SEEDS)
     for k, name in enumerate(names):
         mine = values[k * len(per_set) : (k + 1) * len(per_set)]
-        successes = [
-            0.0 if trace.diverged else m["success"] for trace, m in zip(traces[k * len(per_set) :], mine)
-        ]
-        share = robustness_share(worlds, successes[1:])
-        out[name] = {"headline": float(mine[0][headline]), "robustness": share["robustness"]}
+        runs = traces[k * len(per_set) : (k + 1) * len(per_set)]
+        successes = [0.0 if trace.diverged else m["success"] for trace, m in zip(runs, mine)]
+        nominal = [m[headline] for m in mine[:n] if math.isfinite(m[headline])]
+        out[name] = {
+            "headline": sum(nominal) / len(nominal) if nominal else math.nan,
+            "success": sum(successes[:n]) / n,
+            "robustness": robustness_share(worlds, successes[n:])["robustness"],
+        }
     return out
 
 
-def choose(validation: dict[str, dict[str, float]]) -> str:
-    """The higher validation robustness, then the better (lower) nominal headline."""
+def choose(validation: dict[str, dict[str, float]], paper: dict[str, float] | None = None) -> str:
+    """Among the candidates that beat the paper set's nominal headline (all where ``paper`` is
+    not given or does not succeed), the higher validation robustness, then the better (lower)
+    nominal headline."""
 
-    def key(name: str) -> tuple[float, float]:
-        value = validation[name]
-        headline = value["headline"] if math.isfinite(value["headline"]) else math.inf
-        return (-value["robustness"], headline)
+    def headline(value: dict[str, float]) -> float:
+        return value["headline"] if math.isfinite(value["headline"]) else math.inf
 
-    return min(validation, key=key)
+    eligible = [
+        name
+        for name, value in validation.items()
+        if paper is None or not math.isfinite(paper["headline"]) or headline(value) < paper["headline"]
+    ]
+    if not eligible:
+        raise RuntimeError("no candidate beats the paper set's nominal headline")
+    return min(eligible, key=lambda name: (-validation[name]["robustness"], headline(validation[name])))
+
+
+def candidates_of(summary: dict[str, Any], storage: str) -> dict[str, tuple[Any, dict[str, float]]]:
+    """A study's :data:`CANDIDATES` best trials that meet its constraint: name -> (trial, the
+    full parameter set: the saved set's fixed values with the trial's searched ones)."""
+    import optuna
+    import yaml
+
+    saved = yaml.safe_load(Path(summary["saved"]).read_text())["params"]
+    study = optuna.load_study(study_name=summary["study"], storage=_url(storage))
+    done = [
+        t
+        for t in study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,))
+        if all(v <= 0 for v in t.user_attrs.get("constraints", [0.0]))
+    ]
+    best = sorted(done, key=lambda t: t.value)[:CANDIDATES]
+    return {f"trial {t.number}": (t, {**saved, **t.params}) for t in best}
+
+
+def _url(storage: str) -> str:
+    return storage if "://" in storage else f"sqlite:///{storage}"
 
 
 def retune(entry: dict[str, Any], storage: str, out: str, jobs: int) -> dict[str, Any]:
-    """Both studies of one set, the validation and the choice."""
-    import yaml
-
+    """Both studies of one set, the validation of their best trials and the choice."""
     with ThreadPoolExecutor(max_workers=jobs) as pool:
         summaries = dict(zip(AGGREGATES, pool.map(lambda a: run_study(entry, a, storage, out), AGGREGATES)))
-    files = {a: Path(summaries[a]["saved"]) for a in AGGREGATES}
-    candidates = {a: yaml.safe_load(files[a].read_text())["params"] for a in AGGREGATES}
-    validation = validate(entry, candidates)
-    chosen = choose(validation)
+    candidates = {
+        f"{a} {name}": (a, trial, params)
+        for a in AGGREGATES
+        for name, (trial, params) in candidates_of(summaries[a], storage).items()
+    }
+    validation = validate(entry, {"paper": {}, **{name: c[2] for name, c in candidates.items()}})
+    paper = validation.pop("paper")
+    chosen = choose(validation, paper)
     return {
         "entry": entry,
         "summaries": summaries,
-        "files": files,
+        "candidates": candidates,
         "validation": validation,
+        "paper": paper,
         "chosen": chosen,
     }
 
 
 def ship(result: dict[str, Any]) -> Path:
-    """Copy the chosen set (and its trials table) into tuned/, with its command and the choice."""
+    """Write the chosen set (and its study's trials table) into tuned/, with its command and the
+    choice."""
     import yaml
 
     entry, chosen = result["entry"], result["chosen"]
-    source = result["files"][chosen]
+    aggregate, trial, params = result["candidates"][chosen]
+    summary = result["summaries"][aggregate]
+    source = Path(summary["saved"])
     record = yaml.safe_load(source.read_text())
     record.pop("storage", None)
-    record["command"] = result["summaries"][chosen]["command"]
+    record["source"] = f"trial {trial.number}"
+    record["cost"] = [float(trial.value)]
+    record["params"] = {k: float(v) for k, v in params.items()}
+    record["command"] = summary["command"]
     record["robust_choice"] = {
-        "chosen": chosen,
-        "by": f"scripts/robust_retune.py: {VALIDATION_WORLDS} worlds of seed {VALIDATION_SEED}",
-        "validation": {a: {k: float(v) for k, v in result["validation"][a].items()} for a in AGGREGATES},
+        "chosen": f"{aggregate}, trial {trial.number}",
+        "by": f"scripts/robust_retune.py: the {CANDIDATES} best trials of each study on {VALIDATION_WORLDS}"
+        f" worlds of seed {VALIDATION_SEED}",
+        "validation": {k: float(v) for k, v in result["validation"][chosen].items()},
+        "paper_validation": {k: float(v) for k, v in result["paper"].items()},
     }
     target = ROOT / "tuned" / entry["task"] / f"{entry['controller']}.yaml"
     target.write_text(yaml.safe_dump(record, sort_keys=False))
@@ -193,18 +243,17 @@ def main(argv: list[str] | None = None) -> int:
     if args.jobs < 1:
         parser.error(f"--jobs {args.jobs} must be at least 1")
     chosen = [e for e in plan if not args.only or f"{e['task']}/{e['controller']}" in args.only]
-    columns = "".join(f" {a + ': val. rob / headline':>27s}" for a in AGGREGATES)
-    print(f"{'task':18s} {'controller':15s}{columns}  chosen  study seconds")
+    head = f"{'paper: val. rob / headline':>27s} {'chosen: val. rob / headline':>28s}"
+    print(f"{'task':18s} {'controller':15s} {head}  chosen")
     from tqdm import tqdm
 
     for entry in tqdm(chosen, desc="sets", unit="set"):
         result = retune(entry, args.storage, args.out, args.jobs)
-        v = result["validation"]
-        seconds = "+".join(f"{result['summaries'][a]['trial_seconds_total']:.0f}" for a in AGGREGATES)
+        paper, best = result["paper"], result["validation"][result["chosen"]]
         tqdm.write(
             f"{entry['task']:18s} {entry['controller']:15s}"
-            + "".join(f" {v[a]['robustness']:>14.3f} / {v[a]['headline']:<10.4g}" for a in AGGREGATES)
-            + f"  {result['chosen']:6s}  {seconds}"
+            f" {paper['robustness']:>14.3f} / {paper['headline']:<10.4g}"
+            f" {best['robustness']:>15.3f} / {best['headline']:<10.4g}  {result['chosen']}"
         )
         if args.ship:
             tqdm.write(f"  shipped {ship(result).relative_to(ROOT)}")

@@ -45,7 +45,11 @@ def test_validation_scores_each_world_as_its_own_episode():
     worlds = drawn_suite(task, script.VALIDATION_WORLDS, script.VALIDATION_SEED)
     assert worlds != drawn_suite(task, script.VALIDATION_WORLDS, 0)  # a study's (seed 0)
     nominal = controllers.run_episode(controllers.make("fpd", task, {}))
-    assert result["paper"]["headline"] == metric_functions.compute(nominal, task)["itae"]
+    # the mean of the leaderboard's five nominal seeds (one start on this task)
+    assert result["paper"]["headline"] == pytest.approx(
+        metric_functions.compute(nominal, task)["itae"], rel=1e-12
+    )
+    assert result["paper"]["success"] == 1.0
     successes = []
     for world in worlds:
         trace = controllers.run_episode(controllers.make("fpd", task, {}), world.make_env(task))
@@ -53,8 +57,14 @@ def test_validation_scores_each_world_as_its_own_episode():
     assert result["paper"]["robustness"] == robustness_share(worlds, successes)["robustness"]
 
 
-def test_the_choice_prefers_robustness_then_the_headline():
+def test_the_choice_prefers_robustness_then_the_headline_among_sets_that_beat_the_paper():
     choose = _script().choose
+    paper = {"robustness": 0.9, "headline": 5.0}
+    sets = {"a": {"robustness": 0.8, "headline": 4.0}, "b": {"robustness": 0.95, "headline": 6.0}}
+    assert choose(sets, paper) == "a"  # b is more robust but slower than the paper set
+    assert choose(sets, {"robustness": 0.0, "headline": math.nan}) == "b"  # a paper set that fails
+    with pytest.raises(RuntimeError, match="no candidate beats the paper set's nominal headline"):
+        choose(sets, {"robustness": 0.0, "headline": 1.0})
     assert (
         choose({"a": {"robustness": 0.5, "headline": 1.0}, "b": {"robustness": 0.6, "headline": 9.0}}) == "b"
     )
