@@ -6,13 +6,12 @@
 # Measured: with ten times the paper's cost, dr106-step adaptive's choice was faster (ITAE 1.81
 # against 2.84) and less robust than the paper set (0.71 against 0.75 on the suite).
 # In the order the script runs them: first the sets whose nominal tuning had lost robustness. The
-# swing-up searches its balancing gains and catch too (its eight swing-up numbers alone, 500
-# trials: caught at 2.67 s, robustness 0.44 on the suite, under energy-lqr's 0.48).
+# swing-up searches its eight swing-up numbers (as `make tune` does): searching its balancing gains
+# and catch as well (16 parameters, 1,000 trials) found no set that catches within 3 s.
 - {task: hpend-step, controller: adaptive, failure_cost: 22.83, constraint: 'itae<=0.2281'}
 - {task: hpend-step, controller: fpd, failure_cost: 10.67, constraint: 'itae<=0.1066'}
 - {task: pendubot-track, controller: pendubot-ts, failure_cost: 5.12, constraint: 'ise<=0.05115'}
-- {task: pendubot-swingup, controller: pendubot-fuzzy, failure_cost: 100, constraint: 'swingup_time<=3', trials: 1000,
-   params: [k1, k2, k3, k4, mu1, mu2, lam, G, kp1, kd1, kp2, kd2, lambda_b, catch_q1, catch_q2, catch_torque]}
+- {task: pendubot-swingup, controller: pendubot-fuzzy, failure_cost: 100, constraint: 'swingup_time<=3'}
 - {task: pendubot-balance, controller: pendubot-fuzzy, failure_cost: 1.013, constraint: 'ise<=0.01012'}
 - {task: vpend-gerber, controller: fpd-capture, failure_cost: 661.4, constraint: 'itae<=6.608'}
 - {task: dr106-step, controller: adaptive, failure_cost: 283.7, constraint: 'itae<=2.834'}
