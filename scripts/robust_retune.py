@@ -161,6 +161,8 @@ def candidates_of(summary: dict[str, Any], storage: str) -> dict[str, tuple[Any,
         if all(v <= 0 for v in t.user_attrs.get("constraints", [0.0]))
     ]
     best = sorted(done, key=lambda t: t.value)[:CANDIDATES]
+    if not best:
+        raise RuntimeError(f"no trial of {summary['study']} meets its constraint")
     return {f"trial {t.number}": (t, {**saved, **t.params}) for t in best}
 
 
@@ -172,11 +174,15 @@ def retune(entry: dict[str, Any], storage: str, out: str, jobs: int) -> dict[str
     """Both studies of one set, the validation of their best trials and the choice."""
     with ThreadPoolExecutor(max_workers=jobs) as pool:
         summaries = dict(zip(AGGREGATES, pool.map(lambda a: run_study(entry, a, storage, out), AGGREGATES)))
-    candidates = {
-        f"{a} {name}": (a, trial, params)
-        for a in AGGREGATES
-        for name, (trial, params) in candidates_of(summaries[a], storage).items()
-    }
+    candidates = {}
+    for a in AGGREGATES:
+        try:
+            found = candidates_of(summaries[a], storage)
+        except RuntimeError:
+            continue  # the other study may have some
+        candidates.update({f"{a} {name}": (a, trial, params) for name, (trial, params) in found.items()})
+    if not candidates:
+        raise RuntimeError("no trial of either study meets its constraint")
     validation = validate(entry, {"paper": {}, **{name: c[2] for name, c in candidates.items()}})
     paper = validation.pop("paper")
     chosen = choose(validation, paper)
@@ -248,7 +254,11 @@ def main(argv: list[str] | None = None) -> int:
     from tqdm import tqdm
 
     for entry in tqdm(chosen, desc="sets", unit="set"):
-        result = retune(entry, args.storage, args.out, args.jobs)
+        try:
+            result = retune(entry, args.storage, args.out, args.jobs)
+        except RuntimeError as error:  # no trial beat the paper set: the shipped set stays
+            tqdm.write(f"{entry['task']:18s} {entry['controller']:15s} {error}; tuned/ unchanged")
+            continue
         paper, best = result["paper"], result["validation"][result["chosen"]]
         tqdm.write(
             f"{entry['task']:18s} {entry['controller']:15s}"
