@@ -1,28 +1,41 @@
 task: dr106-step
 controller: fpid
-study: dr106-step/fpid/itae/Emax_1+Emax_2+Emax_3+CEAmax_1+CEAmax_2+CEAmax_3+Tmax_1+Tmax_2+Tmax_3+Ki_2+Ki_3/s.t.
-  overshoot<=5
+study: dr106-step/fpid/itae/s.t. itae<=4.425/robust48-cvar-suite
 objectives:
 - itae
+source: trial 330
 cost:
-- 1.4828506367005936
+- 477.1295525649697
 paper_cost:
-- 4.429793776203944
-trials: 300
+- 449.67494510042553
+trials: 500
+trial_seconds: 107.0
 params:
-  Emax_1: 58.71724610352841
-  Emax_2: 50.95620868916658
-  Emax_3: 64.6429955318816
-  CEAmax_1: 73.51594245354475
-  CEAmax_2: 87.87024958771767
-  CEAmax_3: 85.70414266340407
-  Tmax_1: 442.41581795200113
-  Tmax_2: 492.55721580053296
-  Tmax_3: 141.88757643831116
-  mf_width: 2.0
-  Ki_1: 0.0
-  Ki_2: 4.783351613517552
-  Ki_3: 6.829736995256101
-trial_seconds: 105.9
-command: python scripts/tune.py --task dr106-step --controller fpid --params Emax_1,Emax_2,Emax_3,CEAmax_1,CEAmax_2,CEAmax_3,Tmax_1,Tmax_2,Tmax_3,Ki_2,Ki_3
-  --constraint "overshoot<=5" --trials 300
+  Emax_1: 54.254925001803585
+  Emax_2: 45.88289518501293
+  Emax_3: 52.525953585049976
+  CEAmax_1: 61.92758138274037
+  CEAmax_2: 81.96088409804524
+  CEAmax_3: 81.40801041664247
+  Tmax_1: 490.29690479948374
+  Tmax_2: 483.42414296127924
+  Tmax_3: 104.54720832436458
+  mf_width: 2.279825757652787
+  Ki_1: 0.2814483720170269
+  Ki_2: 5.377134033414849
+  Ki_3: 8.362896744069204
+command: python scripts/tune.py --task dr106-step --controller fpid --robust 48 --worlds
+  suite --aggregate cvar --failure-cost 443 --constraint 'itae<=4.425' --batch 25
+  --trials 500 --storage runs/robust.db --out runs/robust-cvar --no-plots
+robust_choice:
+  chosen: cvar, trial 330
+  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
+    seed 7'
+  validation:
+    headline: 3.271279505859778
+    success: 1.0
+    robustness: 0.71875
+  paper_validation:
+    headline: 4.429793776203944
+    success: 1.0
+    robustness: 0.625

@@ -1,22 +1,36 @@
 task: hpend-step
 controller: fpd-capture
-study: hpend-step/fpd-capture/itae
+study: hpend-step/fpd-capture/itae/s.t. itae<=0.1052/robust48-cvar-suite
 objectives:
 - itae
+source: trial 289
 cost:
-- 0.035986118528774085
+- 84.7268185223624
 paper_cost:
-- 0.1053243813556894
-trials: 60
-trial_seconds: 9.0
+- 106.00426894497832
+trials: 500
+trial_seconds: 19.9
 params:
-  Emax: 37.893067781876475
-  CEAmax: 76.82933105322829
-  Tmax: 53.84528144052076
-  mf_width: 3.3947143670142763
-  Emax_medium: 43.4366072166454
-  Emax_fine: 26.17492538183016
-  Tmax_medium: 17.127893425900464
-  Tmax_fine: 32.96459466007307
-command: python scripts/tune.py --task hpend-step --controller fpd-capture --trials
-  60
+  Emax: 13.508518411820226
+  CEAmax: 82.6589692554091
+  Tmax: 14.044847298069163
+  mf_width: 3.123740114248988
+  Emax_medium: 4.062146407740922
+  Emax_fine: 33.65482957903011
+  Tmax_medium: 7.309300674103794
+  Tmax_fine: 25.817750062615872
+command: python scripts/tune.py --task hpend-step --controller fpd-capture --robust
+  48 --worlds suite --aggregate cvar --failure-cost 10.53 --constraint 'itae<=0.1052'
+  --batch 25 --trials 500 --storage runs/robust.db --out runs/robust-cvar --no-plots
+robust_choice:
+  chosen: cvar, trial 289
+  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
+    seed 7'
+  validation:
+    headline: 0.0982260256655234
+    success: 1.0
+    robustness: 0.46875
+  paper_validation:
+    headline: 0.1053243813556894
+    success: 1.0
+    robustness: 0.328125

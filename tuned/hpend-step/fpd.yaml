@@ -1,18 +1,32 @@
 task: hpend-step
 controller: fpd
-study: hpend-step/fpd/itae/Tmax
+study: hpend-step/fpd/itae/s.t. itae<=0.1066/robust48-mean-suite
 objectives:
 - itae
+source: trial 411
 cost:
-- 0.1031405646002507
+- 29.25082205304672
 paper_cost:
-- 0.10669110673318197
-trials: 40
+- 29.15281785084622
+trials: 500
+trial_seconds: 31.0
 params:
-  Emax: 60.0
-  CEAmax: 90.0
-  Tmax: 23.10264920371478
-  mf_width: 2.0
-trial_seconds: 21.3
-command: python scripts/tune.py --task hpend-step --controller fpd --params Tmax --trials
-  40
+  Emax: 54.143304329645844
+  CEAmax: 88.57358340139454
+  Tmax: 17.751372783492055
+  mf_width: 2.7149455009940033
+command: python scripts/tune.py --task hpend-step --controller fpd --robust 48 --worlds
+  suite --aggregate mean --failure-cost 10.67 --constraint 'itae<=0.1066' --batch
+  25 --trials 500 --storage runs/robust.db --out runs/robust-mean --no-plots
+robust_choice:
+  chosen: mean, trial 411
+  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
+    seed 7'
+  validation:
+    headline: 0.09513175338194624
+    success: 1.0
+    robustness: 0.5
+  paper_validation:
+    headline: 0.10669110673318197
+    success: 1.0
+    robustness: 0.46875

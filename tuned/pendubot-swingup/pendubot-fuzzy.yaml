@@ -1,22 +1,24 @@
 task: pendubot-swingup
 controller: pendubot-fuzzy
-study: pendubot-swingup/pendubot-fuzzy/swingup
+study: pendubot-swingup/pendubot-fuzzy/swingup/s.t. swingup_time<=3/robust48-cvar-suite
 objectives:
 - swingup
+source: trial 475
 cost:
-- 0.9000000000000007
+- 135.95363845633625
 paper_cost:
-- 17.07495096139681
-trials: 150
+- 210.25890729276566
+trials: 500
+trial_seconds: 273.6
 params:
-  k1: 0.32733340504550296
-  k2: 0.021464829510150378
-  k3: 4.261329108760856
-  k4: 0.020298995780024875
-  mu1: 0.5705835472124823
-  mu2: 0.15042429611065425
-  lam: 0.9825508760914108
-  G: 19.89470460115222
+  k1: 0.3846249225656795
+  k2: 0.1583913108892408
+  k3: 0.054326095294054196
+  k4: 0.3044489588230476
+  mu1: 0.7458053800530263
+  mu2: 0.6425786061312694
+  lam: 0.93582748040129
+  G: 65.53072298871339
   kp1: 0.88
   kd1: 4.25
   kp2: 21.65
@@ -29,5 +31,18 @@ params:
   dither_frequency: 20.0
   dither_offset: 0.0
   dither_band: 0.2
-command: make tune
-trial_seconds: 36.8
+command: python scripts/tune.py --task pendubot-swingup --controller pendubot-fuzzy
+  --robust 48 --worlds suite --aggregate cvar --failure-cost 100 --constraint 'swingup_time<=3'
+  --batch 25 --trials 500 --storage runs/robust.db --out runs/robust-cvar --no-plots
+robust_choice:
+  chosen: cvar, trial 475
+  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
+    seed 7'
+  validation:
+    headline: 2.4649999999999697
+    success: 1.0
+    robustness: 0.53125
+  paper_validation:
+    headline: .nan
+    success: 0.0
+    robustness: 0.03125

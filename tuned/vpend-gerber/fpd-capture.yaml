@@ -1,22 +1,36 @@
 task: vpend-gerber
 controller: fpd-capture
-study: vpend-gerber/fpd-capture/itae
+study: vpend-gerber/fpd-capture/itae/s.t. itae<=6.608/robust48-mean-suite
 objectives:
 - itae
+source: trial 115
 cost:
-- 6.614431596414898
+- 574.7430415513709
 paper_cost:
-- 6.614431596414898
-trials: 60
-trial_seconds: 13.0
+- 667.9140723264944
+trials: 500
+trial_seconds: 106.3
 params:
-  Emax: 60.0
-  CEAmax: 90.0
-  Tmax: 7.64
-  mf_width: 2.0
-  Emax_medium: 30.0
-  Emax_fine: 15.0
-  Tmax_medium: 15.0
-  Tmax_fine: 17.0
-command: python scripts/tune.py --task vpend-gerber --controller fpd-capture --trials
-  60
+  Emax: 36.56001302281059
+  CEAmax: 25.49929565757444
+  Tmax: 4.921004958164665
+  mf_width: 2.162242486275454
+  Emax_medium: 76.82571193547507
+  Emax_fine: 3.0003036385787683
+  Tmax_medium: 2.102014822151069
+  Tmax_fine: 17.815158929465134
+command: python scripts/tune.py --task vpend-gerber --controller fpd-capture --robust
+  48 --worlds suite --aggregate mean --failure-cost 661.4 --constraint 'itae<=6.608'
+  --batch 25 --trials 500 --storage runs/robust.db --out runs/robust-mean --no-plots
+robust_choice:
+  chosen: mean, trial 115
+  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
+    seed 7'
+  validation:
+    headline: 3.102224512181479
+    success: 1.0
+    robustness: 0.140625
+  paper_validation:
+    headline: 6.614431596414898
+    success: 0.0
+    robustness: 0.0

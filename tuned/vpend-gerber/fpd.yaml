@@ -1,17 +1,32 @@
 task: vpend-gerber
 controller: fpd
-study: vpend-gerber/fpd/itae
+study: vpend-gerber/fpd/itae/s.t. itae<=28.74/robust48-cvar-suite
 objectives:
 - itae
+source: trial 350
 cost:
-- 2.217999067598223
+- 2881.2923021244137
 paper_cost:
-- 28.768903863599316
-trials: 60
-trial_seconds: 12.2
+- 2906.6615913050837
+trials: 500
+trial_seconds: 66.1
 params:
-  Emax: 5.167768468958314
-  CEAmax: 84.37756340256787
-  Tmax: 19.523620724948874
-  mf_width: 1.7800830778712435
-command: python scripts/tune.py --task vpend-gerber --controller fpd --trials 60
+  Emax: 5.057964409226897
+  CEAmax: 60.899009620389194
+  Tmax: 19.939979264472374
+  mf_width: 3.863104850753481
+command: python scripts/tune.py --task vpend-gerber --controller fpd --robust 48 --worlds
+  suite --aggregate cvar --failure-cost 2877 --constraint 'itae<=28.74' --batch 25
+  --trials 500 --storage runs/robust.db --out runs/robust-cvar --no-plots
+robust_choice:
+  chosen: cvar, trial 350
+  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
+    seed 7'
+  validation:
+    headline: 2.124603210767974
+    success: 0.0
+    robustness: 0.015625
+  paper_validation:
+    headline: 28.768903863599313
+    success: 0.0
+    robustness: 0.0

@@ -1,18 +1,33 @@
 task: vpend-step
 controller: fpid
-study: vpend-step/fpid/itae
+study: vpend-step/fpid/itae/s.t. itae<=4.314/robust48-mean-suite
 objectives:
 - itae
+source: trial 441
 cost:
-- 0.19165501578112312
+- 133.19317361989772
 paper_cost:
-- 4.318040090628712
-trials: 60
-trial_seconds: 15.6
+- 172.37983652253658
+trials: 500
+trial_seconds: 181.2
 params:
-  Emax: 23.56415468338903
-  CEAmax: 49.965303507094035
-  Tmax: 15.511559106437534
-  mf_width: 3.6850556969947634
-  Ki: 16.751099656289718
-command: python scripts/tune.py --task vpend-step --controller fpid --trials 60
+  Emax: 26.122443123842306
+  CEAmax: 31.119240032606292
+  Tmax: 6.281557314888511
+  mf_width: 2.345857830681647
+  Ki: 12.403060720349544
+command: python scripts/tune.py --task vpend-step --controller fpid --robust 48 --worlds
+  suite --aggregate mean --failure-cost 431.8 --constraint 'itae<=4.314' --batch 25
+  --trials 500 --storage runs/robust.db --out runs/robust-mean --no-plots
+robust_choice:
+  chosen: mean, trial 441
+  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
+    seed 7'
+  validation:
+    headline: 0.5112789276652168
+    success: 1.0
+    robustness: 0.65625
+  paper_validation:
+    headline: 4.318040090628712
+    success: 1.0
+    robustness: 0.625
