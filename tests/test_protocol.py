@@ -50,7 +50,8 @@ def test_robust_suite_rows_and_scores():
 
 def test_the_shipped_tuned_set_is_found_and_carries_its_cost():
     name, values, provenance = resolve("fpid", "dr106-step", "tuned")
-    assert name == "tuned" and "Tmax_1" in values and provenance["trials"] == 300
+    assert name == "tuned" and "Tmax_1" in values and provenance["trials"] == 500  # its robust study's
+    assert provenance["robust_choice"]["chosen"].startswith(("mean, trial", "cvar, trial"))
     with pytest.raises(ValueError, match="no tuned set for pd on vpend-gerber"):
         resolve("pd", "vpend-gerber", "tuned")  # classical baselines ship no tuned set
 
