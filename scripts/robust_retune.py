@@ -95,36 +95,34 @@ def _quoted(arg: str) -> str:
 
 def validate(entry: dict[str, Any], candidates: dict[str, dict[str, float]]) -> dict[str, dict[str, float]]:
     """Each candidate's nominal headline (the mean over the leaderboard's nominal seeds, as its
-    row has it) and share of successes per category on the validation worlds, every world its
-    own episode (one that diverges fails that world alone)."""
+    row has it) and share of successes per category on the validation worlds, each world scored
+    as the leaderboard's Pareto check scores it (:func:`fuzzygym.leaderboard.pareto.evaluate_sets`:
+    a world that diverges fails that world alone)."""
     from fuzzygym.controllers.batch import make_batch
     from fuzzygym.controllers.rollout import run_batch
     from fuzzygym.envs.tasks import get_task
     from fuzzygym.leaderboard import metrics as metric_functions
+    from fuzzygym.leaderboard.pareto import evaluate_sets
     from fuzzygym.leaderboard.protocol import NOMINAL_SEEDS, headline_metric
-    from fuzzygym.leaderboard.robustness import drawn_suite
-    from fuzzygym.tuners.objective import robustness_share
+    from fuzzygym.tuners.objective import draw_suite_scenarios
 
     task = get_task(entry["task"])
-    worlds = drawn_suite(task, VALIDATION_WORLDS, VALIDATION_SEED)
     headline = headline_metric(task)
     names = list(candidates)
-    per_set = [None] * len(NOMINAL_SEEDS) + list(worlds)  # the nominal episodes first
-    seeds = [*NOMINAL_SEEDS, *[0] * len(worlds)]
-    batch = make_batch(entry["controller"], task, [candidates[n] for n in names for _ in per_set])
-    traces = run_batch(batch, seeds * len(names), perturbations=per_set * len(names))
-    values = metric_functions.compute_many(traces, task)
-    out = {}
+    sets = [candidates[name] for name in names]
+    worlds = draw_suite_scenarios(task, VALIDATION_WORLDS, VALIDATION_SEED)
+    outcomes = evaluate_sets(entry["controller"], task, sets, worlds, seed=0)
     n = len(NOMINAL_SEEDS)
-    for k, name in enumerate(names):
-        mine = values[k * len(per_set) : (k + 1) * len(per_set)]
-        runs = traces[k * len(per_set) : (k + 1) * len(per_set)]
-        successes = [0.0 if trace.diverged else m["success"] for trace, m in zip(runs, mine)]
-        nominal = [m[headline] for m in mine[:n] if math.isfinite(m[headline])]
+    batch = make_batch(entry["controller"], task, [values for values in sets for _ in NOMINAL_SEEDS])
+    nominal = metric_functions.compute_many(run_batch(batch, list(NOMINAL_SEEDS) * len(sets)), task)
+    out = {}
+    for k, (name, outcome) in enumerate(zip(names, outcomes)):
+        mine = nominal[k * n : (k + 1) * n]
+        finite = [m[headline] for m in mine if math.isfinite(m[headline])]
         out[name] = {
-            "headline": sum(nominal) / len(nominal) if nominal else math.nan,
-            "success": sum(successes[:n]) / n,
-            "robustness": robustness_share(worlds, successes[n:])["robustness"],
+            "headline": sum(finite) / len(finite) if finite else math.nan,
+            "success": sum(m["success"] for m in mine) / n,
+            "robustness": outcome.robustness,
         }
     return out
 
@@ -153,8 +151,10 @@ def candidates_of(summary: dict[str, Any], storage: str) -> dict[str, tuple[Any,
     import optuna
     import yaml
 
+    from fuzzygym.tuners.storage import open_storage
+
     saved = yaml.safe_load(Path(summary["saved"]).read_text())["params"]
-    study = optuna.load_study(study_name=summary["study"], storage=_url(storage))
+    study = optuna.load_study(study_name=summary["study"], storage=open_storage(storage))
     done = [
         t
         for t in study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,))
@@ -164,10 +164,6 @@ def candidates_of(summary: dict[str, Any], storage: str) -> dict[str, tuple[Any,
     if not best:
         raise RuntimeError(f"no trial of {summary['study']} meets its constraint")
     return {f"trial {t.number}": (t, {**saved, **t.params}) for t in best}
-
-
-def _url(storage: str) -> str:
-    return storage if "://" in storage else f"sqlite:///{storage}"
 
 
 def retune(entry: dict[str, Any], storage: str, out: str, jobs: int) -> dict[str, Any]:
