@@ -322,11 +322,13 @@ def _newest_episodes(group: list[dict[str, Any]]) -> list[dict[str, Any]]:
     """One result per episode (suite, category, level, seed) of a label: the newest. A label
     whose values changed (a re-tuned ``tuned`` set, an edited file) is stored under another
     values hash, so its old episodes stay in the store; they must not be averaged in with the
-    new set's."""
-    newest: dict[tuple, tuple[tuple[int, int], dict[str, Any]]] = {}
+    new set's. Newest is by the time it was stored, then by row: an episode stored again is
+    updated in place and keeps its row id, so a set evaluated before, then another, then the
+    first again (a re-tuning undone) has the lower ids and the later time."""
+    newest: dict[tuple, tuple[tuple[str, int, int], dict[str, Any]]] = {}
     for position, result in enumerate(group):
         key = (result["suite"], result["category"], json.dumps(result["level"]), result["seed"])
-        order = (result.get("id") or 0, position)
+        order = (str(result.get("timestamp") or ""), result.get("id") or 0, position)
         if key not in newest or order > newest[key][0]:
             newest[key] = (order, result)
     kept = {id(result) for _, result in newest.values()}

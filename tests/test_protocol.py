@@ -291,6 +291,30 @@ def test_a_label_whose_values_changed_shows_its_newest_values_only():
     assert row["headline"] == 1.0 and row["code_version"] == "v2.0"
 
 
+def test_a_set_evaluated_again_after_another_is_the_one_shown(tmp_path):
+    """Storing an episode again updates its row in place (it keeps its id): a tuned set evaluated,
+    replaced by another, then shipped again and re-evaluated must be the row the board shows."""
+
+    def records(kp: float, itae: float, when: str) -> list[ResultRecord]:
+        return [
+            ResultRecord(
+                "fpd", "hpend-step", {"itae": itae, "success": 1.0}, params_name="tuned",
+                params={"kp": kp}, seed=seed, headline="itae", timestamp=when,
+            )
+            for seed in (0, 1)
+        ]  # fmt: skip
+
+    with ResultStore(tmp_path / "lb.db") as store:
+        store.add_many(records(1.0, 9.0, "2026-12-18T10:00:00+00:00"))
+        store.add_many(records(2.0, 5.0, "2026-12-18T11:00:00+00:00"))
+        store.add_many(records(1.0, 9.0, "2026-12-18T12:00:00+00:00"))  # the first set again
+        stored = store.query()
+        (row,) = rows(stored)
+    first = [r for r in stored if r["params"] == {"kp": 1.0}]
+    assert max(r["id"] for r in first) < min(r["id"] for r in stored if r["params"] == {"kp": 2.0})
+    assert row["headline"] == 9.0
+
+
 def load_script():
     import importlib.util
 
