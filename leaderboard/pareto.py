@@ -93,6 +93,10 @@ class Study:
         return int(self.config.seed)
 
     @property
+    def ends(self) -> float:
+        return float(self.config.world_ends)
+
+    @property
     def aggregate(self) -> str:
         return str(self.config.aggregate)
 
@@ -485,6 +489,7 @@ class _Unit:
     worlds: int
     draw: int
     seed: int
+    ends: float = 0.0  # the study's --world-ends
 
     def cost(self) -> float:
         """A guess of its seconds (control periods x (a batch's period + its copies)), for the
@@ -501,19 +506,21 @@ def run_unit(unit: _Unit) -> tuple[list[_Outcome], float]:
 
     started = time.perf_counter()
     spec = get_task(unit.task)
-    scenarios = draw_suite_scenarios(spec, unit.worlds, unit.draw)
+    scenarios = draw_suite_scenarios(spec, unit.worlds, unit.draw, unit.ends)
     outcomes = evaluate_sets(unit.controller, spec, [dict(v) for v in unit.sets], scenarios, unit.seed)
     return outcomes, time.perf_counter() - started
 
 
-def _units(task: str, rows: Sequence[_Row], worlds: int, draw: int, seed: int) -> dict[_Unit, list[_Row]]:
+def _units(
+    task: str, rows: Sequence[_Row], worlds: int, draw: int, seed: int, ends: float = 0.0
+) -> dict[_Unit, list[_Row]]:
     """The rows as units: one per controller."""
     by_controller: dict[str, list[_Row]] = {}
     for row in rows:
         by_controller.setdefault(row.controller, []).append(row)
     return {
         _Unit(
-            task, controller, tuple(tuple(sorted(r.values.items())) for r in group), worlds, draw, seed
+            task, controller, tuple(tuple(sorted(r.values.items())) for r in group), worlds, draw, seed, ends
         ): group
         for controller, group in by_controller.items()
     }
@@ -560,16 +567,16 @@ def _plans(
     spec: TaskSpec, roots: Iterable[str | Path] | None, unseen_worlds: int, unseen_seed: int, learned: bool
 ) -> list[_Plan]:
     studies = find_studies(spec, roots)
-    groups: dict[tuple[int, int], list[Study]] = {}
+    groups: dict[tuple[int, int, float], list[Study]] = {}
     for study in studies:
         if study.seed == unseen_seed:
             raise ValueError(
                 f"{study.tuned}: its study's seed {study.seed} draws the worlds the unseen check uses;"
                 f" check on another seed (unseen_seed) or re-tune with another --seed"
             )
-        groups.setdefault((study.robust, study.seed), []).append(study)
+        groups.setdefault((study.robust, study.seed, study.ends), []).append(study)
     plans = []
-    for (robust, seed), members in groups.items():
+    for (robust, seed, ends), members in groups.items():
         rows = rows_to_mark(spec, members, learned)
         plans.append(
             _Plan(
@@ -578,7 +585,7 @@ def _plans(
                 seed,
                 members,
                 rows,
-                _units(spec.name, rows, robust, seed, seed),
+                _units(spec.name, rows, robust, seed, seed, ends),
                 _units(spec.name, rows, unseen_worlds, unseen_seed, unseen_seed),
             )
         )

@@ -213,19 +213,63 @@ def _drawn_level(task: TaskSpec, category: str, rng: np.random.Generator) -> Per
     raise ValueError(f"category {category!r} is not drawn; choose from {list(DRAWN_CATEGORIES)}")
 
 
-def drawn_suite(task: TaskSpec | str, n: int, seed: int) -> list[Perturbation]:
+def _end_level(task: TaskSpec, category: str, rng: np.random.Generator) -> Perturbation:
+    """One world of ``category`` at an end of the span :func:`_drawn_level` draws from: the
+    suite's own extreme levels (mismatch: any of the suite's mismatch worlds), encoder 1250 or
+    2500 counts with a 2 or 4 sample window."""
+    ends = {
+        "delay": [("InputDelay", "{}T", "steps", d) for d in (min(DELAYS), max(DELAYS))],
+        "noise": [("ObservationNoise", "std={:g}", "std", s) for s in (min(NOISE_STDS), max(NOISE_STDS))],
+        "torque_noise": [("TorqueNoise", "std={:g}", "std", s) for s in TORQUE_NOISE_STDS],
+        "actuator": [("FirstOrderActuator", "k={:g}", "k", k) for k in (min(ACTUATOR_KS), max(ACTUATOR_KS))],
+        "initial_state": [("InitialSpread", "±{:g}", "spread", s) for s in INITIAL_SPREADS],
+    }
+    low_high = {
+        name: [_wrapped(name, label.format(v), wrapper, **{key: v}) for wrapper, label, key, v in levels]
+        for name, levels in ends.items()
+    }
+    low_high["encoder"] = [
+        _wrapped("encoder", f"{c}cpr/{w}", "EncoderQuantization", counts_per_rev=c, velocity_window=w)
+        for c in (ENCODER[0][0], 2 * ENCODER[0][0])
+        for w in (2, ENCODER[0][1] + 1)
+    ]
+    low_high["disturbance"] = [
+        _wrapped(
+            "disturbance", f"{m:g}x{d:g}s/{p:g}s", "DisturbancePulses", magnitude=m, duration=d, period=p
+        )
+        for m, d, p in DISTURBANCES
+    ]
+    choices = _mismatch(task) if category == "mismatch" else low_high.get(category)
+    if choices is None:
+        raise ValueError(f"category {category!r} is not drawn; choose from {list(DRAWN_CATEGORIES)}")
+    return choices[int(rng.integers(len(choices)))]
+
+
+def drawn_suite(task: TaskSpec | str, n: int, seed: int, ends: float = 0.0) -> list[Perturbation]:
     """``n`` worlds of the suite's kinds at drawn levels (a robust study's worlds, and other
     draws for a check on worlds a study never saw): category ``k % 8`` of
     :data:`DRAWN_CATEGORIES` for world ``k`` (16 worlds are two a category), each at a level
     drawn within the span of the suite's levels of it: mismatch one plant parameter x U(0.75,
     1.25) or one of the seeds' cases, delay 1-10 periods, noise log-uniform 0.001-0.05, encoder
     1250-2500 counts/rev with a 2-4 sample velocity window, torque noise 0.05-0.2, actuator k
-    0.1-0.5, disturbance 0.2-0.5 torque limits, initial spread 0.05-0.2."""
+    0.1-0.5, disturbance 0.2-0.5 torque limits, initial spread 0.05-0.2.
+
+    ``ends`` (in [0, 1]) is the chance that a world sits at an end of its span instead
+    (:func:`_end_level`: the suite's extreme levels, any of its mismatch worlds, where a level
+    drawn inside the span seldom goes: e.g. one Pendubot inertia at x0.75). Which worlds do is
+    drawn from a stream of its own, so ``ends = 0`` gives the worlds it gave before it existed."""
     task = get_task(task) if isinstance(task, str) else task
     if isinstance(n, bool) or not isinstance(n, int) or n < 1:
         raise ValueError(f"n = {n!r} must be an integer >= 1")
-    rng = np.random.default_rng([seed, 2027])
-    return [_drawn_level(task, DRAWN_CATEGORIES[k % len(DRAWN_CATEGORIES)], rng) for k in range(n)]
+    if isinstance(ends, bool) or not isinstance(ends, (int, float)) or not 0.0 <= ends <= 1.0:
+        raise ValueError(f"ends = {ends!r} must be a share in [0, 1]")
+    rng, at_ends = np.random.default_rng([seed, 2027]), np.random.default_rng([seed, 2028])
+    worlds = []
+    for k in range(n):
+        category = DRAWN_CATEGORIES[k % len(DRAWN_CATEGORIES)]
+        end = ends > 0 and at_ends.random() < ends
+        worlds.append(_end_level(task, category, at_ends) if end else _drawn_level(task, category, rng))
+    return worlds
 
 
 def suite(

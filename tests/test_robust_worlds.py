@@ -14,6 +14,7 @@ from fuzzygym.tuners import TuneConfig, tune
 from fuzzygym.tuners.objective import (
     NOMINAL_CATEGORY,
     Cost,
+    SuiteScenario,
     aggregate,
     draw_suite_scenarios,
     evaluate,
@@ -128,12 +129,58 @@ def test_a_suite_study_records_robustness_and_its_settings(tmp_path):
         tune(other)
 
 
+def test_worlds_at_the_ends_of_the_spans_are_the_suites_extreme_levels():
+    """world_ends = 1 puts every world at an end of its category's span (a mismatch world is one
+    of the suite's own); 0 draws exactly the worlds drawn before it existed; 0.5 some of each."""
+    task = get_task("pendubot-balance")
+    inside = robustness.drawn_suite(task, 48, 0)
+    assert robustness.drawn_suite(task, 48, 0, 0.0) == inside
+    ends = robustness.drawn_suite(task, 48, 0, 1.0)
+    suite_mismatch = robustness.suite(task, ["mismatch"])
+    span_ends = {
+        "delay": {"1T", "10T"},
+        "noise": {"std=0.001", "std=0.05"},
+        "encoder": {"1250cpr/2", "1250cpr/4", "2500cpr/2", "2500cpr/4"},
+        "torque_noise": {"std=0.05", "std=0.2"},
+        "actuator": {"k=0.1", "k=0.5"},
+        "disturbance": {"0.2x0.1s/2s", "0.5x0.1s/2s"},
+        "initial_state": {"±0.05", "±0.2"},
+    }
+    for k, world in enumerate(ends):
+        assert world.category == robustness.DRAWN_CATEGORIES[k % 8]
+        if world.category == "mismatch":
+            assert world in suite_mismatch
+        else:
+            assert world.level in span_ends[world.category], world.name
+    assert len({w.name for w in ends}) > 12  # drawn among the ends, not one of them
+    half = robustness.drawn_suite(task, 48, 0, 0.5)
+    at_end = [w in ends or w.level in span_ends.get(w.category, ()) or w in suite_mismatch for w in half]
+    assert 12 <= sum(at_end) <= 40
+    with pytest.raises(ValueError, match="ends = -0.1 must be a share"):
+        robustness.drawn_suite(task, 8, 0, -0.1)
+
+
+def test_a_study_at_the_ends_names_them_and_scores_its_trials_on_them():
+    config = TuneConfig(task=TASK, controller="adaptive", robust=8, worlds="suite", world_ends=0.5)
+    task = get_task(TASK)
+    assert config.name().endswith("robust8-mean-suite-ends0.5")
+    assert config.robust_worlds(task)[1:] == [
+        SuiteScenario(w) for w in robustness.drawn_suite(task, 8, config.seed, 0.5)
+    ]
+    _, parameters, base, _ = config.validate()
+    assert config.settings(task, parameters, base)["world_ends"] == 0.5
+    inside = TuneConfig(task=TASK, controller="adaptive", robust=8, worlds="suite")
+    assert "world_ends" not in inside.settings(task, parameters, base)
+
+
 @pytest.mark.parametrize(
     "change, message",
     [
         ({"robust": 0}, "worlds = 'suite' draws the robust plants: it needs robust >= 1"),
         ({"failure_cost": -1.0}, "failure_cost = -1.0 must be a finite number >= 0"),
         ({"failure_cost": float("nan")}, "failure_cost = nan must be"),
+        ({"world_ends": 1.5}, r"world_ends = 1.5 must be a share in \[0, 1\]"),
+        ({"world_ends": 0.5, "worlds": "mixed"}, "world_ends = 0.5 must be .* with worlds = 'suite'"),
     ],
 )
 def test_bad_robust_settings_are_refused(change, message):

@@ -273,14 +273,15 @@ class SuiteScenario:
 SUITE_NOMINAL = SuiteScenario(suite_module.Perturbation(NOMINAL_CATEGORY, "nominal"))
 
 
-def draw_suite_scenarios(task: TaskSpec, n: int, seed: int) -> list[SuiteScenario]:
+def draw_suite_scenarios(task: TaskSpec, n: int, seed: int, ends: float = 0.0) -> list[SuiteScenario]:
     """The nominal task, then the ``n`` worlds of the robustness suite's kinds that
     :func:`fuzzygym.leaderboard.robustness.drawn_suite` draws from ``seed`` (the categories in
-    turn, each at a level drawn within the span of the suite's levels), the same for every trial
-    (common random numbers). Another ``seed`` draws other worlds: the check on perturbations a
-    study never saw."""
+    turn, each at a level drawn within the span of the suite's levels, or with chance ``ends``
+    at an end of it), the same for every trial (common random numbers). Another ``seed`` draws
+    other worlds: the check on perturbations a study never saw."""
     integer("robust", n, 1)
-    return [SUITE_NOMINAL, *(SuiteScenario(world) for world in suite_module.drawn_suite(task, n, seed))]
+    worlds = suite_module.drawn_suite(task, n, seed, ends)
+    return [SUITE_NOMINAL, *(SuiteScenario(world) for world in worlds)]
 
 
 def robustness_share(scenarios: Sequence[Any], successes: Sequence[float]) -> dict[str, float]:

@@ -80,6 +80,7 @@ SETTING_FLAGS = {
     "batch": "--batch",
     "worlds": "--worlds",
     "failure_cost": "--failure-cost",
+    "world_ends": "--world-ends",
     "population": "--population",
 }
 
@@ -174,6 +175,14 @@ class TuneConfig:
         type=float,
         group=COST,
     )
+    world_ends: float = option(
+        0.0,
+        "with --worlds suite, the chance that a world sits at an end of its category's span (the"
+        " suite's extreme levels) rather than inside it (default: %(default)s)",
+        type=float,
+        metavar="SHARE",
+        group=COST,
+    )
     trials: int = option(
         150,
         "finished trials the study should hold (default: %(default)s)",
@@ -247,7 +256,9 @@ class TuneConfig:
             parts.append("s.t. " + ",".join(self.constraints))
         if self.robust:
             parts.append(
-                f"robust{self.robust}-{self.aggregate}" + ("-suite" if self.worlds == "suite" else "")
+                f"robust{self.robust}-{self.aggregate}"
+                + ("-suite" if self.worlds == "suite" else "")
+                + (f"-ends{self.world_ends:g}" if self.world_ends else "")
             )
         return "/".join(parts)
 
@@ -259,7 +270,7 @@ class TuneConfig:
         if not self.robust:
             return [NOMINAL]
         if self.worlds == "suite":
-            return list(draw_suite_scenarios(task, self.robust, self.seed))
+            return list(draw_suite_scenarios(task, self.robust, self.seed, self.world_ends))
         return list(draw_scenarios(task, self.robust, self.seed))
 
     def resolved_failure_cost(self, task: TaskSpec, costs: Sequence[Cost]) -> float | None:
@@ -355,6 +366,15 @@ class TuneConfig:
             raise ValueError(
                 f"failure_cost = {self.failure_cost!r} must be a finite number >= 0, with worlds = 'suite'"
             )
+        if self.world_ends != 0.0 and (
+            self.worlds != "suite"
+            or isinstance(self.world_ends, bool)
+            or not isinstance(self.world_ends, (int, float))
+            or not 0.0 <= self.world_ends <= 1.0
+        ):
+            raise ValueError(
+                f"world_ends = {self.world_ends!r} must be a share in [0, 1], with worlds = 'suite'"
+            )
         if self.aggregate != "mean" and not self.robust:
             raise ValueError(f"aggregate = {self.aggregate!r} combines robust scores: it needs robust >= 1")
         if self.workers > 1 and is_memory(self.storage):
@@ -383,6 +403,8 @@ class TuneConfig:
         if self.worlds != "mixed":  # absent means mixed: older studies resume
             value["worlds"] = self.worlds
             value["failure_cost"] = self.failure_cost
+        if self.world_ends:  # absent means 0: older studies resume
+            value["world_ends"] = float(self.world_ends)
         if self.population_size() is not None:
             value["population"] = self.population_size()
         return json.loads(json.dumps(value))
