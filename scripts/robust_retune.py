@@ -6,7 +6,10 @@ study saw, and the chosen set shipped.
     python scripts/robust_retune.py --ship                   # and copy the chosen sets into tuned/
 
 Per set of the plan (``tuned/robust_plan.yaml``; an entry may name the ``params`` to search,
-else the controller's default, and ``trials``), the tuner runs two studies (``scripts/tune.py
+else the controller's default, their ``ranges`` (tune.py's ``--range``), the ``base`` set of
+the others, ``world_ends`` (tune.py's ``--world-ends``: the share of worlds at the ends of the
+suite's spans, in its studies and its validation alike), ``trials``, and a ``tag`` that names
+its studies), the tuner runs two studies (``scripts/tune.py
 --robust 48 --worlds suite``: every trial on the nominal plant and 48 worlds of the robustness
 suite's kinds, six a category, engine aside, at levels drawn within the suite's spans; TPE with a
 constant liar in batches of 25, 500 trials), one with ``--aggregate mean`` and one with ``cvar``
@@ -17,15 +20,19 @@ set's nominal cost, so that the number of failed worlds decides before speed) an
 the classical baseline's), so the saved set of each study is the best robust cost among the sets
 that beat that headline.
 
-The choice uses neither the studies' worlds nor the leaderboard's suite: the ten best trials of
-each study that meet its constraint are scored on 64 worlds of another draw
-(:data:`VALIDATION_SEED`) and on the leaderboard's five nominal seeds, and among those that beat
-the paper set's nominal headline there the higher share of successes per category wins, then
-the better headline. (Choosing by the studies' own worlds overfits them: on dr106-step adaptive
-and pendubot-balance the studies' best sets were less robust than the paper set on other worlds,
-0.70 against 0.72 and 0.48 against 0.63.) The leaderboard then scores the shipped set on its suite, and
-:mod:`fuzzygym.leaderboard.pareto` on a third draw, so both checks are on worlds the choice
-never saw. A second run of the same command resumes the studies (nothing new to run) and
+The choice uses neither the studies' worlds nor the leaderboard's suite. Every trial that meets
+its study's constraint is first run on the leaderboard's five nominal seeds, where only those
+that beat the paper set's nominal headline stay (a study's constraint reads its one nominal
+seed; on pendubot-balance's random starts that bound is loose). Of those, each study's ten
+cheapest and ten most robust on its own worlds (a cost that also weighs speed can rank the more
+robust sets low) are scored on :data:`VALIDATION_WORLDS` worlds of another draw
+(:data:`VALIDATION_SEED`), and the higher share of successes per category wins, then the better
+headline. (Choosing by the studies' own worlds overfits them: on dr106-step adaptive and
+pendubot-balance the studies' best sets were less robust than the paper set on other worlds,
+0.70 against 0.72 and 0.48 against 0.63.) The leaderboard then scores the shipped set on its
+suite, and :mod:`fuzzygym.leaderboard.pareto` on a third draw, so both checks are on worlds the
+choice never saw (an entry with ``world_ends`` is the exception: its studies and its validation
+meet the suite's extreme levels, so only the third draw is new to it). A second run of the same command resumes the studies (nothing new to run) and
 chooses again, to the same result. Progress: a bar over the sets; each line of the table as its
 set is done.
 """
@@ -52,8 +59,8 @@ ROBUST_WORLDS = 48
 TRIALS = 500
 BATCH = 25
 VALIDATION_SEED = 7  # the choice's worlds: neither a study's (seed 0) nor the Pareto check's
-VALIDATION_WORLDS = 64
-CANDIDATES = 10  # the best trials of each study the choice validates
+VALIDATION_WORLDS = 256
+CANDIDATES = 10  # the cheapest and the most robust trials of each study the choice validates
 
 
 def study_command(entry: dict[str, Any], aggregate: str, storage: str, out: str) -> list[str]:
@@ -65,11 +72,16 @@ def study_command(entry: dict[str, Any], aggregate: str, storage: str, out: str)
         "--robust", str(ROBUST_WORLDS),
         "--worlds", "suite",
         "--aggregate", aggregate,
+        *(["--study-name", f"{entry['task']}/{entry['controller']}/{entry['tag']}-{aggregate}"]
+          if "tag" in entry else []),
         "--failure-cost", f"{entry['failure_cost']:g}",
         "--constraint", entry["constraint"],
         "--batch", str(BATCH),
         "--trials", str(entry.get("trials", TRIALS)),
         *(["--params", ",".join(entry["params"])] if "params" in entry else []),
+        *(arg for text in entry.get("ranges", []) for arg in ("--range", text)),
+        *(["--base", entry["base"]] if "base" in entry else []),
+        *(["--world-ends", f"{entry['world_ends']:g}"] if entry.get("world_ends") else []),
         "--storage", storage,
         "--out", f"{out}-{aggregate}",
         "--no-plots",
@@ -110,7 +122,7 @@ def validate(entry: dict[str, Any], candidates: dict[str, dict[str, float]]) -> 
     headline = headline_metric(task)
     names = list(candidates)
     sets = [candidates[name] for name in names]
-    worlds = draw_suite_scenarios(task, VALIDATION_WORLDS, VALIDATION_SEED)
+    worlds = draw_suite_scenarios(task, VALIDATION_WORLDS, VALIDATION_SEED, entry.get("world_ends", 0.0))
     outcomes = evaluate_sets(entry["controller"], task, sets, worlds, seed=0)
     n = len(NOMINAL_SEEDS)
     batch = make_batch(entry["controller"], task, [values for values in sets for _ in NOMINAL_SEEDS])
@@ -145,9 +157,9 @@ def choose(validation: dict[str, dict[str, float]], paper: dict[str, float] | No
     return min(eligible, key=lambda name: (-validation[name]["robustness"], headline(validation[name])))
 
 
-def candidates_of(summary: dict[str, Any], storage: str) -> dict[str, tuple[Any, dict[str, float]]]:
-    """A study's :data:`CANDIDATES` best trials that meet its constraint: name -> (trial, the
-    full parameter set: the saved set's fixed values with the trial's searched ones)."""
+def feasible_trials(summary: dict[str, Any], storage: str) -> dict[str, tuple[Any, dict[str, float]]]:
+    """A study's finished trials that meet its constraint: name -> (trial, the full parameter
+    set: the saved set's fixed values with the trial's searched ones)."""
     import optuna
     import yaml
 
@@ -160,25 +172,77 @@ def candidates_of(summary: dict[str, Any], storage: str) -> dict[str, tuple[Any,
         for t in study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,))
         if all(v <= 0 for v in t.user_attrs.get("constraints", [0.0]))
     ]
-    best = sorted(done, key=lambda t: t.value)[:CANDIDATES]
-    if not best:
+    if not done:
         raise RuntimeError(f"no trial of {summary['study']} meets its constraint")
-    return {f"trial {t.number}": (t, {**saved, **t.params}) for t in best}
+    return {f"trial {t.number}": (t, {**saved, **t.params}) for t in done}
+
+
+def shortlist(trials: dict[str, tuple[Any, dict[str, float]]]) -> dict[str, tuple[Any, dict[str, float]]]:
+    """Of one study's ``trials``, the :data:`CANDIDATES` cheapest and the :data:`CANDIDATES` most
+    robust on the study's worlds, the cheaper first among equals (a cost that also weighs speed
+    can rank the more robust sets low)."""
+    names = list(trials)
+    cost = {name: float(trials[name][0].value) for name in names}
+    cheapest = sorted(names, key=cost.__getitem__)[:CANDIDATES]
+    most_robust = sorted(names, key=lambda n: (-_study_robustness(trials[n][0]), cost[n]))[:CANDIDATES]
+    return {name: trials[name] for name in dict.fromkeys([*cheapest, *most_robust])}
+
+
+def _study_robustness(trial: Any) -> float:
+    """The trial's share of successes per category on its study's worlds (0 where not recorded)."""
+    value = trial.user_attrs.get("metrics", {}).get("robustness")
+    return float(value) if isinstance(value, (int, float)) and math.isfinite(value) else 0.0
+
+
+def nominal_headlines(entry: dict[str, Any], sets: dict[str, dict[str, float]]) -> dict[str, float]:
+    """Each set's nominal headline as its leaderboard row has it: the mean over the board's
+    nominal seeds (NaN where no episode is finite), all sets in one batched rollout."""
+    from fuzzygym.controllers.batch import make_batch
+    from fuzzygym.controllers.rollout import run_batch
+    from fuzzygym.envs.tasks import get_task
+    from fuzzygym.leaderboard import metrics as metric_functions
+    from fuzzygym.leaderboard.protocol import NOMINAL_SEEDS, headline_metric
+
+    task = get_task(entry["task"])
+    headline, n = headline_metric(task), len(NOMINAL_SEEDS)
+    names = list(sets)
+    batch = make_batch(entry["controller"], task, [sets[name] for name in names for _ in NOMINAL_SEEDS])
+    nominal = metric_functions.compute_many(run_batch(batch, list(NOMINAL_SEEDS) * len(names)), task)
+    out = {}
+    for k, name in enumerate(names):
+        finite = [m[headline] for m in nominal[k * n : (k + 1) * n] if math.isfinite(m[headline])]
+        out[name] = sum(finite) / len(finite) if finite else math.nan
+    return out
 
 
 def retune(entry: dict[str, Any], storage: str, out: str, jobs: int) -> dict[str, Any]:
-    """Both studies of one set, the validation of their best trials and the choice."""
+    """Both studies of one set, the validation of their shortlists and the choice."""
     with ThreadPoolExecutor(max_workers=jobs) as pool:
         summaries = dict(zip(AGGREGATES, pool.map(lambda a: run_study(entry, a, storage, out), AGGREGATES)))
-    candidates = {}
+    feasible = {}
     for a in AGGREGATES:
         try:
-            found = candidates_of(summaries[a], storage)
+            feasible[a] = feasible_trials(summaries[a], storage)
         except RuntimeError:
             continue  # the other study may have some
-        candidates.update({f"{a} {name}": (a, trial, params) for name, (trial, params) in found.items()})
-    if not candidates:
+    if not feasible:
         raise RuntimeError("no trial of either study meets its constraint")
+    # Only sets that beat the paper set's headline on the board's seeds can be chosen, so they
+    # are sorted out before the shortlist (a study's constraint reads its one nominal seed).
+    every = {f"{a} {n}": c[1] for a, trials in feasible.items() for n, c in trials.items()}
+    headlines = nominal_headlines(entry, {"paper": {}, **every})
+    paper_headline = headlines.pop("paper")
+    candidates = {}
+    for a, trials in feasible.items():
+        beating = {
+            name: c
+            for name, c in trials.items()
+            if not math.isfinite(paper_headline)
+            or (math.isfinite(headlines[f"{a} {name}"]) and headlines[f"{a} {name}"] < paper_headline)
+        }
+        candidates.update({f"{a} {name}": (a, t, params) for name, (t, params) in shortlist(beating).items()})
+    if not candidates:
+        raise RuntimeError("no trial of either study beats the paper set's nominal headline")
     validation = validate(entry, {"paper": {}, **{name: c[2] for name, c in candidates.items()}})
     paper = validation.pop("paper")
     chosen = choose(validation, paper)
@@ -209,8 +273,9 @@ def ship(result: dict[str, Any]) -> Path:
     record["command"] = summary["command"]
     record["robust_choice"] = {
         "chosen": f"{aggregate}, trial {trial.number}",
-        "by": f"scripts/robust_retune.py: the {CANDIDATES} best trials of each study on {VALIDATION_WORLDS}"
-        f" worlds of seed {VALIDATION_SEED}",
+        "by": f"scripts/robust_retune.py: of each study's trials that beat the paper headline, the"
+        f" {CANDIDATES} cheapest and {CANDIDATES} most robust, on {VALIDATION_WORLDS} worlds of seed"
+        f" {VALIDATION_SEED}",
         "validation": {k: float(v) for k, v in result["validation"][chosen].items()},
         "paper_validation": {k: float(v) for k, v in result["paper"].items()},
     }

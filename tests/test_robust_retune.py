@@ -81,3 +81,30 @@ def test_a_set_outside_the_plan_is_refused(capsys):
     with pytest.raises(SystemExit):
         _script().main(["--only", "hpend-step/nope"])
     assert "--only 'hpend-step/nope' is not in" in capsys.readouterr().err
+
+
+def test_the_candidates_are_a_studys_cheapest_and_its_most_robust_feasible_trials(tmp_path):
+    """A cost that also weighs speed can rank the most robust sets low: they are validated too;
+    a trial that breaks the study's constraint is never a candidate."""
+    import optuna
+
+    script = _script()
+    storage = f"sqlite:///{tmp_path / 'study.db'}"
+    study = optuna.create_study(study_name="s", storage=storage)
+    x = optuna.distributions.FloatDistribution(0.0, 100.0)
+    for k in range(30):
+        robust = 1.0 - k / 30  # the cheapest trials are the least robust
+        study.add_trial(
+            optuna.trial.create_trial(
+                params={"G": float(k)},
+                distributions={"G": x},
+                value=float(30 - k),
+                user_attrs={"metrics": {"robustness": robust}, "constraints": [1.0 if k == 29 else -1.0]},
+            )
+        )
+    saved = tmp_path / "saved.yaml"
+    saved.write_text(yaml.safe_dump({"params": {"G": 33.0, "lam": 0.7}}))
+    found = script.shortlist(script.feasible_trials({"saved": str(saved), "study": "s"}, storage))
+    numbers = sorted(trial.number for trial, _ in found.values())
+    assert numbers == [*range(10), *range(19, 29)]  # 29 is the cheapest but infeasible
+    assert found["trial 3"][1] == {"G": 3.0, "lam": 0.7}
