@@ -1,38 +1,38 @@
 task: dr106-step
 controller: adaptive
-study: dr106-step/adaptive/itae/s.t. itae<=2.834/robust48-mean-suite
+study: dr106-step/adaptive/itae/s.t. itae<=2.834/robust48-cvar-suite
 objectives:
 - itae
-source: trial 466
+source: trial 202
 cost:
-- 79.8037612985129
+- 314.95849678279797
 paper_cost:
-- 85.90265414414091
+- 293.28073578274063
 trials: 500
-trial_seconds: 197.7
+trial_seconds: 190.9
 params:
-  lambda_: 0.4582945034216178
-  gamma: 53.318644270918256
-  sse_range: 7.376139636542749
-  max_dD: 0.7481953814044948
-  theta: 0.6111531493040462
-  phi: 0.9317179059345394
-  d_limit: 29.690084476736626
-  Emax: 66.28719272169468
-  CEAmax: 88.37144511446648
-  Tmax_1: 446.37162247141686
-  Tmax_2: 395.8705154009298
-  Tmax_3: 107.40989175062387
-  listing_defect: 0.09685662731517083
+  lambda_: 0.6321134367233322
+  gamma: 126.26491091971845
+  sse_range: 5.901893431448625
+  max_dD: 0.7467259431518215
+  theta: 0.5779635186360117
+  phi: 0.8485307763405348
+  d_limit: 43.62019382096208
+  Emax: 89.5756910964829
+  CEAmax: 84.52528547861198
+  Tmax_1: 429.1073270753362
+  Tmax_2: 452.0696769076576
+  Tmax_3: 96.91966487403928
+  listing_defect: 0.191244645913155
 command: python scripts/tune.py --task dr106-step --controller adaptive --robust 48
-  --worlds suite --aggregate mean --failure-cost 283.7 --constraint 'itae<=2.834'
-  --batch 25 --trials 500 --storage runs/robust.db --out runs/robust-mean --no-plots
+  --worlds suite --aggregate cvar --failure-cost 283.7 --constraint 'itae<=2.834'
+  --batch 25 --trials 500 --storage runs/robust.db --out runs/robust-cvar --no-plots
 robust_choice:
-  chosen: mean, trial 466
-  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
-    seed 7'
+  chosen: cvar, trial 202
+  by: 'scripts/robust_retune.py: of each study''s trials that beat the paper headline,
+    the 10 cheapest and 10 most robust, on 256 worlds of seed 7'
   validation:
-    headline: 2.6817322851336285
+    headline: 2.3167679069802327
     success: 1.0
     robustness: 0.734375
   paper_validation:

@@ -3,35 +3,35 @@ controller: fpd
 study: dr106-step/fpd/itae/s.t. itae<=36.82/robust48-cvar-suite
 objectives:
 - itae
-source: trial 487
+source: trial 496
 cost:
-- 3699.697635554898
+- 3703.278731014623
 paper_cost:
 - 3724.329968144758
 trials: 500
 trial_seconds: 113.3
 params:
-  Emax_1: 33.242031526923505
-  Emax_2: 5.862130088370373
-  Emax_3: 8.62013597185419
-  CEAmax_1: 44.52108204836457
-  CEAmax_2: 72.70897116742283
-  CEAmax_3: 64.17865856134671
-  Tmax_1: 432.0011009619815
-  Tmax_2: 409.88465722646384
-  Tmax_3: 144.24746020425042
-  mf_width: 1.598573851520094
+  Emax_1: 40.86431229862904
+  Emax_2: 5.747612351926059
+  Emax_3: 6.513659706890602
+  CEAmax_1: 38.91734212998096
+  CEAmax_2: 74.94193406106989
+  CEAmax_3: 52.88665293085197
+  Tmax_1: 447.1886062874258
+  Tmax_2: 365.011099459959
+  Tmax_3: 134.54634093009818
+  mf_width: 1.6302303489082992
 command: python scripts/tune.py --task dr106-step --controller fpd --robust 48 --worlds
   suite --aggregate cvar --failure-cost 3686 --constraint 'itae<=36.82' --batch 25
   --trials 500 --storage runs/robust.db --out runs/robust-cvar --no-plots
 robust_choice:
-  chosen: cvar, trial 487
-  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
-    seed 7'
+  chosen: cvar, trial 496
+  by: 'scripts/robust_retune.py: of each study''s trials that beat the paper headline,
+    the 10 cheapest and 10 most robust, on 256 worlds of seed 7'
   validation:
-    headline: 7.723930872668404
+    headline: 7.510124316956554
     success: 0.0
-    robustness: 0.015625
+    robustness: 0.06640625
   paper_validation:
     headline: 36.85787298994034
     success: 0.0

@@ -29,13 +29,13 @@ command: python scripts/tune.py --task dr106-step --controller fpid --robust 48 
   --trials 500 --storage runs/robust.db --out runs/robust-cvar --no-plots
 robust_choice:
   chosen: cvar, trial 330
-  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
-    seed 7'
+  by: 'scripts/robust_retune.py: of each study''s trials that beat the paper headline,
+    the 10 cheapest and 10 most robust, on 256 worlds of seed 7'
   validation:
     headline: 3.271279505859778
     success: 1.0
-    robustness: 0.71875
+    robustness: 0.69921875
   paper_validation:
     headline: 4.429793776203944
     success: 1.0
-    robustness: 0.625
+    robustness: 0.65625

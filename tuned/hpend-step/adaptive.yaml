@@ -3,36 +3,36 @@ controller: adaptive
 study: hpend-step/adaptive/itae/s.t. itae<=0.2281/robust48-mean-suite
 objectives:
 - itae
-source: trial 438
+source: trial 452
 cost:
-- 41.10543226392267
+- 45.58647774134294
 paper_cost:
 - 37.925718831171196
 trials: 500
 trial_seconds: 54.5
 params:
-  lambda_: 0.6275686694378523
-  gamma: 628.7079118556198
-  sse_range: 9.399085355869483
-  max_dD: 2.321505640568634
-  theta: 0.3546164676105472
-  phi: 0.8049112592433679
-  d_limit: 1.2737222769426781
-  Emax: 162.7995900352649
-  CEAmax: 89.0989266735675
-  Tmax: 23.52751084314347
+  lambda_: 0.7493268073894322
+  gamma: 922.8353205342387
+  sse_range: 5.474606574738475
+  max_dD: 2.8530355729803905
+  theta: 0.4467084288726354
+  phi: 0.7257745704312107
+  d_limit: 1.5305460285888306
+  Emax: 104.35823841368867
+  CEAmax: 81.82482441710442
+  Tmax: 21.763375090085482
 command: python scripts/tune.py --task hpend-step --controller adaptive --robust 48
   --worlds suite --aggregate mean --failure-cost 22.83 --constraint 'itae<=0.2281'
   --batch 25 --trials 500 --storage runs/robust.db --out runs/robust-mean --no-plots
 robust_choice:
-  chosen: mean, trial 438
-  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
-    seed 7'
+  chosen: mean, trial 452
+  by: 'scripts/robust_retune.py: of each study''s trials that beat the paper headline,
+    the 10 cheapest and 10 most robust, on 256 worlds of seed 7'
   validation:
-    headline: 0.18908543875947084
+    headline: 0.14537363289060293
     success: 1.0
-    robustness: 0.453125
+    robustness: 0.45703125
   paper_validation:
     headline: 0.228317454303982
     success: 1.0
-    robustness: 0.453125
+    robustness: 0.43359375

@@ -24,8 +24,8 @@ command: python scripts/tune.py --task hpend-step --controller fpd-capture --rob
   --batch 25 --trials 500 --storage runs/robust.db --out runs/robust-cvar --no-plots
 robust_choice:
   chosen: cvar, trial 289
-  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
-    seed 7'
+  by: 'scripts/robust_retune.py: of each study''s trials that beat the paper headline,
+    the 10 cheapest and 10 most robust, on 256 worlds of seed 7'
   validation:
     headline: 0.0982260256655234
     success: 1.0
@@ -33,4 +33,4 @@ robust_choice:
   paper_validation:
     headline: 0.1053243813556894
     success: 1.0
-    robustness: 0.328125
+    robustness: 0.30859375

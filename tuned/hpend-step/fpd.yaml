@@ -20,13 +20,13 @@ command: python scripts/tune.py --task hpend-step --controller fpd --robust 48 -
   25 --trials 500 --storage runs/robust.db --out runs/robust-mean --no-plots
 robust_choice:
   chosen: mean, trial 411
-  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
-    seed 7'
+  by: 'scripts/robust_retune.py: of each study''s trials that beat the paper headline,
+    the 10 cheapest and 10 most robust, on 256 worlds of seed 7'
   validation:
     headline: 0.09513175338194624
     success: 1.0
-    robustness: 0.5
+    robustness: 0.49609375
   paper_validation:
     headline: 0.10669110673318197
     success: 1.0
-    robustness: 0.46875
+    robustness: 0.47265625

@@ -1,48 +1,51 @@
 task: pendubot-balance
 controller: pendubot-fuzzy
-study: pendubot-balance/pendubot-fuzzy/ise/s.t. ise<=0.01012/robust48-mean-suite
+study: pendubot-balance/pendubot-fuzzy/F100-catch-ends-mean
 objectives:
 - ise
-source: trial 454
+source: trial 465
 cost:
-- 1.3426222482968133
+- 33.205852280775304
 paper_cost:
-- 1.7815283132517103
+- 35.231684405427906
 trials: 500
-trial_seconds: 235.8
+trial_seconds: 94.1
 params:
-  k1: 1.8936677581128054
-  k2: 0.2373806000539601
-  k3: 1.585336478591934
-  k4: 0.247785726969051
-  mu1: 0.9482331549177287
-  mu2: 0.2060153313865394
-  lam: 0.005791134463155768
-  G: 31.18872292013421
-  kp1: 17.119864678869625
-  kd1: 6.042683488006917
-  kp2: 44.85867141596945
-  kd2: 4.725071791710504
-  lambda_b: 0.6813854341339339
-  catch_q1: 0.30628404844026164
-  catch_q2: 0.22174556115258143
-  catch_torque: 5.277096835195274
-  dither_amplitude: 0.1694053711565059
-  dither_frequency: 108.29366763864451
-  dither_offset: 0.05369950488671199
-  dither_band: 0.9669430171546739
+  k1: 1.0
+  k2: 0.167
+  k3: 1.0
+  k4: 0.1
+  mu1: 0.5
+  mu2: 0.5
+  lam: 0.7
+  G: 33.0
+  kp1: 1.7056444180116952
+  kd1: 3.536701971779205
+  kp2: 23.17998950560559
+  kd2: 2.076824192124918
+  lambda_b: 0.7785081702719239
+  catch_q1: 0.0907037488665307
+  catch_q2: 0.16119953313225285
+  catch_torque: 8.978559301863461
+  dither_amplitude: 0.0
+  dither_frequency: 20.0
+  dither_offset: 0.0
+  dither_band: 0.2
 command: python scripts/tune.py --task pendubot-balance --controller pendubot-fuzzy
-  --robust 48 --worlds suite --aggregate mean --failure-cost 1.013 --constraint 'ise<=0.01012'
-  --batch 25 --trials 500 --storage runs/robust.db --out runs/robust-mean --no-plots
+  --robust 48 --worlds suite --aggregate mean --study-name pendubot-balance/pendubot-fuzzy/F100-catch-ends-mean
+  --failure-cost 100 --constraint 'ise<=0.01012' --batch 25 --trials 500 --params
+  kp1,kd1,kp2,kd2,lambda_b,catch_q1,catch_q2,catch_torque --range kp1=0.3:3 --range
+  kd1=1.5:12 --range kp2=7:60 --range kd2=1:8 --range lambda_b=0.5:0.95 --world-ends
+  0.5 --storage runs/robust.db --out runs/robust-mean --no-plots
 robust_choice:
-  chosen: mean, trial 454
-  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
-    seed 7'
+  chosen: mean, trial 465
+  by: 'scripts/robust_retune.py: of each study''s trials that beat the paper headline,
+    the 10 cheapest and 10 most robust, on 256 worlds of seed 7'
   validation:
-    headline: 0.008328642177927706
+    headline: 0.009790671003853819
     success: 1.0
-    robustness: 0.515625
+    robustness: 0.58984375
   paper_validation:
     headline: 0.010126170128866125
     success: 1.0
-    robustness: 0.625
+    robustness: 0.57421875

@@ -8,8 +8,8 @@ cost:
 - 135.95363845633625
 paper_cost:
 - 210.25890729276566
-trials: 500
-trial_seconds: 273.6
+trials: 1500
+trial_seconds: 452.5
 params:
   k1: 0.3846249225656795
   k2: 0.1583913108892408
@@ -33,16 +33,16 @@ params:
   dither_band: 0.2
 command: python scripts/tune.py --task pendubot-swingup --controller pendubot-fuzzy
   --robust 48 --worlds suite --aggregate cvar --failure-cost 100 --constraint 'swingup_time<=3'
-  --batch 25 --trials 500 --storage runs/robust.db --out runs/robust-cvar --no-plots
+  --batch 25 --trials 1500 --storage runs/robust.db --out runs/robust-cvar --no-plots
 robust_choice:
   chosen: cvar, trial 475
-  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
-    seed 7'
+  by: 'scripts/robust_retune.py: of each study''s trials that beat the paper headline,
+    the 10 cheapest and 10 most robust, on 256 worlds of seed 7'
   validation:
     headline: 2.4649999999999697
     success: 1.0
-    robustness: 0.53125
+    robustness: 0.5
   paper_validation:
     headline: .nan
     success: 0.0
-    robustness: 0.03125
+    robustness: 0.06640625

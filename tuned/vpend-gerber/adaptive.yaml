@@ -26,13 +26,13 @@ command: python scripts/tune.py --task vpend-gerber --controller adaptive --robu
   --batch 25 --trials 500 --storage runs/robust.db --out runs/robust-mean --no-plots
 robust_choice:
   chosen: mean, trial 296
-  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
-    seed 7'
+  by: 'scripts/robust_retune.py: of each study''s trials that beat the paper headline,
+    the 10 cheapest and 10 most robust, on 256 worlds of seed 7'
   validation:
     headline: 0.5924803731847087
     success: 1.0
-    robustness: 0.671875
+    robustness: 0.6875
   paper_validation:
     headline: 1.0015888532521988
     success: 1.0
-    robustness: 0.625
+    robustness: 0.6640625

@@ -24,12 +24,12 @@ command: python scripts/tune.py --task vpend-gerber --controller fpd-capture --r
   --batch 25 --trials 500 --storage runs/robust.db --out runs/robust-mean --no-plots
 robust_choice:
   chosen: mean, trial 115
-  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
-    seed 7'
+  by: 'scripts/robust_retune.py: of each study''s trials that beat the paper headline,
+    the 10 cheapest and 10 most robust, on 256 worlds of seed 7'
   validation:
     headline: 3.102224512181479
     success: 1.0
-    robustness: 0.140625
+    robustness: 0.1484375
   paper_validation:
     headline: 6.614431596414898
     success: 0.0

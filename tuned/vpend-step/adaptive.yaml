@@ -26,8 +26,8 @@ command: python scripts/tune.py --task vpend-step --controller adaptive --robust
   --batch 25 --trials 500 --storage runs/robust.db --out runs/robust-mean --no-plots
 robust_choice:
   chosen: mean, trial 62
-  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
-    seed 7'
+  by: 'scripts/robust_retune.py: of each study''s trials that beat the paper headline,
+    the 10 cheapest and 10 most robust, on 256 worlds of seed 7'
   validation:
     headline: 0.5562270961226482
     success: 1.0
@@ -35,4 +35,4 @@ robust_choice:
   paper_validation:
     headline: 0.766257274366928
     success: 1.0
-    robustness: 0.625
+    robustness: 0.6640625

@@ -20,12 +20,12 @@ command: python scripts/tune.py --task vpend-step --controller fpd --robust 48 -
   --trials 500 --storage runs/robust.db --out runs/robust-mean --no-plots
 robust_choice:
   chosen: mean, trial 477
-  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
-    seed 7'
+  by: 'scripts/robust_retune.py: of each study''s trials that beat the paper headline,
+    the 10 cheapest and 10 most robust, on 256 worlds of seed 7'
   validation:
     headline: 2.394529168796887
     success: 0.0
-    robustness: 0.015625
+    robustness: 0.0234375
   paper_validation:
     headline: 41.00874557472966
     success: 0.0

@@ -21,13 +21,13 @@ command: python scripts/tune.py --task vpend-step --controller fpid --robust 48 
   --trials 500 --storage runs/robust.db --out runs/robust-mean --no-plots
 robust_choice:
   chosen: mean, trial 441
-  by: 'scripts/robust_retune.py: the 10 best trials of each study on 64 worlds of
-    seed 7'
+  by: 'scripts/robust_retune.py: of each study''s trials that beat the paper headline,
+    the 10 cheapest and 10 most robust, on 256 worlds of seed 7'
   validation:
     headline: 0.5112789276652168
     success: 1.0
-    robustness: 0.65625
+    robustness: 0.66015625
   paper_validation:
     headline: 4.318040090628712
     success: 1.0
-    robustness: 0.625
+    robustness: 0.62109375
