@@ -217,7 +217,7 @@ def _end_level(task: TaskSpec, category: str, rng: np.random.Generator) -> Pertu
     """One world of ``category`` at an end of the span :func:`_drawn_level` draws from: the
     suite's own extreme levels (mismatch: any of the suite's mismatch worlds), encoder 1250 or
     2500 counts with a 2 or 4 sample window."""
-    ends = {
+    ends: dict[str, list[tuple[str, str, str, float]]] = {
         "delay": [("InputDelay", "{}T", "steps", d) for d in (min(DELAYS), max(DELAYS))],
         "noise": [("ObservationNoise", "std={:g}", "std", s) for s in (min(NOISE_STDS), max(NOISE_STDS))],
         "torque_noise": [("TorqueNoise", "std={:g}", "std", s) for s in TORQUE_NOISE_STDS],

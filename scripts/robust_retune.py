@@ -32,9 +32,9 @@ pendubot-balance the studies' best sets were less robust than the paper set on o
 0.70 against 0.72 and 0.48 against 0.63.) The leaderboard then scores the shipped set on its
 suite, and :mod:`fuzzygym.leaderboard.pareto` on a third draw, so both checks are on worlds the
 choice never saw (an entry with ``world_ends`` is the exception: its studies and its validation
-meet the suite's extreme levels, so only the third draw is new to it). A second run of the same command resumes the studies (nothing new to run) and
-chooses again, to the same result. Progress: a bar over the sets; each line of the table as its
-set is done.
+meet the suite's extreme levels, so only the third draw is new to it). A second run of the same
+command resumes the studies (nothing new to run) and chooses again, to the same result.
+Progress: a bar over the sets; each line of the table as its set is done.
 """
 
 from __future__ import annotations
