@@ -108,3 +108,28 @@ def test_the_candidates_are_a_studys_cheapest_and_its_most_robust_feasible_trial
     numbers = sorted(trial.number for trial, _ in found.values())
     assert numbers == [*range(10), *range(19, 29)]  # 29 is the cheapest but infeasible
     assert found["trial 3"][1] == {"G": 3.0, "lam": 0.7}
+
+
+def test_a_second_stage_keeps_its_base_and_ships_over_the_first():
+    """A plan entry with a ``base`` (the swing-up's second stage) searches only its ``params``:
+    the shipped set holds the base's values of every other parameter, and it comes after the
+    stage whose choice the base is, so the second stage's set is the one shipped."""
+    plan = yaml.safe_load((ROOT / "tuned" / "robust_plan.yaml").read_text())
+    staged = [e for e in plan if "base" in e]
+    assert staged
+    for entry in staged:
+        base = controllers.load_parameter_file(ROOT / entry["base"])
+        shipped_path = ROOT / "tuned" / entry["task"] / f"{entry['controller']}.yaml"
+        shipped = controllers.load_parameter_file(shipped_path)
+        kept = set(base) - set(entry["params"])
+        assert kept and all(shipped[name] == base[name] for name in kept)
+        assert any(shipped[name] != base[name] for name in entry["params"])
+        assert f"--base {entry['base']}" in " ".join(
+            yaml.safe_load(shipped_path.read_text())["command"].split()
+        )
+        same_set = [
+            k
+            for k, e in enumerate(plan)
+            if (e["task"], e["controller"]) == (entry["task"], entry["controller"])
+        ]
+        assert same_set[-1] == plan.index(entry)

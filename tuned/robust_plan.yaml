@@ -17,19 +17,27 @@
 # reaches (suite robustness 0.60 against the paper set's 0.61).
 # `tag` names the studies (TASK/CONTROLLER/TAG-AGGREGATE) where the settings differ from the
 # first round's, whose studies keep their names.
-# In the order the script runs them: first the sets whose nominal tuning had lost robustness. The
-# swing-up searches its eight swing-up numbers (as `make tune` does), 1,500 trials (500 gave the
-# same choice). Measured, the choice's suite robustness (unseen in brackets; energy-lqr 0.48
-# (0.42)): inside the spans 0.43 (0.41); with world_ends 0.5, 0.44 after 500 trials and 0.45
-# (0.33) after 1,500, more robust at the suite's levels and less between them, so the swing-up
-# keeps its worlds inside the spans. Searching the catch as well (11 parameters, at the ends) left
-# 7 of 500 trials within 3 s and a choice of 0.29; the balancing gains as well (13, within a
-# third and three times the printed ones) or the gains and the catch (16, full ranges, 1,000
-# trials), none.
+# In the order the script runs them: first the sets whose nominal tuning had lost robustness.
+# The swing-up is tuned in two stages. The first searches its eight swing-up numbers (the pump,
+# as `make tune` does), 1,500 trials (500 gave the same choice): caught at 2.47 s, suite
+# robustness 0.43 (0.41 unseen) against energy-lqr's 0.48 (0.42). Its choice is copied to
+# tuned/robust_bases/pendubot-swingup/pendubot-fuzzy.yaml, the base of the second stage, which
+# keeps that pump and searches the balancing law and the catch (the gains within a third and
+# three times the printed ones, which holds the LQR's), so every trial swings up the same way
+# and the search is on what holds the top: torque noise and actuator lags, where the first
+# stage lost to energy-lqr. Measured, the choices' suite robustness (unseen in brackets): the
+# second stage 0.53 (0.52), caught at 2.35 s. Tried and left: the first stage with world_ends 0.5
+# (0.45 (0.33) after 1,500 trials); the pump and the catch at once (11 parameters: 7 of 500
+# trials within 3 s, a choice of 0.29); the pump and the balancing gains at once (13, or 16 with
+# the catch on full ranges and 1,000 trials): no trial within 3 s.
 - {task: hpend-step, controller: adaptive, failure_cost: 22.83, constraint: 'itae<=0.2281'}
 - {task: hpend-step, controller: fpd, failure_cost: 10.67, constraint: 'itae<=0.1066'}
 - {task: pendubot-track, controller: pendubot-ts, failure_cost: 5.12, constraint: 'ise<=0.05115'}
 - {task: pendubot-swingup, controller: pendubot-fuzzy, failure_cost: 100, constraint: 'swingup_time<=3', trials: 1500}
+- {task: pendubot-swingup, controller: pendubot-fuzzy, failure_cost: 100, constraint: 'swingup_time<=3', tag: catch-stage,
+   base: tuned/robust_bases/pendubot-swingup/pendubot-fuzzy.yaml,
+   params: [kp1, kd1, kp2, kd2, lambda_b, catch_q1, catch_q2, catch_torque],
+   ranges: ['kp1=0.3:3', 'kd1=1.5:12', 'kp2=7:60', 'kd2=1:8', 'lambda_b=0.5:0.95']}
 - {task: pendubot-balance, controller: pendubot-fuzzy, failure_cost: 100, constraint: 'ise<=0.01012', tag: F100-catch-ends, world_ends: 0.5,
    params: [kp1, kd1, kp2, kd2, lambda_b, catch_q1, catch_q2, catch_torque],
    ranges: ['kp1=0.3:3', 'kd1=1.5:12', 'kp2=7:60', 'kd2=1:8', 'lambda_b=0.5:0.95']}

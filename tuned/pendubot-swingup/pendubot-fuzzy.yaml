@@ -1,15 +1,15 @@
 task: pendubot-swingup
 controller: pendubot-fuzzy
-study: pendubot-swingup/pendubot-fuzzy/swingup/s.t. swingup_time<=3/robust48-cvar-suite
+study: pendubot-swingup/pendubot-fuzzy/catch-stage-mean
 objectives:
 - swingup
-source: trial 475
+source: trial 484
 cost:
-- 135.95363845633625
+- 53.522841181916675
 paper_cost:
-- 210.25890729276566
-trials: 1500
-trial_seconds: 452.5
+- 66.6926952322176
+trials: 500
+trial_seconds: 77.8
 params:
   k1: 0.3846249225656795
   k2: 0.1583913108892408
@@ -19,29 +19,32 @@ params:
   mu2: 0.6425786061312694
   lam: 0.93582748040129
   G: 65.53072298871339
-  kp1: 0.88
-  kd1: 4.25
-  kp2: 21.65
-  kd2: 2.75
-  lambda_b: 0.75
-  catch_q1: 0.1
-  catch_q2: 0.2
-  catch_torque: 6.0
+  kp1: 2.809898044497285
+  kd1: 3.4653585134098748
+  kp2: 24.34640825503562
+  kd2: 3.31847922985384
+  lambda_b: 0.7874891221331876
+  catch_q1: 0.11914505921231744
+  catch_q2: 0.5917529046758814
+  catch_torque: 5.2345021346290785
   dither_amplitude: 0.0
   dither_frequency: 20.0
   dither_offset: 0.0
   dither_band: 0.2
 command: python scripts/tune.py --task pendubot-swingup --controller pendubot-fuzzy
-  --robust 48 --worlds suite --aggregate cvar --failure-cost 100 --constraint 'swingup_time<=3'
-  --batch 25 --trials 1500 --storage runs/robust.db --out runs/robust-cvar --no-plots
+  --robust 48 --worlds suite --aggregate mean --study-name pendubot-swingup/pendubot-fuzzy/catch-stage-mean
+  --failure-cost 100 --constraint 'swingup_time<=3' --batch 25 --trials 500 --params
+  kp1,kd1,kp2,kd2,lambda_b,catch_q1,catch_q2,catch_torque --range kp1=0.3:3 --range
+  kd1=1.5:12 --range kp2=7:60 --range kd2=1:8 --range lambda_b=0.5:0.95 --base tuned/robust_bases/pendubot-swingup/pendubot-fuzzy.yaml
+  --storage runs/robust.db --out runs/robust-mean --no-plots
 robust_choice:
-  chosen: cvar, trial 475
+  chosen: mean, trial 484
   by: 'scripts/robust_retune.py: of each study''s trials that beat the paper headline,
     the 10 cheapest and 10 most robust, on 256 worlds of seed 7'
   validation:
-    headline: 2.4649999999999697
+    headline: 2.349999999999972
     success: 1.0
-    robustness: 0.5
+    robustness: 0.59765625
   paper_validation:
     headline: .nan
     success: 0.0
