@@ -105,38 +105,27 @@ def _quoted(arg: str) -> str:
     return f"'{arg}'" if any(c in arg for c in " <>*") else arg
 
 
-def validate(entry: dict[str, Any], candidates: dict[str, dict[str, float]]) -> dict[str, dict[str, float]]:
-    """Each candidate's nominal headline (the mean over the leaderboard's nominal seeds, as its
-    row has it) and share of successes per category on the validation worlds, each world scored
-    as the leaderboard's Pareto check scores it (:func:`fuzzygym.leaderboard.pareto.evaluate_sets`:
-    a world that diverges fails that world alone)."""
-    from fuzzygym.controllers.batch import make_batch
-    from fuzzygym.controllers.rollout import run_batch
+def validate(
+    entry: dict[str, Any],
+    candidates: dict[str, dict[str, float]],
+    nominal: dict[str, dict[str, float]] | None = None,
+) -> dict[str, dict[str, float]]:
+    """Each candidate's nominal headline and success (:func:`nominal_scores`, or ``nominal``
+    where the caller has them) and share of successes per category on the validation worlds, each
+    world scored as the leaderboard's Pareto check scores it
+    (:func:`fuzzygym.leaderboard.pareto.evaluate_sets`: a world that diverges fails that world
+    alone)."""
     from fuzzygym.envs.tasks import get_task
-    from fuzzygym.leaderboard import metrics as metric_functions
     from fuzzygym.leaderboard.pareto import evaluate_sets
-    from fuzzygym.leaderboard.protocol import NOMINAL_SEEDS, headline_metric
     from fuzzygym.tuners.objective import draw_suite_scenarios
 
     task = get_task(entry["task"])
-    headline = headline_metric(task)
     names = list(candidates)
-    sets = [candidates[name] for name in names]
     worlds = draw_suite_scenarios(task, VALIDATION_WORLDS, VALIDATION_SEED, entry.get("world_ends", 0.0))
-    outcomes = evaluate_sets(entry["controller"], task, sets, worlds, seed=0)
-    n = len(NOMINAL_SEEDS)
-    batch = make_batch(entry["controller"], task, [values for values in sets for _ in NOMINAL_SEEDS])
-    nominal = metric_functions.compute_many(run_batch(batch, list(NOMINAL_SEEDS) * len(sets)), task)
-    out = {}
-    for k, (name, outcome) in enumerate(zip(names, outcomes)):
-        mine = nominal[k * n : (k + 1) * n]
-        finite = [m[headline] for m in mine if math.isfinite(m[headline])]
-        out[name] = {
-            "headline": sum(finite) / len(finite) if finite else math.nan,
-            "success": sum(m["success"] for m in mine) / n,
-            "robustness": outcome.robustness,
-        }
-    return out
+    outcomes = evaluate_sets(entry["controller"], task, [candidates[n] for n in names], worlds, seed=0)
+    if nominal is None or any(name not in nominal for name in names):
+        nominal = nominal_scores(entry, candidates)
+    return {name: {**nominal[name], "robustness": o.robustness} for name, o in zip(names, outcomes)}
 
 
 def choose(validation: dict[str, dict[str, float]], paper: dict[str, float] | None = None) -> str:
@@ -194,9 +183,10 @@ def _study_robustness(trial: Any) -> float:
     return float(value) if isinstance(value, (int, float)) and math.isfinite(value) else 0.0
 
 
-def nominal_headlines(entry: dict[str, Any], sets: dict[str, dict[str, float]]) -> dict[str, float]:
-    """Each set's nominal headline as its leaderboard row has it: the mean over the board's
-    nominal seeds (NaN where no episode is finite), all sets in one batched rollout."""
+def nominal_scores(entry: dict[str, Any], sets: dict[str, dict[str, float]]) -> dict[str, dict[str, float]]:
+    """Each set's nominal ``headline`` as its leaderboard row has it (the mean over the board's
+    nominal seeds, NaN where no episode is finite) and ``success`` (the share of those seeds it
+    succeeds on), all sets in one batched rollout."""
     from fuzzygym.controllers.batch import make_batch
     from fuzzygym.controllers.rollout import run_batch
     from fuzzygym.envs.tasks import get_task
@@ -210,8 +200,12 @@ def nominal_headlines(entry: dict[str, Any], sets: dict[str, dict[str, float]]) 
     nominal = metric_functions.compute_many(run_batch(batch, list(NOMINAL_SEEDS) * len(names)), task)
     out = {}
     for k, name in enumerate(names):
-        finite = [m[headline] for m in nominal[k * n : (k + 1) * n] if math.isfinite(m[headline])]
-        out[name] = sum(finite) / len(finite) if finite else math.nan
+        mine = nominal[k * n : (k + 1) * n]
+        finite = [m[headline] for m in mine if math.isfinite(m[headline])]
+        out[name] = {
+            "headline": sum(finite) / len(finite) if finite else math.nan,
+            "success": sum(m["success"] for m in mine) / n,
+        }
     return out
 
 
@@ -230,7 +224,8 @@ def retune(entry: dict[str, Any], storage: str, out: str, jobs: int) -> dict[str
     # Only sets that beat the paper set's headline on the board's seeds can be chosen, so they
     # are sorted out before the shortlist (a study's constraint reads its one nominal seed).
     every = {f"{a} {n}": c[1] for a, trials in feasible.items() for n, c in trials.items()}
-    headlines = nominal_headlines(entry, {"paper": {}, **every})
+    nominal = nominal_scores(entry, {"paper": {}, **every})
+    headlines = {name: value["headline"] for name, value in nominal.items()}
     paper_headline = headlines.pop("paper")
     candidates = {}
     for a, trials in feasible.items():
@@ -243,7 +238,7 @@ def retune(entry: dict[str, Any], storage: str, out: str, jobs: int) -> dict[str
         candidates.update({f"{a} {name}": (a, t, params) for name, (t, params) in shortlist(beating).items()})
     if not candidates:
         raise RuntimeError("no trial of either study beats the paper set's nominal headline")
-    validation = validate(entry, {"paper": {}, **{name: c[2] for name, c in candidates.items()}})
+    validation = validate(entry, {"paper": {}, **{name: c[2] for name, c in candidates.items()}}, nominal)
     paper = validation.pop("paper")
     chosen = choose(validation, paper)
     return {
