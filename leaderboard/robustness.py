@@ -215,34 +215,28 @@ def _drawn_level(task: TaskSpec, category: str, rng: np.random.Generator) -> Per
 
 def _end_level(task: TaskSpec, category: str, rng: np.random.Generator) -> Perturbation:
     """One world of ``category`` at an end of the span :func:`_drawn_level` draws from: the
-    suite's own extreme levels (mismatch: any of the suite's mismatch worlds), encoder 1250 or
-    2500 counts with a 2 or 4 sample window."""
-    ends: dict[str, list[tuple[str, str, str, float]]] = {
-        "delay": [("InputDelay", "{}T", "steps", d) for d in (min(DELAYS), max(DELAYS))],
-        "noise": [("ObservationNoise", "std={:g}", "std", s) for s in (min(NOISE_STDS), max(NOISE_STDS))],
-        "torque_noise": [("TorqueNoise", "std={:g}", "std", s) for s in TORQUE_NOISE_STDS],
-        "actuator": [("FirstOrderActuator", "k={:g}", "k", k) for k in (min(ACTUATOR_KS), max(ACTUATOR_KS))],
-        "initial_state": [("InitialSpread", "±{:g}", "spread", s) for s in INITIAL_SPREADS],
-    }
-    low_high = {
-        name: [_wrapped(name, label.format(v), wrapper, **{key: v}) for wrapper, label, key, v in levels]
-        for name, levels in ends.items()
-    }
-    low_high["encoder"] = [
-        _wrapped("encoder", f"{c}cpr/{w}", "EncoderQuantization", counts_per_rev=c, velocity_window=w)
-        for c in (ENCODER[0][0], 2 * ENCODER[0][0])
-        for w in (2, ENCODER[0][1] + 1)
-    ]
-    low_high["disturbance"] = [
-        _wrapped(
-            "disturbance", f"{m:g}x{d:g}s/{p:g}s", "DisturbancePulses", magnitude=m, duration=d, period=p
-        )
-        for m, d, p in DISTURBANCES
-    ]
-    choices = _mismatch(task) if category == "mismatch" else low_high.get(category)
-    if choices is None:
+    suite's own first or last level of it (each category lists its levels from one end of its
+    span to the other), any of the suite's mismatch worlds, or encoder 1250 or 2500 counts with
+    a 2 or 4 sample window (the drawn span's corners; the suite has 1250 with 3)."""
+    if category not in DRAWN_CATEGORIES:
         raise ValueError(f"category {category!r} is not drawn; choose from {list(DRAWN_CATEGORIES)}")
+    if category == "encoder":
+        counts, window = ENCODER[0]
+        choices = [
+            _wrapped("encoder", f"{c}cpr/{w}", "EncoderQuantization", counts_per_rev=c, velocity_window=w)
+            for c in (counts, 2 * counts)
+            for w in (2, window + 1)
+        ]
+    else:
+        levels = [p for p in _all(task) if p.category == category]
+        # the low end first (the actuator lists k from 0.5 down), as the stored studies drew them
+        choices = levels if category == "mismatch" else sorted((levels[0], levels[-1]), key=_first_value)
     return choices[int(rng.integers(len(choices)))]
+
+
+def _first_value(world: Perturbation) -> float:
+    """The first argument of the world's one wrapper: its level (a delay, a std, k, a magnitude)."""
+    return float(next(iter(world.wrappers[0][1].values())))
 
 
 def drawn_suite(task: TaskSpec | str, n: int, seed: int, ends: float = 0.0) -> list[Perturbation]:

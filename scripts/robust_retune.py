@@ -128,6 +128,12 @@ def validate(
     return {name: {**nominal[name], "robustness": o.robustness} for name, o in zip(names, outcomes)}
 
 
+def beats(headline: float, paper_headline: float) -> bool:
+    """Whether a nominal headline (lower is better) beats the paper set's: any does where the
+    paper set's is not finite (it fails), none that is not finite itself."""
+    return not math.isfinite(paper_headline) or (math.isfinite(headline) and headline < paper_headline)
+
+
 def choose(validation: dict[str, dict[str, float]], paper: dict[str, float] | None = None) -> str:
     """Among the candidates that beat the paper set's nominal headline (all where ``paper`` is
     not given or does not succeed), the higher validation robustness, then the better (lower)
@@ -139,7 +145,7 @@ def choose(validation: dict[str, dict[str, float]], paper: dict[str, float] | No
     eligible = [
         name
         for name, value in validation.items()
-        if paper is None or not math.isfinite(paper["headline"]) or headline(value) < paper["headline"]
+        if paper is None or beats(value["headline"], paper["headline"])
     ]
     if not eligible:
         raise RuntimeError("no candidate beats the paper set's nominal headline")
@@ -229,12 +235,7 @@ def retune(entry: dict[str, Any], storage: str, out: str, jobs: int) -> dict[str
     paper_headline = headlines.pop("paper")
     candidates = {}
     for a, trials in feasible.items():
-        beating = {
-            name: c
-            for name, c in trials.items()
-            if not math.isfinite(paper_headline)
-            or (math.isfinite(headlines[f"{a} {name}"]) and headlines[f"{a} {name}"] < paper_headline)
-        }
+        beating = {name: c for name, c in trials.items() if beats(headlines[f"{a} {name}"], paper_headline)}
         candidates.update({f"{a} {name}": (a, t, params) for name, (t, params) in shortlist(beating).items()})
     if not candidates:
         raise RuntimeError("no trial of either study beats the paper set's nominal headline")
