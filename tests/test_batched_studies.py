@@ -201,3 +201,49 @@ def test_a_study_prunes_on_partial_costs_sequential_or_in_batches(tmp_path, batc
     complete = [t for t in trials if t.state == TrialState.COMPLETE]
     # the pruner's reads are stored: one per checkpoint before the horizon, as run_episode's
     assert all(sorted(t.intermediate_values) == list(range(1, CHECKPOINTS)) for t in complete)
+
+
+def _every_kind_of_trial(storage) -> optuna.Study:
+    """A study on ``storage`` holding each state, value kind and attribute a trial can carry."""
+    study = optuna.create_study(storage=storage, study_name="kinds")
+
+    def suggest(trial):
+        trial.suggest_float("x", -1, 1)
+        trial.suggest_float("scale", 0.1, 10, log=True)
+        trial.suggest_int("n", 1, 9)
+        trial.suggest_categorical("rule", ["min", "prod"])
+
+    for state, value in (
+        (TrialState.COMPLETE, 0.25),
+        (TrialState.COMPLETE, float("inf")),
+        (TrialState.PRUNED, None),
+        (TrialState.FAIL, None),
+        (None, None),  # left running
+    ):
+        trial = study.ask()
+        suggest(trial)
+        trial.set_user_attr("metrics", {"ise": 0.5, "success": 1.0})
+        trial.storage.set_trial_system_attr(trial._trial_id, "constraints", [0.0, -1.5])
+        trial.report(3.5, 0)
+        trial.report(float("-inf"), 4)
+        if state is not None:
+            study.tell(trial, value, state=state)
+    study.enqueue_trial({"x": 0.5}, user_attrs={"set": "paper"})  # waiting
+    return study
+
+
+@pytest.mark.parametrize("backend", ["sqlite", "postgresql"])
+def test_the_batched_path_reads_a_trial_as_optunas_storage_builds_it(tmp_path, backend, request):
+    """``rdb_batch.read_trials`` (how a mirror takes in the trials other workers ended) gives the
+    ``FrozenTrial`` of Optuna's own read, field for field, for every state and value kind."""
+    from fuzzygym.tuners import rdb_batch
+
+    url = request.getfixturevalue("postgres_url") if backend == "postgresql" else f"sqlite:///{tmp_path}/k.db"
+    storage = RDBStorage(url)
+    study = _every_kind_of_trial(storage)
+    optunas = storage.get_all_trials(study._study_id)
+    ids = [t._trial_id for t in optunas]
+    assert len({t.state for t in optunas}) == 5
+    assert rdb_batch.read_trials(storage, list(reversed(ids))) == optunas  # in id order
+    assert rdb_batch.read_trials(storage, ids[1:3]) == optunas[1:3]  # exactly the ids asked
+    assert rdb_batch.read_trials(storage, []) == []

@@ -185,12 +185,97 @@ def trials_to_take_in(
             .order_by(trial.trial_id)
         ).all()
     ended = {TrialState.COMPLETE, TrialState.PRUNED, TrialState.FAIL}
-    new = {trial_id for trial_id, state in rows if state in ended and trial_id not in known}
+    new = [trial_id for trial_id, state in rows if state in ended and trial_id not in known]
     waiting = [trial_id for trial_id, state in rows if state == TrialState.WAITING]
-    if not new:
-        return [], waiting
-    fetched = rdb._get_trials(study_id, states=None, included_trial_ids=new, trial_id_greater_than=max(new))
-    return [t for t in fetched if t._trial_id in new and t.state in ended], waiting
+    return [t for t in read_trials(storage, new) if t.state in ended], waiting
+
+
+_IDS_PER_QUERY = 900  # SQLite before 3.32 took at most 999 bound values a statement
+
+
+def read_trials(storage: optuna.storages.BaseStorage, trial_ids: Sequence[int]) -> list[FrozenTrial]:
+    """The trials of ``trial_ids``, whole, in id order: the ``FrozenTrial`` Optuna's storage builds
+    of each, read with one plain query per table.
+
+    Optuna's own read (``_get_trials``) cannot take an exact set of ids (it takes every later
+    trial too: with two workers, the other's batch) and builds ORM objects on the way, about
+    0.8 ms a trial on PostgreSQL; with two workers a mirror takes in a batch of the other's
+    trials before each of its own (measured in ``scripts/bench.py tune``)."""
+    rdb = _rdb(storage)
+    ids = sorted(set(trial_ids))
+    if len(ids) > _IDS_PER_QUERY:  # a resumed long study: within any database's limit on IN (...)
+        return [
+            t
+            for start in range(0, len(ids), _IDS_PER_QUERY)
+            for t in read_trials(storage, ids[start : start + _IDS_PER_QUERY])
+        ]
+    if not ids:
+        return []
+    trial = models.TrialModel
+    parsed: dict[str, distributions.BaseDistribution] = {}  # a study has few distinct ones
+
+    def distribution(text: str) -> distributions.BaseDistribution:
+        if text not in parsed:
+            parsed[text] = distributions.json_to_distribution(text)
+        return parsed[text]
+
+    def rows_of(model: Any, *columns: Any) -> dict[int, list[Any]]:
+        by_trial: dict[int, list[Any]] = {trial_id: [] for trial_id in ids}
+        query = sqlalchemy.select(model.trial_id, *columns).where(model.trial_id.in_(ids))
+        for row in session.execute(query):
+            by_trial[row[0]].append(row[1:])
+        return by_trial
+
+    with _create_scoped_session(rdb.scoped_session) as session:
+        heads = session.execute(
+            sqlalchemy.select(
+                trial.trial_id,
+                trial.number,
+                trial.state,
+                trial._datetime_start_utc,
+                trial._datetime_complete_utc,
+            )
+            .where(trial.trial_id.in_(ids))
+            .order_by(trial.trial_id)
+        ).all()
+        param = models.TrialParamModel
+        params = rows_of(param, param.param_id, param.param_name, param.param_value, param.distribution_json)
+        value = models.TrialValueModel
+        values = rows_of(value, value.objective, value.value, value.value_type)
+        user = models.TrialUserAttributeModel
+        user_attrs = rows_of(user, user.key, user.value_json)
+        system = models.TrialSystemAttributeModel
+        system_attrs = rows_of(system, system.key, system.value_json)
+        report = models.TrialIntermediateValueModel
+        reports = rows_of(report, report.step, report.intermediate_value, report.intermediate_value_type)
+    trials = []
+    for trial_id, number, state, start, complete in heads:
+        objectives: list[float] | None = None
+        if values[trial_id]:
+            objectives = [0.0] * len(values[trial_id])
+            for objective, stored, kind in values[trial_id]:
+                objectives[objective] = models.TrialValueModel.stored_repr_to_value(stored, kind)
+        ordered = sorted(params[trial_id])  # by param_id, as Optuna orders them
+        trials.append(
+            FrozenTrial(
+                number=number,
+                state=state,
+                value=None,
+                values=objectives,
+                datetime_start=_local(start),
+                datetime_complete=_local(complete),
+                params={name: distribution(text).to_external_repr(v) for _, name, v, text in ordered},
+                distributions={name: distribution(text) for _, name, _, text in ordered},
+                user_attrs={key: json.loads(text) for key, text in user_attrs[trial_id]},
+                system_attrs={key: json.loads(text) for key, text in system_attrs[trial_id]},
+                intermediate_values={
+                    step: models.TrialIntermediateValueModel.stored_repr_to_intermediate_value(v, kind)
+                    for step, v, kind in reports[trial_id]
+                },
+                trial_id=trial_id,
+            )
+        )
+    return trials
 
 
 def _local(utc: datetime.datetime | None) -> datetime.datetime | None:
@@ -314,6 +399,7 @@ __all__ = [
     "TrialSummary",
     "backend",
     "beat",
+    "read_trials",
     "trial_summaries",
     "trials_to_take_in",
     "create_running_trials",
