@@ -247,3 +247,50 @@ def test_the_batched_path_reads_a_trial_as_optunas_storage_builds_it(tmp_path, b
     assert rdb_batch.read_trials(storage, list(reversed(ids))) == optunas  # in id order
     assert rdb_batch.read_trials(storage, ids[1:3]) == optunas[1:3]  # exactly the ids asked
     assert rdb_batch.read_trials(storage, []) == []
+
+
+def test_a_batched_second_worker_runs_while_the_base_set_waits_for_worker_0(tmp_path):
+    """Worker 0 alone takes enqueued trials. A batched worker 1 does not wait for it (a worker
+    that waited began its first trial up to 0.4 s after worker 0, measured with two workers on
+    PostgreSQL); it leaves the waiting trial its place in the budget, so the study still ends
+    at exactly ``trials``."""
+    import threading
+    import time
+
+    from fuzzygym.tuners import study as study_module
+
+    cfg = config(tmp_path, "sqlite", trials=9, batch=4)
+    study, objective, parameters, base = study_module._prepare(cfg)
+    study_module.enqueue_base_set(cfg, study, parameters, base)
+    second = threading.Thread(target=study_module.run_trials, args=(cfg, 1), daemon=True)
+    second.start()
+    deadline = time.monotonic() + 300
+    while study_module.finished_trials(study) < 8 and time.monotonic() < deadline and second.is_alive():
+        time.sleep(0.1)
+    before = study.get_trials()
+    assert sum(t.state in (TrialState.COMPLETE, TrialState.PRUNED) for t in before) == 8
+    assert [t.state for t in before if t.user_attrs.get("set") == "paper"] == [TrialState.WAITING]
+    study_module.run_trials(cfg, 0)  # takes the base set: the ninth trial
+    second.join(timeout=60)
+    assert not second.is_alive()
+    trials = study.get_trials()
+    assert all(t.state in (TrialState.COMPLETE, TrialState.PRUNED) for t in trials)
+    assert len(trials) == 9
+    assert {t.user_attrs["worker"] for t in trials if t.user_attrs.get("set") != "paper"} == {1}
+    assert [t.user_attrs["worker"] for t in trials if t.user_attrs.get("set") == "paper"] == [0]
+
+
+def test_a_workers_warm_up_leaves_its_study_as_it_would_have_run(tmp_path):
+    """A worker process evaluates its base set once before its first trial (numba's cache loads
+    there, not inside a trial); nothing of it reaches the study or the trials' numbers."""
+    from fuzzygym.tuners import study as study_module
+
+    straight = tune(config(tmp_path / "a", "sqlite"))
+    cfg = config(tmp_path / "b", "sqlite")
+    study, objective, parameters, base = study_module._prepare(cfg)
+    study_module.enqueue_base_set(cfg, study, parameters, base)
+    for batched in (True, False):
+        objective.warm_up(base, batched=batched)
+    assert len(study.get_trials()) == 1  # the waiting base set alone
+    warmed = study_module.run_trials(cfg, prepared=(study, objective))
+    assert trials_of(warmed) == trials_of(straight)

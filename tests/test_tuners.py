@@ -490,6 +490,40 @@ def test_only_worker_0_takes_the_enqueued_base_trial(tmp_path):
     assert states[0] == TrialState.COMPLETE and states.count(TrialState.COMPLETE) == 3
 
 
+def test_workers_start_their_trials_together_and_a_failed_start_does_not_hold_the_others(
+    tmp_path, monkeypatch
+):
+    """The start gate of ``--workers N``: the main process opens it once every worker is ready
+    or has exited; a worker waits at it, and without a gate (a worker started by hand) at once."""
+    from fuzzygym.tuners import study as study_module
+
+    ready = f"import pathlib; pathlib.Path({str(tmp_path)!r}, 'ready-0').touch(); import time; time.sleep(30)"
+    waiting = subprocess.Popen([sys.executable, "-c", ready])
+    failed = subprocess.Popen([sys.executable, "-c", "raise SystemExit(3)"])  # never ready
+    try:
+        study_module._open_gate_when_ready(tmp_path, [waiting, failed])
+        assert (tmp_path / "go").exists() and (tmp_path / "ready-0").exists()
+        assert failed.returncode == 3 and waiting.poll() is None  # opened for the live worker
+    finally:
+        waiting.kill()
+        waiting.wait()
+
+    gate = tmp_path / "worker-side"
+    gate.mkdir()
+    monkeypatch.setenv(study_module.START_GATE_ENV, str(gate))
+    monkeypatch.setattr(study_module, "GATE_SECONDS", 0.3)
+    start = time.monotonic()
+    study_module.wait_at_start_gate(1)  # no go: waits the whole GATE_SECONDS
+    assert (gate / "ready-1").exists() and time.monotonic() - start >= 0.3
+    (gate / "go").touch()
+    start = time.monotonic()
+    study_module.wait_at_start_gate(2)
+    assert time.monotonic() - start < 0.25
+    monkeypatch.delenv(study_module.START_GATE_ENV)
+    study_module.wait_at_start_gate(3)
+    assert not (gate / "ready-3").exists()
+
+
 def test_a_robust_trial_is_one_batched_rollout_equal_to_its_scenarios_one_by_one():
     from fuzzygym import controllers
     from fuzzygym.leaderboard import metrics

@@ -26,6 +26,7 @@ MB), and a term may be weighted beside the others (``v2+robustness_v2``).
 
 from __future__ import annotations
 
+import contextlib
 import math
 import re
 from collections.abc import Callable, Mapping, Sequence
@@ -625,6 +626,37 @@ class Objective:
             seed,
         )
 
+    def warm_up(self, params: Mapping[str, Any], batched: bool) -> None:
+        """Evaluate ``params`` once, outside any trial, for what a process pays on its first
+        evaluation (numba loading its compiled kernels from the cache, about 0.4 s): a worker
+        started beside others then begins its trials as fast as they run theirs, and its first
+        trials' durations are their own. The result is discarded."""
+        params = {**self.fixed, **params}
+        if batched:
+            evaluate_many(
+                self.controller, self.task, [params], self.costs, self.scenarios, self.how, self.seed,
+                None, self.failure_cost,
+            )  # fmt: skip
+            return
+        with contextlib.suppress(TrialFailed):
+            self._evaluate(params, None)
+
+    def _evaluate(
+        self, params: Mapping[str, Any], report: Callable[[float, int], None] | None
+    ) -> tuple[list[float], dict[str, float]]:
+        """:func:`evaluate` of ``params`` in this objective's scenarios and costs."""
+        return evaluate(
+            self.controller,
+            self.task,
+            params,
+            self.costs,
+            self.scenarios,
+            self.how,
+            self.seed,
+            report,
+            self.failure_cost,
+        )
+
     def _constrain(self, trial: optuna.Trial, violations: list[float]) -> None:
         if not self.constraints:
             return
@@ -667,17 +699,7 @@ class Objective:
                 raise optuna.TrialPruned(f"pruned at step {step} with intermediate cost {value:.4g}")
 
         try:
-            totals, values = evaluate(
-                self.controller,
-                self.task,
-                params,
-                self.costs,
-                self.scenarios,
-                self.how,
-                self.seed,
-                report if single else None,
-                self.failure_cost,
-            )
+            totals, values = self._evaluate(params, report if single else None)
         except TrialFailed as failure:
             return self.finish(trial, failure)  # multi-objective: NaN values, recorded as failed
         return self.finish(trial, (totals, values))

@@ -23,9 +23,11 @@ import logging
 import math
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 import warnings
@@ -647,18 +649,18 @@ class Budget:
             trial.datetime_start is not None and trial.datetime_start >= self.run_started
         )
 
-    def counts(self) -> tuple[int, int]:
-        """(finished, running) trials now."""
+    def counts(self) -> tuple[int, int, int]:
+        """(finished, running, waiting) trials now: waiting ones are enqueued, not yet taken."""
         if self.heartbeat:
             with warnings.catch_warnings():  # "experimental since v2.9": Optuna's own optimize calls it
                 warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
                 optuna.storages.fail_stale_trials(self.study)
         trials = self._trials()
-        return sum(t.state in FINISHED for t in trials), sum(self._running(t) for t in trials)
-
-    def waiting(self) -> int:
-        """Enqueued trials not yet taken by a worker."""
-        return len(self.study.get_trials(deepcopy=False, states=(TrialState.WAITING,)))
+        return (
+            sum(t.state in FINISHED for t in trials),
+            sum(self._running(t) for t in trials),
+            sum(t.state == TrialState.WAITING for t in trials),
+        )
 
     def over(self, numbers: list[int]) -> list[bool]:
         """Per trial number, whether that trial finds the budget filled by trials ahead of it."""
@@ -780,23 +782,27 @@ def run_trials(
 
     with tqdm(total=config.trials, desc=study.study_name, disable=not show) as bar:
         while not STOP.is_set() and time.monotonic() < deadline:
-            finished, running = budget.counts()
+            finished, running, waiting = budget.counts()
             bar.n = min(finished, config.trials)
             bar.refresh()
             if finished >= config.trials:
                 break
-            if finished + running >= config.trials:
+            # Worker 0 alone runs the enqueued trials: on SQLite (no SELECT ... FOR UPDATE) two
+            # workers can both pop the same waiting trial, and the second to finish it dies on
+            # "Cannot tell a COMPLETE trial" (seen with two workers on a loaded machine). Optuna's
+            # ask would pop one, so a sequential worker waits while there are any; a batched
+            # worker's mirror never takes them (MirroredStudy.sync), so it leaves them their
+            # place in the budget and goes on.
+            ahead = waiting if worker != 0 else 0
+            if finished + running + ahead >= config.trials:
                 time.sleep(0.2)  # the last trials are running elsewhere; one may still fail
                 continue
-            if worker != 0 and budget.waiting():
-                # Worker 0 alone runs the enqueued trials: on SQLite (no SELECT ... FOR UPDATE)
-                # two workers can both pop the same waiting trial, and the second to finish it
-                # dies on "Cannot tell a COMPLETE trial" (seen with two workers on a loaded machine).
+            if ahead and config.batch == 1:
                 time.sleep(0.2)
                 continue
             if config.batch > 1:
                 mirrored = mirrored or MirroredStudy(study, worker)
-                size = min(config.batch, config.trials - finished - running)
+                size = min(config.batch, config.trials - finished - running - ahead)
                 run_batch_of_trials(mirrored, objective, budget, size)
             else:
                 study.optimize(objective, n_trials=1, catch=(OverBudget,), gc_after_trial=False)
@@ -868,6 +874,23 @@ class WorkerFailed(RuntimeError):
     """A worker process exited with an error."""
 
 
+def enqueue_base_set(
+    config: TuneConfig, study: optuna.Study, parameters: list[Parameter], base: Mapping[str, float]
+) -> None:
+    """The base set as the study's next trial (again, if an interrupted run lost it), so that the
+    tuned result is never worse than it; outside the ranges it is not tried (summarize still
+    compares)."""
+    present = [
+        t
+        for t in study.get_trials(deepcopy=False, states=(*FINISHED, TrialState.WAITING))
+        if BASE_TRIAL_KEY in t.user_attrs
+    ]
+    if not present and inside(parameters, base) and finished_trials(study) < config.trials:
+        study.enqueue_trial(
+            {p.name: base[p.name] for p in parameters}, user_attrs={BASE_TRIAL_KEY: config.base_params}
+        )
+
+
 def tune(config: TuneConfig) -> optuna.Study:
     """Create or resume the study and run it to its trial budget (or timeout).
 
@@ -875,17 +898,7 @@ def tune(config: TuneConfig) -> optuna.Study:
     """
     run_started = datetime.datetime.now()
     study, objective, parameters, base = _prepare(config)
-    present = [
-        t
-        for t in study.get_trials(deepcopy=False, states=(*FINISHED, TrialState.WAITING))
-        if BASE_TRIAL_KEY in t.user_attrs
-    ]
-    if not present and inside(parameters, base) and finished_trials(study) < config.trials:
-        # The base set as a trial (again, if an interrupted run lost it): so the tuned result is
-        # never worse than it. Outside the ranges it is not tried; summarize still compares.
-        study.enqueue_trial(
-            {p.name: base[p.name] for p in parameters}, user_attrs={BASE_TRIAL_KEY: config.base_params}
-        )
+    enqueue_base_set(config, study, parameters, base)
     try:
         if config.workers == 1:
             run_trials(config, run_started=run_started, prepared=(study, objective))
@@ -903,10 +916,43 @@ def tune(config: TuneConfig) -> optuna.Study:
     return study
 
 
+# The workers' start gate: a folder where each worker, once ready for its first trial, leaves
+# ``ready-<index>`` and then waits (at most GATE_SECONDS) for ``go``, which the main process leaves
+# when every worker is ready or has exited. Workers then start their trials together: one that
+# finished its imports first would otherwise run the first batches alone (a short study, all of
+# it), and the others' first trials would start late (0.4 s, measured on PostgreSQL).
+START_GATE_ENV = "FUZZYGYM_START_GATE"
+GATE_SECONDS = 120.0
+
+
+def wait_at_start_gate(worker: int) -> None:
+    """In a worker process: say this worker is ready, then wait until all are (see
+    ``START_GATE_ENV``), Ctrl-C or ``GATE_SECONDS``; at once without a gate."""
+    gate = os.environ.get(START_GATE_ENV)
+    if not gate:
+        return
+    (Path(gate) / f"ready-{worker}").touch()
+    deadline = time.monotonic() + GATE_SECONDS
+    while not (Path(gate) / "go").exists() and not STOP.is_set() and time.monotonic() < deadline:
+        time.sleep(0.005)
+
+
+def _open_gate_when_ready(gate: Path, processes: list[subprocess.Popen]) -> None:
+    """Leave ``go`` in ``gate`` once every worker is ready or has exited (a failed start must not
+    hold the others), or on Ctrl-C."""
+    while not STOP.is_set():
+        ready = [(gate / f"ready-{i}").exists() or p.poll() is not None for i, p in enumerate(processes)]
+        if all(ready):
+            break
+        time.sleep(0.005)
+    (gate / "go").touch()
+
+
 def _run_workers(config: TuneConfig, study: optuna.Study, run_started: datetime.datetime) -> optuna.Study:
     """``config.workers`` processes on one storage; this one shows their progress."""
     worker_config = dataclasses.replace(config, workers=1, progress=False)
-    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    gate = Path(tempfile.mkdtemp(prefix="fuzzygym-workers-"))
+    env = {**os.environ, "OMP_NUM_THREADS": "1", START_GATE_ENV: str(gate)}
     command = [sys.executable, "-m", "fuzzygym.tuners.worker", worker_config.to_json()]
     processes = [
         subprocess.Popen([*command, str(i), run_started.isoformat()], env=env) for i in range(config.workers)
@@ -915,6 +961,7 @@ def _run_workers(config: TuneConfig, study: optuna.Study, run_started: datetime.
 
     stopping = False
     try:
+        _open_gate_when_ready(gate, processes)
         with tqdm(total=config.trials, desc=f"{config.workers} workers", disable=not config.progress) as bar:
             polls = 0
             while any(p.poll() is None for p in processes):
@@ -934,6 +981,8 @@ def _run_workers(config: TuneConfig, study: optuna.Study, run_started: datetime.
         for p in processes:
             p.wait()
         raise
+    finally:
+        shutil.rmtree(gate, ignore_errors=True)
     failed = [p.returncode for p in processes if p.returncode not in (0, 130)]
     if failed:
         raise WorkerFailed(
@@ -953,8 +1002,12 @@ def worker_main(argv: list[str]) -> int:
     """The body of ``python -m fuzzygym.tuners.worker CONFIG_JSON INDEX RUN_STARTED``."""
     config = TuneConfig.from_json(argv[0])
     run_started = datetime.datetime.fromisoformat(argv[2]) if len(argv) > 2 else None
+    worker = int(argv[1])
     try:
-        run_trials(config, worker=int(argv[1]), run_started=run_started)
+        study, objective, _, base = _prepare(config, worker)
+        objective.warm_up(base, batched=config.batch > 1)
+        wait_at_start_gate(worker)
+        run_trials(config, worker=worker, run_started=run_started, prepared=(study, objective))
     except KeyboardInterrupt:
         return 130
     return 0
