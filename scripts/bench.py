@@ -357,7 +357,7 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
        told one trial at a time.
     2. A nominal 300-trial ``dr106-step`` ``fpid`` study: trials/s asked in batches against one at
        a time (``study.optimize``), TPE (with a constant liar in batches) and CMA-ES.
-    3. Two PostgreSQL workers against one, on the batched nominal study.
+    3. Two PostgreSQL workers against one, on the batched nominal study: the median of three pairs.
     4. Per storage, what Optuna's own writes cost per trial (a trivial objective), the floor under
        any study on that storage.
     """
@@ -459,34 +459,58 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
         return len(done) / (last - first).total_seconds()
 
     # What two processes can gain on this machine at all: two CPU-bound loops at once against
-    # one alone (vCPUs shared with other tenants gave 1.5x to 1.9x here).
+    # one alone (vCPUs shared with other tenants gave 1.2x to 1.9x here, so it is measured beside
+    # each pair of studies, and the pairs are run ROUNDS times: the median is the figure).
     spin = [sys.executable, "-c", "x = 0\nfor i in range(6_000_000): x += i * i % 7"]
-    start = time.perf_counter()
-    subprocess.run(spin, check=True)
-    alone = time.perf_counter() - start
-    start = time.perf_counter()
-    pair = [subprocess.Popen(spin) for _ in range(2)]
-    for process in pair:
-        process.wait()
-    together = time.perf_counter() - start
+
+    def ceiling() -> float:
+        start = time.perf_counter()
+        subprocess.run(spin, check=True)
+        alone = time.perf_counter() - start
+        start = time.perf_counter()
+        pair = [subprocess.Popen(spin) for _ in range(2)]
+        for process in pair:
+            process.wait()
+        return 2 * alone / (time.perf_counter() - start)
+
+    rounds = 3
+    ceilings, rates, walls = [], [], []
     if postgres_bin() is not None:
         with local_postgres() as url:
-            one = span_rate(study("pg-1", url, trials=nominal_trials, batch=batch)[1])
-            two = span_rate(study("pg-2", url, trials=nominal_trials, batch=batch, workers=2)[1])
+            for r in range(rounds):
+                ceilings.append(ceiling())
+                one_wall, one_study = study(f"pg-1-{r}", url, trials=nominal_trials, batch=batch)
+                two_wall, two_study = study(f"pg-2-{r}", url, trials=nominal_trials, batch=batch, workers=2)
+                rates.append((span_rate(one_study), span_rate(two_study)))
+                walls.append((one_wall, two_wall))
+        ratios = [two / one for one, two in rates]
+        middle = sorted(range(rounds), key=lambda r: ratios[r])[rounds // 2]
+        one, two = rates[middle]
         table.add_row(
-            "PostgreSQL, batched nominal study: trials/s of 1 worker vs 2 (first start to last end)",
+            "PostgreSQL, batched nominal study: trials/s of 1 worker vs 2 (first start to last end;"
+            f" the median of {rounds} pairs: {', '.join(f'{x:.2f}x' for x in ratios)})",
             f"{one:.1f}/s",
             f"{two:.1f}/s",
-            f"{two / one:.2f}x",
+            f"{ratios[middle]:.2f}x",
             ">= 1.8x",
+        )
+        one_wall, two_wall = walls[middle]
+        table.add_row(
+            "  the same pair's tune() wall times (2 workers' process starts included)",
+            f"{one_wall:.2f} s",
+            f"{two_wall:.2f} s",
+            f"{one_wall / two_wall:.2f}x",
+            "",
         )
     else:
         table.add_row("PostgreSQL workers", "-", "-", "-", "server binaries not installed")
+        ceilings = [ceiling() for _ in range(rounds)]
     table.add_row(
-        "  this machine's ceiling: 2 CPU-bound loops at once vs 1 (work done per second)",
-        f"{alone:.2f} s",
-        f"{together:.2f} s",
-        f"{2 * alone / together:.2f}x",
+        "  this machine's ceiling: 2 CPU-bound loops at once vs 1, work done per second (beside"
+        f" each pair: {', '.join(f'{x:.2f}x' for x in ceilings)})",
+        "",
+        "",
+        f"{sorted(ceilings)[rounds // 2]:.2f}x",
         "",
     )
     Console(width=160).print(table)
