@@ -219,7 +219,7 @@ def read_trials(storage: optuna.storages.BaseStorage, trial_ids: Sequence[int]) 
             parsed[text] = distributions.json_to_distribution(text)
         return parsed[text]
 
-    def rows_of(model: Any, *columns: Any) -> dict[int, list[Any]]:
+    def rows_of(session: Any, model: Any, *columns: Any) -> dict[int, list[Any]]:
         by_trial: dict[int, list[Any]] = {trial_id: [] for trial_id in ids}
         query = sqlalchemy.select(model.trial_id, *columns).where(model.trial_id.in_(ids))
         for row in session.execute(query):
@@ -239,15 +239,19 @@ def read_trials(storage: optuna.storages.BaseStorage, trial_ids: Sequence[int]) 
             .order_by(trial.trial_id)
         ).all()
         param = models.TrialParamModel
-        params = rows_of(param, param.param_id, param.param_name, param.param_value, param.distribution_json)
+        params = rows_of(
+            session, param, param.param_id, param.param_name, param.param_value, param.distribution_json
+        )
         value = models.TrialValueModel
-        values = rows_of(value, value.objective, value.value, value.value_type)
+        values = rows_of(session, value, value.objective, value.value, value.value_type)
         user = models.TrialUserAttributeModel
-        user_attrs = rows_of(user, user.key, user.value_json)
+        user_attrs = rows_of(session, user, user.key, user.value_json)
         system = models.TrialSystemAttributeModel
-        system_attrs = rows_of(system, system.key, system.value_json)
+        system_attrs = rows_of(session, system, system.key, system.value_json)
         report = models.TrialIntermediateValueModel
-        reports = rows_of(report, report.step, report.intermediate_value, report.intermediate_value_type)
+        reports = rows_of(
+            session, report, report.step, report.intermediate_value, report.intermediate_value_type
+        )
     trials = []
     for trial_id, number, state, start, complete in heads:
         objectives: list[float] | None = None
