@@ -180,16 +180,19 @@ def test_robust_and_multi_objective_studies_from_the_command_line(tmp_path):
 @pytest.mark.parametrize("batch", ["1", "4"])
 def test_kill_9_mid_study_loses_no_finished_trial_and_the_restart_finishes_the_budget(tmp_path, batch):
     """Also in batches: the killed worker's running batch is failed by the heartbeat (one thread
-    beats the whole batch), and the restart runs the missing trials."""
+    beats the whole batch), and the restart runs the missing trials. The batched study gets
+    more trials, so that the kill lands mid-study: 30 in batches of 4 took 0.57 s here, less
+    than the poll once took to see 6 finished (it then found all 30 done)."""
     storage = tmp_path / "kill.db"
     url = f"sqlite:///{storage}"
+    trials = {"1": 30, "4": 120}[batch]  # 2.8 s and 2.1 s here, run alone
     args = [
         "--task",
         "vpend-step",
         "--controller",
         "fpd",
         "--trials",
-        "30",
+        str(trials),
         "--storage",
         str(storage),
         "--out",
@@ -206,7 +209,7 @@ def test_kill_9_mid_study_loses_no_finished_trial_and_the_restart_finishes_the_b
     deadline = time.time() + 120
     before = []
     while time.time() < deadline:
-        time.sleep(0.5)
+        time.sleep(0.1)
         try:
             _, before = finished(url, name)
         except (KeyError, Exception):  # the study does not exist yet
@@ -216,14 +219,14 @@ def test_kill_9_mid_study_loses_no_finished_trial_and_the_restart_finishes_the_b
     worker.send_signal(signal.SIGKILL)
     worker.wait()
     study, before = finished(url, name)
-    assert 6 <= len(before) < 30
+    assert 6 <= len(before) < trials
     survivors = {t.number: t.value for t in before}
     time.sleep(7)  # past the heartbeat grace period: the killed trial is now stale
     restart = run_cli(*args)
     assert restart.returncode == 0, restart.stderr
     study, after = finished(url, name)
     assert {t.number: t.value for t in after if t.number in survivors} == survivors
-    assert len(after) == 30
+    assert len(after) == trials
     assert all(t.state != TrialState.RUNNING for t in study.trials)
 
 
