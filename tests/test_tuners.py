@@ -230,6 +230,36 @@ def test_kill_9_mid_study_loses_no_finished_trial_and_the_restart_finishes_the_b
     assert all(t.state != TrialState.RUNNING for t in study.trials)
 
 
+def test_a_trial_killed_before_its_first_heartbeat_is_failed_and_the_resumed_study_finishes(tmp_path):
+    """A process killed between creating its trial and its heartbeat thread's first beat leaves a
+    running trial without a heartbeat, which Optuna's stale check never fails; it filled the
+    budget of the restart, which then waited for it for ever (the kill -9 test hung so, once in
+    a few runs). Such a trial that started longer ago than the grace period is now failed."""
+    import datetime
+
+    from fuzzygym.tuners.storage import GRACE_SECONDS
+    from fuzzygym.tuners.study import Budget, _prepare
+
+    config = TuneConfig(
+        task="hpend-step", controller="fpd", trials=3, storage=str(tmp_path / "s.db"), progress=False
+    )
+    study = _prepare(config)[0]
+    orphan = optuna.trial.create_trial(state=TrialState.RUNNING)
+    orphan.datetime_start = datetime.datetime.now() - datetime.timedelta(seconds=GRACE_SECONDS + 5)
+    young = optuna.trial.create_trial(state=TrialState.RUNNING)  # a live process, about to beat
+    orphan_id, young_id = (study._storage.create_new_trial(study._study_id, t) for t in (orphan, young))
+    assert Budget(study, 3, datetime.datetime.now()).counts() == (0, 1, 0)
+    assert study._storage.get_trial(orphan_id).state == TrialState.FAIL
+    assert study._storage.get_trial(young_id).state == TrialState.RUNNING
+    study._storage.set_trial_state_values(young_id, TrialState.FAIL)  # (its process was killed too)
+
+    orphan_id = study._storage.create_new_trial(study._study_id, orphan)
+    resumed = tune(dataclasses.replace(config, timeout=60.0))  # before: 2 trials, then the timeout
+    done = [t for t in resumed.trials if t.state in (TrialState.COMPLETE, TrialState.PRUNED)]
+    assert len(done) == 3
+    assert resumed._storage.get_trial(orphan_id).state == TrialState.FAIL
+
+
 @pytest.mark.slow
 def test_a_study_stopped_and_resumed_equals_one_run_straight_through(tmp_path):
     def config(name, trials):

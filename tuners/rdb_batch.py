@@ -147,6 +147,35 @@ def beat(storage: optuna.storages.BaseStorage, trial_ids: Sequence[int]) -> None
         ).update({models.TrialHeartbeatModel.heartbeat: sqlalchemy.func.now()}, synchronize_session=False)
 
 
+def fail_unbeaten_trials(storage: optuna.storages.BaseStorage, study_id: int) -> list[int]:
+    """Mark failed the study's running trials that never beat and started more than the
+    storage's grace period ago; their ids. Optuna's ``fail_stale_trials`` passes over a trial
+    with no heartbeat at all, but a process killed between creating its trial and the first
+    beat of ``Study.optimize``'s heartbeat thread leaves exactly that: it would count as running
+    for ever, and a resumed study whose budget it fills would wait for it for ever. A live
+    process beats within milliseconds of creating its trial (this module's batches with the
+    creation itself)."""
+    rdb = _rdb(storage)
+    grace = rdb.grace_period if rdb.grace_period is not None else 2 * (rdb.heartbeat_interval or 0)
+    trial, beat = models.TrialModel, models.TrialHeartbeatModel
+    with _create_scoped_session(rdb.scoped_session) as session:
+        rows = session.execute(
+            sqlalchemy.select(trial.trial_id, trial._datetime_start_utc)
+            .outerjoin(beat, beat.trial_id == trial.trial_id)
+            .where(trial.study_id == study_id, trial.state == TrialState.RUNNING, beat.trial_id.is_(None))
+        ).all()
+    now = datetime.datetime.now(datetime.UTC).replace(tzinfo=None)  # as datetime_start is stored
+    failed = []
+    for trial_id, start in rows:
+        if start is not None and (now - start).total_seconds() > grace:
+            try:
+                if storage.set_trial_state_values(trial_id, state=TrialState.FAIL):
+                    failed.append(trial_id)
+            except optuna.exceptions.UpdateFinishedTrialError:
+                pass  # another process ended it first
+    return failed
+
+
 @dataclass(frozen=True)
 class TrialSummary:
     """A trial's number, state and start (local time, as a ``FrozenTrial`` gives it)."""
@@ -403,6 +432,7 @@ __all__ = [
     "TrialSummary",
     "backend",
     "beat",
+    "fail_unbeaten_trials",
     "read_trials",
     "trial_summaries",
     "trials_to_take_in",

@@ -655,6 +655,8 @@ class Budget:
             with warnings.catch_warnings():  # "experimental since v2.9": Optuna's own optimize calls it
                 warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
                 optuna.storages.fail_stale_trials(self.study)
+            if rdb_batch.supports(self.study._storage):
+                rdb_batch.fail_unbeaten_trials(self.study._storage, self.study._study_id)
         trials = self._trials()
         return (
             sum(t.state in FINISHED for t in trials),
