@@ -460,7 +460,7 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
 
     # What two processes can gain on this machine at all: two CPU-bound loops at once against
     # one alone (vCPUs shared with other tenants gave 1.2x to 1.9x here, so it is measured beside
-    # each pair of studies, and the pairs are run ROUNDS times: the median is the figure).
+    # each pair of studies, and the pairs are run three times: the median is the figure).
     spin = [sys.executable, "-c", "x = 0\nfor i in range(6_000_000): x += i * i % 7"]
 
     def ceiling() -> float:

@@ -633,29 +633,39 @@ class Objective:
         trials' durations are their own. The result is discarded."""
         params = {**self.fixed, **params}
         if batched:
-            evaluate_many(
-                self.controller, self.task, [params], self.costs, self.scenarios, self.how, self.seed,
-                None, self.failure_cost,
-            )  # fmt: skip
+            self.evaluate_sets([params])
             return
         with contextlib.suppress(TrialFailed):
             self._evaluate(params, None)
+
+    def evaluate_sets(
+        self,
+        params: Sequence[Mapping[str, Any]],
+        prune: Callable[[int, float, int], bool] | None = None,
+    ) -> list[tuple[list[float], dict[str, float]] | TrialFailed | optuna.TrialPruned]:
+        """:func:`evaluate_many` of the parameter sets ``params`` in this objective's scenarios and
+        costs (``prune`` only where the study has one objective, as a pruner allows)."""
+        single = len(self.costs) == 1
+        return evaluate_many(
+            self.controller, self.task, params, prune=prune if single else None, **self._how()
+        )
+
+    def _how(self) -> dict[str, Any]:
+        """What :func:`evaluate` and :func:`evaluate_many` take of this objective besides the
+        controller, task and parameters."""
+        return dict(
+            costs=self.costs,
+            scenarios=self.scenarios,
+            how=self.how,
+            seed=self.seed,
+            failure_cost=self.failure_cost,
+        )
 
     def _evaluate(
         self, params: Mapping[str, Any], report: Callable[[float, int], None] | None
     ) -> tuple[list[float], dict[str, float]]:
         """:func:`evaluate` of ``params`` in this objective's scenarios and costs."""
-        return evaluate(
-            self.controller,
-            self.task,
-            params,
-            self.costs,
-            self.scenarios,
-            self.how,
-            self.seed,
-            report,
-            self.failure_cost,
-        )
+        return evaluate(self.controller, self.task, params, report=report, **self._how())
 
     def _constrain(self, trial: optuna.Trial, violations: list[float]) -> None:
         if not self.constraints:

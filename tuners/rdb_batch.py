@@ -216,7 +216,7 @@ def trials_to_take_in(
     ended = {TrialState.COMPLETE, TrialState.PRUNED, TrialState.FAIL}
     new = [trial_id for trial_id, state in rows if state in ended and trial_id not in known]
     waiting = [trial_id for trial_id, state in rows if state == TrialState.WAITING]
-    return [t for t in read_trials(storage, new) if t.state in ended], waiting
+    return read_trials(storage, new), waiting  # ended states are final: still ended now
 
 
 _IDS_PER_QUERY = 900  # SQLite before 3.32 took at most 999 bound values a statement

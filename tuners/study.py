@@ -56,7 +56,6 @@ from fuzzygym.tuners.objective import (
     draw_scenarios,
     draw_suite_scenarios,
     evaluate,
-    evaluate_many,
 )
 from fuzzygym.tuners.pruner import LatestMedianPruner
 from fuzzygym.tuners.space import select
@@ -839,17 +838,7 @@ def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: B
 
         try:
             with mirrored.heartbeats(batch):
-                results = evaluate_many(
-                    objective.controller,
-                    objective.task,
-                    [pending.params for pending in batch],
-                    objective.costs,
-                    objective.scenarios,
-                    objective.how,
-                    objective.seed,
-                    prune if len(objective.costs) == 1 else None,
-                    objective.failure_cost,
-                )
+                results = objective.evaluate_sets([pending.params for pending in batch], prune)
         except BaseException:
             mirrored.tell_many([(pending, None, TrialState.FAIL) for pending in batch])
             raise
