@@ -15,6 +15,10 @@ With ``perturbations`` each copy runs in its own perturbed world of the robustne
 (:mod:`fuzzygym.envs.batch_perturbations`: the batched wrappers, plant mismatch, engines), and
 its trace is the one ``run_episode`` gives in ``perturbation.make_env(task)`` with its seed.
 
+:func:`run_batch_ends` runs the same batch keeping only how each episode ended
+(:class:`EpisodeEnd`: its length, final state and flags), for an evaluation that reads nothing
+else: no per-step logs, so its memory does not grow with the horizon.
+
 Set-up is per distinct thing, not per copy: copies with equal plant-parameter overrides share
 one checked parameter record, copies with equal seeds one drawn start (and, in the seeded
 perturbations, one drawn stream), and :func:`~fuzzygym.controllers.batch.make_batch` builds one
@@ -25,6 +29,7 @@ from __future__ import annotations
 
 import operator
 from collections.abc import Callable, Collection, Hashable, Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -100,6 +105,71 @@ def run_batch(
     an engine group. The controller's and the perturbations' own state after the call is
     unspecified (they are reset before the episode).
     """
+    ends = _run(
+        controller,
+        seeds,
+        task,
+        plant_params,
+        initial_states,
+        perturbations,
+        checkpoints,
+        on_checkpoint,
+        groups,
+        True,
+    )
+    return [end for end in ends if isinstance(end, EpisodeTrace)]
+
+
+@dataclass(frozen=True)
+class EpisodeEnd:
+    """How one episode ended, without its steps: ``steps`` control periods run (the trace's
+    ``len(time) - 1``), ``state`` the final state ``(2 n_dof,)`` (the trace's ``state[-1]``) and
+    the trace's ``success``, ``diverged`` and ``left_region``."""
+
+    steps: int
+    state: np.ndarray
+    success: bool
+    diverged: bool
+    left_region: bool
+
+    @classmethod
+    def of(cls, trace: EpisodeTrace) -> EpisodeEnd:
+        """The end of ``trace``."""
+        return cls(len(trace.time) - 1, trace.state[-1], trace.success, trace.diverged, trace.left_region)
+
+
+def run_batch_ends(
+    controller: BatchController,
+    seeds: Sequence[int] | None = None,
+    task: TaskSpec | None = None,
+    plant_params: Sequence[Mapping[str, Any] | None] | None = None,
+    initial_states: np.ndarray | None = None,
+    *,
+    perturbations: BatchPerturbations | Sequence[SuiteEntry | None] | None = None,
+    groups: Sequence[Hashable] | None = None,
+) -> list[EpisodeEnd]:
+    """:func:`run_batch` (the same arguments, less the checkpoint hook, which reads partial
+    traces) keeping only each copy's :class:`EpisodeEnd`: ``EpisodeEnd.of`` of the trace
+    ``run_batch`` gives, to the bit (test), without logging any step. Memory is ``O(N)``, not
+    ``O(N x horizon)`` (RealAIGym's robustness_v2, 722 ten-second episodes a set, needs 250 MB a
+    set of traces)."""
+    ends = _run(controller, seeds, task, plant_params, initial_states, perturbations, 0, None, groups, False)
+    return [end for end in ends if isinstance(end, EpisodeEnd)]
+
+
+def _run(
+    controller: BatchController,
+    seeds: Sequence[int] | None,
+    task: TaskSpec | None,
+    plant_params: Sequence[Mapping[str, Any] | None] | None,
+    initial_states: np.ndarray | None,
+    perturbations: BatchPerturbations | Sequence[SuiteEntry | None] | None,
+    checkpoints: int,
+    on_checkpoint: CheckpointHook | None,
+    groups: Sequence[Hashable] | None,
+    log: bool,
+) -> list[EpisodeTrace | EpisodeEnd]:
+    """:func:`run_batch` (``log``) or :func:`run_batch_ends`."""
     task = task or controller.task
     n = controller.n
     seeds = [0] * n if seeds is None else [int(seed) for seed in seeds]
@@ -121,7 +191,7 @@ def run_batch(
             raise ValueError(f"{len(groups)} group labels for a batch of {n} copies")
         labels: dict[Hashable, int] = {}
         codes = np.array([labels.setdefault(label, len(labels)) for label in groups], dtype=np.int64)
-    loop = _Loop(n, hook, every, codes)
+    loop = _Loop(n, hook, every, codes, log)
     if perturbations is None:
         return loop.run(controller, seeds, task, plant_params, starts, None, np.arange(n))
     if not isinstance(perturbations, BatchPerturbations):
@@ -141,7 +211,7 @@ def run_batch(
     engine_groups = perturbations.engine_groups()
     if len(engine_groups) == 1 and not engine_groups[0][0]:
         return loop.run(controller, seeds, task, params, starts, perturbations, np.arange(n))
-    traces: list[EpisodeTrace | None] = [None] * n
+    traces: list[EpisodeTrace | EpisodeEnd | None] = [None] * n
     for engine, copies in engine_groups:
         group = controller if len(copies) == n else type(controller)([controller.singles[i] for i in copies])
         group_traces = loop.run(
@@ -232,10 +302,13 @@ def _flush(rows, first, count, buffers, logs):  # pragma: no cover - compiled
 
 class _Loop:
     """The closed loop of :func:`run_batch` on one simulator, with the batch-wide settings:
-    ``n`` copies in all, the checkpoint hook and its period, the group codes (or ``None``)."""
+    ``n`` copies in all, the checkpoint hook and its period, the group codes (or ``None``), and
+    whether every step is logged (traces) or only each copy's end (:class:`EpisodeEnd`)."""
 
-    def __init__(self, n: int, hook: CheckpointHook | None, every: int, codes: np.ndarray | None):
-        self.n, self.hook, self.every, self.codes = n, hook, every, codes
+    def __init__(
+        self, n: int, hook: CheckpointHook | None, every: int, codes: np.ndarray | None, log: bool = True
+    ):
+        self.n, self.hook, self.every, self.codes, self.log = n, hook, every, codes, log
 
     def run(
         self,
@@ -246,7 +319,7 @@ class _Loop:
         initial_states: np.ndarray | None,
         perturbations: BatchPerturbations | None,
         copies: np.ndarray,
-    ) -> list[EpisodeTrace]:
+    ) -> list[EpisodeTrace | EpisodeEnd]:
         """The batch on one simulator of ``task`` (every copy on its engine); ``copies`` are the
         copies' indices in the whole batch (what the hook sees and returns). The arguments are
         :func:`run_batch`'s, checked there."""
@@ -273,15 +346,18 @@ class _Loop:
 
         d, m, steps = task.n_dof, task.plant_model.n_actuated, task.horizon_steps
         limit = np.asarray(task.torque_limit, dtype=np.float64)
-        # The logs, copy-major: a copy's trace is a contiguous slice of each.
-        times = np.empty((n, steps + 1))
-        states = np.empty((n, steps + 1, sim.state.shape[1]))
-        refs = np.empty((n, steps + 1, d))
-        torques = np.empty((n, steps, m))
-        rewards = np.empty((n, steps))
+        # The logs, copy-major: a copy's trace is a contiguous slice of each (one step long
+        # where only the ends are kept: nothing is logged into them then).
+        log = self.log
+        steps_logged = steps if log else 0
+        times = np.empty((n, steps_logged + 1))
+        states = np.empty((n, steps_logged + 1, sim.state.shape[1]))
+        refs = np.empty((n, steps_logged + 1, d))
+        torques = np.empty((n, steps_logged, m))
+        rewards = np.empty((n, steps_logged))
         times[:, 0], states[:, 0], refs[:, 0] = sim.time, sim.state, sim.obs[:, 2 * d : 3 * d]
         logs = (times, states, refs, torques, rewards)
-        chunk = min(CHUNK, steps)
+        chunk = min(CHUNK, steps) if log else 1
         buffers = (
             np.empty((chunk, n)),
             np.empty((chunk, n, states.shape[2])),
@@ -325,12 +401,13 @@ class _Loop:
                     actions[rows] = acted
             sim.step(actions, active)
             step += 1
-            _record(rows, step - first, sim.time, sim.state, sim.obs, sim.torque, sim.reward, buffers)
+            if log:
+                _record(rows, step - first, sim.time, sim.state, sim.obs, sim.torque, sim.reward, buffers)
             ended = sim.diverged | sim.left_region | sim.truncated
             if not everyone:
                 ended = ended[rows]
             checkpoint = self.hook is not None and step % self.every == 0
-            if step - first + 1 == chunk or checkpoint:
+            if log and (step - first + 1 == chunk or checkpoint):
                 _flush(chunk_rows, first, step - first + 1, buffers, logs)
                 first, chunk_rows = step + 1, rows
             stop = None
@@ -365,6 +442,17 @@ class _Loop:
                 obs = sim.obs[rows]
                 if pert is not None:
                     obs = pert.observe(obs, sim.state[rows], step)
+        if not log:
+            return [
+                EpisodeEnd(
+                    steps=int(lengths[i]),
+                    state=sim.state[i].copy(),
+                    success=bool(sim.success[i]) and not stopped[i],
+                    diverged=bool(sim.diverged[i]),
+                    left_region=bool(sim.left_region[i]),
+                )
+                for i in range(n)
+            ]
         if first <= step:
             _flush(chunk_rows, first, step - first + 1, buffers, logs)
         return [

@@ -2,8 +2,9 @@
 
 The protocol of the public ``double_pendulum`` project (:data:`REFERENCE`), as data
 (:class:`Protocol`, :data:`V2`) and code: :func:`robustness_v2` runs every episode of it as
-batched rollouts (:func:`fuzzygym.controllers.rollout.run_batch`) and scores them as the
-reference does; :func:`robustness_v2_score` is the overall score alone, for a tuner, and
+batched rollouts that keep only how each episode ends
+(:func:`fuzzygym.controllers.rollout.run_batch_ends`) and scores them as the reference does;
+:func:`robustness_v2_score` is the overall score alone, for a tuner, and
 :func:`robustness_v2_scores` (:func:`robustness_v2_results`) that of many sets in one batch. The
 published board is :data:`PUBLISHED` (``realaigym.PUBLISHED_BOARDS["robustness_v2"]``).
 On the leaderboard (:func:`fuzzygym.leaderboard.protocol.robustness_v2_metrics`), every row of
@@ -74,8 +75,8 @@ perturbation pulses of episode ``r`` are drawn from ``default_rng([seed, PERTURB
 
 Measured here (one core, ``OMP_NUM_THREADS=1``): ``energy-lqr`` (paper defaults, seed 0) scores
 :data:`ENERGY_LQR_V2` (0.736 overall: model 73.8 %, velocity noise 47.6 %, torque noise 85.7 %,
-torque response 95.2 %, delay 57.1 %, perturbations 82 %); its 722 episodes, as two batches, took 12 s
-with a core to themselves and 20 to 28 s with this machine's two cores shared.
+torque response 95.2 %, delay 57.1 %, perturbations 82 %); its 722 episodes, as two batches, took 4.6 s
+(and 12 s, keeping every trace, on an earlier, slower machine of this project).
 """
 
 from __future__ import annotations
@@ -93,7 +94,7 @@ import numpy as np
 from fuzzygym.controllers import load_parameter_file, make
 from fuzzygym.controllers.adapter import EpisodeTrace
 from fuzzygym.controllers.batch import make_batch, parameter_key
-from fuzzygym.controllers.rollout import run_batch
+from fuzzygym.controllers.rollout import EpisodeEnd, run_batch, run_batch_ends
 from fuzzygym.envs import checks
 from fuzzygym.envs.batch_perturbations import from_chains
 from fuzzygym.envs.plants import Plant, get_plant
@@ -457,6 +458,36 @@ def run_episodes(
     :func:`sweep_task` (``horizon``: a shorter episode, for tests). The controller has
     ``params`` in every episode, or ``per_episode[i]`` in episode ``i`` (several parameter sets'
     episodes in the same two batches)."""
+    ends = _run_groups(controller_name, task, params, chosen, horizon, per_episode, True)
+    return [end for end in ends if isinstance(end, EpisodeTrace)]
+
+
+def run_episode_ends(
+    controller_name: str,
+    task: TaskSpec,
+    params: Mapping[str, Any] | None,
+    chosen: Sequence[Episode],
+    horizon: float | None = None,
+    *,
+    per_episode: Sequence[Mapping[str, Any] | None] | None = None,
+) -> list[EpisodeEnd]:
+    """:func:`run_episodes` keeping only how each episode ended (what the score reads), through
+    :func:`~fuzzygym.controllers.rollout.run_batch_ends`: each the ``EpisodeEnd.of`` of its
+    trace, without the traces' memory."""
+    ends = _run_groups(controller_name, task, params, chosen, horizon, per_episode, False)
+    return [end for end in ends if isinstance(end, EpisodeEnd)]
+
+
+def _run_groups(
+    controller_name: str,
+    task: TaskSpec,
+    params: Mapping[str, Any] | None,
+    chosen: Sequence[Episode],
+    horizon: float | None,
+    per_episode: Sequence[Mapping[str, Any] | None] | None,
+    log: bool,
+) -> list[EpisodeTrace | EpisodeEnd]:
+    """:func:`run_episodes` (``log``) or :func:`run_episode_ends`."""
     if per_episode is None:
         per_episode = [params] * len(chosen)
     elif len(per_episode) != len(chosen):
@@ -467,7 +498,7 @@ def run_episodes(
     groups: dict[bool, list[int]] = {False: [], True: []}
     for i, episode in enumerate(chosen):
         groups[episode.category == "perturbation"].append(i)
-    traces: list[EpisodeTrace | None] = [None] * len(chosen)
+    traces: list[EpisodeTrace | EpisodeEnd | None] = [None] * len(chosen)
     for widened, indices in groups.items():
         if not indices:
             continue
@@ -481,20 +512,21 @@ def run_episodes(
             [() if e.layer is None else (e.layer,) for e in members],
             params=[e.params for e in members],
         )
-        for i, trace in zip(
-            indices,
-            run_batch(batch, [e.seed for e in members], task=group_task, perturbations=perturbations),
-        ):
+        seeds = [e.seed for e in members]
+        ran: Sequence[EpisodeTrace | EpisodeEnd] = (
+            run_batch(batch, seeds, task=group_task, perturbations=perturbations)
+            if log
+            else run_batch_ends(batch, seeds, task=group_task, perturbations=perturbations)
+        )
+        for i, trace in zip(indices, ran):
             traces[i] = trace
     return [trace for trace in traces if trace is not None]
 
 
-def episode_success(trace: EpisodeTrace, steps: int, protocol: Protocol = V2) -> bool:
-    """Success of one episode of ``steps`` steps: it ran to the end and its final state passes
-    :func:`final_state_success`."""
-    return (
-        len(trace.time) == steps + 1 and not trace.diverged and final_state_success(trace.state[-1], protocol)
-    )
+def episode_success(end: EpisodeEnd, steps: int, protocol: Protocol = V2) -> bool:
+    """Success of one episode of ``steps`` steps (``end``: how it ended, e.g. ``EpisodeEnd.of``
+    a trace): it ran to the end and its final state passes :func:`final_state_success`."""
+    return end.steps == steps and not end.diverged and final_state_success(end.state, protocol)
 
 
 # --- the score -------------------------------------------------------------------------------
@@ -576,10 +608,10 @@ def robustness_v2_results(
     """:func:`robustness_v2` of each parameter set of ``params_list`` (each ``None``, a dict
     or a parameter file), every episode of every set in the same two batched rollouts; each
     result, ``seconds`` aside (the whole call's), is the one :func:`robustness_v2` gives that set
-    alone (each copy runs as it runs alone: tests). Memory grows with the sets, by about
-    250 MB a set of the full protocol (its 722 traces; measured: 426 MB peak for one set of
-    energy-lqr, 678 MB for two); time less than in proportion (10.3 s for one, 17.6 s for two,
-    one core)."""
+    alone (each copy runs as it runs alone: tests). Only how each episode ends is kept
+    (:func:`run_episode_ends`), so memory hardly grows with the sets (measured, energy-lqr, the
+    full protocol: 185 MB peak for one set, 181 MB for two, where keeping the traces took 426 MB
+    and 678 MB); time grows less than in proportion (4.6 s for one set, 7.0 s for two, here)."""
     start = time.perf_counter()
     if not isinstance(protocol, Protocol):
         raise ValueError(f"protocol = {protocol!r} must be a Protocol (e.g. V2)")
@@ -605,14 +637,14 @@ def robustness_v2_results(
         if key is not None:
             checked.add(key)
     chosen = episodes(spec, seed, protocol)
-    traces = run_episodes(
+    ends = run_episode_ends(
         controller_name, spec, None, chosen * len(sets), per_episode=[v for v in sets for _ in chosen]
     )
     seconds = time.perf_counter() - start
     n = len(chosen)
     return [
         _result(
-            controller_name, spec, values, int(seed), protocol, chosen, traces[k * n : (k + 1) * n], seconds
+            controller_name, spec, values, int(seed), protocol, chosen, ends[k * n : (k + 1) * n], seconds
         )
         for k, values in enumerate(sets)
     ]
@@ -625,12 +657,12 @@ def _result(
     seed: int,
     protocol: Protocol,
     chosen: Sequence[Episode],
-    traces: Sequence[EpisodeTrace],
+    ends: Sequence[EpisodeEnd],
     seconds: float,
 ) -> RobustnessResult:
-    """One set's result from the traces of its episodes ``chosen``."""
+    """One set's result from how its episodes ``chosen`` ended."""
     steps = protocol.horizon_steps
-    won = [episode_success(trace, steps, protocol) for trace in traces]
+    won = [episode_success(end, steps, protocol) for end in ends]
     successes: dict[str, Any] = {"model": {}}
     levels: dict[str, Any] = {"model": {}}
     for name in protocol.model_parameters:

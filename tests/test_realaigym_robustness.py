@@ -598,13 +598,13 @@ def test_many_parameter_sets_in_one_batch_are_each_sets_own_evaluation(task, mon
     the one robustness_v2 gives it alone, episode for episode."""
     sets = [None, {"ke": 3.0}, {"kp": 20.0, "kv": 3.0}]
     sizes = []
-    real = rr.run_batch
+    real = rr.run_batch_ends  # the score reads how episodes end, not their traces
 
     def counted(batch, *args, **kwargs):
         sizes.append(batch.n)
         return real(batch, *args, **kwargs)
 
-    monkeypatch.setattr(rr, "run_batch", counted)
+    monkeypatch.setattr(rr, "run_batch_ends", counted)
     together = rr.robustness_v2_results("energy-lqr", task, sets, seed=2, protocol=SMALL)
     assert sizes == [48 * 3, 3 * 3]  # the non-perturbation episodes of all three, then the perturbation ones
     alone = [rr.robustness_v2("energy-lqr", task, params, seed=2, protocol=SMALL) for params in sets]

@@ -12,7 +12,7 @@ from fuzzygym import controllers
 from fuzzygym.controllers.adapter import EpisodeTrace
 from fuzzygym.controllers.batch import BatchController, LoopBatch, make_batch
 from fuzzygym.controllers.natural import NaturalControlBatch
-from fuzzygym.controllers.rollout import run_batch
+from fuzzygym.controllers.rollout import EpisodeEnd, run_batch, run_batch_ends
 from fuzzygym.envs.batch_perturbations import BatchObservationNoise, from_chains
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import configure, get_task
@@ -206,6 +206,43 @@ def test_a_group_stops_where_one_of_its_copies_diverges():
             whole = getattr(alone[i], field)
             np.testing.assert_array_equal(getattr(traces[i], field), whole[: len(getattr(traces[i], field))])
     assert rows == acted_rows(traces) == [6] * at + [3] * (spec.horizon_steps - at)
+
+
+def assert_same_end(end: EpisodeEnd, trace: EpisodeTrace, what: str) -> None:
+    want = EpisodeEnd.of(trace)
+    assert (end.steps, end.success, end.diverged, end.left_region) == (
+        want.steps,
+        want.success,
+        want.diverged,
+        want.left_region,
+    ), what
+    assert end.state.tobytes() == want.state.tobytes(), what  # to the bit, NaN included
+
+
+def test_run_batch_ends_is_how_each_trace_ends():
+    """The whole suite (the pymunk copies on their own simulator) with a diverging copy, and a
+    group that stops where one of its copies diverges: each end is its trace's, to the bit."""
+    spec = get_task("vpend-step").replace(horizon=2.5)
+    entries = [*suite(spec), None]
+    seeds = [2 * i + 1 for i in range(len(entries))]
+    assert any(p is not None and p.engine for p in entries)
+    batch = make_batch("pd", spec, len(entries))
+    traces = run_batch(batch, seeds, spec, perturbations=entries)
+    ends = run_batch_ends(batch, seeds, spec, perturbations=entries)
+    assert len(ends) == len(entries)
+    for entry, end, trace in zip(entries, ends, traces):
+        assert_same_end(end, trace, "nominal" if entry is None else entry.name)
+
+    spec = configure(get_task("vpend-step"), termination_error=None).replace(horizon=4.0)
+    pushed = PushSome(make_batch("pd", spec, parameter_sets("pd", "vpend-step", 6, seed=4)).singles)
+    pushed.push = np.array([False, True, False, False, False, False])
+    params = [None, {"J": 0.1}, None, None, None, None]  # copy 1 diverges at about 1 s
+    labels = ["a", "a", "a", 7, 7, 7]
+    traces = run_batch(pushed, [0] * 6, plant_params=params, groups=labels)
+    ends = run_batch_ends(pushed, [0] * 6, plant_params=params, groups=labels)
+    assert ends[1].diverged and ends[0].steps == ends[1].steps < ends[3].steps == spec.horizon_steps
+    for i, (end, trace) in enumerate(zip(ends, traces)):
+        assert_same_end(end, trace, f"copy {i}")
 
 
 def test_the_suite_with_copies_stopped_midway_is_still_its_single_episodes():
