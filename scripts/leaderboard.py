@@ -22,7 +22,7 @@ import argparse
 import os
 import sys
 import time
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -61,13 +61,17 @@ def job_groups(jobs: list[Job]) -> list[Group]:
     return [(controller, task, tuple(params), suite) for (controller, task, suite), params in groups.items()]
 
 
-# What the scheduler assumes, in seconds on this project's 2 shared cores (fitted to the group
-# times `scripts/bench.py leaderboard` prints): a batch's control period (Python around the
-# compiled step) per engine it runs on, an analytic copy's period, a pymunk copy's engine substep,
-# a learned policy's decision; and what a worker pays once: numba compiling a plant's step kernels
-# (analytic; pymunk) and importing torch with Stable-Baselines3.
-STEP_COST, COPY_COST, PYMUNK_COST, DECISION_COST = 3e-4, 3e-6, 1e-5, 5e-4
-SETUP_COST = {"analytic": 4.0, "pymunk": 2.0, "torch": 3.0}
+# What the scheduler assumes, in seconds on this project's 2 shared cores (a least-squares fit,
+# relative error, to each group's seconds in one process): a batch's control period (Python
+# around the compiled step) per engine it runs on, an analytic copy's period, a pymunk copy's
+# engine substep, a learned policy's decision; robustness_v2's (on a task that declares its
+# board) copy period in its two batches of several hundred copies, and a learned decision there;
+# and what a worker pays once: loading a plant's step kernels from numba's cache (analytic;
+# pymunk) and importing torch with Stable-Baselines3. A cold cache (a fresh checkout before its
+# first run) compiles a plant's kernels in each worker that meets it instead, about 4 s each.
+STEP_COST, COPY_COST, PYMUNK_COST, DECISION_COST = 1.3e-4, 1.6e-6, 2.2e-6, 1.5e-4
+V2_COPY_COST, V2_DECISION_COST = 6.8e-7, 2.7e-4
+SETUP_COST = {"analytic": 0.3, "pymunk": 0.1, "torch": 1.5}
 
 
 def _engine_copies(group: Group) -> int:
@@ -81,8 +85,10 @@ def _engine_copies(group: Group) -> int:
 
 
 def group_cost(group: Group) -> float:
-    """The estimated seconds of ``group``'s batch in a worker that has paid its set-up."""
+    """The estimated seconds of ``group``'s batch in a worker that has paid its set-up (its
+    robustness_v2 too, where the task is scored on it)."""
     from fuzzygym.envs.tasks import get_task
+    from fuzzygym.leaderboard import realaigym_robustness as rr
     from fuzzygym.leaderboard.protocol import NOMINAL_SEEDS, is_learned
     from fuzzygym.leaderboard.robustness import suite as robustness_suite
 
@@ -98,6 +104,11 @@ def group_cost(group: Group) -> float:
         cost += moved * steps * spec.pymunk_substeps * PYMUNK_COST
     if is_learned(controller):
         cost += steps * DECISION_COST * engines
+    if rr.applies(spec):
+        v2_steps = rr.V2.horizon_steps
+        cost += 2 * v2_steps * STEP_COST + rr.episode_count(spec) * len(params) * v2_steps * V2_COPY_COST
+        if is_learned(controller):
+            cost += 2 * v2_steps * V2_DECISION_COST
     return cost
 
 
@@ -120,27 +131,29 @@ def setup_cost(items: Iterable[str]) -> float:
 
 
 def next_group(
-    remaining: list[Group], costs: dict[Group, float], mine: set[str], others: set[str]
+    remaining: list[Group],
+    costs: dict[Group, float],
+    mine: set[str],
+    others: Sequence[tuple[set[str], float]],
 ) -> Group | None:
-    """The group an idle worker takes (``mine``: what it has set up; ``others``: what the other
-    workers have), the longest first within each rule: one it has everything for; else one of
-    a plant it has compiled; else one of a plant nobody has, from the plant with the most work
-    left; else one of another worker's plants where taking it over ends that plant's work sooner
-    (its set-up and cost below the rest of that plant's work); else none (the worker stops)."""
-    plant = {g: _plant(g) for g in remaining}
-    left: dict[str, float] = {}
-    for g in remaining:
-        left[plant[g]] = left.get(plant[g], 0.0) + costs[g]
-    fresh = [g for g in remaining if plant[g] not in others | mine]
-    most = max({plant[g] for g in fresh}, key=lambda p: left[p]) if fresh else None
-    for candidates in (
-        [g for g in remaining if needs(g) <= mine],
-        [g for g in remaining if plant[g] in mine],
-        [g for g in fresh if plant[g] == most],
-        [g for g in remaining if setup_cost(needs(g) - mine) + costs[g] < left[plant[g]]],
-    ):
-        if candidates:
-            return max(candidates, key=lambda g: costs[g])
+    """The group an idle worker takes now (``mine``: what it has set up; ``others``: per other
+    worker, what it has set up and the estimated seconds left of the group it is running, 0 if
+    idle), or ``None`` (the others end the rest sooner: the worker waits).
+
+    The plan behind it is the longest-first rule with set-ups: the remaining groups, longest
+    first, each to the worker that would end it first counting the set-up it lacks (a plant's
+    step kernels, torch), the idle worker on ties; this worker takes the first group the plan
+    gives it. A long group thus starts early on whichever worker is free, and a worker sets up
+    another plant only where that ends the work sooner."""
+    setups = [set(mine), *(set(setup) for setup, _ in others)]
+    clocks = [0.0, *(left for _, left in others)]
+    for group in sorted(remaining, key=lambda g: -costs[g]):
+        ends = [clocks[w] + setup_cost(needs(group) - setups[w]) + costs[group] for w in range(len(setups))]
+        worker = min(range(len(setups)), key=lambda w: (ends[w], w))
+        if worker == 0:
+            return group
+        clocks[worker] = ends[worker]
+        setups[worker] |= needs(group)
     return None
 
 
@@ -159,8 +172,9 @@ def run_jobs(
 
     Each controller's rows on a task are one batched evaluation (:func:`job_groups`,
     :func:`~fuzzygym.leaderboard.protocol.evaluate_sets`). The parent hands the groups out one
-    at a time to whichever worker is idle (:func:`next_group`: longest first, preferring groups
-    the worker has set up for, so that each worker compiles few plants' step kernels). With
+    at a time to the idle workers (:func:`next_group`: longest first, each where it ends first,
+    a worker's set-ups counted, the others' running groups by their estimates less the seconds
+    they have run), and offers the rest again whenever a worker is done. With
     ``reference=True``: run-all as it ran before the batches, for ``scripts/bench.py
     leaderboard`` to time against: one job at a time by the episode-by-episode protocol, in the
     jobs' order, through a spawn pool's ``imap_unordered``."""
@@ -205,36 +219,51 @@ def run_jobs(
         processes.append(process)
         setups.append(set())
     remaining = list(groups)
-    busy = {}
+    busy: dict[int, tuple[Group, float]] = {}  # worker -> its group and when it was sent
 
-    def hand_out(k: int) -> None:
-        others = set().union(*(setups[j] for j in range(len(pipes)) if j != k))
-        group = next_group(remaining, costs, setups[k], others)
+    def hand_out(k: int, group: Group | None) -> bool:
         if group is None:
-            return
+            return False
         remaining.remove(group)
         setups[k].update(needs(group))
         pipes[k].send(group)
-        busy[k] = group
+        busy[k] = (group, time.perf_counter())
+        return True
+
+    def left(j: int) -> float:
+        """The estimated seconds left of worker ``j``'s group (0 if it is idle)."""
+        if j not in busy:
+            return 0.0
+        group, sent = busy[j]
+        return max(0.0, costs[group] - (time.perf_counter() - sent))
+
+    def offer() -> None:
+        """Hand the idle workers what the plan gives them, until it gives them nothing."""
+        handed = True
+        while handed and remaining:
+            handed = False
+            for k in range(len(pipes)):
+                if k in busy or not remaining:
+                    continue
+                others = [(setups[j], left(j)) for j in range(len(pipes)) if j != k]
+                handed |= hand_out(k, next_group(remaining, costs, setups[k], others))
+        if remaining and not busy:  # the plan always gives an idle worker a group; never hang
+            hand_out(0, max(remaining, key=lambda g: costs[g]))
 
     try:
-        for k in range(len(pipes)):
-            hand_out(k)
+        offer()
         while busy:
             for connection in wait([pipes[k] for k in busy]):
                 k = pipes.index(connection)
                 try:
                     ok, result = connection.recv()
                 except (EOFError, OSError):
-                    raise RuntimeError(f"a run-all worker died evaluating {busy[k]}") from None
+                    raise RuntimeError(f"a run-all worker died evaluating {busy[k][0]}") from None
                 del busy[k]
                 if not ok:
                     raise result
                 done(*result, k)
-                hand_out(k)
-                if not busy and remaining:  # every worker stopped: one takes the rest
-                    setups[k].update(*(needs(g) for g in remaining))
-                    hand_out(k)
+            offer()
     finally:
         for connection in pipes:
             try:

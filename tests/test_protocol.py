@@ -479,35 +479,55 @@ def test_several_parameter_sets_in_one_batch_are_each_sets_own_evaluation():
         evaluate_sets("fpid", "vpend-gerber", "paper")
 
 
-def test_run_all_hands_each_worker_the_plants_it_has_compiled_longest_first():
+def test_run_all_plans_longest_first_on_whichever_worker_ends_a_group_first():
     cli = load_script()
     groups = cli.job_groups(cli.jobs_for_all("robust"))
     assert len(groups) < len(cli.jobs_for_all("robust"))  # paper and tuned sets share a batch
     assert ("fpd", "vpend-step", ("paper", "tuned"), "robust") in groups
     costs = {group: cli.group_cost(group) for group in groups}
-    # Two workers taking groups as they go idle, each clocked by the estimates.
+    # Two workers taking groups as they go idle, each clocked by the estimates (set-ups included).
     remaining, setups, clocks, taken = list(groups), [set(), set()], [0.0, 0.0], [[], []]
     while remaining:
         k = min((0, 1), key=lambda j: clocks[j])
-        group = cli.next_group(remaining, costs, setups[k], setups[1 - k])
-        if group is None:
-            clocks[k] = float("inf")
+        other = (setups[1 - k], max(0.0, clocks[1 - k] - clocks[k]))
+        group = cli.next_group(remaining, costs, setups[k], [other])
+        if group is None:  # the other ends the rest sooner: this one waits for it
+            clocks[k] = clocks[1 - k]
             continue
         remaining.remove(group)
         clocks[k] += costs[group] + cli.setup_cost(cli.needs(group) - setups[k])
         setups[k] |= cli.needs(group)
         taken[k].append(group)
     assert sorted(taken[0] + taken[1]) == sorted(groups)
-    plants = [{item for item in setup if item.endswith("/analytic")} for setup in setups]
-    assert not plants[0] & plants[1]  # no plant compiled twice
-    # longest first among the groups of a plant that need the same set-up (next_group takes a
-    # group the worker has everything for first: a learned one once torch is loaded)
-    for mine in taken:
-        for kind in {cli.needs(g) for g in mine}:
-            seq = [costs[g] for g in mine if cli.needs(g) == kind]
-            assert seq == sorted(seq, reverse=True)
-    busy = [sum(costs[g] for g in mine) for mine in taken]  # estimated work, set-ups aside
-    assert max(busy) < 1.5 * min(busy)
+    for mine in taken:  # the longest first, on each worker
+        assert [costs[g] for g in mine] == sorted((costs[g] for g in mine), reverse=True)
+    # The longest groups (robustness_v2's, each about a fifth of the work) went to both workers,
+    # not one after another to the one that had set up their plant: both end together.
+    v2 = sorted(groups, key=lambda g: -costs[g])[:3]
+    assert {g for g in v2 if g in taken[0]} and {g for g in v2 if g in taken[1]}
+    assert abs(clocks[0] - clocks[1]) <= max(costs[g] for g in groups if g not in v2)
+    assert max(clocks) <= 0.51 * (sum(costs.values()) + sum(cli.setup_cost(setup) for setup in setups))
+
+
+def test_a_worker_sets_up_another_plant_only_where_that_ends_the_group_sooner():
+    cli = load_script()
+    long, short = (
+        ("fpd", "vpend-step", ("paper", "tuned"), "robust"),
+        ("pd", "vpend-step", ("paper",), "robust"),
+    )
+    plant = cli.needs(long)
+    assert cli.needs(short) == plant and cli.setup_cost(plant) > 0.2
+    costs = {long: 10.0, short: 0.1}
+    # the other worker has the plant and is nearly done: there the group starts sooner
+    assert cli.next_group([long], costs, set(), [(plant, 0.1)]) is None
+    assert cli.next_group([short], costs, set(), [(plant, 0.1)]) is None
+    # ... but it will be busy with the long group: the short one ends sooner here
+    assert cli.next_group([long, short], costs, set(), [(plant, 0.1)]) == short
+    # the other is busy for a while: the long group starts here now
+    assert cli.next_group([long, short], costs, set(), [(plant, 30.0)]) == long
+    # nobody busy: the idle worker takes the longest
+    assert cli.next_group([long, short], costs, set(), [(set(), 0.0)]) == long
+    assert cli.next_group([short, long], costs, set(plant), [(set(), 0.0)]) == long
 
 
 @pytest.mark.slow
