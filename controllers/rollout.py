@@ -245,13 +245,13 @@ def plant_arrays(task: TaskSpec, plant_params: Sequence[Mapping[str, Any] | None
 
 
 @njit(cache=True)
-def _commands(torque, limit, rows, out):  # pragma: no cover - compiled
+def _commands(torque, limits, copies, rows, out):  # pragma: no cover - compiled
     """``out[rows[r]]``: :func:`~fuzzygym.controllers.adapter.torque_to_action` of ``torque[r]``
-    (``clip(torque / limit, -1, 1)`` as float32; NaN stays NaN, for the simulator to refuse),
-    held as float64."""
+    under copy ``copies[r]``'s torque limits (``clip(torque / limit, -1, 1)`` as float32; NaN
+    stays NaN, for the simulator to refuse), held as float64."""
     for r in range(torque.shape[0]):
         for k in range(torque.shape[1]):
-            a = torque[r, k] / limit[k]
+            a = torque[r, k] / limits[copies[r], k]
             if a < -1.0:
                 a = -1.0
             elif a > 1.0:
@@ -329,6 +329,7 @@ class _Loop:
             sim.params[:] = plant_arrays(task, plant_params)
         if perturbations is not None:
             perturbations.reset(seeds, task.horizon_steps)
+            sim.torque_limits[:] = perturbations.torque_limits(sim.torque_limits)
         if initial_states is None:
             drawn: dict[int, np.ndarray] = {}  # equal seeds draw equal starts
             for seed in seeds:
@@ -345,7 +346,7 @@ class _Loop:
         sim.set_state(np.arange(n), starts)
 
         d, m, steps = task.n_dof, task.plant_model.n_actuated, task.horizon_steps
-        limit = np.asarray(task.torque_limit, dtype=np.float64)
+        limits = sim.torque_limits
         # The logs, copy-major: a copy's trace is a contiguous slice of each (one step long
         # where only the ends are kept: nothing is logged into them then).
         log = self.log
@@ -391,9 +392,9 @@ class _Loop:
                 torque = ctrl.act(held)[rows]
             torque = np.asarray(torque, dtype=np.float64)
             if pert is None:
-                _commands(torque, limit, rows, actions)
+                _commands(torque, limits, rows, rows, actions)
             else:
-                _commands(torque, limit, positions[: rows.size], commanded)
+                _commands(torque, limits, rows, positions[: rows.size], commanded)
                 acted = pert.act(commanded[: rows.size], step)
                 if everyone:
                     actions[:] = acted

@@ -108,6 +108,10 @@ class BatchLayer:
         """The actions ``(N, n_actuated)`` float64 this layer passes inward (rows changed)."""
         return actions
 
+    def torque_limits(self, limits: np.ndarray) -> None:
+        """Set, in place, the rows' torque of a full action ``(N, n_actuated)`` where this layer
+        gives its copies their own (the simulator's :attr:`TaskSimulator.torque_limits`)."""
+
     # --- shared ---------------------------------------------------------------------------
 
     def subset(self, copies: np.ndarray) -> BatchLayer | None:
@@ -638,6 +642,14 @@ class BatchPerturbations:
             actions = layer.act(actions, step)
         return actions
 
+    def torque_limits(self, limits: np.ndarray) -> np.ndarray:
+        """Per copy, the torque of a full action ``(N, n_actuated)``: ``limits`` (the task's)
+        where no layer gives the copy its own."""
+        limits = np.array(limits, dtype=np.float64)
+        for layer in self.layers:
+            layer.torque_limits(limits)
+        return limits
+
 
 def from_chains(
     task: TaskSpec,
@@ -790,19 +802,21 @@ class BatchAddedTorque(BatchLayer):
     it: RealAIGym's perturbation pulses (``Simulator.get_real_applied_u`` clips the motor torque
     to its limit, then adds ``perturbation_array[j][int(t / dt)]``, "can exceed joint limits").
 
-    ``{"torque": ..., "limit": ...}``: ``torque`` the added torque (plant unit) per control period,
-    ``(T,)`` or ``(T, n_actuated)``, zero after its last period; ``limit`` the actuator's limit
-    (plant unit, a number or one per actuated joint). The command is clipped to ``±limit``, the
-    torque added, and the sum passed on as an action of the task's ``torque_limit``, which must
-    leave room for it: ``limit + max |torque| <= torque_limit`` on every joint (else refused: the
-    simulator's own clip would cut the pulse). Run such copies on the task with its
-    ``torque_limit`` widened (``configure(task, torque_limit=...)``)."""
+    ``{"torque": ..., "limit": ..., "torque_limit": ...}``: ``torque`` the added torque (plant
+    unit) per control period, ``(T,)`` or ``(T, n_actuated)``, zero after its last period;
+    ``limit`` the actuator's limit (plant unit, a number or one per actuated joint);
+    ``torque_limit`` (optional, default the task's) the copy's torque of a full action, which
+    its simulator takes instead of the task's. The command is clipped to ``±limit``, the torque
+    added, and the sum passed on as an action of ``torque_limit``, which must leave room for it:
+    ``limit + max |torque| <= torque_limit`` on every joint (else refused: the simulator's own
+    clip would cut the pulse). A copy is then what it is on the task with that torque limit
+    (``configure(task, torque_limit=...)``), beside copies of the task's own in one batch."""
 
     wrapper = "AddedTorque"
-    per_row = ("torque", "limit")
+    per_row = ("torque", "limit", "_room")
 
     def _check(self, values):
-        _only(values, ("torque", "limit"), self.wrapper)
+        _only(values, ("torque", "limit", "torque_limit"), self.wrapper)
         m = self.n_actuated
         torque = checks.real_array(self._take(values, "torque"))
         if (
@@ -819,14 +833,19 @@ class BatchAddedTorque(BatchLayer):
         if not np.all(np.isfinite(torque)):
             raise ValueError("added torque must be finite")
         limit = perturbations._finite_nonneg("actuator limit", self._take(values, "limit"), (m,))
-        room = np.asarray(self.task.torque_limit, dtype=np.float64)
+        task_limit = np.asarray(self.task.torque_limit, dtype=np.float64)
+        given = self._take(values, "torque_limit", None, required=False)
+        room = task_limit if given is None else perturbations._finite_nonneg("torque_limit", given, (m,))
+        if not np.all(room > 0):
+            raise ValueError(f"torque_limit = {given!r} must be > 0")
         peak = np.abs(torque).max(axis=0, initial=0.0)
         if np.any(limit + peak > room):
+            whose = "the task's" if given is None else "the copy's"
             raise ValueError(
                 f"actuator limit {limit.tolist()} plus the added torque's peak {peak.tolist()} exceeds"
-                f" the task's torque_limit {room.tolist()}: widen it (configure(task, torque_limit=...))"
+                f" {whose} torque_limit {room.tolist()}: widen it (the setting torque_limit)"
             )
-        values.update(torque=torque, limit=limit)
+        values.update(torque=torque, limit=limit, torque_limit=room)
 
     def _configure(self, chosen):
         length = max((len(v["torque"]) for v in chosen), default=0)
@@ -834,7 +853,10 @@ class BatchAddedTorque(BatchLayer):
         for r, v in enumerate(chosen):
             self.torque[r, : len(v["torque"])] = v["torque"]
         self.limit = np.array([v["limit"] for v in chosen]).reshape(len(chosen), self.n_actuated)
-        self._room = np.asarray(self.task.torque_limit, dtype=np.float64)
+        self._room = np.array([v["torque_limit"] for v in chosen]).reshape(len(chosen), self.n_actuated)
+
+    def torque_limits(self, limits):
+        limits[self.rows] = self._room
 
     def act(self, actions, step):
         commanded = np.clip(actions[self.rows] * self._room, -self.limit, self.limit)

@@ -14,12 +14,12 @@ inactive ones skipped), so a batch of N pymunk copies costs about what N single 
 do — only the compiled parts before and after the physics are batched. A batched rollout
 (:func:`fuzzygym.controllers.rollout.run_batch`) gives such copies a simulator of their own.
 
-What a task fixes (limits, weights, reference, goal, bounds) reaches the compiled code as one
+What a task fixes (weights, reference, goal, bounds) reaches the compiled code as one
 record, a numpy structured array of :func:`config_dtype` (one element; the kernels read
-``config[0].field``); only the batch's state and the buffers a step fills are arrays of their
-own. The record travels in its 1-element array: numba dispatches an array in ~0.35 us and an
-``np.void`` record in ~0.8 us (measured here); the single-environment step went from ~3.2 to
-~1.8 us when its 20 configuration arguments became this one.
+``config[0].field``); only the batch's state, the buffers a step fills and the per-copy torque
+limits are arrays of their own. The record travels in its 1-element array: numba dispatches an
+array in ~0.35 us and an ``np.void`` record in ~0.8 us (measured here); the single-environment
+step went from ~3.2 to ~1.8 us when its 20 configuration arguments became this one.
 """
 
 from __future__ import annotations
@@ -49,7 +49,6 @@ def config_dtype(n_dof: int, n_actuated: int) -> np.dtype:
     d, m = n_dof, n_actuated
     return np.dtype(
         [
-            ("torque_limit", "f8", (m,)),  # plant unit per unit action
             ("w_act", "f8", (m,)),
             ("h", "f8"),  # RK4 step (s)
             ("substeps", "i8"),
@@ -151,14 +150,15 @@ def observe(config, rows, t, x, obs):
 # (measured: a plain call cost ~0.5 us per single-environment step); the pymunk engine calls
 # these two directly from Python.
 @njit(inline="always", cache=True, error_model="numpy")
-def apply_actions(config, active, actions, torque, action_cost):
+def apply_actions(config, active, actions, torque_limits, torque, action_cost):
     """The part of a step before the physics, for every engine.
 
     Returns ``False`` (having changed nothing) if any action is NaN or infinite; otherwise clips
     each active copy's actions ``(N, n_actuated)`` to ``[-1, 1]``, writes the torques (plant
-    unit) into ``torque`` and the action part of the cost into ``action_cost`` ``(N,)``.
+    unit: the action times the copy's row of ``torque_limits``) into ``torque`` and the action
+    part of the cost into ``action_cost`` ``(N,)``.
     """
-    torque_limit, w_act = config[0].torque_limit, config[0].w_act
+    w_act = config[0].w_act
     n_env, m = actions.shape
     for i in range(n_env):
         for k in range(m):
@@ -170,7 +170,7 @@ def apply_actions(config, active, actions, torque, action_cost):
             for k in range(m):
                 a = min(1.0, max(-1.0, actions[i, k]))
                 action_cost[i] += w_act[k] * a * a
-                torque[i, k] = a * torque_limit[k]
+                torque[i, k] = a * torque_limits[i, k]
     return True
 
 
@@ -253,6 +253,7 @@ def _step(
     x,
     steps,
     actions,
+    torque_limits,
     params,
     obs,
     reward,
@@ -266,7 +267,7 @@ def _step(
 ):  # pragma: no cover - compiled
     """The analytic engine's whole step (:func:`step_kernel`), with ``_integrate`` bound."""
     action_cost = np.zeros(x.shape[0])
-    if not apply_actions(config, active, actions, torque, action_cost):
+    if not apply_actions(config, active, actions, torque_limits, torque, action_cost):
         return False
     _integrate(active, t, x, torque, params, config[0].h, config[0].substeps)
     finish_step(
@@ -306,6 +307,10 @@ class TaskSimulator:
     ``(N, 4 n_dof)`` float32, ``torque`` ``(N, n_actuated)`` in the plant's unit. ``params`` is
     ``(N, n_params)``: each copy may carry its own plant parameters (robustness studies; the
     pymunk engine reads a copy's row when the copy is placed by :meth:`set_state`).
+    ``torque_limits`` ``(N, n_actuated)``: per copy, the torque of a full action (plant unit),
+    the task's ``torque_limit`` unless a batch gives a copy its own (RealAIGym's perturbation
+    pulses, added beyond the actuator's limit: a copy on ``configure(task, torque_limit=...)``
+    to the last bit).
 
     ``task.engine`` picks the physics: ``"analytic"`` (the plant's ``derivative`` under RK4, the
     whole step one compiled call) or ``"pymunk"`` (the rigid-body build of
@@ -314,11 +319,10 @@ class TaskSimulator:
     (:func:`finish_step`) the physics, so everything but the integration means the same.
 
     ``config`` is the task's read-only configuration, one record of :func:`config_dtype` in a
-    1-element array, which the kernels read; ``torque_limit``, ``h``, ``ref_offset``, ...,
+    1-element array, which the kernels read; ``h``, ``ref_offset``, ...,
     ``obs_high`` read its fields (the arrays are views of the record; ``wrap`` as bool).
     """
 
-    torque_limit = _ConfigField()
     h = _ConfigField(float)
     ref_offset = _ConfigField()
     ref_amplitude = _ConfigField()
@@ -356,11 +360,11 @@ class TaskSimulator:
         self.success = np.zeros(n_env, dtype=np.bool_)
         self.goal_since = np.full(n_env, np.nan)
         self.torque = np.zeros((n_env, m))
+        self.torque_limits = np.tile(np.asarray(task.torque_limit, dtype=np.float64), (n_env, 1))
         self.all_active = np.ones(n_env, dtype=np.bool_)
 
         self.config = config = np.zeros(1, dtype=config_dtype(d, m))
         h = task.control_period / task.substeps
-        config["torque_limit"] = task.torque_limit
         config["w_act"] = task.action_weight or (0.0,) * m
         config["h"], config["substeps"], config["dt"] = h, task.substeps, h * task.substeps
         config["horizon_steps"] = task.horizon_steps
@@ -454,6 +458,7 @@ class TaskSimulator:
                 self.state,
                 self.steps,
                 actions,
+                self.torque_limits,
                 self.params,
                 self.obs,
                 self.reward,
@@ -476,7 +481,7 @@ class TaskSimulator:
         is a loop over the active copies in Python (one pymunk space per copy), not a kernel."""
         cost = self._action_cost
         cost[:] = 0.0
-        if not apply_actions(self.config, active, actions, self.torque, cost):
+        if not apply_actions(self.config, active, actions, self.torque_limits, self.torque, cost):
             return False
         batch = self.pymunk
         assert batch is not None  # step() takes this path only on the pymunk engine

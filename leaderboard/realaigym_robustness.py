@@ -57,9 +57,9 @@ What the reference does (``leaderboard/pendubot/robustness_v2/benchmark_controll
   after the torque limit at index ``int(t / dt)`` of the simulator's accumulated time (which
   lags the step index by one over much of the episode: reproduced). The pulses drawn for joint
   2 reach no joint: the Pendubot's input matrix ``B = [[1, 0], [0, 0]]`` (``torque_limit[1] ==
-  0``) drops them. Here: :class:`~fuzzygym.envs.batch_perturbations.BatchAddedTorque` on a copy
-  of the task whose torque limit is widened by :data:`PERTURBATION_ROOM` (the controller's
-  command is still clipped at 6 N m).
+  0``) drops them. Here: :class:`~fuzzygym.envs.batch_perturbations.BatchAddedTorque`, the
+  copy's torque limit widened by :data:`PERTURBATION_ROOM` (the controller's command is still
+  clipped at 6 N m).
 - Score per category: ``model`` the fraction of its 210 successes, the noise categories the
   fraction of passing levels, the others the fraction of successes; overall
   ``1/6 model + 1/6 measurement_noise + ... + 1/6 perturbation`` (``create_leaderboard.py``).
@@ -75,7 +75,7 @@ perturbation pulses of episode ``r`` are drawn from ``default_rng([seed, PERTURB
 
 Measured here (one core, ``OMP_NUM_THREADS=1``): ``energy-lqr`` (paper defaults, seed 0) scores
 :data:`ENERGY_LQR_V2` (0.736 overall: model 73.8 %, velocity noise 47.6 %, torque noise 85.7 %,
-torque response 95.2 %, delay 57.1 %, perturbations 82 %); its 722 episodes, as two batches, took 4.6 s
+torque response 95.2 %, delay 57.1 %, perturbations 82 %); its 722 episodes, as one batch, took 4.6 s
 (and 12 s, keeping every trace, on an earlier, slower machine of this project).
 """
 
@@ -429,7 +429,8 @@ def episodes(task: TaskSpec, seed: int = 0, protocol: Protocol = V2) -> list[Epi
         out.append(Episode("delay", level, float(delay), 0, seed * SEED_STRIDE, layer=layer))
     for r in range(protocol.perturbation_repetitions):
         drawn = gauss_perturbation(np.random.default_rng([seed, PERTURBATION_SALT, r]), protocol)
-        layer = ("AddedTorque", {"torque": perturbation_torque(drawn["array"], protocol), "limit": limit})
+        torque = perturbation_torque(drawn["array"], protocol)
+        layer = ("AddedTorque", {"torque": torque, "limit": limit, "torque_limit": limit + PERTURBATION_ROOM})
         out.append(Episode("perturbation", r, float(r), r, seed * SEED_STRIDE + r, layer=layer))
     return out
 
@@ -453,12 +454,11 @@ def run_episodes(
     *,
     per_episode: Sequence[Mapping[str, Any] | None] | None = None,
 ) -> list[EpisodeTrace]:
-    """The traces of ``chosen`` episodes, batched: the perturbation episodes as one batch on
-    the task with its limit widened by :data:`PERTURBATION_ROOM`, all others as one batch on
-    :func:`sweep_task` (``horizon``: a shorter episode, for tests). The controller has
-    ``params`` in every episode, or ``per_episode[i]`` in episode ``i`` (several parameter sets'
-    episodes in the same two batches)."""
-    ends = _run_groups(controller_name, task, params, chosen, horizon, per_episode, True)
+    """The traces of ``chosen`` episodes, as one batch on :func:`sweep_task` (``horizon``: a
+    shorter episode, for tests; the perturbation episodes' copies with their torque limit
+    widened by :data:`PERTURBATION_ROOM`). The controller has ``params`` in every episode, or
+    ``per_episode[i]`` in episode ``i`` (several parameter sets' episodes in the same batch)."""
+    ends = _run(controller_name, task, params, chosen, horizon, per_episode, True)
     return [end for end in ends if isinstance(end, EpisodeTrace)]
 
 
@@ -474,11 +474,11 @@ def run_episode_ends(
     """:func:`run_episodes` keeping only how each episode ended (what the score reads), through
     :func:`~fuzzygym.controllers.rollout.run_batch_ends`: each the ``EpisodeEnd.of`` of its
     trace, without the traces' memory."""
-    ends = _run_groups(controller_name, task, params, chosen, horizon, per_episode, False)
+    ends = _run(controller_name, task, params, chosen, horizon, per_episode, False)
     return [end for end in ends if isinstance(end, EpisodeEnd)]
 
 
-def _run_groups(
+def _run(
     controller_name: str,
     task: TaskSpec,
     params: Mapping[str, Any] | None,
@@ -495,32 +495,14 @@ def _run_groups(
     swept: TaskSpec = sweep_task(task)
     if horizon is not None:
         swept = configure(swept, horizon=horizon)
-    groups: dict[bool, list[int]] = {False: [], True: []}
-    for i, episode in enumerate(chosen):
-        groups[episode.category == "perturbation"].append(i)
-    traces: list[EpisodeTrace | EpisodeEnd | None] = [None] * len(chosen)
-    for widened, indices in groups.items():
-        if not indices:
-            continue
-        group_task = swept
-        if widened:
-            group_task = configure(swept, torque_limit=(float(task.torque_limit[0]) + PERTURBATION_ROOM,))
-        members = [chosen[i] for i in indices]
-        batch = make_batch(controller_name, task, [per_episode[i] for i in indices])
-        perturbations = from_chains(
-            group_task,
-            [() if e.layer is None else (e.layer,) for e in members],
-            params=[e.params for e in members],
-        )
-        seeds = [e.seed for e in members]
-        ran: Sequence[EpisodeTrace | EpisodeEnd] = (
-            run_batch(batch, seeds, task=group_task, perturbations=perturbations)
-            if log
-            else run_batch_ends(batch, seeds, task=group_task, perturbations=perturbations)
-        )
-        for i, trace in zip(indices, ran):
-            traces[i] = trace
-    return [trace for trace in traces if trace is not None]
+    batch = make_batch(controller_name, task, list(per_episode))
+    perturbations = from_chains(
+        swept, [() if e.layer is None else (e.layer,) for e in chosen], params=[e.params for e in chosen]
+    )
+    seeds = [e.seed for e in chosen]
+    if log:
+        return list(run_batch(batch, seeds, task=swept, perturbations=perturbations))
+    return list(run_batch_ends(batch, seeds, task=swept, perturbations=perturbations))
 
 
 def episode_success(end: EpisodeEnd, steps: int, protocol: Protocol = V2) -> bool:
@@ -606,7 +588,7 @@ def robustness_v2_results(
     protocol: Protocol = V2,
 ) -> list[RobustnessResult]:
     """:func:`robustness_v2` of each parameter set of ``params_list`` (each ``None``, a dict
-    or a parameter file), every episode of every set in the same two batched rollouts; each
+    or a parameter file), every episode of every set in the same batched rollout; each
     result, ``seconds`` aside (the whole call's), is the one :func:`robustness_v2` gives that set
     alone (each copy runs as it runs alone: tests). Only how each episode ends is kept
     (:func:`run_episode_ends`), so memory hardly grows with the sets (measured, energy-lqr, the

@@ -65,7 +65,7 @@ def job_groups(jobs: list[Job]) -> list[Group]:
 # relative error, to each group's seconds in one process): a batch's control period (Python
 # around the compiled step) per engine it runs on, an analytic copy's period, a pymunk copy's
 # engine substep, a learned policy's decision; robustness_v2's (on a task that declares its
-# board) copy period in its two batches of several hundred copies, and a learned decision there;
+# board) copy period in its one batch of several hundred copies, and a learned decision there;
 # and what a worker pays once: loading a plant's step kernels from numba's cache (analytic;
 # pymunk) and importing torch with Stable-Baselines3. A cold cache (a fresh checkout before its
 # first run) compiles a plant's kernels in each worker that meets it instead, about 4 s each.
@@ -106,9 +106,9 @@ def group_cost(group: Group) -> float:
         cost += steps * DECISION_COST * engines
     if rr.applies(spec):
         v2_steps = rr.V2.horizon_steps
-        cost += 2 * v2_steps * STEP_COST + rr.episode_count(spec) * len(params) * v2_steps * V2_COPY_COST
+        cost += v2_steps * STEP_COST + rr.episode_count(spec) * len(params) * v2_steps * V2_COPY_COST
         if is_learned(controller):
-            cost += 2 * v2_steps * V2_DECISION_COST
+            cost += v2_steps * V2_DECISION_COST
     return cost
 
 

@@ -262,7 +262,6 @@ def test_the_kernels_record_holds_the_tasks_configuration(task, overrides):
     ref = spec.reference
     h = spec.control_period / spec.substeps
     expected = {
-        "torque_limit": spec.torque_limit,
         "w_act": spec.action_weight or (0.0,) * m,
         "h": h,
         "substeps": spec.substeps,
@@ -293,6 +292,8 @@ def test_the_kernels_record_holds_the_tasks_configuration(task, overrides):
     for name, value in expected.items():
         np.testing.assert_array_equal(record[name], np.asarray(value, dtype=np.float64), err_msg=name)
     assert record.dtype["wrap"].base == np.uint8  # numba takes no nested bool field
-    for name in ("torque_limit", "ref_offset", "w_pos", "goal_vel_tol", "obs_high", "wrap"):
+    for name in ("ref_offset", "w_pos", "goal_vel_tol", "obs_high", "wrap"):
         assert np.shares_memory(getattr(sim, name), sim.config), name
+    # each copy's torque of a full action, the task's until a batch gives a copy its own
+    np.testing.assert_array_equal(sim.torque_limits, np.tile(spec.torque_limit, (3, 1)))
     assert sim.wrap.dtype == np.bool_ and sim.h == h and type(sim.omega) is float

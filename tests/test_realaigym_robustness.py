@@ -481,6 +481,13 @@ def test_new_layers_batched_copy_for_copy_with_copies_stopped(task, pd):
         pert[0, :] = np.concatenate([pulses[i, :, 0], [0.0]])  # ... where int(t / dt) == step
         _assert_steps_match(trace, reference_steps(controller, p, trace, pert=pert, action_limit=wide), i)
     assert np.abs(traces[0].torque).max() > 6.0  # the widened limit lets the pulse through beyond 6 N m
+    # The same copies given their own torque limit on the task's, beside a copy of its 6 N m:
+    # each as on its own task, to the bit.
+    own = [(("AddedTorque", {"torque": pulse, "limit": 6.0, "torque_limit": wide}),) for pulse in pulses]
+    mixed = run(short, [*own, ()], {1: 2})
+    for got, want in zip(mixed, [*traces, run(short, [()], {})[0]], strict=True):
+        np.testing.assert_array_equal(got.state, want.state)
+        np.testing.assert_array_equal(got.torque, want.torque)
 
 
 def test_unperturbed_copy_on_the_sweep_task_is_the_nominal_episode(task):
@@ -529,6 +536,12 @@ def test_bad_input_is_refused_naming_the_value(task):
         BatchMeasurementDelay(task, [{"steps": 1, "mode": "pos"}])
     with pytest.raises(ValueError, match=r"exceeds the task's torque_limit \[6.0\]"):
         BatchAddedTorque(task, [{"torque": [0.0, 1.0], "limit": 6.0}])
+    with pytest.raises(ValueError, match=r"exceeds the copy's torque_limit \[8.0\]"):
+        BatchAddedTorque(task, [{"torque": [0.0, 3.0], "limit": 6.0, "torque_limit": 8.0}])
+    with pytest.raises(ValueError, match="torque_limit = 0"):
+        BatchAddedTorque(task, [{"torque": [0.0], "limit": 6.0, "torque_limit": 0}])
+    with pytest.raises(ValueError, match="torque_limit"):
+        BatchAddedTorque(task, [{"torque": [0.0], "limit": 6.0, "torque_limit": -7.0}])
     with pytest.raises(ValueError, match="added torque"):
         BatchAddedTorque(task, [{"torque": "loud", "limit": 6.0}])
 
@@ -594,7 +607,7 @@ def test_a_controller_that_never_moves_scores_zero(task, monkeypatch):
 
 def test_many_parameter_sets_in_one_batch_are_each_sets_own_evaluation(task, monkeypatch):
     """robustness_v2_results / robustness_v2_scores: three sets of energy-lqr (three different
-    scores), every episode of the three in the same two batched rollouts; each set's result is
+    scores), every episode of the three in the same batched rollout; each set's result is
     the one robustness_v2 gives it alone, episode for episode."""
     sets = [None, {"ke": 3.0}, {"kp": 20.0, "kv": 3.0}]
     sizes = []
@@ -606,7 +619,7 @@ def test_many_parameter_sets_in_one_batch_are_each_sets_own_evaluation(task, mon
 
     monkeypatch.setattr(rr, "run_batch_ends", counted)
     together = rr.robustness_v2_results("energy-lqr", task, sets, seed=2, protocol=SMALL)
-    assert sizes == [48 * 3, 3 * 3]  # the non-perturbation episodes of all three, then the perturbation ones
+    assert sizes == [51 * 3]  # every episode of all three, the perturbation ones' copies widened
     alone = [rr.robustness_v2("energy-lqr", task, params, seed=2, protocol=SMALL) for params in sets]
     assert len({r.score for r in alone}) == 3  # the sets differ: the test can tell them apart
     for got, want in zip(together, alone, strict=True):
