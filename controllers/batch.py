@@ -112,7 +112,7 @@ class BatchController:
             raise NotImplementedError(f"{type(self).__name__} does not name its per_copy attributes")
         rows = np.asarray(rows, dtype=np.int64)
         new = copy.copy(self)
-        new.singles = [self.singles[int(i)] for i in rows]
+        new.singles = [self.singles[i] for i in rows.tolist()]
         new.n = len(rows)
         new.distinct = list({id(single): single for single in new.singles}.values())
         position = {id(single): k for k, single in enumerate(new.distinct)}

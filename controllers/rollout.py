@@ -17,7 +17,9 @@ its trace is the one ``run_episode`` gives in ``perturbation.make_env(task)`` wi
 
 :func:`run_batch_ends` runs the same batch keeping only how each episode ended
 (:class:`EpisodeEnd`: its length, final state and flags), for an evaluation that reads nothing
-else: no per-step logs, so its memory does not grow with the horizon.
+else: no per-step logs, so its memory does not grow with the horizon. :func:`run_batch_traced`
+keeps the traces of the batch's first copies and the ends of the others: two evaluations, one
+that reads traces and one that reads ends, in one rollout.
 
 Set-up is per distinct thing, not per copy: copies with equal plant-parameter overrides share
 one checked parameter record, copies with equal seeds one drawn start (and, in the seeded
@@ -115,7 +117,7 @@ def run_batch(
         checkpoints,
         on_checkpoint,
         groups,
-        True,
+        controller.n,
     )
     return [end for end in ends if isinstance(end, EpisodeTrace)]
 
@@ -153,8 +155,32 @@ def run_batch_ends(
     ``run_batch`` gives, to the bit (test), without logging any step. Memory is ``O(N)``, not
     ``O(N x horizon)`` (RealAIGym's robustness_v2, 722 ten-second episodes a set, needs 250 MB a
     set of traces)."""
-    ends = _run(controller, seeds, task, plant_params, initial_states, perturbations, 0, None, groups, False)
+    ends = _run(controller, seeds, task, plant_params, initial_states, perturbations, 0, None, groups, 0)
     return [end for end in ends if isinstance(end, EpisodeEnd)]
+
+
+def run_batch_traced(
+    controller: BatchController,
+    seeds: Sequence[int] | None = None,
+    task: TaskSpec | None = None,
+    plant_params: Sequence[Mapping[str, Any] | None] | None = None,
+    initial_states: np.ndarray | None = None,
+    *,
+    traced: int,
+    perturbations: BatchPerturbations | Sequence[SuiteEntry | None] | None = None,
+    groups: Sequence[Hashable] | None = None,
+) -> tuple[list[EpisodeTrace], list[EpisodeEnd]]:
+    """``(traces, ends)``: :func:`run_batch`'s traces of copies ``0 .. traced - 1`` and
+    :func:`run_batch_ends`'s ends of the others, from one rollout (the same arguments as
+    :func:`run_batch_ends`); each, to the bit, what those functions give (test). For evaluations
+    that read traces of a few copies and only the ends of many (the leaderboard's suite and
+    RealAIGym's robustness_v2 on one task): one loop over the steps instead of two."""
+    traced = checks.integer("traced", traced, 0, controller.n)
+    ends = _run(controller, seeds, task, plant_params, initial_states, perturbations, 0, None, groups, traced)
+    return (
+        [end for end in ends[:traced] if isinstance(end, EpisodeTrace)],
+        [end for end in ends[traced:] if isinstance(end, EpisodeEnd)],
+    )
 
 
 def _run(
@@ -167,9 +193,10 @@ def _run(
     checkpoints: int,
     on_checkpoint: CheckpointHook | None,
     groups: Sequence[Hashable] | None,
-    log: bool,
+    traced: int,
 ) -> list[EpisodeTrace | EpisodeEnd]:
-    """:func:`run_batch` (``log``) or :func:`run_batch_ends`."""
+    """:func:`run_batch` (``traced`` all), :func:`run_batch_ends` (``traced`` 0) or
+    :func:`run_batch_traced`: the traces of copies ``0 .. traced - 1``, the others' ends."""
     task = task or controller.task
     n = controller.n
     seeds = [0] * n if seeds is None else [int(seed) for seed in seeds]
@@ -191,7 +218,7 @@ def _run(
             raise ValueError(f"{len(groups)} group labels for a batch of {n} copies")
         labels: dict[Hashable, int] = {}
         codes = np.array([labels.setdefault(label, len(labels)) for label in groups], dtype=np.int64)
-    loop = _Loop(n, hook, every, codes, log)
+    loop = _Loop(n, hook, every, codes, traced)
     if perturbations is None:
         return loop.run(controller, seeds, task, plant_params, starts, None, np.arange(n))
     if not isinstance(perturbations, BatchPerturbations):
@@ -303,12 +330,14 @@ def _flush(rows, first, count, buffers, logs):  # pragma: no cover - compiled
 class _Loop:
     """The closed loop of :func:`run_batch` on one simulator, with the batch-wide settings:
     ``n`` copies in all, the checkpoint hook and its period, the group codes (or ``None``), and
-    whether every step is logged (traces) or only each copy's end (:class:`EpisodeEnd`)."""
+    the copies ``0 .. traced - 1`` of the batch whose every step is logged (traces; the others
+    keep only their end, :class:`EpisodeEnd`). The hook reads traces: it needs every copy's."""
 
     def __init__(
-        self, n: int, hook: CheckpointHook | None, every: int, codes: np.ndarray | None, log: bool = True
+        self, n: int, hook: CheckpointHook | None, every: int, codes: np.ndarray | None, traced: int
     ):
-        self.n, self.hook, self.every, self.codes, self.log = n, hook, every, codes, log
+        assert hook is None or traced == n
+        self.n, self.hook, self.every, self.codes, self.traced = n, hook, every, codes, traced
 
     def run(
         self,
@@ -347,30 +376,32 @@ class _Loop:
 
         d, m, steps = task.n_dof, task.plant_model.n_actuated, task.horizon_steps
         limits = sim.torque_limits
-        # The logs, copy-major: a copy's trace is a contiguous slice of each (one step long
-        # where only the ends are kept: nothing is logged into them then).
-        log = self.log
-        steps_logged = steps if log else 0
-        times = np.empty((n, steps_logged + 1))
-        states = np.empty((n, steps_logged + 1, sim.state.shape[1]))
-        refs = np.empty((n, steps_logged + 1, d))
-        torques = np.empty((n, steps_logged, m))
-        rewards = np.empty((n, steps_logged))
-        times[:, 0], states[:, 0], refs[:, 0] = sim.time, sim.state, sim.obs[:, 2 * d : 3 * d]
+        # The logs of the traced copies, copy-major: a copy's trace is a contiguous slice of each.
+        # ``copies`` increase, so this simulator's traced copies are its first ``n_log``.
+        n_log = int(np.searchsorted(copies, self.traced))
+        log = n_log > 0
+        times = np.empty((n_log, steps + 1))
+        states = np.empty((n_log, steps + 1, sim.state.shape[1]))
+        refs = np.empty((n_log, steps + 1, d))
+        torques = np.empty((n_log, steps, m))
+        rewards = np.empty((n_log, steps))
+        times[:, 0], states[:, 0] = sim.time[:n_log], sim.state[:n_log]
+        refs[:, 0] = sim.obs[:n_log, 2 * d : 3 * d]
         logs = (times, states, refs, torques, rewards)
         chunk = min(CHUNK, steps) if log else 1
         buffers = (
-            np.empty((chunk, n)),
-            np.empty((chunk, n, states.shape[2])),
-            np.empty((chunk, n, d)),
-            np.empty((chunk, n, m)),
-            np.empty((chunk, n)),
+            np.empty((chunk, n_log)),
+            np.empty((chunk, n_log, states.shape[2])),
+            np.empty((chunk, n_log, d)),
+            np.empty((chunk, n_log, m)),
+            np.empty((chunk, n_log)),
         )
         first = 1  # the first step in the buffers; chunk_rows: the copies running at it
         lengths = np.full(n, steps, dtype=np.int64)
         stopped = np.zeros(n, dtype=np.bool_)
         active = np.ones(n, dtype=np.bool_)  # the simulator's rows still stepped
         rows = np.arange(n)  # the copies still running, in order: row k of the controller is rows[k]
+        logged = rows[:n_log]  # those of them whose steps are logged
         local = {int(c): i for i, c in enumerate(copies)}
         codes = None if self.codes is None else self.codes[copies]
         # float64: the float32 actions exactly, and what an action-side perturbation passes inward
@@ -382,7 +413,7 @@ class _Loop:
         held = sim.obs.copy() if not compact else None  # such a controller's observations
         step = 0
         obs = sim.obs.copy() if pert is None else pert.observe(sim.obs, sim.state, step)
-        chunk_rows = rows
+        chunk_rows = logged
         while rows.size:
             everyone = rows.size == n
             if held is None:
@@ -403,14 +434,14 @@ class _Loop:
             sim.step(actions, active)
             step += 1
             if log:
-                _record(rows, step - first, sim.time, sim.state, sim.obs, sim.torque, sim.reward, buffers)
+                _record(logged, step - first, sim.time, sim.state, sim.obs, sim.torque, sim.reward, buffers)
             ended = sim.diverged | sim.left_region | sim.truncated
             if not everyone:
                 ended = ended[rows]
             checkpoint = self.hook is not None and step % self.every == 0
             if log and (step - first + 1 == chunk or checkpoint):
                 _flush(chunk_rows, first, step - first + 1, buffers, logs)
-                first, chunk_rows = step + 1, rows
+                first, chunk_rows = step + 1, logged
             stop = None
             if codes is not None:
                 diverged = sim.diverged if everyone else sim.diverged[rows]
@@ -431,6 +462,8 @@ class _Loop:
                 active[finished] = False
                 keep = np.flatnonzero(~end)
                 rows = rows[keep]
+                if log:
+                    logged = rows[: np.searchsorted(rows, n_log)]
                 if not rows.size:
                     break
                 if compact:
@@ -443,20 +476,9 @@ class _Loop:
                 obs = sim.obs[rows]
                 if pert is not None:
                     obs = pert.observe(obs, sim.state[rows], step)
-        if not log:
-            return [
-                EpisodeEnd(
-                    steps=int(lengths[i]),
-                    state=sim.state[i].copy(),
-                    success=bool(sim.success[i]) and not stopped[i],
-                    diverged=bool(sim.diverged[i]),
-                    left_region=bool(sim.left_region[i]),
-                )
-                for i in range(n)
-            ]
-        if first <= step:
+        if log and first <= step:
             _flush(chunk_rows, first, step - first + 1, buffers, logs)
-        return [
+        ends: list[EpisodeTrace | EpisodeEnd] = [
             EpisodeTrace(
                 time=times[i, : lengths[i] + 1],
                 state=states[i, : lengths[i] + 1],
@@ -467,8 +489,19 @@ class _Loop:
                 diverged=bool(sim.diverged[i]),
                 left_region=bool(sim.left_region[i]),
             )
-            for i in range(n)
+            for i in range(n_log)
         ]
+        ends += [
+            EpisodeEnd(
+                steps=int(lengths[i]),
+                state=sim.state[i].copy(),
+                success=bool(sim.success[i]) and not stopped[i],
+                diverged=bool(sim.diverged[i]),
+                left_region=bool(sim.left_region[i]),
+            )
+            for i in range(n_log, n)
+        ]
+        return ends
 
     def _checkpoint(self, rows, running, local, copies, step, logs) -> np.ndarray:
         """Call the hook on the running copies' partial traces; the rows it stops (mask over rows)."""

@@ -127,7 +127,7 @@ class BatchLayer:
         keep = np.asarray(keep, dtype=np.int64)
         mask = np.isin(self.rows, keep)
         new = copy.copy(self)
-        new.settings = [self.settings[int(i)] for i in keep]
+        new.settings = [self.settings[i] for i in keep.tolist()]
         new.n = len(keep)
         new.rows = np.searchsorted(keep, self.rows[mask]).astype(np.int64)
         for name in self.per_row:
@@ -599,8 +599,8 @@ class BatchPerturbations:
         new = copy.copy(self)
         new.n = len(keep)
         new.layers = [taken for layer in self.layers if len((taken := layer.take(keep)).rows)]
-        new.params = [self.params[int(i)] for i in keep]
-        new.engines = [self.engines[int(i)] for i in keep]
+        new.params = [self.params[i] for i in keep.tolist()]
+        new.engines = [self.engines[i] for i in keep.tolist()]
         new.spread_rows = np.flatnonzero(np.isin(keep, self.spread_rows))
         return new
 
@@ -703,11 +703,17 @@ def batch_from_suite(entries: Sequence[SuiteEntry | None], task: TaskSpec) -> Ba
     batched rollout is the episode of ``entries[i].make_env(task)``."""
     if not entries:
         raise ValueError("batch_from_suite needs at least one entry")
-    return from_chains(
-        task,
+    chains, params, engines = suite_chains(entries)
+    return from_chains(task, chains, params=params, engines=engines)
+
+
+def suite_chains(entries: Sequence[SuiteEntry | None]) -> tuple[list[Any], list[Any], list[Any]]:
+    """``(chains, params, engines)`` of :func:`from_chains` for the entries of a robustness suite
+    (:func:`batch_from_suite`'s), to join other copies' in one batch."""
+    return (
         [() if e is None else tuple(e.wrappers) for e in entries],
-        params=[None if e is None else e.params for e in entries],
-        engines=[None if e is None else e.engine for e in entries],
+        [None if e is None else e.params for e in entries],
+        [None if e is None else e.engine for e in entries],
     )
 
 

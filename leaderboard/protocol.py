@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import json
 import math
+import os
+import sys
 import time
 from collections import defaultdict
 from collections.abc import Iterable, Sequence
@@ -22,7 +24,8 @@ import numpy as np
 
 from fuzzygym import controllers
 from fuzzygym.controllers.batch import make_batch
-from fuzzygym.controllers.rollout import run_batch
+from fuzzygym.controllers.rollout import run_batch, run_batch_traced
+from fuzzygym.envs.batch_perturbations import from_chains, suite_chains
 from fuzzygym.envs.tasks import TaskSpec, get_task
 from fuzzygym.leaderboard import metrics as metric_functions
 from fuzzygym.leaderboard import realaigym_robustness as rr
@@ -191,28 +194,67 @@ def evaluate_sets(
         raise ValueError(f"params = {params!r}: give a list of parameter set names")
     spec = get_task(task)
     resolved = [resolve(controller, spec.name, label) for label in params]
+    sets = [values for _, values, _ in resolved]
     episodes = _episodes(spec, suite, seeds)
-    entries = [perturbation for perturbation, _ in episodes]
-    batch = make_batch(controller, spec, [values for _, values, _ in resolved for _ in episodes])
-    episode_traces = run_batch(
-        batch,
-        [seed for _ in resolved for _, seed in episodes],
-        perturbations=None if all(e is None for e in entries) else entries * len(resolved),
+    entries = [perturbation for perturbation, _ in episodes] * len(resolved)
+    copy_values = [values for values in sets for _ in episodes]
+    copy_seeds = [seed for _ in resolved for _, seed in episodes]
+    batch_singles, episode_traces, per_set = _rollout(
+        controller, spec, sets, entries, copy_values, copy_seeds, robustness_v2_protocol
     )
     scored = _score(episode_traces, spec)
-    per_set = robustness_v2_metrics(
-        controller, spec, [values for _, values, _ in resolved], robustness_v2_protocol
-    )
     _add_per_set(scored, episodes, per_set)
     plotted = episodes.index((None, 0)) if (None, 0) in episodes else None
     records = []
     for k, (name, _, provenance) in enumerate(resolved):
         first = k * len(episodes)  # this set's copies: first, first + 1, ...
-        values = batch.singles[first].params
+        values = batch_singles[first].params
         records += _records(controller, spec, name, values, provenance, episodes, scored[first:])
         if traces is not None and plotted is not None:
             traces[params[k]] = episode_traces[first + plotted]
     return records
+
+
+def _rollout(
+    controller: str,
+    spec: TaskSpec,
+    sets: list[dict[str, Any]],
+    entries: list[Any],
+    copy_values: list[dict[str, Any]],
+    copy_seeds: list[int],
+    robustness_v2_protocol: Any,
+) -> tuple[list[controllers.Controller], list[Any], list[dict[str, float]]]:
+    """``(singles, traces, per_set)`` of :func:`evaluate_sets`: the single controllers and the
+    traces of the copies (``entries``, ``copy_values``, ``copy_seeds`` per copy: the sets' suite
+    episodes), and each set's robustness_v2 metrics (:func:`robustness_v2_metrics`; ``{}``
+    where the task is not scored on it). Where it is, its copies run in the same rollout, after
+    the suite's, on its task (:func:`~fuzzygym.leaderboard.realaigym_robustness.sweep_task`,
+    the task's own but for the model sweep's signs), keeping only how they end
+    (:func:`~fuzzygym.controllers.rollout.run_batch_traced`): one loop over the steps instead of
+    two, each copy as it runs in either batch alone (test)."""
+    if not rr.applies(spec):
+        batch = make_batch(controller, spec, copy_values)
+        traces = run_batch(
+            batch, copy_seeds, perturbations=None if all(e is None for e in entries) else entries
+        )
+        return batch.singles, traces, [{} for _ in sets]
+    start = time.perf_counter()
+    protocol = rr.V2 if robustness_v2_protocol is None else robustness_v2_protocol
+    copies = rr.prepare(controller, spec, sets, seed=rr.LEADERBOARD_SEED, protocol=protocol)
+    chains, params, engines = suite_chains(entries)
+    swept = copies.swept
+    perturbations = from_chains(
+        swept,
+        chains + copies.chains(),
+        params=params + copies.plant_params(),
+        engines=engines + [None] * len(copies.episodes),
+    )
+    batch = make_batch(controller, spec, copy_values + copies.values)
+    traces, ends = run_batch_traced(
+        batch, copy_seeds + copies.seeds(), task=swept, perturbations=perturbations, traced=len(entries)
+    )
+    results = copies.results(ends, time.perf_counter() - start)
+    return batch.singles, traces, [rr.as_metrics(result) for result in results]
 
 
 def evaluate_episodes(
@@ -452,7 +494,9 @@ def evaluate_job_episodes(job: tuple[str, str, str, str]) -> tuple[Any, list[Res
 def run_all_worker(connection: Any) -> None:
     """A run-all worker: evaluates the groups the parent sends through ``connection`` until it
     sends ``None``; answers ``(True, evaluate_group(group))``, or ``(False, error)`` where the
-    evaluation raised (the parent raises it again)."""
+    evaluation raised (the parent raises it again). Then it ends at once (``os._exit``): it has
+    sent everything, and the interpreter's teardown with torch and numba loaded took about a
+    second here, which the parent, joining it, waited for."""
     while (group := connection.recv()) is not None:
         try:
             reply: tuple[bool, Any] = (True, evaluate_group(group))
@@ -460,3 +504,6 @@ def run_all_worker(connection: Any) -> None:
             reply = (False, error)
         connection.send(reply)
     connection.close()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)

@@ -223,11 +223,20 @@ class Protocol:
     @property
     def horizon_steps(self) -> int:
         """The reference's step count: ``t += dt`` while ``t < t_final``."""
-        t, steps = 0.0, 0
-        while t < self.t_final:
-            t += self.dt
-            steps += 1
-        return steps
+        return len(_step_indices(self.dt, self.t_final))
+
+
+@functools.cache
+def _step_indices(dt: float, t_final: float) -> np.ndarray:
+    """Per step of the reference's loop (``t += dt`` while ``t < t_final``), ``int(t / dt)`` of
+    its accumulated time ``t`` at the step's start (read-only)."""
+    t, indices = 0.0, []
+    while t < t_final:
+        indices.append(int(t / dt))
+        t += dt
+    out = np.array(indices, dtype=np.int64)
+    out.flags.writeable = False
+    return out
 
 
 V2 = Protocol()
@@ -295,13 +304,10 @@ def perturbation_torque(array: np.ndarray, protocol: Protocol = V2) -> np.ndarra
     """The torque ``(steps, 1)`` added to joint 1 in each step: the reference's
     ``perturbation_array[0][int(t / dt)]`` with ``t`` its accumulated time (``t += dt``), 0 past
     the array's end. Joint 2's row is dropped by the Pendubot's input matrix."""
-    torque = np.zeros((protocol.horizon_steps, 1))
-    t = 0.0
-    for k in range(protocol.horizon_steps):
-        index = int(t / protocol.dt)
-        if index < array.shape[1]:
-            torque[k, 0] = array[0][index]
-        t += protocol.dt
+    indices = _step_indices(protocol.dt, protocol.t_final)
+    torque = np.zeros((len(indices), 1))
+    inside = indices < array.shape[1]
+    torque[inside, 0] = array[0][indices[inside]]
     return torque
 
 
@@ -496,13 +502,15 @@ def _run(
     if horizon is not None:
         swept = configure(swept, horizon=horizon)
     batch = make_batch(controller_name, task, list(per_episode))
-    perturbations = from_chains(
-        swept, [() if e.layer is None else (e.layer,) for e in chosen], params=[e.params for e in chosen]
-    )
+    perturbations = from_chains(swept, _chains(chosen), params=[e.params for e in chosen])
     seeds = [e.seed for e in chosen]
     if log:
         return list(run_batch(batch, seeds, task=swept, perturbations=perturbations))
     return list(run_batch_ends(batch, seeds, task=swept, perturbations=perturbations))
+
+
+def _chains(chosen: Sequence[Episode]) -> list[tuple[tuple[str, Mapping[str, Any]], ...]]:
+    return [() if e.layer is None else (e.layer,) for e in chosen]
 
 
 def episode_success(end: EpisodeEnd, steps: int, protocol: Protocol = V2) -> bool:
@@ -595,6 +603,79 @@ def robustness_v2_results(
     full protocol: 185 MB peak for one set, 181 MB for two, where keeping the traces took 426 MB
     and 678 MB); time grows less than in proportion (4.6 s for one set, 7.0 s for two, here)."""
     start = time.perf_counter()
+    copies = prepare(controller_name, task, params_list, seed=seed, protocol=protocol)
+    ends = run_episode_ends(controller_name, copies.task, None, copies.episodes, per_episode=copies.values)
+    return copies.results(ends, time.perf_counter() - start)
+
+
+@dataclasses.dataclass(frozen=True)
+class Copies:
+    """The copies of robustness_v2 for several parameter sets, checked, that a batched rollout
+    runs (:func:`prepare`): ``episodes`` and ``values`` per copy (every set's episodes, set after
+    set), to run on :attr:`swept` as :func:`run_episode_ends` runs them; :meth:`results` scores
+    how they ended. A caller may run them in a larger batch of its own (the leaderboard, with a
+    task's suite: :func:`fuzzygym.leaderboard.protocol.evaluate_sets`)."""
+
+    controller: str
+    task: TaskSpec
+    sets: tuple[dict[str, Any], ...]
+    chosen: tuple[Episode, ...]  # one set's episodes
+    seed: int
+    protocol: Protocol
+
+    @property
+    def episodes(self) -> list[Episode]:
+        return list(self.chosen) * len(self.sets)
+
+    @property
+    def values(self) -> list[dict[str, Any]]:
+        return [values for values in self.sets for _ in self.chosen]
+
+    @property
+    def swept(self) -> TaskSpec:
+        """The task the copies run on (:func:`sweep_task`)."""
+        return sweep_task(self.task)
+
+    def chains(self) -> list[tuple[tuple[str, Mapping[str, Any]], ...]]:
+        """Per copy, its perturbation layers (:func:`~fuzzygym.envs.batch_perturbations.from_chains`)."""
+        return _chains(self.episodes)
+
+    def plant_params(self) -> list[Mapping[str, float]]:
+        return [e.params for e in self.episodes]
+
+    def seeds(self) -> list[int]:
+        return [e.seed for e in self.episodes]
+
+    def results(self, ends: Sequence[EpisodeEnd], seconds: float) -> list[RobustnessResult]:
+        """Each set's result from how its copies ended (``ends`` in copy order)."""
+        n = len(self.chosen)
+        if len(ends) != n * len(self.sets):
+            raise ValueError(f"{len(ends)} episode ends for {n * len(self.sets)} copies")
+        return [
+            _result(
+                self.controller,
+                self.task,
+                values,
+                self.seed,
+                self.protocol,
+                self.chosen,
+                ends[k * n : (k + 1) * n],
+                seconds,
+            )
+            for k, values in enumerate(self.sets)
+        ]
+
+
+def prepare(
+    controller_name: str,
+    task: TaskSpec | str,
+    params_list: Sequence[Mapping[str, Any] | str | Path | None],
+    *,
+    seed: int = 0,
+    protocol: Protocol = V2,
+) -> Copies:
+    """The checked :class:`Copies` of :func:`robustness_v2_results` (its arguments): a bad
+    protocol, task, controller or parameter set fails here, before any episode runs."""
     if not isinstance(protocol, Protocol):
         raise ValueError(f"protocol = {protocol!r} must be a Protocol (e.g. V2)")
     spec = get_task(task) if isinstance(task, str) else task
@@ -618,18 +699,9 @@ def robustness_v2_results(
             make(controller_name, spec, values)
         if key is not None:
             checked.add(key)
-    chosen = episodes(spec, seed, protocol)
-    ends = run_episode_ends(
-        controller_name, spec, None, chosen * len(sets), per_episode=[v for v in sets for _ in chosen]
+    return Copies(
+        controller_name, spec, tuple(sets), tuple(episodes(spec, seed, protocol)), int(seed), protocol
     )
-    seconds = time.perf_counter() - start
-    n = len(chosen)
-    return [
-        _result(
-            controller_name, spec, values, int(seed), protocol, chosen, ends[k * n : (k + 1) * n], seconds
-        )
-        for k, values in enumerate(sets)
-    ]
 
 
 def _result(

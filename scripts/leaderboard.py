@@ -65,12 +65,12 @@ def job_groups(jobs: list[Job]) -> list[Group]:
 # relative error, to each group's seconds in one process): a batch's control period (Python
 # around the compiled step) per engine it runs on, an analytic copy's period, a pymunk copy's
 # engine substep, a learned policy's decision; robustness_v2's (on a task that declares its
-# board) copy period in its one batch of several hundred copies, and a learned decision there;
+# board) copy period among the group's copies (several hundred more), and a learned decision there;
 # and what a worker pays once: loading a plant's step kernels from numba's cache (analytic;
 # pymunk) and importing torch with Stable-Baselines3. A cold cache (a fresh checkout before its
 # first run) compiles a plant's kernels in each worker that meets it instead, about 4 s each.
 STEP_COST, COPY_COST, PYMUNK_COST, DECISION_COST = 1.3e-4, 1.6e-6, 2.2e-6, 1.5e-4
-V2_COPY_COST, V2_DECISION_COST = 6.8e-7, 2.7e-4
+V2_COPY_COST, V2_DECISION_COST = 1.0e-6, 9.0e-4  # refitted by hand to the three v2 groups' seconds
 SETUP_COST = {"analytic": 0.3, "pymunk": 0.1, "torch": 1.5}
 
 
@@ -106,7 +106,7 @@ def group_cost(group: Group) -> float:
         cost += steps * DECISION_COST * engines
     if rr.applies(spec):
         v2_steps = rr.V2.horizon_steps
-        cost += v2_steps * STEP_COST + rr.episode_count(spec) * len(params) * v2_steps * V2_COPY_COST
+        cost += rr.episode_count(spec) * len(params) * v2_steps * V2_COPY_COST  # in the group's rollout
         if is_learned(controller):
             cost += v2_steps * V2_DECISION_COST
     return cost

@@ -124,25 +124,50 @@ def test_a_realaigym_row_carries_the_robustness_v2_that_the_protocol_gives():
     ]
 
 
-def test_realaigym_rows_of_several_sets_each_carry_their_own_robustness_v2(tmp_path):
-    """A group's sets (run-all's paper and tuned) are one robustness_v2 batch; each row carries
-    its own set's scores, robustness_v2_scores' of them."""
-    from fuzzygym.leaderboard.protocol import evaluate_sets
+def test_realaigym_rows_of_several_sets_each_carry_their_own_robustness_v2(tmp_path, monkeypatch):
+    """A group's sets (run-all's paper and tuned), their suite's episodes and their robustness_v2
+    episodes are one rollout; each row carries its own set's scores, robustness_v2_scores' of
+    them, and each suite episode's metrics are those of the suite's rollout alone."""
+    from fuzzygym.leaderboard import protocol
 
     other = tmp_path / "weak.yaml"
     other.write_text("ke: 3.0\n")
-    records = evaluate_sets(
+    rollouts = []
+    for name in ("run_batch", "run_batch_traced"):
+        real = getattr(protocol, name)
+        monkeypatch.setattr(
+            protocol, name, lambda *a, _real=real, _name=name, **k: rollouts.append(_name) or _real(*a, **k)
+        )
+    sets = ["paper", str(other)]
+    records = protocol.evaluate_sets(
         "energy-lqr",
         "realaigym-pendubot",
-        ["paper", str(other)],
+        sets,
+        suite="robust",
         seeds=(0,),
         robustness_v2_protocol=SMALL_ROBUSTNESS_V2,
     )
+    assert rollouts == ["run_batch_traced"]
     by_set = {row["params"]: row["extra"]["score_robustness_v2"] for row in rows(as_dicts(records))}
     want = rr.robustness_v2_scores(
         "energy-lqr", "realaigym-pendubot", [None, {"ke": 3.0}], protocol=SMALL_ROBUSTNESS_V2
     )
     assert by_set == {"paper": want[0], "weak.yaml": want[1]} and want[0] != want[1]
+
+    monkeypatch.setattr(rr, "applies", lambda task: False)  # the suite's rollout alone
+    alone = protocol.evaluate_sets("energy-lqr", "realaigym-pendubot", sets, suite="robust", seeds=(0,))
+    assert rollouts[1:] == ["run_batch"] and len(alone) == len(records) > 2 * 30
+    for got, want_record in zip(records, alone, strict=True):
+        extra = {
+            k: v
+            for k, v in got.metrics.items()
+            if not k.startswith(("score_robustness_v2", rr.METRIC_PREFIX))
+        }
+        where = (got.params_name, got.category, got.level, got.seed)
+        assert where == (want_record.params_name, want_record.category, want_record.level, want_record.seed)
+        assert set(extra) == set(want_record.metrics), where
+        for name, value in want_record.metrics.items():  # to the bit, NaN equal to NaN
+            assert repr(extra[name]) == repr(value), (where, name)
 
 
 @pytest.mark.slow

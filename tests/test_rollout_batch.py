@@ -12,7 +12,7 @@ from fuzzygym import controllers
 from fuzzygym.controllers.adapter import EpisodeTrace
 from fuzzygym.controllers.batch import BatchController, LoopBatch, make_batch
 from fuzzygym.controllers.natural import NaturalControlBatch
-from fuzzygym.controllers.rollout import EpisodeEnd, run_batch, run_batch_ends
+from fuzzygym.controllers.rollout import EpisodeEnd, run_batch, run_batch_ends, run_batch_traced
 from fuzzygym.envs.batch_perturbations import BatchObservationNoise, from_chains
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import configure, get_task
@@ -243,6 +243,37 @@ def test_run_batch_ends_is_how_each_trace_ends():
     assert ends[1].diverged and ends[0].steps == ends[1].steps < ends[3].steps == spec.horizon_steps
     for i, (end, trace) in enumerate(zip(ends, traces)):
         assert_same_end(end, trace, f"copy {i}")
+
+
+def test_run_batch_traced_is_run_batch_for_its_first_copies_and_run_batch_ends_for_the_rest():
+    """The suite twice over (its pymunk copies on their own simulator among the traced and the
+    untraced ones), with a copy that leaves its region midway in each part: the first copies'
+    traces are run_batch's, the others' ends run_batch_ends', to the bit."""
+    spec = get_task("vpend-step").replace(horizon=2.5)
+    entries = [*suite(spec), None] * 2
+    traced = len(entries) // 2 + 3  # a few of the second suite's copies traced too
+    seeds = [2 * i + 1 for i in range(len(entries))]
+    light = (len(entries) // 2 - 1, len(entries) - 1)  # unperturbed copies, one in each part
+    params = [{"J": 1e-3} if i in light else None for i in range(len(entries))]
+    batch = make_batch("pd", spec, len(entries))
+    full = run_batch(batch, seeds, spec, params, perturbations=entries)
+    assert all(full[i].left_region and len(full[i].time) < 200 for i in light)
+    assert any(p is not None and p.engine for p in entries[:traced])
+    assert any(p is not None and p.engine for p in entries[traced:])
+    traces, ends = run_batch_traced(batch, seeds, spec, params, perturbations=entries, traced=traced)
+    assert len(traces) == traced and len(ends) == len(entries) - traced
+    for i, (got, want) in enumerate(zip(traces, full)):
+        for field in ("time", "state", "reference", "torque", "reward"):
+            assert getattr(got, field).tobytes() == getattr(want, field).tobytes(), (i, field)
+        assert (got.success, got.diverged, got.left_region) == (want.success, want.diverged, want.left_region)
+    for i, (end, trace) in enumerate(zip(ends, full[traced:])):
+        assert_same_end(end, trace, f"copy {traced + i}")
+    none_traced = run_batch_traced(batch, seeds, spec, params, perturbations=entries, traced=0)
+    assert none_traced[0] == [] and len(none_traced[1]) == len(entries)
+    for i, (end, trace) in enumerate(zip(none_traced[1], full)):
+        assert_same_end(end, trace, f"untraced copy {i}")
+    with pytest.raises(ValueError, match="traced"):
+        run_batch_traced(batch, seeds, spec, traced=len(entries) + 1)
 
 
 def test_the_suite_with_copies_stopped_midway_is_still_its_single_episodes():
