@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import copy
 import math
-from collections import deque
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any, ClassVar, Protocol
 
@@ -276,7 +275,11 @@ class BatchObservationNoise(BatchLayer):
 
 class BatchEncoderQuantization(BatchLayer):
     """:class:`~fuzzygym.envs.perturbations.EncoderQuantization` per copy:
-    ``{"counts_per_rev": ..., "velocity_window": ...}`` (defaults 1250 and 3, the wrapper's)."""
+    ``{"counts_per_rev": ..., "velocity_window": ...}`` (defaults 1250 and 3, the wrapper's).
+
+    Copies with one window share a ring of their last ``window + 1`` quantised angles; below
+    :data:`_VECTORISED_DIFFERENCES` differences one compiled call measures them all
+    (:func:`_encoder_measure`), from it on numpy averages each copy's as the wrapper does."""
 
     wrapper = "EncoderQuantization"
 
@@ -291,46 +294,89 @@ class BatchEncoderQuantization(BatchLayer):
         self.resolution = np.array([2.0 * np.pi / v["counts_per_rev"] for v in chosen])
         self.window = np.array([v["velocity_window"] for v in chosen], dtype=np.int64)
         self._group()
-        self._history: list[deque] = []
+        self._rings: list[np.ndarray] = []
+        self._filled = np.zeros(len(self._groups), dtype=np.int64)  # samples in each ring
+        self._head = np.zeros(len(self._groups), dtype=np.int64)  # each ring's next slot
 
     def _group(self) -> None:
-        # Copies with one window share one history (positions into rows, and their copy rows).
+        # Copies with one window share one ring (positions into rows, and their copy rows).
         self._groups = [(w, np.flatnonzero(self.window == w)) for w in sorted(set(self.window.tolist()))]
 
     def _take_state(self, old, mask):
         self._group()
-        histories = {w: (members, history) for (w, members), history in zip(old._groups, old._history)}
-        self._history = []
-        for w, _ in self._groups:
-            members, history = histories[w]
-            kept = mask[members]
-            self._history.append(deque((angles[kept] for angles in history), maxlen=history.maxlen))
+        kept = {w: (members, ring) for (w, members), ring in zip(old._groups, old._rings)}
+        position = {w: k for k, (w, _) in enumerate(old._groups)}
+        self._rings = [kept[w][1][:, mask[kept[w][0]]] for w, _ in self._groups]
+        self._filled = np.array([old._filled[position[w]] for w, _ in self._groups], dtype=np.int64)
+        self._head = np.array([old._head[position[w]] for w, _ in self._groups], dtype=np.int64)
 
     def reset(self, seeds, horizon_steps):
-        self._history = [deque(maxlen=w + 1) for w, _ in self._groups]
+        self._rings = [np.zeros((w + 1, len(members), self.n_dof)) for w, members in self._groups]
+        self._filled[:] = 0
+        self._head[:] = 0
 
     def observe(self, obs, state, step):
-        d = self.n_dof
-        for (_, members), history in zip(self._groups, self._history):
+        for g, ((w, members), ring) in enumerate(zip(self._groups, self._rings)):
             rows = self.rows[members]
-            resolution = self.resolution[members][:, None]
-            with np.errstate(invalid="ignore", over="ignore"):  # a diverged copy's state
-                history.append(
-                    np.floor(np.asarray(state[rows, :d], dtype=np.float64) / resolution) * resolution
+            if w < _VECTORISED_DIFFERENCES:
+                _encoder_measure(
+                    state, rows, self.resolution[members], ring, self._filled, self._head, g, self.dt, obs
                 )
-                angles = np.asarray(history)  # (samples, copies, n_dof)
-                if len(angles) == 1:
-                    velocity = np.zeros((len(rows), d))
-                elif len(angles) - 1 < _VECTORISED_DIFFERENCES:
-                    velocity = np.mean(np.diff(angles, axis=0) / self.dt, axis=0)
-                else:
+                continue
+            _encoder_quantise(state, rows, self.resolution[members], ring, self._filled, self._head, g)
+            filled, head = int(self._filled[g]), int(self._head[g])
+            angles = ring[
+                (head - filled + np.arange(filled)) % len(ring)
+            ]  # (samples, copies, n_dof), oldest first
+            if filled == 1:
+                velocity = np.zeros((len(rows), self.n_dof))
+            else:
+                with np.errstate(invalid="ignore", over="ignore"):  # a diverged copy's state
                     velocity = np.array(
                         [
                             np.mean(np.diff(np.ascontiguousarray(angles[:, j]), axis=0) / self.dt, axis=0)
                             for j in range(len(rows))
                         ]
                     )
-            obs[rows, : 2 * d] = np.concatenate([angles[-1], velocity], axis=1)
+            obs[rows, : 2 * self.n_dof] = np.concatenate([angles[-1], velocity], axis=1)
+
+
+@njit(cache=True)
+def _encoder_quantise(state, rows, resolution, ring, filled, head, g):  # pragma: no cover - compiled
+    """Quantise the rows' angles (``floor(angle / resolution) * resolution``) into ring ``g``'s
+    next slot; its count and head advance."""
+    slot = head[g]
+    for r in range(rows.shape[0]):
+        for j in range(ring.shape[2]):
+            ring[slot, r, j] = math.floor(state[rows[r], j] / resolution[r]) * resolution[r]
+    head[g] = (slot + 1) % ring.shape[0]
+    filled[g] = min(filled[g] + 1, ring.shape[0])
+
+
+@njit(cache=True)
+def _encoder_measure(state, rows, resolution, ring, filled, head, g, dt, obs):  # pragma: no cover - compiled
+    """:func:`_encoder_quantise`, then per row its measured angles (the newest sample) and
+    velocities into ``obs``: the differences of successive samples over ``dt``, added in order
+    and divided by their count (numpy's ``mean(diff(angles, axis=0) / dt, axis=0)`` below
+    :data:`_VECTORISED_DIFFERENCES` differences, to the bit), zero with one sample."""
+    _encoder_quantise(state, rows, resolution, ring, filled, head, g)
+    n, d = ring.shape[0], ring.shape[2]
+    count = filled[g]
+    newest = (head[g] - 1) % n
+    oldest = (head[g] - count) % n
+    for r in range(rows.shape[0]):
+        i = rows[r]
+        for j in range(d):
+            obs[i, j] = ring[newest, r, j]
+            if count == 1:
+                obs[i, d + j] = 0.0
+                continue
+            total = 0.0
+            for k in range(1, count):
+                later, earlier = (oldest + k) % n, (oldest + k - 1) % n
+                difference = (ring[later, r, j] - ring[earlier, r, j]) / dt
+                total = difference if k == 1 else total + difference
+            obs[i, d + j] = total / (count - 1)
 
 
 # --- action side ---------------------------------------------------------------------------

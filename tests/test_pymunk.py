@@ -127,6 +127,29 @@ def test_viscous_friction_dissipates_energy():
     assert np.all(np.diff(energy["damped"][::200]) < 0)
 
 
+def test_the_direct_chipmunk_calls_step_as_pymunks_own_methods(monkeypatch):
+    """A chain steps its space and sets its torques through the Chipmunk calls pymunk makes
+    (simulator._chipmunk_calls); the episode is the one pymunk's own methods give, to the bit
+    (friction and a joint's torque share on its parent included)."""
+    from fuzzygym.envs.pymunk_plants import simulator
+
+    task = get_task("pendubot-swingup")
+    start, _ = FREE_MOTIONS["pendubot-swingup"]
+    actions = sinusoid("pendubot-swingup", 0.5, 1.0)
+    options = {"plant": "pymunk", "viscous_friction": (0.01, 0.005), "coulomb_friction": (0.02, 0.01)}
+    env = gym.make(task.env_id, **options)
+    direct = run(env, start, actions)
+    chain = env.unwrapped.sim.pymunk.chains[0]
+    assert chain._step_space != chain.space.step  # the direct call
+    monkeypatch.setattr(simulator, "_chipmunk_calls", simulator._pymunk_calls)
+    env = gym.make(task.env_id, **options)
+    through_pymunk = run(env, start, actions)
+    chain = env.unwrapped.sim.pymunk.chains[0]
+    assert chain._step_space == chain.space.step
+    assert direct.tobytes() == through_pymunk.tobytes()
+    assert np.abs(direct[-1] - direct[0]).max() > 0.1  # it moved
+
+
 def test_coulomb_friction_holds_a_joint_below_its_torque():
     # Horizontal pendulum (no gravity): 150 in-oz per unit action, Coulomb torque 10 in-oz.
     env = gym.make(

@@ -31,10 +31,12 @@ moments are expressed consistently with them, and the engine is unit-agnostic.
 
 from __future__ import annotations
 
+import functools
 import math
 from array import array
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pymunk
@@ -102,6 +104,35 @@ class PymunkBuild:
     inertia_schedule: Callable[[np.ndarray], Callable[[float, np.ndarray], float] | None] | None = None
 
 
+def _chipmunk_calls(space: pymunk.Space, bodies: Sequence[pymunk.Body]) -> tuple[Callable, tuple]:
+    """``(step, (get_torque, set_torque, handles))``: ``space.step`` and the bodies' torque as the
+    Chipmunk calls that pymunk makes for them (``cpSpaceStep``, ``cpBodyGetTorque``,
+    ``cpBodySetTorque`` on each body's handle), without the Python around them, which was most of
+    an engine substep here (the space's locking, its queues of later additions, removals and
+    post-step callbacks, none of which a chain uses, and two property calls per torque). The same
+    C calls, so the same bits (test). Where this pymunk lays its objects out otherwise,
+    :func:`_pymunk_calls`."""
+    lib = getattr(getattr(pymunk, "_chipmunk", None), "lib", None)
+    handle = getattr(space, "_space", None)
+    handles = [getattr(body, "_body", None) for body in bodies]
+    calls: list[Callable[..., Any] | None] = [
+        getattr(lib, name, None) for name in ("cpSpaceStep", "cpBodyGetTorque", "cpBodySetTorque")
+    ]
+    step, get_torque, set_torque = calls
+    if handle is None or space.threaded or None in handles or step is None or None in calls:
+        return _pymunk_calls(space, bodies)
+    return functools.partial(step, handle), (get_torque, set_torque, handles)
+
+
+def _pymunk_calls(space: pymunk.Space, bodies: Sequence[pymunk.Body]) -> tuple[Callable, tuple]:
+    """:func:`_chipmunk_calls` through pymunk's own methods."""
+
+    def set_torque(body: pymunk.Body, torque: float) -> None:
+        body.torque = torque
+
+    return space.step, (lambda body: body.torque, set_torque, list(bodies))
+
+
 class PymunkChain:
     """One copy of a plant as a ``pymunk.Space``: build, place, step, read, draw.
 
@@ -155,6 +186,7 @@ class PymunkChain:
         self.parents: list[pymunk.Body | None] = [None, *self.bodies[:-1]]
         self._nominal = [(link.mass, link.moment) for link in self.links]
         self._any_viscous = any(b > 0 for b in self.viscous)
+        self._step_space, self._torques = _chipmunk_calls(space, self.bodies)
         schedule = build.inertia_schedule
         self._inertia_scale = schedule(self.params) if schedule is not None else None
 
@@ -258,7 +290,8 @@ class PymunkChain:
         """:meth:`advance` with the torque per joint ``motor`` ``(n_dof,)``, logged for pickling."""
         self._log.extend(motor)
         self._log.extend((t, h, substeps))
-        bodies, parents, space = self.bodies, self.parents, self.space
+        bodies, parents = self.bodies, self.parents
+        step_space, (get_torque, set_torque, handles) = self._step_space, self._torques
         scale = self._inertia_scale
         for n in range(substeps):
             if scale is not None:
@@ -269,16 +302,18 @@ class PymunkChain:
                     body.mass = mass * factor
                     body.moment = moment * factor
             for k in range(self.n_dof):
-                body, parent = bodies[k], parents[k]
                 tau = motor[k]
                 if self._any_viscous:
+                    body, parent = bodies[k], parents[k]
                     relative = body.angular_velocity - (parent.angular_velocity if parent else 0.0)
                     tau -= self.viscous[k] * relative
                 if tau != 0.0:
-                    body.torque += tau
-                    if parent is not None:
-                        parent.torque -= tau
-            space.step(h)
+                    handle = handles[k]
+                    set_torque(handle, get_torque(handle) + tau)
+                    if k > 0:  # the parent body (the ground's share is dropped)
+                        handle = handles[k - 1]
+                        set_torque(handle, get_torque(handle) - tau)
+            step_space(h)
 
     # --- drawing ------------------------------------------------------------------------------
 
