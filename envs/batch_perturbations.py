@@ -239,6 +239,46 @@ def _delay(actions, rows, steps, ring, step, out):  # pragma: no cover - compile
 # --- observation side ----------------------------------------------------------------------
 
 
+@njit(inline="always")
+def _unit_clip(a):  # pragma: no cover - compiled
+    """``numpy.clip(a, -1, 1)`` (NaN stays NaN)."""
+    if a < -1.0:
+        return -1.0
+    if a > 1.0:
+        return 1.0
+    return a
+
+
+@njit(cache=True)
+def _noisy_actions(actions, rows, noise, which, std):  # pragma: no cover - compiled
+    """``actions[rows[r], k] = clip(actions[rows[r], k] + noise[which[r], k] * std[r, k], -1, 1)``."""
+    for r in range(rows.shape[0]):
+        for k in range(actions.shape[1]):
+            actions[rows[r], k] = _unit_clip(actions[rows[r], k] + noise[which[r], k] * std[r, k])
+
+
+@njit(cache=True)
+def _first_order(actions, rows, gain, previous):  # pragma: no cover - compiled
+    """Each row's actuator output ``previous += gain * (clip(command, -1, 1) - previous)`` (in
+    place), passed on as its action."""
+    for r in range(rows.shape[0]):
+        for k in range(actions.shape[1]):
+            commanded = _unit_clip(actions[rows[r], k])
+            previous[r, k] = previous[r, k] + gain[r, 0] * (commanded - previous[r, k])
+            actions[rows[r], k] = previous[r, k]
+
+
+@njit(cache=True)
+def _pulsed(actions, rows, step, phase, period, duration, magnitude):  # pragma: no cover - compiled
+    """``clip(action + pulse, -1, 1)`` per row, the pulse ``magnitude[r]`` while the row's pulse
+    train is on at ``step`` and ``0.0`` (still added: ``-0.0 + 0.0`` is ``0.0``) otherwise."""
+    for r in range(rows.shape[0]):
+        since = step - phase[r]
+        pulse = magnitude[r] if since >= 0 and since % period[r] < duration[r] else 0.0
+        for k in range(actions.shape[1]):
+            actions[rows[r], k] = _unit_clip(actions[rows[r], k] + pulse)
+
+
 class BatchObservationNoise(BatchLayer):
     """:class:`~fuzzygym.envs.perturbations.ObservationNoise` per copy: ``{"std": ...}``."""
 
@@ -438,8 +478,7 @@ class BatchTorqueNoise(BatchLayer):
 
     def act(self, actions, step):
         actions = actions.copy()
-        noise = self._noise[step][self._which]
-        actions[self.rows] = np.clip(actions[self.rows] + noise * self.std, -1.0, 1.0)
+        _noisy_actions(actions, self.rows, self._noise[step], self._which, self.std)
         return actions
 
 
@@ -466,10 +505,8 @@ class BatchFirstOrderActuator(BatchLayer):
         self._previous = np.zeros((len(self.rows), self.n_actuated))
 
     def act(self, actions, step):
-        commanded = np.clip(actions[self.rows], -1.0, 1.0)
-        self._previous = self._previous + self.k * (commanded - self._previous)
         actions = actions.copy()
-        actions[self.rows] = self._previous
+        _first_order(actions, self.rows, self.k, self._previous)
         return actions
 
 
@@ -522,7 +559,9 @@ class BatchDisturbancePulses(BatchLayer):
 
     def act(self, actions, step):
         actions = actions.copy()
-        actions[self.rows] = np.clip(actions[self.rows] + self.pulse(step)[:, None], -1.0, 1.0)
+        _pulsed(
+            actions, self.rows, step, self.phase_steps, self.period_steps, self.duration_steps, self.magnitude
+        )
         return actions
 
 
