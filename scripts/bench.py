@@ -565,6 +565,27 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
     Console(width=160).print(floor)
 
 
+# Before the timed runs, per task a controller that is not learned evaluated by both paths (the
+# batched one on its robust suite, the episode-by-episode one on a nominal episode, both with
+# robustness_v2 on a small grid): both then find their kernels in numba's cache, as they do from
+# a user's second run on. After an edit of a kernel's file (or in a fresh clone) the first run
+# compiles them instead, in every worker that meets them (the batched run measured 23-27 s here
+# right after such edits, 17.5 s warm).
+WARM_KERNELS = """
+import json, sys, dataclasses
+from fuzzygym.leaderboard import protocol, realaigym_robustness as rr
+suite, jobs = sys.argv[1], json.loads(sys.argv[2])
+small = dataclasses.replace(rr.V2, n_var=1, repetitions=1, perturbation_repetitions=1)
+seen = set()
+for controller, task, params, _ in jobs:
+    if task in seen or protocol.is_learned(controller):
+        continue
+    seen.add(task)
+    protocol.evaluate_sets(controller, task, [params], suite, (0,), robustness_v2_protocol=small)
+    protocol.evaluate_episodes(controller, task, params, "nominal", (0,), robustness_v2_protocol=small)
+"""
+
+
 def bench_leaderboard(workers: int, suite: str) -> None:
     """``scripts/leaderboard.py run-all``'s evaluations timed both ways in the same run, the same
     jobs with the same number of worker processes, each into a temporary store (no figures, no
@@ -590,6 +611,9 @@ def bench_leaderboard(workers: int, suite: str) -> None:
     board = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(board)
     jobs = board.jobs_for_all(suite)
+    warm = time.perf_counter()
+    subprocess.run([sys.executable, "-c", WARM_KERNELS, suite, json.dumps(jobs)], check=True)
+    print(f"warm-up (both paths' compiled kernels into numba's cache): {time.perf_counter() - warm:.1f} s")
     runs = {"episode by episode (before)": True, "batched (run-all now)": False}
     timings: dict[str, float] = {}
     tables: dict[str, list[dict]] = {}
