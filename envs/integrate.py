@@ -25,7 +25,6 @@ def rk4_batch(derivative: Callable) -> Callable:
     ``(N, n_actuated)``) and using ``params[i]``. ``t`` is not changed.
     """
 
-    @njit(error_model="numpy")
     def integrate(active, t, x, tau, params, h, substeps):
         n_env, n = x.shape
         # Scratch allocated here, not passed in: the compiler then knows it aliases nothing,
@@ -50,7 +49,22 @@ def rk4_batch(derivative: Callable) -> Callable:
                     xi[j] += (h / 6.0) * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j])
                 ti += h
 
-    return integrate
+    return njit(error_model="numpy")(_named_for(integrate, derivative))
+
+
+def _named_for(function: Callable, derivative: Callable) -> Callable:
+    """``function`` (made in a factory for ``derivative``) with the plant's function in its
+    qualified name. numba names a compiled function after its qualified name and a counter of
+    its process; a kernel loaded from the cache carries the names its compiling process gave
+    the functions compiled into it. Two plants' RK4s of one name and count, compiled in two
+    processes (two test workers, two run-all workers), then collide in a third that loads both
+    kernels: measured here, the second plant's step ran the first plant's RK4
+    (realaigym-pendubot's after an A2C training on vpend-gerber). With the plant in the name
+    they cannot."""
+    source = getattr(derivative, "py_func", derivative)
+    where = f"{source.__module__}.{source.__qualname__}".replace(".", "_")
+    function.__qualname__ = f"{function.__qualname__.rpartition('.')[0]}.{function.__name__}_{where}"
+    return function
 
 
 @functools.cache

@@ -76,6 +76,41 @@ def test_a_new_process_loads_every_kernel_from_the_cache():
     assert not compiled, f"compiled again instead of loaded from the cache: {compiled}"
 
 
+# Steps each named task's simulator once from one state and prints the states reached.
+STEP_CHILD = """
+import json, sys
+import numpy as np
+from fuzzygym.envs.core import TaskSimulator
+from fuzzygym.envs.tasks import get_task
+reached = {}
+for name in sys.argv[1:]:
+    task = get_task(name)
+    sim = TaskSimulator(task, 2)
+    sim.set_state(np.arange(2), np.tile(np.asarray(sim.initial_state) + 0.1, (2, 1)))
+    sim.step(np.full((2, task.plant_model.n_actuated), 0.3))
+    reached[name] = sim.state[0].tolist()
+print(json.dumps(reached))
+"""
+
+
+@pytest.mark.slow
+def test_kernels_cached_by_different_processes_step_their_own_plants_when_loaded_together(tmp_path):
+    """Two plants' step kernels compiled and cached by two processes, then loaded by a third:
+    each steps its own plant (numba names the RK4 compiled into a kernel after its qualified name
+    and a per-process counter; with one name for every plant's RK4 the second kernel loaded ran
+    the first one's, realaigym-pendubot's velocities never changing)."""
+    tasks = ["vpend-gerber", "realaigym-pendubot"]
+    cache = {"NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    for task in tasks:
+        run_child(STEP_CHILD.replace("sys.argv[1:]", repr([task])), **cache)
+    together = json.loads(run_child(STEP_CHILD.replace("sys.argv[1:]", repr(tasks)), **cache))
+    fresh = json.loads(
+        run_child(STEP_CHILD.replace("sys.argv[1:]", repr(tasks)), NUMBA_CACHE_DIR=str(tmp_path / "fresh"))
+    )
+    assert together == fresh
+    assert fresh["realaigym-pendubot"][2] != 0.1  # the step moved the velocity it started with
+
+
 def test_the_two_pendubots_have_kernels_of_their_own():
     # Their step kernels take the same argument types: only the cache name keeps them apart.
     first, second = PLANTS["pendubot"].derivative, PLANTS["realaigym-pendubot"].derivative
