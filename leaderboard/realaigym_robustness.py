@@ -75,8 +75,9 @@ perturbation pulses of episode ``r`` are drawn from ``default_rng([seed, PERTURB
 
 Measured here (one core, ``OMP_NUM_THREADS=1``): ``energy-lqr`` (paper defaults, seed 0) scores
 :data:`ENERGY_LQR_V2` (0.736 overall: model 73.8 %, velocity noise 47.6 %, torque noise 85.7 %,
-torque response 95.2 %, delay 57.1 %, perturbations 82 %); its 722 episodes, as one batch, took 4.6 s
-(and 12 s, keeping every trace, on an earlier, slower machine of this project).
+torque response 95.2 %, delay 57.1 %, perturbations 82 %); its 722 episodes, as one batch, took 3.8-4.8 s
+(4.6 s as the two batches they were before; 12 s, keeping every trace, on an earlier, slower
+machine of this project).
 """
 
 from __future__ import annotations
@@ -600,8 +601,9 @@ def robustness_v2_results(
     result, ``seconds`` aside (the whole call's), is the one :func:`robustness_v2` gives that set
     alone (each copy runs as it runs alone: tests). Only how each episode ends is kept
     (:func:`run_episode_ends`), so memory hardly grows with the sets (measured, energy-lqr, the
-    full protocol: 185 MB peak for one set, 181 MB for two, where keeping the traces took 426 MB
-    and 678 MB); time grows less than in proportion (4.6 s for one set, 7.0 s for two, here)."""
+    full protocol, in a process that had run one set before: 183 MB peak for one set, 189 MB for
+    two, where keeping the traces took 426 MB and 678 MB); time about in proportion (3.8-4.8 s
+    for one set, 9.1 s for two, here, twice each)."""
     start = time.perf_counter()
     copies = prepare(controller_name, task, params_list, seed=seed, protocol=protocol)
     ends = run_episode_ends(controller_name, copies.task, None, copies.episodes, per_episode=copies.values)
