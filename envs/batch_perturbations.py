@@ -236,9 +236,6 @@ def _delay(actions, rows, steps, ring, step, out):  # pragma: no cover - compile
             out[rows[r], k] = 0.0 if late < 0 else np.float64(ring[late % length, r, k])
 
 
-# --- observation side ----------------------------------------------------------------------
-
-
 @njit(inline="always")
 def _unit_clip(a):  # pragma: no cover - compiled
     """``numpy.clip(a, -1, 1)`` (NaN stays NaN)."""
@@ -277,6 +274,9 @@ def _pulsed(actions, rows, step, phase, period, duration, magnitude):  # pragma:
         pulse = magnitude[r] if since >= 0 and since % period[r] < duration[r] else 0.0
         for k in range(actions.shape[1]):
             actions[rows[r], k] = _unit_clip(actions[rows[r], k] + pulse)
+
+
+# --- observation side ----------------------------------------------------------------------
 
 
 class BatchObservationNoise(BatchLayer):
@@ -550,12 +550,6 @@ class BatchDisturbancePulses(BatchLayer):
         periods = self.period_steps.tolist()
         draws, which = self._seeded(seeds, lambda rng, period: int(rng.integers(0, period)), keys=periods)
         self.phase_steps = np.array(draws, dtype=np.int64)[which]
-
-    def pulse(self, step: int) -> np.ndarray:
-        """Each row's disturbance (action units) during control period ``step`` (0 = first)."""
-        since = step - self.phase_steps
-        on = (since >= 0) & (since % self.period_steps < self.duration_steps)
-        return np.where(on, self.magnitude, 0.0)
 
     def act(self, actions, step):
         actions = actions.copy()
