@@ -499,6 +499,21 @@ def test_the_resumable_sampler_proposes_what_optuna_alone_would_and_resumes_wher
     assert proposals(again) == proposals(plain)  # a new process continues the same sequence
 
 
+def test_workers_near_the_end_split_what_is_left_instead_of_each_asking_a_whole_batch():
+    """Two workers that both find 25 trials left each ask 13 (one trial over the budget, where a
+    whole batch each put 25 over it); a lone worker asks exactly what is left, as before."""
+    from fuzzygym.tuners.study import batch_size
+
+    assert batch_size(25, 300, 2) == 25
+    assert batch_size(25, 50, 2) == 25  # a whole batch each still fits
+    assert batch_size(25, 49, 2) == 25
+    assert batch_size(25, 40, 2) == 20
+    assert batch_size(25, 25, 2) == 13
+    assert batch_size(25, 12, 2) == 12  # no ever smaller batches: at least batch / workers
+    assert batch_size(25, 10, 4) == 7
+    assert [batch_size(25, left, 1) for left in (300, 25, 24, 1)] == [25, 25, 24, 1]
+
+
 def test_only_worker_0_takes_the_enqueued_base_trial(tmp_path):
     """On SQLite two workers could both pop the same waiting trial (no row lock), and the second
     to finish it would crash on "Cannot tell a COMPLETE trial": another worker leaves it to 0."""

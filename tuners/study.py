@@ -769,9 +769,11 @@ def run_trials(
     progress: bool | None = None,
     run_started: datetime.datetime | None = None,
     prepared: tuple[optuna.Study, Objective] | None = None,
+    workers: int = 1,
 ) -> optuna.Study:
     """Run this process's share of the study until it holds ``config.trials`` finished trials
-    (or the timeout passes, or Ctrl-C stops it)."""
+    (or the timeout passes, or Ctrl-C stops it); ``workers``: the processes sharing the study,
+    which split its last batches between them (:func:`batch_size`)."""
     study, objective = prepared or _prepare(config, worker)[:2]
     budget = Budget(study, config.trials, run_started or datetime.datetime.now())
     objective.guard = budget.check
@@ -803,13 +805,27 @@ def run_trials(
                 continue
             if config.batch > 1:
                 mirrored = mirrored or MirroredStudy(study, worker)
-                size = min(config.batch, config.trials - finished - running - ahead)
+                size = batch_size(config.batch, config.trials - finished - running - ahead, workers)
                 run_batch_of_trials(mirrored, objective, budget, size)
             else:
                 study.optimize(objective, n_trials=1, catch=(OverBudget,), gc_after_trial=False)
         bar.n = min(finished_trials(study), config.trials)
         bar.refresh()
     return study
+
+
+def batch_size(batch: int, remaining: int, workers: int) -> int:
+    """The trials of a worker's next batch when ``remaining`` trials of the budget are still to
+    start and ``workers`` processes share the study: a whole batch while each worker has one
+    left, then an equal share of what is left (at least ``batch / workers``, so the study ends in
+    one round of shares rather than ever smaller batches). A worker writes its batch only once
+    the sampler has drawn all of it, so without the shares two workers near the end both drew a
+    whole batch: one ran the last batch alone while the other's was failed over the budget (25 of
+    325 trials on PostgreSQL, about a tenth of the two workers' span)."""
+    if remaining >= workers * batch:
+        return batch
+    share = max(math.ceil(remaining / workers), math.ceil(batch / workers))
+    return min(batch, remaining, share)
 
 
 def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: Budget, size: int) -> None:
@@ -946,7 +962,8 @@ def _run_workers(config: TuneConfig, study: optuna.Study, run_started: datetime.
     env = {**os.environ, "OMP_NUM_THREADS": "1", START_GATE_ENV: str(gate)}
     command = [sys.executable, "-m", "fuzzygym.tuners.worker", worker_config.to_json()]
     processes = [
-        subprocess.Popen([*command, str(i), run_started.isoformat()], env=env) for i in range(config.workers)
+        subprocess.Popen([*command, str(i), run_started.isoformat(), str(config.workers)], env=env)
+        for i in range(config.workers)
     ]
     from tqdm import tqdm
 
@@ -990,15 +1007,17 @@ def _signal_all(processes: list[subprocess.Popen], signum: int) -> None:
 
 
 def worker_main(argv: list[str]) -> int:
-    """The body of ``python -m fuzzygym.tuners.worker CONFIG_JSON INDEX RUN_STARTED``."""
+    """The body of ``python -m fuzzygym.tuners.worker CONFIG_JSON INDEX RUN_STARTED WORKERS``."""
     config = TuneConfig.from_json(argv[0])
     run_started = datetime.datetime.fromisoformat(argv[2]) if len(argv) > 2 else None
     worker = int(argv[1])
+    workers = int(argv[3]) if len(argv) > 3 else 1
     try:
         study, objective, _, base = _prepare(config, worker)
         objective.warm_up(base, batched=config.batch > 1)
         wait_at_start_gate(worker)
-        run_trials(config, worker=worker, run_started=run_started, prepared=(study, objective))
+        prepared = (study, objective)
+        run_trials(config, worker=worker, run_started=run_started, prepared=prepared, workers=workers)
     except KeyboardInterrupt:
         return 130
     return 0

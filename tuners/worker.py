@@ -1,4 +1,5 @@
-"""One worker process of a study: ``python -m fuzzygym.tuners.worker CONFIG_JSON INDEX RUN_STARTED``.
+"""One worker process of a study: ``python -m fuzzygym.tuners.worker CONFIG_JSON INDEX RUN_STARTED
+WORKERS``.
 
 Started by :func:`fuzzygym.tuners.study.tune` for ``--workers N``. Each worker seeds its sampler
 from (seed, finished trials, INDEX), so that the workers explore different points. Ctrl-C
