@@ -31,11 +31,12 @@ collecting rollouts alone, with the batched / DummyVecEnv ratio. One thread
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import subprocess
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core, as the targets are stated
 
@@ -347,6 +348,32 @@ def _skfuzzy_fpd():
     return step
 
 
+@contextlib.contextmanager
+def sampling_clock(sampler_class: type) -> Iterator[list[float]]:
+    """Seconds spent in ``sampler_class``'s own sampling calls while the block runs (``[total]``,
+    read after the block): the class's methods timed in place, then restored."""
+    total = [0.0]
+    saved = {name: getattr(sampler_class, name) for name in ("sample_relative", "sample_independent")}
+
+    def timed(method: Callable) -> Callable:
+        def call(*args, **kwargs):
+            start = time.perf_counter()
+            try:
+                return method(*args, **kwargs)
+            finally:
+                total[0] += time.perf_counter() - start
+
+        return call
+
+    for name, method in saved.items():
+        setattr(sampler_class, name, timed(method))
+    try:
+        yield total
+    finally:
+        for name, method in saved.items():
+            setattr(sampler_class, name, method)
+
+
 def bench_tune(trials: int, batch: int, quick: bool) -> None:
     """The tuner's targets, each new path timed beside its reference in this run (SQLite file
     storage unless the row says otherwise).
@@ -357,7 +384,7 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
        told one trial at a time.
     2. A nominal 300-trial ``dr106-step`` ``fpid`` study: trials/s asked in batches against one at
        a time (``study.optimize``), TPE (with a constant liar in batches) and CMA-ES.
-    3. Two PostgreSQL workers against one, on the batched nominal study: the median of three pairs.
+    3. Two PostgreSQL workers against one, on the batched nominal study: the median of five pairs.
     4. Per storage, what Optuna's own writes cost per trial (a trivial objective), the floor under
        any study on that storage.
     """
@@ -430,7 +457,8 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
     # 2. the nominal study
     for sampler in ("tpe", "cmaes"):
         old, _ = study(f"nominal-{sampler}-1", trials=nominal_trials, sampler=sampler)
-        new, _ = study(f"nominal-{sampler}-{batch}", trials=nominal_trials, sampler=sampler, batch=batch)
+        with sampling_clock(optuna.samplers.TPESampler) as sampling:
+            new, _ = study(f"nominal-{sampler}-{batch}", trials=nominal_trials, sampler=sampler, batch=batch)
         table.add_row(
             f"nominal {nominal_trials}-trial study, {sampler}: trials/s one at a time vs in batches"
             f" of {batch}",
@@ -439,6 +467,15 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
             f"{old / new:.1f}x",
             ">= 10x",
         )
+        if sampler == "tpe":
+            table.add_row(
+                f"  TPE's own sampling in the batched study: {sampling[0]:.2f} s of its {new:.2f} s;"
+                " the reference's time over that alone (no evaluation or storage could pass it)",
+                f"{old:.1f} s",
+                f"{sampling[0]:.2f} s",
+                f"{old / sampling[0]:.1f}x",
+                "",
+            )
     journal_old, _ = study("journal-1", f"journal:{folder / 'j1.log'}", trials=nominal_trials)
     journal_new, _ = study("journal-b", f"journal:{folder / 'jb.log'}", trials=nominal_trials, batch=batch)
     table.add_row(
@@ -459,8 +496,8 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
         return len(done) / (last - first).total_seconds()
 
     # What two processes can gain on this machine at all: two CPU-bound loops at once against
-    # one alone (vCPUs shared with other tenants gave 1.2x to 1.9x here, so it is measured beside
-    # each pair of studies, and the pairs are run three times: the median is the figure).
+    # one alone (vCPUs shared with other tenants gave 1.07x to 3.2x here, so it is measured beside
+    # each pair of studies, and the pairs are run five times: the median is the figure).
     spin = [sys.executable, "-c", "x = 0\nfor i in range(6_000_000): x += i * i % 7"]
 
     def ceiling() -> float:
@@ -473,7 +510,7 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
             process.wait()
         return 2 * alone / (time.perf_counter() - start)
 
-    rounds = 3
+    rounds = 5
     ceilings, rates, walls = [], [], []
     if postgres_bin() is not None:
         with local_postgres() as url:
