@@ -20,3 +20,22 @@ def postgres_url():
         )
     with local_postgres() as url:
         yield url
+
+
+@pytest.fixture
+def load_script():
+    """``load_script(name)``: ``scripts/<name>.py`` as a module named ``script_<name>`` (its own
+    name would shadow a package: ``leaderboard.py``)."""
+    import importlib.util
+    from pathlib import Path
+
+    folder = Path(__file__).resolve().parent.parent / "scripts"
+
+    def load(name: str):
+        spec = importlib.util.spec_from_file_location(f"script_{name}", folder / f"{name}.py")
+        assert spec is not None and spec.loader is not None
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        return module
+
+    return load

@@ -1,0 +1,75 @@
+"""scripts/tuned_recheck.py: the studies behind the shipped tuned sets repeat through today's
+tuner, and a table that does not is reported cell by cell."""
+
+from __future__ import annotations
+
+import csv
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+
+from fuzzygym.tuned import SHIPPED_TUNED_DIR
+
+# How closely a re-run must repeat the shipped table, relative, per cell. Measured on this AMD
+# EPYC (AVX2), which ran the shipped studies: the first 50 trials of dr106-step/fpid repeat to the
+# bit, also with numba compiling for a generic x86-64 and numpy's AVX2 paths off
+# (NUMBA_CPU_NAME=generic NPY_DISABLE_CPU_FEATURES=X86_V3); no AVX-512 machine was at hand. Every
+# plant parameter nudged by 1 and by 4 ulps (a bias at every step, where another CPU's libm gives
+# other last bits in some) moved the cells by at most 2.4e-7 and 1.5e-7, the same trials asked;
+# 1e-6 is 4x that. The tampered cell below (1e-5) is caught.
+RTOL = 1e-6
+
+
+@pytest.mark.slow
+def test_the_shipped_dr106_fpid_study_repeats_its_first_two_batches(tmp_path, load_script):
+    """The base set, TPE's 24 random start-up trials and one batch it asked with a constant
+    liar: 50 trials, each on the nominal plant and 48 worlds, against the shipped table."""
+    shipped = SHIPPED_TUNED_DIR / "dr106-step" / "fpid.yaml"
+    result = load_script("tuned_recheck").recheck(shipped, 50, RTOL, tmp_path)
+    assert result["rows"] == 50 and result["cells"] == 50 * 57
+    assert result["matches"], result["beyond"]
+
+
+def _tampered_copy(folder: Path, line: int, column: str, factor: float) -> str:
+    """The shipped dr106-step/fpid set and trials table in ``folder``, one cell scaled."""
+    target = folder / "dr106-step"
+    target.mkdir(parents=True)
+    shutil.copy(SHIPPED_TUNED_DIR / "dr106-step" / "fpid.yaml", target / "fpid.yaml")
+    with (SHIPPED_TUNED_DIR / "dr106-step" / "fpid.trials.csv").open(newline="") as handle:
+        rows = list(csv.reader(handle))
+    index = rows[0].index(column)
+    original = rows[line - 1][index]
+    rows[line - 1][index] = repr(float(original) * factor)
+    with (target / "fpid.trials.csv").open("w", newline="") as handle:
+        csv.writer(handle).writerows(rows)
+    return original
+
+
+def test_a_cell_that_differs_is_named_and_a_tolerance_admits_it(tmp_path, capsys, load_script):
+    script = load_script("tuned_recheck")
+    original = _tampered_copy(tmp_path / "tuned", 4, "metric:itae", 1 + 1e-5)
+    args = ["--tuned", str(tmp_path / "tuned"), "--only", "dr106-step/fpid", "--trials", "5"]
+    assert script.main([*args, "--rtol", str(RTOL)]) == 1
+    out = capsys.readouterr().out
+    assert f"dr106-step/fpid: line 4, metric:itae: shipped '{float(original) * (1 + 1e-5)!r}', re-run" in out
+    assert f"'{original}'" in out  # the re-run gives the shipped value back
+    assert script.main([*args, "--rtol", "1e-4", "--json"]) == 0
+    (result,) = json.loads(capsys.readouterr().out)
+    assert result["differing"] == 1 and result["worst"] == pytest.approx(1e-5, rel=1e-3)
+
+
+def test_sets_without_a_trials_table_are_skipped_and_bad_arguments_are_named(capsys, load_script):
+    script = load_script("tuned_recheck")
+    assert script.main(["--only", "realaigym-pendubot/pendubot-fuzzy", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == [
+        {"set": "realaigym-pendubot/pendubot-fuzzy", "skipped": "no trials table"}
+    ]
+    for argv, message in (
+        (["--trials", "0"], "--trials 0: give at least 1"),
+        (["--rtol", "nan"], "--rtol nan: give a finite number >= 0"),
+        (["--only", "dr106-step/nothing"], "--only dr106-step/nothing: no such shipped set"),
+    ):
+        assert script.main(argv) == 2
+        assert message in capsys.readouterr().err
