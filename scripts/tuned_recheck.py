@@ -25,7 +25,7 @@ the swing-up's worlds flipped between caught and not (1.0): a chaotic study's ta
 only bit for bit.
 
 Exit status: 0 when every rechecked table matches, 1 when one differs (the first differing
-cells are printed), 2 on a bad argument.
+cells are printed), 2 on a bad argument or a set whose file or command cannot be read.
 """
 
 from __future__ import annotations
@@ -111,7 +111,12 @@ def recheck(path: Path, trials: int | None, rtol: float, folder: Path) -> dict[s
 
     name = f"{path.parent.name}/{path.stem}"
     table = path.with_name(f"{path.stem}.trials.csv")
-    data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as error:
+        raise ValueError(f"tuned set {path} cannot be read ({error})") from None
+    if not isinstance(data, dict):
+        raise ValueError(f"tuned set {path} holds {type(data).__name__}, not a mapping of its fields")
     command = " ".join(str(data.get("command") or "").split())
     config = study_config(command, path) if command and table.is_file() else None
     if config is None:
@@ -172,7 +177,11 @@ def main(argv: list[str] | None = None) -> int:
     results = []
     with tempfile.TemporaryDirectory(prefix="fuzzygym-recheck-") as folder:
         for path in track(paths, description="re-running studies", disable=args.json, transient=True):
-            results.append(recheck(path, args.trials, args.rtol, Path(folder)))
+            try:
+                results.append(recheck(path, args.trials, args.rtol, Path(folder)))
+            except ValueError as error:  # a set that cannot be read, a command that does not parse
+                print(f"tuned_recheck.py: error: {error}", file=sys.stderr)
+                return 2
     if args.json:
         print(json.dumps(results, indent=2))
     else:

@@ -60,13 +60,20 @@ def test_a_cell_that_differs_is_named_and_a_tolerance_admits_it(tmp_path, capsys
     assert result["differing"] == 1 and result["worst"] == pytest.approx(1e-5, rel=1e-3)
 
 
-def test_sets_without_a_trials_table_are_skipped_and_bad_arguments_are_named(capsys, load_script):
+def test_sets_without_a_trials_table_are_skipped_and_bad_input_is_named(tmp_path, capsys, load_script):
     script = load_script("tuned_recheck")
+    unreadable, garbled = tmp_path / "unreadable", tmp_path / "garbled"
+    _tampered_copy(unreadable, 4, "metric:itae", 1.0)
+    (unreadable / "dr106-step" / "fpid.yaml").write_text("task: [dr106-step\n")
+    _tampered_copy(garbled, 4, "metric:itae", 1.0)
+    (garbled / "dr106-step" / "fpid.yaml").write_text("command: python scripts/tune.py --trials many\n")
     assert script.main(["--only", "realaigym-pendubot/pendubot-fuzzy", "--json"]) == 0
     assert json.loads(capsys.readouterr().out) == [
         {"set": "realaigym-pendubot/pendubot-fuzzy", "skipped": "no trials table"}
     ]
     for argv, message in (
+        (["--tuned", str(unreadable), "--only", "dr106-step/fpid"], "cannot be read"),
+        (["--tuned", str(garbled), "--only", "dr106-step/fpid"], "does not parse as tune.py's"),
         (["--trials", "0"], "--trials 0: give at least 1"),
         (["--rtol", "nan"], "--rtol nan: give a finite number >= 0"),
         (["--only", "dr106-step/nothing"], "--only dr106-step/nothing: no such shipped set"),
