@@ -4,7 +4,6 @@ would fail here) and its --help reads."""
 
 import argparse
 import dataclasses
-import importlib.util
 import os
 import subprocess
 import sys
@@ -45,14 +44,6 @@ def test_tune_imports_the_leaderboard_package_not_the_script():
 # --- one source of defaults: each command's options are its dataclasses' fields ---------------
 
 
-def load_script(name: str):
-    """A script as a module under a name of its own (``leaderboard.py`` would shadow the package)."""
-    spec = importlib.util.spec_from_file_location(f"script_{name}", SCRIPTS[0].parent / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def subparsers(parser: argparse.ArgumentParser) -> dict[str, argparse.ArgumentParser]:
     actions = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
     return dict(actions[0].choices) if actions else {}
@@ -63,9 +54,9 @@ def option_dests(parser: argparse.ArgumentParser) -> set[str]:
     return {a.dest for a in parser._actions if not isinstance(a, skip)}
 
 
-def commands():
+def commands(load_script):
     """Each command: (name, parser, its dataclasses, arguments its required options need, the
-    fields that are deliberately not options)."""
+    fields that are deliberately not options); ``load_script``: conftest's fixture."""
     from fuzzygym.baselines.optimize import OptimizeConfig
     from fuzzygym.baselines.train import TrainCommand, TrainConfig
     from fuzzygym.leaderboard.cli_config import SUBCOMMANDS, BoardOptions
@@ -90,11 +81,11 @@ def commands():
         yield f"leaderboard.py {name}", sub, (SUBCOMMANDS[name][0],), required.get(name, []), set()
 
 
-def test_every_option_is_a_field_with_the_fields_default():
+def test_every_option_is_a_field_with_the_fields_default(load_script):
     from fuzzygym.envs.cli_args import default_of, flag_of, options, values
 
     seen = []
-    for name, parser, classes, required, not_options in commands():
+    for name, parser, classes, required, not_options in commands(load_script):
         seen.append(name)
         fields = [f for cls in classes for f in options(cls)]
         everything = {f.name for cls in classes for f in dataclasses.fields(cls)}
@@ -118,11 +109,11 @@ def test_every_option_is_a_field_with_the_fields_default():
     assert len(seen) == 6
 
 
-def test_help_shows_the_dataclass_defaults():
+def test_help_shows_the_dataclass_defaults(load_script):
     from fuzzygym.tuners.study import TuneConfig
 
     assert TuneConfig().trials == 150  # README: `make tune` runs 150 trials
-    for name, parser, _, _, _ in commands():
+    for name, parser, _, _, _ in commands(load_script):
         text = parser.format_help()
         for action in parser._actions:
             if action.help and "%(default)s" in action.help:

@@ -32,12 +32,19 @@ def test_the_shipped_dr106_fpid_study_repeats_its_first_two_batches(tmp_path, lo
     assert result["matches"], result["beyond"]
 
 
-def _tampered_copy(folder: Path, line: int, column: str, factor: float) -> str:
-    """The shipped dr106-step/fpid set and trials table in ``folder``, one cell scaled."""
+def _shipped_copy(folder: Path) -> Path:
+    """The shipped dr106-step/fpid set and trials table copied into ``folder``; their folder."""
     target = folder / "dr106-step"
     target.mkdir(parents=True)
-    shutil.copy(SHIPPED_TUNED_DIR / "dr106-step" / "fpid.yaml", target / "fpid.yaml")
-    with (SHIPPED_TUNED_DIR / "dr106-step" / "fpid.trials.csv").open(newline="") as handle:
+    for name in ("fpid.yaml", "fpid.trials.csv"):
+        shutil.copy(SHIPPED_TUNED_DIR / "dr106-step" / name, target / name)
+    return target
+
+
+def _tampered_copy(folder: Path, line: int, column: str, factor: float) -> str:
+    """:func:`_shipped_copy` with one cell of the table scaled; the cell's shipped text."""
+    target = _shipped_copy(folder)
+    with (target / "fpid.trials.csv").open(newline="") as handle:
         rows = list(csv.reader(handle))
     index = rows[0].index(column)
     original = rows[line - 1][index]
@@ -63,10 +70,8 @@ def test_a_cell_that_differs_is_named_and_a_tolerance_admits_it(tmp_path, capsys
 def test_sets_without_a_trials_table_are_skipped_and_bad_input_is_named(tmp_path, capsys, load_script):
     script = load_script("tuned_recheck")
     unreadable, garbled = tmp_path / "unreadable", tmp_path / "garbled"
-    _tampered_copy(unreadable, 4, "metric:itae", 1.0)
-    (unreadable / "dr106-step" / "fpid.yaml").write_text("task: [dr106-step\n")
-    _tampered_copy(garbled, 4, "metric:itae", 1.0)
-    (garbled / "dr106-step" / "fpid.yaml").write_text("command: python scripts/tune.py --trials many\n")
+    (_shipped_copy(unreadable) / "fpid.yaml").write_text("task: [dr106-step\n")
+    (_shipped_copy(garbled) / "fpid.yaml").write_text("command: python scripts/tune.py --trials many\n")
     assert script.main(["--only", "realaigym-pendubot/pendubot-fuzzy", "--json"]) == 0
     assert json.loads(capsys.readouterr().out) == [
         {"set": "realaigym-pendubot/pendubot-fuzzy", "skipped": "no trials table"}
