@@ -589,7 +589,8 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
             )
             start = time.perf_counter()
             for _ in range(4):
-                ids = rdb_batch.create_running_trials(storage, batched._study_id, [template] * 25, True)
+                ids = rdb_batch.reserve_running_trials(storage, batched._study_id, 25, True)
+                rdb_batch.fill_running_trials(storage, [i for i, _ in ids], [template] * 25)
                 rdb_batch.end_trials(
                     storage,
                     [

@@ -49,9 +49,12 @@ def test_the_population_samplers_are_the_batched_ones():
     assert isinstance(make_sampler("qmc", 0, 1), optuna.samplers.QMCSampler)
 
 
-def test_a_batch_of_trials_is_written_in_one_transaction_and_ended_in_another(tmp_path, monkeypatch):
-    """Per batch, the storage gets the new trials with their parameters and attributes in one
-    write transaction and their ends in another; the sampler's state is saved once per batch.
+def test_a_batch_of_trials_is_reserved_in_one_transaction_drawn_into_another_and_ended_in_a_third(
+    tmp_path, monkeypatch
+):
+    """Per batch, the storage gets the new trials reserved (running, counted against the budget)
+    in one write transaction, their parameters and attributes once drawn in a second, and their
+    ends in a third; the sampler's state is saved once per batch.
     Counted on SQLite itself: transactions of this thread that wrote something (the heartbeat
     thread beats on its own clock)."""
     import threading
@@ -110,8 +113,9 @@ def test_a_batch_of_trials_is_written_in_one_transaction_and_ended_in_another(tm
     assert calls["create_new_trial"] == 1
     assert calls["set_trial_param"] == len(trials[0].params)
     assert calls["set_trial_state_values"] == 1  # the enqueued trial taken to running
-    # three more batches of four trials: a creation, an ending and the sampler's state each
-    assert counts[1] - counts[0] <= 3 * 3, counts
+    # three more batches of four trials: a reservation, the parameters, an ending and the
+    # sampler's state each
+    assert counts[1] - counts[0] <= 3 * 4, counts
     assert all(t.user_attrs["worker"] == 0 for t in trials)
     assert all("metrics" in t.user_attrs for t in trials if t.state == TrialState.COMPLETE)
 
@@ -247,6 +251,140 @@ def test_the_batched_path_reads_a_trial_as_optunas_storage_builds_it(tmp_path, b
     assert rdb_batch.read_trials(storage, list(reversed(ids))) == optunas  # in id order
     assert rdb_batch.read_trials(storage, ids[1:3]) == optunas[1:3]  # exactly the ids asked
     assert rdb_batch.read_trials(storage, []) == []
+
+
+@pytest.mark.parametrize("backend", ["sqlite", "postgresql"])
+def test_a_reserved_batch_takes_only_the_room_left_in_the_budget(tmp_path, backend, request):
+    """A batch's trials are reserved running, without parameters, counted against the budget in
+    the reserving transaction: finished, waiting and running trials hold their places, a failed
+    one does not; what fits is numbered after the others, and the drawn parameters are written
+    into it afterwards."""
+    import datetime
+
+    from fuzzygym.tuners import rdb_batch
+
+    url = request.getfixturevalue("postgres_url") if backend == "postgresql" else f"sqlite:///{tmp_path}/r.db"
+    storage = RDBStorage(url)
+    study = _every_kind_of_trial(storage)  # 6 trials: 2 complete, pruned, failed, running, waiting
+    sid = study._study_id
+    reserved = rdb_batch.reserve_running_trials(storage, sid, 5, False, rdb_batch.Room(8))
+    assert [number for _, number in reserved] == [6, 7, 8]  # 5 count, the failed trial does not
+    assert rdb_batch.reserve_running_trials(storage, sid, 5, False, rdb_batch.Room(8)) == []
+    assert len(storage.get_all_trials(sid)) == 9  # what found no room left no trace
+    # a running trial started before ``running_since`` holds no place (a killed run's, on a
+    # storage without heartbeats); without a room, the size asked
+    later = datetime.datetime.now() + datetime.timedelta(hours=1)
+    assert len(rdb_batch.reserve_running_trials(storage, sid, 9, False, rdb_batch.Room(9, later))) == 5
+    assert len(rdb_batch.reserve_running_trials(storage, sid, 2, False)) == 2
+
+    ids = [trial_id for trial_id, _ in reserved]
+    assert all(
+        storage.get_trial(i).state == TrialState.RUNNING and not storage.get_trial(i).params for i in ids
+    )
+    distribution = optuna.distributions.FloatDistribution(-1, 1)
+    templates = [
+        optuna.trial.create_trial(
+            state=TrialState.RUNNING,
+            params={"x": x},
+            distributions={"x": distribution},
+            user_attrs={"worker": 1},
+            system_attrs={"fuzzygym.k": [x]},
+        )
+        for x in (0.25, -0.5, 0.75)
+    ]
+    rdb_batch.fill_running_trials(storage, ids, templates)
+    for trial_id, template in zip(ids, templates):
+        trial = storage.get_trial(trial_id)
+        assert (trial.params, trial.distributions, trial.user_attrs) == (
+            template.params,
+            template.distributions,
+            template.user_attrs,
+        )
+        assert trial.system_attrs == template.system_attrs
+    with pytest.raises(ValueError):  # "x" was a float in [-1, 1] in this study
+        rdb_batch.fill_running_trials(
+            storage,
+            ids[:1],
+            [
+                optuna.trial.create_trial(
+                    state=TrialState.RUNNING,
+                    params={"x": 2},
+                    distributions={"x": optuna.distributions.IntDistribution(0, 5)},
+                )
+            ],
+        )
+    storage.set_trial_state_values(ids[0], TrialState.FAIL)
+    with pytest.raises(optuna.exceptions.UpdateFinishedTrialError):
+        rdb_batch.fill_running_trials(storage, ids[:1], templates[:1])
+
+
+@pytest.mark.parametrize("backend", ["sqlite", "postgresql"])
+def test_workers_reserving_at_once_never_take_more_than_the_budget(tmp_path, backend, request):
+    """Four threads, each with its own storage (connections), reserve a batch of 3 on one study at
+    the same moment, three rounds, on a budget of 20: the first round fits (12), the second has
+    room for 8 of its 12, the third for none; they take exactly the budget between them. (With the
+    count taken before the insert, outside its lock, 4 threads reserving until none was left took
+    29 trials of a budget of 20 here.)"""
+    import threading
+
+    from fuzzygym.tuners import rdb_batch
+
+    url = request.getfixturevalue("postgres_url") if backend == "postgresql" else f"sqlite:///{tmp_path}/w.db"
+    sid = optuna.create_study(storage=RDBStorage(url), study_name="race")._study_id
+    rounds = threading.Barrier(4)
+    taken: list[list[list[int]]] = [[] for _ in range(4)]  # per thread, per round, the numbers
+    errors: list[BaseException] = []
+
+    def worker(k: int) -> None:
+        try:
+            storage = RDBStorage(url)
+            for _ in range(3):
+                rounds.wait()
+                got = rdb_batch.reserve_running_trials(storage, sid, 3, False, rdb_batch.Room(20))
+                taken[k].append([number for _, number in got])
+        except BaseException as error:  # pragma: no cover - reported below
+            errors.append(error)
+            rounds.abort()
+
+    threads = [threading.Thread(target=worker, args=(k,)) for k in range(4)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert not errors, errors
+    assert [len(numbers[0]) for numbers in taken] == [3, 3, 3, 3]
+    # one after another: 3, 3, then the 2 left, then none
+    assert sorted(len(numbers[1]) for numbers in taken) == [0, 2, 3, 3]
+    assert all(numbers[2] == [] for numbers in taken)
+    assert sorted(n for per_round in taken for numbers in per_round for n in numbers) == list(range(20))
+    assert len(RDBStorage(url).get_all_trials(sid)) == 20
+
+
+@pytest.mark.parametrize("backend", ["sqlite", "journal"])
+def test_a_batch_stopped_while_it_is_drawn_leaves_no_trial_running(tmp_path, backend):
+    """Ctrl-C while the sampler draws a batch: the batch's trials (reserved on SQLite before the
+    draw) end failed in the mirror and on the storage, so none holds a place in the budget."""
+    from fuzzygym.tuners.batched import MirroredStudy
+    from fuzzygym.tuners.storage import open_storage
+
+    path = tmp_path / ("s.db" if backend == "sqlite" else "j.log")
+    storage = open_storage(str(path) if backend == "sqlite" else f"journal:{path}")
+    study = optuna.create_study(storage=storage, study_name="stopped")
+    mirrored = MirroredStudy(study)
+    drawn = []
+
+    def suggest(trial):
+        if len(drawn) == 2:
+            raise KeyboardInterrupt
+        drawn.append(trial.suggest_float("x", 0, 1))
+        return {"x": drawn[-1]}
+
+    with pytest.raises(KeyboardInterrupt):
+        mirrored.ask_many(suggest, 4)
+    states = [t.state for t in study.get_trials()]
+    assert TrialState.RUNNING not in states
+    assert states == ([TrialState.FAIL] * 4 if backend == "sqlite" else [])  # the journal writes once drawn
+    assert [t.state for t in mirrored.mirror.get_trials()] == [TrialState.FAIL] * 3
 
 
 def test_a_batched_second_worker_runs_while_the_base_set_waits_for_worker_0(tmp_path):

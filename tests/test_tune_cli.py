@@ -217,6 +217,8 @@ def test_two_workers_finish_exactly_the_budget(tmp_path, batch):
     assert len(done) == 10
     assert {t.user_attrs.get("worker") for t in done} == {0, 1}
     assert all(t.state != TrialState.RUNNING for t in study.trials)
+    if batch > 1:  # a batch is reserved within the budget before it is drawn: none fails unrun
+        assert not [t.number for t in study.trials if t.user_attrs.get("over_budget")]
     assert (
         json.loads(result.stdout)["trials"]["complete"] + json.loads(result.stdout)["trials"]["pruned"] == 10
     )

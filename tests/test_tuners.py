@@ -471,6 +471,8 @@ def test_two_workers_on_postgresql_share_one_study(postgres_url, tmp_path, batch
     assert len(done) == 16  # exact: a worker starts no trial the others' running ones would overrun
     workers = {t.user_attrs.get("worker") for t in study.trials} - {None}
     assert workers == {0, 1}
+    if batch != "1":  # a batch is reserved within the budget before it is drawn: none fails unrun
+        assert not [t.number for t in study.trials if t.user_attrs.get("over_budget")]
 
 
 @pytest.mark.parametrize("sampler", ["tpe", "random", "cmaes"])

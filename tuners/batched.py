@@ -8,9 +8,10 @@ So a batched run keeps a *mirror* of the study in this process — an Optuna stu
 the trials are asked, pruned and told through Optuna's ask/tell, and the study's storage
 receives what Optuna needs of each trial:
 
-1. the trial, created running with its parameters and attributes in one write (so other
-   workers, the trial budget and optuna-dashboard see it run, and the heartbeat marks it failed
-   if this process dies);
+1. the trial, reserved running before its parameters are drawn — on an RDB storage a batch of
+   them in one write that counts them against the budget beside the other workers' trials — and
+   then its parameters and attributes in one write (so other workers, the trial budget and
+   optuna-dashboard see it run, and the heartbeat marks it failed if this process dies);
 2. when it ends, the attributes set while it ran (metrics, constraints, the sampler's), its
    intermediate values where something reads them — all of a completed trial's (the pruner
    compares later trials with them), only the last of a pruned one's (TPE ranks pruned trials
@@ -116,41 +117,65 @@ class MirroredStudy:
         drawn by ``suggest(trial)``, then written to the storage as a running trial."""
         return self.ask_many(suggest, 1)[0]
 
-    def ask_many(self, suggest: Callable[[optuna.Trial], dict[str, Any]], size: int) -> list[Pending]:
-        """``size`` trials asked of the mirror one after another, then written to the storage as
-        running trials: on an RDB storage all new ones in one transaction (:mod:`rdb_batch`)."""
-        asked = []
-        for _ in range(size):
-            waiting = self._take_waiting()
-            if waiting is not None:
-                fixed = waiting.system_attrs.get("fixed_params", {})
-                self.mirror.enqueue_trial(fixed, user_attrs=waiting.user_attrs)
-            trial = self.mirror.ask()
-            params = suggest(trial)
-            asked.append((trial, params, self._frozen(trial), waiting))
+    def ask_many(
+        self,
+        suggest: Callable[[optuna.Trial], dict[str, Any]],
+        size: int,
+        room: rdb_batch.Room | None = None,
+    ) -> list[Pending]:
+        """Up to ``size`` trials asked of the mirror one after another, their parameters drawn by
+        ``suggest(trial)``, and written to the storage as running trials.
+
+        On an RDB storage the new trials are first reserved, running and counted against
+        ``room`` (the budget) in one transaction, then drawn, then their parameters and
+        attributes written in another (:mod:`rdb_batch`): a worker's batch counts for the
+        others from before its sampler draws it (as Optuna's own ``ask`` creates the trial
+        first), so workers never draw more than the budget between them, and the batch may come
+        back shorter than ``size``. Other storages create each trial with its parameters once
+        drawn (Optuna's public calls; the caller fails any that find the budget filled)."""
+        taken: list[FrozenTrial] = []
+        while len(taken) < size and (waiting := self._take_waiting()) is not None:
+            taken.append(waiting)
         beats = is_heartbeat_enabled(self.storage)
-        templates = [
-            optuna.trial.create_trial(
-                state=TrialState.RUNNING,
-                params=frozen.params,
-                distributions=frozen.distributions,
-                user_attrs=frozen.user_attrs,
-                system_attrs=frozen.system_attrs,
+        together = rdb_batch.supports(self.storage)
+        reserved: list[tuple[int, int]] = []
+        if together:
+            reserved = rdb_batch.reserve_running_trials(
+                self.storage, self.study_id, size - len(taken), beats, room
             )
-            for _, _, frozen, waiting in asked
-            if waiting is None
-        ]
-        if rdb_batch.supports(self.storage):
-            created = iter(rdb_batch.create_running_trials(self.storage, self.study_id, templates, beats))
-        else:
-            created = iter(self._create_one_by_one(templates, beats))
-        new = iter(templates)
-        batch = []
-        for trial, params, frozen, waiting in asked:
-            if waiting is None:
-                storage_id, number = next(created)
-                written = next(new)
+            size = len(taken) + len(reserved)
+        trials: list[optuna.Trial] = []
+        drawn: list[tuple[dict[str, Any], FrozenTrial]] = []  # per trial, its parameter set
+        try:
+            for slot in range(size):
+                if slot < len(taken):
+                    fixed = taken[slot].system_attrs.get("fixed_params", {})
+                    self.mirror.enqueue_trial(fixed, user_attrs=taken[slot].user_attrs)
+                trials.append(self.mirror.ask())
+                params = suggest(trials[-1])
+                drawn.append((params, self._frozen(trials[-1])))
+            templates = [
+                optuna.trial.create_trial(
+                    state=TrialState.RUNNING,
+                    params=frozen.params,
+                    distributions=frozen.distributions,
+                    user_attrs=frozen.user_attrs,
+                    system_attrs=frozen.system_attrs,
+                )
+                for _, frozen in drawn[len(taken) :]
+            ]
+            if together:
+                rdb_batch.fill_running_trials(self.storage, [trial_id for trial_id, _ in reserved], templates)
+                created = reserved
             else:
+                created = list(self._create_one_by_one(templates, beats))
+        except BaseException:
+            self._abandon(trials, [t._trial_id for t in taken] + [trial_id for trial_id, _ in reserved])
+            raise
+        batch = []
+        for slot, (trial, (params, frozen)) in enumerate(zip(trials, drawn)):
+            if slot < len(taken):
+                waiting = taken[slot]
                 storage_id, number = waiting._trial_id, waiting.number
                 # past Optuna's cache where there is one: it knows only the trials it has read
                 writer = rdb_batch.backend(self.storage) or self.storage
@@ -162,9 +187,22 @@ class MirroredStudy:
                 written = self.storage.get_trial(storage_id)
                 if beats:  # from its first moment: a trial never beaten never goes stale
                     cast(BaseHeartbeat, self.storage).record_heartbeat(storage_id)
+            else:
+                storage_id, number = created[slot - len(taken)]
+                written = templates[slot - len(taken)]
             self._known.add(storage_id)
             batch.append(Pending(trial, storage_id, number, params, written))
         return batch
+
+    def _abandon(self, trials: Sequence[optuna.Trial], storage_ids: Sequence[int]) -> None:
+        """A batch stopped while it was drawn (Ctrl-C, a parameter the storage refused): its
+        trials failed in the mirror and on the storage, none left running to hold the budget."""
+        for trial in trials:
+            with contextlib.suppress(Exception):
+                self.mirror.tell(trial, state=TrialState.FAIL)
+        for storage_id in storage_ids:
+            with contextlib.suppress(Exception):
+                self.storage.set_trial_state_values(storage_id, state=TrialState.FAIL)
 
     def _create_one_by_one(self, templates: Sequence[FrozenTrial], beats: bool) -> Iterator[tuple[int, int]]:
         for template in templates:

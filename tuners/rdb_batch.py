@@ -5,7 +5,9 @@ trial up, looks for an earlier use of the name in the study (to check the distri
 and flushes. Measured here (``scripts/bench.py tune``, the per-trial floor), creating one
 13-parameter trial costs 27 ms on SQLite, more than the trial's batched rollouts; ending it
 costs another transaction per attribute, report and value. A batched study knows the whole
-batch at once, so it creates the batch in one transaction and ends it in another, through
+batch at once, so it reserves the batch's trials in one transaction (counted against the
+study's budget there, so that workers never draw more than it between them), writes their
+parameters and attributes in a second once they are drawn, and ends them in a third, through
 Optuna's own table models and its own ``*_without_commit`` helpers, with the same locking as
 Optuna's ``create_new_trial`` (the study row ``FOR UPDATE``, the numbers counted after the
 insert) and the same checks (a parameter's distribution against the study's earlier one, a
@@ -66,31 +68,128 @@ def supports(storage: optuna.storages.BaseStorage) -> bool:
     return backend(storage) is not None
 
 
-def create_running_trials(
-    storage: optuna.storages.BaseStorage, study_id: int, templates: Sequence[FrozenTrial], heartbeat: bool
+@dataclass(frozen=True)
+class Room:
+    """What a batch may start: trials count toward a budget of ``limit`` when they are finished
+    (complete, pruned), waiting (enqueued), or running — every running trial where
+    ``running_since`` is ``None`` (a storage with heartbeats fails dead workers' trials), else
+    those started since then (local time, as ``FrozenTrial.datetime_start``)."""
+
+    limit: int
+    running_since: datetime.datetime | None = None
+
+
+def reserve_running_trials(
+    storage: optuna.storages.BaseStorage,
+    study_id: int,
+    size: int,
+    heartbeat: bool,
+    room: Room | None = None,
 ) -> list[tuple[int, int]]:
-    """Create one running trial per template (its parameters, user and system attributes), with
-    a first heartbeat where ``heartbeat``; returns each trial's ``(trial_id, number)`` in order.
+    """Create up to ``size`` running trials without parameters yet, with a first heartbeat where
+    ``heartbeat``, in one transaction; returns each one's ``(trial_id, number)`` in order.
+
+    With ``room``, only as many as the budget still has room for beside the study's other
+    trials, counted inside the transaction: two workers reserving at once (each its batch, then
+    drawing its parameters) get at most the budget between them, never a trial to fail unrun.
+    The trials are inserted before they are counted, as in Optuna's ``create_new_trial``: the
+    insert takes the write lock on SQLite (which has no ``SELECT ... FOR UPDATE``), the study
+    row's lock serialises PostgreSQL; what the count leaves no room for is deleted unwritten.
+    :func:`fill_running_trials` then writes their parameters and attributes.
+    """
+    rdb = _rdb(storage)
+    if size <= 0:
+        return []
+    with _create_scoped_session(rdb.scoped_session) as session:
+        models.StudyModel.find_or_raise_by_id(study_id, session, for_update=True)
+        now = datetime.datetime.now()
+        trials = [
+            models.TrialModel(study_id=study_id, number=None, state=TrialState.RUNNING, datetime_start=now)
+            for _ in range(size)
+        ]
+        session.add_all(trials)
+        session.flush()  # the ids, and the write lock, before anything is counted
+        trials.sort(key=lambda t: t.trial_id)
+        if room is not None:
+            ours = {t.trial_id for t in trials}
+            trial = models.TrialModel
+            rows = session.execute(
+                sqlalchemy.select(trial.trial_id, trial.state, trial._datetime_start_utc).where(
+                    trial.study_id == study_id
+                )
+            ).all()
+            counted = sum(
+                trial_id not in ours and _counts(state, start, room) for trial_id, state, start in rows
+            )
+            keep = max(0, min(size, room.limit - counted))
+            for surplus in trials[keep:]:
+                session.delete(surplus)
+            trials = trials[:keep]
+            session.flush()
+            if not trials:
+                return []
+        before = (
+            session.query(models.TrialModel)
+            .filter(models.TrialModel.study_id == study_id, models.TrialModel.trial_id < trials[0].trial_id)
+            .count()
+        )
+        for rank, trial_model in enumerate(trials):
+            trial_model.number = before + rank
+        if heartbeat:
+            _insert(session, models.TrialHeartbeatModel, [{"trial_id": t.trial_id} for t in trials])
+        return [(t.trial_id, t.number) for t in trials]
+
+
+def _counts(state: TrialState, start_utc: datetime.datetime | None, room: Room) -> bool:
+    if state in (TrialState.COMPLETE, TrialState.PRUNED, TrialState.WAITING):
+        return True
+    if state != TrialState.RUNNING:
+        return False
+    if room.running_since is None:
+        return True
+    start = _local(start_utc)
+    return start is not None and start >= room.running_since
+
+
+def fill_running_trials(
+    storage: optuna.storages.BaseStorage, trial_ids: Sequence[int], templates: Sequence[FrozenTrial]
+) -> None:
+    """Write each template's parameters, user and system attributes into the running trial of
+    the same place in ``trial_ids`` (reserved by :func:`reserve_running_trials`), in one
+    transaction.
 
     ``ValueError`` (Optuna's) if a parameter's distribution is incompatible with the study's
-    earlier one, as ``create_new_trial`` raises; nothing is written then.
+    earlier one, as ``set_trial_param`` raises; Optuna's ``UpdateFinishedTrialError`` if a trial no
+    longer runs (another worker failed it as stale). Nothing is written then.
     """
     rdb = _rdb(storage)
     if not templates:
-        return []
+        return
     names = sorted({name for template in templates for name in template.params})
+    ids = list(trial_ids)
     with _create_scoped_session(rdb.scoped_session) as session:
-        models.StudyModel.find_or_raise_by_id(study_id, session, for_update=True)
+        trial = models.TrialModel
+        rows = session.execute(
+            sqlalchemy.select(trial.trial_id, trial.study_id, trial.state)
+            .where(trial.trial_id.in_(ids))
+            .with_for_update()
+        ).all()
+        found = {trial_id: (study_id, state) for trial_id, study_id, state in rows}
+        for trial_id in ids:
+            if trial_id not in found:
+                raise KeyError(f"no trial with id {trial_id}")  # as Optuna's find_or_raise_by_id
+            rdb.check_trial_is_updatable(trial_id, found[trial_id][1])
+        study_id = found[ids[0]][0]
         # The study's earlier distribution of each name: what Optuna checks per parameter.
         seen: dict[str, distributions.BaseDistribution] = {}
-        rows = (
+        earlier = (
             session.query(models.TrialParamModel.param_name, models.TrialParamModel.distribution_json)
             .join(models.TrialModel)
             .filter(models.TrialModel.study_id == study_id)
             .filter(models.TrialParamModel.param_name.in_(names))
             .distinct()
         )
-        for name, distribution_json in rows:
+        for name, distribution_json in earlier:
             seen.setdefault(name, distributions.json_to_distribution(distribution_json))
         for template in templates:
             for name, distribution in template.distributions.items():
@@ -98,47 +197,28 @@ def create_running_trials(
                     distributions.check_distribution_compatibility(seen[name], distribution)
                 else:
                     seen[name] = distribution
-
-        now = datetime.datetime.now()
-        trials = [
-            models.TrialModel(study_id=study_id, number=None, state=TrialState.RUNNING, datetime_start=now)
-            for _ in templates
-        ]
-        session.add_all(trials)
-        session.flush()  # the ids, and the write lock, before the numbers are counted
-        first = min(trial.trial_id for trial in trials)
-        before = (
-            session.query(models.TrialModel)
-            .filter(models.TrialModel.study_id == study_id, models.TrialModel.trial_id < first)
-            .count()
-        )
-        for rank, trial in enumerate(sorted(trials, key=lambda t: t.trial_id)):
-            trial.number = before + rank
         params, user_attrs, system_attrs = [], [], []
-        for trial, template in zip(trials, templates):
+        for trial_id, template in zip(ids, templates):
             for name, value in template.params.items():
                 distribution = template.distributions[name]
                 params.append(
                     {
-                        "trial_id": trial.trial_id,
+                        "trial_id": trial_id,
                         "param_name": name,
                         "param_value": distribution.to_internal_repr(value),
                         "distribution_json": distributions.distribution_to_json(distribution),
                     }
                 )
-            user_attrs += _attribute_rows(trial.trial_id, template.user_attrs)
-            system_attrs += _attribute_rows(trial.trial_id, template.system_attrs)
+            user_attrs += _attribute_rows(trial_id, template.user_attrs)
+            system_attrs += _attribute_rows(trial_id, template.system_attrs)
         _insert(session, models.TrialParamModel, params)
         _insert(session, models.TrialUserAttributeModel, user_attrs)
         _insert(session, models.TrialSystemAttributeModel, system_attrs)
-        if heartbeat:
-            _insert(session, models.TrialHeartbeatModel, [{"trial_id": trial.trial_id} for trial in trials])
-        return [(trial.trial_id, trial.number) for trial in trials]
 
 
 def beat(storage: optuna.storages.BaseStorage, trial_ids: Sequence[int]) -> None:
     """Record a heartbeat of every trial in ``trial_ids`` (each has its first beat from
-    :func:`create_running_trials`) in one statement, at the server's time as Optuna's
+    :func:`reserve_running_trials`) in one statement, at the server's time as Optuna's
     ``record_heartbeat`` does."""
     rdb = _rdb(storage)
     with _create_scoped_session(rdb.scoped_session, True) as session:
@@ -436,7 +516,9 @@ __all__ = [
     "read_trials",
     "trial_summaries",
     "trials_to_take_in",
-    "create_running_trials",
+    "Room",
+    "fill_running_trials",
+    "reserve_running_trials",
     "end_trials",
     "supports",
 ]

@@ -672,6 +672,11 @@ class Budget:
         )
         return [bisect.bisect_left(counted, number) >= self.trials for number in numbers]
 
+    def room(self) -> rdb_batch.Room:
+        """The budget as a storage counts it when it reserves a batch's trials
+        (:func:`~fuzzygym.tuners.rdb_batch.reserve_running_trials`)."""
+        return rdb_batch.Room(self.trials, None if self.heartbeat else self.run_started)
+
     def check(self, trial: optuna.Trial) -> None:
         if self.over([trial.number])[0]:
             trial.set_user_attr("over_budget", True)
@@ -818,10 +823,11 @@ def batch_size(batch: int, remaining: int, workers: int) -> int:
     """The trials of a worker's next batch when ``remaining`` trials of the budget are still to
     start and ``workers`` processes share the study: a whole batch while each worker has one
     left, then an equal share of what is left (at least ``batch / workers``, so the study ends in
-    one round of shares rather than ever smaller batches). A worker writes its batch only once
-    the sampler has drawn all of it, so without the shares two workers near the end both drew a
-    whole batch: one ran the last batch alone while the other's was failed over the budget (25 of
-    325 trials on PostgreSQL, about a tenth of the two workers' span)."""
+    one round of shares rather than ever smaller batches). Without the shares, two workers near
+    the end each asked a whole batch: one ran the last batch alone while the other's was failed
+    over the budget (25 of 325 trials on PostgreSQL, about a tenth of the two workers' span);
+    now that an RDB storage reserves a batch within the budget, the other would sit idle
+    instead."""
     if remaining >= workers * batch:
         return batch
     share = max(math.ceil(remaining / workers), math.ceil(batch / workers))
@@ -829,14 +835,15 @@ def batch_size(batch: int, remaining: int, workers: int) -> int:
 
 
 def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: Budget, size: int) -> None:
-    """Ask ``size`` trials of the mirrored study, evaluate their parameter sets as one batched
+    """Ask ``size`` trials of the mirrored study (fewer where the storage finds less room in the
+    budget: :meth:`MirroredStudy.ask_many`), evaluate their parameter sets as one batched
     rollout (:func:`fuzzygym.tuners.objective.evaluate_many`, which prunes a single-objective
     trial at the checkpoints of its episodes as the study's pruner decides) and tell each its
     outcome as ``study.optimize`` would have recorded it: over-budget and aborted trials failed,
     a failed single-objective trial pruned with its reason. Ctrl-C twice aborts the whole batch. Every
     trial of the batch beats while it runs, so a killed worker's batch is marked failed."""
     mirrored.sync()
-    asked = mirrored.ask_many(lambda trial: objective.begin(trial, guard=False), size)
+    asked = mirrored.ask_many(lambda trial: objective.begin(trial, guard=False), size, budget.room())
     batch: list[Pending] = []
     over_budget: list[Outcome] = []
     for pending, over in zip(asked, budget.over([pending.number for pending in asked])):
