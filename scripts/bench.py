@@ -36,7 +36,7 @@ import os
 import subprocess
 import sys
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core, as the targets are stated
 
@@ -349,11 +349,11 @@ def _skfuzzy_fpd():
 
 
 @contextlib.contextmanager
-def sampling_clock(sampler_class: type) -> Iterator[list[float]]:
-    """Seconds spent in ``sampler_class``'s own sampling calls while the block runs (``[total]``,
-    read after the block): the class's methods timed in place, then restored."""
+def method_clock(cls: type, names: Sequence[str]) -> Iterator[list[float]]:
+    """Seconds spent in ``cls``'s methods ``names`` while the block runs (``[total]``, read after
+    the block): the methods timed in place, then restored."""
     total = [0.0]
-    saved = {name: getattr(sampler_class, name) for name in ("sample_relative", "sample_independent")}
+    saved = {name: getattr(cls, name) for name in names}
 
     def timed(method: Callable) -> Callable:
         def call(*args, **kwargs):
@@ -366,12 +366,12 @@ def sampling_clock(sampler_class: type) -> Iterator[list[float]]:
         return call
 
     for name, method in saved.items():
-        setattr(sampler_class, name, timed(method))
+        setattr(cls, name, timed(method))
     try:
         yield total
     finally:
         for name, method in saved.items():
-            setattr(sampler_class, name, method)
+            setattr(cls, name, method)
 
 
 def bench_tune(trials: int, batch: int, quick: bool) -> None:
@@ -383,7 +383,8 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
        ``run_episode``, against the study's wall time asked in batches; beside it the same study
        told one trial at a time.
     2. A nominal 300-trial ``dr106-step`` ``fpid`` study: trials/s asked in batches against one at
-       a time (``study.optimize``), TPE (with a constant liar in batches) and CMA-ES.
+       a time (``study.optimize``), TPE (with a constant liar in batches) and CMA-ES; for TPE, the
+       batched study's time in the sampler's own calls and in its rollouts, timed in place.
     3. Two PostgreSQL workers against one, on the batched nominal study: the median of five pairs.
     4. Per storage, what Optuna's own writes cost per trial (a trivial objective), the floor under
        any study on that storage.
@@ -398,7 +399,7 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
     from fuzzygym.envs import get_task
     from fuzzygym.tuners import TuneConfig, rdb_batch, tune
     from fuzzygym.tuners.local_postgres import local_postgres, postgres_bin
-    from fuzzygym.tuners.objective import draw_scenarios
+    from fuzzygym.tuners.objective import Objective, draw_scenarios
     from fuzzygym.tuners.storage import open_storage
 
     optuna.logging.set_verbosity(optuna.logging.ERROR)
@@ -457,7 +458,11 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
     # 2. the nominal study
     for sampler in ("tpe", "cmaes"):
         old, _ = study(f"nominal-{sampler}-1", trials=nominal_trials, sampler=sampler)
-        with sampling_clock(optuna.samplers.TPESampler) as sampling:
+        sampling_calls = ("sample_relative", "sample_independent")
+        with (
+            method_clock(optuna.samplers.TPESampler, sampling_calls) as sampling,
+            method_clock(Objective, ("evaluate_sets",)) as rollouts,
+        ):
             new, _ = study(f"nominal-{sampler}-{batch}", trials=nominal_trials, sampler=sampler, batch=batch)
         table.add_row(
             f"nominal {nominal_trials}-trial study, {sampler}: trials/s one at a time vs in batches"
@@ -474,6 +479,14 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
                 f"{old:.1f} s",
                 f"{sampling[0]:.2f} s",
                 f"{old / sampling[0]:.1f}x",
+                "",
+            )
+            table.add_row(
+                f"  the batched study less its rollouts ({rollouts[0]:.2f} s in evaluate_sets): the"
+                " reference's time over that (what no faster rollout could pass)",
+                f"{old:.1f} s",
+                f"{new - rollouts[0]:.2f} s",
+                f"{old / (new - rollouts[0]):.1f}x",
                 "",
             )
     journal_old, _ = study("journal-1", f"journal:{folder / 'j1.log'}", trials=nominal_trials)
@@ -558,7 +571,7 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
         "storage",
         "study.optimize",
         "one write of a whole trial",
-        "a batch of 25 created and ended together",
+        "a batch of 25 reserved, written and ended together",
     ):
         floor.add_column(column, justify="left" if column == "storage" else "right")
     names = [f"x{i}" for i in range(13)]
