@@ -387,6 +387,39 @@ def test_a_batch_stopped_while_it_is_drawn_leaves_no_trial_running(tmp_path, bac
     assert [t.state for t in mirrored.mirror.get_trials()] == [TrialState.FAIL] * 3
 
 
+def test_a_draw_that_outlasts_the_grace_period_keeps_its_reserved_trials(tmp_path):
+    """The reserved trials beat while the sampler draws them: another worker looking for stale
+    trials (as each does before its batch) 3.5 s into the draw, past a grace period of 2 s, leaves
+    them running, and their parameters are written."""
+    import time
+    import warnings
+
+    from fuzzygym.tuners import rdb_batch
+    from fuzzygym.tuners.batched import MirroredStudy
+
+    url = f"sqlite:///{tmp_path}/g.db"
+    with warnings.catch_warnings():  # heartbeats are "experimental" in Optuna
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        storage = RDBStorage(url, heartbeat_interval=1, grace_period=2)
+    study = optuna.create_study(storage=storage, study_name="slow")
+    mirrored = MirroredStudy(study)
+    other = optuna.load_study(study_name="slow", storage=RDBStorage(url))
+
+    def suggest(trial):
+        time.sleep(1.75)
+        if trial.number == 1:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+                optuna.storages.fail_stale_trials(study)
+            assert rdb_batch.fail_unbeaten_trials(other._storage, other._study_id) == []
+        return {"x": trial.suggest_float("x", 0, 1)}
+
+    batch = mirrored.ask_many(suggest, 2)
+    trials = study.get_trials()
+    assert [t.state for t in trials] == [TrialState.RUNNING] * 2
+    assert [t.params for t in trials] == [pending.params for pending in batch]
+
+
 def test_a_batched_second_worker_runs_while_the_base_set_waits_for_worker_0(tmp_path):
     """Worker 0 alone takes enqueued trials. A batched worker 1 does not wait for it (a worker
     that waited began its first trial up to 0.4 s after worker 0, measured with two workers on

@@ -107,6 +107,8 @@ class MirroredStudy:
         while self._waiting:
             trial_id = self._waiting.pop(0)
             if self.storage.set_trial_state_values(trial_id, state=TrialState.RUNNING):
+                if is_heartbeat_enabled(self.storage):  # from its first moment: never beaten, never stale
+                    cast(BaseHeartbeat, self.storage).record_heartbeat(trial_id)
                 return self.storage.get_trial(trial_id)
         return None
 
@@ -146,14 +148,16 @@ class MirroredStudy:
             size = len(taken) + len(reserved)
         trials: list[optuna.Trial] = []
         drawn: list[tuple[dict[str, Any], FrozenTrial]] = []  # per trial, its parameter set
+        held = [t._trial_id for t in taken] + [trial_id for trial_id, _ in reserved]
         try:
-            for slot in range(size):
-                if slot < len(taken):
-                    fixed = taken[slot].system_attrs.get("fixed_params", {})
-                    self.mirror.enqueue_trial(fixed, user_attrs=taken[slot].user_attrs)
-                trials.append(self.mirror.ask())
-                params = suggest(trials[-1])
-                drawn.append((params, self._frozen(trials[-1])))
+            with self.heartbeats(held):  # a long draw (a long study's TPE) outlasts the grace period
+                for slot in range(size):
+                    if slot < len(taken):
+                        fixed = taken[slot].system_attrs.get("fixed_params", {})
+                        self.mirror.enqueue_trial(fixed, user_attrs=taken[slot].user_attrs)
+                    trials.append(self.mirror.ask())
+                    params = suggest(trials[-1])
+                    drawn.append((params, self._frozen(trials[-1])))
             templates = [
                 optuna.trial.create_trial(
                     state=TrialState.RUNNING,
@@ -170,7 +174,7 @@ class MirroredStudy:
             else:
                 created = list(self._create_one_by_one(templates, beats))
         except BaseException:
-            self._abandon(trials, [t._trial_id for t in taken] + [trial_id for trial_id, _ in reserved])
+            self._abandon(trials, held)
             raise
         batch = []
         for slot, (trial, (params, frozen)) in enumerate(zip(trials, drawn)):
@@ -185,8 +189,6 @@ class MirroredStudy:
                     writer.set_trial_param(storage_id, name, internal, distribution)
                 self._write_attributes(storage_id, waiting, frozen)
                 written = self.storage.get_trial(storage_id)
-                if beats:  # from its first moment: a trial never beaten never goes stale
-                    cast(BaseHeartbeat, self.storage).record_heartbeat(storage_id)
             else:
                 storage_id, number = created[slot - len(taken)]
                 written = templates[slot - len(taken)]
@@ -278,16 +280,18 @@ class MirroredStudy:
             self.storage.set_trial_system_attr(storage_id, key, value)
 
     @contextlib.contextmanager
-    def heartbeats(self, batch: Sequence[Pending]) -> Iterator[None]:
-        """The batch's trials beat while it runs, on storages with heartbeats, as ``Study.optimize``
-        beats its trial: a killed worker's batch is then marked failed. One thread beats them all
-        (a thread per trial, as Optuna runs them, held 25 of PostgreSQL's pooled connections)."""
+    def heartbeats(self, trial_ids: Sequence[int]) -> Iterator[None]:
+        """The trials of ``trial_ids`` (the storage's ids) beat while the block runs, on storages
+        with heartbeats, as ``Study.optimize`` beats its trial: a killed worker's batch is then
+        marked failed, and a live one's is not, however long its draw or its rollout takes. One
+        thread beats them all (a thread per trial, as Optuna runs them, held 25 of PostgreSQL's
+        pooled connections). Each trial beat once when it was created or taken."""
         if not is_heartbeat_enabled(self.storage):
             yield
             return
         heartbeat = cast(BaseHeartbeat, self.storage)
         interval = heartbeat.get_heartbeat_interval() or 1
-        ids = [pending.storage_id for pending in batch]  # each beat once when asked
+        ids = list(trial_ids)
         stop = threading.Event()
 
         together = rdb_batch.supports(self.storage)

@@ -860,7 +860,7 @@ def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: B
             return batch[i].trial.should_prune()
 
         try:
-            with mirrored.heartbeats(batch):
+            with mirrored.heartbeats([pending.storage_id for pending in batch]):
                 results = objective.evaluate_sets([pending.params for pending in batch], prune)
         except BaseException:
             mirrored.tell_many([(pending, None, TrialState.FAIL) for pending in batch])
