@@ -5,7 +5,6 @@ study's worlds and on unseen ones, the Pareto plot, and the Markdown / HTML / JS
 from __future__ import annotations
 
 import csv
-import importlib.util
 import json
 import math
 import os
@@ -362,15 +361,10 @@ def test_a_garbled_trials_table_names_the_file_and_the_column(tuned_root, tmp_pa
         pareto.read_trials(tmp_path / "missing.trials.csv", "itae")
 
 
-def test_run_all_puts_the_plot_and_table_in_the_docs(data, tmp_path):
+def test_run_all_puts_the_plot_and_table_in_the_docs(data, tmp_path, load_script):
     """scripts/leaderboard.py's write_docs: the plot saved as <task>-pareto.png beside the other
     figures, and named in LEADERBOARD.md, leaderboard.html and leaderboard.json."""
-    spec = importlib.util.spec_from_file_location(
-        "leaderboard_cli_pareto", ROOT / "scripts" / "leaderboard.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    written = module.write_docs(board_rows(), tmp_path, "test", None, {TASK: [data]})
+    written = load_script("leaderboard").write_docs(board_rows(), tmp_path, "test", None, {TASK: [data]})
     assert (tmp_path / "leaderboard" / f"{TASK}-pareto.png").is_file()
     md, page = written[0].read_text(), written[2].read_text()
     assert f"(leaderboard/{TASK}-pareto.png)" in md and f'src="leaderboard/{TASK}-pareto.png"' in page

@@ -340,15 +340,6 @@ def test_a_set_evaluated_again_after_another_is_the_one_shown(tmp_path):
     assert row["headline"] == 9.0
 
 
-def load_script():
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("leaderboard_cli", ROOT / "scripts" / "leaderboard.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 SHIPPED = ROOT / "docs" / "leaderboard.json"
 
 
@@ -370,8 +361,8 @@ def test_show_on_a_fresh_checkout_prints_the_shipped_board_and_creates_nothing(t
     assert list(tmp_path.iterdir()) == []  # no runs/leaderboard.db
 
 
-def test_show_md_fills_the_code_version_from_the_rows(tmp_path, monkeypatch, capsys):
-    cli = load_script()
+def test_show_md_fills_the_code_version_from_the_rows(tmp_path, monkeypatch, capsys, load_script):
+    cli = load_script("leaderboard")
     monkeypatch.chdir(tmp_path)
     assert cli.main(["show", "--format", "md"]) == 0  # the shipped board
     out, err = capsys.readouterr()
@@ -392,8 +383,8 @@ def test_show_md_fills_the_code_version_from_the_rows(tmp_path, monkeypatch, cap
     assert out.startswith("Rows from the local store lb.db") and "hpend-step" in out
 
 
-def test_show_an_empty_or_missing_store(tmp_path, monkeypatch, capsys):
-    cli = load_script()
+def test_show_an_empty_or_missing_store(tmp_path, monkeypatch, capsys, load_script):
+    cli = load_script("leaderboard")
     monkeypatch.chdir(tmp_path)
     ResultStore("empty.db").close()
     assert cli.main(["--store", "empty.db", "show"]) == 0
@@ -405,7 +396,9 @@ def test_show_an_empty_or_missing_store(tmp_path, monkeypatch, capsys):
     assert not Path("nowhere.db").exists()
 
 
-def test_show_refuses_an_optuna_database_and_writes_nothing_into_it(tmp_path, monkeypatch, capsys):
+def test_show_refuses_an_optuna_database_and_writes_nothing_into_it(
+    tmp_path, monkeypatch, capsys, load_script
+):
     import optuna
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
@@ -413,7 +406,7 @@ def test_show_refuses_an_optuna_database_and_writes_nothing_into_it(tmp_path, mo
     study = optuna.create_study(storage="sqlite:///study.db")
     study.optimize(lambda t: t.suggest_float("x", 0, 1), n_trials=1)
     before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
-    assert load_script().main(["--store", "study.db", "show"]) == 2
+    assert load_script("leaderboard").main(["--store", "study.db", "show"]) == 2
     _, err = capsys.readouterr()
     assert "not a leaderboard store" in err and err.count("\n") == 1 and "Traceback" not in err
     assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
@@ -424,8 +417,10 @@ def one_error_line(err: str, fragment: str) -> None:
     assert fragment in err, err
 
 
-def test_show_html_to_a_directory_or_an_unwritable_place_is_one_line(tmp_path, monkeypatch, capsys):
-    cli = load_script()
+def test_show_html_to_a_directory_or_an_unwritable_place_is_one_line(
+    tmp_path, monkeypatch, capsys, load_script
+):
+    cli = load_script("leaderboard")
     monkeypatch.chdir(tmp_path)
     (tmp_path / "out").mkdir()
     (tmp_path / "blocker").write_text("a file, not a folder")
@@ -442,12 +437,14 @@ def test_show_html_to_a_directory_or_an_unwritable_place_is_one_line(tmp_path, m
     "text, fragment",
     [("kp: [1, 2\n", "is not valid YAML/JSON"), ("1: 2.0\nkp: 3.0\n", "key 1")],
 )
-def test_evaluate_a_bad_parameter_file_is_one_line(text, fragment, tmp_path, monkeypatch, capsys):
+def test_evaluate_a_bad_parameter_file_is_one_line(
+    text, fragment, tmp_path, monkeypatch, capsys, load_script
+):
     monkeypatch.chdir(tmp_path)
     (tmp_path / "set.yaml").write_text(text)
     argv = ["--store", "lb.db", "evaluate", "--task", "hpend-step", "--controller", "fpd"]
     argv += ["--params", "set.yaml"]
-    assert load_script().main(argv) == 2
+    assert load_script("leaderboard").main(argv) == 2
     one_error_line(capsys.readouterr().err, fragment)
 
 
@@ -504,8 +501,8 @@ def test_several_parameter_sets_in_one_batch_are_each_sets_own_evaluation():
         evaluate_sets("fpid", "vpend-gerber", "paper")
 
 
-def test_run_all_plans_longest_first_on_whichever_worker_ends_a_group_first():
-    cli = load_script()
+def test_run_all_plans_longest_first_on_whichever_worker_ends_a_group_first(load_script):
+    cli = load_script("leaderboard")
     groups = cli.job_groups(cli.jobs_for_all("robust"))
     assert len(groups) < len(cli.jobs_for_all("robust"))  # paper and tuned sets share a batch
     assert ("fpd", "vpend-step", ("paper", "tuned"), "robust") in groups
@@ -534,8 +531,8 @@ def test_run_all_plans_longest_first_on_whichever_worker_ends_a_group_first():
     assert max(clocks) <= 0.51 * (sum(costs.values()) + sum(cli.setup_cost(setup) for setup in setups))
 
 
-def test_a_worker_sets_up_another_plant_only_where_that_ends_the_group_sooner():
-    cli = load_script()
+def test_a_worker_sets_up_another_plant_only_where_that_ends_the_group_sooner(load_script):
+    cli = load_script("leaderboard")
     long, short = (
         ("fpd", "vpend-step", ("paper", "tuned"), "robust"),
         ("pd", "vpend-step", ("paper",), "robust"),
@@ -556,8 +553,8 @@ def test_a_worker_sets_up_another_plant_only_where_that_ends_the_group_sooner():
 
 
 @pytest.mark.slow
-def test_run_all_batched_and_episode_by_episode_store_the_same_rows(tmp_path):
-    cli = load_script()
+def test_run_all_batched_and_episode_by_episode_store_the_same_rows(tmp_path, load_script):
+    cli = load_script("leaderboard")
     jobs = [
         ("fpd", "hpend-step", "paper", "nominal"),
         ("fpd", "hpend-step", "tuned", "nominal"),

@@ -6,7 +6,6 @@ the reference's simulation (scripts/realaigym_recheck.py)."""
 from __future__ import annotations
 
 import dataclasses
-import importlib.util
 import math
 from pathlib import Path
 
@@ -311,27 +310,17 @@ def test_the_tuned_sets_beat_the_targets_on_their_boards(task):
     assert score == pytest.approx(RECORDED[task], abs=5e-9)
 
 
-def _recheck_module():
-    spec = importlib.util.spec_from_file_location(
-        "realaigym_recheck", ROOT / "scripts" / "realaigym_recheck.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    assert spec.loader is not None
-    spec.loader.exec_module(module)
-    return module
-
-
-def test_the_recheck_refuses_a_task_without_a_board(capsys):
-    recheck = _recheck_module()
+def test_the_recheck_refuses_a_task_without_a_board(capsys, load_script):
+    recheck = load_script("realaigym_recheck")
     assert recheck.main(["--task", "pendubot-swingup"]) == 2
     assert "task 'pendubot-swingup' is not a RealAIGym board task" in capsys.readouterr().err
     assert recheck.main(["--task", C1, "--params", "/nonexistent.yaml"]) == 2
     assert "'/nonexistent.yaml' does not exist" in capsys.readouterr().err
 
 
-def test_the_reference_plant_is_the_tasks_plant():
+def test_the_reference_plant_is_the_tasks_plant(load_script):
     """The re-check's independent plant gives our plant's derivative to rounding."""
-    recheck = _recheck_module()
+    recheck = load_script("realaigym_recheck")
     rng = np.random.default_rng(3)
     for task, (design, _) in recheck.BOARDS.items():
         spec = get_task(task)
@@ -345,8 +334,8 @@ def test_the_reference_plant_is_the_tasks_plant():
 
 @pytest.mark.slow
 @pytest.mark.parametrize("task", TASKS)
-def test_the_tuned_sets_score_the_same_in_the_reference_simulation(task):
-    result = _recheck_module().recheck(task, "pendubot-fuzzy", tuned(task))
+def test_the_tuned_sets_score_the_same_in_the_reference_simulation(task, load_script):
+    result = load_script("realaigym_recheck").recheck(task, "pendubot-fuzzy", tuned(task))
     assert result["steps"] == {"fuzzygym": 5000, "reference": 5000}
     published = "reference, published rows" if task == A0 else "reference"
     assert result[published]["score"] >= TARGET[task]

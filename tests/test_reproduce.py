@@ -3,10 +3,7 @@ registry, the step numbers against leaderboard.metrics, and the input delay."""
 
 from __future__ import annotations
 
-import importlib.util
-import sys
 from collections import deque
-from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -18,19 +15,9 @@ from fuzzygym.envs.tasks import get_task
 from fuzzygym.leaderboard import metrics, reproduction
 from fuzzygym.leaderboard.reproduction import common, seed001
 
-SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "reproduce.py"
 
-
-def load_script():
-    spec = importlib.util.spec_from_file_location("reproduce", SCRIPT)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["reproduce"] = module
-    spec.loader.exec_module(module)
-    return module
-
-
-def test_one_cheap_figure_writes_a_png(tmp_path):
-    reproduce = load_script()
+def test_one_cheap_figure_writes_a_png(tmp_path, load_script):
+    reproduce = load_script("reproduce")
     assert "000-fig4.8" in reproduce.FIGURES
     results = reproduce.run_figures(["000-fig4.8"], tmp_path, progress=False)
     png = tmp_path / "000-fig4.8.png"
@@ -58,8 +45,8 @@ def test_a_figure_name_cannot_be_registered_twice():
         common.figure("000-fig4.8", "again")(lambda out: {})
 
 
-def test_the_cli_lists_the_figures_and_refuses_unknown_ones(capsys):
-    reproduce = load_script()
+def test_the_cli_lists_the_figures_and_refuses_unknown_ones(capsys, load_script):
+    reproduce = load_script("reproduce")
     assert reproduce.main(["--list"]) == 0
     listed = [line.split()[0] for line in capsys.readouterr().out.splitlines()]
     assert listed == list(reproduction.FIGURES)

@@ -3,7 +3,6 @@ validation worlds."""
 
 from __future__ import annotations
 
-import importlib.util
 import math
 from pathlib import Path
 
@@ -19,14 +18,6 @@ from fuzzygym.tuners.objective import robustness_share
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def _script():
-    spec = importlib.util.spec_from_file_location("robust_retune", ROOT / "scripts" / "robust_retune.py")
-    module = importlib.util.module_from_spec(spec)
-    assert spec.loader is not None
-    spec.loader.exec_module(module)
-    return module
-
-
 def test_the_plan_names_every_shipped_fuzzy_set_but_the_board_tuned_ones():
     plan = yaml.safe_load((ROOT / "tuned" / "robust_plan.yaml").read_text())
     planned = {(e["task"], e["controller"]) for e in plan}
@@ -36,10 +27,10 @@ def test_the_plan_names_every_shipped_fuzzy_set_but_the_board_tuned_ones():
         assert entry["failure_cost"] > 0 and "<=" in entry["constraint"]
 
 
-def test_validation_scores_each_world_as_its_own_episode():
+def test_validation_scores_each_world_as_its_own_episode(load_script):
     """The batched validation equals every validation world run alone through its own
     environment; its worlds are none of a study's."""
-    script = _script()
+    script = load_script("robust_retune")
     task = get_task("hpend-step")
     result = script.validate({"task": "hpend-step", "controller": "fpd"}, {"paper": {}})
     worlds = drawn_suite(task, script.VALIDATION_WORLDS, script.VALIDATION_SEED)
@@ -57,8 +48,8 @@ def test_validation_scores_each_world_as_its_own_episode():
     assert result["paper"]["robustness"] == robustness_share(worlds, successes)["robustness"]
 
 
-def test_the_choice_prefers_robustness_then_the_headline_among_sets_that_beat_the_paper():
-    choose = _script().choose
+def test_the_choice_prefers_robustness_then_the_headline_among_sets_that_beat_the_paper(load_script):
+    choose = load_script("robust_retune").choose
     paper = {"robustness": 0.9, "headline": 5.0}
     sets = {"a": {"robustness": 0.8, "headline": 4.0}, "b": {"robustness": 0.95, "headline": 6.0}}
     assert choose(sets, paper) == "a"  # b is more robust but slower than the paper set
@@ -77,18 +68,18 @@ def test_the_choice_prefers_robustness_then_the_headline_among_sets_that_beat_th
     )
 
 
-def test_a_set_outside_the_plan_is_refused(capsys):
+def test_a_set_outside_the_plan_is_refused(capsys, load_script):
     with pytest.raises(SystemExit):
-        _script().main(["--only", "hpend-step/nope"])
+        load_script("robust_retune").main(["--only", "hpend-step/nope"])
     assert "--only 'hpend-step/nope' is not in" in capsys.readouterr().err
 
 
-def test_the_candidates_are_a_studys_cheapest_and_its_most_robust_feasible_trials(tmp_path):
+def test_the_candidates_are_a_studys_cheapest_and_its_most_robust_feasible_trials(tmp_path, load_script):
     """A cost that also weighs speed can rank the most robust sets low: they are validated too;
     a trial that breaks the study's constraint is never a candidate."""
     import optuna
 
-    script = _script()
+    script = load_script("robust_retune")
     storage = f"sqlite:///{tmp_path / 'study.db'}"
     study = optuna.create_study(study_name="s", storage=storage)
     x = optuna.distributions.FloatDistribution(0.0, 100.0)
