@@ -313,6 +313,8 @@ def test_a_reserved_batch_takes_only_the_room_left_in_the_budget(tmp_path, backe
                 )
             ],
         )
+    with pytest.raises(ValueError, match="2 templates for 3 reserved trials"):
+        rdb_batch.fill_running_trials(storage, ids, templates[:2])
     storage.set_trial_state_values(ids[0], TrialState.FAIL)
     with pytest.raises(optuna.exceptions.UpdateFinishedTrialError):
         rdb_batch.fill_running_trials(storage, ids[:1], templates[:1])

@@ -163,10 +163,12 @@ def fill_running_trials(
     longer runs (another worker failed it as stale). Nothing is written then.
     """
     rdb = _rdb(storage)
+    ids = list(trial_ids)
+    if len(ids) != len(templates):
+        raise ValueError(f"{len(templates)} templates for {len(ids)} reserved trials: one each")
     if not templates:
         return
     names = sorted({name for template in templates for name in template.params})
-    ids = list(trial_ids)
     with _create_scoped_session(rdb.scoped_session) as session:
         trial = models.TrialModel
         rows = session.execute(
