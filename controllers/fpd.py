@@ -114,15 +114,21 @@ class FuzzyPD(Controller):
         self.last_error: np.ndarray | None = None
 
     def errors(self, observation: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Error (rad) and change-in-error angle (rad) per joint; updates the error memory."""
-        position, _, reference, _ = self.split(observation)
-        error = position - reference
-        if self.last_error is None:
-            cea = np.zeros_like(error)
-        else:
-            cea = np.arctan2(error - self.last_error, self.dt)
-        self.last_error = error
-        return error, cea
+        """Error (rad) and change-in-error angle (rad) per joint; updates the error memory.
+        One copy of the batch's compiled loop (:func:`_errors`), so single and batch agree to
+        the bit on any CPU."""
+        obs = np.asarray(observation, dtype=np.float64)
+        d = self.n_dof
+        if obs.shape != (4 * d,):  # the compiled loop reads by index: no bounds to stop it
+            raise ValueError(
+                f"observation of shape {obs.shape}; {self.name} on {self.task.name} reads ({4 * d},)"
+            )
+        started = self.last_error is not None
+        error, cea = np.empty((1, d)), np.empty((1, d))
+        last = self.last_error[None] if self.last_error is not None else error
+        _errors(obs[None], last, np.array([started]), self.dt, error, cea)
+        self.last_error = error[0]
+        return error[0], cea[0]
 
     def quantised_output(self, error: np.ndarray, cea: np.ndarray, emax: np.ndarray) -> np.ndarray:
         """QI per joint for errors in rad, with the error grid ``emax`` (deg)."""
@@ -137,6 +143,36 @@ class FuzzyPD(Controller):
 
 # numpy's degrees is ``x * (180 / pi)``, this constant (the same double as numpy's 180.0 / NPY_PI).
 RAD_TO_DEG = 180.0 / math.pi
+
+
+@njit(cache=True, error_model="numpy")
+def _errors(obs, last_error, started, dt, error, cea):  # pragma: no cover - compiled
+    """Per copy ``k`` and joint ``j`` (``d`` joints: ``error.shape[1]``): ``error = position -
+    reference`` from the observation's position and reference blocks, and the change-in-error
+    angle ``cea = atan2(error - last_error, dt)``, 0 on a copy's first sample (``started``
+    false). Returns whether every copy had started."""
+    d = error.shape[1]
+    every = True
+    for k in range(error.shape[0]):
+        every = every and started[k]
+        for j in range(d):
+            e = obs[k, j] - obs[k, 2 * d + j]
+            error[k, j] = e
+            cea[k, j] = math.atan2(e - last_error[k, j], dt) if started[k] else 0.0
+    return every
+
+
+@njit(cache=True, error_model="numpy")
+def _integrate(integral, previous, error, started, dt, out):  # pragma: no cover - compiled
+    """``out = integral + 0.5 * (previous + error) * dt`` (the trapezoid of the single's
+    ``integral += ...``, operation for operation) on the copies that had a previous error
+    (``started``), ``integral`` unchanged on the others."""
+    for k in range(integral.shape[0]):
+        for j in range(integral.shape[1]):
+            if started[k]:
+                out[k, j] = integral[k, j] + 0.5 * (previous[k, j] + error[k, j]) * dt
+            else:
+                out[k, j] = integral[k, j]
 
 
 @njit(inline="always", error_model="numpy")
@@ -167,8 +203,10 @@ def _fpd_torques(
 
 class FuzzyPDBatch(BatchController):
     """N copies of :class:`FuzzyPD` at once, each with its own ``Emax``, ``CEAmax``, ``Tmax``
-    and ``mf_width``: one compiled call for all ``N x n_dof`` joints per step (quantisation,
-    the rule base with a per-element width, output scale), copy for copy the single's torque."""
+    and ``mf_width``: two compiled calls for all ``N x n_dof`` joints per step (the errors and
+    change-in-error angles, which the single computes by the same loop on its one copy; then
+    quantisation, the rule base with a per-element width, output scale), copy for copy the
+    single's torque."""
 
     per_copy: ClassVar[tuple[str, ...]] = ("emax", "ceamax", "tmax", "width", "last_error", "started")
 
@@ -190,17 +228,14 @@ class FuzzyPDBatch(BatchController):
     def errors(self, observations: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Errors and change-in-error angles ``(N, n_dof)``; updates the error memories."""
         obs = np.asarray(observations, dtype=np.float64)
-        d = self.n_dof
-        error = obs[:, :d] - obs[:, 2 * d : 3 * d]
-        started = self.started
-        if started.all():  # every copy past its first sample (the rollout's case)
-            cea = np.arctan2(error - self.last_error, self.dt)
-        elif not started.any():
-            cea = np.zeros_like(error)
-        else:
-            cea = np.where(started[:, None], np.arctan2(error - self.last_error, self.dt), 0.0)
+        if obs.shape != (self.n, 4 * self.n_dof):  # the compiled loop reads by index
+            raise ValueError(
+                f"observations of shape {obs.shape} for a batch of {self.n}: ({self.n}, {4 * self.n_dof})"
+            )
+        error, cea = np.empty((self.n, self.n_dof)), np.empty((self.n, self.n_dof))
+        every = _errors(obs, self.last_error, self.started, self.dt, error, cea)
         self.last_error = error
-        if not started.all():
+        if not every:
             self.started = np.ones(self.n, dtype=np.bool_)  # a new array: a caller may hold the old
         return error, cea
 
@@ -383,11 +418,9 @@ class FuzzyPIDBatch(FuzzyPDBatch):
         obs = np.asarray(observations, dtype=np.float64)  # once: the FPD part reads it as it is
         previous, had_previous = self.last_error, self.started
         torque = super().act(obs)
-        step = 0.5 * (previous + self.last_error) * self.dt
-        if had_previous.all():
-            self.integral = self.integral + step
-        elif had_previous.any():
-            self.integral = np.where(had_previous[:, None], self.integral + step, self.integral)
+        integral = np.empty_like(self.integral)
+        _integrate(self.integral, previous, self.last_error, had_previous, self.dt, integral)
+        self.integral = integral  # a new array: ``take`` and callers may hold the old
         mass = self.mass(obs[:, : 2 * self.n_dof])  # (N, n_dof, n_dof) at the positions and velocities
         return torque - self.ki * np.matmul(mass, self.integral[:, :, None])[:, :, 0]
 

@@ -108,9 +108,9 @@ def batch_mass_matrix_function(task: TaskSpec) -> Callable[[np.ndarray], np.ndar
 
     The plants' ``mass_matrix`` takes a batch, but its arithmetic on arrays need not be its
     arithmetic on one state (an array's ``c**2`` is ``c * c``, a numpy scalar's is ``pow(c, 2)``:
-    a last bit apart about once in a thousand; the DR-106 squares with ``np.float_power`` for
-    that reason). So only the plants of :data:`BATCH_EXACT_MASS` are evaluated on the whole
-    batch; any other state by state.
+    a last bit apart about once in a thousand; the DR-106 evaluates every state, one or a batch,
+    in one compiled loop for that reason). So only the plants of :data:`BATCH_EXACT_MASS` are
+    evaluated on the whole batch; any other state by state.
     """
     single = mass_matrix_function(task)
     plant, params = task.plant_model, task.plant_params()

@@ -355,3 +355,21 @@ def test_batched_bad_reset_states_are_named(state, fragment):
     assert fragment in str(error.value)
     obs, _ = vec.reset(options={"state": [0.5, 0.0]})  # one state for every copy still works
     np.testing.assert_array_equal(obs[:, 0], 0.5)
+
+
+@pytest.mark.parametrize("controller", ["fpd", "fpid"])
+def test_an_fpd_observation_of_another_shape_is_named_not_read_past_its_end(controller):
+    """The errors are computed by a compiled loop that reads by index: a short observation would
+    be read past its end, so its shape is checked first (single and batch)."""
+    from fuzzygym import controllers
+    from fuzzygym.controllers.batch import make_batch
+
+    task = get_task("dr106-step")
+    single = controllers.make(controller, task)
+    with pytest.raises(ValueError, match=r"observation of shape \(6,\); .* reads \(12,\)"):
+        single.act(np.zeros(6))
+    batch = make_batch(controller, task, [{}, {}])
+    with pytest.raises(ValueError, match=r"observations of shape \(2, 6\) for a batch of 2: \(2, 12\)"):
+        batch.act(np.zeros((2, 6)))
+    with pytest.raises(ValueError, match=r"observations of shape \(3, 12\) for a batch of 2"):
+        batch.act(np.zeros((3, 12)))
