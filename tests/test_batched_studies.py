@@ -292,7 +292,9 @@ def test_a_reserved_batch_takes_only_the_room_left_in_the_budget(tmp_path, backe
         )
         for x in (0.25, -0.5, 0.75)
     ]
-    rdb_batch.fill_running_trials(storage, ids, templates)
+    known: dict = {}
+    rdb_batch.fill_running_trials(storage, ids, templates, known)
+    assert known == {"x": distribution}  # looked up once (the study's own), then taken from here
     for trial_id, template in zip(ids, templates):
         trial = storage.get_trial(trial_id)
         assert (trial.params, trial.distributions, trial.user_attrs) == (
@@ -301,18 +303,14 @@ def test_a_reserved_batch_takes_only_the_room_left_in_the_budget(tmp_path, backe
             template.user_attrs,
         )
         assert trial.system_attrs == template.system_attrs
-    with pytest.raises(ValueError):  # "x" was a float in [-1, 1] in this study
-        rdb_batch.fill_running_trials(
-            storage,
-            ids[:1],
-            [
-                optuna.trial.create_trial(
-                    state=TrialState.RUNNING,
-                    params={"x": 2},
-                    distributions={"x": optuna.distributions.IntDistribution(0, 5)},
-                )
-            ],
-        )
+    as_int = optuna.trial.create_trial(
+        state=TrialState.RUNNING,
+        params={"x": 2},
+        distributions={"x": optuna.distributions.IntDistribution(0, 5)},
+    )
+    for looked_up in (None, known):  # "x" was a float in [-1, 1] in this study, read or known
+        with pytest.raises(ValueError, match="different distribution kind"):
+            rdb_batch.fill_running_trials(storage, ids[:1], [as_int], looked_up)
     with pytest.raises(ValueError, match="2 templates for 3 reserved trials"):
         rdb_batch.fill_running_trials(storage, ids, templates[:2])
     storage.set_trial_state_values(ids[0], TrialState.FAIL)

@@ -78,6 +78,7 @@ class MirroredStudy:
         for key, value in self._study_system_attrs.items():
             self.mirror._storage.set_study_system_attr(self.mirror._study_id, key, value)
         self._known: set[int] = set()  # storage ids of the trials the mirror holds
+        self._distributions: dict[str, Any] = {}  # the study's, as rdb_batch looked them up
         self._waiting: list[int] = []  # storage ids of enqueued trials, as of the last sync
         self.sync()
 
@@ -169,7 +170,8 @@ class MirroredStudy:
                 for _, frozen in drawn[len(taken) :]
             ]
             if together:
-                rdb_batch.fill_running_trials(self.storage, [trial_id for trial_id, _ in reserved], templates)
+                ids = [trial_id for trial_id, _ in reserved]
+                rdb_batch.fill_running_trials(self.storage, ids, templates, self._distributions)
                 created = reserved
             else:
                 created = list(self._create_one_by_one(templates, beats))

@@ -152,7 +152,10 @@ def _counts(state: TrialState, start_utc: datetime.datetime | None, room: Room) 
 
 
 def fill_running_trials(
-    storage: optuna.storages.BaseStorage, trial_ids: Sequence[int], templates: Sequence[FrozenTrial]
+    storage: optuna.storages.BaseStorage,
+    trial_ids: Sequence[int],
+    templates: Sequence[FrozenTrial],
+    known: dict[str, distributions.BaseDistribution] | None = None,
 ) -> None:
     """Write each template's parameters, user and system attributes into the running trial of
     the same place in ``trial_ids`` (reserved by :func:`reserve_running_trials`), in one
@@ -161,6 +164,13 @@ def fill_running_trials(
     ``ValueError`` (Optuna's) if a parameter's distribution is incompatible with the study's
     earlier one, as ``set_trial_param`` raises; Optuna's ``UpdateFinishedTrialError`` if a trial no
     longer runs (another worker failed it as stale). Nothing is written then.
+
+    ``known``: the study's earlier distribution of names already looked up (by an earlier call
+    with the same dict), which this call takes instead of reading them again and fills in with
+    the names it reads. The study's first distribution of a name never changes, and Optuna's
+    compatibility (the same kind, ``log`` and choices) is an equivalence, so checking against
+    the one looked up is checking against the study; the lookup reads every parameter row of
+    the study, 12 ms a batch at 25 trials and 55 ms at 5,000 (measured on SQLite).
     """
     rdb = _rdb(storage)
     ids = list(trial_ids)
@@ -168,7 +178,8 @@ def fill_running_trials(
         raise ValueError(f"{len(templates)} templates for {len(ids)} reserved trials: one each")
     if not templates:
         return
-    names = sorted({name for template in templates for name in template.params})
+    earlier = known if known is not None else {}
+    names = sorted({name for template in templates for name in template.params} - set(earlier))
     with _create_scoped_session(rdb.scoped_session) as session:
         trial = models.TrialModel
         rows = session.execute(
@@ -183,16 +194,17 @@ def fill_running_trials(
             rdb.check_trial_is_updatable(trial_id, found[trial_id][1])
         study_id = found[ids[0]][0]
         # The study's earlier distribution of each name: what Optuna checks per parameter.
-        seen: dict[str, distributions.BaseDistribution] = {}
-        earlier = (
-            session.query(models.TrialParamModel.param_name, models.TrialParamModel.distribution_json)
-            .join(models.TrialModel)
-            .filter(models.TrialModel.study_id == study_id)
-            .filter(models.TrialParamModel.param_name.in_(names))
-            .distinct()
-        )
-        for name, distribution_json in earlier:
-            seen.setdefault(name, distributions.json_to_distribution(distribution_json))
+        seen = dict(earlier)
+        if names:
+            recorded = (
+                session.query(models.TrialParamModel.param_name, models.TrialParamModel.distribution_json)
+                .join(models.TrialModel)
+                .filter(models.TrialModel.study_id == study_id)
+                .filter(models.TrialParamModel.param_name.in_(names))
+                .distinct()
+            )
+            for name, distribution_json in recorded:
+                seen.setdefault(name, distributions.json_to_distribution(distribution_json))
         for template in templates:
             for name, distribution in template.distributions.items():
                 if name in seen:
@@ -216,6 +228,8 @@ def fill_running_trials(
         _insert(session, models.TrialParamModel, params)
         _insert(session, models.TrialUserAttributeModel, user_attrs)
         _insert(session, models.TrialSystemAttributeModel, system_attrs)
+    if known is not None:  # written: the study now holds them
+        known.update(seen)
 
 
 def beat(storage: optuna.storages.BaseStorage, trial_ids: Sequence[int]) -> None:
