@@ -275,6 +275,8 @@ def test_a_reserved_batch_takes_only_the_room_left_in_the_budget(tmp_path, backe
     # storage without heartbeats); without a room, the size asked
     later = datetime.datetime.now() + datetime.timedelta(hours=1)
     assert len(rdb_batch.reserve_running_trials(storage, sid, 9, False, rdb_batch.Room(9, later))) == 5
+    earlier = datetime.datetime.now() - datetime.timedelta(hours=1)  # now all 9 running ones hold one
+    assert len(rdb_batch.reserve_running_trials(storage, sid, 9, False, rdb_batch.Room(15, earlier))) == 2
     assert len(rdb_batch.reserve_running_trials(storage, sid, 2, False)) == 2
 
     ids = [trial_id for trial_id, _ in reserved]
