@@ -213,15 +213,21 @@ def fill_running_trials(
                 else:
                     seen[name] = distribution
         params, user_attrs, system_attrs = [], [], []
+        # per name, its last distribution and JSON: a batch's trials have the same ones (equal,
+        # compared in a dict comparison; a distribution's hash and its JSON each took a third of
+        # this call)
+        texts: dict[str, tuple[distributions.BaseDistribution, str]] = {}
         for trial_id, template in zip(ids, templates):
             for name, value in template.params.items():
                 distribution = template.distributions[name]
+                if name not in texts or texts[name][0] != distribution:
+                    texts[name] = (distribution, distributions.distribution_to_json(distribution))
                 params.append(
                     {
                         "trial_id": trial_id,
                         "param_name": name,
                         "param_value": distribution.to_internal_repr(value),
-                        "distribution_json": distributions.distribution_to_json(distribution),
+                        "distribution_json": texts[name][1],
                     }
                 )
             user_attrs += _attribute_rows(trial_id, template.user_attrs)
@@ -513,11 +519,13 @@ def _attribute_rows(trial_id: int, attributes: dict[str, Any]) -> list[dict[str,
 
 
 def _insert(session: Any, model: Any, rows: list[dict[str, Any]]) -> None:
-    """The rows in one executemany (nothing when there are none). Neither a hand-built
-    multi-row ``VALUES`` list (compiled anew each time) nor SQLAlchemy's batching of them
-    ("insertmanyvalues", asked for by ``RETURNING``) measured faster, on SQLite or PostgreSQL."""
+    """The rows in one executemany into the model's table (nothing when there are none): a Core
+    insert, the table's own column defaults, without the ORM's bulk-insert bookkeeping (a fifth
+    of a batch's parameter write). Neither a hand-built multi-row ``VALUES`` list (compiled
+    anew each time) nor SQLAlchemy's batching of them ("insertmanyvalues", asked for by
+    ``RETURNING``) measured faster, on SQLite or PostgreSQL."""
     if rows:
-        session.execute(sqlalchemy.insert(model), rows)
+        session.execute(sqlalchemy.insert(model.__table__), rows)
 
 
 def _replace(
