@@ -113,6 +113,12 @@ class MirroredStudy:
                 return self.storage.get_trial(trial_id)
         return None
 
+    @property
+    def reserves_within_budget(self) -> bool:
+        """Whether :meth:`ask_many` reserves a batch within the budget it is given (RDB storages:
+        counted in the reserving transaction), so none of its trials can find the budget filled."""
+        return rdb_batch.supports(self.storage)
+
     # --- a batch ---------------------------------------------------------------------------
 
     def ask(self, suggest: Callable[[optuna.Trial], dict[str, Any]]) -> Pending:

@@ -846,7 +846,11 @@ def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: B
     asked = mirrored.ask_many(lambda trial: objective.begin(trial, guard=False), size, budget.room())
     batch: list[Pending] = []
     over_budget: list[Outcome] = []
-    for pending, over in zip(asked, budget.over([pending.number for pending in asked])):
+    # an RDB storage reserved the batch within the budget; on the others, trials that another
+    # worker's batch overtook while this one was drawn find it filled
+    numbers = [pending.number for pending in asked]
+    overs = [False] * len(asked) if mirrored.reserves_within_budget else budget.over(numbers)
+    for pending, over in zip(asked, overs):
         if over:
             pending.trial.set_user_attr("over_budget", True)
             over_budget.append((pending, None, TrialState.FAIL))
