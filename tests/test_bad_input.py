@@ -373,3 +373,13 @@ def test_an_fpd_observation_of_another_shape_is_named_not_read_past_its_end(cont
         batch.act(np.zeros((2, 6)))
     with pytest.raises(ValueError, match=r"observations of shape \(3, 12\) for a batch of 2"):
         batch.act(np.zeros((3, 12)))
+
+
+def test_a_dr106_mass_matrix_of_states_of_another_shape_is_named():
+    from fuzzygym.envs.plants import dr106
+
+    params = get_task("dr106-step").plant_params()
+    assert dr106.mass_matrix(np.zeros(6), params).shape == (3, 3)
+    for bad in (np.zeros(3), np.zeros((4, 5)), np.float64(0.0)):
+        with pytest.raises(ValueError, match=r"states of shape .*: a DR-106 state is .*\(\.\.\., 6\)"):
+            dr106.mass_matrix(bad, params)

@@ -96,8 +96,12 @@ def energy(x: np.ndarray, p: DR106Params) -> np.ndarray:
 def mass_matrix(x: np.ndarray, p: DR106Params) -> np.ndarray:
     """``M(th)`` of the module docstring, ``(3, 3)`` for one state (``(..., 3, 3)`` for a batch):
     one compiled loop (:func:`mass_matrices`), so a batch gives each state's bits as that state
-    alone does, on any CPU, and a batch of 25 costs 3 µs where numpy's took 17 µs."""
+    alone does, on any CPU, and a batch of 25 costs about 4.5 µs where numpy's took 17 µs."""
     x = np.asarray(x, dtype=np.float64)
+    if x.ndim == 0 or x.shape[-1] != 6:  # the compiled loop reads by index
+        raise ValueError(
+            f"states of shape {x.shape}: a DR-106 state is (th1, th2, th3, w1, w2, w3), (..., 6)"
+        )
     states = x.reshape(-1, x.shape[-1])  # a view where it can be (a batch's columns of observations)
     out = np.empty((states.shape[0], 3, 3))
     mass_matrices(states, _coefficients(p), 2.0, out)
