@@ -467,3 +467,26 @@ def test_a_workers_warm_up_leaves_its_study_as_it_would_have_run(tmp_path):
     assert len(study.get_trials()) == 1  # the waiting base set alone
     warmed = study_module.run_trials(cfg, prepared=(study, objective))
     assert trials_of(warmed) == trials_of(straight)
+
+
+@pytest.mark.parametrize("storage", ["sqlite", "journal"])
+def test_a_worker_saves_its_own_samplers_state_and_leaves_the_others(tmp_path, storage):
+    """Each worker saves its sampler's random state in the study after every batch (its own key).
+    Its mirror holds the other workers' keys as they were when it was made; a worker that
+    compared them with the storage wrote that old copy back over the state the other worker
+    had saved since (a resumed study's worker then restarted its sampler from there)."""
+    import datetime
+
+    from fuzzygym.tuners import study as study_module
+    from fuzzygym.tuners.batched import MirroredStudy
+
+    cfg = config(tmp_path, storage, trials=8, batch=4)
+    study, objective, _, _ = study_module._prepare(cfg)
+    study.set_user_attr("fuzzygym.sampler.1", "worker 1's state when worker 0 started")
+    mirrored = MirroredStudy(study, 0)
+    study.set_user_attr("fuzzygym.sampler.1", "worker 1's state after its next batch")
+    budget = study_module.Budget(study, cfg.trials, datetime.datetime.now())
+    study_module.run_batch_of_trials(mirrored, objective, budget, 4)
+    saved = study_module.open_storage(cfg.storage).get_study_user_attrs(study._study_id)
+    assert saved["fuzzygym.sampler.1"] == "worker 1's state after its next batch"
+    assert saved["fuzzygym.sampler.0"] == mirrored.mirror.user_attrs["fuzzygym.sampler.0"]

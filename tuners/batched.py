@@ -72,7 +72,11 @@ class MirroredStudy:
             pruner=study.pruner,
             directions=study.directions,
         )
-        for key, value in self.storage.get_study_user_attrs(self.study_id).items():
+        # what the storage held of the study's attributes when read, and what this process wrote
+        # since: the attributes to write are those the mirror changed from these, never another
+        # worker's (its sampler state, saved while the copy here stays as it was read)
+        self._study_user_attrs = dict(self.storage.get_study_user_attrs(self.study_id))
+        for key, value in self._study_user_attrs.items():
             self.mirror.set_user_attr(key, value)
         self._study_system_attrs = dict(self.storage.get_study_system_attrs(self.study_id))
         for key, value in self._study_system_attrs.items():
@@ -266,11 +270,12 @@ class MirroredStudy:
 
     def save_study_attributes(self) -> None:
         """The study attributes the sampler set in the mirror (its random state, QMC's counter),
-        written where they changed."""
-        stored = self.storage.get_study_user_attrs(self.study_id)
+        written where the mirror changed them; other workers' (each saves its own sampler's
+        state) are left as they are on the storage."""
         for key, value in self.mirror.user_attrs.items():
-            if stored.get(key) != value:
+            if key not in self._study_user_attrs or self._study_user_attrs[key] != value:
                 self.storage.set_study_user_attr(self.study_id, key, value)
+                self._study_user_attrs[key] = value
         for key, value in self.mirror._storage.get_study_system_attrs(self.mirror._study_id).items():
             if self._study_system_attrs.get(key) != value:
                 self.storage.set_study_system_attr(self.study_id, key, value)
