@@ -42,6 +42,20 @@ def test_a_batched_study_stopped_between_batches_and_resumed_equals_one_run_stra
     assert trials_of(again) == trials_of(straight)  # the same seed, the same study
 
 
+def test_a_batched_study_resumed_on_postgresql_equals_one_run_straight_through(tmp_path, postgres_url):
+    """The same on PostgreSQL, where a batch's ends and the sampler's state are one transaction."""
+
+    def on_postgresql(name: str, **changes) -> TuneConfig:
+        on_sqlite = config(tmp_path, "sqlite", **changes)
+        return dataclasses.replace(on_sqlite, storage=postgres_url, study_name=name)
+
+    straight = tune(on_postgresql("straight"))
+    tune(on_postgresql("resumed", trials=8))
+    resumed = tune(on_postgresql("resumed"))
+    assert len(straight.get_trials()) == 12
+    assert trials_of(resumed) == trials_of(straight)
+
+
 def test_the_population_samplers_are_the_batched_ones():
     assert make_sampler("tpe", 0, 1, batch=4)._constant_liar
     assert not make_sampler("tpe", 0, 1)._constant_liar  # a sequential study is as before
@@ -54,7 +68,7 @@ def test_a_batch_of_trials_is_reserved_in_one_transaction_drawn_into_another_and
 ):
     """Per batch, the storage gets the new trials reserved (running, counted against the budget)
     in one write transaction, their parameters and attributes once drawn in a second, and their
-    ends in a third; the sampler's state is saved once per batch.
+    ends in a third, with the sampler's state (saved once per batch).
     Counted on SQLite itself: transactions of this thread that wrote something (the heartbeat
     thread beats on its own clock)."""
     import threading
@@ -113,9 +127,9 @@ def test_a_batch_of_trials_is_reserved_in_one_transaction_drawn_into_another_and
     assert calls["create_new_trial"] == 1
     assert calls["set_trial_param"] == len(trials[0].params)
     assert calls["set_trial_state_values"] == 1  # the enqueued trial taken to running
-    # three more batches of four trials: a reservation, the parameters, an ending and the
+    # three more batches of four trials: a reservation, the parameters, and an ending with the
     # sampler's state each
-    assert counts[1] - counts[0] <= 3 * 4, counts
+    assert counts[1] - counts[0] <= 3 * 3, counts
     assert all(t.user_attrs["worker"] == 0 for t in trials)
     assert all("metrics" in t.user_attrs for t in trials if t.state == TrialState.COMPLETE)
 
@@ -142,6 +156,11 @@ def test_a_batched_study_stores_on_sqlite_what_optunas_own_calls_store_on_a_jour
     on_sqlite = tune(config(tmp_path / "s", "sqlite", trials=12, batch=4))
     on_journal = tune(config(tmp_path / "j", "journal", trials=12, batch=4))
     assert stored(on_sqlite) == stored(on_journal)
+    # the study's attributes too: the sampler's state, written with a batch's ends on SQLite
+    assert "fuzzygym.sampler.0" in on_sqlite.user_attrs
+    assert on_sqlite.user_attrs == on_journal.user_attrs
+    system = [study._storage.get_study_system_attrs(study._study_id) for study in (on_sqlite, on_journal)]
+    assert system[0] == system[1]
 
 
 def test_a_resume_with_another_batch_size_is_refused_naming_it(tmp_path):

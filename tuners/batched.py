@@ -16,8 +16,9 @@ receives what Optuna needs of each trial:
    intermediate values where something reads them — all of a completed trial's (the pruner
    compares later trials with them), only the last of a pruned one's (TPE ranks pruned trials
    by it) — and its state and values;
-3. once per batch, the sampler's random state and the study attributes samplers keep (QMC's
-   sample counter), so that a study stopped and resumed repeats the run straight through.
+3. once per batch, with the batch's ends (on an RDB storage in their transaction), the
+   sampler's random state and the study attributes samplers keep (QMC's sample counter), so
+   that a study stopped and resumed repeats the run straight through.
 
 Before each batch the mirror takes in the trials that other workers (or earlier runs) finished,
 so every sampler sees the whole study. Trials are told in the order they were asked; with one
@@ -235,9 +236,11 @@ class MirroredStudy:
         value), in the mirror, then on the storage."""
         self.tell_many([(pending, values, state)])
 
-    def tell_many(self, outcomes: Sequence[Outcome]) -> None:
+    def tell_many(self, outcomes: Sequence[Outcome], save_study_attributes: bool = False) -> None:
         """End each ``(pending, values, state)`` as :meth:`tell` does, in the mirror in order, then
-        on the storage: on an RDB storage in one transaction."""
+        on the storage: on an RDB storage in one transaction. ``save_study_attributes``: then
+        also :meth:`save_study_attributes` (the batch's last call), on an RDB storage in the
+        same transaction."""
         endings = []
         for pending, values, state in outcomes:
             self.mirror.tell(pending.trial, values, state=state)
@@ -257,7 +260,13 @@ class MirroredStudy:
                 )
             )
         if rdb_batch.supports(self.storage):
-            rdb_batch.end_trials(self.storage, endings)
+            study = None
+            if save_study_attributes:
+                study = rdb_batch.StudyAttributes(self.study_id, *self._changed_study_attributes())
+            rdb_batch.end_trials(self.storage, endings, study)
+            if study is not None:
+                self._study_user_attrs.update(study.user_attrs)
+                self._study_system_attrs.update(study.system_attrs)
             return
         for ending in endings:
             for key, value in ending.user_attrs.items():
@@ -267,19 +276,29 @@ class MirroredStudy:
             for step, value in ending.intermediate_values.items():
                 self.storage.set_trial_intermediate_value(ending.trial_id, step, value)
             self.storage.set_trial_state_values(ending.trial_id, ending.state, ending.values)
+        if save_study_attributes:
+            self.save_study_attributes()
 
     def save_study_attributes(self) -> None:
         """The study attributes the sampler set in the mirror (its random state, QMC's counter),
         written where the mirror changed them; other workers' (each saves its own sampler's
         state) are left as they are on the storage."""
-        for key, value in self.mirror.user_attrs.items():
-            if key not in self._study_user_attrs or self._study_user_attrs[key] != value:
-                self.storage.set_study_user_attr(self.study_id, key, value)
-                self._study_user_attrs[key] = value
-        for key, value in self.mirror._storage.get_study_system_attrs(self.mirror._study_id).items():
-            if self._study_system_attrs.get(key) != value:
-                self.storage.set_study_system_attr(self.study_id, key, value)
-                self._study_system_attrs[key] = value
+        user_attrs, system_attrs = self._changed_study_attributes()
+        for key, value in user_attrs.items():
+            self.storage.set_study_user_attr(self.study_id, key, value)
+            self._study_user_attrs[key] = value
+        for key, value in system_attrs.items():
+            self.storage.set_study_system_attr(self.study_id, key, value)
+            self._study_system_attrs[key] = value
+
+    def _changed_study_attributes(self) -> tuple[dict[str, Any], dict[str, Any]]:
+        """The mirror's study user and system attributes that differ from what this process read
+        from the storage or wrote to it since."""
+        mirrored = self.mirror._storage.get_study_system_attrs(self.mirror._study_id)
+        return (
+            _changed(self._study_user_attrs, self.mirror.user_attrs),
+            _changed(self._study_system_attrs, mirrored),
+        )
 
     def _frozen(self, trial: optuna.Trial) -> FrozenTrial:
         # Not copied: Optuna's in-memory storage replaces a trial on every change (copy on

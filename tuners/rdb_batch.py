@@ -7,11 +7,11 @@ and flushes. Measured here (``scripts/bench.py tune``, the per-trial floor), cre
 costs another transaction per attribute, report and value. A batched study knows the whole
 batch at once, so it reserves the batch's trials in one transaction (counted against the
 study's budget there, so that workers never draw more than it between them), writes their
-parameters and attributes in a second once they are drawn, and ends them in a third, through
-Optuna's own table models and its own ``*_without_commit`` helpers, with the same locking as
-Optuna's ``create_new_trial`` (the study row ``FOR UPDATE``, the numbers counted after the
-insert) and the same checks (a parameter's distribution against the study's earlier one, a
-trial updatable only while it runs).
+parameters and attributes in a second once they are drawn, and ends them in a third (with the
+study attributes the sampler keeps), through Optuna's own table models and its own
+``*_without_commit`` helpers, with the same locking as Optuna's ``create_new_trial`` (the study
+row ``FOR UPDATE``, the numbers counted after the insert) and the same checks (a parameter's
+distribution against the study's earlier one, a trial updatable only while it runs).
 
 :func:`supports` says whether a storage can take this path; other storages (journal, memory)
 and Optuna versions without these internals take Optuna's public per-trial calls, which give the
@@ -440,12 +440,30 @@ class Ending:
     intermediate_values: dict[int, float] = field(default_factory=dict)
 
 
-def end_trials(storage: optuna.storages.BaseStorage, endings: Sequence[Ending]) -> None:
-    """Write every ending in one transaction; a trial that no longer runs (a stale one that
-    another worker failed) raises Optuna's ``UpdateFinishedTrialError``, as ``Study.tell`` does,
-    and nothing of the batch is written."""
+@dataclass
+class StudyAttributes:
+    """Study attributes to set, by key (the sampler's random state, QMC's sample counter)."""
+
+    study_id: int
+    user_attrs: dict[str, Any] = field(default_factory=dict)
+    system_attrs: dict[str, Any] = field(default_factory=dict)
+
+
+def end_trials(
+    storage: optuna.storages.BaseStorage,
+    endings: Sequence[Ending],
+    study: StudyAttributes | None = None,
+) -> None:
+    """Write every ending, and ``study``'s attributes where given, in one transaction; a trial
+    that no longer runs (a stale one that another worker failed) raises Optuna's
+    ``UpdateFinishedTrialError``, as ``Study.tell`` does, and nothing of the batch is written.
+    With the attributes in the same transaction, a study killed at any point holds its sampler's
+    state as of the trials it holds ended."""
     rdb = _rdb(storage)
     if not endings:
+        if study is not None and (study.user_attrs or study.system_attrs):
+            with _create_scoped_session(rdb.scoped_session) as session:
+                _set_study_attributes(session, study)
         return
     ids = [ending.trial_id for ending in endings]
     with _create_scoped_session(rdb.scoped_session) as session:
@@ -509,6 +527,29 @@ def end_trials(storage: optuna.storages.BaseStorage, endings: Sequence[Ending]) 
             sqlalchemy.update(models.TrialModel),
             [{"trial_id": e.trial_id, "state": e.state, "_datetime_complete_utc": now} for e in endings],
         )
+        if study is not None:
+            _set_study_attributes(session, study)
+
+
+def _set_study_attributes(session: Any, study: StudyAttributes) -> None:
+    """``study``'s attributes, each key's old row (if any) replaced, as Optuna's
+    ``set_study_user_attr`` and ``set_study_system_attr`` set them one by one."""
+    for model, attributes in (
+        (models.StudyUserAttributeModel, study.user_attrs),
+        (models.StudySystemAttributeModel, study.system_attrs),
+    ):
+        if not attributes:
+            continue
+        session.execute(
+            sqlalchemy.delete(model)
+            .where(model.study_id == study.study_id)
+            .where(model.key.in_(list(attributes)))
+        )
+        rows = [
+            {"study_id": study.study_id, "key": key, "value_json": json.dumps(value)}
+            for key, value in attributes.items()
+        ]
+        _insert(session, model, rows)
 
 
 def _attribute_rows(trial_id: int, attributes: dict[str, Any]) -> list[dict[str, Any]]:
@@ -540,6 +581,7 @@ def _replace(
 
 __all__ = [
     "Ending",
+    "StudyAttributes",
     "TrialSummary",
     "backend",
     "beat",

@@ -877,8 +877,9 @@ def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: B
                 outcomes.append((pending, objective.finish(pending.trial, result), None))
             except optuna.TrialPruned:
                 outcomes.append((pending, None, TrialState.PRUNED))
-        mirrored.tell_many(outcomes)
-    mirrored.save_study_attributes()
+        mirrored.tell_many(outcomes, save_study_attributes=True)
+    else:
+        mirrored.save_study_attributes()
 
 
 # The progress bar of several workers reads the study every PROGRESS_POLLS x 0.2 s: on a journal
