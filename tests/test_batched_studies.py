@@ -96,7 +96,7 @@ def test_a_batch_of_trials_is_reserved_in_one_transaction_drawn_into_another_and
     event.listen(Engine, "commit", commit)
     calls: Counter = Counter()
     # counted on Optuna's cache, the storage a study of an RDB URL talks to, and on the RDB
-    # storage behind it (the enqueued trial's parameters go past the cache)
+    # storage behind it
     for cls, method in (
         (_CachedStorage, "create_new_trial"),
         (RDBStorage, "set_trial_param"),
@@ -123,9 +123,10 @@ def test_a_batch_of_trials_is_reserved_in_one_transaction_drawn_into_another_and
         event.remove(Engine, "commit", commit)
     trials = study.get_trials()
     assert trials[0].user_attrs.get("set") == "paper"
-    # Optuna's per-trial calls: only for the base set's enqueued trial, which Optuna creates
+    # Optuna's per-trial calls: only for the base set's enqueued trial, which Optuna creates;
+    # its parameters go with the batch's others
     assert calls["create_new_trial"] == 1
-    assert calls["set_trial_param"] == len(trials[0].params)
+    assert calls["set_trial_param"] == 0
     assert calls["set_trial_state_values"] == 1  # the enqueued trial taken to running
     # three more batches of four trials: a reservation, the parameters, and an ending with the
     # sampler's state each

@@ -170,22 +170,25 @@ class MirroredStudy:
                     trials.append(self.mirror.ask())
                     params = suggest(trials[-1])
                     drawn.append((params, self._frozen(trials[-1])))
+            # per trial, what the storage is to receive: an enqueued trial already holds the
+            # attributes it was enqueued with, so it receives the ones its draw set or changed
             templates = [
-                optuna.trial.create_trial(
-                    state=TrialState.RUNNING,
-                    params=frozen.params,
-                    distributions=frozen.distributions,
-                    user_attrs=frozen.user_attrs,
-                    system_attrs=frozen.system_attrs,
+                _running(
+                    frozen,
+                    _changed(waiting.user_attrs, frozen.user_attrs),
+                    _changed(waiting.system_attrs, frozen.system_attrs),
                 )
-                for _, frozen in drawn[len(taken) :]
+                for waiting, (_, frozen) in zip(taken, drawn)
+            ] + [
+                _running(frozen, frozen.user_attrs, frozen.system_attrs) for _, frozen in drawn[len(taken) :]
             ]
             if together:
-                ids = [trial_id for trial_id, _ in reserved]
-                rdb_batch.fill_running_trials(self.storage, ids, templates, self._distributions)
+                rdb_batch.fill_running_trials(self.storage, held, templates, self._distributions)
                 created = reserved
             else:
-                created = list(self._create_one_by_one(templates, beats))
+                for waiting, template in zip(taken, templates):
+                    self._write_drawn(waiting._trial_id, template)
+                created = list(self._create_one_by_one(templates[len(taken) :], beats))
         except BaseException:
             self._abandon(trials, held)
             raise
@@ -194,17 +197,14 @@ class MirroredStudy:
             if slot < len(taken):
                 waiting = taken[slot]
                 storage_id, number = waiting._trial_id, waiting.number
-                # past Optuna's cache where there is one: it knows only the trials it has read
-                writer = rdb_batch.backend(self.storage) or self.storage
-                for name, value in frozen.params.items():
-                    distribution = frozen.distributions[name]
-                    internal = distribution.to_internal_repr(value)
-                    writer.set_trial_param(storage_id, name, internal, distribution)
-                self._write_attributes(storage_id, waiting, frozen)
-                written = self.storage.get_trial(storage_id)
+                written = _running(
+                    frozen,
+                    {**waiting.user_attrs, **frozen.user_attrs},
+                    {**waiting.system_attrs, **frozen.system_attrs},
+                )
             else:
                 storage_id, number = created[slot - len(taken)]
-                written = templates[slot - len(taken)]
+                written = templates[slot]
             self._known.add(storage_id)
             batch.append(Pending(trial, storage_id, number, params, written))
         return batch
@@ -305,10 +305,15 @@ class MirroredStudy:
         # write), so the object returned stays as it was.
         return self.mirror._storage.get_trial(trial._trial_id)
 
-    def _write_attributes(self, storage_id: int, before: FrozenTrial, after: FrozenTrial) -> None:
-        for key, value in _changed(before.user_attrs, after.user_attrs).items():
+    def _write_drawn(self, storage_id: int, template: FrozenTrial) -> None:
+        """``template``'s parameters and attributes into the running trial ``storage_id``, through
+        the storage's public per-item calls."""
+        for name, value in template.params.items():
+            distribution = template.distributions[name]
+            self.storage.set_trial_param(storage_id, name, distribution.to_internal_repr(value), distribution)
+        for key, value in template.user_attrs.items():
             self.storage.set_trial_user_attr(storage_id, key, value)
-        for key, value in _changed(before.system_attrs, after.system_attrs).items():
+        for key, value in template.system_attrs.items():
             self.storage.set_trial_system_attr(storage_id, key, value)
 
     @contextlib.contextmanager
@@ -343,6 +348,17 @@ class MirroredStudy:
         finally:
             stop.set()
             thread.join()
+
+
+def _running(frozen: FrozenTrial, user_attrs: dict, system_attrs: dict) -> FrozenTrial:
+    """A running trial with ``frozen``'s parameters and the attributes given."""
+    return optuna.trial.create_trial(
+        state=TrialState.RUNNING,
+        params=frozen.params,
+        distributions=frozen.distributions,
+        user_attrs=user_attrs,
+        system_attrs=system_attrs,
+    )
 
 
 def _changed(before: dict, after: dict) -> dict:
