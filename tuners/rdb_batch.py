@@ -538,18 +538,12 @@ def _set_study_attributes(session: Any, study: StudyAttributes) -> None:
         (models.StudyUserAttributeModel, study.user_attrs),
         (models.StudySystemAttributeModel, study.system_attrs),
     ):
-        if not attributes:
-            continue
-        session.execute(
-            sqlalchemy.delete(model)
-            .where(model.study_id == study.study_id)
-            .where(model.key.in_(list(attributes)))
-        )
         rows = [
             {"study_id": study.study_id, "key": key, "value_json": json.dumps(value)}
             for key, value in attributes.items()
         ]
-        _insert(session, model, rows)
+        keys = [(study.study_id, key) for key in attributes]
+        _replace(session, model, model.key, keys, rows, owner=model.study_id)
 
 
 def _attribute_rows(trial_id: int, attributes: dict[str, Any]) -> list[dict[str, Any]]:
@@ -570,12 +564,19 @@ def _insert(session: Any, model: Any, rows: list[dict[str, Any]]) -> None:
 
 
 def _replace(
-    session: Any, model: Any, column: Any, keys: list[tuple[int, Any]], rows: list[dict[str, Any]]
+    session: Any,
+    model: Any,
+    column: Any,
+    keys: list[tuple[int, Any]],
+    rows: list[dict[str, Any]],
+    owner: Any = None,
 ) -> None:
-    """Set ``rows``, unique by ``(trial_id, column)``: the old rows of those keys go first."""
+    """Set ``rows``, unique by ``(owner, column)`` (``owner``: the model's ``trial_id`` unless
+    given): the old rows of those keys go first."""
     if not rows:
         return
-    session.execute(sqlalchemy.delete(model).where(sqlalchemy.tuple_(model.trial_id, column).in_(keys)))
+    owner = model.trial_id if owner is None else owner
+    session.execute(sqlalchemy.delete(model).where(sqlalchemy.tuple_(owner, column).in_(keys)))
     _insert(session, model, rows)
 
 
