@@ -117,15 +117,34 @@ def validate(
     alone)."""
     from fuzzygym.envs.tasks import get_task
     from fuzzygym.leaderboard.pareto import evaluate_sets
-    from fuzzygym.tuners.objective import draw_suite_scenarios
+    from fuzzygym.tuners.objective import draw_suite_scenarios, spend
 
     task = get_task(entry["task"])
     names = list(candidates)
     worlds = draw_suite_scenarios(task, VALIDATION_WORLDS, VALIDATION_SEED, entry.get("world_ends", 0.0))
     outcomes = evaluate_sets(entry["controller"], task, [candidates[n] for n in names], worlds, seed=0)
+    for name, outcome in zip(names, outcomes):
+        if outcome.note:  # run again episode by episode (its nominal episode diverged): count those
+            spend(_periods_alone(entry["controller"], task, candidates[name], worlds))
     if nominal is None or any(name not in nominal for name in names):
         nominal = nominal_scores(entry, candidates)
     return {name: {**nominal[name], "robustness": o.robustness} for name, o in zip(names, outcomes)}
+
+
+def _periods_alone(controller: str, task: Any, values: dict[str, float], worlds: list[Any]) -> int:
+    """The control periods of one set's episodes on ``worlds`` at seed 0, as
+    :func:`fuzzygym.leaderboard.pareto.evaluate_sets` runs them again one set alone (its
+    ``_episode_by_episode``): the same episodes, their ends kept."""
+    from fuzzygym.controllers.batch import make_batch
+    from fuzzygym.controllers.rollout import run_batch_ends
+    from fuzzygym.tuners.objective import periods_of
+
+    ends = run_batch_ends(
+        make_batch(controller, task, [dict(values)] * len(worlds)),
+        [0] * len(worlds),
+        perturbations=[world.entry(task) for world in worlds],
+    )
+    return periods_of(ends)
 
 
 def beats(headline: float, paper_headline: float) -> bool:
@@ -198,12 +217,15 @@ def nominal_scores(entry: dict[str, Any], sets: dict[str, dict[str, float]]) -> 
     from fuzzygym.envs.tasks import get_task
     from fuzzygym.leaderboard import metrics as metric_functions
     from fuzzygym.leaderboard.protocol import NOMINAL_SEEDS, headline_metric
+    from fuzzygym.tuners.objective import periods_of, spend
 
     task = get_task(entry["task"])
     headline, n = headline_metric(task), len(NOMINAL_SEEDS)
     names = list(sets)
     batch = make_batch(entry["controller"], task, [sets[name] for name in names for _ in NOMINAL_SEEDS])
-    nominal = metric_functions.compute_many(run_batch(batch, list(NOMINAL_SEEDS) * len(names)), task)
+    traces = run_batch(batch, list(NOMINAL_SEEDS) * len(names))
+    spend(periods_of(traces))
+    nominal = metric_functions.compute_many(traces, task)
     out = {}
     for k, name in enumerate(names):
         mine = nominal[k * n : (k + 1) * n]
@@ -215,10 +237,40 @@ def nominal_scores(entry: dict[str, Any], sets: dict[str, dict[str, float]]) -> 
     return out
 
 
+class NoChoice(RuntimeError):
+    """No trial of a set's studies could be chosen; ``summaries`` are its studies' (what they
+    cost), ``choice_cost`` what the attempt at a choice simulated."""
+
+    def __init__(self, message: str, summaries: dict[str, Any], choice_cost: dict[str, Any]):
+        super().__init__(message)
+        self.summaries, self.choice_cost = summaries, choice_cost
+
+
 def retune(entry: dict[str, Any], storage: str, out: str, jobs: int) -> dict[str, Any]:
-    """Both studies of one set, the validation of their shortlists and the choice."""
+    """Both studies of one set, the validation of their shortlists and the choice; what the
+    choice cost (``choice_cost``: the control periods its nominal seeds and validation worlds
+    simulated, this process's CPU-seconds, the sets it scored). :class:`NoChoice` when no trial
+    can be chosen."""
+    import time
+
+    from fuzzygym.tuners.objective import counting
+
     with ThreadPoolExecutor(max_workers=jobs) as pool:
         summaries = dict(zip(AGGREGATES, pool.map(lambda a: run_study(entry, a, storage, out), AGGREGATES)))
+    start = time.process_time()
+    with counting() as spent:
+        try:
+            result = _choose_from(entry, summaries)
+        except RuntimeError as error:
+            cost = {"simulated_periods": spent.periods, "cpu_seconds": time.process_time() - start}
+            raise NoChoice(str(error), summaries, {**cost, "sets": 0}) from None
+    cost = {"simulated_periods": spent.periods, "cpu_seconds": time.process_time() - start}
+    return {**result, "choice_cost": {**cost, "sets": len(result["validation"]) + 1}}
+
+
+def _choose_from(entry: dict[str, Any], summaries: dict[str, Any]) -> dict[str, Any]:
+    """:func:`retune`'s choice among its studies' trials (``summaries``: tune.py's)."""
+    storage = summaries[AGGREGATES[0]]["storage"]
     feasible = {}
     for a in AGGREGATES:
         try:
@@ -252,9 +304,60 @@ def retune(entry: dict[str, Any], storage: str, out: str, jobs: int) -> dict[str
     }
 
 
+def chosen_label(result: dict[str, Any]) -> str:
+    """``"<aggregate>, trial <number>"``: the chosen trial, as ``robust_choice.chosen`` names it."""
+    aggregate, trial, _ = result["candidates"][result["chosen"]]
+    return f"{aggregate}, trial {trial.number}"
+
+
+def choice_entry(result: dict[str, Any]) -> dict[str, Any]:
+    """The choice's line of the set's ``making_cost`` (:func:`fuzzygym.tuners.report.merge_making_cost`):
+    what its nominal seeds and its validation worlds simulated, and this process's CPU-seconds."""
+    cost = result["choice_cost"]
+    return {
+        "chose": f"{result['entry']['task']}/{result['entry']['controller']}: {chosen_label(result)}",
+        "validated_sets": int(cost["sets"]),
+        "simulated_periods": int(cost["simulated_periods"]),
+        "cpu_seconds": round(float(cost["cpu_seconds"]), 1),
+    }
+
+
+def with_cost(record: dict[str, Any], result: dict[str, Any], base: dict[str, Any] | None) -> dict[str, Any]:
+    """``record`` with what made its set: the choice's periods and CPU-seconds in its
+    ``robust_choice``, and ``making_cost`` holding both studies and the choice (and before them
+    ``base``'s, the earlier stage whose choice this entry's studies start from, where it has
+    one)."""
+    from fuzzygym.tuners.report import MAKING_COST_KEY, merge_making_cost, study_entry
+
+    cost = choice_entry(result)
+    if "robust_choice" in record:
+        record["robust_choice"].update(
+            {k: cost[k] for k in ("validated_sets", "simulated_periods", "cpu_seconds")}
+        )
+    earlier = dict((base or {}).get(MAKING_COST_KEY) or {})
+    record = merge_making_cost(
+        {**record, MAKING_COST_KEY: earlier} if earlier else record,
+        [study_entry(result["summaries"][a]) for a in AGGREGATES],
+        [cost],
+    )
+    return record
+
+
+def _base_record(entry: dict[str, Any]) -> dict[str, Any] | None:
+    """The saved set an entry's studies start from (its ``base``), read; None without one."""
+    import yaml
+
+    if "base" not in entry:
+        return None
+    path = ROOT / entry["base"]
+    if not path.is_file():
+        raise RuntimeError(f"base {entry['base']!r} of {entry['task']}/{entry['controller']} is not a file")
+    return yaml.safe_load(path.read_text())
+
+
 def ship(result: dict[str, Any]) -> Path:
-    """Write the chosen set (and its study's trials table) into tuned/, with its command and the
-    choice."""
+    """Write the chosen set (and its study's trials table) into tuned/, with its command, the
+    choice and what made it (:func:`with_cost`)."""
     import yaml
 
     entry, chosen = result["entry"], result["chosen"]
@@ -268,17 +371,141 @@ def ship(result: dict[str, Any]) -> Path:
     record["params"] = {k: float(v) for k, v in params.items()}
     record["command"] = summary["command"]
     record["robust_choice"] = {
-        "chosen": f"{aggregate}, trial {trial.number}",
+        "chosen": chosen_label(result),
         "by": f"scripts/robust_retune.py: of each study's trials that beat the paper headline, the"
         f" {CANDIDATES} cheapest and {CANDIDATES} most robust, on {VALIDATION_WORLDS} worlds of seed"
         f" {VALIDATION_SEED}",
         "validation": {k: float(v) for k, v in result["validation"][chosen].items()},
         "paper_validation": {k: float(v) for k, v in result["paper"].items()},
     }
+    record = with_cost(record, result, _base_record(entry))
     target = ROOT / "tuned" / entry["task"] / f"{entry['controller']}.yaml"
     target.write_text(yaml.safe_dump(record, sort_keys=False))
     shutil.copyfile(source.with_suffix(".trials.csv"), target.with_suffix(".trials.csv"))
     return target
+
+
+def stage_target(entry: dict[str, Any], plan: list[dict[str, Any]]) -> Path:
+    """Where an entry's choice is kept in tuned/: the set's file, or, for a first stage (an
+    entry without a ``base`` whose set has a later entry starting from one), that base file."""
+    if "base" not in entry:
+        for other in plan:
+            same = (other["task"], other["controller"]) == (entry["task"], entry["controller"])
+            if same and other is not entry and "base" in other:
+                return ROOT / other["base"]
+    return ROOT / "tuned" / entry["task"] / f"{entry['controller']}.yaml"
+
+
+def _unrecorded(summaries: dict[str, Any]) -> str | None:
+    for summary in summaries.values():
+        if summary.get("cost_unrecorded_trials"):
+            return (
+                f"study {summary['study']!r} on {summary['storage']} holds"
+                f" {summary['cost_unrecorded_trials']} trials that recorded no cost: give a fresh --storage"
+            )
+    return None
+
+
+def _table_without_periods(path: Path) -> list[list[str]]:
+    """A trials table's rows, cell for cell, less its ``periods`` column (where it has one)."""
+    import csv
+
+    from fuzzygym.tuners.report import PERIODS_COLUMN
+
+    with path.open(newline="") as handle:
+        rows = list(csv.reader(handle))
+    if rows and PERIODS_COLUMN in rows[0]:
+        k = rows[0].index(PERIODS_COLUMN)
+        rows = [row[:k] + row[k + 1 :] for row in rows]
+    return rows
+
+
+def record_cost(result: dict[str, Any], plan: list[dict[str, Any]]) -> Path:
+    """What made a shipped set, measured by re-running it, written into its file (and its
+    study's trials table's ``periods`` column), nothing else changed: refused (``RuntimeError``)
+    unless the re-run chose the shipped parameters, the same trial of the same study, and its
+    trials table repeats the shipped one cell for cell."""
+    import yaml
+
+    from fuzzygym.tuners.report import MAKING_COST_KEY
+
+    entry = result["entry"]
+    aggregate, trial, params = result["candidates"][result["chosen"]]
+    summary = result["summaries"][aggregate]
+    problem = _unrecorded(result["summaries"])
+    if problem:
+        raise RuntimeError(problem)
+    target = stage_target(entry, plan)
+    record = yaml.safe_load(target.read_text())
+    label = chosen_label(result)
+    shipped = record.get("robust_choice", {}).get("chosen") or record.get("note", "")
+    if {k: float(v) for k, v in params.items()} != {k: float(v) for k, v in record["params"].items()}:
+        raise RuntimeError(f"{target.relative_to(ROOT)}: the re-run chose {label}, other parameters")
+    if label not in shipped:
+        raise RuntimeError(f"{target.relative_to(ROOT)}: the re-run chose {label}, the file says {shipped!r}")
+    table = target.with_suffix(".trials.csv")
+    if table.is_file():
+        rerun = Path(summary["saved"]).with_suffix(".trials.csv")
+        if _table_without_periods(rerun) != _table_without_periods(table):
+            raise RuntimeError(f"{table.relative_to(ROOT)}: the re-run's trials differ from the shipped ones")
+        shutil.copyfile(rerun, table)
+    if record.get("study") == summary["study"]:  # the saved study's own, as tune.py writes them
+        keys = {
+            "simulated_periods": summary["simulated_periods"],
+            "cpu_seconds": round(summary["cpu_seconds"], 1),
+        }
+        record = _after(record, "trial_seconds", keys)
+    record = with_cost(record, result, _base_record(entry))
+    record[MAKING_COST_KEY]["measured"] = measured_by()
+    target.write_text(yaml.safe_dump(record, sort_keys=False))
+    return target
+
+
+def measured_by() -> str:
+    """How a recorded cost was measured: this command line and the commit it ran on."""
+    commit = subprocess.run(
+        ["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True, check=False
+    ).stdout.strip()
+    command = " ".join(_quoted(arg) for arg in ["python", "scripts/robust_retune.py", *sys.argv[1:]])
+    return f"{command} (on {commit or 'an unknown commit'}; CPU-seconds: each process's own)"
+
+
+def record_attempt(entry: dict[str, Any], failure: NoChoice) -> Path:
+    """A set whose studies found nothing to choose (the shipped set stays): their cost and the
+    attempt's choice's, added to the shipped file's ``making_cost`` (they were spent on it)."""
+    import yaml
+
+    from fuzzygym.tuners.report import MAKING_COST_KEY, merge_making_cost, study_entry
+
+    problem = _unrecorded(failure.summaries)
+    if problem:
+        raise RuntimeError(problem)
+    target = ROOT / "tuned" / entry["task"] / f"{entry['controller']}.yaml"
+    record = yaml.safe_load(target.read_text())
+    result = f"robust attempt, not shipped: {failure}"
+    studies = [study_entry(failure.summaries[a], result=result) for a in AGGREGATES]
+    cost = failure.choice_cost
+    choice = {
+        "chose": f"{entry['task']}/{entry['controller']}: nothing ({failure})",
+        "validated_sets": 0,
+        "simulated_periods": int(cost["simulated_periods"]),
+        "cpu_seconds": round(float(cost["cpu_seconds"]), 1),
+    }
+    record = merge_making_cost(record, studies, [choice])
+    record[MAKING_COST_KEY]["measured"] = measured_by()
+    target.write_text(yaml.safe_dump(record, sort_keys=False))
+    return target
+
+
+def _after(record: dict[str, Any], key: str, added: dict[str, Any]) -> dict[str, Any]:
+    """``record`` with ``added`` placed right after ``key`` (at the end where it has none)."""
+    out: dict[str, Any] = {}
+    for k, v in record.items():
+        if k not in added:
+            out[k] = v
+        if k == key:
+            out.update(added)
+    return {**out, **{k: v for k, v in added.items() if k not in out}}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -295,6 +522,12 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--jobs", type=int, default=2, help="studies run at once (default: %(default)s)")
     parser.add_argument("--ship", action="store_true", help="copy the chosen sets into tuned/")
+    parser.add_argument(
+        "--record-cost",
+        action="store_true",
+        help="re-run on a fresh --storage, check that each choice is the shipped set, and write only"
+        " what made it (making_cost: periods, CPU-seconds) into tuned/",
+    )
     args = parser.parse_args(argv)
     import yaml
 
@@ -305,6 +538,10 @@ def main(argv: list[str] | None = None) -> int:
             parser.error(f"--only {name!r} is not in {args.plan}; choose from {sorted(known)}")
     if args.jobs < 1:
         parser.error(f"--jobs {args.jobs} must be at least 1")
+    if args.ship and args.record_cost:
+        parser.error(
+            "--ship and --record-cost: give one (--record-cost checks the shipped sets, --ship replaces them)"
+        )
     chosen = [e for e in plan if not args.only or f"{e['task']}/{e['controller']}" in args.only]
     head = f"{'paper: val. rob / headline':>27s} {'chosen: val. rob / headline':>28s}"
     print(f"{'task':18s} {'controller':15s} {head}  chosen")
@@ -313,8 +550,12 @@ def main(argv: list[str] | None = None) -> int:
     for entry in tqdm(chosen, desc="sets", unit="set"):
         try:
             result = retune(entry, args.storage, args.out, args.jobs)
-        except RuntimeError as error:  # no trial beat the paper set: the shipped set stays
+        except NoChoice as error:  # no trial beat the paper set: the shipped set stays
             tqdm.write(f"{entry['task']:18s} {entry['controller']:15s} {error}; tuned/ unchanged")
+            if args.record_cost:
+                tqdm.write(
+                    f"  its attempt's cost recorded in {record_attempt(entry, error).relative_to(ROOT)}"
+                )
             continue
         paper, best = result["paper"], result["validation"][result["chosen"]]
         tqdm.write(
@@ -324,6 +565,13 @@ def main(argv: list[str] | None = None) -> int:
         )
         if args.ship:
             tqdm.write(f"  shipped {ship(result).relative_to(ROOT)}")
+        if args.record_cost:
+            try:
+                path = record_cost(result, plan)
+            except RuntimeError as error:
+                print(f"robust_retune.py: error: {error}", file=sys.stderr)
+                return 1
+            tqdm.write(f"  cost recorded in {path.relative_to(ROOT)}")
     return 0
 
 

@@ -140,6 +140,8 @@ def test_a_batched_study_stores_on_sqlite_what_optunas_own_calls_store_on_a_jour
     hold the same study: parameters, values, states, reports, attributes."""
 
     def stored(study: optuna.Study) -> list[tuple]:
+        # a trial's CPU-seconds are a measurement, not a function of the study: present on both
+        assert all(t.user_attrs["cpu_seconds"] >= 0 for t in study.get_trials())
         return [
             (
                 t.number,
@@ -148,7 +150,7 @@ def test_a_batched_study_stores_on_sqlite_what_optunas_own_calls_store_on_a_jour
                 t.distributions,
                 t.values,
                 t.intermediate_values,
-                t.user_attrs,
+                {k: v for k, v in t.user_attrs.items() if k != "cpu_seconds"},
                 t.system_attrs,
             )
             for t in study.get_trials()

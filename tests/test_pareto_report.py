@@ -17,6 +17,8 @@ import optuna  # noqa: E402
 import pytest  # noqa: E402
 from optuna.trial import TrialState  # noqa: E402
 
+from fuzzygym import controllers  # noqa: E402
+from fuzzygym.envs.tasks import get_task  # noqa: E402
 from fuzzygym.tuners import TuneConfig, tune  # noqa: E402
 from fuzzygym.tuners.report import (  # noqa: E402
     nsga2_budget,
@@ -106,7 +108,7 @@ def test_an_axis_over_two_decades_is_logarithmic_and_an_unfinite_set_is_named_no
 
 
 def test_the_trials_table_has_one_row_per_trial_the_values_and_every_metric(multi):
-    _, study, summary = multi
+    config, study, summary = multi
     path = Path(summary["trials_csv"])
     assert path == Path(summary["saved"]).with_name("fpid.trials.csv")
     with path.open(newline="") as handle:
@@ -114,17 +116,26 @@ def test_the_trials_table_has_one_row_per_trial_the_values_and_every_metric(mult
     header, body = rows[0], rows[1:]
     names = sorted({k for t in study.trials for k in t.user_attrs.get("metrics", {})})
     assert "itae" in names and "effort" in names
-    assert header == ["number", "state", "value_0", "value_1", *(f"metric:{n}" for n in names)]
+    assert header == ["number", "state", "value_0", "value_1", "periods", *(f"metric:{n}" for n in names)]
     assert len(body) == len(study.trials) == 40
     assert [int(r[0]) for r in body] == list(range(40))
+    horizon = get_task("dr106-step").horizon_steps
     for row, trial in zip(body, study.trials):
         assert row[1] == trial.state.name
         assert [float(v) for v in row[2:4]] == list(trial.values)
         cells = dict(zip(header, row))
+        assert int(cells["periods"]) == trial.user_attrs["periods"]
+        assert 0 < trial.user_attrs["periods"] <= horizon
         assert float(cells["metric:itae"]) == trial.user_attrs["metrics"]["itae"] == trial.values[0]
         for name in names:
             value = trial.user_attrs["metrics"].get(name)
             assert cells[f"metric:{name}"] == ("" if value is None else str(value))
+    # one nominal episode a trial (NSGA-II prunes none), to its horizon or to where it ended early
+    # (it left the task's region): its trace's length
+    for trial in (study.trials[0], next(t for t in study.trials if t.user_attrs["periods"] < horizon)):
+        params = {**config.base_set(), **trial.params}
+        trace = controllers.run_episode(controllers.make("fpid", "dr106-step", params), seed=config.seed)
+        assert trial.user_attrs["periods"] == len(trace.time) - 1
 
 
 def test_the_trials_table_leaves_empty_cells_for_what_a_trial_lacks(tmp_path):
@@ -134,14 +145,24 @@ def test_the_trials_table_leaves_empty_cells_for_what_a_trial_lacks(tmp_path):
         trial = study.ask()
         trial.set_user_attr("metrics", metrics)
         study.tell(trial, float(i))
-    study.tell(study.ask(), state=TrialState.PRUNED)
+    pruned = study.ask()
+    pruned.set_user_attr("periods", 120)
+    study.tell(pruned, state=TrialState.PRUNED)
     path = write_trials_csv(study, tmp_path / "t.csv")
     rows = list(csv.reader(path.open(newline="")))
     assert rows == [
-        ["number", "state", "value_0", "metric:itae", "metric:robustness", "metric:robustness_delay"],
-        ["0", "COMPLETE", "0.0", "1.5", "0.75", ""],
-        ["1", "COMPLETE", "1.0", "2.0", "", "0.5"],
-        ["2", "PRUNED", "", "", "", ""],
+        [
+            "number",
+            "state",
+            "value_0",
+            "periods",
+            "metric:itae",
+            "metric:robustness",
+            "metric:robustness_delay",
+        ],
+        ["0", "COMPLETE", "0.0", "", "1.5", "0.75", ""],
+        ["1", "COMPLETE", "1.0", "", "2.0", "", "0.5"],
+        ["2", "PRUNED", "", "120", "", "", ""],
     ]
 
 

@@ -22,6 +22,13 @@ cost: ``1 - score`` of the parameter set over that board's own 722 perturbed epi
 not of the trial's episode; it is recorded as ``score_robustness_v2``. A few sets share one
 batched run of the protocol (:data:`SETS_PER_ROBUSTNESS_RUN`: each set's traces take about 250
 MB), and a term may be weighted beside the others (``v2+robustness_v2``).
+
+What a trial simulates is counted in control periods (:class:`Spent`): every episode of every
+world, an episode that ends early (it left its region) up to its end, a pruned or stopped one up
+to where it stopped, and robustness_v2's episodes. :func:`evaluate` and :func:`evaluate_many`
+add them to every :func:`counting` block open in the process; :meth:`Objective.evaluate_sets`
+also gives them per parameter set, and a trial records them (user attributes ``periods`` and
+``cpu_seconds``, see :meth:`Objective.record_cost`).
 """
 
 from __future__ import annotations
@@ -29,7 +36,8 @@ from __future__ import annotations
 import contextlib
 import math
 import re
-from collections.abc import Callable, Mapping, Sequence
+import time
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -313,6 +321,49 @@ def aggregate(costs: Sequence[float], how: str) -> float:
     raise ValueError(f"aggregate = {how!r}; choose 'mean' or 'cvar'")
 
 
+def periods_of(episodes: Sequence[Any]) -> int:
+    """The control periods the episodes ran: per episode its trace's ``len(time) - 1`` (a stopped
+    or pruned one's partial trace, one that left its region up to its end), or an
+    :class:`~fuzzygym.controllers.rollout.EpisodeEnd`'s ``steps``."""
+    total = 0
+    for episode in episodes:
+        steps = getattr(episode, "steps", None)
+        total += int(steps) if steps is not None else len(episode.time) - 1
+    return total
+
+
+@dataclass
+class Spent:
+    """Control periods simulated inside a :func:`counting` block."""
+
+    periods: int = 0
+
+
+_COUNTING: list[Spent] = []  # the open counting blocks of this process
+
+
+@contextlib.contextmanager
+def counting() -> Iterator[Spent]:
+    """A block whose :class:`Spent` gets the control periods of every episode that
+    :func:`evaluate` and :func:`evaluate_many` simulate in it (this process, any thread), nested
+    blocks each all of theirs: e.g. a choice's validation through
+    :func:`fuzzygym.leaderboard.pareto.evaluate_sets`, whose episode-by-episode fall-back for a
+    set whose nominal episode diverged runs outside these functions (its caller counts it)."""
+    spent = Spent()
+    _COUNTING.append(spent)
+    try:
+        yield spent
+    finally:
+        _COUNTING.remove(spent)
+
+
+def spend(periods: int) -> None:
+    """Add ``periods`` simulated elsewhere (a rollout outside :func:`evaluate` and
+    :func:`evaluate_many`) to the open :func:`counting` blocks."""
+    for spent in _COUNTING:
+        spent.periods += periods
+
+
 class TrialFailed(Exception):
     """A rollout that produced no usable cost (diverged or NaN), with the reason."""
 
@@ -337,7 +388,8 @@ def evaluate(
     ``report(value, step)`` receives intermediate values of the first cost: the partial cost
     at ``CHECKPOINTS`` points of a nominal episode (for costs that only accumulate, such as ITAE: a
     swing-up may still catch late), or the running aggregate after each scenario of a robust
-    set. Raises :class:`TrialFailed` on divergence or a NaN cost.
+    set. Raises :class:`TrialFailed` on divergence or a NaN cost. Its episodes' control periods
+    go to the open :func:`counting` blocks (a pruned episode's up to its stop).
     """
     traces = _rollouts(controller, task, params, costs, scenarios, seed, report)
     metrics = _metrics([traces], task, costs, scenarios)[0]
@@ -358,6 +410,7 @@ def evaluate_many(
     seed: int = 0,
     prune: Callable[[int, float, int], bool] | None = None,
     failure_cost: float | None = None,
+    periods: list[int] | None = None,
 ) -> list[tuple[list[float], dict[str, float]] | TrialFailed | optuna.TrialPruned]:
     """:func:`evaluate` of every parameter set in ``params`` at once: one batched rollout of
     ``len(params) x len(scenarios)`` copies. Per set, its ``(costs, metrics)``, the
@@ -367,7 +420,12 @@ def evaluate_many(
     that only accumulates, at each of ``CHECKPOINTS`` points of the episode every set whose
     copies are all still running gets ``prune(i, value, k)``: ``value`` the aggregate of its
     scenarios' partial first costs, a lower bound of its final cost, as a sequential nominal
-    trial reports it; when it returns True the set stops there, pruned."""
+    trial reports it; when it returns True the set stops there, pruned.
+
+    ``periods``: a list that receives, per set, the control periods its episodes ran
+    (:func:`periods_of`: a pruned or failed set's up to where its copies stopped, and the
+    robustness_v2 episodes a cost reads); their sum also goes to the open :func:`counting`
+    blocks, given or not."""
     n = len(scenarios)
     copies = [values for values in params for _ in scenarios]
     worlds = [scenario.entry(task) for scenario in scenarios]
@@ -411,8 +469,14 @@ def evaluate_many(
 
     scored = [i for i in range(len(params)) if i not in pruned and not failed(per_set[i])]
     metrics = dict(zip(scored, _metrics([per_set[i] for i in scored], task, costs, scenarios)))
-    extra = set_scores(controller, task, [params[i] for i in scored], costs, seed)
+    extra, extra_periods = _set_scores(controller, task, [params[i] for i in scored], costs, seed)
     metrics = {i: _with_set_scores(metrics[i], scores) for i, scores in zip(scored, extra)}
+    ran = [periods_of(traces_) for traces_ in per_set]
+    for i, more in zip(scored, extra_periods):
+        ran[i] += more
+    spend(sum(ran))
+    if periods is not None:
+        periods.extend(ran)
     results: list[tuple[list[float], dict[str, float]] | TrialFailed | optuna.TrialPruned] = []
     for i, traces_ in enumerate(per_set):
         diverged = [k for k, trace in enumerate(traces_) if trace.diverged]
@@ -478,18 +542,39 @@ def set_scores(
     """Per parameter set, the per-set board scores (:data:`SET_SCORES`) the costs read, keyed as
     recorded (``score_robustness_v2``): robustness_v2 of each set on ``task`` at ``seed``,
     :data:`SETS_PER_ROBUSTNESS_RUN` sets to a batched run of the protocol."""
+    scores, periods = _set_scores(controller, task, params, costs, seed)
+    spend(sum(periods))
+    return scores
+
+
+def _set_scores(
+    controller: str,
+    task: TaskSpec,
+    params: Sequence[Mapping[str, Any]],
+    costs: Sequence[Cost],
+    seed: int,
+) -> tuple[list[dict[str, float]], list[int]]:
+    """:func:`set_scores` and, per set, the control periods of the episodes they ran (0 for
+    costs that read none); nothing spent (the caller counts)."""
     names = list(dict.fromkeys(n for cost in costs for _, n in cost.terms if n in SET_SCORES))
     out: list[dict[str, float]] = [{} for _ in params]
+    periods = [0] * len(params)
     if "robustness_v2" in names:
         key = SET_SCORES["robustness_v2"][1]
         for start in range(0, len(params), SETS_PER_ROBUSTNESS_RUN):
             chunk = list(params[start : start + SETS_PER_ROBUSTNESS_RUN])
-            scores = realaigym_robustness.robustness_v2_scores(
-                controller, task, chunk, seed, protocol=ROBUSTNESS_V2_PROTOCOL
+            # realaigym_robustness.robustness_v2_scores, its episodes' ends kept for their periods
+            copies = realaigym_robustness.prepare(
+                controller, task, chunk, seed=seed, protocol=ROBUSTNESS_V2_PROTOCOL
             )
-            for k, score in enumerate(scores):
-                out[start + k][key] = float(score)
-    return out
+            ends = realaigym_robustness.run_episode_ends(
+                controller, copies.task, None, copies.episodes, per_episode=copies.values
+            )
+            per = len(copies.chosen)
+            for k, result in enumerate(copies.results(ends, 0.0)):
+                out[start + k][key] = float(result.score)
+                periods[start + k] = periods_of(ends[k * per : (k + 1) * per])
+    return out, periods
 
 
 def _with_set_scores(metrics: list[dict], scores: Mapping[str, float]) -> list[dict]:
@@ -581,17 +666,26 @@ def _rollouts(controller, task, params, costs, scenarios, seed, report):
     if len(scenarios) > 1:
         batch = make_batch(controller, task, [params] * len(scenarios))
         entries = [scenario.entry(task) for scenario in scenarios]
-        return run_batch(batch, [seed] * len(scenarios), perturbations=entries)
+        traces = run_batch(batch, [seed] * len(scenarios), perturbations=entries)
+        spend(periods_of(traces))
+        return traces
     hook = None
+    ran = [0]  # the periods run at the last checkpoint: a pruned episode's, when report raises
     if report is not None and costs[0].accumulating:
 
         def hook(partial, step, _cost=costs[0]):
+            ran[0] = periods_of([partial])
             report(_cost(metric_functions.compute(partial, task), task), step)
 
     ctrl = controllers.make(controller, task, params)
-    trace = controllers.run_episode(
-        ctrl, scenarios[0].make_env(task), seed=seed, on_checkpoint=hook, checkpoints=CHECKPOINTS
-    )
+    try:
+        trace = controllers.run_episode(
+            ctrl, scenarios[0].make_env(task), seed=seed, on_checkpoint=hook, checkpoints=CHECKPOINTS
+        )
+    except optuna.TrialPruned:
+        spend(ran[0])
+        raise
+    spend(periods_of([trace]))
     return [trace]
 
 
@@ -642,13 +736,31 @@ class Objective:
         self,
         params: Sequence[Mapping[str, Any]],
         prune: Callable[[int, float, int], bool] | None = None,
-    ) -> list[tuple[list[float], dict[str, float]] | TrialFailed | optuna.TrialPruned]:
-        """:func:`evaluate_many` of the parameter sets ``params`` in this objective's scenarios and
-        costs (``prune`` only where the study has one objective, as a pruner allows)."""
+    ) -> tuple[list[tuple[list[float], dict[str, float]] | TrialFailed | optuna.TrialPruned], list[int]]:
+        """:func:`evaluate_many` of the parameter sets ``params`` in this objective's scenarios
+        and costs (``prune`` only where the study has one objective, as a pruner allows): the
+        results and each set's control periods."""
         single = len(self.costs) == 1
-        return evaluate_many(
-            self.controller, self.task, params, prune=prune if single else None, **self._how()
+        periods: list[int] = []
+        results = evaluate_many(
+            self.controller,
+            self.task,
+            params,
+            prune=prune if single else None,
+            periods=periods,
+            **self._how(),
         )
+        return results, periods
+
+    @staticmethod
+    def record_cost(trial: optuna.Trial, periods: int, cpu_seconds: float) -> None:
+        """What ``trial`` cost, as user attributes: ``periods``, the control periods its episodes
+        simulated (:func:`periods_of`), and ``cpu_seconds``, this process's CPU time spent on it
+        (:func:`time.process_time`: a sequential trial's from the objective's call to its
+        result; a batch's from its draw to its results, split over its trials in proportion to
+        their periods, see :func:`split_cpu`)."""
+        trial.set_user_attr("periods", int(periods))
+        trial.set_user_attr("cpu_seconds", float(cpu_seconds))
 
     def _how(self) -> dict[str, Any]:
         """What :func:`evaluate` and :func:`evaluate_many` take of this objective besides the
@@ -700,6 +812,7 @@ class Objective:
         return totals[0] if len(self.costs) == 1 else tuple(totals)
 
     def __call__(self, trial: optuna.Trial) -> float | tuple[float, ...]:
+        start = time.process_time()
         params = self.begin(trial)
         single = len(self.costs) == 1
 
@@ -708,8 +821,27 @@ class Objective:
             if trial.should_prune():
                 raise optuna.TrialPruned(f"pruned at step {step} with intermediate cost {value:.4g}")
 
-        try:
-            totals, values = self._evaluate(params, report if single else None)
-        except TrialFailed as failure:
-            return self.finish(trial, failure)  # multi-objective: NaN values, recorded as failed
-        return self.finish(trial, (totals, values))
+        with counting() as spent:
+            try:
+                result: tuple[list[float], dict[str, float]] | TrialFailed = self._evaluate(
+                    params, report if single else None
+                )
+            except TrialFailed as failure:
+                result = failure  # multi-objective: NaN values, recorded as failed
+            except optuna.TrialPruned:
+                self.record_cost(trial, spent.periods, time.process_time() - start)
+                raise
+        self.record_cost(trial, spent.periods, time.process_time() - start)
+        return self.finish(trial, result)
+
+
+def split_cpu(cpu_seconds: float, periods: Sequence[int]) -> list[float]:
+    """A batch's CPU time over its trials, in proportion to the control periods each simulated
+    (equal shares where none simulated any): the rollouts, most of a batch's time, are stepped
+    per copy and period, and the draw and the scoring are split the same way."""
+    total = sum(periods)
+    if not periods:
+        return []
+    if total <= 0:
+        return [cpu_seconds / len(periods)] * len(periods)
+    return [cpu_seconds * p / total for p in periods]

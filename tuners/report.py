@@ -48,11 +48,18 @@ def trials_path(task: str, controller: str, root: Path = TUNED_DIR) -> Path:
     return root / task / f"{controller}.trials.csv"
 
 
+PERIODS_COLUMN = "periods"
+
+
 def write_trials_csv(study: optuna.Study, path: Path) -> Path:
-    """One row per trial of ``study``: ``number,state,value_0[,value_1...]``, then
-    ``metric:<name>`` for every name in any trial's ``user_attrs["metrics"]`` (sorted; an empty
-    cell where a trial lacks it, and empty values for a trial that has none, pruned or failed).
-    Robust studies record there the nominal metrics and ``robustness``/``robustness_<category>``.
+    """One row per trial of ``study``: ``number,state,value_0[,value_1...]``, ``periods`` (the
+    control periods the trial simulated, its user attribute: a pruned trial's up to where it
+    stopped; empty for a trial that ran none, failed over the budget or aborted, or that predates
+    the attribute), then ``metric:<name>`` for every name in any trial's ``user_attrs["metrics"]``
+    (sorted; an empty cell where a trial lacks it, and empty values for a trial that has none,
+    pruned or failed). Robust studies record there the nominal metrics and
+    ``robustness``/``robustness_<category>``. Every cell is a function of the study's settings
+    (its CPU time is not in the table: a re-run compares cell by cell).
     """
     trials = sorted(study.get_trials(deepcopy=False), key=lambda t: t.number)
     n_values = len(study.directions)
@@ -60,14 +67,85 @@ def write_trials_csv(study: optuna.Study, path: Path) -> Path:
     with path.open("w", newline="") as handle:
         writer = csv.writer(handle)
         writer.writerow(
-            ["number", "state", *(f"value_{i}" for i in range(n_values)), *(f"metric:{n}" for n in names)]
+            [
+                "number",
+                "state",
+                *(f"value_{i}" for i in range(n_values)),
+                PERIODS_COLUMN,
+                *(f"metric:{n}" for n in names),
+            ]
         )
         for t in trials:
             values = list(t.values) if t.values is not None else []
             values = (values + [""] * n_values)[:n_values]
             metrics = t.user_attrs.get("metrics") or {}
-            writer.writerow([t.number, t.state.name, *values, *(metrics.get(n, "") for n in names)])
+            periods = t.user_attrs.get("periods", "")
+            writer.writerow([t.number, t.state.name, *values, periods, *(metrics.get(n, "") for n in names)])
     return path
+
+
+def study_cost(trials: Sequence[optuna.trial.FrozenTrial]) -> dict[str, Any]:
+    """What a study's trials cost, from their user attributes (:meth:`Objective.record_cost`):
+    ``simulated_periods`` (int) and ``cpu_seconds`` (float) summed over the trials that recorded
+    them, and ``unrecorded``, the finished (complete or pruned) trials that did not (run before
+    the tuner recorded them: the sums then leave them out)."""
+    periods, cpu, unrecorded = 0, 0.0, 0
+    for t in trials:
+        if "periods" in t.user_attrs:
+            periods += int(t.user_attrs["periods"])
+            cpu += float(t.user_attrs.get("cpu_seconds", 0.0))
+        elif t.state in (TrialState.COMPLETE, TrialState.PRUNED):
+            unrecorded += 1
+    return {"simulated_periods": periods, "cpu_seconds": cpu, "unrecorded": unrecorded}
+
+
+MAKING_COST_KEY = "making_cost"
+
+
+def merge_making_cost(
+    record: dict[str, Any], studies: Sequence[dict[str, Any]] = (), choices: Sequence[dict[str, Any]] = ()
+) -> dict[str, Any]:
+    """``record`` (a saved set's fields) with its :data:`MAKING_COST_KEY` block holding
+    ``studies`` (each ``{study, trials, simulated_periods, cpu_seconds, ...}``, replacing an entry
+    of the same ``study``) and ``choices`` (each ``{chose, simulated_periods, cpu_seconds, ...}``,
+    replacing one with the same ``chose``), and its sums again: ``search`` the studies', ``choice``
+    the choices', ``simulated_periods`` and ``cpu_seconds`` both (what the set cost to make, in the
+    unit every leaderboard row uses). The order of the other fields is kept."""
+    block = dict(record.get(MAKING_COST_KEY) or {})
+    merged: dict[str, list[dict[str, Any]]] = {}
+    for key, name, new in (("studies", "study", studies), ("choices", "chose", choices)):
+        entries = {str(e[name]): dict(e) for e in block.get(key) or []}
+        entries.update({str(e[name]): dict(e) for e in new})
+        merged[key] = list(entries.values())
+
+    def total(entries: list[dict[str, Any]]) -> dict[str, Any]:
+        return {
+            "simulated_periods": int(sum(int(e["simulated_periods"]) for e in entries)),
+            "cpu_seconds": round(sum(float(e["cpu_seconds"]) for e in entries), 1),
+        }
+
+    search, choice = total(merged["studies"]), total(merged["choices"])
+    out = {
+        "simulated_periods": search["simulated_periods"] + choice["simulated_periods"],
+        "cpu_seconds": round(search["cpu_seconds"] + choice["cpu_seconds"], 1),
+        "search": search,
+        "choice": choice,
+        "studies": merged["studies"],
+        "choices": merged["choices"],
+    }
+    out.update({k: v for k, v in block.items() if k not in out})  # e.g. how it was measured
+    return {**record, MAKING_COST_KEY: out}
+
+
+def study_entry(summary: dict[str, Any], **extra: Any) -> dict[str, Any]:
+    """A study's line of :data:`MAKING_COST_KEY` from its summary (:func:`summarize`'s)."""
+    return {
+        "study": summary["study"],
+        "trials": int(sum(summary["trials"].values())),
+        "simulated_periods": int(summary["simulated_periods"]),
+        "cpu_seconds": round(float(summary["cpu_seconds"]), 1),
+        **extra,
+    }
 
 
 def nsga2_budget(config: TuneConfig, study: optuna.Study) -> dict[str, Any] | None:
@@ -205,6 +283,10 @@ def summarize(
         if t.datetime_complete and t.datetime_start and "over_budget" not in t.user_attrs
     ]
     summary["trial_seconds_total"] = busy_seconds(intervals)
+    cost = study_cost(study.get_trials(deepcopy=False))
+    summary["simulated_periods"], summary["cpu_seconds"] = cost["simulated_periods"], cost["cpu_seconds"]
+    if cost["unrecorded"]:
+        summary["cost_unrecorded_trials"] = cost["unrecorded"]
     budget = nsga2_budget(config, study)
     if budget is not None:
         summary["nsga2"] = budget
@@ -264,6 +346,9 @@ def summarize(
                 "paper_cost": paper_costs,
                 "trials": len(study.trials),
                 "trial_seconds": round(summary["trial_seconds_total"], 1),
+                "simulated_periods": summary["simulated_periods"],
+                "cpu_seconds": round(summary["cpu_seconds"], 1),
+                **({"cost_unrecorded_trials": cost["unrecorded"]} if cost["unrecorded"] else {}),
                 "params": {k: float(v) for k, v in best.items()},
             },
             sort_keys=False,
@@ -463,6 +548,13 @@ def print_summary(summary: dict[str, Any]) -> None:
     console = Console(width=110)
     counts = ", ".join(f"{n} {k}" for k, n in summary["trials"].items() if n)
     console.print(f"study [bold]{summary['study']}[/] on {summary['storage']}: {counts}")
+    if "simulated_periods" in summary:
+        unrecorded = summary.get("cost_unrecorded_trials")
+        console.print(
+            f"cost: {summary['simulated_periods']:,} simulated control periods,"
+            f" {summary['cpu_seconds']:.1f} CPU-seconds"
+            + (f" ({unrecorded} earlier trials did not record theirs)" if unrecorded else "")
+        )
     if "nsga2" in summary:
         console.print(nsga2_text(summary["nsga2"]))
     if not summary.get("best"):

@@ -56,6 +56,7 @@ from fuzzygym.tuners.objective import (
     draw_scenarios,
     draw_suite_scenarios,
     evaluate,
+    split_cpu,
 )
 from fuzzygym.tuners.pruner import LatestMedianPruner
 from fuzzygym.tuners.space import select
@@ -841,7 +842,11 @@ def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: B
     trial at the checkpoints of its episodes as the study's pruner decides) and tell each its
     outcome as ``study.optimize`` would have recorded it: over-budget and aborted trials failed,
     a failed single-objective trial pruned with its reason. Ctrl-C twice aborts the whole batch. Every
-    trial of the batch beats while it runs, so a killed worker's batch is marked failed."""
+    trial of the batch beats while it runs, so a killed worker's batch is marked failed. Each
+    evaluated trial records its control periods and its share of the batch's CPU time, from the
+    draw to the results (:meth:`Objective.record_cost`, :func:`~fuzzygym.tuners.objective.split_cpu`;
+    the write of the batch's ends comes after and is in none)."""
+    start = time.process_time()
     mirrored.sync()
     asked = mirrored.ask_many(lambda trial: objective.begin(trial, guard=False), size, budget.room())
     batch: list[Pending] = []
@@ -865,12 +870,14 @@ def run_batch_of_trials(mirrored: MirroredStudy, objective: Objective, budget: B
 
         try:
             with mirrored.heartbeats([pending.storage_id for pending in batch]):
-                results = objective.evaluate_sets([pending.params for pending in batch], prune)
+                results, periods = objective.evaluate_sets([pending.params for pending in batch], prune)
         except BaseException:
             mirrored.tell_many([(pending, None, TrialState.FAIL) for pending in batch])
             raise
+        shares = split_cpu(time.process_time() - start, periods)
         outcomes: list[Outcome] = []
-        for pending, result in zip(batch, results):
+        for pending, result, spent, share in zip(batch, results, periods, shares):
+            objective.record_cost(pending.trial, spent, share)
             try:
                 if isinstance(result, optuna.TrialPruned):
                     raise result
