@@ -406,25 +406,83 @@ def _unrecorded(summaries: dict[str, Any]) -> str | None:
     return None
 
 
-def _table_without_periods(path: Path) -> list[list[str]]:
-    """A trials table's rows, cell for cell, less its ``periods`` column (where it has one)."""
+RECORD_RTOL = 1e-4  # --record-cost: how far a re-run's trial costs may lie from the shipped ones
+
+
+def reproduces(shipped: Path, rerun: Path, rtol: float = RECORD_RTOL) -> tuple[bool, str]:
+    """Whether a re-run's trials table holds the shipped table's trials (its ``periods`` column
+    aside, which an older table lacks): the same rows and columns, in every row the same state,
+    successes and shares of successes exactly (``metric:success``, ``metric:robustness*``), and
+    the values (``value_*``) within ``rtol`` relative; another CPU's last bits move the other
+    metrics and the values a little (README, "Reproduced"). With a sentence saying how close."""
     import csv
 
     from fuzzygym.tuners.report import PERIODS_COLUMN
 
-    with path.open(newline="") as handle:
+    tables = []
+    for path in (shipped, rerun):
+        with path.open(newline="") as handle:
+            rows = csv.DictReader(handle)
+            tables.append([{k: v for k, v in row.items() if k != PERIODS_COLUMN} for row in rows])
+    old, new = tables
+    if len(old) != len(new) or (old and list(old[0]) != list(new[0])):
+        return False, f"the re-run has {len(new)} rows, the shipped table {len(old)} (or other columns)"
+    worst, differing = 0.0, 0
+    for line, (a, b) in enumerate(zip(old, new), start=2):
+        for column, cell in a.items():
+            other = b[column]
+            if cell == other:
+                continue
+            differing += 1
+            where = f"line {line}, {column}: shipped {cell!r}, re-run {other!r}"
+            if column in ("number", "state", "metric:success") or column.startswith("metric:robustness"):
+                return False, where
+            if column.startswith("value_"):
+                x, y = float(cell or "nan"), float(other or "nan")
+                difference = abs(x - y) / max(abs(x), abs(y), 1e-300)
+                if not difference <= rtol:
+                    return False, where
+                worst = max(worst, difference)
+    cells = sum(len(row) for row in old)
+    return True, (
+        f"the re-run repeats the shipped trials: {cells - differing} of {cells} cells to the bit, every"
+        f" state and share of successes, the values within {worst:.1e} relative"
+    )
+
+
+class NotReproduced(RuntimeError):
+    """A re-run whose trials or choice are not the shipped set's (its cost is still recorded)."""
+
+
+def _add_periods(shipped: Path, rerun: Path) -> None:
+    """The shipped trials table with the re-run's ``periods`` column put in after its values,
+    every other cell as it was."""
+    import csv
+
+    from fuzzygym.tuners.report import PERIODS_COLUMN
+
+    with rerun.open(newline="") as handle:
+        periods = [row[PERIODS_COLUMN] for row in csv.DictReader(handle)]
+    with shipped.open(newline="") as handle:
         rows = list(csv.reader(handle))
-    if rows and PERIODS_COLUMN in rows[0]:
+    if PERIODS_COLUMN in rows[0]:
         k = rows[0].index(PERIODS_COLUMN)
         rows = [row[:k] + row[k + 1 :] for row in rows]
-    return rows
+    k = max(i for i, name in enumerate(rows[0]) if name.startswith("value_")) + 1
+    rows = [row[:k] + [cell] + row[k:] for row, cell in zip(rows, [PERIODS_COLUMN, *periods])]
+    with shipped.open("w", newline="") as handle:
+        csv.writer(handle).writerows(rows)
 
 
 def record_cost(result: dict[str, Any], plan: list[dict[str, Any]]) -> Path:
-    """What made a shipped set, measured by re-running it, written into its file (and its
-    study's trials table's ``periods`` column), nothing else changed: refused (``RuntimeError``)
-    unless the re-run chose the shipped parameters, the same trial of the same study, and its
-    trials table repeats the shipped one cell for cell."""
+    """What made a shipped set, measured by re-running it, written into its file's
+    ``making_cost``, nothing else changed. Where the re-run chose the shipped parameters (the
+    same trial of the same study) and its trials table holds the shipped trials
+    (:func:`reproduces`), the block says ``reproduced: true``, the file gets its saved study's own
+    ``simulated_periods`` / ``cpu_seconds`` and the trials table its ``periods`` column; otherwise
+    (a chaotic study on another CPU) the re-run's cost is recorded with ``reproduced: false`` and
+    what differed, and :class:`NotReproduced` says so. ``RuntimeError`` when a study holds trials
+    that recorded no cost."""
     import yaml
 
     from fuzzygym.tuners.report import MAKING_COST_KEY
@@ -439,25 +497,37 @@ def record_cost(result: dict[str, Any], plan: list[dict[str, Any]]) -> Path:
     record = yaml.safe_load(target.read_text())
     label = chosen_label(result)
     shipped = record.get("robust_choice", {}).get("chosen") or record.get("note", "")
-    if {k: float(v) for k, v in params.items()} != {k: float(v) for k, v in record["params"].items()}:
-        raise RuntimeError(f"{target.relative_to(ROOT)}: the re-run chose {label}, other parameters")
-    if label not in shipped:
-        raise RuntimeError(f"{target.relative_to(ROOT)}: the re-run chose {label}, the file says {shipped!r}")
+    same = {k: float(v) for k, v in params.items()} == {k: float(v) for k, v in record["params"].items()}
+    checks = []
+    if not same or label not in shipped:
+        which = "the shipped" if same else "other"
+        checks.append(f"the re-run chose {label} ({which} parameters), the file says {shipped!r}")
     table = target.with_suffix(".trials.csv")
+    rerun = Path(summary["saved"]).with_suffix(".trials.csv")
     if table.is_file():
-        rerun = Path(summary["saved"]).with_suffix(".trials.csv")
-        if _table_without_periods(rerun) != _table_without_periods(table):
-            raise RuntimeError(f"{table.relative_to(ROOT)}: the re-run's trials differ from the shipped ones")
-        shutil.copyfile(rerun, table)
-    if record.get("study") == summary["study"]:  # the saved study's own, as tune.py writes them
+        matches, detail = reproduces(table, rerun)
+        checks.append(detail if matches else f"the re-run's trials differ from the shipped ones ({detail})")
+        same = same and matches
+    reproduced = same and label in shipped
+    if reproduced and table.is_file():
+        _add_periods(table, rerun)
+    if reproduced and record.get("study") == summary["study"]:  # the saved study's, as tune.py writes them
         keys = {
             "simulated_periods": summary["simulated_periods"],
             "cpu_seconds": round(summary["cpu_seconds"], 1),
         }
         record = _after(record, "trial_seconds", keys)
-    record = with_cost(record, result, _base_record(entry))
-    record[MAKING_COST_KEY]["measured"] = measured_by()
+    base = _base_record(entry)
+    record = with_cost(record, result, base)
+    block = record[MAKING_COST_KEY]
+    earlier = (base or {}).get(MAKING_COST_KEY) or {}
+    block["reproduced"] = bool(reproduced and earlier.get("reproduced", True))
+    block["check"] = "; ".join([*([earlier["check"]] if "check" in earlier else []), *checks])
+    block["measured"] = measured_by()
     target.write_text(yaml.safe_dump(record, sort_keys=False))
+    if not reproduced:
+        where = target.relative_to(ROOT)
+        raise NotReproduced(f"{where}: {'; '.join(checks)} (its cost recorded, as not reproduced)")
     return target
 
 
@@ -547,6 +617,7 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{'task':18s} {'controller':15s} {head}  chosen")
     from tqdm import tqdm
 
+    status = 0
     for entry in tqdm(chosen, desc="sets", unit="set"):
         try:
             result = retune(entry, args.storage, args.out, args.jobs)
@@ -568,11 +639,15 @@ def main(argv: list[str] | None = None) -> int:
         if args.record_cost:
             try:
                 path = record_cost(result, plan)
+            except NotReproduced as error:
+                tqdm.write(f"  {error}")
+                status = 1
+                continue
             except RuntimeError as error:
                 print(f"robust_retune.py: error: {error}", file=sys.stderr)
                 return 1
             tqdm.write(f"  cost recorded in {path.relative_to(ROOT)}")
-    return 0
+    return status
 
 
 if __name__ == "__main__":
