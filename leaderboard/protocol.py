@@ -342,17 +342,82 @@ def _records(
 
 
 def _cost_of(provenance: dict[str, Any]) -> dict[str, float]:
-    """What a tuned set cost to find, from the file the tuner wrote."""
-    cost = {}
-    if "timesteps" in provenance:  # a learned policy's training run (its config.yaml)
-        cost["training_steps"] = float(provenance["timesteps"])
-    if "wall_seconds" in provenance:
-        cost["training_seconds"] = float(provenance["wall_seconds"])
-    if "trials" in provenance:
-        cost["tuning_trials"] = float(provenance["trials"])
-    if "trial_seconds" in provenance:
-        cost["tuning_seconds"] = float(provenance["trial_seconds"])
+    """What a set or a policy cost to make, from the file that made it, as record metrics: the
+    one unit every row shares, ``simulated_periods`` (the control periods simulated: every
+    episode of every world, a pruned one up to its stop) and ``cpu_seconds``, with
+    ``cost_estimated`` 1.0 where they are estimated; and what the note column says
+    (:func:`cost_note`): ``tuning_trials`` / ``tuning_studies`` / ``choice_sets``, or
+    ``training_steps``.
+
+    A tuned set: its ``making_cost`` (every study that made it and the choice:
+    ``scripts/robust_retune.py``), else the study's own ``simulated_periods`` / ``cpu_seconds``
+    (``scripts/tune.py``); a set saved before the tuner counted has neither, and no cost; a
+    ``making_cost`` measured on a re-run that did not repeat the set's trials (``reproduced:
+    false``) is an estimate. A
+    learned policy: its ``config.yaml``'s ``simulated_periods`` / ``cpu_seconds``; one trained
+    before they were recorded gets an estimate, ``timesteps x frame_skip`` periods (its
+    evaluation episodes left out) and its ``wall_seconds`` for CPU-seconds. A value that is not a
+    finite number >= 0 raises ``ValueError`` naming the key."""
+    cost: dict[str, float] = {}
+    making = provenance.get("making_cost")
+    if making is not None and not isinstance(making, dict):
+        raise ValueError(f"making_cost = {making!r} must be a mapping (simulated_periods, cpu_seconds, ...)")
+    source = making or provenance
+    learned = "timesteps" in provenance
+    for key in ("simulated_periods", "cpu_seconds"):
+        if key in source:
+            cost[key] = _cost_number(key, source[key])
+    if learned:
+        cost["training_steps"] = _cost_number("timesteps", provenance["timesteps"])
+        if "simulated_periods" not in cost:
+            hyper = provenance.get("hyperparams") or {}
+            skip = _cost_number("frame_skip", hyper.get("frame_skip", 1) if isinstance(hyper, dict) else 1)
+            cost["simulated_periods"] = cost["training_steps"] * skip
+            cost["cost_estimated"] = 1.0
+        if "cpu_seconds" not in cost and "wall_seconds" in provenance:
+            cost["cpu_seconds"] = _cost_number("wall_seconds", provenance["wall_seconds"])
+            cost["cost_estimated"] = 1.0
+        return cost
+    if making:
+        if making.get("reproduced") is False:  # measured on a re-run that did not repeat the set's study
+            cost["cost_estimated"] = 1.0
+        studies = making.get("studies") or []
+        cost["tuning_studies"] = float(len(studies))
+        cost["tuning_trials"] = float(sum(_cost_number("trials", s.get("trials", 0)) for s in studies))
+        sets = [c.get("validated_sets", 0) for c in making.get("choices") or []]
+        cost["choice_sets"] = float(sum(_cost_number("validated_sets", n) for n in sets))
+    elif "trials" in provenance:
+        cost["tuning_trials"] = _cost_number("trials", provenance["trials"])
     return cost
+
+
+def _cost_number(key: str, value: Any) -> float:
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, (int, float))
+        or not math.isfinite(value)
+        or value < 0
+    ):
+        raise ValueError(f"{key} = {value!r} in a set's or a model's cost must be a finite number >= 0")
+    return float(value)
+
+
+def cost_note(metrics: dict[str, Any]) -> str:
+    """The note beside a row's cost: ``500 trials``, ``1,000 trials in 2 studies + a choice of 41
+    sets``, ``900 k steps``; empty where nothing is known."""
+    if "training_steps" in metrics:
+        steps = float(metrics["training_steps"])
+        return f"{steps / 1000:,.0f} k steps" if steps >= 1000 else f"{steps:.0f} steps"
+    if "tuning_trials" not in metrics:
+        return ""
+    note = f"{float(metrics['tuning_trials']):,.0f} trials"
+    studies = int(metrics.get("tuning_studies", 0) or 0)
+    if studies > 1:
+        note += f" in {studies} studies"
+    sets = int(metrics.get("choice_sets", 0) or 0)
+    if sets:
+        note += f" + a choice of {sets} sets"
+    return note
 
 
 def _mean(values: list[float]) -> float | None:
@@ -396,15 +461,8 @@ def rows(results: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
             by_category[r["category"]].append(float(r["metrics"].get("success", 0.0)))
         categories = {c: float(np.mean(v)) for c, v in sorted(by_category.items())}
         metrics0 = (nominal or group)[0]["metrics"]
-        cost = ""
-        if "training_steps" in metrics0:
-            cost = f"{metrics0['training_steps']:.0f} steps"
-            if "training_seconds" in metrics0:
-                cost += f", {metrics0['training_seconds']:.0f} s"
-        if "tuning_trials" in metrics0:
-            cost = f"{metrics0['tuning_trials']:.0f} trials"
-            if "tuning_seconds" in metrics0:
-                cost += f", {metrics0['tuning_seconds']:.0f} s"
+        periods = metrics0.get("simulated_periods")
+        cpu = metrics0.get("cpu_seconds")
         engine = _engine_comparison(nominal, robust, metric)
         extra = {}
         for key in ("score_v1", "score_v2"):
@@ -426,7 +484,10 @@ def rows(results: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
                 else 0.0,
                 "robustness": float(np.mean(list(categories.values()))) if categories else None,
                 "robustness_by_category": categories,
-                "cost": cost,
+                "periods": None if periods is None else int(periods),
+                "cpu_seconds": None if cpu is None else float(cpu),
+                "cost_estimated": bool(metrics0.get("cost_estimated")),
+                "cost": cost_note(metrics0),
                 "extra": extra,
                 "robustness_v2_by_category": robustness_v2,
                 "engine": engine,

@@ -6,8 +6,13 @@ them from. A row is a dict::
 
     {"controller": str, "params": str, "task": str, "headline_metric": str,
      "headline": float | None, "success": float, "robustness": float | None,
-     "robustness_by_category": {category: float}, "cost": str, "extra": {str: float},
+     "robustness_by_category": {category: float}, "periods": int | None,
+     "cpu_seconds": float | None, "cost_estimated": bool, "cost": str, "extra": {str: float},
      "robustness_v2_by_category": {category: float}}  # the last: RealAIGym's robustness_v2, if run
+
+``periods`` and ``cpu_seconds``: what the row's set or policy cost to make, in the unit every
+row shares (simulated control periods, CPU-seconds; ``cost_estimated`` where they are an
+estimate, shown with ``~``); ``cost``: the note beside them (``500 trials``, ``900 k steps``).
 
 and a header ``{"command": str, "code_version": str, "date": str}``.
 

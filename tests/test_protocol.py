@@ -56,6 +56,104 @@ def test_the_shipped_tuned_set_is_found_and_carries_its_cost():
         resolve("pd", "vpend-gerber", "tuned")  # classical baselines ship no tuned set
 
 
+def _robust_set_provenance() -> dict:
+    """A robust set's file as scripts/robust_retune.py --record-cost leaves it: its saved study's
+    own cost, and what made it (two studies and the choice)."""
+    study = {"trials": 500, "simulated_periods": 4_956_660, "cpu_seconds": 7.3}
+    return {
+        "trials": 500,
+        "trial_seconds": 54.5,
+        "simulated_periods": 4_956_660,
+        "cpu_seconds": 7.3,
+        "making_cost": {
+            "simulated_periods": 12_223_497,
+            "cpu_seconds": 20.3,
+            "studies": [{"study": "mean", **study}, {"study": "cvar", **study}],
+            "choices": [{"chose": "mean, trial 452", "validated_sets": 31, "simulated_periods": 2_313_478}],
+            "reproduced": True,
+        },
+    }
+
+
+def test_a_tuned_sets_cost_is_what_made_it_in_periods_and_cpu_seconds():
+    from fuzzygym.leaderboard.protocol import _cost_of, cost_note
+
+    robust = _cost_of(_robust_set_provenance())
+    # every study and the choice, not the saved study alone
+    assert robust["simulated_periods"] == 12_223_497 and robust["cpu_seconds"] == 20.3
+    assert "cost_estimated" not in robust
+    assert cost_note(robust) == "1,000 trials in 2 studies + a choice of 31 sets"
+    plain = _cost_of({"trials": 60, "trial_seconds": 14.0, "simulated_periods": 60_000, "cpu_seconds": 1.5})
+    assert plain == {"simulated_periods": 60_000.0, "cpu_seconds": 1.5, "tuning_trials": 60.0}
+    assert cost_note(plain) == "60 trials"
+    older = _cost_of({"trials": 60, "trial_seconds": 14.0})  # saved before the tuner counted
+    assert "simulated_periods" not in older and "cpu_seconds" not in older and cost_note(older) == "60 trials"
+    provenance = _robust_set_provenance()
+    provenance["making_cost"]["reproduced"] = False  # a re-run's cost, not the shipped trials'
+    assert _cost_of(provenance)["cost_estimated"] == 1.0
+
+
+def test_a_trained_policys_cost_is_its_configs_or_an_estimate_from_its_steps():
+    from fuzzygym.leaderboard.protocol import _cost_of, cost_note
+
+    config = {"timesteps": 900_000, "hyperparams": {"frame_skip": 2}, "wall_seconds": 64.9}
+    recorded = _cost_of({**config, "simulated_periods": 1_803_000, "cpu_seconds": 120.5})
+    assert recorded == {"simulated_periods": 1_803_000.0, "cpu_seconds": 120.5, "training_steps": 900_000.0}
+    estimated = _cost_of(config)  # trained before train.py recorded them
+    assert estimated["simulated_periods"] == 1_800_000 and estimated["cpu_seconds"] == 64.9
+    assert estimated["cost_estimated"] == 1.0 and cost_note(estimated) == "900 k steps"
+    assert _cost_of({"timesteps": 1000})["simulated_periods"] == 1000  # frame_skip 1 by default
+
+
+@pytest.mark.parametrize("bad", [-1, "many", float("nan"), True, None])
+def test_a_cost_that_is_not_a_number_is_named(bad):
+    from fuzzygym.leaderboard.protocol import _cost_of
+
+    with pytest.raises(ValueError, match=r"^simulated_periods = .* must be a finite number >= 0$"):
+        _cost_of({"making_cost": {"simulated_periods": bad, "cpu_seconds": 1.0}})
+    with pytest.raises(ValueError, match=r"^cpu_seconds = "):
+        _cost_of({"timesteps": 10, "cpu_seconds": bad})
+    with pytest.raises(ValueError, match=r"^making_cost = \[1, 2\] must be a mapping"):
+        _cost_of({"making_cost": [1, 2]})
+
+
+def test_rows_carry_the_cost_in_periods_and_cpu_seconds_and_the_trials_as_a_note():
+    from fuzzygym.leaderboard.protocol import _cost_of
+
+    def record(controller, params_name, cost, seed=0):
+        return {
+            "controller": controller,
+            "params_name": params_name,
+            "task": "hpend-step",
+            "suite": "nominal",
+            "category": "",
+            "level": None,
+            "seed": seed,
+            "metrics": {"itae": 0.1, "success": 1.0, **cost},
+        }
+
+    trained = _cost_of({"timesteps": 900_000, "hyperparams": {"frame_skip": 2}, "wall_seconds": 64.9})
+    results = [
+        record("fpd", "paper", {}),
+        record("fpd", "tuned", _cost_of(_robust_set_provenance())),
+        record("fpd", "tuned", _cost_of(_robust_set_provenance()), seed=1),
+        record("ppo", "trained", trained),
+    ]
+    by_row = {(r["controller"], r["params"]): r for r in rows(results)}
+    tuned, paper, ppo = by_row["fpd", "tuned"], by_row["fpd", "paper"], by_row["ppo", "trained"]
+    assert tuned["periods"] == 12_223_497 and isinstance(tuned["periods"], int)
+    assert tuned["cpu_seconds"] == 20.3 and tuned["cost_estimated"] is False
+    assert tuned["cost"] == "1,000 trials in 2 studies + a choice of 31 sets"
+    assert (ppo["periods"], ppo["cpu_seconds"], ppo["cost_estimated"]) == (1_800_000, 64.9, True)
+    assert ppo["cost"] == "900 k steps"
+    assert (paper["periods"], paper["cpu_seconds"], paper["cost_estimated"], paper["cost"]) == (
+        None,
+        None,
+        False,
+        "",
+    )
+
+
 # A reduced robustness_v2 protocol for the RealAIGym rows (51 episodes instead of 722): the same
 # code on fewer levels, repetitions and perturbation draws.
 SMALL_ROBUSTNESS_V2 = dataclasses.replace(rr.V2, n_var=3, repetitions=2, perturbation_repetitions=3)
@@ -231,12 +329,13 @@ def test_the_engine_category_moves_each_pendulum_and_pendubot_task_to_pymunk():
 
     for task in ("hpend-step", "vpend-step", "vpend-gerber", "pendubot-swingup", "pendubot-balance"):
         moved = suite(task, categories=["engine"])
-        assert [p.level for p in moved] == ["pymunk", "pymunk+friction"]
-        plain, rough = (p.make_env(task).unwrapped.task for p in moved)
-        assert plain.engine == rough.engine == "pymunk" and plain.coulomb_friction is None
-        limit = get_task(task).torque_limit[0]
+        assert [p.level for p in moved] == ["pymunk", "pymunk+friction/10", "pymunk+friction"]
+        plain, light, rough = (p.make_env(task).unwrapped.task for p in moved)
+        assert plain.engine == light.engine == rough.engine == "pymunk" and plain.coulomb_friction is None
+        limit = get_task(task).torque_limit[0]  # joint 0 is actuated: its share of the limit
         assert rough.coulomb_friction[0] == pytest.approx(ENGINE_FRICTION[0] * limit)
         assert rough.viscous_friction[0] == pytest.approx(ENGINE_FRICTION[1] * limit)
+        assert light.coulomb_friction == pytest.approx(tuple(0.1 * c for c in rough.coulomb_friction))
     assert suite("dr106-step", categories=["engine"]) == []  # no pymunk build of the 3-D arm
 
 
@@ -263,12 +362,14 @@ def test_rows_and_markdown_report_what_a_controller_loses_on_the_other_engine(tm
         )
     (row,) = rows(as_dicts(records))
     engine = row["engine"]
-    assert set(engine) == {"analytic", "pymunk", "pymunk+friction"}
+    assert set(engine) == {"analytic", "pymunk", "pymunk+friction/10", "pymunk+friction"}
     # Without friction the rigid-body build balances as well as the equations (ISE within 1 %);
-    # the elbow's Coulomb friction holds the Pendubot off the top, out of the goal region.
+    # the elbow's Coulomb friction holds the Pendubot off the top, out of the goal region, at
+    # RealAIGym's identified level and at a tenth of it (tests/test_robustness_engine.py).
     assert engine["pymunk"]["headline"] == pytest.approx(engine["analytic"]["headline"], rel=0.01)
     assert engine["pymunk"]["success"] == 1.0 and engine["pymunk+friction"]["success"] == 0.0
-    assert row["robustness_by_category"]["engine"] == 0.5
+    assert engine["pymunk+friction/10"]["success"] == 0.0
+    assert row["robustness_by_category"]["engine"] == pytest.approx(1 / 3)
     text = markdown([row])
     assert "Moved to another engine" in text and "| lqr | paper |" in text and "yes / yes / no" in text
     html([row], {"command": "test"}, {}, tmp_path / "board.html")

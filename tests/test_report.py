@@ -116,6 +116,55 @@ def test_json_rows_roundtrip_and_nan():
     assert data[3]["extra"] == {"score_v1": 0.512, "score_v2": 0.401}
 
 
+def cost_rows():
+    """The hpend-step rows with a cost each: a robust set's measured one, a trained policy's
+    estimate (a model trained before its cost was recorded), the paper set's none."""
+    rows = make_rows()[:2]
+    rows[1] = dict(rows[1], periods=12_223_497, cpu_seconds=191.4, cost="1,000 trials in 2 studies")
+    trained = dict(rows[0], controller="ppo", params="trained", periods=1_800_000, cpu_seconds=64.9)
+    return [*rows, dict(trained, cost_estimated=True, cost="900 k steps")]
+
+
+def test_every_renderer_shows_the_cost_in_periods_and_cpu_seconds_with_the_note_beside(tmp_path):
+    from rich.console import Console
+
+    rows = cost_rows()
+    md = report.markdown(rows, HEADER)
+    assert "| periods | CPU s | cost note |" in md
+    assert "| 12.22 M | 191 s | 1,000 trials in 2 studies |" in md
+    assert "| ~1.80 M | ~65 s | 900 k steps |" in md  # an estimate is marked
+    assert "| 0.70 | - | - |  |" in md  # the paper set cost nothing to make
+    console = Console(record=True, width=200, color_system=None)
+    report.table(rows, console=console)
+    text = console.export_text()
+    assert all(word in text for word in ("periods", "CPU s", "cost note", "12.22 M", "~1.80 M", "~65 s"))
+    src = Path(report.html(rows, HEADER, None, tmp_path / "index.html")).read_text(encoding="utf-8")
+    assert '<td class="num" data-value="12223497.0">12.22 M</td>' in src  # sorted by the number
+    assert '<td class="num" data-value="64.9">~65 s</td>' in src and "<td>900 k steps</td>" in src
+    data = json.loads(report.json_rows(rows))
+    assert data[1]["periods"] == 12_223_497 and data[2]["cost_estimated"] is True
+
+
+def test_the_cost_formats():
+    from fuzzygym.leaderboard.render._common import fmt_cpu, fmt_periods
+
+    assert [fmt_periods({"periods": n}) for n in (None, 950, 41_000, 12_223_497, 3_000_000_123)] == [
+        "-",
+        "950",
+        "41.00 k",
+        "12.22 M",
+        "3.00 G",
+    ]
+    assert fmt_periods({"periods": 1_800_000, "cost_estimated": True}) == "~1.80 M"
+    assert [fmt_cpu({"cpu_seconds": x}) for x in (None, 7.34, 191.4, 12_345.0)] == [
+        "-",
+        "7.3 s",
+        "191 s",
+        "12,345 s",
+    ]
+    assert fmt_cpu({"cpu_seconds": 3.0, "cost_estimated": True}) == "~3.0 s"
+
+
 def test_rich_table_shows_markup_literally():
     from rich.console import Console
 

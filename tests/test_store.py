@@ -143,6 +143,30 @@ def test_a_set_equal_to_the_paper_set_keeps_the_paper_row(tmp_path):
     assert table["paper"]["robustness_by_category"] == {"delay": 1.0}
 
 
+def test_a_rows_cost_comes_back_from_the_store_whole(tmp_path):
+    """A row's cost (periods beyond 2**31, CPU-seconds, the estimate's mark, the note's counts)
+    is stored with each episode's metrics and read back as the row's own fields; a set re-tuned
+    at another cost shows the new one (its newer episodes), not a mix."""
+    from fuzzygym.leaderboard.protocol import rows
+
+    nominal = dict(suite="nominal", category="", level=None, headline="itae", task="hpend-step")
+    cost = {"simulated_periods": 3_000_000_123.0, "cpu_seconds": 191.4, "tuning_trials": 1000.0}
+    cost |= {"tuning_studies": 2.0, "choice_sets": 31.0}
+    metrics = {"itae": 0.1, "success": 1.0}
+    with ResultStore(tmp_path / "board.db") as store:
+        store.add_many(_record(seed=s, metrics={**metrics, **cost}, **nominal) for s in range(3))
+        (row,) = rows(store.query())
+        assert row["periods"] == 3_000_000_123 and row["cpu_seconds"] == 191.4
+        assert row["cost"] == "1,000 trials in 2 studies + a choice of 31 sets" and not row["cost_estimated"]
+        newer = {**cost, "simulated_periods": 50.0, "cost_estimated": 1.0}
+        retuned = {"kp": 1.0, "kv": 2.0}
+        store.add_many(
+            _record(seed=s, params=retuned, metrics={**metrics, **newer}, **nominal) for s in range(3)
+        )
+        (row,) = rows(store.query())
+    assert row["periods"] == 50 and row["cost_estimated"] is True
+
+
 OLD_SCHEMA = """
 CREATE TABLE results (
     id INTEGER PRIMARY KEY, controller TEXT NOT NULL, params_name TEXT NOT NULL,

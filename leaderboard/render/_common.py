@@ -6,8 +6,13 @@ A row is a dict::
 
     {"controller": str, "params": str, "task": str, "headline_metric": str,
      "headline": float | None, "success": float, "robustness": float | None,
-     "robustness_by_category": {category: float}, "cost": str, "extra": {str: float},
+     "robustness_by_category": {category: float}, "periods": int | None,
+     "cpu_seconds": float | None, "cost_estimated": bool, "cost": str, "extra": {str: float},
      "robustness_v2_by_category": {category: float}}  # the last: RealAIGym's robustness_v2, if run
+
+``periods`` and ``cpu_seconds``: what the row's set or policy cost to make, in the unit every
+row shares (simulated control periods, CPU-seconds; ``cost_estimated`` where they are an
+estimate, shown with ``~``); ``cost``: the note beside them (``500 trials``, ``900 k steps``).
 
 and a header ``{"command": str, "code_version": str, "date": str}``.
 """
@@ -54,6 +59,35 @@ def fmt_fraction(value: Any) -> str:
 def fmt_percent(value: Any) -> str:
     x = number(value)
     return "-" if x is None else f"{100 * x:.0f}%"
+
+
+def fmt_periods(row: Row) -> str:
+    """A row's simulated control periods, e.g. ``12.35 M`` (``~1.80 M`` when estimated); ``-``
+    where unknown."""
+    x = number(row.get("periods"))
+    if x is None:
+        return "-"
+    mark = "~" if row.get("cost_estimated") else ""
+    for scale, unit in ((1e9, " G"), (1e6, " M"), (1e3, " k")):
+        if x >= scale:
+            return f"{mark}{x / scale:.2f}{unit}"
+    return f"{mark}{x:.0f}"
+
+
+def fmt_cpu(row: Row) -> str:
+    """A row's CPU-seconds, e.g. ``191 s`` (``~65 s`` when estimated); ``-`` where unknown."""
+    x = number(row.get("cpu_seconds"))
+    if x is None:
+        return "-"
+    mark = "~" if row.get("cost_estimated") else ""
+    return mark + (f"{x:,.0f} s" if x >= 10 else f"{x:.1f} s")
+
+
+COST_COLUMNS = (
+    ("periods", "simulated control periods it cost to make: every episode of every world (~: estimated)"),
+    ("CPU s", "CPU-seconds it cost to make (~: estimated)"),
+    ("cost note", "what those bought: trials and studies, or training steps"),
+)
 
 
 def relative_change(base: Any, value: Any) -> str:

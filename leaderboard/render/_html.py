@@ -19,13 +19,16 @@ from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES
 from fuzzygym.leaderboard.render._common import (
     ARROW_DOWN,
     ARROW_UP,
+    COST_COLUMNS,
     Row,
     best_flags,
     board_source,
     direction,
     figures_by_task,
+    fmt_cpu,
     fmt_fraction,
     fmt_percent,
+    fmt_periods,
     fmt_value,
     higher_is_better,
     keys_of,
@@ -326,8 +329,21 @@ def _main_table(task_rows: Sequence[Row]) -> list[str]:
                 "num",
             )
         )
-    cost = ("cost", "what the set cost to find", lambda row: (str(row.get("cost", "") or ""), None))
-    columns.append((*cost, None, False, "text"))
+    (periods, periods_help), (cpu, cpu_help), (note, note_help) = COST_COLUMNS
+    columns.append(
+        (
+            periods,
+            periods_help,
+            lambda row: (fmt_periods(row), number(row.get("periods"))),
+            None,
+            False,
+            "num",
+        )
+    )
+    columns.append(
+        (cpu, cpu_help, lambda row: (fmt_cpu(row), number(row.get("cpu_seconds"))), None, False, "num")
+    )
+    columns.append((note, note_help, lambda row: (str(row.get("cost", "") or ""), None), None, False, "text"))
     return _numeric_table(task_rows, columns, "leaderboard sortable board")
 
 

@@ -10,11 +10,14 @@ from typing import TYPE_CHECKING, Any
 
 from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES
 from fuzzygym.leaderboard.render._common import (
+    COST_COLUMNS,
     Row,
     board_source,
     figures_by_task,
+    fmt_cpu,
     fmt_fraction,
     fmt_percent,
+    fmt_periods,
     fmt_value,
     higher_is_better,
     keys_of,
@@ -214,7 +217,8 @@ def markdown(
             ]
             lines += [f"Headline metric: {', '.join(described)}.", ""]
         head = ["controller", "params", "metric", "headline", "success", "robustness"]
-        head += [f"rob. {md_escape(c)}" for c in categories] + [md_escape(e) for e in extras] + ["cost"]
+        head += [f"rob. {md_escape(c)}" for c in categories] + [md_escape(e) for e in extras]
+        head += [name for name, _ in COST_COLUMNS]
         body = []
         for row in task_rows:
             by_cat = row.get("robustness_by_category") or {}
@@ -230,7 +234,7 @@ def markdown(
                 ]
                 + [fmt_fraction(by_cat.get(c)) for c in categories]
                 + [fmt_value(extra.get(e)) for e in extras]
-                + [md_escape(row.get("cost", "") or "")]
+                + [fmt_periods(row), fmt_cpu(row), md_escape(row.get("cost", "") or "")]
             )
         lines += _md_table(head, body)
         lines += _engine_section(task_rows)

@@ -6,10 +6,13 @@ from collections.abc import Sequence
 from typing import Any
 
 from fuzzygym.leaderboard.render._common import (
+    COST_COLUMNS,
     Row,
     direction,
+    fmt_cpu,
     fmt_fraction,
     fmt_percent,
+    fmt_periods,
     fmt_value,
     keys_of,
     metrics_of,
@@ -44,7 +47,9 @@ def table(rows: Sequence[Row], task: str | None = None, console: Any = None, tit
             out.add_column(Text(column), no_wrap=True, min_width=min(width, widest))
         for column in ["headline", "success", "robust.", *extras]:
             out.add_column(Text(column), justify="right", overflow="fold")
-        out.add_column(Text("cost"), overflow="fold")
+        for column, _ in COST_COLUMNS[:2]:
+            out.add_column(Text(column), justify="right", overflow="fold")
+        out.add_column(Text(COST_COLUMNS[2][0]), overflow="fold")
         for row in task_rows:
             cells = [
                 str(row.get("controller", "")),
@@ -53,7 +58,7 @@ def table(rows: Sequence[Row], task: str | None = None, console: Any = None, tit
                 fmt_percent(row.get("success")),
                 fmt_fraction(row.get("robustness")),
             ] + [fmt_value((row.get("extra") or {}).get(k)) for k in extras]
-            cells.append(str(row.get("cost", "") or ""))
+            cells += [fmt_periods(row), fmt_cpu(row), str(row.get("cost", "") or "")]
             out.add_row(*(Text(c) for c in cells))
         console.print(out)
         tables.append(out)
