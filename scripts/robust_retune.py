@@ -485,7 +485,7 @@ def record_cost(result: dict[str, Any], plan: list[dict[str, Any]]) -> Path:
     that recorded no cost."""
     import yaml
 
-    from fuzzygym.tuners.report import MAKING_COST_KEY
+    from fuzzygym.tuners.report import MAKING_COST_KEY, insert_after
 
     entry = result["entry"]
     aggregate, trial, params = result["candidates"][result["chosen"]]
@@ -516,7 +516,7 @@ def record_cost(result: dict[str, Any], plan: list[dict[str, Any]]) -> Path:
             "simulated_periods": summary["simulated_periods"],
             "cpu_seconds": round(summary["cpu_seconds"], 1),
         }
-        record = _after(record, "trial_seconds", keys)
+        record = insert_after(record, "trial_seconds", keys)
     base = _base_record(entry)
     record = with_cost(record, result, base)
     block = record[MAKING_COST_KEY]
@@ -565,17 +565,6 @@ def record_attempt(entry: dict[str, Any], failure: NoChoice) -> Path:
     record[MAKING_COST_KEY]["measured"] = measured_by()
     target.write_text(yaml.safe_dump(record, sort_keys=False))
     return target
-
-
-def _after(record: dict[str, Any], key: str, added: dict[str, Any]) -> dict[str, Any]:
-    """``record`` with ``added`` placed right after ``key`` (at the end where it has none)."""
-    out: dict[str, Any] = {}
-    for k, v in record.items():
-        if k not in added:
-            out[k] = v
-        if k == key:
-            out.update(added)
-    return {**out, **{k: v for k, v in added.items() if k not in out}}
 
 
 def main(argv: list[str] | None = None) -> int:

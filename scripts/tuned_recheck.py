@@ -24,6 +24,13 @@ moved by at most 2.4e-7, relative; hpend-step/fpd's near-zero ``closest_approach
 the swing-up's worlds flipped between caught and not (1.0): a chaotic study's table repeats
 only bit for bit.
 
+``--record-cost`` re-runs instead the command(s) of each set without a trials table (the
+RealAIGym sets' random search then CMA-ES; a nominal set's study) in a temporary folder and
+writes what they cost into its file (:func:`record_chain`); the robust sets' costs come from
+``scripts/robust_retune.py --record-cost``, which re-runs both studies of a set and its choice.
+A re-run's simulated periods and CPU-seconds are in every result (``--json``): the periods are
+in the compared tables too, trial by trial; CPU-seconds are a measurement, in no compared cell.
+
 Exit status: 0 when every rechecked table matches, 1 when one differs (the first differing
 cells are printed), 2 on a bad argument or a set whose file or command cannot be read.
 """
@@ -107,7 +114,7 @@ def recheck(path: Path, trials: int | None, rtol: float, folder: Path) -> dict[s
 
     from fuzzygym.leaderboard.pareto import study_config
     from fuzzygym.tuners import tune
-    from fuzzygym.tuners.report import write_trials_csv
+    from fuzzygym.tuners.report import study_cost, write_trials_csv
 
     name = f"{path.parent.name}/{path.stem}"
     table = path.with_name(f"{path.stem}.trials.csv")
@@ -138,7 +145,69 @@ def recheck(path: Path, trials: int | None, rtol: float, folder: Path) -> dict[s
     rerun = write_trials_csv(study, folder / f"{path.parent.name}-{path.stem}.trials.csv")
     result = compare_tables(table, rerun, budget, rtol)
     shipped = data.get("trial_seconds")
-    return {"set": name, "trials": budget, "seconds": seconds, "shipped_trial_seconds": shipped, **result}
+    cost = study_cost(study.get_trials(deepcopy=False))
+    return {
+        "set": name,
+        "trials": budget,
+        "seconds": seconds,
+        "shipped_trial_seconds": shipped,
+        "simulated_periods": cost["simulated_periods"],
+        "cpu_seconds": cost["cpu_seconds"],
+        "shipped_simulated_periods": data.get("simulated_periods"),
+        **result,
+    }
+
+
+def record_chain(path: Path, folder: Path) -> dict[str, Any]:
+    """Re-run the ``scripts/tune.py`` command(s) of a shipped set without a trials table (the
+    RealAIGym sets' random search then CMA-ES, chained with ``&&``; a nominal set's one study) in
+    ``folder`` (the commands' relative ``runs/...`` storages, outputs and bases land there) and
+    write what they cost into the set's file: ``simulated_periods`` / ``cpu_seconds`` of them
+    all beside ``trials`` (which counts them all), and ``making_cost`` per study, with
+    ``reproduced`` whether the last study saved the shipped parameters to the bit. Nothing else
+    of the file changes (its leading comments kept). ``ValueError`` for a set whose command is
+    not tune.py's."""
+    import shlex
+    import subprocess
+
+    import yaml
+
+    from fuzzygym.tuners.report import MAKING_COST_KEY, insert_after, merge_making_cost, study_entry
+
+    text = path.read_text(encoding="utf-8")
+    data = yaml.safe_load(text)
+    command = " ".join(str(data.get("command") or "").split())
+    chain = [part.split() for part in command.split("&&")] if command else []
+    if not chain or any(len(argv) < 2 or not argv[1].endswith("tune.py") for argv in chain):
+        raise ValueError(f"tuned set {path}: its command {command!r} is not a chain of scripts/tune.py runs")
+    summaries = []
+    for argv in chain:
+        args = [sys.executable, str(ROOT / "scripts" / "tune.py"), *shlex.split(" ".join(argv[2:]))]
+        done = subprocess.run([*args, "--json", "--no-plots"], cwd=folder, capture_output=True, text=True)
+        if done.returncode != 0:
+            raise ValueError(f"tuned set {path}: {' '.join(argv)} failed: {done.stderr.strip()[-500:]}")
+        summaries.append(json.loads(done.stdout))
+    best = {k: float(v) for k, v in summaries[-1]["best"]["params"].items()}
+    reproduced = best == {k: float(v) for k, v in data["params"].items()}
+    keys = {
+        "simulated_periods": int(sum(s["simulated_periods"] for s in summaries)),
+        "cpu_seconds": round(sum(s["cpu_seconds"] for s in summaries), 1),
+    }
+    record = insert_after(data, "trial_seconds", keys) if reproduced else dict(data)
+    record = merge_making_cost(record, [study_entry(s) for s in summaries])
+    record[MAKING_COST_KEY]["reproduced"] = reproduced
+    record[MAKING_COST_KEY]["check"] = (
+        "the re-run saved the shipped parameters to the bit"
+        if reproduced
+        else "the re-run saved other parameters than the shipped ones: its cost, not theirs"
+    )
+    record[MAKING_COST_KEY]["measured"] = (
+        f"python scripts/tuned_recheck.py --record-cost --only {path.parent.name}/{path.stem}"
+    )
+    lines = text.splitlines(keepends=True)
+    leading = "".join(lines[: next((i for i, line in enumerate(lines) if not line.startswith("#")), 0)])
+    path.write_text(leading + yaml.safe_dump(record, sort_keys=False), encoding="utf-8")
+    return {"set": f"{path.parent.name}/{path.stem}", "reproduced": reproduced, **keys}
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -152,6 +221,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--tuned", type=Path, default=None, help="the folder of tuned sets (default: the shipped one)"
     )
     parser.add_argument("--json", action="store_true", help="print the results as JSON")
+    parser.add_argument(
+        "--record-cost",
+        action="store_true",
+        help="for the sets without a trials table (the RealAIGym sets, a nominal set): re-run their"
+        " command(s) and write what they cost (simulated periods, CPU-seconds) into the set's file",
+    )
     return parser
 
 
@@ -178,19 +253,24 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory(prefix="fuzzygym-recheck-") as folder:
         for path in track(paths, description="re-running studies", disable=args.json, transient=True):
             try:
+                if args.record_cost:
+                    if not path.with_name(f"{path.stem}.trials.csv").is_file():
+                        results.append(record_chain(path, Path(folder) / path.parent.name))
+                    continue
                 results.append(recheck(path, args.trials, args.rtol, Path(folder)))
             except ValueError as error:  # a set that cannot be read, a command that does not parse
                 print(f"tuned_recheck.py: error: {error}", file=sys.stderr)
                 return 2
-    if args.json:
+    if args.json or args.record_cost:
         print(json.dumps(results, indent=2))
     else:
         table = Table(title=f"Shipped studies re-run (cells compared with rtol {args.rtol:g})")
-        for column in ("set", "trials", "cells differing", "worst rel. difference", "seconds", "shipped"):
+        columns = ("set", "trials", "cells differing", "worst rel. difference", "seconds", "shipped")
+        for column in (*columns, "periods", "CPU s"):
             table.add_column(column, justify="left" if column == "set" else "right")
         for r in results:
             if "skipped" in r:
-                table.add_row(r["set"], "-", f"skipped: {r['skipped']}", "", "", "")
+                table.add_row(r["set"], "-", f"skipped: {r['skipped']}", "", "", "", "", "")
                 continue
             table.add_row(
                 r["set"],
@@ -199,9 +279,15 @@ def main(argv: list[str] | None = None) -> int:
                 f"{r['worst']:.2g}",
                 f"{r['seconds']:.1f} s",
                 f"{r['shipped_trial_seconds']} s",
+                f"{r['simulated_periods']:,}",
+                f"{r['cpu_seconds']:.1f}",
             )
         Console(width=140).print(table)
-        print("seconds: the re-run's tune() wall time; shipped: the trial seconds its set records")
+        print(
+            "seconds: the re-run's tune() wall time; shipped: the trial seconds its set records;"
+            " periods, CPU s: what the re-run's trials simulated and spent (its trials table compares"
+            " the periods of each trial with the shipped ones)"
+        )
         for r in results:
             for line in r.get("beyond", []):
                 print(f"{r['set']}: {line}")

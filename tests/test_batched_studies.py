@@ -10,6 +10,7 @@ from optuna.storages import RDBStorage
 from optuna.storages._cached_storage import _CachedStorage
 from optuna.trial import TrialState
 
+from fuzzygym.envs.tasks import get_task
 from fuzzygym.tuners import TuneConfig, tune
 from fuzzygym.tuners.objective import CHECKPOINTS
 from fuzzygym.tuners.study import make_sampler
@@ -227,6 +228,19 @@ def test_a_study_prunes_on_partial_costs_sequential_or_in_batches(tmp_path, batc
     complete = [t for t in trials if t.state == TrialState.COMPLETE]
     # the pruner's reads are stored: one per checkpoint before the horizon, as run_episode's
     assert all(sorted(t.intermediate_values) == list(range(1, CHECKPOINTS)) for t in complete)
+    # what each trial cost: a pruned one's episode ran to the checkpoint where it stopped, a
+    # complete one's to its horizon (or where it left the region, after the last checkpoint)
+    horizon = get_task("vpend-step").horizon_steps
+    every = horizon // CHECKPOINTS
+    for t in pruned:
+        assert t.user_attrs["periods"] == max(t.intermediate_values) * every
+    assert complete and all((CHECKPOINTS - 1) * every < t.user_attrs["periods"] <= horizon for t in complete)
+    assert any(t.user_attrs["periods"] == horizon for t in complete)
+    if batch > 1:  # a batch's CPU time is shared in proportion to its trials' periods
+        batches = [[t for t in trials if t.number // batch == k] for k in range(len(trials) // batch)]
+        mixed = next(b for b in batches if len({t.user_attrs["periods"] for t in b}) > 1)  # a pruned one
+        ratios = [t.user_attrs["cpu_seconds"] / t.user_attrs["periods"] for t in mixed]
+        assert max(ratios) == pytest.approx(min(ratios), rel=1e-9) and min(ratios) > 0
 
 
 def _every_kind_of_trial(storage) -> optuna.Study:

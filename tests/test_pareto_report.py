@@ -15,6 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import optuna  # noqa: E402
 import pytest  # noqa: E402
+import yaml  # noqa: E402
 from optuna.trial import TrialState  # noqa: E402
 
 from fuzzygym import controllers  # noqa: E402
@@ -130,6 +131,13 @@ def test_the_trials_table_has_one_row_per_trial_the_values_and_every_metric(mult
         for name in names:
             value = trial.user_attrs["metrics"].get(name)
             assert cells[f"metric:{name}"] == ("" if value is None else str(value))
+    # the study's totals, in the summary and the saved set, beside its trials
+    saved = yaml.safe_load(Path(summary["saved"]).read_text())
+    total = sum(t.user_attrs["periods"] for t in study.trials)
+    assert summary["simulated_periods"] == saved["simulated_periods"] == total
+    cpu = sum(t.user_attrs["cpu_seconds"] for t in study.trials)
+    assert summary["cpu_seconds"] == cpu > 0 and saved["cpu_seconds"] == round(cpu, 1)
+    assert "cost_unrecorded_trials" not in saved
     # one nominal episode a trial (NSGA-II prunes none), to its horizon or to where it ended early
     # (it left the task's region): its trace's length
     for trial in (study.trials[0], next(t for t in study.trials if t.user_attrs["periods"] < horizon)):

@@ -137,6 +137,18 @@ def merge_making_cost(
     return {**record, MAKING_COST_KEY: out}
 
 
+def insert_after(record: dict[str, Any], key: str, added: dict[str, Any]) -> dict[str, Any]:
+    """``record`` with ``added`` placed right after ``key`` (at the end where it has none; a key
+    of ``added`` it holds already moves there)."""
+    out: dict[str, Any] = {}
+    for k, v in record.items():
+        if k not in added:
+            out[k] = v
+        if k == key:
+            out.update(added)
+    return {**out, **{k: v for k, v in added.items() if k not in out}}
+
+
 def study_entry(summary: dict[str, Any], **extra: Any) -> dict[str, Any]:
     """A study's line of :data:`MAKING_COST_KEY` from its summary (:func:`summarize`'s)."""
     return {
