@@ -21,12 +21,45 @@ Categories and levels:
 - ``disturbance``: pulses of 0.2 and 0.5 torque limits, 0.1 s long, every 2 s.
 - ``initial_state``: uniform spreads of ±0.05 and ±0.2 around the nominal start (rad, rad/s).
 - ``engine``: the same task on the pymunk rigid-body build of its plant (:mod:`fuzzygym.envs.pymunk_plants`),
-  without and with joint friction on every joint: Coulomb 0.5 % of the actuator's torque limit
-  and viscous 0.05 % of it per rad/s. On the Pendubot the passive elbow's Coulomb torque is
-  then 8 % of its gravity torque theta5 g, near what RealAIGym identified on its Pendubots'
-  passive joints (cf2 against m2 g r2: A.0 0.078 N m against 1.09 N m, 7.2 %; C.1 0.12 N m
-  against 1.57 N m, 7.6 %). Only tasks whose plant has a
-  pymunk build (the pendulums and the Pendubot) have this category.
+  without friction (``pymunk``) and with joint friction at two levels: ``pymunk+friction``, the
+  friction RealAIGym identified on its Pendubot (design C.1, ``IDENTIFIED`` in
+  :mod:`fuzzygym.envs.plants.realaigym_pendubot`: ``cf = (0.16, 0.12)`` N m, ``b = 0.001``
+  N m s on both joints) scaled to each plant, and ``pymunk+friction/10``, a tenth of it. pymunk's
+  Coulomb friction sticks below its torque (:mod:`fuzzygym.envs.pymunk_plants.simulator`);
+  RealAIGym's ``cf`` is the coefficient of its smooth law ``cf atan(100 q')``, taken here as the
+  Coulomb torque. The scaling keeps each joint's friction at RealAIGym's fraction of the torque
+  that loads the joint, a ratio that is the same in the seed-002 Pendubot's volts as in N m: on
+  an actuated joint the fraction of the torque limit (the boards' 6 N m: Coulomb 2.67 %,
+  viscous 0.0167 % per rad/s, :data:`ENGINE_FRICTION`), on a passive joint the fraction of the
+  gravity torque of the link it carries (``m2 g r2`` = 1.569 N m: Coulomb 7.65 %, viscous
+  0.064 % per rad/s, :data:`ENGINE_PASSIVE_FRICTION`). So at ``pymunk+friction`` the seed-002
+  Pendubot has 0.265 V on the shoulder and 0.0473 V on the elbow (``theta5 g`` = 0.618 V), the
+  horizontal pendulum 4 in-oz, the vertical one 0.533 N m (:func:`engine_friction`).
+
+  What it measures (one episode each at seed 0, as the protocol runs them): at RealAIGym's level
+  no shipped row holds any Pendubot task, and that is the physics, not the engine. The same
+  controllers fail the same way on the analytic equations carrying RealAIGym's smooth law of the
+  same size (:data:`fuzzygym.envs.plants.pendubot.FRICTION_PLANT`), and RealAIGym's own
+  ``energy-lqr`` and ``sac-lqr`` fail on its plant with its identified friction: the elbow's
+  friction lets link 2 rest tilted by up to ``asin(cf2 / (theta5 g))``, and a balancing law
+  without friction compensation comes to rest in that band far from the top (the LQR's static
+  equilibrium there puts ``q1`` 16.4 times the tilt off, inside the goal's 0.1 rad only for an
+  elbow Coulomb torque below 0.0038 V, 0.6 % of ``theta5 g``; it holds 0.003 V and fails
+  0.01 V). Seed 002's remedy, the dither (``pendubot-fuzzy``'s ``dither_*``, off in every
+  shipped set), keeps the paper set within 0.06 rad of the top at RealAIGym's level (2 V at
+  50 rad/s: ISE 0.039 against 4.7), but its own swing, up to 2.7 rad/s, is outside the goal's
+  1 rad/s. A tenth separates the rows: on ``pendubot-balance`` ``pendubot-fuzzy`` (paper and
+  tuned) holds and ``lqr`` and ``ppo`` fail, on ``pendubot-track`` both ``pendubot-ts`` sets
+  hold, on ``pendubot-swingup`` every row fails (with the smooth law instead, the tuned
+  ``pendubot-fuzzy`` and the paper ``pendubot-ts`` fail a tenth too). On the pendulums
+  RealAIGym's level tells the rows apart (``hpend-step``: ``adaptive``, ``fpd-capture`` paper
+  and ``ppo`` hold, ``fpd``, ``pd`` and ``fpd-capture`` tuned fail; on the vertical pendulum
+  only ``fpd-capture`` tuned on ``vpend-gerber`` loses its success).
+  ``tests/test_robustness_engine.py`` keeps these cases. Until this change the category had one
+  friction level, Coulomb 0.5 % and viscous 0.05 % of the torque limit on every joint:
+  RealAIGym's level on the Pendubot's elbow (8 % of ``theta5 g``), which every Pendubot row
+  failed, and about a fifth of it on the actuated joints.
+  Only tasks whose plant has a pymunk build (the pendulums and the Pendubot) have this category.
 """
 
 from __future__ import annotations
@@ -41,7 +74,8 @@ import numpy as np
 
 from fuzzygym.envs import perturbations
 from fuzzygym.envs.env import FuzzyGymEnv
-from fuzzygym.envs.pymunk_plants import PYMUNK_BUILDS
+from fuzzygym.envs.plants.realaigym_pendubot import IDENTIFIED
+from fuzzygym.envs.pymunk_plants import PYMUNK_BUILDS, get_build
 from fuzzygym.envs.tasks import TaskSpec, get_task
 
 MISMATCH_SCALES = (0.75, 1.25)
@@ -54,7 +88,16 @@ TORQUE_NOISE_STDS = (0.05, 0.2)
 ACTUATOR_KS = (0.5, 0.2, 0.1)
 DISTURBANCES = ((0.2, 0.1, 2.0), (0.5, 0.1, 2.0))  # magnitude (torque limits), duration, period (s)
 INITIAL_SPREADS = (0.05, 0.2)
-ENGINE_FRICTION = (0.005, 0.0005)  # Coulomb torque, viscous torque per rad/s; in torque limits
+# The engine category's friction: RealAIGym's identified friction of design C.1 (the v2 board's
+# plant) as fractions of the torque that loads each joint (module docstring), at each level's scale.
+_C1 = IDENTIFIED["C.1"]
+_REALAIGYM_LIMIT = 6.0  # N m: the boards' torque limit (the realaigym-pendubot task's)
+_REALAIGYM_ELBOW_GRAVITY = _C1["m2"] * _C1["g"] * _C1["r2"]  # N m: link 2's gravity torque
+# (Coulomb torque, viscous torque per rad/s) of an actuated joint, in torque limits
+ENGINE_FRICTION = (_C1["cf1"] / _REALAIGYM_LIMIT, _C1["b1"] / _REALAIGYM_LIMIT)
+# ... of a passive joint, in gravity torques of the link it carries
+ENGINE_PASSIVE_FRICTION = (_C1["cf2"] / _REALAIGYM_ELBOW_GRAVITY, _C1["b2"] / _REALAIGYM_ELBOW_GRAVITY)
+ENGINE_FRICTION_LEVELS = (("pymunk+friction/10", 0.1), ("pymunk+friction", 1.0))  # level, scale
 
 CATEGORIES = (
     "mismatch",
@@ -117,15 +160,40 @@ def _mismatch(task: TaskSpec) -> list[Perturbation]:
     return out
 
 
+def engine_friction(task: TaskSpec | str, scale: float = 1.0) -> dict[str, tuple[float, ...]]:
+    """The pymunk engine's ``coulomb_friction`` and ``viscous_friction`` (per joint, the plant's
+    torque unit) of the engine category at ``scale`` times RealAIGym's identified friction: an
+    actuated joint's as :data:`ENGINE_FRICTION` of the torque limit, a passive joint's as
+    :data:`ENGINE_PASSIVE_FRICTION` of the gravity torque of the link it carries (mass times the
+    distance of its centre of mass from the joint times g, of the pymunk build's bodies: ``theta5
+    g`` on the Pendubot). ``ValueError`` for a plant with no pymunk build, or a passive joint
+    that carries more than the last link."""
+    task = get_task(task) if isinstance(task, str) else task
+    build = get_build(task.plant)
+    params = task.plant_params().to_array()
+    links, gravity = build.links(params), math.hypot(*build.gravity(params))
+    actuated = task.plant_model.actuated
+    coulomb, viscous = [], []
+    for joint in range(len(links)):
+        if joint in actuated:
+            reference, (c, b) = float(task.torque_limit[actuated.index(joint)]), ENGINE_FRICTION
+        elif joint == len(links) - 1:
+            link = links[joint]
+            reference = link.mass * math.hypot(*link.centre_of_mass) * gravity
+            c, b = ENGINE_PASSIVE_FRICTION
+        else:
+            raise ValueError(f"{task.plant}: joint {joint} is passive and carries more than one link")
+        coulomb.append(scale * c * reference)
+        viscous.append(scale * b * reference)
+    return {"coulomb_friction": tuple(coulomb), "viscous_friction": tuple(viscous)}
+
+
 def _engines(task: TaskSpec) -> list[Perturbation]:
     if task.plant not in PYMUNK_BUILDS:
         return []
-    limit = float(task.torque_limit[0])
-    coulomb, viscous = (fraction * limit for fraction in ENGINE_FRICTION)
-    friction = {"coulomb_friction": coulomb, "viscous_friction": viscous}
-    return [
-        Perturbation("engine", "pymunk", engine={"plant": "pymunk"}),
-        Perturbation("engine", "pymunk+friction", engine={"plant": "pymunk", **friction}),
+    return [Perturbation("engine", "pymunk", engine={"plant": "pymunk"})] + [
+        Perturbation("engine", level, engine={"plant": "pymunk", **engine_friction(task, scale)})
+        for level, scale in ENGINE_FRICTION_LEVELS
     ]
 
 
@@ -152,6 +220,11 @@ def _all(task: TaskSpec) -> list[Perturbation]:
     out += [_wrapped("initial_state", f"±{s:g}", "InitialSpread", spread=s) for s in INITIAL_SPREADS]
     return out + _engines(task)
 
+
+# The worlds of the choice among candidates (robust fuzzy trials, a training's checkpoints): a
+# draw neither a robust study (seed 0) nor the leaderboard's check on unseen worlds uses.
+VALIDATION_SEED = 7
+VALIDATION_WORLDS = 256
 
 # The categories drawn_suite draws from: all but ``engine``, whose pymunk plant runs one copy
 # after another in a batched rollout (it stays in the suite: a category a robust study never sees).
