@@ -23,6 +23,16 @@ before every engine substep (a zero-order hold over the control period, as on th
 engine). Viscous friction is the applied torque ``-b (omega_k - omega_{k-1})``; Coulomb friction
 is a ``pymunk.SimpleMotor`` of rate 0 whose ``max_force`` is the Coulomb torque, so it holds the
 joint still until the other torques exceed it and otherwise resists with exactly that torque.
+Chipmunk bounds the motor's impulse by ``max_force`` times the substep, so the torque does not
+depend on the substeps (an LQR on ``pendubot-balance`` with an elbow Coulomb torque of 0.01 V:
+ISE 1.2405, 1.2461, 1.2439 at 10, 20, 40 substeps). Checked against the analytic Pendubot with
+RealAIGym's smooth law ``cf atan(100 q')`` (``envs/plants/pendubot.py``, ``FRICTION_PLANT``):
+a free swing with 0.05 V on both joints follows the smooth law of the same sliding torque
+(``cf = 0.05 / (pi/2)``) to 0.005 rad over 1 s, and the LQR holds an elbow friction of 0.003 V
+and fails 0.01 V on both (``tests/test_robustness_engine.py``). The two laws differ near rest:
+this one sticks, the smooth law creeps, so a joint held short of its target by friction stays
+there here (the horizontal pendulum's tuned ``fpd`` with 0.5 % of its torque limit: ITAE
+2.25 here, 0.62 with the smooth law of the same ``cf`` applied as a torque instead).
 
 Units are the plant's own: whatever its parameters' mass, length and torque units are (in-oz
 for the horizontal pendulum, amplifier volts for the Pendubot), the link masses, lengths and
