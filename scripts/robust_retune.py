@@ -450,6 +450,22 @@ def reproduces(shipped: Path, rerun: Path, rtol: float = RECORD_RTOL) -> tuple[b
     )
 
 
+PARAMETER_RTOL = 1e-12  # --record-cost: a re-run's chosen parameters against the shipped ones
+
+
+def same_parameters(chosen: dict[str, Any], shipped: dict[str, Any]) -> tuple[bool, float]:
+    """Whether a re-run's chosen set is the shipped one: the same names, every value within
+    :data:`PARAMETER_RTOL` relative (a sampler's draws on another CPU may differ in their last
+    bits: numpy's vectorised exp and log), and the largest relative difference."""
+    if set(chosen) != set(shipped):
+        return False, math.inf
+    apart = max(
+        (abs(float(chosen[k]) - float(shipped[k])) / max(abs(float(shipped[k])), 1e-300) for k in chosen),
+        default=0.0,
+    )
+    return apart <= PARAMETER_RTOL, apart
+
+
 class NotReproduced(RuntimeError):
     """A re-run whose trials or choice are not the shipped set's (its cost is still recorded)."""
 
@@ -497,11 +513,13 @@ def record_cost(result: dict[str, Any], plan: list[dict[str, Any]]) -> Path:
     record = yaml.safe_load(target.read_text())
     label = chosen_label(result)
     shipped = record.get("robust_choice", {}).get("chosen") or record.get("note", "")
-    same = {k: float(v) for k, v in params.items()} == {k: float(v) for k, v in record["params"].items()}
+    same, apart = same_parameters(params, record["params"])
     checks = []
     if not same or label not in shipped:
         which = "the shipped" if same else "other"
         checks.append(f"the re-run chose {label} ({which} parameters), the file says {shipped!r}")
+    elif apart:
+        checks.append(f"the re-run chose {label}, its parameters within {apart:.1e} relative of the shipped")
     table = target.with_suffix(".trials.csv")
     rerun = Path(summary["saved"]).with_suffix(".trials.csv")
     if table.is_file():

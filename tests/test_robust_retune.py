@@ -124,3 +124,82 @@ def test_a_second_stage_keeps_its_base_and_ships_over_the_first():
             if (e["task"], e["controller"]) == (entry["task"], entry["controller"])
         ]
         assert same_set[-1] == plan.index(entry)
+
+
+def _table(path: Path, rows: list[list[str]]) -> Path:
+    import csv
+
+    with path.open("w", newline="") as handle:
+        csv.writer(handle).writerows(rows)
+    return path
+
+
+HEAD = ["number", "state", "value_0", "metric:itae", "metric:robustness"]
+
+
+def test_a_rerun_on_another_cpu_reproduces_the_trials_when_only_last_bits_move(tmp_path, load_script):
+    """--record-cost: a re-run holds the shipped trials when every state and share of successes
+    is the same and the values lie within the tolerance; a metric's last bits may move."""
+    script = load_script("robust_retune")
+    shipped = _table(tmp_path / "s.csv", [HEAD, ["0", "COMPLETE", "80.78407892334221", "0.21662", "0.5"]])
+    head = [*HEAD[:3], "periods", *HEAD[3:]]
+    close = ["0", "COMPLETE", "80.78407892334216", "11117", "0.21663", "0.5"]
+    ok, detail = script.reproduces(shipped, _table(tmp_path / "a.csv", [head, close]))
+    assert ok and "3 of 5 cells to the bit" in detail
+    for k, cell in ((1, "PRUNED"), (5, "0.4375"), (2, "80.8")):  # a state, a share, a value beyond 1e-4
+        other = list(close)
+        other[k] = cell
+        ok, detail = script.reproduces(shipped, _table(tmp_path / f"b{k}.csv", [head, other]))
+        assert not ok and detail.startswith("line 2, ") and f"re-run {cell!r}" in detail
+
+
+def test_a_chosen_set_is_the_shipped_one_to_its_last_bits(load_script):
+    """A sampler's draws on another CPU can differ in their last bits (measured: kp2
+    23.179989505605583 against the shipped 23.17998950560559): still the shipped set; a value
+    further off, or another parameter, is not."""
+    script = load_script("robust_retune")
+    shipped = {"kp2": 23.17998950560559, "catch_q1": 0.0907037488665307}
+    same, apart = script.same_parameters({"kp2": 23.179989505605583, "catch_q1": 0.0907037488665307}, shipped)
+    assert same and 0 < apart < 1e-15
+    assert script.same_parameters(dict(shipped), shipped) == (True, 0.0)
+    assert not script.same_parameters({**shipped, "kp2": 23.18}, shipped)[0]
+    assert not script.same_parameters({**shipped, "kd2": 1.0}, shipped)[0]
+
+
+def test_the_periods_column_goes_into_the_shipped_table_and_nothing_else_changes(tmp_path, load_script):
+    script = load_script("robust_retune")
+    rows = [HEAD, ["0", "COMPLETE", "1.5", "0.25", "0.5"], ["1", "PRUNED", "9.0", "", ""]]
+    shipped = _table(tmp_path / "s.csv", rows)
+    head = [*HEAD[:3], "periods", *HEAD[3:]]
+    rerun = _table(
+        tmp_path / "r.csv",
+        [head, ["0", "COMPLETE", "1.5", "49000", "0.25", "0.5"], ["1", "PRUNED", "9.0", "5880", "", ""]],
+    )
+    script._add_periods(shipped, rerun)
+    assert shipped.read_text() == rerun.read_text()
+    script._add_periods(shipped, rerun)  # again: the column is replaced, not added twice
+    assert shipped.read_text() == rerun.read_text()
+
+
+def test_what_made_a_set_sums_its_studies_and_choices_and_a_stage_is_kept_in_its_base(load_script):
+    from fuzzygym.tuners.report import merge_making_cost
+
+    record = {"trials": 500, "params": {"x": 1.0}}
+    studies = [
+        {"study": "mean", "trials": 500, "simulated_periods": 10, "cpu_seconds": 1.3},
+        {"study": "cvar", "trials": 500, "simulated_periods": 20, "cpu_seconds": 2.0},
+    ]
+    choice = {"chose": "mean, trial 3", "validated_sets": 21, "simulated_periods": 5, "cpu_seconds": 0.5}
+    made = merge_making_cost(record, studies, [choice])
+    assert list(made) == ["trials", "params", "making_cost"]
+    block = made["making_cost"]
+    assert (block["simulated_periods"], block["cpu_seconds"]) == (35, 3.8)
+    assert block["search"] == {"simulated_periods": 30, "cpu_seconds": 3.3}
+    assert block["choice"] == {"simulated_periods": 5, "cpu_seconds": 0.5}
+    again = merge_making_cost(made, [dict(studies[0], simulated_periods=11)])  # measured again: replaced
+    assert again["making_cost"]["simulated_periods"] == 36 and len(again["making_cost"]["studies"]) == 2
+    script = load_script("robust_retune")
+    plan = yaml.safe_load((ROOT / "tuned" / "robust_plan.yaml").read_text())
+    first, second = [e for e in plan if e["task"] == "pendubot-swingup"]
+    assert script.stage_target(first, plan) == ROOT / second["base"]
+    assert script.stage_target(second, plan) == ROOT / "tuned" / "pendubot-swingup" / "pendubot-fuzzy.yaml"

@@ -126,8 +126,7 @@ def merge_making_cost(
 
     search, choice = total(merged["studies"]), total(merged["choices"])
     out = {
-        "simulated_periods": search["simulated_periods"] + choice["simulated_periods"],
-        "cpu_seconds": round(search["cpu_seconds"] + choice["cpu_seconds"], 1),
+        **total(merged["studies"] + merged["choices"]),
         "search": search,
         "choice": choice,
         "studies": merged["studies"],
