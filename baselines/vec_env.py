@@ -20,6 +20,17 @@ draws its start states as a single environment seeded ``s + i`` does), its last 
 in ``infos[i]["terminal_observation"]``. Action repeat steps only the copies still running
 (the simulator's ``active`` mask), as :class:`~fuzzygym.baselines.features.ActionRepeat` stops
 a single environment at its episode's end.
+
+Domain randomisation (``worlds``): each copy runs every episode in a world of the robustness
+suite's kinds drawn for it at its reset (:mod:`fuzzygym.envs.batch_perturbations`: the
+batched layers, one per kind, each copy at its own step and restarted alone), so the copies
+still step in one compiled call. Copy ``i`` draws from its own list ``worlds[i]`` (one chain of
+wrappers, e.g. one category of the suite, or ``[None]``: the nominal plant) with its
+generator: the world, then the episode's seed ``s``; the episode is then, to the last bit, the
+one of ``ActionRepeat(PolicyFeatures(world.make_env(task)))`` reset with seed ``s`` (its
+start drawn from ``s`` as a single environment's, the world's seeded perturbations too), which
+``episode_worlds`` and ``episode_seeds`` record. A world's own ``info`` entries (the encoder's
+``measured_state``, a pulse's ``disturbance``) are not given.
 """
 
 from __future__ import annotations
@@ -38,7 +49,9 @@ from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices, VecEnvObs, VecEnvStepReturn
 
 from fuzzygym.baselines.features import ActionRepeat, FeatureMap, PolicyFeatures
+from fuzzygym.controllers.rollout import plant_arrays
 from fuzzygym.envs import checks
+from fuzzygym.envs.batch_perturbations import BatchPerturbations, SuiteEntry, batch_from_suite, suite_chains
 from fuzzygym.envs.env import _FLOATS, render_copy
 from fuzzygym.envs.tasks import TaskSpec, get_task
 from fuzzygym.envs.vector import FuzzyGymVectorEnv
@@ -55,6 +68,10 @@ class BatchedVecEnv(VecEnv):
         monitor: add SB3 Monitor's ``episode`` info (``r``, ``l``, ``t``) at episodes' ends.
         info_keywords: the info keys Monitor copies into ``episode`` (e.g. ``("is_success",)``).
         render_mode: ``None`` or ``"rgb_array"``.
+        worlds: per copy, the worlds its episodes are drawn from (module docstring): suite
+            entries (``fuzzygym.leaderboard.robustness.Perturbation``) of one chain of wrappers
+            and no engine of their own, or ``None`` for the nominal plant; ``None``: every copy
+            on the nominal plant, as a single environment.
         **overrides: the task's ``gymnasium.make`` keyword arguments (``horizon``, ``params``, ...).
     """
 
@@ -67,6 +84,7 @@ class BatchedVecEnv(VecEnv):
         monitor: bool = False,
         info_keywords: tuple[str, ...] = (),
         render_mode: str | None = None,
+        worlds: Sequence[Sequence[SuiteEntry | None]] | None = None,
         **overrides: Any,
     ):
         if overrides.get("observation", "state") != "state":
@@ -105,12 +123,19 @@ class BatchedVecEnv(VecEnv):
         self._rewards = np.zeros((decisions, n))
         self._lengths = np.zeros(n, dtype=np.int64)
         self.t_start = time.time()
+        self.worlds = None if worlds is None else _checked_worlds(worlds, n)
+        self.perturbations: BatchPerturbations | None = None  # the copies' worlds, from the first reset
+        self.episode_worlds: list[SuiteEntry | None] = [None] * n  # each copy's world and seed now
+        self.episode_seeds = np.zeros(n, dtype=np.int64)
+        self._observed = self.sim.obs.copy()  # with worlds: the observations as they give them
+        self.simulated_periods = 0  # control periods stepped, every copy's, since construction
 
     # -- the VecEnv step -------------------------------------------------------------------------
 
     def reset(self) -> VecEnvObs:
-        """Every copy restarted, seeded by :meth:`seed` and set by :meth:`set_options` (once)."""
-        states = []
+        """Every copy restarted, seeded by :meth:`seed` and set by :meth:`set_options` (once);
+        with ``worlds``, each in a world drawn for it."""
+        given: dict[int, np.ndarray] = {}
         for i in range(self.num_envs):
             seed = checks.seed(self._seeds[i])
             if seed is not None:
@@ -120,30 +145,83 @@ class BatchedVecEnv(VecEnv):
             if unknown:
                 raise ValueError(f"unknown reset option(s) {unknown}; allowed: ['state']")
             if "state" in options:
-                states.append(self.sim.check_state(options["state"]))
-            else:
-                states.append(self.sim.sample_initial_state(self._generators[i]))
-        self.sim.set_state(self._all, np.array(states))
+                given[i] = self.sim.check_state(options["state"])
+        states = np.zeros_like(self.sim.state)
+        drawn = np.array([i for i in range(self.num_envs) if i not in given], dtype=np.int64)
+        if self.worlds is None:
+            for i in drawn.tolist():
+                states[i] = self.sim.sample_initial_state(self._generators[i])
+        else:
+            self._draw_worlds(self._all)
+            self.perturbations = batch_from_suite(self.episode_worlds, self.task)
+            self.perturbations.reset(self.episode_seeds.tolist(), self.task.horizon_steps)
+            self._apply_worlds(self._all)
+            states = self._world_starts(drawn, states)
+        for i, state in given.items():
+            states[i] = state
+        self.sim.set_state(self._all, states)
+        self._first_observations(self._all)
         self._lengths[:] = 0
         self.reset_infos = self._infos(self._all)
         self._reset_seeds()
         self._reset_options()
         return self._observe()
 
+    # -- the copies' worlds ----------------------------------------------------------------------
+
+    def _draw_worlds(self, copies: np.ndarray) -> None:
+        """Each of ``copies`` draws its next episode's world and seed from its generator."""
+        assert self.worlds is not None
+        for i in copies.tolist():
+            choices, generator = self.worlds[i], self._generators[i]
+            self.episode_worlds[i] = (
+                choices[int(generator.integers(len(choices)))] if len(choices) > 1 else choices[0]
+            )
+            self.episode_seeds[i] = int(generator.integers(2**31))
+
+    def _world_starts(self, copies: np.ndarray, states: np.ndarray) -> np.ndarray:
+        """``states`` with the starts of ``copies`` drawn as their worlds' single environments
+        draw them (from the episode's seed, then the worlds' start-side perturbations), and the
+        copies' plant parameters and torque limits set to their worlds'."""
+        pert, sim = self.perturbations, self.sim
+        assert pert is not None
+        if copies.size:
+            for i in copies.tolist():
+                states[i] = sim.sample_initial_state(seeding.np_random(int(self.episode_seeds[i]))[0])
+            states = pert.start(states, copies)
+            for i in pert.spread_rows:
+                states[i] = sim.check_state(states[i])  # as the environment checks options["state"]
+        return states
+
+    def _apply_worlds(self, copies: np.ndarray) -> None:
+        """The plant parameters and torque limits of ``copies``' worlds into the simulator."""
+        pert, sim = self.perturbations, self.sim
+        assert pert is not None
+        sim.params[copies] = plant_arrays(self.task, [pert.params[i] for i in copies.tolist()])
+        default = np.tile(np.asarray(self.task.torque_limit, dtype=np.float64), (self.num_envs, 1))
+        sim.torque_limits[copies] = pert.torque_limits(default)[copies]
+
+    def _first_observations(self, copies: np.ndarray) -> None:
+        """The observations of ``copies`` just (re)started, through their worlds."""
+        if self.perturbations is None:
+            return
+        observed = self.perturbations.observe(self.sim.obs, self.sim.state, self.sim.steps, copies)
+        self._observed[copies] = observed[copies]
+
     def step_async(self, actions: np.ndarray) -> None:
         self.actions = actions
 
     def step_wait(self) -> VecEnvStepReturn:
-        sim = self.sim
+        sim, pert = self.sim, self.perturbations
         actions = self._checked(self.actions)
-        sim.step(actions)
+        self._period(actions, None)
         reward = sim.reward.copy()
         if self.frame_skip > 1:  # ActionRepeat: the running copies only, rewards summed
             running = ~(sim.diverged | sim.left_region | sim.truncated)
             for _ in range(self.frame_skip - 1):
                 if not running.any():
                     break
-                sim.step(actions, running)
+                self._period(actions, running)
                 reward[running] += sim.reward[running]
                 running &= ~(sim.diverged | sim.left_region | sim.truncated)
         terminated, truncated = sim.diverged | sim.left_region, sim.truncated.copy()
@@ -172,13 +250,41 @@ class BatchedVecEnv(VecEnv):
         if ended.size:
             for i in ended.tolist():
                 infos[i]["terminal_observation"] = obs[i].copy()
-            starts = [sim.sample_initial_state(self._generators[i]) for i in ended.tolist()]
-            sim.set_state(ended, np.array(starts))
-            obs[ended] = self.map(sim.obs[ended])
+            if pert is None:
+                starts = np.array([sim.sample_initial_state(self._generators[i]) for i in ended.tolist()])
+            else:
+                self._draw_worlds(ended)
+                pert.restart(
+                    ended,
+                    [self.episode_worlds[i] for i in ended.tolist()],
+                    self.episode_seeds[ended].tolist(),
+                    self.task.horizon_steps,
+                )
+                self._apply_worlds(ended)
+                starts = self._world_starts(ended, sim.state.copy())[ended]
+            sim.set_state(ended, starts)
+            self._first_observations(ended)
+            obs[ended] = self.map((sim.obs if pert is None else self._observed)[ended])
             self._lengths[ended] = 0
             for i, info in zip(ended.tolist(), self._infos(ended)):
                 self.reset_infos[i] = info
         return obs, reward.astype(np.float32), dones, infos
+
+    def _period(self, actions: np.ndarray, running: np.ndarray | None) -> None:
+        """One control period of the copies ``running`` (all: ``None``) under ``actions``, through
+        their worlds' action- and observation-side layers, each copy at its own step (the
+        others' layers see the period too: a copy that ended is restarted before it acts again)."""
+        sim, pert = self.sim, self.perturbations
+        self.simulated_periods += self.num_envs if running is None else int(np.count_nonzero(running))
+        if pert is None:
+            sim.step(actions, running)
+            return
+        sim.step(pert.act(actions, sim.steps.copy()), running)
+        observed = pert.observe(sim.obs, sim.state, sim.steps)
+        if running is None:
+            self._observed[:] = observed
+        else:
+            self._observed[running] = observed[running]
 
     def _checked(self, actions: object) -> np.ndarray:
         """``(num_envs, n_actuated)`` real actions as the kernel reads them, or ``ValueError``."""
@@ -196,7 +302,8 @@ class BatchedVecEnv(VecEnv):
     def _observe(self) -> np.ndarray:
         # A C-ordered copy (for raw features too): the trig features come out in Fortran order, and
         # numpy reduces the two layouts in different orders (VecNormalize's running mean would differ).
-        return np.array(self.map(self.sim.obs), dtype=np.float32, order="C")
+        observed = self.sim.obs if self.perturbations is None else self._observed
+        return np.array(self.map(observed), dtype=np.float32, order="C")
 
     def _infos(self, rows: np.ndarray) -> list[dict[str, Any]]:
         """The single environment's info of copies ``rows``, as its ``step`` (before an episode's
@@ -277,3 +384,52 @@ class BatchedVecEnv(VecEnv):
         ActionRepeat (``frame_skip > 1``), Monitor (``monitor``)."""
         wrapped = any(issubclass(w, wrapper_class) for w in self._wrappers)
         return [wrapped] * len(self._indices(indices))
+
+
+def _checked_worlds(worlds: Sequence[Sequence[SuiteEntry | None]], n: int) -> list[list[SuiteEntry | None]]:
+    """``worlds`` as lists, one per copy, or ``ValueError``: each copy's worlds non-empty, of one
+    chain of wrappers (a copy stays in its batched layers from episode to episode), on the
+    task's own engine (the batch steps every copy in one compiled call)."""
+    if isinstance(worlds, (str, bytes)) or len(worlds) != n:
+        raise ValueError(f"worlds must give each of the {n} copies its list of worlds; got {worlds!r:.200}")
+    lists = []
+    for i, choices in enumerate(worlds):
+        choices = list(choices)
+        if not choices:
+            raise ValueError(f"copy {i} has no worlds to draw from (give [None] for the nominal plant)")
+        chains, _, engines = suite_chains(choices)
+        kinds = {tuple(name for name, _ in chain) for chain in chains}
+        if len(kinds) > 1:
+            raise ValueError(
+                f"copy {i} draws from worlds of different wrappers {sorted(kinds)}; give each copy"
+                " worlds of one kind (e.g. one category of the suite)"
+            )
+        if any(engine for engine in engines):
+            raise ValueError(f"copy {i} has a world on another engine; the batch runs the task's own")
+        lists.append(choices)
+    return lists
+
+
+class CountedPeriods(gym.Wrapper):
+    """Counts the control periods an environment simulates (``simulated_periods``, since it
+    was made): a training's cost in the leaderboard's unit."""
+
+    def __init__(self, env: gym.Env):
+        super().__init__(env)
+        self.simulated_periods = 0
+
+    def step(self, action):
+        self.simulated_periods += 1
+        return self.env.step(action)
+
+
+def simulated_periods(venv: VecEnv) -> int:
+    """The control periods the copies of ``venv`` (under any VecEnv wrappers) have simulated:
+    a :class:`BatchedVecEnv`'s count, or the sum of its environments' :class:`CountedPeriods`."""
+    from stable_baselines3.common.vec_env import VecEnvWrapper
+
+    while isinstance(venv, VecEnvWrapper):
+        venv = venv.venv
+    if isinstance(venv, BatchedVecEnv):
+        return int(venv.simulated_periods)
+    return int(sum(venv.get_attr("simulated_periods")))

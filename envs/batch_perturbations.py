@@ -49,6 +49,9 @@ class BatchLayer:
     the seeded starts, :meth:`observe` on every observation (the reset's is step 0) and
     :meth:`act` on every action; each works on the layer's rows only. :meth:`take` is the layer
     on some of its copies, their state included (a rollout drops the copies that have ended).
+    :meth:`restart` begins a new episode on some rows only, with settings of their own (a
+    training environment resets each copy when its episode ends): the ``step`` of
+    :meth:`observe` and :meth:`act` is then one count per copy (an array), each row's own.
 
     Equal settings are checked once (the checked dict is shared by the rows that have them), and
     a seeded layer draws once per distinct seed (equal seeds draw equal streams).
@@ -100,10 +103,15 @@ class BatchLayer:
     def start(self, starts: np.ndarray, fixed: np.ndarray) -> None:
         """Change the starts ``(N, n_state)`` of the rows not yet ``fixed`` (start side only)."""
 
-    def observe(self, obs: np.ndarray, state: np.ndarray, step: int) -> None:
-        """Perturb the float32 observations ``(N, 4 n_dof)`` in place (``state``: the true one)."""
+    def observe(
+        self, obs: np.ndarray, state: np.ndarray, step: Step, positions: np.ndarray | None = None
+    ) -> None:
+        """Perturb the float32 observations ``(N, 4 n_dof)`` in place (``state``: the true one).
+        ``step``: the step of every copy (a number) or of each (``(N,)``); ``positions``: the
+        rows (indices into :attr:`rows`) to observe, by default all (a restarted copy's first
+        observation leaves the other rows' state as it is)."""
 
-    def act(self, actions: np.ndarray, step: int) -> np.ndarray:
+    def act(self, actions: np.ndarray, step: Step) -> np.ndarray:
         """The actions ``(N, n_actuated)`` float64 this layer passes inward (rows changed)."""
         return actions
 
@@ -137,6 +145,42 @@ class BatchLayer:
     def _take_state(self, old: BatchLayer, mask: np.ndarray) -> None:
         """Keep rows ``mask`` of ``old``'s state that is not in :attr:`per_row` (self: the copy)."""
 
+    def restart(
+        self,
+        positions: np.ndarray,
+        settings: Sequence[Mapping[str, Any]],
+        seeds: Sequence[int],
+        horizon_steps: int,
+    ) -> None:
+        """Rows ``positions`` (indices into :attr:`rows`) begin a new episode of at most
+        ``horizon_steps`` steps with ``settings`` (one per position, checked as a new layer's)
+        and ``seeds`` (one per position): each is then what a new layer of its settings alone,
+        :meth:`reset` with its seed, would be. The other rows go on as they were."""
+        positions = np.asarray(positions, dtype=np.int64)
+        if len(settings) != len(positions) or len(seeds) != len(positions):
+            raise ValueError(f"{len(settings)} settings and {len(seeds)} seeds for {len(positions)} rows")
+        if not len(positions):
+            return
+        fresh = type(self)(self.task, settings)
+        fresh.reset(seeds, horizon_steps)
+        for name in self.per_row:
+            ours, theirs = _same_trailing(getattr(self, name), getattr(fresh, name))
+            ours[positions] = theirs
+            setattr(self, name, ours)
+        self._restart_state(fresh, positions)
+        for position, values in zip(positions.tolist(), fresh.settings):
+            self.settings[int(self.rows[position])] = values
+
+    def _restart_state(self, fresh: BatchLayer, positions: np.ndarray) -> None:
+        """Give rows ``positions`` ``fresh``'s state that is not in :attr:`per_row`."""
+
+    def _row_steps(self, step: Step, positions: np.ndarray | None = None) -> np.ndarray:
+        """Each row's step (of the rows ``positions``, by default all), int64."""
+        if isinstance(step, np.ndarray):
+            rows = self.rows if positions is None else self.rows[positions]
+            return step[rows].astype(np.int64, copy=False)
+        return np.full(len(self.rows) if positions is None else len(positions), int(step), dtype=np.int64)
+
     def _seeded(
         self, seeds: Sequence[int], draw: Callable[..., Any], keys: Sequence[Any] | None = None
     ) -> tuple[list, np.ndarray]:
@@ -166,6 +210,24 @@ class BatchLayer:
                 raise ValueError(f"missing setting {name!r}")
             return default
         return values[name]
+
+
+Step = int | np.ndarray  # one step for every copy, or each copy's own (an (N,) array)
+
+
+def _same_trailing(ours: np.ndarray, theirs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``ours`` and ``theirs`` zero-padded to the same shape past their first axis (a ring as
+    long as the longest of either's delays or windows; each row indexes its own part)."""
+    if ours.shape[1:] == theirs.shape[1:]:
+        return ours, theirs
+    shape = tuple(max(a, b) for a, b in zip(ours.shape[1:], theirs.shape[1:]))
+
+    def padded(array: np.ndarray) -> np.ndarray:
+        out = np.zeros((array.shape[0], *shape), dtype=array.dtype)
+        out[(slice(None), *(slice(0, k) for k in array.shape[1:]))] = array
+        return out
+
+    return padded(ours), padded(theirs)
 
 
 def values_key(values: Mapping[str, Any]) -> tuple | None:
@@ -202,6 +264,26 @@ def _per_setting(chosen: list[dict[str, Any]], function) -> list:
     return out
 
 
+def _joined_draws(
+    draws: np.ndarray, which: np.ndarray, fresh: np.ndarray, positions: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """A noise layer's episode draws ``(steps + 1, streams, width)`` with ``fresh``'s streams
+    added for the restarted rows ``positions`` (whose ``which`` already index ``fresh``'s), and
+    the streams no row reads any more dropped once they are most of them."""
+    if draws.shape[0] != fresh.shape[0]:
+        raise ValueError(
+            f"a restart of {fresh.shape[0] - 1} steps on a layer reset for {draws.shape[0] - 1}:"
+            " reset the batch before restarting copies, with the same horizon"
+        )
+    which = which.copy()
+    which[positions] += draws.shape[1]
+    draws = np.concatenate([draws, fresh], axis=1)
+    used = np.unique(which)
+    if 2 * len(used) < draws.shape[1]:
+        draws, which = draws[:, used], np.searchsorted(used, which)
+    return draws, which
+
+
 def _only(values: Mapping[str, Any], allowed: Sequence[str], wrapper: str) -> None:
     unknown = sorted(set(values) - set(allowed))
     if unknown:
@@ -223,17 +305,16 @@ def _add_noise(obs, rows, noise, which, std):  # pragma: no cover - compiled
 
 @njit(cache=True)
 def _delay(actions, rows, steps, ring, step, out):  # pragma: no cover - compiled
-    """Queue the rows' actions (as float32) in slot ``step % len(ring)`` and write, per row, the
-    action of ``steps[r]`` periods ago (zero before the first arrives) into ``out``."""
-    length = ring.shape[0]
-    slot = step % length
+    """Queue each row's action (as float32) in slot ``step[r] % (steps[r] + 1)`` of its ring
+    and write the action of ``steps[r]`` periods ago (zero before the first arrives) into
+    ``out``: a row's ring holds its last ``steps[r] + 1`` actions."""
     for r in range(rows.shape[0]):
+        length = steps[r] + 1
         for k in range(actions.shape[1]):
-            ring[slot, r, k] = np.float32(actions[rows[r], k])
-    for r in range(rows.shape[0]):
-        late = step - steps[r]
+            ring[r, step[r] % length, k] = np.float32(actions[rows[r], k])
+        late = step[r] - steps[r]
         for k in range(actions.shape[1]):
-            out[rows[r], k] = 0.0 if late < 0 else np.float64(ring[late % length, r, k])
+            out[rows[r], k] = 0.0 if late < 0 else np.float64(ring[r, late % length, k])
 
 
 @njit(inline="always")
@@ -268,9 +349,10 @@ def _first_order(actions, rows, gain, previous):  # pragma: no cover - compiled
 @njit(cache=True)
 def _pulsed(actions, rows, step, phase, period, duration, magnitude):  # pragma: no cover - compiled
     """``clip(action + pulse, -1, 1)`` per row, the pulse ``magnitude[r]`` while the row's pulse
-    train is on at ``step`` and ``0.0`` (still added: ``-0.0 + 0.0`` is ``0.0``) otherwise."""
+    train is on at its step ``step[r]`` and ``0.0`` (still added: ``-0.0 + 0.0`` is ``0.0``)
+    otherwise."""
     for r in range(rows.shape[0]):
-        since = step - phase[r]
+        since = step[r] - phase[r]
         pulse = magnitude[r] if since >= 0 and since % period[r] < duration[r] else 0.0
         for k in range(actions.shape[1]):
             actions[rows[r], k] = _unit_clip(actions[rows[r], k] + pulse)
@@ -309,15 +391,23 @@ class BatchObservationNoise(BatchLayer):
         draws, self._which = self._seeded(seeds, lambda rng: rng.normal(0.0, 1.0, shape))
         self._noise = np.stack(draws, axis=1) if draws else self._noise
 
-    def observe(self, obs, state, step):
-        _add_noise(obs, self.rows, self._noise[step], self._which, self.std)
+    def _restart_state(self, fresh, positions):
+        self._noise, self._which = _joined_draws(self._noise, self._which, fresh._noise, positions)
+
+    def observe(self, obs, state, step, positions=None):
+        if positions is None and not isinstance(step, np.ndarray):
+            _add_noise(obs, self.rows, self._noise[step], self._which, self.std)
+            return
+        chosen = np.arange(len(self.rows)) if positions is None else positions
+        noise = self._noise[self._row_steps(step, positions), self._which[chosen]]
+        _add_noise(obs, self.rows[chosen], noise, np.arange(len(chosen)), self.std[chosen])
 
 
 class BatchEncoderQuantization(BatchLayer):
     """:class:`~fuzzygym.envs.perturbations.EncoderQuantization` per copy:
     ``{"counts_per_rev": ..., "velocity_window": ...}`` (defaults 1250 and 3, the wrapper's).
 
-    Copies with one window share a ring of their last ``window + 1`` quantised angles; below
+    Each copy keeps a ring of its last ``window + 1`` quantised angles; below
     :data:`_VECTORISED_DIFFERENCES` differences one compiled call measures them all
     (:func:`_encoder_measure`), from it on numpy averages each copy's as the wrapper does."""
 
@@ -328,93 +418,81 @@ class BatchEncoderQuantization(BatchLayer):
         values["counts_per_rev"] = checks.integer("counts_per_rev", values.get("counts_per_rev", 1250), 1)
         values["velocity_window"] = checks.integer("velocity_window", values.get("velocity_window", 3), 1)
 
-    per_row = ("resolution", "window")
+    per_row = ("resolution", "window", "_ring", "_filled", "_head")
 
     def _configure(self, chosen):
         self.resolution = np.array([2.0 * np.pi / v["counts_per_rev"] for v in chosen])
         self.window = np.array([v["velocity_window"] for v in chosen], dtype=np.int64)
-        self._group()
-        self._rings: list[np.ndarray] = []
-        self._filled = np.zeros(len(self._groups), dtype=np.int64)  # samples in each ring
-        self._head = np.zeros(len(self._groups), dtype=np.int64)  # each ring's next slot
-
-    def _group(self) -> None:
-        # Copies with one window share one ring (positions into rows, and their copy rows).
-        self._groups = [(w, np.flatnonzero(self.window == w)) for w in sorted(set(self.window.tolist()))]
-
-    def _take_state(self, old, mask):
-        self._group()
-        kept = {w: (members, ring) for (w, members), ring in zip(old._groups, old._rings)}
-        position = {w: k for k, (w, _) in enumerate(old._groups)}
-        self._rings = [kept[w][1][:, mask[kept[w][0]]] for w, _ in self._groups]
-        self._filled = np.array([old._filled[position[w]] for w, _ in self._groups], dtype=np.int64)
-        self._head = np.array([old._head[position[w]] for w, _ in self._groups], dtype=np.int64)
+        length = int(self.window.max(initial=0)) + 1
+        self._ring = np.zeros((len(chosen), length, self.n_dof))  # row r uses its first window + 1
+        self._filled = np.zeros(len(chosen), dtype=np.int64)  # samples in each row's ring
+        self._head = np.zeros(len(chosen), dtype=np.int64)  # each row's next slot
 
     def reset(self, seeds, horizon_steps):
-        self._rings = [np.zeros((w + 1, len(members), self.n_dof)) for w, members in self._groups]
         self._filled[:] = 0
         self._head[:] = 0
 
-    def observe(self, obs, state, step):
-        for g, ((w, members), ring) in enumerate(zip(self._groups, self._rings)):
-            rows = self.rows[members]
-            if w < _VECTORISED_DIFFERENCES:
-                _encoder_measure(
-                    state, rows, self.resolution[members], ring, self._filled, self._head, g, self.dt, obs
-                )
-                continue
-            _encoder_quantise(state, rows, self.resolution[members], ring, self._filled, self._head, g)
-            filled, head = int(self._filled[g]), int(self._head[g])
-            angles = ring[
-                (head - filled + np.arange(filled)) % len(ring)
-            ]  # (samples, copies, n_dof), oldest first
+    def observe(self, obs, state, step, positions=None):
+        chosen = np.arange(len(self.rows)) if positions is None else np.asarray(positions, dtype=np.int64)
+        long = self.window[chosen] >= _VECTORISED_DIFFERENCES
+        short = chosen if not long.any() else chosen[~long]
+        args = (self.resolution, self.window, self._ring, self._filled, self._head)
+        if short.size:
+            _encoder_measure(state, self.rows, short, *args, self.dt, obs)
+        for r in chosen[long].tolist():
+            _encoder_quantise(state, self.rows, np.array([r]), *args)
+            filled, head, length = int(self._filled[r]), int(self._head[r]), int(self.window[r]) + 1
+            angles = self._ring[r, (head - filled + np.arange(filled)) % length]  # oldest first
             if filled == 1:
-                velocity = np.zeros((len(rows), self.n_dof))
+                velocity = np.zeros(self.n_dof)
             else:
                 with np.errstate(invalid="ignore", over="ignore"):  # a diverged copy's state
-                    velocity = np.array(
-                        [
-                            np.mean(np.diff(np.ascontiguousarray(angles[:, j]), axis=0) / self.dt, axis=0)
-                            for j in range(len(rows))
-                        ]
-                    )
-            obs[rows, : 2 * self.n_dof] = np.concatenate([angles[-1], velocity], axis=1)
+                    velocity = np.mean(np.diff(angles, axis=0) / self.dt, axis=0)
+            obs[self.rows[r], : 2 * self.n_dof] = np.concatenate([angles[-1], velocity])
 
 
 @njit(cache=True)
-def _encoder_quantise(state, rows, resolution, ring, filled, head, g):  # pragma: no cover - compiled
-    """Quantise the rows' angles (``floor(angle / resolution) * resolution``) into ring ``g``'s
-    next slot; its count and head advance."""
-    slot = head[g]
-    for r in range(rows.shape[0]):
+def _encoder_quantise(
+    state, rows, chosen, resolution, window, ring, filled, head
+):  # pragma: no cover - compiled
+    """Quantise the angles of rows ``chosen`` (``floor(angle / resolution) * resolution``) into
+    each one's next slot of its ring (of ``window + 1`` samples); its count and head advance."""
+    for p in range(chosen.shape[0]):
+        r = chosen[p]
+        length = window[r] + 1
+        slot = head[r]
         for j in range(ring.shape[2]):
-            ring[slot, r, j] = math.floor(state[rows[r], j] / resolution[r]) * resolution[r]
-    head[g] = (slot + 1) % ring.shape[0]
-    filled[g] = min(filled[g] + 1, ring.shape[0])
+            ring[r, slot, j] = math.floor(state[rows[r], j] / resolution[r]) * resolution[r]
+        head[r] = (slot + 1) % length
+        filled[r] = min(filled[r] + 1, length)
 
 
 @njit(cache=True)
-def _encoder_measure(state, rows, resolution, ring, filled, head, g, dt, obs):  # pragma: no cover - compiled
+def _encoder_measure(
+    state, rows, chosen, resolution, window, ring, filled, head, dt, obs
+):  # pragma: no cover - compiled
     """:func:`_encoder_quantise`, then per row its measured angles (the newest sample) and
     velocities into ``obs``: the differences of successive samples over ``dt``, added in order
     and divided by their count (numpy's ``mean(diff(angles, axis=0) / dt, axis=0)`` below
     :data:`_VECTORISED_DIFFERENCES` differences, to the bit), zero with one sample."""
-    _encoder_quantise(state, rows, resolution, ring, filled, head, g)
-    n, d = ring.shape[0], ring.shape[2]
-    count = filled[g]
-    newest = (head[g] - 1) % n
-    oldest = (head[g] - count) % n
-    for r in range(rows.shape[0]):
+    _encoder_quantise(state, rows, chosen, resolution, window, ring, filled, head)
+    d = ring.shape[2]
+    for p in range(chosen.shape[0]):
+        r = chosen[p]
         i = rows[r]
+        n = window[r] + 1
+        count = filled[r]
+        newest = (head[r] - 1) % n
+        oldest = (head[r] - count) % n
         for j in range(d):
-            obs[i, j] = ring[newest, r, j]
+            obs[i, j] = ring[r, newest, j]
             if count == 1:
                 obs[i, d + j] = 0.0
                 continue
             total = 0.0
             for k in range(1, count):
                 later, earlier = (oldest + k) % n, (oldest + k - 1) % n
-                difference = (ring[later, r, j] - ring[earlier, r, j]) / dt
+                difference = (ring[r, later, j] - ring[r, earlier, j]) / dt
                 total = difference if k == 1 else total + difference
             obs[i, d + j] = total / (count - 1)
 
@@ -432,22 +510,16 @@ class BatchInputDelay(BatchLayer):
         _only(values, ("steps",), self.wrapper)
         values["steps"] = checks.integer("delay steps", self._take(values, "steps"), 0)
 
-    per_row = ("steps",)
+    per_row = ("steps", "_ring")
 
     def _configure(self, chosen):
         self.steps = np.array([v["steps"] for v in chosen], dtype=np.int64)
-        self._length = int(self.steps.max(initial=0)) + 1
-        self._ring = np.zeros((self._length, len(chosen), self.n_actuated), dtype=np.float32)
-
-    def _take_state(self, old, mask):
-        self._ring = old._ring[:, mask]  # the ring's length stays: the step indexes it
-
-    def reset(self, seeds, horizon_steps):
-        self._ring[:] = 0.0
+        length = int(self.steps.max(initial=0)) + 1  # row r uses its first steps + 1
+        self._ring = np.zeros((len(chosen), length, self.n_actuated), dtype=np.float32)
 
     def act(self, actions, step):
         out = actions.copy()  # the queue holds float32 actions, as the wrapper's astype
-        _delay(actions, self.rows, self.steps, self._ring, step, out)
+        _delay(actions, self.rows, self.steps, self._ring, self._row_steps(step), out)
         return out
 
 
@@ -476,9 +548,16 @@ class BatchTorqueNoise(BatchLayer):
         draws, self._which = self._seeded(seeds, lambda rng: rng.normal(0.0, 1.0, shape))
         self._noise = np.stack(draws, axis=1) if draws else self._noise
 
+    def _restart_state(self, fresh, positions):
+        self._noise, self._which = _joined_draws(self._noise, self._which, fresh._noise, positions)
+
     def act(self, actions, step):
         actions = actions.copy()
-        _noisy_actions(actions, self.rows, self._noise[step], self._which, self.std)
+        if isinstance(step, np.ndarray):
+            noise = self._noise[self._row_steps(step), self._which]
+            _noisy_actions(actions, self.rows, noise, np.arange(len(self.rows)), self.std)
+        else:
+            _noisy_actions(actions, self.rows, self._noise[step], self._which, self.std)
         return actions
 
 
@@ -554,7 +633,13 @@ class BatchDisturbancePulses(BatchLayer):
     def act(self, actions, step):
         actions = actions.copy()
         _pulsed(
-            actions, self.rows, step, self.phase_steps, self.period_steps, self.duration_steps, self.magnitude
+            actions,
+            self.rows,
+            self._row_steps(step),
+            self.phase_steps,
+            self.period_steps,
+            self.duration_steps,
+            self.magnitude,
         )
         return actions
 
@@ -700,26 +785,96 @@ class BatchPerturbations:
         for layer in self.layers:
             layer.reset(seeds, horizon_steps)
 
-    def start(self, starts: np.ndarray) -> np.ndarray:
-        """Starts with the start-side layers applied (outermost first); rows they set are marked."""
+    def restart(
+        self,
+        copies: Sequence[int] | np.ndarray,
+        entries: Sequence[SuiteEntry | None],
+        seeds: Sequence[int],
+        horizon_steps: int,
+    ) -> None:
+        """Copies ``copies`` begin a new episode of at most ``horizon_steps`` steps, each in its
+        world ``entries[k]`` (a suite entry, or ``None``: unperturbed) seeded ``seeds[k]``; the
+        other copies go on. A restarted copy's layers are then, to the bit, those of a batch of
+        that world alone :meth:`reset` with that seed, and its plant parameters the entry's
+        (:attr:`params`; the caller's simulator takes them). Its new world must have the wrappers
+        its last one had, in that order (it stays in the same layers: another chain of wrappers
+        is refused) and the same engine; the start is then :meth:`start`'s, of those copies."""
+        copies = np.asarray(copies, dtype=np.int64)
+        if not len(entries) == len(seeds) == len(copies):
+            raise ValueError(f"{len(entries)} worlds and {len(seeds)} seeds for {len(copies)} copies")
+        chains, params, engines = suite_chains(entries)
+        member = np.zeros((len(self.layers), self.n), dtype=np.bool_)
+        for k, layer in enumerate(self.layers):
+            member[k, layer.rows] = True
+        restarted: dict[int, list[tuple[int, Mapping[str, Any], int]]] = {}
+        for copy_, chain, engine, seed in zip(copies.tolist(), chains, engines, seeds):
+            mine = np.flatnonzero(member[:, copy_]).tolist()
+            had = [self.layers[k].wrapper for k in mine]
+            if [name for name, _ in chain] != had or dict(engine or {}) != self.engines[copy_]:
+                raise ValueError(
+                    f"copy {copy_} restarts in a world of wrappers {[name for name, _ in chain]} on"
+                    f" {dict(engine or {})!r}; it has {had} on {self.engines[copy_]!r} (a restart keeps"
+                    " a copy's wrappers and engine: choose its worlds from one category)"
+                )
+            for k, (_, kwargs) in zip(mine, chain):
+                restarted.setdefault(k, []).append((copy_, kwargs, int(seed)))
+        for k, items in restarted.items():
+            layer = self.layers[k]
+            positions = np.searchsorted(layer.rows, [copy_ for copy_, _, _ in items])
+            layer.restart(positions, [kw for _, kw, _ in items], [sd for _, _, sd in items], horizon_steps)
+        for copy_, mismatch in zip(copies.tolist(), params):
+            self.params[copy_] = dict(mismatch or {})
+
+    def start(self, starts: np.ndarray, copies: Sequence[int] | np.ndarray | None = None) -> np.ndarray:
+        """Starts with the start-side layers applied (outermost first), to every copy or to
+        ``copies`` only; the copies they set are marked (:attr:`spread_rows`)."""
         starts = np.array(starts, dtype=np.float64)
         fixed = np.zeros(self.n, dtype=np.bool_)
+        if copies is not None:
+            fixed[:] = True
+            fixed[np.asarray(copies, dtype=np.int64)] = False
+        others = fixed.copy()
         for layer in reversed(self.layers):
             layer.start(starts, fixed)
-        self.spread_rows = np.flatnonzero(fixed)
+        self.spread_rows = np.flatnonzero(fixed & ~others)
         return starts
 
-    def observe(self, obs: np.ndarray, state: np.ndarray, step: int) -> np.ndarray:
+    def observe(
+        self, obs: np.ndarray, state: np.ndarray, step: Step, copies: np.ndarray | None = None
+    ) -> np.ndarray:
+        """The observations with the observation-side layers applied (innermost first). ``step``:
+        every copy's step, or each copy's (``(N,)``); ``copies``: observe those only (a restarted
+        copy's first observation), the others' layers untouched."""
         obs = np.array(obs, dtype=np.float32)
-        for layer in self.layers:
-            layer.observe(obs, state, step)
+        if copies is None:
+            for layer in self._observing:
+                layer.observe(obs, state, step)
+            return obs
+        chosen = np.zeros(self.n, dtype=np.bool_)
+        chosen[copies] = True
+        for layer in self._observing:
+            positions = np.flatnonzero(chosen[layer.rows])
+            if positions.size:
+                layer.observe(obs, state, step, positions)
         return obs
 
-    def act(self, actions: np.ndarray, step: int) -> np.ndarray:
+    def act(self, actions: np.ndarray, step: Step) -> np.ndarray:
+        """The actions with the action-side layers applied (outermost first); ``step`` as in
+        :meth:`observe`."""
         actions = np.asarray(actions, dtype=np.float64)
-        for layer in reversed(self.layers):
+        for layer in self._acting:
             actions = layer.act(actions, step)
         return actions
+
+    @property
+    def _observing(self) -> list[BatchLayer]:
+        """The layers that change observations, innermost first (the others' observe is a no-op)."""
+        return [layer for layer in self.layers if type(layer).observe is not BatchLayer.observe]
+
+    @property
+    def _acting(self) -> list[BatchLayer]:
+        """The layers that change actions, outermost first."""
+        return [layer for layer in reversed(self.layers) if type(layer).act is not BatchLayer.act]
 
     def torque_limits(self, limits: np.ndarray) -> np.ndarray:
         """Per copy, the torque of a full action ``(N, n_actuated)``: ``limits`` (the task's)
@@ -830,19 +985,18 @@ class BatchMeasurementDelay(BatchLayer):
         d = self.n_dof
         self.steps = np.array([v["steps"] for v in chosen], dtype=np.int64)
         self.first = np.array([0 if v["mode"] == "posvel" else d for v in chosen], dtype=np.int64)
-        self._length = int(self.steps.max(initial=0)) + 1
-        self._ring = np.zeros((len(chosen), self._length, 2 * d), dtype=np.float32)
+        length = int(self.steps.max(initial=0)) + 1  # row r uses its first steps + 1
+        self._ring = np.zeros((len(chosen), length, 2 * d), dtype=np.float32)
 
-    def reset(self, seeds, horizon_steps):
-        self._ring[:] = 0.0
-
-    def observe(self, obs, state, step):
+    def observe(self, obs, state, step, positions=None):
         n_state = 2 * self.n_dof
-        self._ring[:, step % self._length] = obs[self.rows, :n_state]
-        late = np.maximum(step - self.steps, 0) % self._length
-        delayed = self._ring[np.arange(len(self.rows)), late]
-        columns = np.arange(n_state)[None, :] >= self.first[:, None]  # the columns each row delays
-        obs[self.rows, :n_state] = np.where(columns, delayed, obs[self.rows, :n_state])
+        chosen = np.arange(len(self.rows)) if positions is None else positions
+        rows, delay, steps = self.rows[chosen], self.steps[chosen], self._row_steps(step, positions)
+        length = delay + 1  # each row's ring holds its last delay + 1 measurements
+        self._ring[chosen, steps % length] = obs[rows, :n_state]
+        delayed = self._ring[chosen, np.maximum(steps - delay, 0) % length]
+        columns = np.arange(n_state)[None, :] >= self.first[chosen][:, None]  # the columns each row delays
+        obs[rows, :n_state] = np.where(columns, delayed, obs[rows, :n_state])
 
 
 class BatchTorqueResponse(BatchLayer):
@@ -945,8 +1099,12 @@ class BatchAddedTorque(BatchLayer):
 
     def act(self, actions, step):
         commanded = np.clip(actions[self.rows] * self._room, -self.limit, self.limit)
-        if step < self.torque.shape[1]:
-            commanded = commanded + self.torque[:, step]
+        length = self.torque.shape[1]
+        steps = self._row_steps(step)
+        inside = steps < length
+        if inside.any():
+            added = self.torque[np.arange(len(self.rows)), np.minimum(steps, length - 1)]
+            commanded = np.where(inside[:, None], commanded + added, commanded)
         actions = actions.copy()
         actions[self.rows] = commanded / self._room
         return actions

@@ -14,6 +14,7 @@ from fuzzygym.baselines.features import ActionRepeat, PolicyFeatures
 from fuzzygym.baselines.train import make_vec_env
 from fuzzygym.baselines.vec_env import BatchedVecEnv
 from fuzzygym.envs import get_task
+from fuzzygym.envs.env import FuzzyGymEnv
 
 torch.set_num_threads(1)
 
@@ -214,3 +215,92 @@ def test_bad_actions_are_refused_before_anything_changes():
 def test_the_rl_observation_is_refused_rather_than_served_wrong():
     with pytest.raises(ValueError, match="observation = 'rl': BatchedVecEnv serves the state observation"):
         BatchedVecEnv("pendubot-balance", 2, observation="rl")
+
+
+def _episodes_of(venv: BatchedVecEnv, steps: int, seed: int):
+    """Run ``venv`` under random actions; per copy, its finished episodes as (world, seed,
+    actions, observations, rewards, terminal) with the observations from the reset's on."""
+    rng = np.random.default_rng(seed)
+    n = venv.num_envs
+    obs = venv.reset()
+    running = [
+        {
+            "world": venv.episode_worlds[i],
+            "seed": int(venv.episode_seeds[i]),
+            "obs": [obs[i]],
+            "act": [],
+            "rew": [],
+        }
+        for i in range(n)
+    ]
+    finished: list[list[dict]] = [[] for _ in range(n)]
+    for _ in range(steps):
+        actions = rng.uniform(-1, 1, (n, venv.action_space.shape[0])).astype(np.float32)
+        obs, rewards, dones, infos = venv.step(actions)
+        for i in range(n):
+            episode = running[i]
+            episode["act"].append(actions[i])
+            episode["rew"].append(rewards[i])
+            if dones[i]:
+                episode["obs"].append(infos[i]["terminal_observation"])
+                episode["truncated"] = infos[i]["TimeLimit.truncated"]
+                finished[i].append(episode)
+                running[i] = {
+                    "world": venv.episode_worlds[i],
+                    "seed": int(venv.episode_seeds[i]),
+                    "obs": [obs[i]],
+                    "act": [],
+                    "rew": [],
+                }
+            else:
+                episode["obs"].append(obs[i])
+    return finished
+
+
+def test_domain_randomised_copies_run_each_episode_as_its_worlds_single_environment():
+    """Each copy draws a world of its kind and a seed at every reset; each finished episode is,
+    to the bit, that world's single environment (perturbation.make_env) reset with that seed
+    and given the same actions, though the copies restart at different steps."""
+    from fuzzygym.leaderboard.robustness import DRAWN_CATEGORIES, drawn_suite
+
+    spec = get_task("pendubot-balance").replace(horizon=0.4)
+    pool = drawn_suite(spec, 64, seed=1)
+    worlds = [[None]] + [[w for w in pool if w.category == c] for c in DRAWN_CATEGORIES]
+    venv = BatchedVecEnv(spec, len(worlds), "trig", 4, worlds=worlds)
+    venv.seed(5)
+    finished = _episodes_of(venv, 120, seed=2)
+    lengths = set()
+    for i, episodes in enumerate(finished):
+        assert len(episodes) >= 3, f"copy {i} finished {len(episodes)} episodes"
+        drawn = {id(e["world"]) for e in episodes}
+        assert i == 0 or len(drawn) > 1, f"copy {i} kept one world"
+        for k, episode in enumerate(episodes):
+            world = episode["world"]
+            env = FuzzyGymEnv(spec) if world is None else world.make_env(spec)
+            single = ActionRepeat(PolicyFeatures(env, "trig"), 4)
+            obs, _ = single.reset(seed=episode["seed"])
+            what = f"copy {i} episode {k} in {'nominal' if world is None else world.name}"
+            assert np.array_equal(obs, episode["obs"][0]), what
+            for t, action in enumerate(episode["act"]):
+                obs, reward, terminated, truncated, _ = single.step(action)
+                assert np.array_equal(obs, episode["obs"][t + 1]), f"{what}, decision {t}"
+                assert np.float32(reward) == episode["rew"][t], f"{what}, decision {t}"
+            assert terminated or truncated, what
+            assert truncated == episode["truncated"], what
+            lengths.add(len(episode["act"]))
+    assert len(lengths) > 3  # the copies restarted at many different steps
+
+
+def test_domain_randomised_worlds_are_checked():
+    from fuzzygym.leaderboard.robustness import suite
+
+    spec = get_task("pendubot-balance")
+    entries = {p.category: p for p in suite(spec)}
+    with pytest.raises(ValueError, match="copy 1 has no worlds"):
+        BatchedVecEnv(spec, 2, worlds=[[None], []])
+    with pytest.raises(ValueError, match="different wrappers"):
+        BatchedVecEnv(spec, 2, worlds=[[None], [entries["delay"], entries["noise"]]])
+    with pytest.raises(ValueError, match="another engine"):
+        BatchedVecEnv(spec, 1, worlds=[[entries["engine"]]])
+    with pytest.raises(ValueError, match="each of the 2 copies"):
+        BatchedVecEnv(spec, 2, worlds=[[None]])
