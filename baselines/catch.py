@@ -76,6 +76,7 @@ from fuzzygym.baselines.policy import (
     find_model,
     model_files,
 )
+from fuzzygym.baselines.worlds import RandomizedWorlds, TrainingWorlds
 from fuzzygym.controllers.base import Controller, Parameter
 from fuzzygym.controllers.batch import BatchController
 from fuzzygym.controllers.lqr import (
@@ -277,7 +278,7 @@ class CaughtPolicy(Controller):
         if self.lqr_active:
             return self.catch.torque(state)
         if was:  # released: the policy decides afresh, as in training
-            self.policy.reset()
+            self.policy.release()
         return self.policy.act(observation)
 
 
@@ -370,16 +371,26 @@ def make_catch_vec_env(
     catch_params: dict[str, float],
     base_env: EnvFactory = _default_env,
     random_starts: float = 0.0,
+    worlds: TrainingWorlds | None = None,
 ):
     """``n_envs`` monitored :class:`CatchEnv` copies (DummyVecEnv), optionally VecNormalize'd:
-    :func:`fuzzygym.baselines.train.make_vec_env` with the catch in place of the action repeat."""
+    :func:`fuzzygym.baselines.train.make_vec_env` with the catch in place of the action repeat
+    (randomised ``worlds``: each episode in a world of their pool,
+    :class:`~fuzzygym.baselines.worlds.RandomizedWorlds`, in place of ``base_env``)."""
     from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
     from stable_baselines3.common.vec_env import VecNormalize
 
+    from fuzzygym.baselines.vec_env import CountedPeriods
+
     spec = get_task(task)
+    randomized = worlds if worlds is not None and worlds.randomized else None
+    pool = randomized.pool_of(spec) if randomized is not None else []
 
     def make() -> gym.Env:
-        env = PolicyFeatures(base_env(task), features)
+        inner = (
+            base_env(task) if randomized is None else RandomizedWorlds(spec, pool, randomized.nominal_share)
+        )
+        env = PolicyFeatures(CountedPeriods(inner), features)
         return CatchEnv(env, Catch(spec, catch_params), frame_skip, random_starts)
 
     venv = sb3_make_vec_env(make, n_envs=n_envs, seed=seed, monitor_kwargs={"info_keywords": ("is_success",)})
@@ -391,10 +402,10 @@ def _catch_vec_env_factory(catch_params: dict[str, float], base_env: EnvFactory,
     :func:`make_catch_vec_env` environments (``random_starts`` on the training copies only: the
     evaluation copy starts where the task starts)."""
 
-    def factory(task, features, frame_skip, n_envs, seed, normalize, batched, evaluation: bool):
+    def factory(task, features, frame_skip, n_envs, seed, normalize, batched, evaluation: bool, worlds):
         starts = 0.0 if evaluation else random_starts
         return make_catch_vec_env(
-            task, features, frame_skip, n_envs, seed, normalize, catch_params, base_env, starts
+            task, features, frame_skip, n_envs, seed, normalize, catch_params, base_env, starts, worlds
         )
 
     return factory

@@ -33,6 +33,7 @@ RUN_KEYS = (
     "normalize",
     "features",
     "frame_skip",
+    "frame_stack",
     "noise_type",
     "noise_std",
 )
@@ -83,6 +84,7 @@ def check(algo: str, entry: Any, where: str = "hyperparameters") -> dict[str, An
     entry.setdefault("normalize", False)
     entry.setdefault("features", "raw")
     entry.setdefault("frame_skip", 1)
+    entry.setdefault("frame_stack", 1)
     if entry["policy"] != "MlpPolicy":
         raise ValueError(
             f"{where}: policy = {entry['policy']!r}; the observations are vectors: use MlpPolicy"
@@ -95,6 +97,7 @@ def check(algo: str, entry: Any, where: str = "hyperparameters") -> dict[str, An
         raise ValueError(f"{where}: n_timesteps = {entry['n_timesteps']!r} must be a number >= 1")
     skip = entry["frame_skip"]
     integer(f"{where}: frame_skip", skip, 1)
+    integer(f"{where}: frame_stack", entry["frame_stack"], 1)
     if entry["features"] not in FEATURES:
         raise ValueError(f"{where}: features = {entry['features']!r}; choose one of {list(FEATURES)}")
     if not isinstance(entry["normalize"], (bool, Mapping)):

@@ -114,7 +114,9 @@ def load_model(zip_path: Path, config: dict[str, Any], task: TaskSpec):
     except (zipfile.BadZipFile, OSError, json.JSONDecodeError, UnicodeDecodeError) as error:
         raise ValueError(f"model {str(zip_path)!r} is corrupt or not an SB3 model: {error}") from None
     n_act = task.plant_model.n_actuated
-    observation_box = FeatureMap(task, entry["features"]).space(task_observation_space(task))
+    observation_box = stacked_space(
+        FeatureMap(task, entry["features"]).space(task_observation_space(task)), entry["frame_stack"]
+    )
     cls = hp.algorithm_class(algo)
     kwargs = hp.algorithm_kwargs(entry, n_act)
     replacements: dict[str, Any] = {
@@ -181,41 +183,75 @@ class PolicyController(Controller):
         self.model_path, self.config = zip_path, config
         self.features = FeatureMap(self.task, config["hyperparams"].get("features", "raw"))
         self.frame_skip = int(config["hyperparams"].get("frame_skip", 1))
+        self.frame_stack = int(config["hyperparams"].get("frame_stack", 1))
         self._held: np.ndarray | None = None
         self._since = 0
         self.model = load_model(zip_path, config, self.task)
         self.normalizer = _normalizer(zip_path, self.task, self.features.features, config)
         self.torque_limit = np.asarray(self.task.torque_limit, dtype=np.float64)
+        self.width = int(np.prod(self.model.observation_space.shape))  # the policy's input, stacked
+        self._stack = np.zeros(self.width, dtype=np.float32)
 
     @classmethod
     def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
         return ()
 
     def reset(self, seed: int | None = None) -> None:
+        self.release()
+        self._stack[:] = 0.0
+
+    def release(self) -> None:
+        """Decide afresh at the next action (the history of ``frame_stack`` is kept)."""
         self._held, self._since = None, 0
 
     def act(self, observation: np.ndarray) -> np.ndarray:
-        """The policy's torque; with ``frame_skip`` k it decides every k-th call and holds it."""
+        """The policy's torque; with ``frame_skip`` k it decides every k-th call and holds it;
+        with ``frame_stack`` n it sees its last n decisions' inputs (SB3's VecFrameStack: zeros
+        before the episode's first)."""
         if self._held is not None and self._since < self.frame_skip:
             self._since += 1
             return self._held
-        features = self.features(observation)
-        if self.normalizer is not None:
-            features = self.normalizer.normalize_obs(features)
-        action, _ = self.model.predict(features, deterministic=True)
+        inputs = self.inputs(observation)
+        if self.frame_stack > 1:
+            self._stack = stack_inputs(self._stack, inputs)
+            inputs = self._stack
+        action, _ = self.model.predict(inputs, deterministic=True)
         self._held = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0) * self.torque_limit
         self._since = 1
         return self._held
 
-    def decide(self, observations: np.ndarray) -> np.ndarray:
-        """The policy's torques ``(N, n_actuated)`` for observations ``(N, 4 n_dof)``, every row
-        deciding now (no action repeat, no state): row ``i`` is, to the bit, what :meth:`act`
-        decides for ``observations[i]``, the network run once for all rows
-        (:func:`batch_predict`)."""
+    def inputs(self, observations: np.ndarray) -> np.ndarray:
+        """The network's inputs of one decision, before stacking: the features, normalised."""
         features = self.features(observations)
         if self.normalizer is not None:
             features = self.normalizer.normalize_obs(features)
-        return np.clip(batch_predict(self.model, features), -1.0, 1.0) * self.torque_limit
+        return features
+
+    def decide(self, inputs: np.ndarray) -> np.ndarray:
+        """The policy's torques ``(N, n_actuated)`` for network inputs ``(N, width)`` (of
+        :meth:`inputs`, stacked where the policy stacks them), every row deciding now: row ``i``
+        is, to the bit, what :meth:`act` decides on ``inputs[i]``, the network run once for all
+        rows (:func:`batch_predict`)."""
+        return np.clip(batch_predict(self.model, inputs), -1.0, 1.0) * self.torque_limit
+
+
+def stack_inputs(stack: np.ndarray, inputs: np.ndarray) -> np.ndarray:
+    """The history ``stack`` (``(..., n_stack * width)``, oldest first) with ``inputs``
+    (``(..., width)``) appended and the oldest dropped, as SB3's ``StackedObservations``."""
+    width = inputs.shape[-1]
+    stack = np.roll(stack, -width, axis=-1)
+    stack[..., -width:] = inputs
+    return stack
+
+
+def stacked_space(space, n_stack: int):
+    """The observation space of ``n_stack`` stacked ``space`` s (VecFrameStack's, last axis)."""
+    from gymnasium import spaces
+
+    if n_stack == 1:
+        return space
+    low, high = np.tile(space.low, n_stack), np.tile(space.high, n_stack)
+    return spaces.Box(low=low, high=high, dtype=space.dtype)
 
 
 # The shapes of torch's matrix products that ``baddbmm`` hands, one matrix of the batch at a time,
@@ -407,7 +443,7 @@ class PolicyBatch(BatchController):
     batched episode is the episode of :func:`~fuzzygym.controllers.adapter.run_episode` (test).
     """
 
-    per_copy: ClassVar[tuple[str, ...]] = ("policy_index", "frame_skip", "held", "since", "holding")
+    per_copy: ClassVar[tuple[str, ...]] = ("policy_index", "frame_skip", "held", "since", "holding", "stacks")
 
     def __init__(self, singles: Sequence[Controller]):
         super().__init__(singles)
@@ -434,6 +470,7 @@ class PolicyBatch(BatchController):
         self.held = np.zeros((self.n, self.task.plant_model.n_actuated))
         self.since = np.zeros(self.n, dtype=np.int64)
         self.holding = np.zeros(self.n, dtype=np.bool_)
+        self.stacks = np.zeros((self.n, max(policy.width for policy in self.policies)), dtype=np.float32)
 
     def act(self, observations: np.ndarray) -> np.ndarray:
         return self.policy_act(observations, np.arange(self.n))
@@ -449,7 +486,12 @@ class PolicyBatch(BatchController):
             for k, policy in enumerate(self.policies):
                 which = decide if len(self.policies) == 1 else decide[self.policy_index[decide] == k]
                 if which.size:
-                    self.held[which] = policy.decide(obs[which])
+                    inputs = policy.inputs(obs[which])
+                    if policy.frame_stack > 1:
+                        width = policy.width
+                        self.stacks[which, :width] = stack_inputs(self.stacks[which, :width], inputs)
+                        inputs = self.stacks[which, :width]
+                    self.held[which] = policy.decide(inputs)
             self.since[decide] = 1
             self.holding[decide] = True
         return self.held[rows]

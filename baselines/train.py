@@ -42,9 +42,11 @@ import yaml
 
 from fuzzygym.baselines import hyperparams as hp
 from fuzzygym.baselines.features import ActionRepeat, PolicyFeatures
+from fuzzygym.baselines.worlds import KINDS, RandomizedWorlds, TrainingWorlds
 from fuzzygym.envs.checks import integer
 from fuzzygym.envs.cli_args import option
 from fuzzygym.envs.tasks import get_task
+from fuzzygym.leaderboard.robustness import VALIDATION_WORLDS
 
 RUNS_DIR = Path("runs/models")
 EVAL_SEED_OFFSET = 10_000  # evaluation episodes never reuse a training seed
@@ -83,6 +85,50 @@ class TrainConfig:
     )
     score: bool = True  # measure the evaluation score at the end (the optimiser skips it)
     command: str = ""
+    worlds: str = option(
+        "nominal",
+        "what the training episodes run in: nominal (the task's plant) or suite (domain"
+        " randomisation over the robustness suite's kinds, the robust studies' worlds;"
+        " fuzzygym.baselines.worlds) (default: %(default)s)",
+        choices=KINDS,
+    )
+    world_ends: float = option(
+        0.0, "with --worlds suite: the share of worlds at the ends of the suite's spans", type=float
+    )
+    nominal_share: float = option(
+        0.25,
+        "with --worlds suite: the share of episodes on the nominal plant (default: %(default)s)",
+        type=float,
+    )
+    worlds_seed: int = option(0, "with --worlds suite: the seed of the worlds' draw (default: 0)", type=int)
+    world_pool: int = option(
+        256,
+        "with --worlds suite: how many drawn worlds the episodes choose from (default: %(default)s)",
+        type=int,
+    )
+    validate_every: int | None = option(
+        None,
+        "steps between validations: a checkpoint scored on the nominal seeds and on worlds no"
+        " training saw, the most robust chosen (default: ten a run with --worlds suite, none"
+        " without; 0: none)",
+        type=int,
+    )
+    validation_worlds: int = option(
+        VALIDATION_WORLDS, "worlds of each validation (default: %(default)s)", type=int
+    )
+
+    def training_worlds(self) -> TrainingWorlds:
+        """The worlds of the training episodes, checked."""
+        return TrainingWorlds(
+            self.worlds, self.world_pool, self.worlds_seed, self.world_ends, self.nominal_share
+        )
+
+    def validation_every(self, timesteps: int) -> int:
+        """Steps between validations (0: none): ``validate_every``, by default ten a run when
+        the training is domain-randomised."""
+        if self.validate_every is not None:
+            return integer("validate_every", self.validate_every, 0)
+        return max(timesteps // 10, 1) if self.worlds != "nominal" else 0
 
     def resolved(self) -> tuple[str, dict[str, Any], int, int]:
         """``(task name, checked hyperparameters, timesteps, n_envs)`` or ``ValueError``. The run's
@@ -97,6 +143,8 @@ class TrainConfig:
             if value is None and name == "eval_freq":
                 continue
             integer(name, value, low)
+        self.training_worlds()
+        integer("validation_worlds", self.validation_worlds, 1)
         if self.tensorboard and importlib.util.find_spec("tensorboard") is None:
             raise ValueError("--tensorboard needs the tensorboard package: pip install tensorboard")
         if self.run_dir is None:
@@ -109,6 +157,8 @@ class TrainConfig:
         timesteps = integer("timesteps", timesteps, 1)
         n_envs = self.n_envs if self.n_envs is not None else entry["n_envs"]
         n_envs = integer("n_envs", n_envs, 1)
+        if self.algo in ON_POLICY:
+            self.training_worlds().per_copy(task, n_envs)  # enough copies for every category
         if self.algo == "ppo" and entry.get("n_steps", 2048) * n_envs < 2:
             raise ValueError(
                 f"n_steps x n_envs = {entry['n_steps']} x {n_envs} must be > 1 for PPO "
@@ -224,6 +274,18 @@ class TrainResult:
 ON_POLICY = ("ppo", "a2c")  # trained on the batched VecEnv (one compiled call steps every copy)
 
 
+def base_env(task: str, worlds: TrainingWorlds | None = None) -> gym.Env:
+    """The environment under the policy's wrappers, its control periods counted
+    (:class:`~fuzzygym.baselines.vec_env.CountedPeriods`): the task's, or with randomised
+    ``worlds`` a :class:`~fuzzygym.baselines.worlds.RandomizedWorlds` of their pool."""
+    from fuzzygym.baselines.vec_env import CountedPeriods
+    from fuzzygym.envs.env import FuzzyGymEnv
+
+    if worlds is None or not worlds.randomized:
+        return CountedPeriods(FuzzyGymEnv(task))
+    return CountedPeriods(RandomizedWorlds(task, worlds.pool_of(task), worlds.nominal_share))
+
+
 def make_vec_env(
     task: str,
     features: str,
@@ -232,17 +294,17 @@ def make_vec_env(
     seed: int,
     normalize: dict[str, Any] | None,
     batched: bool = False,
+    worlds: TrainingWorlds | None = None,
 ):
     """``n_envs`` monitored copies of ``task`` as the policy sees them: SB3's DummyVecEnv, or with
     ``batched`` (on the analytic engine) :class:`fuzzygym.baselines.vec_env.BatchedVecEnv`, which
-    equals it step for step and steps every copy in one compiled call."""
+    equals it step for step and steps every copy in one compiled call. ``worlds``: where the
+    episodes run (default: the task's plant; :mod:`fuzzygym.baselines.worlds`)."""
     from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
     from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
-    from fuzzygym.envs.env import FuzzyGymEnv
-
     def make() -> gym.Env:
-        env = PolicyFeatures(FuzzyGymEnv(task), features)
+        env = PolicyFeatures(base_env(task, worlds), features)
         return ActionRepeat(env, frame_skip) if frame_skip > 1 else env
 
     monitor_keywords = ("is_success",)
@@ -250,7 +312,15 @@ def make_vec_env(
     if batched and get_task(task).engine == "analytic":
         from fuzzygym.baselines.vec_env import BatchedVecEnv
 
-        venv = BatchedVecEnv(task, n_envs, features, frame_skip, monitor=True, info_keywords=monitor_keywords)
+        venv = BatchedVecEnv(
+            task,
+            n_envs,
+            features,
+            frame_skip,
+            monitor=True,
+            info_keywords=monitor_keywords,
+            worlds=None if worlds is None else worlds.per_copy(task, n_envs),
+        )
         venv.action_space.seed(seed)  # as sb3_make_vec_env seeds the first copy's (DummyVecEnv's)
         venv.seed(seed)
     else:
@@ -326,20 +396,33 @@ def versions() -> dict[str, str]:
     }
 
 
-def train(config: TrainConfig, after_eval=None, vec_env_factory=None) -> TrainResult:
+def train(
+    config: TrainConfig, after_eval=None, vec_env_factory=None, controller: str | None = None
+) -> TrainResult:
     """Train, save, evaluate. ``after_eval``: an SB3 callback run after each of EvalCallback's
     evaluations (its ``parent`` is the EvalCallback; returning ``False`` stops training — the
     optimiser's pruning). ``vec_env_factory``: builds the training and evaluation VecEnvs in
     place of :func:`make_vec_env`, with its arguments plus ``evaluation`` (``True`` for the
-    evaluation copy): rl-baselines3-zoo's env wrapper hook (a caught swing-up's
-    :func:`fuzzygym.baselines.catch.train_catch` wraps its environments so)."""
+    evaluation copy) and ``worlds`` (the training copies' :class:`TrainingWorlds`, nominal for
+    the evaluation copy): rl-baselines3-zoo's env wrapper hook (a caught swing-up's
+    :func:`fuzzygym.baselines.catch.train_catch` wraps its environments so). ``controller``: the
+    controller a checkpoint is validated as (default: the algorithm's policy; ``sac-lqr`` for
+    a caught swing-up).
+
+    ``config.yaml`` records what the training cost: ``simulated_periods`` (the control periods
+    its training copies simulated) and ``cpu_seconds`` (this process's CPU time in ``learn``,
+    validations aside), and, with validations (``validation.yaml``), the chosen checkpoint, which
+    becomes ``best_model.zip``."""
     import torch
+
+    from fuzzygym.baselines.vec_env import simulated_periods
 
     torch.set_num_threads(int(os.environ.get("OMP_NUM_THREADS", "1")))  # see README: shared cores
     task, entry, timesteps, n_envs = config.resolved()
     algo_cls = hp.algorithm_class(config.algo)
     model_dir = claim_run_dir(config)
     normalize = hp.normalize_kwargs(entry)
+    worlds = config.training_worlds()
     settings = {
         "task": task,
         "algo": config.algo,
@@ -348,6 +431,7 @@ def train(config: TrainConfig, after_eval=None, vec_env_factory=None) -> TrainRe
         "n_envs": n_envs,
         "hyperparams": entry,
         "eval": {"freq": config.evaluation_every(timesteps), "episodes": config.eval_episodes},
+        "worlds": worlds.as_dict(),
         "command": config.command,
         "versions": versions(),
         "status": "running",
@@ -357,17 +441,40 @@ def train(config: TrainConfig, after_eval=None, vec_env_factory=None) -> TrainRe
     skip, batched = entry["frame_skip"], config.algo in ON_POLICY
     if vec_env_factory is None:
 
-        def vec_env_factory(*args, evaluation: bool):
-            return make_vec_env(*args)
+        def vec_env_factory(task, features, skip, n_envs, seed, normalize, batched, evaluation, worlds):
+            return make_vec_env(task, features, skip, n_envs, seed, normalize, batched, worlds)
 
     venv = vec_env_factory(
-        task, entry["features"], skip, n_envs, config.seed, normalize, batched, evaluation=False
+        task,
+        entry["features"],
+        skip,
+        n_envs,
+        config.seed,
+        normalize,
+        batched,
+        evaluation=False,
+        worlds=worlds,
     )
     eval_env = vec_env_factory(
-        task, entry["features"], skip, 1, config.seed + EVAL_SEED_OFFSET, normalize, batched, evaluation=True
+        task,
+        entry["features"],
+        skip,
+        1,
+        config.seed + EVAL_SEED_OFFSET,
+        normalize,
+        batched,
+        evaluation=True,
+        worlds=TrainingWorlds(),
     )
     if normalize is not None:
         eval_env.training, eval_env.norm_reward = False, False
+    if entry["frame_stack"] > 1:  # rl-baselines3-zoo's order: the normalised features stacked
+        from stable_baselines3.common.vec_env import VecFrameStack
+
+        venv, eval_env = (
+            VecFrameStack(venv, entry["frame_stack"]),
+            VecFrameStack(eval_env, entry["frame_stack"]),
+        )
     n_actions = int(np.prod(venv.action_space.shape))
     model = algo_cls(
         entry["policy"],
@@ -378,13 +485,15 @@ def train(config: TrainConfig, after_eval=None, vec_env_factory=None) -> TrainRe
         tensorboard_log=str(model_dir / "tensorboard") if config.tensorboard else None,
         **hp.algorithm_kwargs(entry, n_actions),
     )
-    start = time.perf_counter()
+    callbacks = _callbacks(config, model_dir, eval_env, timesteps, n_envs, after_eval)
+    start, cpu_start = time.perf_counter(), time.process_time()
+    validation = None
+    if config.validation_every(timesteps):
+        every = config.validation_every(timesteps)
+        validation = _validation(config, task, entry, model, venv, model_dir, controller, cpu_start, every)
+        callbacks.append(validation)
     try:
-        model.learn(
-            total_timesteps=timesteps,
-            callback=_callbacks(config, model_dir, eval_env, timesteps, n_envs, after_eval),
-            progress_bar=config.progress,
-        )
+        model.learn(total_timesteps=timesteps, callback=callbacks, progress_bar=config.progress)
     except (ValueError, RuntimeError, FloatingPointError) as error:
         # A diverging training ends in torch's check of the action distribution, whose message
         # prints the NaN tensors over dozens of lines: one line, and the run marked failed.
@@ -400,38 +509,113 @@ def train(config: TrainConfig, after_eval=None, vec_env_factory=None) -> TrainRe
         eval_env.close()
         raise ValueError(message) from None
     wall = time.perf_counter() - start
+    cpu = time.process_time() - cpu_start - (validation.seconds if validation is not None else 0.0)
     model.save(model_dir / "model.zip")
     if normalize is not None:
         save_normalization(venv, model_dir / "normalization.npz")
+    settings.update(simulated_periods=simulated_periods(venv), cpu_seconds=round(cpu, 1))
     venv.close()
     eval_env.close()
 
     from fuzzygym.baselines.policy import load_policy_controller
 
-    chosen = model_dir / ("best_model.zip" if (model_dir / "best_model.zip").is_file() else "model.zip")
+    if validation is not None:
+        chosen = _ship_chosen(model_dir, validation.scores)
+        settings["validation"] = {
+            "chosen": chosen.steps,
+            "periods": sum(s.periods for s in validation.scores),
+            "cpu_seconds": round(validation.seconds, 1),
+        }
+    chosen_zip = model_dir / ("best_model.zip" if (model_dir / "best_model.zip").is_file() else "model.zip")
     plot_training_curve(model_dir, f"{config.algo.upper()} on {task}")
-    settings.update(status="finished", wall_seconds=round(wall, 1), model=chosen.name)
+    settings.update(status="finished", wall_seconds=round(wall, 1), model=chosen_zip.name)
     _write_config(model_dir, settings)
     if not config.score:
         evaluations = np.load(model_dir / "evaluations.npz")["results"]
         last = evaluations[-1] if len(evaluations) else np.array([np.nan])
         return TrainResult(
-            model_dir, chosen, float(np.mean(last)), float(np.std(last)), float("nan"), wall, timesteps
+            model_dir, chosen_zip, float(np.mean(last)), float(np.std(last)), float("nan"), wall, timesteps
         )
     score = evaluate_returns(
-        load_policy_controller(chosen, task, config.algo), config.seed, config.eval_episodes
+        load_policy_controller(chosen_zip, task, config.algo), config.seed, config.eval_episodes
     )
     settings["evaluation"] = score
     _write_config(model_dir, settings)
     return TrainResult(
         model_dir=model_dir,
-        model_path=chosen,
+        model_path=chosen_zip,
         mean_return=score["mean_return"],
         std_return=score["std_return"],
         success_rate=score["success_rate"],
         wall_seconds=wall,
         timesteps=timesteps,
     )
+
+
+def _validation(
+    config: TrainConfig, task: str, entry, model, venv, model_dir: Path, controller, cpu_start, every: int
+):
+    """The :mod:`fuzzygym.baselines.validation` callback of a training: its checkpoints are
+    model directories (the model, its normalisation, a ``config.yaml`` naming them)."""
+    from fuzzygym.baselines import validation
+    from fuzzygym.baselines.vec_env import simulated_periods
+
+    spec = get_task(task)
+    worlds = validation.validation_worlds(spec, config.world_ends, config.validation_worlds)
+    base = {"task": task, "algo": config.algo, "hyperparams": entry, "model": "model.zip"}
+
+    def save(directory: Path) -> None:
+        model.save(directory / "model.zip")
+        normalizer = model.get_vec_normalize_env()
+        if normalizer is not None:
+            save_normalization(normalizer, directory / "normalization.npz")
+        _write_config(directory, {**base, **_checkpoint_extra(model_dir)})
+
+    described = {
+        "worlds": {
+            "drawn_suite": task,
+            "n": len(worlds),
+            "seed": validation.VALIDATION_SEED,
+            "ends": config.world_ends,
+        },
+        "nominal_seeds": list(validation.NOMINAL_SEEDS),
+        "controller": controller or config.algo,
+    }
+    return validation.make_callback(
+        controller or config.algo,
+        spec,
+        model_dir,
+        every,
+        worlds,
+        described,
+        save,
+        lambda: simulated_periods(venv),
+        lambda: time.process_time() - cpu_start,
+    )
+
+
+def _checkpoint_extra(model_dir: Path) -> dict[str, Any]:
+    """What a caught swing-up's checkpoint needs of its run's ``config.yaml`` (its ``catch``)."""
+    try:
+        run = yaml.safe_load((model_dir / "config.yaml").read_text()) or {}
+    except (OSError, yaml.YAMLError):
+        return {}
+    return {key: run[key] for key in ("catch", "controller") if key in run}
+
+
+def _ship_chosen(model_dir: Path, scores) -> Any:
+    """Copy the chosen checkpoint (:func:`fuzzygym.baselines.validation.choose`) to
+    ``best_model.zip`` (and its normalisation to ``best_normalization.npz``)."""
+    import shutil
+
+    from fuzzygym.baselines.validation import choose
+
+    chosen = choose(scores)
+    directory = model_dir / "checkpoints" / str(chosen.steps)
+    shutil.copyfile(directory / "model.zip", model_dir / "best_model.zip")
+    if (directory / "normalization.npz").is_file():
+        shutil.copyfile(directory / "normalization.npz", model_dir / "best_normalization.npz")
+    return chosen
 
 
 def plot_training_curve(model_dir: Path, title: str) -> Path | None:

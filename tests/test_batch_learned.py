@@ -90,9 +90,10 @@ def test_one_forward_decides_every_recorded_observation_as_the_single_controller
     for observation in observations:
         policy.reset()
         expected.append(policy.act(observation).copy())
-    np.testing.assert_array_equal(policy.decide(observations), np.array(expected))
+    inputs = policy.inputs(observations)
+    np.testing.assert_array_equal(policy.decide(inputs), np.array(expected))
     for n in (1, 2, 5, 33):  # any batch size: a row's bits do not depend on its neighbours
-        np.testing.assert_array_equal(policy.decide(observations[:n]), np.array(expected[:n]))
+        np.testing.assert_array_equal(policy.decide(inputs[:n]), np.array(expected[:n]))
 
 
 def short_episodes(task: str, horizon: float):
