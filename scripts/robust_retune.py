@@ -450,22 +450,6 @@ def reproduces(shipped: Path, rerun: Path, rtol: float = RECORD_RTOL) -> tuple[b
     )
 
 
-PARAMETER_RTOL = 1e-12  # --record-cost: a re-run's chosen parameters against the shipped ones
-
-
-def same_parameters(chosen: dict[str, Any], shipped: dict[str, Any]) -> tuple[bool, float]:
-    """Whether a re-run's chosen set is the shipped one: the same names, every value within
-    :data:`PARAMETER_RTOL` relative (a sampler's draws on another CPU may differ in their last
-    bits: numpy's vectorised exp and log), and the largest relative difference."""
-    if set(chosen) != set(shipped):
-        return False, math.inf
-    apart = max(
-        (abs(float(chosen[k]) - float(shipped[k])) / max(abs(float(shipped[k])), 1e-300) for k in chosen),
-        default=0.0,
-    )
-    return apart <= PARAMETER_RTOL, apart
-
-
 class NotReproduced(RuntimeError):
     """A re-run whose trials or choice are not the shipped set's (its cost is still recorded)."""
 
@@ -501,7 +485,7 @@ def record_cost(result: dict[str, Any], plan: list[dict[str, Any]]) -> Path:
     that recorded no cost."""
     import yaml
 
-    from fuzzygym.tuners.report import MAKING_COST_KEY, insert_after
+    from fuzzygym.tuners.report import MAKING_COST_KEY, insert_after, same_parameters
 
     entry = result["entry"]
     aggregate, trial, params = result["candidates"][result["chosen"]]

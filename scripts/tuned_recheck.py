@@ -163,16 +163,23 @@ def record_chain(path: Path, folder: Path) -> dict[str, Any]:
     RealAIGym sets' random search then CMA-ES, chained with ``&&``; a nominal set's one study) in
     ``folder`` (the commands' relative ``runs/...`` storages, outputs and bases land there) and
     write what they cost into the set's file: ``simulated_periods`` / ``cpu_seconds`` of them
-    all beside ``trials`` (which counts them all), and ``making_cost`` per study, with
-    ``reproduced`` whether the last study saved the shipped parameters to the bit. Nothing else
-    of the file changes (its leading comments kept). ``ValueError`` for a set whose command is
-    not tune.py's."""
+    all beside ``trials`` (which counts them all) where the last study saved the shipped
+    parameters (within :data:`~fuzzygym.tuners.report.PARAMETER_RTOL`), and per study in
+    ``making_cost`` (merged with what it holds: a robust attempt's studies), with ``reproduced``
+    and ``check`` saying whether it did. No other line of the file changes (its comments, its
+    wrapped command). ``ValueError`` for a set whose command is not tune.py's."""
     import shlex
     import subprocess
 
     import yaml
 
-    from fuzzygym.tuners.report import MAKING_COST_KEY, insert_after, merge_making_cost, study_entry
+    from fuzzygym.tuners.report import (
+        MAKING_COST_KEY,
+        insert_after,
+        merge_making_cost,
+        same_parameters,
+        study_entry,
+    )
 
     text = path.read_text(encoding="utf-8")
     data = yaml.safe_load(text)
@@ -181,33 +188,49 @@ def record_chain(path: Path, folder: Path) -> dict[str, Any]:
     if not chain or any(len(argv) < 2 or not argv[1].endswith("tune.py") for argv in chain):
         raise ValueError(f"tuned set {path}: its command {command!r} is not a chain of scripts/tune.py runs")
     summaries = []
+    folder.mkdir(parents=True, exist_ok=True)
     for argv in chain:
         args = [sys.executable, str(ROOT / "scripts" / "tune.py"), *shlex.split(" ".join(argv[2:]))]
         done = subprocess.run([*args, "--json", "--no-plots"], cwd=folder, capture_output=True, text=True)
         if done.returncode != 0:
             raise ValueError(f"tuned set {path}: {' '.join(argv)} failed: {done.stderr.strip()[-500:]}")
         summaries.append(json.loads(done.stdout))
-    best = {k: float(v) for k, v in summaries[-1]["best"]["params"].items()}
-    reproduced = best == {k: float(v) for k, v in data["params"].items()}
-    keys = {
-        "simulated_periods": int(sum(s["simulated_periods"] for s in summaries)),
-        "cpu_seconds": round(sum(s["cpu_seconds"] for s in summaries), 1),
-    }
-    record = insert_after(data, "trial_seconds", keys) if reproduced else dict(data)
-    record = merge_making_cost(record, [study_entry(s) for s in summaries])
-    record[MAKING_COST_KEY]["reproduced"] = reproduced
-    record[MAKING_COST_KEY]["check"] = (
-        "the re-run saved the shipped parameters to the bit"
+    reproduced, apart = same_parameters(summaries[-1]["best"]["params"], data["params"])
+    studies = [study_entry(s) for s in summaries]
+    block = merge_making_cost(data, studies)[MAKING_COST_KEY]
+    block["reproduced"] = reproduced
+    block["check"] = (
+        f"the re-run saved the shipped parameters, within {apart:.1e} relative"
         if reproduced
-        else "the re-run saved other parameters than the shipped ones: its cost, not theirs"
+        else f"the re-run saved other parameters (up to {apart:.2g} relative): its cost, not the shipped"
+        " study's"
     )
-    record[MAKING_COST_KEY]["measured"] = (
-        f"python scripts/tuned_recheck.py --record-cost --only {path.parent.name}/{path.stem}"
-    )
-    lines = text.splitlines(keepends=True)
-    leading = "".join(lines[: next((i for i, line in enumerate(lines) if not line.startswith("#")), 0)])
-    path.write_text(leading + yaml.safe_dump(record, sort_keys=False), encoding="utf-8")
+    block["measured"] = f"python scripts/tuned_recheck.py --record-cost --only {path.parent.name}/{path.stem}"
+    keys = {  # every study of the chain, as trials counts them
+        "simulated_periods": sum(e["simulated_periods"] for e in studies),
+        "cpu_seconds": round(sum(e["cpu_seconds"] for e in studies), 1),
+    }
+    record = {**(insert_after(data, "trial_seconds", keys) if reproduced else data), MAKING_COST_KEY: block}
+    path.write_text(_with_cost_text(text, keys if reproduced else {}, block), encoding="utf-8")
+    if yaml.safe_load(path.read_text(encoding="utf-8")) != record:  # the text edit kept every field
+        raise ValueError(f"tuned set {path}: its cost could not be written beside its fields")
     return {"set": f"{path.parent.name}/{path.stem}", "reproduced": reproduced, **keys}
+
+
+def _with_cost_text(text: str, keys: dict[str, Any], block: dict[str, Any]) -> str:
+    """A set file's ``text`` with ``keys`` (``simulated_periods``, ``cpu_seconds``) after its
+    ``trial_seconds`` line and ``making_cost`` ``block`` as its last field, each replacing an
+    earlier one; every other line as it was (its comments, its hand-wrapped command)."""
+    import yaml
+
+    lines = text.splitlines(keepends=True)
+    if "making_cost:\n" in lines:  # written last, by this function
+        lines = lines[: lines.index("making_cost:\n")]
+    if keys:
+        lines = [line for line in lines if not line.startswith(tuple(f"{k}:" for k in keys))]
+        at = next(i for i, line in enumerate(lines) if line.startswith("trial_seconds:")) + 1
+        lines[at:at] = [f"{k}: {v}\n" for k, v in keys.items()]
+    return "".join(lines) + yaml.safe_dump({"making_cost": block}, sort_keys=False)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -153,17 +153,18 @@ def test_a_rerun_on_another_cpu_reproduces_the_trials_when_only_last_bits_move(t
         assert not ok and detail.startswith("line 2, ") and f"re-run {cell!r}" in detail
 
 
-def test_a_chosen_set_is_the_shipped_one_to_its_last_bits(load_script):
+def test_a_chosen_set_is_the_shipped_one_to_its_last_bits():
     """A sampler's draws on another CPU can differ in their last bits (measured: kp2
     23.179989505605583 against the shipped 23.17998950560559): still the shipped set; a value
     further off, or another parameter, is not."""
-    script = load_script("robust_retune")
+    from fuzzygym.tuners.report import same_parameters
+
     shipped = {"kp2": 23.17998950560559, "catch_q1": 0.0907037488665307}
-    same, apart = script.same_parameters({"kp2": 23.179989505605583, "catch_q1": 0.0907037488665307}, shipped)
+    same, apart = same_parameters({"kp2": 23.179989505605583, "catch_q1": 0.0907037488665307}, shipped)
     assert same and 0 < apart < 1e-15
-    assert script.same_parameters(dict(shipped), shipped) == (True, 0.0)
-    assert not script.same_parameters({**shipped, "kp2": 23.18}, shipped)[0]
-    assert not script.same_parameters({**shipped, "kd2": 1.0}, shipped)[0]
+    assert same_parameters(dict(shipped), shipped) == (True, 0.0)
+    assert not same_parameters({**shipped, "kp2": 23.18}, shipped)[0]
+    assert not same_parameters({**shipped, "kd2": 1.0}, shipped)[0]
 
 
 def test_the_periods_column_goes_into_the_shipped_table_and_nothing_else_changes(tmp_path, load_script):

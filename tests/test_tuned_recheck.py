@@ -9,6 +9,7 @@ import shutil
 from pathlib import Path
 
 import pytest
+import yaml
 
 from fuzzygym.tuned import SHIPPED_TUNED_DIR
 
@@ -85,3 +86,34 @@ def test_sets_without_a_trials_table_are_skipped_and_bad_input_is_named(tmp_path
     ):
         assert script.main(argv) == 2
         assert message in capsys.readouterr().err
+
+
+def test_a_chain_of_studies_records_what_it_cost_in_the_sets_file(tmp_path, capsys, load_script):
+    """--record-cost on a set without a trials table: its tune.py command is re-run in a fresh
+    folder and its periods and CPU-seconds go into the file, its comments kept; the top-level
+    keys only where the re-run saved the shipped parameters."""
+    script = load_script("tuned_recheck")
+    folder = tmp_path / "tuned" / "hpend-step"
+    folder.mkdir(parents=True)
+    path = folder / "fpd.yaml"
+    command = "python scripts/tune.py --task hpend-step --controller fpd --trials 3 --seed 4"
+    text = "# a note on the set\ntask: hpend-step\ntrials: 3\ntrial_seconds: 1.0\n"
+    text += f"params:\n  Emax: 1.0\ncommand: {command}\n"
+    path.write_text(text)
+    other = script.record_chain(path, tmp_path / "run-1")
+    saved = path.read_text()
+    assert saved.startswith("# a note on the set\ntask: hpend-step\n")
+    data = yaml.safe_load(saved)
+    (study,) = data["making_cost"]["studies"]
+    assert study["trials"] == 3 and study["simulated_periods"] == other["simulated_periods"] > 0
+    assert data["making_cost"]["reproduced"] is False and "simulated_periods" not in data
+    # with the parameters the study saves, the same command reproduces the set
+    run = yaml.safe_load((tmp_path / "run-1" / "runs" / "tuned" / "hpend-step" / "fpd.yaml").read_text())
+    path.write_text(text.replace("params:\n  Emax: 1.0\n", yaml.safe_dump({"params": run["params"]})))
+    same = script.record_chain(path, tmp_path / "run-2")
+    data = yaml.safe_load(path.read_text())
+    assert same["reproduced"] and data["making_cost"]["reproduced"] is True
+    assert data["simulated_periods"] == other["simulated_periods"] == run["simulated_periods"]
+    assert list(data)[:5] == ["task", "trials", "trial_seconds", "simulated_periods", "cpu_seconds"]
+    assert script.main(["--tuned", str(tmp_path / "tuned"), "--record-cost"]) == 0
+    assert json.loads(capsys.readouterr().out)[0]["set"] == "hpend-step/fpd"

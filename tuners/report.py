@@ -6,7 +6,7 @@ from __future__ import annotations
 import csv
 import math
 import warnings
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -134,6 +134,24 @@ def merge_making_cost(
     }
     out.update({k: v for k, v in block.items() if k not in out})  # e.g. how it was measured
     return {**record, MAKING_COST_KEY: out}
+
+
+PARAMETER_RTOL = 1e-12  # a re-run's saved parameters against the shipped ones
+
+
+def same_parameters(
+    chosen: Mapping[str, Any], shipped: Mapping[str, Any], rtol: float = PARAMETER_RTOL
+) -> tuple[bool, float]:
+    """Whether a re-run saved (or chose) the shipped set: the same names, every value within
+    ``rtol`` relative (a sampler's draws on another CPU may differ in their last bits: numpy's
+    vectorised exp and log), and the largest relative difference (inf for other names)."""
+    if set(chosen) != set(shipped):
+        return False, math.inf
+    apart = max(
+        (abs(float(chosen[k]) - float(shipped[k])) / max(abs(float(shipped[k])), 1e-300) for k in chosen),
+        default=0.0,
+    )
+    return apart <= rtol, apart
 
 
 def insert_after(record: dict[str, Any], key: str, added: dict[str, Any]) -> dict[str, Any]:
