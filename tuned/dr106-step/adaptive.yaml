@@ -10,6 +10,8 @@ paper_cost:
 - 293.28073578274063
 trials: 500
 trial_seconds: 190.9
+simulated_periods: 19656880
+cpu_seconds: 34.2
 params:
   lambda_: 0.6321134367233322
   gamma: 126.26491091971845
@@ -39,3 +41,36 @@ robust_choice:
     headline: 2.837038783477425
     success: 1.0
     robustness: 0.71875
+  validated_sets: 31
+  simulated_periods: 10037148
+  cpu_seconds: 22.0
+making_cost:
+  simulated_periods: 49961525
+  cpu_seconds: 89.5
+  search:
+    simulated_periods: 39924377
+    cpu_seconds: 67.5
+  choice:
+    simulated_periods: 10037148
+    cpu_seconds: 22.0
+  studies:
+  - study: dr106-step/adaptive/itae/s.t. itae<=2.834/robust48-mean-suite
+    trials: 500
+    simulated_periods: 20267497
+    cpu_seconds: 33.3
+  - study: dr106-step/adaptive/itae/s.t. itae<=2.834/robust48-cvar-suite
+    trials: 500
+    simulated_periods: 19656880
+    cpu_seconds: 34.2
+  choices:
+  - chose: 'dr106-step/adaptive: cvar, trial 202'
+    validated_sets: 31
+    simulated_periods: 10037148
+    cpu_seconds: 22.0
+  reproduced: true
+  check: 'the re-run repeats the shipped trials: 28492 of 28500 cells to the bit,
+    every state and share of successes, the values within 0.0e+00 relative'
+  measured: 'python scripts/robust_retune.py --record-cost --jobs 1 --storage FRESH.db
+    --out OUT: both studies and the choice of every set of the plan, on 3af7502 (an
+    AMD EPYC with AVX-512, 2 cores, one study at a time); CPU-seconds: each process''s
+    own'

@@ -10,6 +10,8 @@ paper_cost:
 - 3724.329968144758
 trials: 500
 trial_seconds: 113.3
+simulated_periods: 21808833
+cpu_seconds: 27.4
 params:
   Emax_1: 40.86431229862904
   Emax_2: 5.747612351926059
@@ -36,3 +38,36 @@ robust_choice:
     headline: 36.85787298994034
     success: 0.0
     robustness: 0.0
+  validated_sets: 22
+  simulated_periods: 9709000
+  cpu_seconds: 9.3
+making_cost:
+  simulated_periods: 53875466
+  cpu_seconds: 64.9
+  search:
+    simulated_periods: 44166466
+    cpu_seconds: 55.6
+  choice:
+    simulated_periods: 9709000
+    cpu_seconds: 9.3
+  studies:
+  - study: dr106-step/fpd/itae/s.t. itae<=36.82/robust48-mean-suite
+    trials: 500
+    simulated_periods: 22357633
+    cpu_seconds: 28.2
+  - study: dr106-step/fpd/itae/s.t. itae<=36.82/robust48-cvar-suite
+    trials: 500
+    simulated_periods: 21808833
+    cpu_seconds: 27.4
+  choices:
+  - chose: 'dr106-step/fpd: cvar, trial 496'
+    validated_sets: 22
+    simulated_periods: 9709000
+    cpu_seconds: 9.3
+  reproduced: true
+  check: 'the re-run repeats the shipped trials: 26500 of 26500 cells to the bit,
+    every state and share of successes, the values within 0.0e+00 relative'
+  measured: 'python scripts/robust_retune.py --record-cost --jobs 1 --storage FRESH.db
+    --out OUT: both studies and the choice of every set of the plan, on 3af7502 (an
+    AMD EPYC with AVX-512, 2 cores, one study at a time); CPU-seconds: each process''s
+    own'

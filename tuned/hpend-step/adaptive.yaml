@@ -10,6 +10,8 @@ paper_cost:
 - 37.925718831171196
 trials: 500
 trial_seconds: 54.5
+simulated_periods: 4956660
+cpu_seconds: 7.3
 params:
   lambda_: 0.7493268073894322
   gamma: 922.8353205342387
@@ -36,3 +38,36 @@ robust_choice:
     headline: 0.228317454303982
     success: 1.0
     robustness: 0.43359375
+  validated_sets: 31
+  simulated_periods: 2313478
+  cpu_seconds: 3.2
+making_cost:
+  simulated_periods: 12223497
+  cpu_seconds: 20.3
+  search:
+    simulated_periods: 9910019
+    cpu_seconds: 17.1
+  choice:
+    simulated_periods: 2313478
+    cpu_seconds: 3.2
+  studies:
+  - study: hpend-step/adaptive/itae/s.t. itae<=0.2281/robust48-mean-suite
+    trials: 500
+    simulated_periods: 4956660
+    cpu_seconds: 7.3
+  - study: hpend-step/adaptive/itae/s.t. itae<=0.2281/robust48-cvar-suite
+    trials: 500
+    simulated_periods: 4953359
+    cpu_seconds: 9.8
+  choices:
+  - chose: 'hpend-step/adaptive: mean, trial 452'
+    validated_sets: 31
+    simulated_periods: 2313478
+    cpu_seconds: 3.2
+  reproduced: true
+  check: 'the re-run repeats the shipped trials: 13487 of 13500 cells to the bit,
+    every state and share of successes, the values within 6.5e-15 relative'
+  measured: 'python scripts/robust_retune.py --record-cost --jobs 1 --storage FRESH.db
+    --out OUT: both studies and the choice of every set of the plan, on 3af7502 (an
+    AMD EPYC with AVX-512, 2 cores, one study at a time); CPU-seconds: each process''s
+    own'

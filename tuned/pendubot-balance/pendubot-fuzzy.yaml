@@ -10,6 +10,8 @@ paper_cost:
 - 35.231684405427906
 trials: 500
 trial_seconds: 94.1
+simulated_periods: 41673974
+cpu_seconds: 27.1
 params:
   k1: 1.0
   k2: 0.167
@@ -49,3 +51,37 @@ robust_choice:
     headline: 0.010126170128866125
     success: 1.0
     robustness: 0.57421875
+  validated_sets: 20
+  simulated_periods: 16734580
+  cpu_seconds: 12.5
+making_cost:
+  simulated_periods: 102682005
+  cpu_seconds: 68.7
+  search:
+    simulated_periods: 85947425
+    cpu_seconds: 56.2
+  choice:
+    simulated_periods: 16734580
+    cpu_seconds: 12.5
+  studies:
+  - study: pendubot-balance/pendubot-fuzzy/F100-catch-ends-mean
+    trials: 500
+    simulated_periods: 41673974
+    cpu_seconds: 27.1
+  - study: pendubot-balance/pendubot-fuzzy/F100-catch-ends-cvar
+    trials: 500
+    simulated_periods: 44273451
+    cpu_seconds: 29.1
+  choices:
+  - chose: 'pendubot-balance/pendubot-fuzzy: mean, trial 465'
+    validated_sets: 20
+    simulated_periods: 16734580
+    cpu_seconds: 12.5
+  reproduced: true
+  check: 'the re-run chose mean, trial 465, its parameters within 3.1e-16 relative
+    of the shipped; the re-run repeats the shipped trials: 20500 of 20500 cells to
+    the bit, every state and share of successes, the values within 0.0e+00 relative'
+  measured: 'python scripts/robust_retune.py --record-cost --jobs 1 --storage FRESH.db
+    --out OUT: both studies and the choice of every set of the plan, on 3af7502 (an
+    AMD EPYC with AVX-512, 2 cores, one study at a time); CPU-seconds: each process''s
+    own; its reproduction check and choice again on 05a157e, the studies resumed'

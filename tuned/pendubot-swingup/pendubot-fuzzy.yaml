@@ -10,6 +10,8 @@ paper_cost:
 - 66.6926952322176
 trials: 500
 trial_seconds: 77.8
+simulated_periods: 44076472
+cpu_seconds: 31.8
 params:
   k1: 0.3846249225656795
   k2: 0.1583913108892408
@@ -49,3 +51,51 @@ robust_choice:
     headline: .nan
     success: 0.0
     robustness: 0.06640625
+  validated_sets: 30
+  simulated_periods: 21714525
+  cpu_seconds: 17.1
+making_cost:
+  simulated_periods: 369462182
+  cpu_seconds: 369.3
+  search:
+    simulated_periods: 327274443
+    cpu_seconds: 326.8
+  choice:
+    simulated_periods: 42187739
+    cpu_seconds: 42.5
+  studies:
+  - study: pendubot-swingup/pendubot-fuzzy/swingup/s.t. swingup_time<=3/robust48-mean-suite
+    trials: 1500
+    simulated_periods: 117588781
+    cpu_seconds: 131.5
+  - study: pendubot-swingup/pendubot-fuzzy/swingup/s.t. swingup_time<=3/robust48-cvar-suite
+    trials: 1500
+    simulated_periods: 120761019
+    cpu_seconds: 131.8
+  - study: pendubot-swingup/pendubot-fuzzy/catch-stage-mean
+    trials: 500
+    simulated_periods: 44076472
+    cpu_seconds: 31.8
+  - study: pendubot-swingup/pendubot-fuzzy/catch-stage-cvar
+    trials: 500
+    simulated_periods: 44848171
+    cpu_seconds: 31.7
+  choices:
+  - chose: 'pendubot-swingup/pendubot-fuzzy: cvar, trial 475'
+    validated_sets: 35
+    simulated_periods: 20473214
+    cpu_seconds: 25.4
+  - chose: 'pendubot-swingup/pendubot-fuzzy: mean, trial 484'
+    validated_sets: 30
+    simulated_periods: 21714525
+    cpu_seconds: 17.1
+  reproduced: true
+  check: 'the re-run chose cvar, trial 475, its parameters within 1.4e-16 relative
+    of the shipped; the re-run chose mean, trial 484, its parameters within 1.4e-16
+    relative of the shipped; the re-run repeats the shipped trials: 19500 of 19500
+    cells to the bit, every state and share of successes, the values within 0.0e+00
+    relative'
+  measured: 'python scripts/robust_retune.py --record-cost --jobs 1 --storage FRESH.db
+    --out OUT: both studies and the choice of every set of the plan, on 3af7502 (an
+    AMD EPYC with AVX-512, 2 cores, one study at a time); CPU-seconds: each process''s
+    own; its reproduction check and choice again on 05a157e, the studies resumed'

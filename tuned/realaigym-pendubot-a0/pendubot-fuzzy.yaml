@@ -13,6 +13,8 @@ paper_cost:
 - 0.23573876926277326
 trials: 5632
 trial_seconds: 234.8
+simulated_periods: 22727695
+cpu_seconds: 44.1
 params:
   k1: 0.21718027610195345
   k2: 0.8045494765443573
@@ -48,3 +50,27 @@ command: python scripts/tune.py --task realaigym-pendubot-a0 --controller pendub
   --range catch_q1=0.588256:0.786256 --range catch_q2=1.16116:1.45916 --range catch_torque=9.66781:12
   --range handover=0.0745401:0.47454 --base runs/tuned/realaigym-pendubot-a0/pendubot-fuzzy.yaml --sampler
   cmaes --trials 1536 --batch 32 --storage runs/realaigym.db --study-name realaigym-pendubot-a0/pendubot-fuzzy/v1/cmaes-elbow
+making_cost:
+  simulated_periods: 22727695
+  cpu_seconds: 44.1
+  search:
+    simulated_periods: 22727695
+    cpu_seconds: 44.1
+  choice:
+    simulated_periods: 0
+    cpu_seconds: 0
+  studies:
+  - study: realaigym-pendubot-a0/pendubot-fuzzy/v1/random-elbow
+    trials: 4096
+    simulated_periods: 16494222
+    cpu_seconds: 21.6
+  - study: realaigym-pendubot-a0/pendubot-fuzzy/v1/cmaes-elbow
+    trials: 1536
+    simulated_periods: 6233473
+    cpu_seconds: 22.5
+  choices: []
+  reproduced: true
+  check: the re-run saved the shipped parameters, within 0.0e+00 relative
+  measured: 'python scripts/tuned_recheck.py --record-cost --only realaigym-pendubot-a0/pendubot-fuzzy,
+    on ac5dcb4 (an AMD EPYC with AVX-512, 2 cores, one study at a time); CPU-seconds:
+    each study process''s own'

@@ -13,6 +13,8 @@ paper_cost:
 - 1.0
 trials: 5632
 trial_seconds: 282.1
+simulated_periods: 23174568
+cpu_seconds: 45.0
 params:
   k1: 0.9054240792845064
   k2: 0.6565503715199117
@@ -47,3 +49,27 @@ command: python scripts/tune.py --task realaigym-pendubot --controller pendubot-
   lqr_dq2=0.104262:0.417047 --range catch_q1=0.737639:0.935639 --range catch_q2=0.221015:0.519015 --range
   catch_torque=6.55266:8.93266 --range handover=0.261889:0.661889 --base runs/tuned/realaigym-pendubot/pendubot-fuzzy.yaml
   --sampler cmaes --trials 1536 --batch 32 --storage runs/realaigym.db --study-name realaigym-pendubot/pendubot-fuzzy/v2/cmaes-refine
+making_cost:
+  simulated_periods: 23174568
+  cpu_seconds: 45.0
+  search:
+    simulated_periods: 23174568
+    cpu_seconds: 45.0
+  choice:
+    simulated_periods: 0
+    cpu_seconds: 0
+  studies:
+  - study: realaigym-pendubot/pendubot-fuzzy/v2/k1+k2+k3+k4+mu1+mu2+lam+G+lqr_q1+lqr_q2+lqr_dq1+lqr_dq2+catch_q1+catch_q2+catch_torque+handover
+    trials: 4096
+    simulated_periods: 16791559
+    cpu_seconds: 21.2
+  - study: realaigym-pendubot/pendubot-fuzzy/v2/cmaes-refine
+    trials: 1536
+    simulated_periods: 6383009
+    cpu_seconds: 23.8
+  choices: []
+  reproduced: true
+  check: the re-run saved the shipped parameters, within 3.2e-14 relative
+  measured: 'python scripts/tuned_recheck.py --record-cost --only realaigym-pendubot/pendubot-fuzzy,
+    on ac5dcb4 (an AMD EPYC with AVX-512, 2 cores, one study at a time); CPU-seconds:
+    each study process''s own'

@@ -10,6 +10,8 @@ paper_cost:
 - 172.37983652253658
 trials: 500
 trial_seconds: 181.2
+simulated_periods: 21106585
+cpu_seconds: 18.7
 params:
   Emax: 26.122443123842306
   CEAmax: 31.119240032606292
@@ -31,3 +33,36 @@ robust_choice:
     headline: 4.318040090628712
     success: 1.0
     robustness: 0.62109375
+  validated_sets: 31
+  simulated_periods: 12181584
+  cpu_seconds: 9.9
+making_cost:
+  simulated_periods: 52866167
+  cpu_seconds: 46.4
+  search:
+    simulated_periods: 40684583
+    cpu_seconds: 36.5
+  choice:
+    simulated_periods: 12181584
+    cpu_seconds: 9.9
+  studies:
+  - study: vpend-step/fpid/itae/s.t. itae<=4.314/robust48-mean-suite
+    trials: 500
+    simulated_periods: 21106585
+    cpu_seconds: 18.7
+  - study: vpend-step/fpid/itae/s.t. itae<=4.314/robust48-cvar-suite
+    trials: 500
+    simulated_periods: 19577998
+    cpu_seconds: 17.8
+  choices:
+  - chose: 'vpend-step/fpid: mean, trial 441'
+    validated_sets: 31
+    simulated_periods: 12181584
+    cpu_seconds: 9.9
+  reproduced: true
+  check: 'the re-run repeats the shipped trials: 13500 of 13500 cells to the bit,
+    every state and share of successes, the values within 0.0e+00 relative'
+  measured: 'python scripts/robust_retune.py --record-cost --jobs 1 --storage FRESH.db
+    --out OUT: both studies and the choice of every set of the plan, on 3af7502 (an
+    AMD EPYC with AVX-512, 2 cores, one study at a time); CPU-seconds: each process''s
+    own'

@@ -27,3 +27,33 @@ params:
   dither_frequency: 20.0
   dither_offset: 0.0
   dither_band: 0.2
+making_cost:
+  simulated_periods: 258823014
+  cpu_seconds: 288.7
+  search:
+    simulated_periods: 238349800
+    cpu_seconds: 263.3
+  choice:
+    simulated_periods: 20473214
+    cpu_seconds: 25.4
+  studies:
+  - study: pendubot-swingup/pendubot-fuzzy/swingup/s.t. swingup_time<=3/robust48-mean-suite
+    trials: 1500
+    simulated_periods: 117588781
+    cpu_seconds: 131.5
+  - study: pendubot-swingup/pendubot-fuzzy/swingup/s.t. swingup_time<=3/robust48-cvar-suite
+    trials: 1500
+    simulated_periods: 120761019
+    cpu_seconds: 131.8
+  choices:
+  - chose: 'pendubot-swingup/pendubot-fuzzy: cvar, trial 475'
+    validated_sets: 35
+    simulated_periods: 20473214
+    cpu_seconds: 25.4
+  reproduced: true
+  check: the re-run chose cvar, trial 475, its parameters within 1.4e-16 relative
+    of the shipped
+  measured: 'python scripts/robust_retune.py --record-cost --jobs 1 --storage FRESH.db
+    --out OUT: both studies and the choice of every set of the plan, on 3af7502 (an
+    AMD EPYC with AVX-512, 2 cores, one study at a time); CPU-seconds: each process''s
+    own; its reproduction check and choice again on 05a157e, the studies resumed'
