@@ -372,14 +372,15 @@ def make_catch_vec_env(
     base_env: EnvFactory = _default_env,
     random_starts: float = 0.0,
     worlds: TrainingWorlds | None = None,
+    action_rate: float = 0.0,
 ):
     """``n_envs`` monitored :class:`CatchEnv` copies (DummyVecEnv), optionally VecNormalize'd:
     :func:`fuzzygym.baselines.train.make_vec_env` with the catch in place of the action repeat
     (randomised ``worlds``: each episode in a world of their pool,
     :class:`~fuzzygym.baselines.worlds.RandomizedWorlds`, in place of ``base_env``)."""
     from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
-    from stable_baselines3.common.vec_env import VecNormalize
 
+    from fuzzygym.baselines.train import with_shaping
     from fuzzygym.baselines.vec_env import CountedPeriods
 
     spec = get_task(task)
@@ -394,7 +395,7 @@ def make_catch_vec_env(
         return CatchEnv(env, Catch(spec, catch_params), frame_skip, random_starts)
 
     venv = sb3_make_vec_env(make, n_envs=n_envs, seed=seed, monitor_kwargs={"info_keywords": ("is_success",)})
-    return VecNormalize(venv, **normalize) if normalize is not None else venv
+    return with_shaping(venv, spec, frame_skip, normalize, action_rate)
 
 
 def _catch_vec_env_factory(catch_params: dict[str, float], base_env: EnvFactory, random_starts: float = 0.0):
@@ -402,10 +403,22 @@ def _catch_vec_env_factory(catch_params: dict[str, float], base_env: EnvFactory,
     :func:`make_catch_vec_env` environments (``random_starts`` on the training copies only: the
     evaluation copy starts where the task starts)."""
 
-    def factory(task, features, frame_skip, n_envs, seed, normalize, batched, evaluation: bool, worlds):
+    def factory(
+        task, features, frame_skip, n_envs, seed, normalize, batched, *, evaluation, worlds, action_rate
+    ):
         starts = 0.0 if evaluation else random_starts
         return make_catch_vec_env(
-            task, features, frame_skip, n_envs, seed, normalize, catch_params, base_env, starts, worlds
+            task,
+            features,
+            frame_skip,
+            n_envs,
+            seed,
+            normalize,
+            catch_params,
+            base_env,
+            starts,
+            worlds,
+            action_rate,
         )
 
     return factory

@@ -34,6 +34,7 @@ RUN_KEYS = (
     "features",
     "frame_skip",
     "frame_stack",
+    "action_rate",
     "noise_type",
     "noise_std",
 )
@@ -98,6 +99,9 @@ def check(algo: str, entry: Any, where: str = "hyperparameters") -> dict[str, An
     skip = entry["frame_skip"]
     integer(f"{where}: frame_skip", skip, 1)
     integer(f"{where}: frame_stack", entry["frame_stack"], 1)
+    rate = entry.get("action_rate", 0.0)
+    if isinstance(rate, bool) or not isinstance(rate, (int, float)) or not math.isfinite(rate) or rate < 0:
+        raise ValueError(f"{where}: action_rate = {rate!r} must be a number >= 0 (a penalty per second)")
     if entry["features"] not in FEATURES:
         raise ValueError(f"{where}: features = {entry['features']!r}; choose one of {list(FEATURES)}")
     if not isinstance(entry["normalize"], (bool, Mapping)):

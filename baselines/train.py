@@ -295,13 +295,15 @@ def make_vec_env(
     normalize: dict[str, Any] | None,
     batched: bool = False,
     worlds: TrainingWorlds | None = None,
+    action_rate: float = 0.0,
 ):
     """``n_envs`` monitored copies of ``task`` as the policy sees them: SB3's DummyVecEnv, or with
     ``batched`` (on the analytic engine) :class:`fuzzygym.baselines.vec_env.BatchedVecEnv`, which
     equals it step for step and steps every copy in one compiled call. ``worlds``: where the
-    episodes run (default: the task's plant; :mod:`fuzzygym.baselines.worlds`)."""
+    episodes run (default: the task's plant; :mod:`fuzzygym.baselines.worlds`); ``action_rate``:
+    :class:`fuzzygym.baselines.shaping.ActionRatePenalty`'s weight (under the normalisation)."""
     from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
-    from stable_baselines3.common.vec_env import VecEnv, VecNormalize
+    from stable_baselines3.common.vec_env import VecEnv
 
     def make() -> gym.Env:
         env = PolicyFeatures(base_env(task, worlds), features)
@@ -327,9 +329,19 @@ def make_vec_env(
         venv = sb3_make_vec_env(
             make, n_envs=n_envs, seed=seed, monitor_kwargs={"info_keywords": monitor_keywords}
         )
-    if normalize is not None:
-        venv = VecNormalize(venv, **normalize)
-    return venv
+    return with_shaping(venv, get_task(task), frame_skip, normalize, action_rate)
+
+
+def with_shaping(venv, task, frame_skip: int, normalize: dict[str, Any] | None, action_rate: float = 0.0):
+    """``venv`` with the training's reward terms (:mod:`fuzzygym.baselines.shaping`) and then
+    VecNormalize, when the entry normalises."""
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    if action_rate:
+        from fuzzygym.baselines.shaping import ActionRatePenalty
+
+        venv = ActionRatePenalty(venv, action_rate, frame_skip * task.control_period)
+    return VecNormalize(venv, **normalize) if normalize is not None else venv
 
 
 def save_normalization(venv, path: Path) -> None:
@@ -441,9 +453,11 @@ def train(
     skip, batched = entry["frame_skip"], config.algo in ON_POLICY
     if vec_env_factory is None:
 
-        def vec_env_factory(task, features, skip, n_envs, seed, normalize, batched, evaluation, worlds):
-            return make_vec_env(task, features, skip, n_envs, seed, normalize, batched, worlds)
+        def vec_env_factory(task, features, skip, n_envs, seed, normalize, batched, **keywords):
+            keywords.pop("evaluation")
+            return make_vec_env(task, features, skip, n_envs, seed, normalize, batched, **keywords)
 
+    rate = float(entry.get("action_rate", 0.0))
     venv = vec_env_factory(
         task,
         entry["features"],
@@ -454,8 +468,9 @@ def train(
         batched,
         evaluation=False,
         worlds=worlds,
+        action_rate=rate,
     )
-    eval_env = vec_env_factory(
+    eval_env = vec_env_factory(  # wrapped as the training copies, so that VecNormalize syncs
         task,
         entry["features"],
         skip,
@@ -465,6 +480,7 @@ def train(
         batched,
         evaluation=True,
         worlds=TrainingWorlds(),
+        action_rate=rate,
     )
     if normalize is not None:
         eval_env.training, eval_env.norm_reward = False, False

@@ -134,3 +134,61 @@ def test_a_stacked_policy_acts_as_it_was_trained_and_its_batch_as_its_singles(ro
         single = controllers.run_episode(controllers.make("ppo", spec, model=model_dir), env, seed=seed)
         np.testing.assert_array_equal(trace.torque, single.torque)
         np.testing.assert_array_equal(trace.state, single.state)
+
+
+@pytest.mark.slow
+def test_a_robust_model_is_found_published_and_named_apart_from_the_nominal_one(
+    robust_run, tmp_path, monkeypatch
+):
+    import shutil
+
+    from fuzzygym.baselines import policy
+    from fuzzygym.baselines.publish import publish
+    from fuzzygym.leaderboard import protocol
+
+    runs, shipped = tmp_path / "runs", tmp_path / "models"
+    shutil.copytree(robust_run.model_dir, runs / TASK / "ppo" / "0")
+    monkeypatch.setattr(policy, "RUNS_MODELS_DIR", runs)
+    monkeypatch.setattr(policy, "REPO_MODELS_DIR", shipped)
+    assert policy.find_model(TASK, "ppo", robust=True) == runs / TASK / "ppo" / "0"
+    assert policy.find_model(TASK, "ppo") is None  # no nominal run, none shipped here
+    target = publish(runs / TASK / "ppo" / "0", models_dir=shipped)
+    assert target == shipped / TASK / "ppo-robust"
+    shutil.rmtree(runs)
+    assert policy.find_model(TASK, "ppo", robust=True) == target
+    name, values, provenance = protocol.resolve("ppo", TASK, "robust")
+    assert (name, values["model"]) == ("robust", str(target)) and provenance["worlds"]["kind"] == "suite"
+    with pytest.raises(ValueError, match="no trained ppo model .* --algo ppo$"):
+        protocol.resolve("ppo", TASK, "trained")
+
+
+def test_the_action_rate_penalty_charges_each_decisions_change_per_second():
+    from fuzzygym.baselines.shaping import ActionRatePenalty
+    from fuzzygym.baselines.vec_env import BatchedVecEnv
+
+    spec = get_task(TASK).replace(horizon=0.1)  # 5 decisions of 4 periods (0.02 s)
+    plain, shaped = (
+        BatchedVecEnv(spec, 2, "trig", 4),
+        ActionRatePenalty(BatchedVecEnv(spec, 2, "trig", 4), 10.0, 0.02),
+    )
+    for venv in (plain, shaped):
+        venv.seed(3)
+        venv.reset()
+    actions = np.array(
+        [[0.5, -0.2], [0.1, 0.3], [2.0, 0.3], [0.0, 0.0], [0.0, 1.0], [0.4, 0.4]], dtype=np.float32
+    )
+    previous, ended = np.zeros(2), []
+    for action in actions:
+        a = np.stack([action[:1], action[1:]])  # (2 copies, 1 actuator)
+        _, reward, done, _ = plain.step(a)
+        _, penalised, done_too, _ = shaped.step(a)
+        applied = np.clip(a[:, 0].astype(np.float64), -1, 1)
+        np.testing.assert_allclose(
+            reward - penalised, 10.0 * 0.02 * (applied - previous) ** 2, rtol=1e-5, atol=1e-7
+        )
+        assert np.array_equal(done, done_too)
+        previous = np.where(done, 0.0, applied)  # a new episode starts from no action
+        ended.append(bool(done.all()))
+    assert ended == [False, False, False, False, True, False]  # the 6th decision starts anew
+    with pytest.raises(ValueError, match="action_rate = -1"):
+        ActionRatePenalty(plain, -1.0, 0.02)
