@@ -46,21 +46,34 @@ REPO_MODELS_DIR = SHIPPED_MODELS_DIR
 RUNS_MODELS_DIR = Path("runs/models")
 
 
-def find_model(task: str, algo: str) -> Path | None:
-    """The model directory ``ppo``/``sac``/... uses on ``task`` when none is named, or ``None``."""
+ROBUST_SUFFIX = "-robust"  # models/<task>/<controller>-robust/: trained on the suite's worlds
+
+
+def is_robust(config: dict[str, Any]) -> bool:
+    """Whether a training configuration trained on randomised worlds (``--worlds suite``)."""
+    worlds = config.get("worlds") or {}
+    return isinstance(worlds, dict) and worlds.get("kind", "nominal") != "nominal"
+
+
+def find_model(task: str, algo: str, robust: bool = False) -> Path | None:
+    """The model directory ``ppo``/``sac``/... uses on ``task`` when none is named, or ``None``:
+    the newest finished run in ``runs/models/<task>/<algo>/``, else the shipped model. With
+    ``robust``, of the runs trained on the suite's worlds and ``models/<task>/<algo>-robust/``;
+    without, of the others and ``models/<task>/<algo>/``."""
     runs = RUNS_MODELS_DIR / task / algo
     finished = []
     if runs.is_dir():
-        for config in runs.glob("*/config.yaml"):
+        for config_path in runs.glob("*/config.yaml"):
             try:
-                status = (yaml.safe_load(config.read_text()) or {}).get("status")
+                config = yaml.safe_load(config_path.read_text()) or {}
             except yaml.YAMLError:
                 continue
-            if status == "finished":
-                finished.append(config.parent)
+            finished_run = isinstance(config, dict) and config.get("status") == "finished"
+            if finished_run and is_robust(config) == robust:
+                finished.append(config_path.parent)
     if finished:
         return max(finished, key=lambda p: (p / "config.yaml").stat().st_mtime)
-    shipped = REPO_MODELS_DIR / task / algo
+    shipped = REPO_MODELS_DIR / task / (algo + ROBUST_SUFFIX if robust else algo)
     return shipped if (shipped / "config.yaml").is_file() else None
 
 

@@ -17,7 +17,14 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from fuzzygym.baselines.policy import REPO_MODELS_DIR, PolicyController, load_policy_controller, model_files
+from fuzzygym.baselines.policy import (
+    REPO_MODELS_DIR,
+    ROBUST_SUFFIX,
+    PolicyController,
+    is_robust,
+    load_policy_controller,
+    model_files,
+)
 
 REFERENCE_FILE = "reference_actions.npz"
 
@@ -25,11 +32,12 @@ REFERENCE_FILE = "reference_actions.npz"
 def publish(run_dir: str | Path, models_dir: Path = REPO_MODELS_DIR) -> Path:
     """Copy the run in ``run_dir`` to ``models_dir/<task>/<controller>/`` (replacing what is
     there): ``<controller>`` is the run's ``controller`` (a caught swing-up's ``sac-lqr``) or else
-    its ``algo``."""
+    its ``algo``, and ``<controller>-robust`` for a run trained on the suite's worlds."""
     zip_path, directory, config = model_files(run_dir)
     if config.get("status") != "finished":
         raise ValueError(f"run {str(run_dir)!r} has not finished (status {config.get('status')!r})")
-    target = models_dir / config["task"] / config.get("controller", config["algo"])
+    name = config.get("controller", config["algo"]) + (ROBUST_SUFFIX if is_robust(config) else "")
+    target = models_dir / config["task"] / name
     if target.exists():
         shutil.rmtree(target)
     target.mkdir(parents=True)
@@ -151,8 +159,9 @@ def write_index(models_dir: Path = REPO_MODELS_DIR) -> Path:
     for config_path in sorted(models_dir.glob("*/*/config.yaml")):
         config = yaml.safe_load(config_path.read_text())
         score = config.get("evaluation", {})
+        name = config.get("controller", config["algo"]) + (" (suite's worlds)" if is_robust(config) else "")
         lines.append(
-            f"| `{config['task']}` | {config.get('controller', config['algo'])} | {config['timesteps']:,} "
+            f"| `{config['task']}` | {name} | {config['timesteps']:,} "
             f"| {config['hyperparams'].get('frame_skip', 1)} | {config.get('wall_seconds', 0):.0f} s "
             f"| {score.get('mean_return', float('nan')):.3f} ± {score.get('std_return', float('nan')):.3f} "
             f"| {score.get('success_rate', float('nan')):.0%} | `{config.get('command', '')}` |"

@@ -450,7 +450,7 @@ def rows_to_mark(task: TaskSpec, studies: Sequence[Study], learned: bool = True)
     set (:func:`fuzzygym.leaderboard.protocol.tuned_file`) or study (the classical baselines);
     with ``learned``, every learned policy with a trained model (``{"model": path}``)."""
     from fuzzygym import baselines, controllers
-    from fuzzygym.leaderboard.protocol import is_learned, tuned_file
+    from fuzzygym.leaderboard.protocol import LEARNED_LABELS, is_learned, tuned_file
 
     studied = {study.controller: study for study in studies}
     rows = []
@@ -460,10 +460,11 @@ def rows_to_mark(task: TaskSpec, studies: Sequence[Study], learned: bool = True)
         if name in studied:
             tuned = controllers.load_parameter_file(studied[name].tuned)
             rows += [_Row(name, "paper", "paper", {}), _Row(name, "tuned", "tuned", dict(tuned))]
-        elif is_learned(name):
-            model = baselines.find_model(task.name, name) if learned else None
-            if model is not None:
-                rows.append(_Row(name, "trained", "learned", {"model": str(model)}))
+        elif is_learned(name) and learned:
+            for label in LEARNED_LABELS:
+                model = baselines.find_model(task.name, name, robust=label == "robust")
+                if model is not None:
+                    rows.append(_Row(name, label, "learned", {"model": str(model)}))
         elif tuned_file(name, task.name) is None:
             rows.append(_Row(name, "paper", "classical", {}))
     return rows

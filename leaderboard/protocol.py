@@ -33,6 +33,8 @@ from fuzzygym.leaderboard.store import ResultRecord
 from fuzzygym.tuned import SHIPPED_TUNED_DIR
 
 NOMINAL_SEEDS = (0, 1, 2, 3, 4)
+# A learned row's label: trained on the nominal plant, or on the robustness suite's worlds.
+LEARNED_LABELS = ("trained", "robust")
 # Where "tuned" parameter sets are looked for, first match wins: the user's own tuning runs,
 # then the sets shipped with the repository (produced by scripts/tune.py, see tuned/README.md).
 TUNED_ROOTS = (Path("runs/tuned"), SHIPPED_TUNED_DIR)
@@ -59,7 +61,8 @@ def resolve(controller: str, task: str, params: str) -> tuple[str, dict[str, Any
     """``(name, values, provenance)`` of a parameter set: ``paper``, ``tuned`` or a file.
 
     A learned policy has no parameter set but a model: ``trained`` (the model found in
-    runs/models/ or models/, see :func:`fuzzygym.baselines.find_model`) or a model path.
+    runs/models/ or models/, see :func:`fuzzygym.baselines.find_model`), ``robust`` (the one
+    trained on the robustness suite's worlds) or a model path.
     """
     if is_learned(controller):
         return _resolve_model(controller, task, params)
@@ -83,21 +86,23 @@ def _resolve_model(controller: str, task: str, params: str) -> tuple[str, dict[s
     # Imported here: torch and SB3 load only when a learned row is evaluated.
     from fuzzygym.baselines.policy import find_model, model_files
 
-    if params == "trained":
-        path = find_model(task, controller)
+    if params in LEARNED_LABELS:
+        path = find_model(task, controller, robust=params == "robust")
         if path is None:
             how = f"scripts/train_baseline.py --task {task} --algo {controller.removesuffix('-lqr')}" + (
                 " --catch" if controller.endswith("-lqr") else ""
             )
-            raise ValueError(f"no trained {controller} model for {task}: run {how}")
+            how += " --worlds suite" if params == "robust" else ""
+            raise ValueError(f"no {params} {controller} model for {task}: run {how}")
     elif params in ("paper", "tuned"):
         raise ValueError(
-            f"{controller} is a learned policy: use params 'trained' or a model path, not {params!r}"
+            f"{controller} is a learned policy: use params 'trained', 'robust' or a model path,"
+            f" not {params!r}"
         )
     else:
         path = Path(params)
     _, _, config = model_files(path)
-    name = "trained" if params == "trained" else path.name
+    name = params if params in LEARNED_LABELS else path.name
     return name, {"model": str(path)}, config
 
 

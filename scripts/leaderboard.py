@@ -37,15 +37,16 @@ Group = tuple[str, str, tuple[str, ...], str]  # a controller's rows on one task
 
 def jobs_for_all(suite: str) -> list[tuple[str, str, str, str]]:
     from fuzzygym import baselines, controllers
-    from fuzzygym.leaderboard.protocol import is_learned, tuned_file
+    from fuzzygym.leaderboard.protocol import LEARNED_LABELS, is_learned, tuned_file
 
     jobs = []
     for name in controllers.registry.names():  # the lazily registered learned ones too
         cls = controllers.get_controller(name)
         for task in cls.supported_tasks:
-            if is_learned(name):  # a learned policy gets a row where a trained model exists
-                if baselines.find_model(task, name) is not None:
-                    jobs.append((name, task, "trained", suite))
+            if is_learned(name):  # a learned policy gets a row per trained model (nominal, robust)
+                for label in LEARNED_LABELS:
+                    if baselines.find_model(task, name, robust=label == "robust") is not None:
+                        jobs.append((name, task, label, suite))
                 continue
             jobs.append((name, task, "paper", suite))
             if tuned_file(name, task) is not None:
@@ -306,7 +307,7 @@ def figures_for(rows, folder: Path, traces: dict | None = None) -> dict[str, str
     from fuzzygym import controllers
     from fuzzygym.envs.tasks import get_task
     from fuzzygym.leaderboard import plots
-    from fuzzygym.leaderboard.protocol import resolve
+    from fuzzygym.leaderboard.protocol import LEARNED_LABELS, resolve
 
     run = dict(traces or {})
 
@@ -325,7 +326,7 @@ def figures_for(rows, folder: Path, traces: dict | None = None) -> dict[str, str
         task_rows = [row for row in rows if row["task"] == task]
         plotted = []
         for row in task_rows:
-            if row["params"] not in ("paper", "tuned", "trained"):
+            if row["params"] not in ("paper", "tuned", *LEARNED_LABELS):
                 continue  # a row evaluated from a named file: the file may be gone
             plotted.append((plots.row_label(row), seed_0(row["controller"], task, row["params"])))
         figures[f"{task}: responses"] = plots.step_responses(plotted, folder / f"{task}-responses.png", spec)
@@ -376,13 +377,19 @@ def pareto_plots(pareto: dict, folder: Path, docs: Path) -> dict:
 
 
 def write_docs(
-    rows, folder: Path, command: str, traces: dict | None = None, pareto: dict | None = None
+    rows,
+    folder: Path,
+    command: str,
+    traces: dict | None = None,
+    pareto: dict | None = None,
+    budget: dict | None = None,
 ) -> list[Path]:
     """docs/LEADERBOARD.md, docs/leaderboard.json (the rows as data, which ``show`` reads when
     there is no local store) and docs/leaderboard.html with their figures; the Markdown adds the
     board note of each task of the rows (``TaskSpec.board_note``). ``pareto`` (task -> its
     :class:`~fuzzygym.leaderboard.pareto.ParetoData`, :func:`pareto_data`): each such task's
-    section also gets its robust studies' Pareto plot and the marked rows' table."""
+    section also gets its robust studies' Pareto plot and the marked rows' table; ``budget`` (task
+    -> :class:`~fuzzygym.leaderboard.budget.BudgetData`) its one-axis plot and table."""
     from fuzzygym.envs.tasks import get_task
     from fuzzygym.leaderboard import report
     from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES
@@ -399,7 +406,13 @@ def write_docs(
         title: str(Path(path).resolve().relative_to(folder.resolve())) for title, path in figures.items()
     }
     pareto = pareto_plots(pareto, folder / "leaderboard", folder) if pareto else {}
-    text = report.markdown(rows, header, published=PUBLISHED_SCORES, figures=relative, pareto=pareto)
+    if budget:
+        from fuzzygym.leaderboard.budget import with_figures
+
+        budget = with_figures(budget, folder / "leaderboard", folder)
+    text = report.markdown(
+        rows, header, published=PUBLISHED_SCORES, figures=relative, pareto=pareto, budget=budget
+    )
     for task in sorted({row["task"] for row in rows}):
         note = get_task(task).board_note
         if note:
@@ -410,9 +423,15 @@ def write_docs(
         " section per task with its figures beside its table, and sortable columns.\n"
     )
     (folder / "LEADERBOARD.md").write_text(text)
-    (folder / "leaderboard.json").write_text(report.board_json(rows, header, pareto=pareto))
+    (folder / "leaderboard.json").write_text(report.board_json(rows, header, pareto=pareto, budget=budget))
     report.html(
-        rows, header, relative, folder / "leaderboard.html", published=PUBLISHED_SCORES, pareto=pareto
+        rows,
+        header,
+        relative,
+        folder / "leaderboard.html",
+        published=PUBLISHED_SCORES,
+        pareto=pareto,
+        budget=budget,
     )
     return [folder / "LEADERBOARD.md", folder / "leaderboard.json", folder / "leaderboard.html"]
 
@@ -578,7 +597,10 @@ def main(argv: list[str] | None = None) -> int:
                 # kernels again, which cost more than they share out (measured: 36 s here
                 # against 55 s with two workers, for three tasks' robust studies).
                 pareto = pareto_data(rows)
-                for path in write_docs(rows, Path(args.docs), command, traces, pareto):
+                from fuzzygym.leaderboard.budget import budget_for_rows
+
+                budget = budget_for_rows(rows)
+                for path in write_docs(rows, Path(args.docs), command, traces, pareto, budget):
                     print(f"wrote {path}")
     except ValueError as error:
         print(f"leaderboard.py: error: {one_line(error)}", file=sys.stderr)
