@@ -10,7 +10,9 @@
   Fig. 4.6 (filled contour or 3-D surface);
 * :func:`robustness_bars` - grouped bars of the leaderboard rows' robustness per category;
 * :func:`pareto_plot` - a robust study's trials, nominal headline against robustness, with its
-  front and the board's rows marked (:class:`~leaderboard.pareto.ParetoData`).
+  front and the board's rows marked (:class:`~leaderboard.pareto.ParetoData`);
+* :func:`budget_plot` - each approach's best-so-far nominal headline and validation robustness
+  against the control periods it simulated (:class:`~leaderboard.budget.BudgetData`).
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ from fuzzygym.controllers.adapter import EpisodeTrace  # noqa: E402
 from fuzzygym.envs.tasks import TaskSpec, get_task  # noqa: E402
 
 if TYPE_CHECKING:
+    from fuzzygym.leaderboard.budget import BudgetData
     from fuzzygym.leaderboard.pareto import ParetoData
 
 QMAX = 6.0
@@ -362,7 +365,58 @@ def pareto_plot(data: ParetoData, path: str | Path, title: str | None = None) ->
     return _save(fig, path)
 
 
+def budget_plot(data: BudgetData, path: str | Path, title: str | None = None) -> str:
+    """Two panels over the control periods an approach simulated (log scale): its incumbent's
+    nominal headline (top, log scale where the values span more than a decade) and its
+    robustness on the validation worlds (bottom), a step line per approach (solid: a robust
+    study, dashed: a training), its incumbents marked and, where known, its shipped row's whole
+    cost a vertical tick; the paper sets' validation robustness as dotted horizontal lines."""
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(9.0, 6.4), sharex=True)
+    colours = itertools.cycle(STUDY_COLOURS + OTHER_COLOURS)
+    headlines: list[float] = []
+    for curve in data.curves:
+        if not curve.points:
+            continue
+        colour = next(colours)
+        style = "-" if curve.kind == "tuned" else "--"
+        xs = [max(p.periods, 1) for p in curve.points]
+        right = max([*xs, curve.total or 0])
+        for ax, ys in (
+            (top, [p.headline for p in curve.points]),
+            (bottom, [p.robustness for p in curve.points]),
+        ):
+            ax.step([*xs, right], [*ys, ys[-1]], where="post", color=colour, ls=style, lw=1.4)
+            ax.plot(xs, ys, ls="none", marker="o", ms=3.5, color=colour)
+        if curve.total:
+            bottom.plot([curve.total], [curve.points[-1].robustness], marker="|", ms=14, color=colour)
+        bottom.plot([], [], color=colour, ls=style, marker="o", ms=3.5, label=curve.label)
+        headlines += [p.headline for p in curve.points if math.isfinite(p.headline) and p.headline > 0]
+    for k, (controller, point) in enumerate(sorted(data.paper.items())):
+        shade = OTHER_COLOURS[k % len(OTHER_COLOURS)]
+        bottom.axhline(
+            point.robustness,
+            color=shade,
+            ls=":",
+            lw=1.2,
+            label=f"{controller} (paper): {point.robustness:.2f}",
+        )
+    if headlines and max(headlines) / min(headlines) > 10:
+        top.set_yscale("log")
+    top.set_ylabel(f"best-so-far nominal {data.metric}\n(lower is better)")
+    bottom.set_ylabel(f"best-so-far robustness\non {data.validation}")
+    bottom.set_ylim(-0.04, 1.04)
+    bottom.set_xscale("log")
+    bottom.set_xlabel("simulated control periods (every episode of every world; log scale)")
+    for ax in (top, bottom):
+        ax.grid(True, alpha=0.3, which="both")
+    top.set_title(title or f"{data.task}: what each approach reached for the periods it simulated")
+    bottom.legend(loc="center left", bbox_to_anchor=(1.01, 1.0), fontsize=7.5, frameon=False)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
 __all__ = [
+    "budget_plot",
     "control_surface",
     "pareto_plot",
     "phase_portrait",

@@ -47,6 +47,7 @@ from fuzzygym.leaderboard.render._common import (
 )
 
 if TYPE_CHECKING:
+    from fuzzygym.leaderboard.budget import BudgetData
     from fuzzygym.leaderboard.pareto import ParetoData
 
 # A column of :func:`_numeric_table`: ``(header, tooltip, getter(row) -> (text, value),
@@ -460,6 +461,28 @@ def _pareto_html(sections: Sequence[ParetoData], base: Path, embed: bool) -> lis
     return parts
 
 
+def _budget_html(data: BudgetData | None, base: Path, embed: bool) -> list[str]:
+    """The one-axis comparison of tuning and training: what it shows, its table, its plot."""
+    if data is None:
+        return []
+    from fuzzygym.leaderboard.render._markdown import budget_cells, budget_description
+
+    head, body = budget_cells(data)
+    parts = [
+        '<h3 class="pareto">One axis: what tuning and training reached for the periods they simulated</h3>',
+        f'<p class="pareto">{_e(budget_description(data))}</p>',
+        '<div class="scroll"><table class="leaderboard budget"><thead><tr>',
+        "".join(f"<th>{_e(h)}</th>" for h in head),
+        "</tr></thead><tbody>",
+    ]
+    parts += ["<tr>" + "".join(f"<td>{_e(cell)}</td>" for cell in row) + "</tr>" for row in body]
+    parts.append("</tbody></table></div>")
+    if data.figure:
+        title = f"{data.task}: robustness against simulated periods"
+        parts += ['<div class="figs pareto">', _figure_html(title, data.figure, base, embed), "</div>"]
+    return parts
+
+
 def _published_html(task_rows: Sequence[Row], published: Mapping[str, Mapping[str, float]]) -> list[str]:
     parts = [
         "<h3>RealAIGym Pendubot: published scores beside ours</h3>",
@@ -530,6 +553,7 @@ def html(
     embed: bool = False,
     title: str = "fuzzygym leaderboard",
     pareto: Mapping[str, Sequence[ParetoData]] | None = None,
+    budget: Mapping[str, BudgetData] | None = None,
 ) -> str:
     """Write the leaderboard as one static HTML page to ``path`` and return the path.
 
@@ -551,7 +575,9 @@ def html(
 
     ``pareto`` (task -> :class:`~fuzzygym.leaderboard.pareto.ParetoData` of its robust studies,
     ``figure`` the plot's path relative to the page) adds to that task's section the marked
-    rows' table beside the Pareto plot; a task without one has none.
+    rows' table beside the Pareto plot; a task without one has none. ``budget`` (task ->
+    :class:`~fuzzygym.leaderboard.budget.BudgetData`) adds the one-axis comparison of tuning and
+    training, its table and plot.
     """
     path = Path(path)
     header = header or {}
@@ -620,6 +646,7 @@ def html(
                 parts.append("</div>")
             parts.append("</div>")
         parts += _pareto_html((pareto or {}).get(task) or [], path.parent, embed)
+        parts += _budget_html((budget or {}).get(task), path.parent, embed)
         parts += _engine_html(task_rows)
         boards = published_boards(task, published)
         if boards:

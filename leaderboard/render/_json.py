@@ -5,6 +5,7 @@ NaN and infinities are written as ``null``, numpy scalars as numbers.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -41,13 +42,17 @@ BOARD_FORMAT = "fuzzygym-leaderboard"
 
 
 def board_json(
-    rows: Sequence[Row], header: Mapping[str, Any], pareto: Mapping[str, Sequence[Any]] | None = None
+    rows: Sequence[Row],
+    header: Mapping[str, Any],
+    pareto: Mapping[str, Sequence[Any]] | None = None,
+    budget: Mapping[str, Any] | None = None,
 ) -> str:
     """The committed board as data: ``{"format", "version", "header", "rows"}``, the rows as
     :func:`json_rows` writes them (``show`` reads it back with :func:`load_board`); with
     ``pareto`` (task -> :class:`~fuzzygym.leaderboard.pareto.ParetoData`), also ``"pareto"``:
     per task the robust studies' trade-off as :func:`fuzzygym.leaderboard.pareto.to_json` has it
-    (their fronts and the marked rows)."""
+    (their fronts and the marked rows); with ``budget`` (task ->
+    :class:`~fuzzygym.leaderboard.budget.BudgetData`), ``"budget"``: each approach's incumbents."""
     data: dict[str, Any] = {
         "format": BOARD_FORMAT,
         "version": 1,
@@ -58,6 +63,8 @@ def board_json(
         from fuzzygym.leaderboard.pareto import to_json
 
         data["pareto"] = _jsonable({task: [to_json(d) for d in items] for task, items in pareto.items()})
+    if budget:
+        data["budget"] = _jsonable({task: dataclasses.asdict(item) for task, item in budget.items()})
     return json.dumps(data, indent=1, allow_nan=False, sort_keys=False) + "\n"
 
 

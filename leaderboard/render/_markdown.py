@@ -35,6 +35,7 @@ from fuzzygym.leaderboard.render._common import (
 )
 
 if TYPE_CHECKING:
+    from fuzzygym.leaderboard.budget import BudgetData
     from fuzzygym.leaderboard.pareto import ParetoData
 
 
@@ -178,12 +179,78 @@ def _pareto_section(sections: Sequence[ParetoData]) -> list[str]:
     return lines
 
 
+def budget_cells(data: BudgetData) -> tuple[list[str], list[list[str]]]:
+    """The head and body of a task's one-axis table (shared with the HTML page): per approach
+    its last incumbent's nominal headline and validation robustness, the periods it took to
+    reach it and its shipped row's whole cost, and the periods it took to reach each paper
+    set's validation robustness ("never" where it did not)."""
+    from fuzzygym.leaderboard.budget import periods_to_reach
+
+    papers = sorted(data.paper.items())
+    head = [
+        "approach",
+        f"nominal {data.metric}",
+        "validation robustness",
+        "periods to it",
+        "whole cost (periods)",
+    ] + [f"periods to {controller} (paper)'s {point.robustness:.2f}" for controller, point in papers]
+    body = []
+    for curve in data.curves:
+        if not curve.points:
+            continue
+        last = curve.points[-1]
+        reached = [periods_to_reach(curve, point.robustness) for _, point in papers]
+        body.append(
+            [
+                curve.label,
+                fmt_value(last.headline),
+                fmt_fraction(last.robustness),
+                _periods(last.periods),
+                _periods(curve.total),
+            ]
+            + [_periods(p) if p is not None else "never" for p in reached]
+        )
+    return head, body
+
+
+def _periods(count: int | None) -> str:
+    return fmt_periods({"periods": count})
+
+
+def budget_description(data: BudgetData) -> str:
+    return (
+        "Each approach's incumbent (what it would ship if stopped there: a robust study's saved"
+        " set so far, a training's chosen checkpoint so far) after the control periods it had"
+        " simulated, scored on the board's nominal seeds and on the validation worlds"
+        f" ({data.validation}), which neither a study nor a training saw; the paper sets on the"
+        " same worlds for reference."
+    )
+
+
+def _budget_section(data: BudgetData | None) -> list[str]:
+    if data is None:
+        return []
+    head, body = budget_cells(data)
+    lines = [
+        "",
+        "### One axis: what tuning and training reached for the periods they simulated",
+        "",
+        md_escape(budget_description(data)),
+        "",
+    ]
+    lines += _md_table([md_escape(h) for h in head], [[md_escape(c) for c in row] for row in body])
+    if data.figure:
+        lines += ["", _md_image(f"{data.task}: robustness against simulated periods", data.figure)]
+    return lines
+
+
 def markdown(
     rows: Sequence[Row],
     header: Mapping[str, Any] | None = None,
     published: Mapping[str, Mapping[str, float]] | None = None,
     figures: Mapping[str, str] | None = None,
     pareto: Mapping[str, Sequence[ParetoData]] | None = None,
+    budget: Mapping[str, BudgetData] | None = None,
 ) -> str:
     """The leaderboard as Markdown: the header, then one section per task. The section of a
     task that declares a RealAIGym board among its ``peer_scores`` also ranks that board's
@@ -194,7 +261,9 @@ def markdown(
     (title -> path) whose title starts with ``"<task>: "`` close that task's section; the others
     follow under "Figures". ``pareto`` (task -> :class:`~fuzzygym.leaderboard.pareto.ParetoData`
     of its robust studies, with ``figure`` the plot's path) adds to a task's section its robust
-    studies' trade-off: the marked rows' table and the plot; a task without one has none."""
+    studies' trade-off: the marked rows' table and the plot; a task without one has none.
+    ``budget`` (task -> :class:`~fuzzygym.leaderboard.budget.BudgetData`) adds the one-axis
+    comparison of tuning and training: its table and plot."""
     published = PUBLISHED_SCORES if published is None else published
     per_task, other_figures = figures_by_task(figures, tasks_of(rows))
     header = header or {}
@@ -247,6 +316,7 @@ def markdown(
         for fig_title, src in per_task[task].items():
             lines += ["", _md_image(fig_title, src)]
         lines += _pareto_section((pareto or {}).get(task) or [])
+        lines += _budget_section((budget or {}).get(task))
     if other_figures:
         lines += ["", "## Figures"]
         for fig_title, src in other_figures.items():
