@@ -161,9 +161,11 @@ class Catch:
 class CatchEnv(gym.Wrapper):
     """The environment as the policy of a caught swing-up sees it (module docstring).
 
-    Wraps a :class:`~fuzzygym.baselines.features.PolicyFeatures` environment; ``frame_skip``
-    replaces :class:`~fuzzygym.baselines.features.ActionRepeat`. ``info["lqr_steps"]``: the
-    control periods the LQR acted in this transition. ``random_starts``: the fraction of
+    Wraps the task's environment, under the policy's
+    :class:`~fuzzygym.baselines.features.PolicyFeatures`: the switch and the LQR read the state
+    the observation gives, as :class:`CaughtPolicy` does (in a perturbed world the measured
+    one); ``frame_skip`` replaces :class:`~fuzzygym.baselines.features.ActionRepeat`.
+    ``info["lqr_steps"]``: the control periods the LQR acted in this transition. ``random_starts``: the fraction of
     episodes (reset without a ``state``) that start from a random state instead of the task's
     (angles uniform on the circle, velocities uniform in +-2 rad/s): exploration for training,
     where hanging still is a local optimum of the reward (joint 2's error is zero there).
@@ -186,8 +188,12 @@ class CatchEnv(gym.Wrapper):
             options = {"state": np.concatenate([angles, self._rng.uniform(-2.0, 2.0, d)])}
         obs, info = self.env.reset(seed=seed, options=options)
         self.catch.reset()
-        self._state = np.asarray(info["state"], dtype=np.float64)
+        self._state = self._measured(obs)
         return obs, info
+
+    def _measured(self, observation: np.ndarray) -> np.ndarray:
+        """The state the observation gives, as the controller reads it."""
+        return np.asarray(observation[: 2 * self.catch.task.n_dof], dtype=np.float64)
 
     def _lqr_action(self) -> np.ndarray:
         return np.clip(self.catch.torque(self._state) / self.limit, -1.0, 1.0).astype(np.float32)
@@ -206,7 +212,7 @@ class CatchEnv(gym.Wrapper):
             else:
                 break
             obs, reward, terminated, truncated, info = self.env.step(applied)
-            self._state = np.asarray(info["state"], dtype=np.float64)
+            self._state = self._measured(obs)
             total += float(reward)
             if terminated or truncated:
                 if truncated and self.catch.active:  # held to the horizon: nothing left to earn
@@ -391,8 +397,8 @@ def make_catch_vec_env(
         inner = (
             base_env(task) if randomized is None else RandomizedWorlds(spec, pool, randomized.nominal_share)
         )
-        env = PolicyFeatures(CountedPeriods(inner), features)
-        return CatchEnv(env, Catch(spec, catch_params), frame_skip, random_starts)
+        caught = CatchEnv(CountedPeriods(inner), Catch(spec, catch_params), frame_skip, random_starts)
+        return PolicyFeatures(caught, features)
 
     venv = sb3_make_vec_env(make, n_envs=n_envs, seed=seed, monitor_kwargs={"info_keywords": ("is_success",)})
     return with_shaping(venv, spec, frame_skip, normalize, action_rate)

@@ -51,19 +51,21 @@ def test_catch_env_runs_the_lqr_to_the_horizon_as_one_transition_with_the_env_re
     task = "realaigym-pendubot"
     catch = default_catch(task)
     start = near_goal(catch, 0.1)
-    env = CatchEnv(PolicyFeatures(FuzzyGymEnv(task, horizon=2.0), "trig"), catch, frame_skip=5)
+    env = PolicyFeatures(CatchEnv(FuzzyGymEnv(task, horizon=2.0), catch, frame_skip=5), "trig")
     env.reset(seed=0, options={"state": start})
     obs, reward, terminated, truncated, info = env.step(np.array([1.0], dtype=np.float32))
     assert terminated and not truncated  # held to the horizon: nothing is bootstrapped
     assert info["lqr_steps"] == env.unwrapped.task.horizon_steps
     assert info["is_success"]
-    # the same episode with the LQR alone, on the plain environment: the same rewards
+    # the same episode with the LQR alone, on the plain environment, reading the observation's
+    # state as the controller does: the same rewards
     plain = FuzzyGymEnv(task, horizon=2.0)
-    _, info = plain.reset(seed=0, options={"state": start})
+    seen, _ = plain.reset(seed=0, options={"state": start})
     limit, total, done = np.asarray(plain.task.torque_limit), 0.0, False
     while not done:
-        action = np.clip(catch.torque(info["state"]) / limit, -1, 1).astype(np.float32)
-        _, r, term, trunc, info = plain.step(action)
+        state = np.asarray(seen[:4], dtype=np.float64)
+        action = np.clip(catch.torque(state) / limit, -1, 1).astype(np.float32)
+        seen, r, term, trunc, info = plain.step(action)
         total, done = total + r, term or trunc
     assert reward == pytest.approx(total, rel=1e-12)
     assert obs.shape == PolicyFeatures(plain, "trig").observation_space.shape
@@ -71,7 +73,7 @@ def test_catch_env_runs_the_lqr_to_the_horizon_as_one_transition_with_the_env_re
 
 @pytest.mark.parametrize("task", TASKS)
 def test_catch_env_outside_the_basin_is_the_action_repeat(task):
-    ours = CatchEnv(PolicyFeatures(FuzzyGymEnv(task), "trig"), default_catch(task), frame_skip=4)
+    ours = PolicyFeatures(CatchEnv(FuzzyGymEnv(task), default_catch(task), frame_skip=4), "trig")
     theirs = ActionRepeat(PolicyFeatures(FuzzyGymEnv(task), "trig"), 4)
     a, _ = ours.reset(seed=3)
     b, _ = theirs.reset(seed=3)
@@ -85,7 +87,7 @@ def test_catch_env_outside_the_basin_is_the_action_repeat(task):
 
 def test_random_starts_draw_training_starts_and_leave_a_named_state_alone():
     task = "pendubot-swingup"
-    env = CatchEnv(PolicyFeatures(FuzzyGymEnv(task), "trig"), default_catch(task), 4, random_starts=1.0)
+    env = CatchEnv(FuzzyGymEnv(task), default_catch(task), 4, random_starts=1.0)
     _, first = env.reset(seed=5)
     _, again = env.reset(seed=5)
     _, other = env.reset()
@@ -94,7 +96,7 @@ def test_random_starts_draw_training_starts_and_leave_a_named_state_alone():
     assert not np.allclose(other["state"], first["state"]) and np.all(np.abs(other["state"][2:]) <= 2.0)
     _, named = env.reset(seed=5, options={"state": [0.1, 0.0, 0.0, 0.0]})
     np.testing.assert_array_equal(named["state"], [0.1, 0.0, 0.0, 0.0])
-    plain = CatchEnv(PolicyFeatures(FuzzyGymEnv(task), "trig"), default_catch(task), 4)
+    plain = CatchEnv(FuzzyGymEnv(task), default_catch(task), 4)
     np.testing.assert_array_equal(plain.reset(seed=5)[1]["state"], get_task(task).initial_state)
 
 
