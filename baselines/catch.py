@@ -165,10 +165,11 @@ class CatchEnv(gym.Wrapper):
     :class:`~fuzzygym.baselines.features.PolicyFeatures`: the switch and the LQR read the state
     the observation gives, as :class:`CaughtPolicy` does (in a perturbed world the measured
     one); ``frame_skip`` replaces :class:`~fuzzygym.baselines.features.ActionRepeat`.
-    ``info["lqr_steps"]``: the control periods the LQR acted in this transition. ``random_starts``: the fraction of
-    episodes (reset without a ``state``) that start from a random state instead of the task's
-    (angles uniform on the circle, velocities uniform in +-2 rad/s): exploration for training,
-    where hanging still is a local optimum of the reward (joint 2's error is zero there).
+    ``info["lqr_steps"]``: the control periods the LQR acted in this transition.
+    ``random_starts``: the fraction of episodes (reset without a ``state``) that start from a
+    random state instead of the task's (angles uniform on the circle, velocities uniform in
+    +-2 rad/s): exploration for training, where hanging still is a local optimum of the reward
+    (joint 2's error is zero there).
     """
 
     def __init__(self, env: gym.Env, catch: Catch, frame_skip: int = 1, random_starts: float = 0.0):
