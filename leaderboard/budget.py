@@ -31,7 +31,7 @@ from typing import Any
 
 import yaml
 
-PARAM_PREFIX = "param:"
+from fuzzygym.tuners.report import PARAM_PREFIX
 
 
 @dataclass(frozen=True)

@@ -117,7 +117,17 @@ def test_the_trials_table_has_one_row_per_trial_the_values_and_every_metric(mult
     header, body = rows[0], rows[1:]
     names = sorted({k for t in study.trials for k in t.user_attrs.get("metrics", {})})
     assert "itae" in names and "effort" in names
-    assert header == ["number", "state", "value_0", "value_1", "periods", *(f"metric:{n}" for n in names)]
+    params = sorted(study.trials[0].params)
+    assert len(params) == 13  # fpid on the DR-106: every searched parameter, its value exactly
+    assert header == [
+        "number",
+        "state",
+        "value_0",
+        "value_1",
+        "periods",
+        *(f"param:{n}" for n in params),
+        *(f"metric:{n}" for n in names),
+    ]
     assert len(body) == len(study.trials) == 40
     assert [int(r[0]) for r in body] == list(range(40))
     horizon = get_task("dr106-step").horizon_steps
@@ -126,6 +136,7 @@ def test_the_trials_table_has_one_row_per_trial_the_values_and_every_metric(mult
         assert [float(v) for v in row[2:4]] == list(trial.values)
         cells = dict(zip(header, row))
         assert int(cells["periods"]) == trial.user_attrs["periods"]
+        assert {n: float(cells[f"param:{n}"]) for n in params} == trial.params
         assert 0 < trial.user_attrs["periods"] <= horizon
         assert float(cells["metric:itae"]) == trial.user_attrs["metrics"]["itae"] == trial.values[0]
         for name in names:

@@ -29,7 +29,8 @@ def test_the_shipped_dr106_fpid_study_repeats_its_first_two_batches(tmp_path, lo
     liar: 50 trials, each on the nominal plant and 48 worlds, against the shipped table."""
     shipped = SHIPPED_TUNED_DIR / "dr106-step" / "fpid.yaml"
     result = load_script("tuned_recheck").recheck(shipped, 50, RTOL, tmp_path)
-    assert result["rows"] == 50 and result["cells"] == 50 * 57
+    # number, state, value_0, periods, its 13 parameters and 54 metrics
+    assert result["rows"] == 50 and result["cells"] == 50 * 71
     assert result["matches"], result["beyond"]
 
 

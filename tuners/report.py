@@ -49,20 +49,23 @@ def trials_path(task: str, controller: str, root: Path = TUNED_DIR) -> Path:
 
 
 PERIODS_COLUMN = "periods"
+PARAM_PREFIX = "param:"  # a searched parameter's column in the trials table
 
 
 def write_trials_csv(study: optuna.Study, path: Path) -> Path:
     """One row per trial of ``study``: ``number,state,value_0[,value_1...]``, ``periods`` (the
     control periods the trial simulated, its user attribute: a pruned trial's up to where it
     stopped; empty for a trial that ran none, failed over the budget or aborted, or that predates
-    the attribute), then ``metric:<name>`` for every name in any trial's ``user_attrs["metrics"]``
-    (sorted; an empty cell where a trial lacks it, and empty values for a trial that has none,
-    pruned or failed). Robust studies record there the nominal metrics and
+    the attribute), ``param:<name>`` for every searched parameter (sorted; the trial's value,
+    exactly: what its set was), then ``metric:<name>`` for every name in any trial's
+    ``user_attrs["metrics"]`` (sorted; an empty cell where a trial lacks it, and empty values for
+    a trial that has none, pruned or failed). Robust studies record there the nominal metrics and
     ``robustness``/``robustness_<category>``. Every cell is a function of the study's settings
     (its CPU time is not in the table: a re-run compares cell by cell).
     """
     trials = sorted(study.get_trials(deepcopy=False), key=lambda t: t.number)
     n_values = len(study.directions)
+    params = sorted({str(k) for t in trials for k in t.params})
     names = sorted({str(k) for t in trials for k in (t.user_attrs.get("metrics") or {})})
     with path.open("w", newline="") as handle:
         writer = csv.writer(handle)
@@ -72,6 +75,7 @@ def write_trials_csv(study: optuna.Study, path: Path) -> Path:
                 "state",
                 *(f"value_{i}" for i in range(n_values)),
                 PERIODS_COLUMN,
+                *(f"{PARAM_PREFIX}{n}" for n in params),
                 *(f"metric:{n}" for n in names),
             ]
         )
@@ -80,7 +84,10 @@ def write_trials_csv(study: optuna.Study, path: Path) -> Path:
             values = (values + [""] * n_values)[:n_values]
             metrics = t.user_attrs.get("metrics") or {}
             periods = t.user_attrs.get("periods", "")
-            writer.writerow([t.number, t.state.name, *values, periods, *(metrics.get(n, "") for n in names)])
+            searched = [t.params.get(n, "") for n in params]
+            writer.writerow(
+                [t.number, t.state.name, *values, periods, *searched, *(metrics.get(n, "") for n in names)]
+            )
     return path
 
 
