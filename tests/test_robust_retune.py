@@ -204,3 +204,30 @@ def test_what_made_a_set_sums_its_studies_and_choices_and_a_stage_is_kept_in_its
     first, second = [e for e in plan if e["task"] == "pendubot-swingup"]
     assert script.stage_target(first, plan) == ROOT / second["base"]
     assert script.stage_target(second, plan) == ROOT / "tuned" / "pendubot-swingup" / "pendubot-fuzzy.yaml"
+
+
+def test_every_shipped_set_says_what_made_it_and_its_table_adds_up():
+    """Each shipped set's making_cost: its studies and choices summed, measured on a re-run that
+    repeated the shipped trials; the saved study's own periods, beside its trials, are its
+    trials table's periods column summed (every trial's, in trial order: the best-so-far figure's
+    x axis)."""
+    import csv
+
+    from fuzzygym.tuners.report import merge_making_cost
+
+    tables = 0
+    for path in sorted((ROOT / "tuned").glob("*/*.yaml")):
+        data = yaml.safe_load(path.read_text())
+        block = data["making_cost"]
+        assert merge_making_cost(data)["making_cost"] == block, path  # the sums are the entries'
+        assert block["reproduced"] is True and block["simulated_periods"] > 0 and block["cpu_seconds"] > 0
+        assert sum(s["trials"] for s in block["studies"]) >= data["trials"], path
+        table = path.with_suffix("").with_suffix(".trials.csv")
+        if table.is_file():
+            with table.open(newline="") as handle:
+                periods = [int(row["periods"]) for row in csv.DictReader(handle)]
+            assert len(periods) == data["trials"] and sum(periods) == data["simulated_periods"], path
+            (study,) = [s for s in block["studies"] if s["study"] == data["study"]]
+            assert study["simulated_periods"] == data["simulated_periods"]
+            tables += 1
+    assert tables == 16
