@@ -94,7 +94,7 @@ from fuzzygym.controllers.lqr import (
 from fuzzygym.controllers.registry import register
 from fuzzygym.envs.tasks import TaskSpec, get_task
 
-SUPPORTED = ("pendubot-swingup", "realaigym-pendubot")
+SUPPORTED = ("pendubot-swingup", "realaigym-pendubot", "realaigym-pendubot-a0")
 DEFAULTS: dict[str, dict[str, float]] = {
     "pendubot-swingup": {"rho": 10.0, "release": 3.0},
     "realaigym-pendubot": {"rho": 10.0, "release": 3.0},
@@ -478,10 +478,12 @@ def train_catch(
     if not 0.0 <= random_starts <= 1.0:
         raise ValueError(f"random_starts = {random_starts!r} must be a fraction in [0, 1]")
     factory = _catch_vec_env_factory(values, base_env, random_starts)
-    result = train(replace(config, score=False), vec_env_factory=factory)
+    described = {"controller": name, "catch": values, "random_starts": random_starts}
+    result = train(
+        replace(config, score=False), vec_env_factory=factory, controller=name, described=described
+    )
     directory = result.model_dir
     settings = yaml.safe_load((directory / "config.yaml").read_text())
-    settings.update(controller=name, catch=values, random_starts=random_starts)
     ctrl = CAUGHT_CONTROLLERS[name](spec, model=result.model_path)
     score = evaluate_returns(ctrl, config.seed, score_episodes or config.eval_episodes)
     settings["evaluation"] = score

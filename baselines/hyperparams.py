@@ -51,9 +51,11 @@ def algorithm_class(algo: str):
     return getattr(stable_baselines3, algo.upper())
 
 
-def load(algo: str, task: str, path: str | Path | None = None) -> dict[str, Any]:
+def load(algo: str, task: str, path: str | Path | None = None, worlds: str = "nominal") -> dict[str, Any]:
     """The hyperparameters of ``algo`` on ``task``: the task's entry of ``path`` (default
-    ``baselines/hyperparams/<algo>.yml``), else its ``default`` entry, checked."""
+    ``baselines/hyperparams/<algo>.yml``), else its ``default`` entry, checked. Training on
+    other ``worlds`` (``suite``: :mod:`fuzzygym.baselines.worlds`) takes the entry
+    ``<task>/<worlds>`` where the file has one."""
     if algo not in ALGORITHMS:
         raise ValueError(f"algo = {algo!r}; choose one of {list(ALGORITHMS)}")
     path = Path(path) if path is not None else HYPERPARAMS_DIR / f"{algo}.yml"
@@ -69,7 +71,8 @@ def load(algo: str, task: str, path: str | Path | None = None) -> dict[str, Any]
         raise ValueError(f"hyperparameter file {str(path)!r} cannot be read: {error}") from None
     if not isinstance(table, Mapping):
         raise ValueError(f"hyperparameter file {str(path)!r} must map task names to settings")
-    entry = table.get(task, table.get("default"))
+    entry = table.get(f"{task}/{worlds}") if worlds != "nominal" else None
+    entry = entry if entry is not None else table.get(task, table.get("default"))
     if entry is None:
         raise ValueError(f"{str(path)!r} has no entry for task {task!r} and no 'default' entry")
     return check(algo, entry, where=f"{path.name}[{task}]")

@@ -151,7 +151,7 @@ class TrainConfig:
             check_writable(Path(self.save_dir), "save directory")
         else:
             check_writable(Path(self.run_dir), "run directory")
-        entry = hp.load(self.algo, task, self.hyperparams_file)
+        entry = hp.load(self.algo, task, self.hyperparams_file, self.worlds)
         entry = hp.check(self.algo, {**entry, **self.overrides}, where=f"{self.algo} on {task}")
         timesteps = self.timesteps if self.timesteps is not None else int(entry.get("n_timesteps", 100_000))
         timesteps = integer("timesteps", timesteps, 1)
@@ -409,7 +409,11 @@ def versions() -> dict[str, str]:
 
 
 def train(
-    config: TrainConfig, after_eval=None, vec_env_factory=None, controller: str | None = None
+    config: TrainConfig,
+    after_eval=None,
+    vec_env_factory=None,
+    controller: str | None = None,
+    described: dict[str, Any] | None = None,
 ) -> TrainResult:
     """Train, save, evaluate. ``after_eval``: an SB3 callback run after each of EvalCallback's
     evaluations (its ``parent`` is the EvalCallback; returning ``False`` stops training — the
@@ -419,7 +423,8 @@ def train(
     the evaluation copy): rl-baselines3-zoo's env wrapper hook (a caught swing-up's
     :func:`fuzzygym.baselines.catch.train_catch` wraps its environments so). ``controller``: the
     controller a checkpoint is validated as (default: the algorithm's policy; ``sac-lqr`` for
-    a caught swing-up).
+    a caught swing-up); ``described``: what ``config.yaml`` adds about the run (a caught swing-up's
+    ``controller`` and ``catch``, which its checkpoints carry too).
 
     ``config.yaml`` records what the training cost: ``simulated_periods`` (the control periods
     its training copies simulated) and ``cpu_seconds`` (this process's CPU time in ``learn``,
@@ -447,6 +452,7 @@ def train(
         "command": config.command,
         "versions": versions(),
         "status": "running",
+        **(described or {}),
     }
     _write_config(model_dir, settings)
 

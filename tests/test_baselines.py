@@ -22,7 +22,7 @@ from fuzzygym import controllers
 from fuzzygym.baselines import hyperparams as hp
 from fuzzygym.baselines.features import PolicyFeatures
 from fuzzygym.baselines.optimize import OptimizeConfig, optimize
-from fuzzygym.baselines.policy import REPO_MODELS_DIR
+from fuzzygym.baselines.policy import REPO_MODELS_DIR, ROBUST_SUFFIX
 from fuzzygym.baselines.train import TrainConfig, evaluate_returns, train
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import get_task
@@ -180,7 +180,7 @@ def test_a_missing_corrupt_or_foreign_model_is_refused_with_a_clear_error(traine
         controllers.make("ppo", "pendubot-swingup", model=trained.model_dir)
     with pytest.raises(ValueError, match="is a ppo model, not sac"):
         controllers.make("sac", TASK, model=trained.model_dir)
-    with pytest.raises(ValueError, match="use params 'trained' or a model path"):
+    with pytest.raises(ValueError, match="use params 'trained', 'robust' or a model path"):
         protocol.evaluate("ppo", TASK, params="paper")
 
 
@@ -665,6 +665,7 @@ def test_the_leaderboard_has_a_row_for_every_shipped_model(load_script):
     shipped = [(p.parent.name, p.parent.parent.name) for p in REPO_MODELS_DIR.glob("*/*/config.yaml")]
     assert set(SHIPPED_MODELS) <= {(task, name) for name, task in shipped}
     assert ("sac-lqr", "realaigym-pendubot") in shipped  # the caught swing-ups (lazily registered) too
-    for name, task in shipped:
-        assert (name, task, "trained", "robust") in jobs
+    for name, task in shipped:  # <controller>-robust: the one trained on the suite's worlds
+        controller = name.removesuffix(ROBUST_SUFFIX)
+        assert (controller, task, "robust" if controller != name else "trained", "robust") in jobs
     assert not [job for job in jobs if job[0] == "ppo" and job[2] != "trained"]  # no paper set

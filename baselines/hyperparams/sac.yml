@@ -101,3 +101,23 @@ realaigym-pendubot:
   policy_kwargs:
     net_arch: [128, 128]
     activation_fn: relu
+
+realaigym-pendubot-a0:
+  # As realaigym-pendubot (design A.0: the v1 board's plant).
+  n_timesteps: !!float 6e4
+  frame_skip: 5
+  policy: MlpPolicy
+  n_envs: 1
+  normalize: false
+  features: trig
+  learning_rate: !!float 1e-3
+  buffer_size: 300000
+  learning_starts: 2000
+  batch_size: 256
+  tau: 0.02
+  gamma: 0.99
+  train_freq: 8
+  gradient_steps: 8
+  policy_kwargs:
+    net_arch: [128, 128]
+    activation_fn: relu
