@@ -116,6 +116,12 @@ class TrainConfig:
     validation_worlds: int = option(
         VALIDATION_WORLDS, "worlds of each validation (default: %(default)s)", type=int
     )
+    init_from: str | None = option(
+        None,
+        "start from this trained model's weights and normalisation (a model directory of the same"
+        " task, algorithm and inputs); its training's periods and CPU-seconds count in this run's",
+        flag="--init-from",
+    )
 
     def training_worlds(self) -> TrainingWorlds:
         """The worlds of the training episodes, checked."""
@@ -507,12 +513,18 @@ def train(
         tensorboard_log=str(model_dir / "tensorboard") if config.tensorboard else None,
         **hp.algorithm_kwargs(entry, n_actions),
     )
+    inherited = _warm_start(model, config, task) if config.init_from else {}
+    if inherited:
+        settings["warm_start"] = inherited
+        _write_config(model_dir, settings)
     callbacks = _callbacks(config, model_dir, eval_env, timesteps, n_envs, after_eval)
     start, cpu_start = time.perf_counter(), time.process_time()
     validation = None
     if config.validation_every(timesteps):
         every = config.validation_every(timesteps)
-        validation = _validation(config, task, entry, model, venv, model_dir, controller, cpu_start, every)
+        validation = _validation(
+            config, task, entry, model, venv, model_dir, controller, cpu_start, every, inherited
+        )
         callbacks.append(validation)
     try:
         model.learn(total_timesteps=timesteps, callback=callbacks, progress_bar=config.progress)
@@ -535,7 +547,10 @@ def train(
     model.save(model_dir / "model.zip")
     if normalize is not None:
         save_normalization(venv, model_dir / "normalization.npz")
-    settings.update(simulated_periods=simulated_periods(venv), cpu_seconds=round(cpu, 1))
+    settings.update(
+        simulated_periods=simulated_periods(venv) + int(inherited.get("simulated_periods", 0)),
+        cpu_seconds=round(cpu + float(inherited.get("cpu_seconds", 0.0)), 1),
+    )
     venv.close()
     eval_env.close()
 
@@ -575,7 +590,16 @@ def train(
 
 
 def _validation(
-    config: TrainConfig, task: str, entry, model, venv, model_dir: Path, controller, cpu_start, every: int
+    config: TrainConfig,
+    task: str,
+    entry,
+    model,
+    venv,
+    model_dir: Path,
+    controller,
+    cpu_start,
+    every: int,
+    inherited: dict[str, Any],
 ):
     """The :mod:`fuzzygym.baselines.validation` callback of a training: its checkpoints are
     model directories (the model, its normalisation, a ``config.yaml`` naming them)."""
@@ -611,9 +635,49 @@ def _validation(
         worlds,
         described,
         save,
-        lambda: simulated_periods(venv),
-        lambda: time.process_time() - cpu_start,
+        lambda: simulated_periods(venv) + int(inherited.get("simulated_periods", 0)),
+        lambda: time.process_time() - cpu_start + float(inherited.get("cpu_seconds", 0.0)),
     )
+
+
+def _warm_start(model, config: TrainConfig, task: str) -> dict[str, Any]:
+    """Load ``config.init_from``'s policy weights and observation statistics into ``model`` (and
+    its VecNormalize), or ``ValueError`` where the two differ (task, algorithm, inputs); what
+    that model's training cost (its ``simulated_periods`` and ``cpu_seconds``), which this run's
+    cost includes."""
+    from fuzzygym.baselines.policy import load_model, model_files
+
+    zip_path, directory, source = model_files(config.init_from or "")
+    if (get_task(source["task"]).name, source["algo"]) != (task, config.algo):
+        raise ValueError(
+            f"--init-from {config.init_from!r} is a {source['algo']} model of {source['task']},"
+            f" not {config.algo} on {task}"
+        )
+    trained = load_model(zip_path, source, get_task(task))
+    if trained.observation_space.shape != model.observation_space.shape:
+        raise ValueError(
+            f"--init-from {config.init_from!r} sees inputs of shape {trained.observation_space.shape}, this"
+            f" run {model.observation_space.shape} (features and frame_stack must be the same)"
+        )
+    try:
+        model.policy.load_state_dict(trained.policy.state_dict())
+    except RuntimeError as error:
+        first = str(error).strip().splitlines()[0]
+        raise ValueError(
+            f"--init-from {config.init_from!r}: its network is not this run's ({first})"
+        ) from None
+    normalizer = model.get_vec_normalize_env()
+    prefix = "best_" if zip_path.name.startswith("best_") else ""
+    statistics = directory / f"{prefix}normalization.npz"
+    if normalizer is not None and statistics.is_file():
+        with np.load(statistics, allow_pickle=False) as saved:
+            normalizer.obs_rms.mean, normalizer.obs_rms.var = saved["mean"], saved["var"]
+            normalizer.obs_rms.count = float(saved["count"])
+    return {
+        "model": str(directory),
+        "simulated_periods": int(source.get("simulated_periods", 0)),
+        "cpu_seconds": float(source.get("cpu_seconds", 0.0)),
+    }
 
 
 def _checkpoint_extra(model_dir: Path) -> dict[str, Any]:

@@ -192,3 +192,54 @@ def test_the_action_rate_penalty_charges_each_decisions_change_per_second():
     assert ended == [False, False, False, False, True, False]  # the 6th decision starts anew
     with pytest.raises(ValueError, match="action_rate = -1"):
         ActionRatePenalty(plain, -1.0, 0.02)
+
+
+@pytest.mark.slow
+def test_a_warm_start_begins_from_the_models_weights_and_counts_its_cost(robust_run, tmp_path):
+    """With a learning rate of 1e-30 (no weight moves but by about that) the run ends where it
+    began: the source model, whose training's periods are added to its own."""
+    source = yaml.safe_load((robust_run.model_dir / "config.yaml").read_text())
+    config = TrainConfig(
+        task=TASK,
+        algo="ppo",
+        timesteps=1536,
+        n_envs=12,
+        overrides={
+            "n_steps": 128,
+            "batch_size": 256,
+            "frame_stack": 3,
+            "frame_skip": 2,
+            "learning_rate": 1e-30,
+        },
+        eval_freq=1536,
+        eval_episodes=1,
+        checkpoints=0,
+        run_dir=str(tmp_path / "warm"),
+        progress=False,
+        worlds="suite",
+        world_pool=32,
+        validate_every=0,
+        init_from=str(robust_run.model_dir),
+    )
+    result = train(config)
+    settings = yaml.safe_load((result.model_dir / "config.yaml").read_text())
+    assert settings["warm_start"]["simulated_periods"] == source["simulated_periods"]
+    assert (
+        source["simulated_periods"] < settings["simulated_periods"] <= source["simulated_periods"] + 2 * 1536
+    )
+    before = controllers.make("ppo", TASK, model=robust_run.model_dir).model.policy.state_dict()
+    after = controllers.make("ppo", TASK, model=result.model_dir / "model.zip").model.policy.state_dict()
+    assert list(before) == list(after)
+    for name in before:  # the normalisation went on learning the observations' statistics
+        assert torch.allclose(before[name], after[name], rtol=1e-6, atol=1e-20), name
+    with pytest.raises(ValueError, match="is a ppo model of pendubot-balance, not ppo on hpend-step"):
+        train(
+            TrainConfig(
+                task="hpend-step",
+                algo="ppo",
+                timesteps=64,
+                init_from=str(robust_run.model_dir),
+                run_dir=str(tmp_path / "other"),
+                progress=False,
+            )
+        )
