@@ -452,8 +452,8 @@ def train_catch(
 
     ``config``: a :class:`fuzzygym.baselines.train.TrainConfig` (its ``run_dir``, when ``None``,
     becomes :func:`catch_run_dir` under ``config.save_dir``); ``catch``: the switch's parameters
-    (default: the controller's defaults). Returns the :class:`TrainResult`, its score that of the
-    composite controller.
+    (default: the hyperparameter entry's ``catch``, else the controller's defaults). Returns the
+    :class:`TrainResult`, its score that of the composite controller.
     """
     from dataclasses import replace
 
@@ -469,7 +469,8 @@ def train_catch(
         raise ValueError(f"{name} supports {list(SUPPORTED)}, not {spec.name}")
     space = {p.name: p for p in catch_parameters(spec)}
     values = {k: p.default for k, p in space.items()}
-    for key, value in (catch or {}).items():
+    entry = config.resolved()[1]  # the hyperparameter entry's catch, then the caller's
+    for key, value in {**(entry.get("catch") or {}), **(catch or {})}.items():
         if key not in space:
             raise ValueError(f"unknown catch parameter {key!r}; allowed: {list(space)}")
         values[key] = space[key].check(value)

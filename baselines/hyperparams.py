@@ -35,6 +35,7 @@ RUN_KEYS = (
     "frame_skip",
     "frame_stack",
     "action_rate",
+    "catch",
     "noise_type",
     "noise_std",
 )

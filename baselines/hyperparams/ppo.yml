@@ -4,7 +4,11 @@
 # normalize (VecNormalize: true, false, or a mapping of its arguments), features (`raw`: the
 # observation as the environment gives it; `trig`: wrapped angles as cos/sin pairs),
 # frame_skip (the zoo's FrameSkip: the policy decides every k control periods and holds its
-# action; n_timesteps then counts decisions, each k environment steps).
+# action; n_timesteps then counts decisions, each k environment steps), frame_stack (the zoo's:
+# the policy sees its last k decisions' normalised inputs), action_rate (a training reward's
+# penalty per second on the change of action between decisions, fuzzygym.baselines.shaping) and,
+# for a caught swing-up, catch (the LQR switch's parameters). An entry `<task>/suite` is the
+# one for training on the robustness suite's worlds (--worlds suite).
 # policy_kwargs.activation_fn is a name from torch.nn (tanh, relu, ...).
 default:
   n_timesteps: !!float 2e5
