@@ -254,7 +254,11 @@ class TrainCommand:
     :class:`TrainConfig`'s and :class:`fuzzygym.baselines.optimize.OptimizeConfig`'s)."""
 
     optimize: bool = option(False, "search hyperparameters with Optuna", action="store_true")
-    publish: bool = option(False, "copy the run to models/<task>/<algo>/", action="store_true")
+    publish: bool = option(
+        False,
+        "copy the run to models/<task>/<algo>/ (<algo>-robust/ for one on the suite's worlds)",
+        action="store_true",
+    )
     catch: bool = option(
         False,
         "train the swing-up policy caught by LQR inside its basin, the controller <algo>-lqr"
@@ -673,11 +677,19 @@ def _warm_start(model, config: TrainConfig, task: str) -> dict[str, Any]:
         with np.load(statistics, allow_pickle=False) as saved:
             normalizer.obs_rms.mean, normalizer.obs_rms.var = saved["mean"], saved["var"]
             normalizer.obs_rms.count = float(saved["count"])
-    return {
-        "model": str(directory),
-        "simulated_periods": int(source.get("simulated_periods", 0)),
-        "cpu_seconds": float(source.get("cpu_seconds", 0.0)),
-    }
+    cost: dict[str, Any] = {"model": str(directory)}
+    if "simulated_periods" in source:
+        cost.update(
+            simulated_periods=int(source["simulated_periods"]), cpu_seconds=float(source["cpu_seconds"])
+        )
+    else:  # trained before training counted its periods: its decisions' periods, its wall time
+        skip = int((source.get("hyperparams") or {}).get("frame_skip", 1))
+        cost.update(
+            simulated_periods=int(source.get("timesteps", 0)) * skip,
+            cpu_seconds=float(source.get("wall_seconds", 0.0)),
+            estimated=True,
+        )
+    return cost
 
 
 def _checkpoint_extra(model_dir: Path) -> dict[str, Any]:

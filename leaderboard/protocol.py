@@ -361,8 +361,9 @@ def _cost_of(provenance: dict[str, Any]) -> dict[str, float]:
     false``) is an estimate. A
     learned policy: its ``config.yaml``'s ``simulated_periods`` / ``cpu_seconds``; one trained
     before they were recorded gets an estimate, ``timesteps x frame_skip`` periods (its
-    evaluation episodes left out) and its ``wall_seconds`` for CPU-seconds. A value that is not a
-    finite number >= 0 raises ``ValueError`` naming the key."""
+    evaluation episodes left out) and its ``wall_seconds`` for CPU-seconds; one started from such a
+    policy (its ``warm_start``, whose cost its own includes) is an estimate too. A value that is
+    not a finite number >= 0 raises ``ValueError`` naming the key."""
     cost: dict[str, float] = {}
     making = provenance.get("making_cost")
     if making is not None and not isinstance(making, dict):
@@ -381,6 +382,9 @@ def _cost_of(provenance: dict[str, Any]) -> dict[str, float]:
             cost["cost_estimated"] = 1.0
         if "cpu_seconds" not in cost and "wall_seconds" in provenance:
             cost["cpu_seconds"] = _cost_number("wall_seconds", provenance["wall_seconds"])
+            cost["cost_estimated"] = 1.0
+        warm = provenance.get("warm_start")
+        if isinstance(warm, dict) and warm.get("estimated"):  # started from a model costed so
             cost["cost_estimated"] = 1.0
         return cost
     if making:

@@ -103,6 +103,9 @@ def test_a_trained_policys_cost_is_its_configs_or_an_estimate_from_its_steps():
     assert estimated["simulated_periods"] == 1_800_000 and estimated["cpu_seconds"] == 64.9
     assert estimated["cost_estimated"] == 1.0 and cost_note(estimated) == "900 k steps"
     assert _cost_of({"timesteps": 1000})["simulated_periods"] == 1000  # frame_skip 1 by default
+    warm = {**config, "simulated_periods": 5_000_000, "cpu_seconds": 300.0}  # started from a model
+    assert "cost_estimated" not in _cost_of({**warm, "warm_start": {"simulated_periods": 1_800_000}})
+    assert _cost_of({**warm, "warm_start": {"estimated": True}})["cost_estimated"] == 1.0
 
 
 @pytest.mark.parametrize("bad", [-1, "many", float("nan"), True, None])
