@@ -98,6 +98,7 @@ SUPPORTED = ("pendubot-swingup", "realaigym-pendubot", "realaigym-pendubot-a0")
 DEFAULTS: dict[str, dict[str, float]] = {
     "pendubot-swingup": {"rho": 10.0, "release": 3.0},
     "realaigym-pendubot": {"rho": 10.0, "release": 3.0},
+    "realaigym-pendubot-a0": {"rho": 10.0, "release": 3.0},
 }
 CATCH_KEYS = ("rho", "release", "q_angle", "q_velocity", "r")
 
