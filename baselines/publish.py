@@ -1,8 +1,9 @@
 """Ship a finished training run with the repository: ``models/<task>/<algo>/``.
 
 Only what acting needs is copied — the chosen model zip, its normalisation statistics, the
-configuration (which records the command, the wall time and the evaluation score) and
-EvalCallback's log — not the checkpoints. Beside them goes ``reference_actions.npz``
+configuration (which records the command, the wall time and the evaluation score),
+EvalCallback's log and the checkpoints' validation scores (``validation.yaml``, what the board's
+one-axis comparison reads) — not the checkpoints. Beside them goes ``reference_actions.npz``
 (:func:`record_reference`): observations and the torques the published controller gave for
 them, the check that a loaded model still acts as it did, to a tolerance that holds on any CPU
 (a closed-loop episode need not: see ``tests/test_baselines.py``).
@@ -43,7 +44,7 @@ def publish(run_dir: str | Path, models_dir: Path = REPO_MODELS_DIR) -> Path:
     target.mkdir(parents=True)
     shutil.copy2(zip_path, target / zip_path.name)
     prefix = "best_" if zip_path.name.startswith("best_") else ""
-    for name in (f"{prefix}normalization.npz", "evaluations.npz"):
+    for name in (f"{prefix}normalization.npz", "evaluations.npz", "validation.yaml"):
         if (directory / name).is_file():
             shutil.copy2(directory / name, target / name)
     config["published_from"] = str(directory)

@@ -129,6 +129,28 @@ class TrainConfig:
             self.worlds, self.world_pool, self.worlds_seed, self.world_ends, self.nominal_share
         )
 
+    def worlds_options(self) -> str:
+        """The command-line options of this run's worlds, validations and warm start where they
+        are not the defaults (for the command that reproduces it)."""
+        default = TrainConfig(task=self.task)
+        flags = (
+            ("--worlds", "worlds"),
+            ("--world-ends", "world_ends"),
+            ("--nominal-share", "nominal_share"),
+            ("--worlds-seed", "worlds_seed"),
+            ("--world-pool", "world_pool"),
+            ("--validate-every", "validate_every"),
+            ("--validation-worlds", "validation_worlds"),
+            ("--init-from", "init_from"),
+        )
+        return "".join(
+            f" {flag} {getattr(self, name):g}"
+            if isinstance(getattr(self, name), float)
+            else f" {flag} {getattr(self, name)}"
+            for flag, name in flags
+            if getattr(self, name) != getattr(default, name)
+        )
+
     def validation_every(self, timesteps: int) -> int:
         """Steps between validations (0: none): ``validate_every``, by default ten a run when
         the training is domain-randomised."""
@@ -196,15 +218,19 @@ class TrainConfig:
         return ([base] if base.is_dir() else []) + [path for _, path in sorted(numbered)]
 
     def latest_finished_run(self) -> Path:
-        """The newest run of this seed that finished, or ``ValueError``."""
+        """The newest run of this seed that finished on this config's kind of worlds (``--worlds``:
+        the nominal plant, or the suite's), or ``ValueError``."""
         for path in reversed(self.runs()):
             try:
-                status = (yaml.safe_load((path / "config.yaml").read_text()) or {}).get("status")
-            except (OSError, yaml.YAMLError, AttributeError):
+                run = yaml.safe_load((path / "config.yaml").read_text()) or {}
+            except (OSError, yaml.YAMLError):
                 continue
-            if status == "finished":
+            kind = (run.get("worlds") or {}).get("kind", "nominal") if isinstance(run, dict) else None
+            if isinstance(run, dict) and run.get("status") == "finished" and kind == self.worlds:
                 return path
-        raise ValueError(f"no finished run of seed {self.seed} in {str(self.model_dir().parent)!r}")
+        raise ValueError(
+            f"no finished run of seed {self.seed} on {self.worlds} worlds in {str(self.model_dir().parent)!r}"
+        )
 
 
 def check_writable(path: Path, what: str) -> None:

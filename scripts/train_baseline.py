@@ -78,6 +78,7 @@ def main(argv: list[str] | None = None) -> int:
             f"python scripts/train_baseline.py --task {task} --algo {args.algo} --seed {args.seed}"
             f" --timesteps {timesteps} --n-envs {n_envs}"
             + (f" --hyperparams {args.hyperparams_file}" if args.hyperparams_file else "")
+            + config.worlds_options()
         )
         if args.optimize:
             from fuzzygym.baselines.optimize import optimize
@@ -121,14 +122,18 @@ def _caught(config, args) -> int:
         raise ValueError("--catch trains one run; --optimize searches the plain policy's hyperparameters")
     name = f"{config.algo}-lqr"
     if args.publish:
+        from fuzzygym.baselines.policy import is_robust
+
         runs = Path(config.save_dir) / config.task / name
+        robust = config.worlds != "nominal"
+        settings = {p.parent: yaml.safe_load(p.read_text()) or {} for p in runs.glob("*/config.yaml")}
         finished = [
-            p.parent
-            for p in runs.glob("*/config.yaml")
-            if (yaml.safe_load(p.read_text()) or {}).get("status") == "finished"
+            d for d, s in settings.items() if s.get("status") == "finished" and is_robust(s) == robust
         ]
         if not finished:
-            raise ValueError(f"no finished {name} run under {runs}: train one with --catch first")
+            raise ValueError(
+                f"no finished {name} run on {config.worlds} worlds under {runs}: train one with --catch first"
+            )
         target = catch.publish_catch(max(finished, key=lambda p: (p / "config.yaml").stat().st_mtime))
         print(f"published -> {target}")
         return 0

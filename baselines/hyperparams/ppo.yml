@@ -194,3 +194,57 @@ hpend-step:
     net_arch: [64, 64]
     activation_fn: tanh
     log_std_init: -1.0
+
+# --- on the robustness suite's worlds (--worlds suite): 64 batched copies, a quarter on the
+# nominal plant, the others one category each (fuzzygym.baselines.worlds), checkpoints chosen on
+# 256 validation worlds. Without action_rate PPO's policies chatter at the goal and lose every
+# world that adds noise or lag; with it (10 per second) they settle.
+
+hpend-step/suite:
+  # 1M decisions (about 2 min): validation robustness 0.54 after 0.9M (0 before 0.8M).
+  n_timesteps: !!float 1e6
+  policy: MlpPolicy
+  n_envs: 64
+  normalize: true
+  features: raw
+  n_steps: 64
+  batch_size: 1024
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  learning_rate: !!float 3e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+  action_rate: 10
+  policy_kwargs:
+    net_arch: [64, 64]
+    activation_fn: tanh
+    log_std_init: -1.0
+
+pendubot-balance/suite:
+  # A decision every control period (frame_skip 1): with the encoders' velocity (1250 counts/rev,
+  # a 3-sample average) no linear feedback held the Pendubot deciding every 4 periods, and only
+  # gains under a tenth of the LQR's velocity gains every 2 (a scan of LQR gains scaled on the
+  # suite's encoder world); every period, position gains at 0.3-0.8 and velocity gains at 0.1-0.4
+  # of the LQR's hold both. A lower learning rate and clip range keep PPO from losing what it
+  # found (its validation robustness rose and fell by 0.05-0.5 between checkpoints at 3e-4).
+  n_timesteps: !!float 4e6
+  frame_skip: 1
+  policy: MlpPolicy
+  n_envs: 64
+  normalize: true
+  features: trig
+  n_steps: 256
+  batch_size: 4096
+  n_epochs: 10
+  gamma: 0.998
+  gae_lambda: 0.95
+  learning_rate: !!float 1e-4
+  clip_range: 0.1
+  ent_coef: 0.0
+  action_rate: 10
+  policy_kwargs:
+    net_arch: [64, 64]
+    activation_fn: tanh
+    log_std_init: -2.0
+

@@ -121,3 +121,28 @@ realaigym-pendubot-a0:
   policy_kwargs:
     net_arch: [128, 128]
     activation_fn: relu
+
+pendubot-swingup/suite:
+  # The suite's worlds (--worlds suite), the catch's LQR gentler: with Q = I, R = 1 it holds no
+  # encoder world (a caught swing-up's top is the LQR's), with the velocity weight 0.1 and R = 16
+  # the robust policy held them all (tried: the default catch, 0.48 on the validation worlds
+  # after 60,000 steps; this one 0.66 after 36,000).
+  n_timesteps: !!float 6e4
+  frame_skip: 4
+  policy: MlpPolicy
+  n_envs: 1
+  normalize: false
+  features: trig
+  learning_rate: !!float 1e-3
+  buffer_size: 300000
+  learning_starts: 2000
+  batch_size: 256
+  tau: 0.02
+  gamma: 0.99
+  train_freq: 8
+  gradient_steps: 8
+  catch: {q_velocity: 0.1, r: 16.0}
+  policy_kwargs:
+    net_arch: [128, 128]
+    activation_fn: relu
+
