@@ -125,9 +125,11 @@ def test_the_trained_model_runs_through_the_leaderboard_protocol(trained):
     assert [r.seed for r in records] == list(protocol.NOMINAL_SEEDS)
     assert all(r.params_name == "run" and r.controller == "ppo" for r in records)
     assert all(np.isfinite(r.metrics["ise"]) for r in records)
-    assert records[0].metrics["training_steps"] == 2000  # the cost column: what training took
+    assert records[0].metrics["training_steps"] == 2000  # the cost columns: what training took
     (row,) = protocol.rows([dataclasses.asdict(r) for r in records])
-    assert row["cost"].startswith("2000 steps")
+    config = yaml.safe_load((trained.model_dir / "config.yaml").read_text())
+    assert row["cost"] == "2 k steps" and row["periods"] == config["simulated_periods"] > 2000
+    assert not row["cost_estimated"]
 
 
 @pytest.mark.slow
