@@ -118,8 +118,9 @@ class TrainConfig:
     )
     init_from: str | None = option(
         None,
-        "start from this trained model's weights and normalisation (a model directory of the same"
-        " task, algorithm and inputs); its training's periods and CPU-seconds count in this run's",
+        "start from this trained model's weights and observation statistics (kept fixed; a model"
+        " directory of the same task, algorithm and inputs); its training's periods and CPU-seconds"
+        " count in this run's",
         flag="--init-from",
     )
 
@@ -130,10 +131,11 @@ class TrainConfig:
         )
 
     def worlds_options(self) -> str:
-        """The command-line options of this run's worlds, validations and warm start where they
-        are not the defaults (for the command that reproduces it)."""
+        """The command-line options of this run's evaluations, worlds, validations and warm start
+        where they are not the defaults (for the command that reproduces it)."""
         default = TrainConfig(task=self.task)
         flags = (
+            ("--eval-freq", "eval_freq"),
             ("--worlds", "worlds"),
             ("--world-ends", "world_ends"),
             ("--nominal-share", "nominal_share"),
@@ -700,9 +702,11 @@ def _warm_start(model, config: TrainConfig, task: str) -> dict[str, Any]:
     prefix = "best_" if zip_path.name.startswith("best_") else ""
     statistics = directory / f"{prefix}normalization.npz"
     if normalizer is not None and statistics.is_file():
+        # Kept as they are: statistics that went on learning the randomised worlds' observations
+        # (noise, encoders) would move the inputs under the loaded policy (vpend-step's lost the
+        # goal within 0.2 M decisions at any learning rate so); the rewards' go on.
         with np.load(statistics, allow_pickle=False) as saved:
-            normalizer.obs_rms.mean, normalizer.obs_rms.var = saved["mean"], saved["var"]
-            normalizer.obs_rms.count = float(saved["count"])
+            normalizer.obs_rms = frozen_statistics(saved["mean"], saved["var"], float(saved["count"]))
     cost: dict[str, Any] = {"model": str(directory)}
     if "simulated_periods" in source:
         cost.update(
@@ -716,6 +720,20 @@ def _warm_start(model, config: TrainConfig, task: str) -> dict[str, Any]:
             estimated=True,
         )
     return cost
+
+
+def frozen_statistics(mean: np.ndarray, var: np.ndarray, count: float):
+    """A VecNormalize observation statistic that does not learn (its ``update`` does nothing): a
+    warm start's, the loaded policy's own (SB3 imported here: this module loads without it)."""
+    from stable_baselines3.common.running_mean_std import RunningMeanStd
+
+    class FrozenStatistics(RunningMeanStd):
+        def update(self, arr: np.ndarray) -> None:
+            pass
+
+    frozen = FrozenStatistics(shape=mean.shape)
+    frozen.mean, frozen.var, frozen.count = mean, var, count
+    return frozen
 
 
 def _checkpoint_extra(model_dir: Path) -> dict[str, Any]:

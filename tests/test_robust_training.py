@@ -230,8 +230,14 @@ def test_a_warm_start_begins_from_the_models_weights_and_counts_its_cost(robust_
     before = controllers.make("ppo", TASK, model=robust_run.model_dir).model.policy.state_dict()
     after = controllers.make("ppo", TASK, model=result.model_dir / "model.zip").model.policy.state_dict()
     assert list(before) == list(after)
-    for name in before:  # the normalisation went on learning the observations' statistics
+    for name in before:
         assert torch.allclose(before[name], after[name], rtol=1e-6, atol=1e-20), name
+    with (
+        np.load(robust_run.model_dir / "best_normalization.npz") as a,
+        np.load(result.model_dir / "normalization.npz") as b,
+    ):
+        for key in ("mean", "var"):  # the observation statistics stay the loaded policy's
+            np.testing.assert_array_equal(a[key], b[key])
     with pytest.raises(ValueError, match="is a ppo model of pendubot-balance, not ppo on hpend-step"):
         train(
             TrainConfig(
