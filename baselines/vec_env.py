@@ -181,8 +181,7 @@ class BatchedVecEnv(VecEnv):
 
     def _world_starts(self, copies: np.ndarray, states: np.ndarray) -> np.ndarray:
         """``states`` with the starts of ``copies`` drawn as their worlds' single environments
-        draw them (from the episode's seed, then the worlds' start-side perturbations), and the
-        copies' plant parameters and torque limits set to their worlds'."""
+        draw them: from the episode's seed, then the worlds' start-side perturbations."""
         pert, sim = self.perturbations, self.sim
         assert pert is not None
         if copies.size:
