@@ -678,6 +678,7 @@ def _warm_start(model, config: TrainConfig, task: str) -> dict[str, Any]:
     that model's training cost (its ``simulated_periods`` and ``cpu_seconds``), which this run's
     cost includes."""
     from fuzzygym.baselines.policy import load_model, model_files
+    from fuzzygym.baselines.vec_env import FrozenStatistics
 
     zip_path, directory, source = model_files(config.init_from or "")
     if (get_task(source["task"]).name, source["algo"]) != (task, config.algo):
@@ -706,7 +707,7 @@ def _warm_start(model, config: TrainConfig, task: str) -> dict[str, Any]:
         # (noise, encoders) would move the inputs under the loaded policy (vpend-step's lost the
         # goal within 0.2 M decisions at any learning rate so); the rewards' go on.
         with np.load(statistics, allow_pickle=False) as saved:
-            normalizer.obs_rms = frozen_statistics(saved["mean"], saved["var"], float(saved["count"]))
+            normalizer.obs_rms = FrozenStatistics(saved["mean"], saved["var"], float(saved["count"]))
     cost: dict[str, Any] = {"model": str(directory)}
     if "simulated_periods" in source:
         cost.update(
@@ -720,20 +721,6 @@ def _warm_start(model, config: TrainConfig, task: str) -> dict[str, Any]:
             estimated=True,
         )
     return cost
-
-
-def frozen_statistics(mean: np.ndarray, var: np.ndarray, count: float):
-    """A VecNormalize observation statistic that does not learn (its ``update`` does nothing): a
-    warm start's, the loaded policy's own (SB3 imported here: this module loads without it)."""
-    from stable_baselines3.common.running_mean_std import RunningMeanStd
-
-    class FrozenStatistics(RunningMeanStd):
-        def update(self, arr: np.ndarray) -> None:
-            pass
-
-    frozen = FrozenStatistics(shape=mean.shape)
-    frozen.mean, frozen.var, frozen.count = mean, var, count
-    return frozen
 
 
 def _checkpoint_extra(model_dir: Path) -> dict[str, Any]:

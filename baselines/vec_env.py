@@ -46,6 +46,7 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import seeding
 from stable_baselines3.common.monitor import Monitor
+from stable_baselines3.common.running_mean_std import RunningMeanStd
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices, VecEnvObs, VecEnvStepReturn
 
 from fuzzygym.baselines.features import ActionRepeat, FeatureMap, PolicyFeatures
@@ -432,3 +433,15 @@ def simulated_periods(venv: VecEnv) -> int:
     if isinstance(venv, BatchedVecEnv):
         return int(venv.simulated_periods)
     return int(sum(venv.get_attr("simulated_periods")))
+
+
+class FrozenStatistics(RunningMeanStd):
+    """A VecNormalize observation statistic that does not learn (``update`` does nothing): a
+    warm start's (:func:`fuzzygym.baselines.train.train` with ``init_from``), the loaded policy's."""
+
+    def __init__(self, mean: np.ndarray, var: np.ndarray, count: float):
+        super().__init__(shape=mean.shape)
+        self.mean, self.var, self.count = mean, var, count
+
+    def update(self, arr: np.ndarray) -> None:
+        pass

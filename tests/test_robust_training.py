@@ -213,7 +213,7 @@ def test_a_warm_start_begins_from_the_models_weights_and_counts_its_cost(robust_
         },
         eval_freq=1536,
         eval_episodes=1,
-        checkpoints=0,
+        checkpoints=1,  # a checkpoint pickles the VecNormalize, the fixed statistics with it
         run_dir=str(tmp_path / "warm"),
         progress=False,
         worlds="suite",
