@@ -30,8 +30,19 @@ from fuzzygym.leaderboard import protocol
 
 ROOT = Path(__file__).resolve().parent.parent
 TASK = "pendubot-balance"
-SHIPPED = ("pendubot-balance", "vpend-gerber", "vpend-step", "hpend-step", "dr106-step")
-SHIPPED_MODELS = [(task, "ppo") for task in SHIPPED]  # PPO on each of SHIPPED
+SHIPPED = ("pendubot-balance", "vpend-gerber", "vpend-step", "hpend-step", "dr106-step", "pendubot-track")
+# PPO on each of SHIPPED, trained on the nominal plant, and on these trained on the suite's worlds
+ROBUST_SHIPPED = (
+    "hpend-step",
+    "pendubot-balance",
+    "dr106-step",
+    "vpend-step",
+    "vpend-gerber",
+    "pendubot-track",
+)
+SHIPPED_MODELS = [(task, "ppo") for task in SHIPPED] + [
+    (task, "ppo" + ROBUST_SUFFIX) for task in ROBUST_SHIPPED
+]
 
 
 def small_run(run_dir: Path | None, seed: int = 0, **changes) -> TrainConfig:
@@ -525,6 +536,15 @@ EPISODE_TOLERANCE = {
     ("hpend-step", "ppo"): 5e-5,
     ("pendubot-balance", "ppo"): 3e-3,
     ("dr106-step", "ppo"): 6e-8,
+    # trained on the suite's worlds, measured on the training machine (an AMD EPYC, AVX-512) as
+    # above: (i) the default MKL path, AVX2 and COMPATIBLE, (ii) 8 draws of 1-ulp input noise
+    ("hpend-step", "ppo-robust"): 4e-7,  # 1.7e-7 / 1.6e-7
+    ("pendubot-balance", "ppo-robust"): 2e-9,  # 1.5e-10 / 5.9e-10
+    ("dr106-step", "ppo-robust"): 8e-9,  # 2.2e-9 / 4.0e-9
+    ("vpend-gerber", "ppo-robust"): 1.4e-8,  # 6.6e-9 / 4.6e-9
+    ("pendubot-track", "ppo"): 6e-8,  # 3.2e-8 / 2.2e-8
+    ("pendubot-track", "ppo-robust"): 8e-8,  # 1.4e-8 / 4.1e-8
+    ("vpend-step", "ppo-robust"): 3e-8,  # 3.4e-10 / 1.6e-8
 }
 CHAOTIC_BAND: dict[tuple[str, str], tuple[float, float]] = {}
 
@@ -552,7 +572,7 @@ def test_shipped_models_act_as_recorded(task, algo):
     reference = load_reference(directory)
     assert reference["observations"].shape[0] == 64 and reference["sequence_observations"].shape[0] == 32
     assert str(reference["recorded_on"])
-    ctrl = controllers.make(algo, task, model=directory)
+    ctrl = controllers.make(algo.removesuffix(ROBUST_SUFFIX), task, model=directory)
     assert action_deviation(ctrl, reference) <= ACTION_TOLERANCE
 
 
@@ -650,7 +670,7 @@ def test_shipped_models_reproduce_their_recorded_evaluation(task, algo):
     directory = REPO_MODELS_DIR / task / algo
     config = yaml.safe_load((directory / "config.yaml").read_text())
     assert config["command"].startswith("python scripts/train_baseline.py") and config["wall_seconds"] > 0
-    ctrl = controllers.make(algo, task, model=directory)
+    ctrl = controllers.make(algo.removesuffix(ROBUST_SUFFIX), task, model=directory)
     score = evaluate_returns(ctrl, config["seed"], len(config["evaluation"]["seeds"]))
     assert score["success_rate"] == config["evaluation"]["success_rate"]
     if (task, algo) in CHAOTIC_BAND:
@@ -670,4 +690,6 @@ def test_the_leaderboard_has_a_row_for_every_shipped_model(load_script):
     for name, task in shipped:  # <controller>-robust: the one trained on the suite's worlds
         controller = name.removesuffix(ROBUST_SUFFIX)
         assert (controller, task, "robust" if controller != name else "trained", "robust") in jobs
-    assert not [job for job in jobs if job[0] == "ppo" and job[2] != "trained"]  # no paper set
+    assert not [
+        job for job in jobs if job[0] == "ppo" and job[2] not in ("trained", "robust")
+    ]  # no paper set

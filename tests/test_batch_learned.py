@@ -28,19 +28,25 @@ import yaml
 from fuzzygym import controllers
 from fuzzygym.baselines import policy as policy_module
 from fuzzygym.baselines.catch import CaughtBatch
-from fuzzygym.baselines.policy import REPO_MODELS_DIR, PolicyBatch, batch_predict
+from fuzzygym.baselines.policy import REPO_MODELS_DIR, ROBUST_SUFFIX, PolicyBatch, batch_predict
 from fuzzygym.controllers.batch import LoopBatch, make_batch
 from fuzzygym.controllers.rollout import run_batch
 from fuzzygym.envs.tasks import get_task
 from fuzzygym.leaderboard import protocol
 from fuzzygym.leaderboard.robustness import suite
 
+# (directory name, task): <controller> or <controller>-robust (trained on the suite's worlds)
 SHIPPED = sorted((p.parent.name, p.parent.parent.name) for p in REPO_MODELS_DIR.glob("*/*/config.yaml"))
 FIELDS = ("time", "state", "reference", "torque", "reward")
 
 
 def model_dir(name: str, task: str):
     return REPO_MODELS_DIR / task / name
+
+
+def controller_of(name: str) -> str:
+    """The controller of a shipped model's directory name."""
+    return name.removesuffix(ROBUST_SUFFIX)
 
 
 def assert_same_traces(got, want):
@@ -52,10 +58,12 @@ def assert_same_traces(got, want):
 
 
 def test_every_shipped_model_is_batched_natively():
-    assert {name for name, _ in SHIPPED} == {"ppo", "sac-lqr"} and len(SHIPPED) == 7
+    assert {controller_of(name) for name, _ in SHIPPED} == {"ppo", "sac-lqr"}
+    assert {name for name, _ in SHIPPED} >= {"ppo-robust", "sac-lqr-robust"} and len(SHIPPED) >= 14
     for name, task in SHIPPED:
-        batch = make_batch(name, task, [{"model": str(model_dir(name, task))}] * 3)
-        assert type(batch) is (CaughtBatch if name == "sac-lqr" else PolicyBatch), (name, task)
+        batch = make_batch(controller_of(name), task, [{"model": str(model_dir(name, task))}] * 3)
+        caught = controller_of(name) == "sac-lqr"
+        assert type(batch) is (CaughtBatch if caught else PolicyBatch), (name, task)
         (policy,) = batch.policies
         assert policy_module._rowwise_checked(policy.model), (name, task)  # one pass, not row by row
 
@@ -84,8 +92,8 @@ def test_one_forward_decides_every_recorded_observation_as_the_single_controller
     directory = model_dir(name, task)
     with np.load(directory / "reference_actions.npz", allow_pickle=False) as data:
         observations = np.concatenate([data["observations"], data["sequence_observations"]])
-    single = controllers.make(name, task, model=directory)
-    policy = single.policy if name == "sac-lqr" else single
+    single = controllers.make(controller_of(name), task, model=directory)
+    policy = single.policy if controller_of(name) == "sac-lqr" else single
     expected = []
     for observation in observations:
         policy.reset()
@@ -112,8 +120,8 @@ def short_episodes(task: str, horizon: float):
 def test_a_batch_of_a_shipped_model_is_its_single_controllers_episode_for_episode(name, task):
     spec, entries, seeds = short_episodes(task, 1.0)
     values = [{"model": str(model_dir(name, task))}] * len(entries)
-    batched = run_batch(make_batch(name, spec, values), seeds, perturbations=entries)
-    looped = run_batch(make_batch(name, spec, values, loop=True), seeds, perturbations=entries)
+    batched = run_batch(make_batch(controller_of(name), spec, values), seeds, perturbations=entries)
+    looped = run_batch(make_batch(controller_of(name), spec, values, loop=True), seeds, perturbations=entries)
     assert_same_traces(batched, looped)
 
 

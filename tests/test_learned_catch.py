@@ -16,7 +16,9 @@ from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import get_task
 from fuzzygym.leaderboard import protocol
 
-TASKS = ("pendubot-swingup", "realaigym-pendubot")
+TASKS = ("pendubot-swingup", "realaigym-pendubot", "realaigym-pendubot-a0")
+# (task, directory): each caught swing-up shipped, trained on the nominal plant and on the suite's worlds
+SHIPPED = [(task, name) for task in TASKS for name in ("sac-lqr", "sac-lqr-robust")]
 
 
 def default_catch(task: str) -> Catch:
@@ -100,7 +102,7 @@ def test_random_starts_draw_training_starts_and_leave_a_named_state_alone():
     np.testing.assert_array_equal(plain.reset(seed=5)[1]["state"], get_task(task).initial_state)
 
 
-def test_sac_lqr_is_a_lazily_registered_learned_controller_of_both_swingups():
+def test_sac_lqr_is_a_lazily_registered_learned_controller_of_the_swingups():
     assert "sac-lqr" in controllers.registry.names()
     cls = controllers.get_controller("sac-lqr")
     assert cls is CAUGHT_CONTROLLERS["sac-lqr"] and protocol.is_learned("sac-lqr")
@@ -131,10 +133,10 @@ def test_the_composite_acts_with_its_policy_outside_and_its_lqr_inside_the_basin
     assert controllers.make("sac-lqr", task, rho=1.5).catch.rho == 1.5
 
 
-@pytest.mark.parametrize("task", TASKS)
-def test_shipped_sac_lqr_models_act_as_recorded(task):
-    directory = REPO_MODELS_DIR / task / "sac-lqr"
-    assert find_model(task, "sac-lqr") is not None
+@pytest.mark.parametrize(("task", "name"), SHIPPED)
+def test_shipped_sac_lqr_models_act_as_recorded(task, name):
+    directory = REPO_MODELS_DIR / task / name
+    assert find_model(task, "sac-lqr", robust=name.endswith("-robust")) is not None
     config = yaml.safe_load((directory / "config.yaml").read_text())
     assert config["controller"] == "sac-lqr" and config["algo"] == "sac" and config["wall_seconds"] <= 1800
     with np.load(directory / "reference_actions.npz", allow_pickle=False) as data:
@@ -147,9 +149,9 @@ def test_shipped_sac_lqr_models_act_as_recorded(task):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("task", TASKS)
-def test_sac_lqr_swings_up_on_the_leaderboard_seeds(task):
-    records = protocol.evaluate("sac-lqr", task, "trained")
+@pytest.mark.parametrize(("task", "name"), SHIPPED)
+def test_sac_lqr_swings_up_on_the_leaderboard_seeds(task, name):
+    records = protocol.evaluate("sac-lqr", task, "robust" if name.endswith("-robust") else "trained")
     success = np.mean([r.metrics["success"] for r in records])
     assert success >= 0.8
     if task == "realaigym-pendubot":
@@ -198,10 +200,10 @@ def test_train_baseline_catch_refuses_what_it_cannot_do_in_one_line(tmp_path):
 
     wrong_task = run("--task", "dr106-step", "--algo", "sac", "--catch", "--save-dir", str(tmp_path))
     assert wrong_task.returncode == 2
-    assert "sac-lqr supports ['pendubot-swingup', 'realaigym-pendubot'], not dr106-step" in wrong_task.stderr
+    assert f"sac-lqr supports {list(TASKS)}, not dr106-step" in wrong_task.stderr
     nothing = run(
         "--task", "pendubot-swingup", "--algo", "sac", "--catch", "--publish", "--save-dir", str(tmp_path)
     )
-    assert nothing.returncode == 2 and "no finished sac-lqr run under" in nothing.stderr
+    assert nothing.returncode == 2 and "no finished sac-lqr run on nominal worlds under" in nothing.stderr
     assert "Traceback" not in wrong_task.stderr + nothing.stderr
     assert not any(tmp_path.iterdir())  # nothing was written

@@ -74,19 +74,28 @@ pendubot-swingup:
     log_std_init: -1.0
 
 pendubot-track:
-  n_timesteps: !!float 2e5
+  # The balance entry's settings with action_rate: without it the policy chattered (bang-bang
+  # between decisions) and fell out of the region after 2.6 s on every seed; with it after 2.9 s
+  # (1M decisions; the start is the same every episode). No learned policy here holds the track.
+  n_timesteps: !!float 2e6
   frame_skip: 4
   policy: MlpPolicy
-  n_envs: 4
+  n_envs: 8
   normalize: true
   features: trig
-  n_steps: 512
-  batch_size: 128
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
   gamma: 0.99
+  gae_lambda: 0.95
   learning_rate: !!float 3e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+  action_rate: 10
   policy_kwargs:
     net_arch: [64, 64]
     activation_fn: tanh
+    log_std_init: -2.0
 
 realaigym-pendubot:
   n_timesteps: !!float 1e6
@@ -241,6 +250,100 @@ pendubot-balance/suite:
   gae_lambda: 0.95
   learning_rate: !!float 1e-4
   clip_range: 0.1
+  ent_coef: 0.0
+  action_rate: 10
+  policy_kwargs:
+    net_arch: [64, 64]
+    activation_fn: tanh
+    log_std_init: -2.0
+
+dr106-step/suite:
+  # Trained from the nominal policy (--init-from models/dr106-step/ppo --nominal-share 0.5, its
+  # observation statistics kept; from scratch, 3M decisions on the suite's worlds gave no nominal
+  # success, with or without action_rate), at a tenth of its learning rate: its validation
+  # robustness rose from 0.54 to 0.59 in 1M decisions, then the policy lost the goal (1.4M on).
+  n_timesteps: !!float 2e6
+  frame_skip: 2
+  policy: MlpPolicy
+  n_envs: 64
+  normalize: true
+  features: raw
+  n_steps: 128
+  batch_size: 2048
+  n_epochs: 10
+  gamma: 0.999
+  gae_lambda: 0.98
+  learning_rate: !!float 1e-4
+  clip_range: 0.2
+  ent_coef: 0.001
+  policy_kwargs:
+    net_arch: [128, 128]
+    activation_fn: tanh
+    log_std_init: -0.5
+
+vpend-step/suite:
+  # As dr106-step/suite: from the nominal policy (--init-from models/vpend-step/ppo --nominal-share
+  # 0.5) at a tenth of its learning rate (1e-3), 64 copies and minibatches of 2,048 (with
+  # 16 copies and minibatches of 256, a rollout's 160 gradient steps lost the nominal goal within
+  # 0.2M decisions); from scratch on the suite's worlds, 3M decisions did not reach it.
+  n_timesteps: !!float 2e6
+  frame_skip: 2
+  policy: MlpPolicy
+  n_envs: 64
+  normalize: true
+  features: raw
+  n_steps: 128
+  batch_size: 2048
+  n_epochs: 10
+  gamma: 0.999
+  gae_lambda: 0.98
+  learning_rate: !!float 1e-4
+  clip_range: 0.2
+  ent_coef: 0.001
+  policy_kwargs:
+    net_arch: [64, 64]
+    activation_fn: tanh
+    log_std_init: -1.0
+
+vpend-gerber/suite:
+  # As dr106-step/suite: from the nominal policy (--init-from models/vpend-gerber/ppo --nominal-share
+  # 0.5) at a tenth of its learning rate (3e-4), 64 copies and minibatches of 2,048 (with
+  # 16 copies and minibatches of 256, a rollout's 160 gradient steps lost the nominal goal within
+  # 0.2M decisions); from scratch on the suite's worlds, 3M decisions did not reach it.
+  n_timesteps: !!float 2e6
+  frame_skip: 2
+  policy: MlpPolicy
+  n_envs: 64
+  normalize: true
+  features: raw
+  n_steps: 128
+  batch_size: 2048
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  learning_rate: !!float 1e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs:
+    net_arch: [64, 64]
+    activation_fn: tanh
+    log_std_init: -1.0
+
+pendubot-track/suite:
+  # As pendubot-track, on 16 copies (the suite's 8 categories beside 4 nominal copies).
+  n_timesteps: !!float 2e6
+  frame_skip: 4
+  policy: MlpPolicy
+  n_envs: 16
+  normalize: true
+  features: trig
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  learning_rate: !!float 3e-4
+  clip_range: 0.2
   ent_coef: 0.0
   action_rate: 10
   policy_kwargs:
