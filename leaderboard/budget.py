@@ -7,7 +7,7 @@ An approach's *incumbent* after ``p`` periods is what it would ship if stopped t
 * a robust study (``tuned/<task>/<controller>.yaml`` and its trials table, each trial's
   ``periods`` and ``param:`` columns): of its trials so far, the cheapest complete one that meets
   the study's constraints (its saved set, as the tuner picks it), at the periods of the trials so
-  far;
+  far (after those of a staged set's earlier stages);
 * a training (``validation.yaml`` beside its model): of its checkpoints so far, the one
   :func:`fuzzygym.baselines.validation.choose` picks, at the training's periods when it was saved.
 
@@ -109,14 +109,29 @@ def study_curve(study: Any, worlds: Sequence[Any]) -> Curve | None:
     task = get_task(study.task)
     provenance = yaml.safe_load(study.tuned.read_text()) or {}
     base = dict(provenance.get("params") or {})
+    before = _earlier_stages(provenance)
     points = []
     for spent, k in incumbents(trials, study.config.parsed_constraints()):
         found = validation.score(study.controller, task, {**base, **_params(trials[k])}, worlds)
-        points.append(Point(spent, found.headline, found.robustness))
+        points.append(Point(before + spent, found.headline, found.robustness))
     cost = provenance.get("making_cost") or {}
     total = cost.get("simulated_periods") if isinstance(cost, dict) else None
     label = f"{study.controller}: robust study ({study.aggregate})"
     return Curve(label, "tuned", tuple(points), int(total) if total else None)
+
+
+def _earlier_stages(provenance: dict[str, Any]) -> int:
+    """The periods a staged set spent before the study behind it began: the earlier stages'
+    studies and choices (``making_cost``; ``scripts/robust_retune.py`` runs a stage as two
+    studies, the mean and the CVaR one, then a choice: the swing-up's pump before its catch)."""
+    cost = provenance.get("making_cost") or {}
+    studies = [s for s in cost.get("studies") or [] if isinstance(s, dict)]
+    names = [s.get("study") for s in studies]
+    if provenance.get("study") not in names:
+        return 0
+    stage = names.index(provenance["study"]) // 2
+    earlier = studies[: 2 * stage] + list(cost.get("choices") or [])[:stage]
+    return int(sum(int(s.get("simulated_periods", 0)) for s in earlier))
 
 
 def _params(row: dict[str, str]) -> dict[str, float]:

@@ -71,3 +71,19 @@ def test_the_table_and_the_plot_show_every_approach(tmp_path):
     assert body[1][-1] == "never" and body[1][4] == "-"
     path = plots.budget_plot(data, tmp_path / "budget.png")
     assert open(path, "rb").read()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_a_staged_sets_second_study_begins_after_its_first_stage():
+    cost = {
+        "studies": [
+            {"study": "pump-mean", "simulated_periods": 100},
+            {"study": "pump-cvar", "simulated_periods": 120},
+            {"study": "catch-mean", "simulated_periods": 40},
+            {"study": "catch-cvar", "simulated_periods": 45},
+        ],
+        "choices": [{"simulated_periods": 20}, {"simulated_periods": 21}],
+    }
+    assert budget._earlier_stages({"study": "catch-cvar", "making_cost": cost}) == 240
+    assert budget._earlier_stages({"study": "pump-cvar", "making_cost": cost}) == 0
+    assert budget._earlier_stages({"study": "other", "making_cost": cost}) == 0
+    assert budget._earlier_stages({"study": "pump-mean"}) == 0
