@@ -413,9 +413,11 @@ window.addEventListener("load", function () { setTimeout(function () {
                return !(im.complete && im.naturalWidth > 0); }).map(function (im) { return im.src; })};
   document.querySelectorAll("section.task").forEach(function (sec) {
     var table = sec.querySelector("table.board");
+    // the table as it shows: a table wider than its box scrolls inside it (.scroll)
+    var shown = table ? (table.closest(".scroll") || table) : null;
     out.sections.push({
       task: sec.getAttribute("data-task"),
-      table: table ? box(table) : null,
+      table: shown ? box(shown) : null,
       figures: Array.prototype.map.call(sec.querySelectorAll("figure"), function (f) {
         var b = box(f); b.caption = f.querySelector("figcaption").textContent; return b; }),
       h2Lines: lines(sec.querySelector("h2")),
