@@ -163,6 +163,14 @@ def in_catch_region(q1, q2, tau_bal, catch_q1, catch_q2, catch_torque):
     )
 
 
+def outside_release_region(q1, q2, release_q1, release_q2):
+    """The balancing has lost the arm: ``|q1 - pi/2| > release_q1`` or ``|q2| > release_q2``
+    (wrapped; a window of 0 never releases). Arrays or scalars."""
+    return ((release_q1 > 0.0) & (np.abs(wrap_angle(np.asarray(q1) - HALF_PI)) > release_q1)) | (
+        (release_q2 > 0.0) & (np.abs(wrap_angle(q2)) > release_q2)
+    )
+
+
 def handover_weight(s):
     """The balancing torque's share ``3 s^2 - 2 s^3`` at ``s`` in [0, 1] of the hand-over window
     (smoothstep: 0 and 1 with zero slope at the ends; scalars or arrays)."""
@@ -303,6 +311,20 @@ def realaigym_parameters(task: TaskSpec) -> tuple[Parameter, ...]:
             "after the catch, blend swing-up into balancing over so long (s); 0: switch",
         ),
         Parameter("torque_rate", 0.0, 0.0, 2000.0, "limit on |d tau/dt| (N m/s); 0 = none"),
+        Parameter(
+            "release_q1",
+            0.0,
+            0.0,
+            math.pi,
+            "back to the swing-up once balancing |q1 - pi| exceeds this (rad); 0: balance for good",
+        ),
+        Parameter(
+            "release_q2",
+            0.0,
+            0.0,
+            math.pi,
+            "back to the swing-up once balancing |q2| exceeds this (rad); 0: balance for good",
+        ),
         Parameter("dither_amplitude", 0.0, 0.0, 0.5 * limit, "dither amplitude A (N m); 0 = off"),
         Parameter("dither_frequency", 20.0, 0.0, 200.0, "dither angular frequency w (rad/s); not printed"),
         Parameter("dither_offset", 0.0, 0.0, 0.5 * limit, "dither constant offset (N m)"),
@@ -316,12 +338,14 @@ class PendubotFuzzy(Controller):
 
     On pendubot-balance it balances from the first sample if the start is inside the catch
     region (the same test as after a swing-up), else it swings up first. ``mode`` is
-    ``"swingup"`` or ``"balance"``; ``catch_time`` the time of the switch (s), or ``None``.
+    ``"swingup"`` or ``"balance"``; ``catch_time`` the time of the last switch (s), or ``None``;
+    ``catches`` counts the switches (more than one only with a release window).
 
     On the RealAIGym tasks (module docstring): the state is read in the seed's angles
     (``q1 - pi/2``), the balancing gains ``kp1 .. kd2`` (attributes, with ``lambda_b``) come
     from the LQR weights, the torque is limited to the task's, blended over ``handover`` s
-    after the catch and rate-limited by ``torque_rate``.
+    after the catch and rate-limited by ``torque_rate``; with ``release_q1`` / ``release_q2`` a
+    balancing that loses the arm hands it back to the swing-up (0, the seed's: never).
     """
 
     name = "pendubot-fuzzy"
@@ -356,15 +380,24 @@ class PendubotFuzzy(Controller):
             self._balance = (self.kp1, self.kd1, self.kp2, self.kd2, REALAIGYM_LAMBDA_B)
             self.limit: float | None = float(self.task.torque_limit[0])
             self.handover, self.torque_rate = p["handover"], p["torque_rate"]
+            self.release = (p["release_q1"], p["release_q2"])
+            for name, window in zip(("release_q1", "release_q2"), ("catch_q1", "catch_q2")):
+                if 0.0 < p[name] < p[window]:
+                    raise ValueError(
+                        f"{name} = {p[name]!r} lies inside the catch window {window} = {p[window]!r}: "
+                        f"the switch would chatter; give 0 (balance for good) or at least {window}"
+                    )
         else:
             self.offset = 0.0
             self._balance = tuple(p[n] for n in BALANCE_NAMES)
             self.limit, self.handover, self.torque_rate = None, 0.0, 0.0
+            self.release = (0.0, 0.0)
         self.reset()
 
     def reset(self, seed: int | None = None) -> None:
         self.mode = "swingup"
         self.catch_time: float | None = None
+        self.catches = 0
         self._catch_step = 0
         self._step = 0
         self._last = 0.0  # the last torque: the rate limit's memory (the first one is free)
@@ -378,11 +411,14 @@ class PendubotFuzzy(Controller):
         self._step += 1
         p = self.params
         tau_bal = float(balance_torque(q1, q2, dq1, dq2, *self._balance))
+        if self.mode == "balance" and outside_release_region(q1, q2, *self.release):
+            self.mode = "swingup"
         if self.mode == "swingup" and in_catch_region(
             q1, q2, tau_bal, p["catch_q1"], p["catch_q2"], p["catch_torque"]
         ):
             self.mode = "balance"
             self.catch_time = t
+            self.catches += 1
             self._catch_step = step
         if self.mode == "balance":
             tau = tau_bal
@@ -431,8 +467,10 @@ class PendubotFuzzyBatch(BatchController):
         "_dithers",
         "_handover",
         "_rate",
+        "_release",
         "caught",
         "catch_time",
+        "catches",
         "_catch_step",
         "_last",
     )
@@ -452,11 +490,15 @@ class PendubotFuzzyBatch(BatchController):
         self._dithers = (column["dither_amplitude"] != 0.0) | (column["dither_offset"] != 0.0)
         self._handover = self.stacked("handover")
         self._rate = self.stacked("torque_rate")
+        release = np.array([cast(PendubotFuzzy, s).release for s in self.distinct], dtype=np.float64)
+        self._release = (release[self.which, 0].copy(), release[self.which, 1].copy())
+        self._releases = bool((release > 0.0).any())
         self.reset()
 
     def reset(self, seeds: Sequence[int | None] | None = None) -> None:
         self.caught = np.zeros(self.n, dtype=np.bool_)
         self.catch_time = np.full(self.n, np.nan)
+        self.catches = np.zeros(self.n, dtype=np.int64)
         self._catch_step = np.zeros(self.n, dtype=np.int64)
         self._last = np.zeros(self.n)
         self._step = 0
@@ -475,9 +517,12 @@ class PendubotFuzzyBatch(BatchController):
         t = step * self.dt
         self._step += 1
         tau_bal = balance_torque(q1, q2, dq1, dq2, *self._balance)
+        if self._releases:
+            self.caught &= ~outside_release_region(q1, q2, *self._release)
         catch = ~self.caught & in_catch_region(q1, q2, tau_bal, *self._catch)
         self.caught |= catch
         self.catch_time[catch] = t
+        self.catches += catch
         self._catch_step[catch] = step
         swing = swingup_torque(q1, q2, dq1, dq2, *self._swing)
         tau = np.where(self.caught, tau_bal, swing)

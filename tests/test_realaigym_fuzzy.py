@@ -148,6 +148,32 @@ def test_the_handover_blends_swingup_into_balancing_over_its_window():
     assert handover_weight(0.0) == 0.0 and handover_weight(1.0) == 1.0 and handover_weight(0.5) == 0.5
 
 
+def test_a_release_window_hands_a_lost_arm_back_to_the_swingup_and_zero_balances_for_good():
+    """Caught at the first sample, the balancing runs while the arm stays inside the release
+    windows; once ``|q2|`` (or ``|q1 - pi|``) leaves its window the swing-up's torque is back,
+    and a later state inside the catch region catches again. Windows of 0: balance for good."""
+    inside = np.array([math.pi - 0.05, 0.08, 0.3, -0.4, math.pi, 0.0, 0.0, 0.0])
+    lost = np.array([math.pi - 0.3, 1.2, 2.0, -3.0, math.pi, 0.0, 0.0, 0.0])
+    common = {"G": 3.0, "catch_q1": 0.2, "catch_q2": 0.3, "catch_torque": 6.0}
+    released = controllers.make("pendubot-fuzzy", C1, {**common, "release_q1": 1.0, "release_q2": 1.0})
+    for_good = controllers.make("pendubot-fuzzy", C1, common)
+    swinging = controllers.make("pendubot-fuzzy", C1, {**common, "catch_q1": 0.01})
+    for ctrl in (released, for_good):
+        ctrl.act(inside)
+        assert ctrl.mode == "balance"
+    assert released.act(lost)[0] == swinging.act(lost)[0]  # |q2| = 1.2 > 1: the swing-up again
+    assert released.mode == "swingup"
+    assert for_good.act(lost)[0] != released.act(lost)[0] and for_good.mode == "balance"
+    released.act(inside)
+    assert released.mode == "balance" and released.catch_time == pytest.approx(3 * 0.002)
+    shoulder = controllers.make("pendubot-fuzzy", C1, {**common, "release_q1": 0.25})
+    shoulder.act(inside)
+    shoulder.act(np.array([math.pi - 0.3, 0.08, 0.3, -0.4, math.pi, 0.0, 0.0, 0.0]))  # |q1 - pi| = 0.3
+    assert shoulder.mode == "swingup"
+    with pytest.raises(ValueError, match=r"release_q2 = 0.25 lies inside the catch window catch_q2 = 0.3"):
+        controllers.make("pendubot-fuzzy", C1, {**common, "release_q2": 0.25})
+
+
 @pytest.mark.parametrize("task", TASKS)
 def test_the_batch_is_its_singles_through_catches_handovers_and_rate_limits(task):
     spec = get_task(task).replace(horizon=2.0)  # the tuned sets catch before 1 s
@@ -158,6 +184,8 @@ def test_the_batch_is_its_singles_through_catches_handovers_and_rate_limits(task
         {**base, "handover": 0.05, "torque_rate": 300.0},
         {**base, "handover": 0.4, "torque_rate": 30.0},
         {**base, "dither_amplitude": 0.2, "dither_offset": 0.05},
+        {**base, "release_q1": 1.0, "release_q2": 1.5, "G": 0.9 * base["G"]},
+        {**base, "release_q1": 1.0, "release_q2": 1.5, "lqr_q1": 0.01},
         {},
     ]
     batch = make_batch("pendubot-fuzzy", spec, sets)
@@ -169,6 +197,25 @@ def test_the_batch_is_its_singles_through_catches_handovers_and_rate_limits(task
     caught = ~np.isnan(batch.catch_time)
     assert caught[:5].all()  # the tuned set and its variants catch, each blending its own way
     assert len({trace.torque.tobytes() for trace in traces}) == len(sets)
+
+
+def test_released_copies_catch_again_as_their_singles_do():
+    """From starts spread about the rest (A.0, whose tuned swing-up then catches and loses the
+    arm often), release windows give several catches in 3 s; batch and singles agree on every
+    trace and on each copy's count."""
+    spec = get_task(A0).replace(horizon=3.0, initial_spread=(0.5, 0.5, 1.0, 1.0))
+    values = {**tuned(A0), "release_q1": 1.0, "release_q2": 1.5}
+    seeds = list(range(8))
+    batch = make_batch("pendubot-fuzzy", spec, [values] * len(seeds))
+    traces = run_batch(batch, seeds)
+    counts = []
+    for seed, trace in zip(seeds, traces):
+        single = controllers.make("pendubot-fuzzy", spec, values)
+        expected = controllers.run_episode(single, FuzzyGymEnv(spec), seed=seed)
+        np.testing.assert_array_equal(trace.torque, expected.torque)
+        counts.append(single.catches)
+    assert batch.catches.tolist() == counts
+    assert max(counts) >= 3  # lost, handed back to the swing-up and caught again, twice
 
 
 # --- the tuner's board objectives ------------------------------------------------------------
