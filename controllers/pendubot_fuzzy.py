@@ -345,7 +345,8 @@ class PendubotFuzzy(Controller):
     (``q1 - pi/2``), the balancing gains ``kp1 .. kd2`` (attributes, with ``lambda_b``) come
     from the LQR weights, the torque is limited to the task's, blended over ``handover`` s
     after the catch and rate-limited by ``torque_rate``; with ``release_q1`` / ``release_q2`` a
-    balancing that loses the arm hands it back to the swing-up (0, the seed's: never).
+    balancing that loses the arm hands it back to the swing-up (0, the seed's: never; a window
+    narrower than its catch window acts as the catch window).
     """
 
     name = "pendubot-fuzzy"
@@ -380,13 +381,12 @@ class PendubotFuzzy(Controller):
             self._balance = (self.kp1, self.kd1, self.kp2, self.kd2, REALAIGYM_LAMBDA_B)
             self.limit: float | None = float(self.task.torque_limit[0])
             self.handover, self.torque_rate = p["handover"], p["torque_rate"]
-            self.release = (p["release_q1"], p["release_q2"])
-            for name, window in zip(("release_q1", "release_q2"), ("catch_q1", "catch_q2")):
-                if 0.0 < p[name] < p[window]:
-                    raise ValueError(
-                        f"{name} = {p[name]!r} lies inside the catch window {window} = {p[window]!r}: "
-                        f"the switch would chatter; give 0 (balance for good) or at least {window}"
-                    )
+            # a release window is never narrower than its catch window: inside it the switch
+            # would chatter between catching and releasing
+            self.release = tuple(
+                max(p[name], p[window]) if p[name] > 0.0 else 0.0
+                for name, window in (("release_q1", "catch_q1"), ("release_q2", "catch_q2"))
+            )
         else:
             self.offset = 0.0
             self._balance = tuple(p[n] for n in BALANCE_NAMES)

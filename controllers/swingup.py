@@ -36,6 +36,13 @@ nominal starts it catches for good at 1.07 s (seed-002 Pendubot, third attempt) 
 attempts that the ``release`` test abandons and retries; the outcome of a single start is
 sensitive (the swing-up is chaotic), the success rate over starts is what the search measured.
 The same defaults serve both tasks.
+
+On design A.0 (``realaigym-pendubot-a0``, the v1 board) those defaults do not swing up in 10 s;
+its own defaults come from the same search run there (``default_rng(7)``, 250 samples, the same
+ranges): 78 samples succeed from the nominal start; of those, the ones succeeding from all 8
+starts spread by ``(0.1, 0.1, 0.2, 0.2)`` (seeds 1-8) were rerun from 16 more (seeds 100-115)
+and, among those succeeding from all 16, the one with the highest v1 score kept (sample 72,
+rounded to three digits; v1 0.872 from the nominal start).
 """
 
 from __future__ import annotations
@@ -69,6 +76,7 @@ from fuzzygym.envs.tasks import TaskSpec
 DEFAULTS: dict[str, dict[str, float]] = {
     "pendubot-swingup": {"kp": 6.14, "kv": 4.66, "ke": 95.8, "rho": 26.2, "release": 2.2},
     "realaigym-pendubot": {"kp": 6.14, "kv": 4.66, "ke": 95.8, "rho": 26.2, "release": 2.2},
+    "realaigym-pendubot-a0": {"kp": 5.66, "kv": 3.49, "ke": 3.68, "rho": 8.09, "release": 8.50},
 }
 
 
@@ -81,7 +89,7 @@ class EnergyLQR(Controller):
     """
 
     name = "energy-lqr"
-    supported_tasks = ("pendubot-swingup", "realaigym-pendubot")
+    supported_tasks = ("pendubot-swingup", "realaigym-pendubot", "realaigym-pendubot-a0")
     batch_class: ClassVar[type[BatchController]]  # EnergyLQRBatch, set below
 
     @classmethod

@@ -170,8 +170,11 @@ def test_a_release_window_hands_a_lost_arm_back_to_the_swingup_and_zero_balances
     shoulder.act(inside)
     shoulder.act(np.array([math.pi - 0.3, 0.08, 0.3, -0.4, math.pi, 0.0, 0.0, 0.0]))  # |q1 - pi| = 0.3
     assert shoulder.mode == "swingup"
-    with pytest.raises(ValueError, match=r"release_q2 = 0.25 lies inside the catch window catch_q2 = 0.3"):
-        controllers.make("pendubot-fuzzy", C1, {**common, "release_q2": 0.25})
+    narrow = controllers.make("pendubot-fuzzy", C1, {**common, "release_q1": 0.05, "release_q2": 0.25})
+    assert narrow.release == (0.2, 0.3)  # no narrower than the catch windows: no chatter
+    narrow.act(inside)
+    narrow.act(np.array([math.pi - 0.1, 0.25, 0.3, -0.4, math.pi, 0.0, 0.0, 0.0]))
+    assert narrow.mode == "balance"
 
 
 @pytest.mark.parametrize("task", TASKS)
