@@ -157,6 +157,8 @@ class TaskSpec:
         figures: the extra figures the task's leaderboard section shows (:class:`TaskFigure`).
         board_note: a paragraph the leaderboard page adds about the task's scores (Markdown).
         reward_note: a sentence the Rewards section adds about this task's reward.
+        version_note: this task's own entries of the Version History (Markdown list items, newest
+            first), shown above the entries every task shares (:data:`VERSION_HISTORY`).
     """
 
     name: str
@@ -192,6 +194,7 @@ class TaskSpec:
     figures: tuple[TaskFigure, ...] = ()
     board_note: str = ""
     reward_note: str = ""
+    version_note: str = ""
 
     # --- derived ---------------------------------------------------------------------------
 
@@ -252,7 +255,7 @@ class TaskSpec:
                 raise ValueError(
                     f"figures: {figure!r} must be a TaskFigure of a kind in {FIGURE_KINDS} with a caption"
                 )
-        for name in ("board_note", "reward_note"):
+        for name in ("board_note", "reward_note", "version_note"):
             if not isinstance(getattr(self, name), str):
                 raise ValueError(f"{name} = {getattr(self, name)!r} must be a string")
         if not isinstance(self.peer_scores, tuple) or not set(self.peer_scores) <= set(PEER_SCORES):
@@ -475,7 +478,7 @@ Success (`info["is_success"]` at the end) means the last {self.hold_time:g} s we
 goal region |e| <= {self.goal_position_tolerance}, |de| <= {self.goal_velocity_tolerance}.
 
 ## Version History
-{VERSION_HISTORY}
+{self.version_history()}
 
 ## Arguments
 `gymnasium.make("{self.env_id}", params={{...}}, horizon=..., control_period=..., substeps=...,
@@ -491,6 +494,10 @@ more than {MAX_EPISODE_STEPS:,} of them, and `substeps` (or `engine_substeps`) t
 integer in [1, {MAX_SUBSTEPS:,}].
 {self._engine_argument()}
 """
+
+    def version_history(self) -> str:
+        """The Version History of this task's id: its own entries, then every task's."""
+        return f"{self.version_note}\n{VERSION_HISTORY}" if self.version_note else VERSION_HISTORY
 
     def reward_weights(self) -> np.ndarray:
         """The reward's weight per joint: the position weights normalised to sum 1."""
@@ -710,7 +717,7 @@ TASKS: dict[str, TaskSpec] = {
         ),
         _task(
             name="realaigym-pendubot",
-            env_id="fuzzygym/RealAIGymPendubot-v1",
+            env_id="fuzzygym/RealAIGymPendubot-v2",
             description=(
                 "The RealAIGym Pendubot swing-up on the v2 simulation board's plant (design C.1 /"
                 " model 1.0, the reference's exact parameters): from hanging at rest to (pi, 0), 6 N m"
@@ -741,6 +748,14 @@ TASKS: dict[str, TaskSpec] = {
                 " controller, `sac-lqr`), and the bonus pays only for holding the goal."
             ),
             peer_scores=("realaigym-v2",),
+            version_note=(
+                "- v2: the plant's parameters are the reference's own to the last digit (its"
+                " `model_parameters.yml` of design C.1 / model 1.0; the 4-significant-digit values of"
+                " v1 drifted 3.2e-4 rad from the reference's free motion over 2 s, so episodes differ),"
+                " and the task is scored on the v2 board only: the v1 board's plant, design A.0, is its"
+                " own task, `realaigym-pendubot-a0` (`fuzzygym/RealAIGymPendubotA0-v1`). Reward, start,"
+                " goal, horizon and success are as in v1."
+            ),
             board_note=(
                 "On `realaigym-pendubot` our rows are scored on the v2 board only, on its own plant:"
                 " design C.1 / model 1.0 with the reference's exact parameters, `Ir`, `b` and `cf` zero,"
@@ -764,6 +779,7 @@ TASKS["realaigym-pendubot-a0"] = TASKS["realaigym-pendubot"].replace(
     source="RealAIGym double_pendulum simulation leaderboard v1 (leaderboard/pendubot/simulation_v1)",
     params={"preset": "A.0"},
     peer_scores=("realaigym-v1",),
+    version_note="",
     board_note=(
         "On `realaigym-pendubot-a0` our rows are scored on the v1 board only, on its own plant:"
         " design A.0 / model 2.0 with the reference's exact parameters, `Ir`, `b` and `cf` zero,"

@@ -25,7 +25,7 @@ from fuzzygym.envs.observation import (
     velocity_scale,
 )
 from fuzzygym.envs.pymunk_plants import PYMUNK_BUILDS, get_build
-from fuzzygym.envs.tasks import MAX_EPISODE_STEPS, MAX_SUBSTEPS, VERSION_HISTORY, TaskSpec
+from fuzzygym.envs.tasks import MAX_EPISODE_STEPS, MAX_SUBSTEPS, TaskSpec
 
 TARGET = Path(__file__).resolve().parent.parent / "docs" / "TASKS.md"
 
@@ -397,7 +397,7 @@ def render_task(task: TaskSpec) -> str:
     lines = [f"## `{task.name}` — `{task.env_id}`", "", _code_fragments(task.description), "", *_header(task)]
     for title, section in SECTIONS.items():
         lines += ["", f"### {title}", "", *section(task)]
-    lines += ["", "### Version History", "", VERSION_HISTORY]
+    lines += ["", "### Version History", "", task.version_history()]
     return "\n".join(lines) + "\n"
 
 

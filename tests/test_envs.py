@@ -9,7 +9,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env as gym_check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
-from fuzzygym.envs import TASKS, TaskSimulator, configure
+from fuzzygym.envs import TASKS, TaskSimulator, configure, get_task
 
 IDS = sorted(task.env_id for task in TASKS.values())
 EXPECTED_IDS = {
@@ -20,7 +20,7 @@ EXPECTED_IDS = {
     "pendubot-swingup": "fuzzygym/PendubotSwingup-v1",
     "pendubot-balance": "fuzzygym/PendubotBalance-v1",
     "pendubot-track": "fuzzygym/PendubotTrack-v1",
-    "realaigym-pendubot": "fuzzygym/RealAIGymPendubot-v1",
+    "realaigym-pendubot": "fuzzygym/RealAIGymPendubot-v2",
     "realaigym-pendubot-a0": "fuzzygym/RealAIGymPendubotA0-v1",
 }
 
@@ -297,3 +297,15 @@ def test_the_kernels_record_holds_the_tasks_configuration(task, overrides):
     # each copy's torque of a full action, the task's until a batch gives a copy its own
     np.testing.assert_array_equal(sim.torque_limits, np.tile(spec.torque_limit, (3, 1)))
     assert sim.wrap.dtype == np.bool_ and sim.h == h and type(sim.omega) is float
+
+
+def test_the_changed_realaigym_task_has_a_new_id_and_says_what_changed():
+    """realaigym-pendubot changed (the reference's exact parameters, scored on v2 only): its id
+    is v2, Gymnasium refuses the old one naming the new, and its Version History says why;
+    the A.0 task, new with the change, stays v1 without that entry."""
+    with pytest.raises(gym.error.DeprecatedEnv, match="fuzzygym/RealAIGymPendubot-v2"):
+        gym.make("fuzzygym/RealAIGymPendubot-v1")
+    c1, a0 = get_task("realaigym-pendubot"), get_task("realaigym-pendubot-a0")
+    assert c1.env_id.endswith("-v2") and "- v2: the plant's parameters" in c1.version_history()
+    assert a0.env_id.endswith("-v1") and "- v2" not in a0.version_history()
+    assert "## Version History\n- v2: the plant's parameters" in c1.describe()
