@@ -38,6 +38,7 @@ from fuzzygym.envs.tasks import TaskSpec, get_task  # noqa: E402
 if TYPE_CHECKING:
     from fuzzygym.leaderboard.budget import BudgetData
     from fuzzygym.leaderboard.pareto import ParetoData
+    from fuzzygym.leaderboard.tradeoff import TradeoffPoint
 
 QMAX = 6.0
 RULE_CENTRES = (-6.0, -4.0, -2.0, 0.0, 2.0, 4.0, 6.0)
@@ -415,8 +416,61 @@ def budget_plot(data: BudgetData, path: str | Path, title: str | None = None) ->
     return _save(fig, path)
 
 
+def tradeoff_plot(points: Sequence[TradeoffPoint], path: str | Path, title: str | None = None) -> str:
+    """RealAIGym's two C.1 boards on one plane: v2 score (x) against robustness_v2 (y), higher
+    is better on both. Published entries grey squares, the board's rows coloured dots, a
+    study's front a step line of crosses (its sets' validation robustness, where run, as hollow
+    circles below or above them); each point labelled."""
+    fig, ax = plt.subplots(figsize=(8.0, 5.6))
+    front = sorted((p for p in points if p.kind == "front"), key=lambda p: p.v2)
+    if front:
+        ax.plot(
+            [p.v2 for p in front],
+            [p.robustness for p in front],
+            color=STUDY_COLOURS[0],
+            marker="x",
+            lw=1.0,
+            ms=6,
+            label="trade-off study's front (robustness_v2, seed 0)",
+        )
+        checked = [(p.v2, p.validation) for p in front if p.validation is not None]
+        if checked:
+            ax.plot(
+                [v2 for v2, _ in checked],
+                [validation for _, validation in checked],
+                ls="none",
+                marker="o",
+                mfc="none",
+                color=STUDY_COLOURS[0],
+                ms=6,
+                label="the same sets on seed 1's draws (validation)",
+            )
+    for p in points:
+        if p.kind == "published":
+            ax.plot(p.v2, p.robustness, marker="s", color="0.45", ms=6, ls="none")
+            ax.annotate(
+                p.label, (p.v2, p.robustness), xytext=(4, 3), textcoords="offset points", fontsize=7.5
+            )
+    ax.plot([], [], marker="s", color="0.45", ls="none", label="published entries")
+    colours = itertools.cycle(("tab:red", "tab:green", "tab:orange", "tab:purple", "tab:cyan", "black"))
+    for p in points:
+        if p.kind == "ours":
+            colour = next(colours)
+            ax.plot(p.v2, p.robustness, marker="o", color=colour, ms=7, ls="none", label=p.label)
+    ax.set_xlabel("v2 score (RealAIGym simulation board v2; higher is better)")
+    ax.set_ylabel("robustness_v2 score (higher is better)")
+    ax.set_xlim(-0.02, 0.75)
+    ax.set_ylim(-0.02, 1.02)
+    ax.grid(True, alpha=0.3)
+    ax.set_title(title or "fast (v2) against robust (robustness_v2)")
+    ax.legend(loc="lower left", fontsize=7.5, frameon=False)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
 __all__ = [
     "budget_plot",
+    "tradeoff_plot",
     "control_surface",
     "pareto_plot",
     "phase_portrait",

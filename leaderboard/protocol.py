@@ -10,6 +10,7 @@ reference the batched one is tested against and timed against, ``scripts/bench.p
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import os
@@ -35,7 +36,11 @@ from fuzzygym.tuned import SHIPPED_TUNED_DIR
 NOMINAL_SEEDS = (0, 1, 2, 3, 4)
 # A learned row's label: trained on the nominal plant, or on the robustness suite's worlds.
 LEARNED_LABELS = ("trained", "robust")
-# Where "tuned" parameter sets are looked for, first match wins: the user's own tuning runs,
+# A tuned row's label -> its file's name after the controller's: the set a task's studies chose
+# (``<controller>.yaml``) and, where a task ships one, the set a fast-against-robust trade-off
+# study chose (``<controller>-tradeoff.yaml``: fuzzygym.leaderboard.tradeoff).
+TUNED_LABELS = {"tuned": "", "tradeoff": "-tradeoff"}
+# Where tuned parameter sets are looked for, first match wins: the user's own tuning runs,
 # then the sets shipped with the repository (produced by scripts/tune.py, see tuned/README.md).
 TUNED_ROOTS = (Path("runs/tuned"), SHIPPED_TUNED_DIR)
 
@@ -45,9 +50,12 @@ def headline_metric(task: TaskSpec) -> str:
     return task.tuning_metric if task.tuning_metric in metric_functions.METRICS else "swingup_time"
 
 
-def tuned_file(controller: str, task: str) -> Path | None:
+def tuned_file(controller: str, task: str, label: str = "tuned") -> Path | None:
+    """The file of the ``label`` set (:data:`TUNED_LABELS`) of ``controller`` on ``task``."""
+    if label not in TUNED_LABELS:
+        raise ValueError(f"label = {label!r}: choose from {list(TUNED_LABELS)}")
     for root in TUNED_ROOTS:
-        path = root / task / f"{controller}.yaml"
+        path = root / task / f"{controller}{TUNED_LABELS[label]}.yaml"
         if path.is_file():
             return path
     return None
@@ -68,17 +76,17 @@ def resolve(controller: str, task: str, params: str) -> tuple[str, dict[str, Any
         return _resolve_model(controller, task, params)
     if params == "paper":
         return "paper", {}, {}
-    if params == "tuned":
-        path = tuned_file(controller, task)
+    if params in TUNED_LABELS:
+        path = tuned_file(controller, task, params)
         if path is None:
-            raise ValueError(f"no tuned set for {controller} on {task}: run scripts/tune.py first")
+            raise ValueError(f"no {params} set for {controller} on {task}: run scripts/tune.py first")
     else:
         path = Path(params)
     values = controllers.load_parameter_file(path)
     import yaml
 
     provenance = yaml.safe_load(path.read_text()) if path.suffix in (".yaml", ".yml") else {}
-    name = "tuned" if params == "tuned" else path.name
+    name = params if params in TUNED_LABELS else path.name
     return name, values, provenance if isinstance(provenance, dict) else {}
 
 
@@ -94,7 +102,7 @@ def _resolve_model(controller: str, task: str, params: str) -> tuple[str, dict[s
             )
             how += " --worlds suite" if params == "robust" else ""
             raise ValueError(f"no {params} {controller} model for {task}: run {how}")
-    elif params in ("paper", "tuned"):
+    elif params == "paper" or params in TUNED_LABELS:
         raise ValueError(
             f"{controller} is a learned policy: use params 'trained', 'robust' or a model path,"
             f" not {params!r}"
@@ -119,24 +127,38 @@ def extra_scores(trace, task: TaskSpec) -> dict[str, float]:
     return {key: result[key] for key in keys}
 
 
-def robustness_v2_metrics(
+def robustness_metrics(
     controller: str, spec: TaskSpec, values: Sequence[dict[str, Any]], protocol: Any = None
 ) -> list[dict[str, float]]:
     """Per parameter set (``values``, as :func:`resolve` gives them: a learned policy's
-    ``{"model": path}``), RealAIGym's robustness_v2 scores as metrics (``score_robustness_v2``,
-    ``robustness_v2_<category>``: :func:`~fuzzygym.leaderboard.realaigym_robustness.as_metrics`
-    of :func:`~fuzzygym.leaderboard.realaigym_robustness.robustness_v2` with seed 0, all sets'
-    episodes one batch: :func:`~fuzzygym.leaderboard.realaigym_robustness.robustness_v2_results`) where the
-    task is scored on it (it declares the v2 board, whose design robustness_v2 runs on:
-    :func:`~fuzzygym.leaderboard.realaigym_robustness.applies`); ``{}`` per set elsewhere.
-    ``protocol``: ``None`` for the reference's (``V2``)."""
-    if not rr.applies(spec):
+    ``{"model": path}``), the scores of the RealAIGym robustness board the task is scored on
+    (:func:`~fuzzygym.leaderboard.realaigym_robustness.board_for`: robustness_v2 on the v2
+    board's design, the archived robustness_v1 on the v1 board's) as metrics (the board's
+    metric and ``<prefix><category>``: ``realaigym_robustness.as_metrics``), seed 0, all sets'
+    episodes batched (``realaigym_robustness.robustness_v2_results``); ``{}`` per set elsewhere.
+    ``protocol``: ``None`` for the board's own; a smaller one (for tests) keeps its grids and
+    takes the board's categories and success test."""
+    board = rr.board_for(spec)
+    if board is None:
         return [{} for _ in values]
-    protocol = rr.V2 if protocol is None else protocol
     results = rr.robustness_v2_results(
-        controller, spec, list(values), seed=rr.LEADERBOARD_SEED, protocol=protocol
+        controller, spec, list(values), seed=rr.LEADERBOARD_SEED, protocol=board_protocol(board, protocol)
     )
-    return [rr.as_metrics(result) for result in results]
+    return [rr.as_metrics(result, board) for result in results]
+
+
+def board_protocol(board: rr.RobustnessBoard, protocol: Any = None) -> rr.Protocol:
+    """``board``'s protocol, or ``protocol``'s grids with the board's categories and success."""
+    if protocol is None:
+        return board.protocol
+    own = board.protocol
+    return dataclasses.replace(
+        protocol,
+        categories=own.categories,
+        epsilon=own.epsilon,
+        final_state_only=own.final_state_only,
+        name=own.name,
+    )
 
 
 def _add_per_set(
@@ -164,7 +186,7 @@ def evaluate(
 ) -> list[ResultRecord]:
     """Episodes of ``controller`` on ``task``: the nominal seeds, and with ``suite="robust"``
     every perturbation of the robustness suite (the controller keeps its parameters). On a
-    task scored on RealAIGym's robustness_v2 (:func:`robustness_v2_metrics`), its scores too.
+    task scored on RealAIGym's robustness_v2 (:func:`robustness_metrics`), its scores too.
 
     All of them are one batched rollout (:func:`fuzzygym.controllers.rollout.run_batch`: the
     nominal copies unperturbed, the suite's copies in their perturbed worlds), each episode the
@@ -192,7 +214,7 @@ def evaluate_sets(
     learned policy's model), all of their episodes one batch; the records of ``params[0]`` first,
     each set's in :func:`evaluate`'s order. ``traces``: a dict to receive, per set, the trace of
     its nominal episode of seed 0 (where ``seeds`` has 0), the episode the leaderboard plots.
-    On a task scored on robustness_v2, each set's scores of it (:func:`robustness_v2_metrics`)
+    On a task scored on robustness_v2, each set's scores of it (:func:`robustness_metrics`)
     are in the metrics of its first nominal record (its first record without nominal seeds)."""
     _check_suite(suite)
     if isinstance(params, str) or not params:
@@ -231,20 +253,22 @@ def _rollout(
 ) -> tuple[list[controllers.Controller], list[Any], list[dict[str, float]]]:
     """``(singles, traces, per_set)`` of :func:`evaluate_sets`: the single controllers and the
     traces of the copies (``entries``, ``copy_values``, ``copy_seeds`` per copy: the sets' suite
-    episodes), and each set's robustness_v2 metrics (:func:`robustness_v2_metrics`; ``{}``
+    episodes), and each set's robustness board metrics (:func:`robustness_metrics`; ``{}``
     where the task is not scored on it). Where it is, its copies run in the same rollout, after
     the suite's, on its task (:func:`~fuzzygym.leaderboard.realaigym_robustness.sweep_task`,
     the task's own but for the model sweep's signs), keeping only how they end
     (:func:`~fuzzygym.controllers.rollout.run_batch_traced`): one loop over the steps instead of
     two, each copy as it runs in either batch alone (test)."""
-    if not rr.applies(spec):
+    board = rr.board_for(spec)
+    if board is None or not board.protocol.final_state_only:
+        # robustness_v1 tests every state of its episodes: its own rollout keeps their traces
         batch = make_batch(controller, spec, copy_values)
         traces = run_batch(
             batch, copy_seeds, perturbations=None if all(e is None for e in entries) else entries
         )
-        return batch.singles, traces, [{} for _ in sets]
+        return batch.singles, traces, robustness_metrics(controller, spec, sets, robustness_v2_protocol)
     start = time.perf_counter()
-    protocol = rr.V2 if robustness_v2_protocol is None else robustness_v2_protocol
+    protocol = board_protocol(board, robustness_v2_protocol)
     copies = rr.prepare(controller, spec, sets, seed=rr.LEADERBOARD_SEED, protocol=protocol)
     chains, params, engines = suite_chains(entries)
     swept = copies.swept
@@ -259,7 +283,7 @@ def _rollout(
         batch, copy_seeds + copies.seeds(), task=swept, perturbations=perturbations, traced=len(entries)
     )
     results = copies.results(ends, time.perf_counter() - start)
-    return batch.singles, traces, [rr.as_metrics(result) for result in results]
+    return batch.singles, traces, [rr.as_metrics(result, board) for result in results]
 
 
 def evaluate_episodes(
@@ -291,7 +315,7 @@ def evaluate_episodes(
         env = FuzzyGymEnv(spec) if perturbation is None else perturbation.make_env(spec)
         trace = controllers.run_episode(ctrl, env, seed=seed)
         scored.append(metric_functions.compute(trace, spec) | extra_scores(trace, spec))
-    _add_per_set(scored, episodes, robustness_v2_metrics(controller, spec, [values], robustness_v2_protocol))
+    _add_per_set(scored, episodes, robustness_metrics(controller, spec, [values], robustness_v2_protocol))
     return _records(controller, spec, name, ctrl.params, provenance, episodes, scored)
 
 
@@ -478,9 +502,12 @@ def rows(results: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
             value = _mean([r["metrics"].get(key) for r in nominal])
             if value is not None:
                 extra[key] = value
-        robustness_v2 = _robustness_v2(group)
-        if robustness_v2:
-            extra[rr.METRIC] = robustness_v2.pop(rr.METRIC)
+        by_board = {}
+        for board in rr.BOARDS:
+            found = _robustness(group, board)
+            if found:
+                extra[board.metric] = found.pop(board.metric)
+            by_board[board.row_field] = found
         table.append(
             {
                 "controller": controller,
@@ -498,7 +525,8 @@ def rows(results: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
                 "cost_estimated": bool(metrics0.get("cost_estimated")),
                 "cost": cost_note(metrics0),
                 "extra": extra,
-                "robustness_v2_by_category": robustness_v2,
+                "robustness_v2_by_category": by_board.pop("robustness_v2_by_category"),
+                **{field: found for field, found in by_board.items() if found},
                 "engine": engine,
                 "code_version": ", ".join(versions),
             }
@@ -506,15 +534,15 @@ def rows(results: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
     return table
 
 
-def _robustness_v2(group: list[dict[str, Any]]) -> dict[str, float]:
-    """A row's robustness_v2 from its records (the one record of its set that carries it):
-    ``{"score_robustness_v2": overall, category: score, ...}``, or ``{}``."""
-    carrying = [r["metrics"] for r in group if rr.METRIC in r["metrics"]]
+def _robustness(group: list[dict[str, Any]], board: rr.RobustnessBoard) -> dict[str, float]:
+    """A row's scores of a robustness board from its records (the one record of its set that
+    carries them): ``{board.metric: overall, category: score, ...}``, or ``{}``."""
+    carrying = [r["metrics"] for r in group if board.metric in r["metrics"]]
     if not carrying:
         return {}
-    found = {rr.METRIC: _mean([m[rr.METRIC] for m in carrying])}
-    for name in rr.CATEGORIES:
-        found[name] = _mean([m.get(rr.METRIC_PREFIX + name) for m in carrying])
+    found = {board.metric: _mean([m[board.metric] for m in carrying])}
+    for name in board.categories:
+        found[name] = _mean([m.get(board.prefix + name) for m in carrying])
     return {key: value for key, value in found.items() if value is not None}
 
 

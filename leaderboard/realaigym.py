@@ -200,6 +200,16 @@ _ROBUSTNESS_V2_ROWS = (  # ROBUSTNESS_CATEGORIES (%), then score
     ("TVLQR", "fwiebe", "ilqr_tvlqr_lqr", 62.9, 90.5, 100.0, 100.0, 42.9, 64.0, 0.767),
     ("iLQR MPC stabilization", "fwiebe", "ilqr_ilqrmpc_lqr", 31.9, 90.5, 100.0, 100.0, 38.1, 44.0, 0.674),
 )
+_ROBUSTNESS_V1_ROWS = (  # ROBUSTNESS_CATEGORIES[:5] (%), then score
+    ("iLQR MPC stabilization", "fwiebe", "ilqr_ilqrmpc_lqr", 44.3, 100.0, 100.0, 100.0, 85.7, 0.86),
+    ("SAC LQR", "chiniklas", "sac_lqr", 71.9, 100.0, 100.0, 100.0, 76.2, 0.896),
+    ("iLQR Riccati Gains", "fwiebe", "ilqr_riccati_lqr", 10.5, 100.0, 61.9, 90.5, 33.3, 0.592),
+    ("mcpilco", "turcato-niccolo", "mcpilco", 45.2, 90.5, 100.0, 100.0, 90.5, 0.852),
+    ("Energy PFL", "fwiebe", "pflcol_lqr", 11.0, 9.5, 9.5, 9.5, 19.0, 0.117),
+    ("DQN LQR", "theovincent", "dqn_lqr", 17.6, 4.8, 9.5, 52.4, 28.6, 0.226),
+    ("iLQR MPC", "fwiebe", "ilqrfree", 19.0, 4.8, 4.8, 61.9, 9.5, 0.2),
+    ("TVLQR", "fwiebe", "ilqr_tvlqr_lqr", 75.2, 100.0, 100.0, 100.0, 100.0, 0.95),
+)
 PUBLISHED_BOARDS: dict[str, PublishedBoard] = {
     "v1": PublishedBoard(
         title="Pendubot simulation performance leaderboard v1 (archived)",
@@ -221,10 +231,18 @@ PUBLISHED_BOARDS: dict[str, PublishedBoard] = {
             "data/pendubot/robustness_v2/", (*ROBUSTNESS_CATEGORIES, "score"), _ROBUSTNESS_V2_ROWS
         ),
     ),
+    "robustness_v1": PublishedBoard(
+        title="Pendubot simulation robustness leaderboard v1 (archived)",
+        design="A.0 / model 2.0",
+        file="archived_leaderboards/pendubot_simulation_robustness_leaderboard_v1.csv",
+        entries=_entries(
+            "data/pendubot/robustness/", (*ROBUSTNESS_CATEGORIES[:5], "score"), _ROBUSTNESS_V1_ROWS
+        ),
+    ),
 }
 """The published RealAIGym Pendubot simulation boards, complete: the performance boards v1 (on
-A.0) and v2 (on C.1), and the robustness_v2 board (on C.1; its protocol is
-:mod:`fuzzygym.leaderboard.realaigym_robustness`'s)."""
+A.0) and v2 (on C.1), the robustness_v2 board (on C.1) and the archived robustness_v1 board (on
+A.0; both protocols are :mod:`fuzzygym.leaderboard.realaigym_robustness`'s)."""
 
 PUBLISHED_SCORES: dict[str, dict[str, float]] = {
     version: PUBLISHED_BOARDS[version].scores() for version in VERSIONS

@@ -7,7 +7,7 @@ batched rollouts that keep only how each episode ends
 :func:`robustness_v2_score` is the overall score alone, for a tuner, and
 :func:`robustness_v2_scores` (:func:`robustness_v2_results`) that of many sets in one batch. The
 published board is :data:`PUBLISHED` (``realaigym.PUBLISHED_BOARDS["robustness_v2"]``).
-On the leaderboard (:func:`fuzzygym.leaderboard.protocol.robustness_v2_metrics`), every row of
+On the leaderboard (:func:`fuzzygym.leaderboard.protocol.robustness_metrics`), every row of
 a task that declares the v2 board (:func:`applies`) carries its robustness_v2 of seed 0 as
 metrics (:func:`as_metrics`), ranked in that task's section among :data:`PUBLISHED`.
 
@@ -169,6 +169,12 @@ class Protocol:
     dt: float = 0.002
     t_final: float = 10.0
     x0: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    # The categories run and scored (the overall is their mean), and the success test: the final
+    # state within ``epsilon`` (robustness_v2), or any state of the episode (robustness_v1's
+    # ``check_only_final_state=False``).
+    categories: tuple[str, ...] = CATEGORIES
+    final_state_only: bool = True
+    name: str = "robustness_v2"
 
     def __post_init__(self) -> None:
         checks.integer("n_var", self.n_var, 1)
@@ -182,6 +188,9 @@ class Protocol:
             raise ValueError(f"meas_noise_mode = {self.meas_noise_mode!r}; choose 'vel' or 'posvel'")
         if self.delay_mode not in ("vel", "posvel"):
             raise ValueError(f"delay_mode = {self.delay_mode!r}; choose 'vel' or 'posvel'")
+        unknown = sorted(set(self.categories) - set(CATEGORIES))
+        if unknown or not self.categories:
+            raise ValueError(f"categories = {self.categories!r}: choose some of {list(CATEGORIES)}")
 
     def _grid(self, bounds: tuple[float, float]) -> np.ndarray:
         return np.linspace(bounds[0], bounds[1], self.n_var)
@@ -241,6 +250,13 @@ def _step_indices(dt: float, t_final: float) -> np.ndarray:
 
 
 V2 = Protocol()
+# The archived robustness_v1 board's protocol (robustness_v1/benchmark_controller.py and
+# sim_parameters.py, design A.0 / model 2.0): the same grids, no perturbation category, an
+# episode succeeds when any of its states is within (0.1, 0.1, 0.5, 0.5) of the goal
+# (check_only_final_state=False), the overall 0.2 of each of the five categories.
+V1 = Protocol(
+    categories=CATEGORIES[:5], epsilon=(0.1, 0.1, 0.5, 0.5), final_state_only=False, name="robustness_v1"
+)
 """robustness_v2 as the reference runs it (722 episodes)."""
 
 PERTURBATION_ROOM = 2.0 * V2.perturbation_amp_minmax[1]  # N m the perturbation copies' limit is widened by
@@ -371,7 +387,7 @@ def check_task(task: TaskSpec, protocol: Protocol = V2, horizon: bool = True) ->
             same = got == value
         if not same:
             raise ValueError(
-                f"task {task.name!r} has {name} = {got!r}; RealAIGym's robustness_v2 is defined for"
+                f"task {task.name!r} has {name} = {got!r}; RealAIGym's {protocol.name} is defined for"
                 f" {name} = {value!r} (the Pendubot of its sim_parameters.py)"
             )
     if task.horizon_steps != protocol.horizon_steps and horizon:
@@ -405,7 +421,7 @@ def episodes(task: TaskSpec, seed: int = 0, protocol: Protocol = V2) -> list[Epi
     seed = checks.integer("seed", seed, 0)
     nominal = task.plant_params().as_dict()
     out: list[Episode] = []
-    for name, values in protocol.model_levels(nominal).items():
+    for name, values in protocol.model_levels(nominal).items() if "model" in protocol.categories else ():
         for level, value in enumerate(values):
             value = float(value)
             if name == "m1r1":
@@ -434,12 +450,12 @@ def episodes(task: TaskSpec, seed: int = 0, protocol: Protocol = V2) -> list[Epi
     for level, (delay, steps) in enumerate(zip(protocol.delays(), protocol.delay_steps())):
         layer = ("MeasurementDelay", {"steps": steps, "mode": protocol.delay_mode})
         out.append(Episode("delay", level, float(delay), 0, seed * SEED_STRIDE, layer=layer))
-    for r in range(protocol.perturbation_repetitions):
+    for r in range(protocol.perturbation_repetitions if "perturbation" in protocol.categories else 0):
         drawn = gauss_perturbation(np.random.default_rng([seed, PERTURBATION_SALT, r]), protocol)
         torque = perturbation_torque(drawn["array"], protocol)
         layer = ("AddedTorque", {"torque": torque, "limit": limit, "torque_limit": limit + PERTURBATION_ROOM})
         out.append(Episode("perturbation", r, float(r), r, seed * SEED_STRIDE + r, layer=layer))
-    return out
+    return [e for e in out if e.category in protocol.categories]
 
 
 def _resolve_params(params: Mapping[str, Any] | str | Path | None) -> dict[str, Any]:
@@ -514,10 +530,31 @@ def _chains(chosen: Sequence[Episode]) -> list[tuple[tuple[str, Mapping[str, Any
     return [() if e.layer is None else (e.layer,) for e in chosen]
 
 
-def episode_success(end: EpisodeEnd, steps: int, protocol: Protocol = V2) -> bool:
-    """Success of one episode of ``steps`` steps (``end``: how it ended, e.g. ``EpisodeEnd.of``
-    a trace): it ran to the end and its final state passes :func:`final_state_success`."""
-    return end.steps == steps and not end.diverged and final_state_success(end.state, protocol)
+def episode_success(end: EpisodeEnd | EpisodeTrace, steps: int, protocol: Protocol = V2) -> bool:
+    """Success of one episode of ``steps`` steps. With ``protocol.final_state_only`` (``end``:
+    how it ended, e.g. ``EpisodeEnd.of`` a trace): it ran to the end and its final state passes
+    :func:`final_state_success`. Otherwise (``end``: its trace): some state of it, the start
+    included, passes that test (the reference loops over the whole trajectory)."""
+    if protocol.final_state_only:
+        if isinstance(end, EpisodeTrace):
+            end = EpisodeEnd.of(end)
+        return end.steps == steps and not end.diverged and final_state_success(end.state, protocol)
+    if not isinstance(end, EpisodeTrace):
+        raise ValueError(f"{protocol.name} tests every state of an episode: give its trace, not its end")
+    return any_state_success(np.asarray(end.state), protocol)
+
+
+def any_state_success(states: np.ndarray, protocol: Protocol) -> bool:
+    """Whether some row of ``states`` ``(T, 4)`` passes :func:`final_state_success`."""
+    x = np.asarray(states, dtype=np.float64)
+    y = np.empty_like(x)
+    y[:, 0] = x[:, 0] % (2 * np.pi)
+    y[:, 1] = (x[:, 1] + np.pi) % (2 * np.pi) - np.pi
+    y[:, 2:] = x[:, 2:4]
+    inside = np.ones(len(x), dtype=bool)
+    for j in range(4):
+        inside &= np.abs(y[:, j] - protocol.goal[j]) < protocol.epsilon[j]
+    return bool(inside.any())
 
 
 # --- the score -------------------------------------------------------------------------------
@@ -529,22 +566,29 @@ def category_scores(successes: Mapping[str, Any]) -> dict[str, float]:
     categories the fraction of levels whose repetitions succeed on average more than half; the
     others the fraction of successes."""
     scores = {}
-    model = [bool(s) for values in successes["model"].values() for s in values]
-    scores["model"] = float(np.sum(model) / len(model))
+    if "model" in successes:
+        model = [bool(s) for values in successes["model"].values() for s in values]
+        scores["model"] = float(np.sum(model) / len(model))
     for name in ("measurement_noise", "u_noise"):
+        if name not in successes:
+            continue
         passed = np.where(np.average(np.asarray(successes[name], dtype=float), axis=1) > 0.5, True, False)
         scores[name] = float(np.sum(passed) / len(passed))
     for name in ("u_responsiveness", "delay", "perturbation"):
+        if name not in successes:
+            continue
         values = np.asarray(successes[name], dtype=bool)
         scores[name] = float(np.sum(values) / len(values))
     return scores
 
 
-def overall_score(scores: Mapping[str, float]) -> float:
-    """``create_leaderboard.py``'s ``final_score``: ``1/6`` of each category, summed in order."""
+def overall_score(scores: Mapping[str, float], protocol: Protocol = V2) -> float:
+    """``create_leaderboard.py``'s ``final_score``: ``1/6`` of each of robustness_v2's six
+    categories (robustness_v1's: ``0.2`` of each of its five), summed in order."""
+    weight = 1.0 / 6.0 if len(protocol.categories) == 6 else 1.0 / len(protocol.categories)
     total = 0.0
-    for name in CATEGORIES:
-        total = total + 1.0 / 6.0 * scores[name]
+    for name in protocol.categories:
+        total = total + weight * scores[name]
     return float(total)
 
 
@@ -606,8 +650,21 @@ def robustness_v2_results(
     for one set, 9.1 s for two, here, twice each)."""
     start = time.perf_counter()
     copies = prepare(controller_name, task, params_list, seed=seed, protocol=protocol)
-    ends = run_episode_ends(controller_name, copies.task, None, copies.episodes, per_episode=copies.values)
-    return copies.results(ends, time.perf_counter() - start)
+    if protocol.final_state_only:
+        ends = run_episode_ends(
+            controller_name, copies.task, None, copies.episodes, per_episode=copies.values
+        )
+        return copies.results(ends, time.perf_counter() - start)
+    # Every state counts: the traces, one set at a time (about 190 MB a set).
+    traces: list[EpisodeTrace] = []
+    n = len(copies.chosen)
+    for k in range(len(copies.sets)):
+        chunk = slice(k * n, (k + 1) * n)
+        traced = run_episodes(
+            controller_name, copies.task, None, copies.episodes[chunk], per_episode=copies.values[chunk]
+        )
+        traces += traced
+    return copies.results(traces, time.perf_counter() - start)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -648,8 +705,9 @@ class Copies:
     def seeds(self) -> list[int]:
         return [e.seed for e in self.episodes]
 
-    def results(self, ends: Sequence[EpisodeEnd], seconds: float) -> list[RobustnessResult]:
-        """Each set's result from how its copies ended (``ends`` in copy order)."""
+    def results(self, ends: Sequence[EpisodeEnd | EpisodeTrace], seconds: float) -> list[RobustnessResult]:
+        """Each set's result from how its copies ended (``ends`` in copy order; their traces
+        where the protocol tests every state)."""
         n = len(self.chosen)
         if len(ends) != n * len(self.sets):
             raise ValueError(f"{len(ends)} episode ends for {n * len(self.sets)} copies")
@@ -713,7 +771,7 @@ def _result(
     seed: int,
     protocol: Protocol,
     chosen: Sequence[Episode],
-    ends: Sequence[EpisodeEnd],
+    ends: Sequence[EpisodeEnd | EpisodeTrace],
     seconds: float,
 ) -> RobustnessResult:
     """One set's result from how its episodes ``chosen`` ended."""
@@ -721,19 +779,25 @@ def _result(
     won = [episode_success(end, steps, protocol) for end in ends]
     successes: dict[str, Any] = {"model": {}}
     levels: dict[str, Any] = {"model": {}}
-    for name in protocol.model_parameters:
+    for name in protocol.model_parameters if "model" in protocol.categories else ():
         picked = [(e, s) for e, s in zip(chosen, won) if e.category == "model" and e.parameter == name]
         successes["model"][name] = tuple(s for _, s in picked)
         levels["model"][name] = tuple(e.value for e, _ in picked)
     for name in ("measurement_noise", "u_noise"):
+        if name not in protocol.categories:
+            continue
         picked = [(e, s) for e, s in zip(chosen, won) if e.category == name]
         n_levels = max(e.level for e, _ in picked) + 1
         successes[name] = tuple(tuple(s for e, s in picked if e.level == k) for k in range(n_levels))
         levels[name] = tuple(next(e.value for e, _ in picked if e.level == k) for k in range(n_levels))
     for name in ("u_responsiveness", "delay", "perturbation"):
+        if name not in protocol.categories:
+            continue
         picked = [(e, s) for e, s in zip(chosen, won) if e.category == name]
         successes[name] = tuple(s for _, s in picked)
         levels[name] = tuple(e.value for e, _ in picked)
+    if "model" not in protocol.categories:
+        del successes["model"], levels["model"]
     levels["delay_steps"] = tuple(protocol.delay_steps())
     scores = category_scores(successes)
     return RobustnessResult(
@@ -742,7 +806,7 @@ def _result(
         params=values,
         seed=seed,
         categories=scores,
-        score=overall_score(scores),
+        score=overall_score(scores, protocol),
         successes=successes,
         levels=levels,
         episodes=len(chosen),
@@ -790,10 +854,10 @@ PUBLISHED = realaigym.PUBLISHED_BOARDS["robustness_v2"]
 BOARD_KEYS = dict(zip(CATEGORIES, realaigym.ROBUSTNESS_CATEGORIES, strict=True))
 
 
-def published_percent(entry: Mapping[str, Any]) -> tuple[float, ...]:
-    """A :data:`PUBLISHED` entry's six categories in % (the board's rounding), in
-    :data:`CATEGORIES` order."""
-    return tuple(float(entry[BOARD_KEYS[name]]) for name in CATEGORIES)
+def published_percent(entry: Mapping[str, Any], categories: Sequence[str] = CATEGORIES) -> tuple[float, ...]:
+    """A published entry's categories in % (the board's rounding), in ``categories``' order
+    (robustness_v2's six by default)."""
+    return tuple(float(entry[BOARD_KEYS[name]]) for name in categories)
 
 
 # --- on the leaderboard ----------------------------------------------------------------------
@@ -801,9 +865,57 @@ def published_percent(entry: Mapping[str, Any]) -> tuple[float, ...]:
 # The board whose declaration (TaskSpec.peer_scores) puts robustness_v2 on a task's rows: the v2
 # performance board, whose plant (design C.1, sim_parameters.py's) is the one robustness_v2 runs on.
 DECLARED_BY = "realaigym-v2"
-LEADERBOARD_SEED = 0  # the seed of every leaderboard row's robustness_v2
+LEADERBOARD_SEED = 0  # the seed of every leaderboard row's robustness scores
 METRIC = "score_robustness_v2"  # a record's overall robustness_v2; each category: METRIC_PREFIX + name
 METRIC_PREFIX = "robustness_v2_"
+
+
+@dataclasses.dataclass(frozen=True)
+class RobustnessBoard:
+    """A RealAIGym robustness board as the leaderboard scores it: its ``protocol``, its
+    ``published`` entries, the performance board whose declaration (``TaskSpec.peer_scores``)
+    puts it on a task's rows (``declared_by``: that board's plant is the one the protocol runs
+    on), the metric of a record's overall score and the prefix of its categories' metrics; a
+    row keeps the categories as ``<name>_by_category``."""
+
+    protocol: Protocol
+    published: realaigym.PublishedBoard
+    declared_by: str
+    metric: str
+    prefix: str
+
+    @property
+    def name(self) -> str:
+        return self.protocol.name
+
+    @property
+    def categories(self) -> tuple[str, ...]:
+        return self.protocol.categories
+
+    @property
+    def row_field(self) -> str:
+        return f"{self.name}_by_category"
+
+
+BOARDS = (
+    RobustnessBoard(V2, PUBLISHED, DECLARED_BY, METRIC, METRIC_PREFIX),
+    RobustnessBoard(
+        V1,
+        realaigym.PUBLISHED_BOARDS["robustness_v1"],
+        "realaigym-v1",
+        "score_robustness_v1",
+        "robustness_v1_",
+    ),
+)
+"""The robustness boards rows are scored on: robustness_v2 on design C.1 (the v2 board's task),
+the archived robustness_v1 on design A.0 (the v1 board's)."""
+
+
+def board_for(task: TaskSpec) -> RobustnessBoard | None:
+    """The robustness board ``task``'s rows are scored on (the one whose performance board the
+    task declares), or ``None``."""
+    declared = tuple(getattr(task, "peer_scores", ()))
+    return next((board for board in BOARDS if board.declared_by in declared), None)
 
 
 def applies(task: TaskSpec) -> bool:
@@ -813,16 +925,26 @@ def applies(task: TaskSpec) -> bool:
     return DECLARED_BY in tuple(getattr(task, "peer_scores", ()))
 
 
-def as_metrics(result: RobustnessResult) -> dict[str, float]:
-    """A result as leaderboard metrics: :data:`METRIC` the overall score, ``robustness_v2_<category>``
-    each of :data:`CATEGORIES` (0 to 1)."""
-    return {METRIC: result.score, **{METRIC_PREFIX + name: result.categories[name] for name in CATEGORIES}}
+def as_metrics(result: RobustnessResult, board: RobustnessBoard = BOARDS[0]) -> dict[str, float]:
+    """A result as leaderboard metrics: the board's metric the overall score, ``<prefix><category>``
+    each of its categories (0 to 1)."""
+    return {
+        board.metric: result.score,
+        **{board.prefix + name: result.categories[name] for name in board.categories},
+    }
 
 
 def episode_count(task: TaskSpec, protocol: Protocol = V2) -> int:
     """How many episodes :func:`robustness_v2` runs on ``task`` (``len(episodes(task))``)."""
-    model = sum(len(values) for values in protocol.model_levels(task.plant_params().as_dict()).values())
-    return model + 2 * protocol.n_var * (protocol.repetitions + 1) + protocol.perturbation_repetitions
+    counts = {
+        "model": sum(len(values) for values in protocol.model_levels(task.plant_params().as_dict()).values()),
+        "measurement_noise": protocol.n_var * protocol.repetitions,
+        "u_noise": protocol.n_var * protocol.repetitions,
+        "u_responsiveness": protocol.n_var,
+        "delay": protocol.n_var,
+        "perturbation": protocol.perturbation_repetitions,
+    }
+    return sum(counts[name] for name in protocol.categories)
 
 
 ENERGY_LQR_V2: dict[str, Any] = {

@@ -37,7 +37,7 @@ Group = tuple[str, str, tuple[str, ...], str]  # a controller's rows on one task
 
 def jobs_for_all(suite: str) -> list[tuple[str, str, str, str]]:
     from fuzzygym import baselines, controllers
-    from fuzzygym.leaderboard.protocol import LEARNED_LABELS, is_learned, tuned_file
+    from fuzzygym.leaderboard.protocol import LEARNED_LABELS, TUNED_LABELS, is_learned, tuned_file
 
     jobs = []
     for name in controllers.registry.names():  # the lazily registered learned ones too
@@ -49,8 +49,9 @@ def jobs_for_all(suite: str) -> list[tuple[str, str, str, str]]:
                         jobs.append((name, task, label, suite))
                 continue
             jobs.append((name, task, "paper", suite))
-            if tuned_file(name, task) is not None:
-                jobs.append((name, task, "tuned", suite))
+            for label in TUNED_LABELS:
+                if tuned_file(name, task, label) is not None:
+                    jobs.append((name, task, label, suite))
     return jobs
 
 
@@ -306,8 +307,8 @@ def figures_for(rows, folder: Path, traces: dict | None = None) -> dict[str, str
     others are run here."""
     from fuzzygym import controllers
     from fuzzygym.envs.tasks import get_task
-    from fuzzygym.leaderboard import plots
-    from fuzzygym.leaderboard.protocol import LEARNED_LABELS, resolve
+    from fuzzygym.leaderboard import plots, tradeoff
+    from fuzzygym.leaderboard.protocol import LEARNED_LABELS, TUNED_LABELS, resolve
 
     run = dict(traces or {})
 
@@ -326,7 +327,7 @@ def figures_for(rows, folder: Path, traces: dict | None = None) -> dict[str, str
         task_rows = [row for row in rows if row["task"] == task]
         plotted = []
         for row in task_rows:
-            if row["params"] not in ("paper", "tuned", *LEARNED_LABELS):
+            if row["params"] not in ("paper", *TUNED_LABELS, *LEARNED_LABELS):
                 continue  # a row evaluated from a named file: the file may be gone
             plotted.append((plots.row_label(row), seed_0(row["controller"], task, row["params"])))
         figures[f"{task}: responses"] = plots.step_responses(plotted, folder / f"{task}-responses.png", spec)
@@ -334,6 +335,13 @@ def figures_for(rows, folder: Path, traces: dict | None = None) -> dict[str, str
         if any(row["robustness_by_category"] for row in task_rows):
             figures[f"{task}: robustness"] = plots.robustness_bars(
                 task_rows, folder / f"{task}-robustness.png"
+            )
+        if task == tradeoff.default_task():
+            title = f"{task}: fast (v2) against robust (robustness_v2)"
+            figures[title] = plots.tradeoff_plot(
+                tradeoff.points(task_rows, tradeoff.load(tradeoff.record_path(task))),
+                folder / f"{task}-tradeoff.png",
+                title,
             )
     for task in tasks:
         for figure in get_task(task).figures:

@@ -216,13 +216,34 @@ def test_a_realaigym_row_carries_the_robustness_v2_that_the_protocol_gives():
     assert "score_v2" in row["extra"]
     other = rows(as_dicts(evaluate("energy-lqr", "pendubot-swingup", "paper", seeds=(0,))))[0]
     assert "score_robustness_v2" not in other["extra"] and other["robustness_v2_by_category"] == {}
-    from fuzzygym.leaderboard.protocol import robustness_v2_metrics
+    from fuzzygym.leaderboard.protocol import robustness_metrics
 
-    # the v1 board's design, A.0, is not robustness_v2's: no run there (nor a controller needed)
-    assert robustness_v2_metrics("no-such-controller", get_task("realaigym-pendubot-a0"), [{}, {}]) == [
-        {},
-        {},
-    ]
+    # a task on no RealAIGym design: no run there (nor a controller needed)
+    assert robustness_metrics("no-such-controller", get_task("pendubot-swingup"), [{}, {}]) == [{}, {}]
+
+
+def test_an_a0_row_carries_the_archived_robustness_v1_and_not_robustness_v2():
+    """The v1 board's task (design A.0) is scored on the archived robustness_v1: its five
+    categories (no perturbations), an episode a success when any of its states passes
+    (0.1, 0.1, 0.5, 0.5) of the goal, the overall 0.2 of each; the row keeps them as
+    robustness_v1_by_category, and carries no robustness_v2."""
+    from fuzzygym.leaderboard.protocol import board_protocol
+
+    board = rr.board_for(get_task("realaigym-pendubot-a0"))
+    assert board is not None and board.name == "robustness_v1" and board.metric == "score_robustness_v1"
+    small = board_protocol(board, SMALL_ROBUSTNESS_V2)
+    assert small.categories == rr.CATEGORIES[:5] and not small.final_state_only and small.n_var == 3
+    records = evaluate(
+        "energy-lqr", "realaigym-pendubot-a0", "paper", seeds=(0,), robustness_v2_protocol=SMALL_ROBUSTNESS_V2
+    )
+    direct = rr.robustness_v2("energy-lqr", "realaigym-pendubot-a0", {}, protocol=small)
+    assert direct.episodes == rr.episode_count(get_task("realaigym-pendubot-a0"), small) == 30 + 6 + 6 + 3 + 3
+    assert set(direct.categories) == set(rr.CATEGORIES[:5])
+    assert direct.score == sum(0.2 * direct.categories[c] for c in rr.CATEGORIES[:5]) and direct.score > 0.5
+    (row,) = rows(as_dicts(records))
+    assert row["extra"]["score_robustness_v1"] == direct.score
+    assert row["robustness_v1_by_category"] == direct.categories
+    assert "score_robustness_v2" not in row["extra"] and row["robustness_v2_by_category"] == {}
 
 
 def test_realaigym_rows_of_several_sets_each_carry_their_own_robustness_v2(tmp_path, monkeypatch):
@@ -255,7 +276,7 @@ def test_realaigym_rows_of_several_sets_each_carry_their_own_robustness_v2(tmp_p
     )
     assert by_set == {"paper": want[0], "weak.yaml": want[1]} and want[0] != want[1]
 
-    monkeypatch.setattr(rr, "applies", lambda task: False)  # the suite's rollout alone
+    monkeypatch.setattr(rr, "board_for", lambda task: None)  # the suite's rollout alone
     alone = protocol.evaluate_sets("energy-lqr", "realaigym-pendubot", sets, suite="robust", seeds=(0,))
     assert rollouts[1:] == ["run_batch"] and len(alone) == len(records) > 2 * 30
     for got, want_record in zip(records, alone, strict=True):

@@ -661,3 +661,41 @@ def test_energy_lqr_full_protocol(task):
     for name in rr.CATEGORIES:
         assert result.categories[name] == pytest.approx(rr.ENERGY_LQR_V2["categories"][name], abs=0.1), name
     assert not math.isnan(result.score)
+
+
+# --- the archived robustness_v1 (design A.0) ---------------------------------------------------
+
+
+def test_robustness_v1_counts_an_episode_that_passes_through_the_goal_and_scores_five_categories():
+    """robustness_v1 (check_only_final_state=False): an episode succeeds when any state passes
+    the (0.1, 0.1, 0.5, 0.5) window, even one that falls again; robustness_v2 asks the final
+    state. Its overall is 0.2 of each of its five categories (no perturbations); an episode's
+    end alone cannot be tested there."""
+    from fuzzygym.controllers.adapter import EpisodeTrace
+    from fuzzygym.controllers.rollout import EpisodeEnd
+
+    states = np.zeros((11, 4))
+    states[5] = (math.pi + 0.05, -0.05, 0.3, -0.3)  # through the goal once, then down again
+    trace = EpisodeTrace(
+        time=np.arange(11) * 0.002,
+        state=states,
+        reference=np.zeros((11, 2)),
+        torque=np.zeros((10, 1)),
+        reward=np.zeros(10),
+        success=False,
+        diverged=False,
+        left_region=False,
+    )
+    assert rr.episode_success(trace, 10, rr.V1) and not rr.episode_success(trace, 10, rr.V2)
+    states[5, 2] = 0.6  # too fast for v1's 0.5 rad/s
+    assert not rr.episode_success(trace, 10, rr.V1)
+    with pytest.raises(ValueError, match="robustness_v1 tests every state of an episode: give its trace"):
+        rr.episode_success(EpisodeEnd.of(trace), 10, rr.V1)
+    assert rr.V1.categories == rr.CATEGORIES[:5] and rr.V1.epsilon == (0.1, 0.1, 0.5, 0.5)
+    scores = dict(zip(rr.CATEGORIES[:5], (0.5, 1.0, 0.25, 0.75, 0.0)))
+    assert rr.overall_score(scores, rr.V1) == 0.2 * 0.5 + 0.2 * 1.0 + 0.2 * 0.25 + 0.2 * 0.75
+    a0 = get_task("realaigym-pendubot-a0")
+    assert rr.episode_count(a0, rr.V1) == 210 + 210 + 210 + 21 + 21  # 672: no perturbation draws
+    assert {e.category for e in rr.episodes(a0, 0, rr.V1)} == set(rr.CATEGORIES[:5])
+    with pytest.raises(ValueError, match=r"categories = \('wind',\): choose some of"):
+        dataclasses.replace(rr.V1, categories=("wind",))

@@ -217,6 +217,19 @@ REFERENCE_BOARDS = {
             ("iLQR MPC stabilization", "data/pendubot/robustness_v2/ilqr_ilqrmpc_lqr", 0.674),
         ],
     ),
+    "robustness_v1": (  # archived: five categories, design A.0
+        "archived_leaderboards/pendubot_simulation_robustness_leaderboard_v1.csv",
+        [
+            ("iLQR MPC stabilization", "data/pendubot/robustness/ilqr_ilqrmpc_lqr", 0.860),
+            ("SAC LQR", "data/pendubot/robustness/sac_lqr", 0.896),
+            ("iLQR Riccati Gains", "data/pendubot/robustness/ilqr_riccati_lqr", 0.592),
+            ("mcpilco", "data/pendubot/robustness/mcpilco", 0.852),
+            ("Energy PFL", "data/pendubot/robustness/pflcol_lqr", 0.117),
+            ("DQN LQR", "data/pendubot/robustness/dqn_lqr", 0.226),
+            ("iLQR MPC", "data/pendubot/robustness/ilqrfree", 0.200),
+            ("TVLQR", "data/pendubot/robustness/ilqr_tvlqr_lqr", 0.950),
+        ],
+    ),
 }
 # Two entries' every number as the files print them (criteria, robustness categories in %).
 REFERENCE_ROWS = {
@@ -247,6 +260,13 @@ REFERENCE_ROWS = {
         "time_delay": 81.0,
         "perturbations": 98.0,
     },
+    ("robustness_v1", "SAC LQR"): {
+        "model": 71.9,
+        "velocity_noise": 100.0,
+        "torque_noise": 100.0,
+        "torque_step_response": 100.0,
+        "time_delay": 76.2,
+    },
 }
 
 
@@ -261,9 +281,10 @@ def test_the_published_boards_are_the_reference_files():
             file,
         )
         assert [(e["controller"], e["folder"], e["score"]) for e in board.entries] == entries, version
-    assert [boards[v].design for v in ("v1", "v2", "robustness_v2")] == [
+    assert [boards[v].design for v in ("v1", "v2", "robustness_v2", "robustness_v1")] == [
         "A.0 / model 2.0",
         *["C.1 / model 1.0"] * 2,
+        "A.0 / model 2.0",
     ]
     for (version, controller), numbers in REFERENCE_ROWS.items():
         (entry,) = [e for e in boards[version].entries if e["controller"] == controller]
@@ -289,7 +310,9 @@ def test_each_task_section_ranks_its_own_board_complete_with_its_source():
     for section, version, other in ((v1, "v1", "v2"), (v2, "v2", "v1")):
         assert f"RealAIGym score {version}" in section and f"RealAIGym score {other}" not in section
         assert report.md_escape(REFERENCE_BOARDS[version][0]) in section  # its source file
-        board = section.split("RealAIGym robustness_v2")[0]  # the v2 section's robustness table follows
+        board = re.split(r"RealAIGym robustness_v[12] ", section)[
+            0
+        ]  # each section's robustness table follows
         ranked = re.findall(r"^\| (\d+) \| (.*?) \| ([0-9.]+) \| (published|ours) \|$", board, re.M)
         published = [(report.md_escape(n), f"{s:.3f}") for n, _, s in REFERENCE_BOARDS[version][1]]
         assert sorted((name, score) for _, name, score, src in ranked if src == "published") == sorted(

@@ -24,7 +24,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from fuzzygym.envs.tasks import get_task
-from fuzzygym.leaderboard.realaigym import BOARDS, PUBLISHED_BOARDS, PublishedBoard
+from fuzzygym.leaderboard.realaigym import BOARDS, PUBLISHED_BOARDS
 
 Row = Mapping[str, Any]
 ARROW_UP, ARROW_DOWN = "\u2191", "\u2193"
@@ -231,44 +231,51 @@ def ranking(task_rows: Sequence[Row], version: str, board: Mapping[str, float]) 
 # --- RealAIGym's robustness_v2 board -----------------------------------------------------------
 
 
-def robustness_v2_board(task: str) -> PublishedBoard | None:
-    """The published robustness_v2 board when ``task``'s rows are scored on it (the task
-    declares the board of its design, :func:`leaderboard.realaigym_robustness.applies`); ``None``
-    otherwise, and for a task the registry does not know."""
+def robustness_v2_board(task: str) -> Any:
+    """The RealAIGym robustness board ``task``'s rows are scored on
+    (:func:`leaderboard.realaigym_robustness.board_for`: robustness_v2 on the v2 board's design,
+    the archived robustness_v1 on the v1 board's), a
+    :class:`~fuzzygym.leaderboard.realaigym_robustness.RobustnessBoard`; ``None`` otherwise, and
+    for a task the registry does not know."""
     from fuzzygym.leaderboard import realaigym_robustness
 
     try:
         spec = get_task(task)
     except ValueError:
         return None
-    return realaigym_robustness.PUBLISHED if realaigym_robustness.applies(spec) else None
+    return realaigym_robustness.board_for(spec)
 
 
-def robustness_v2_source(board: PublishedBoard) -> str:
-    """Where the robustness_v2 board comes from, as one line (as :func:`board_source`)."""
-    return f"{board.title}, design {board.design}: {board.file} of {board.repo} at {board.commit[:7]}"
+def robustness_v2_source(board: Any) -> str:
+    """Where a robustness board comes from, as one line (as :func:`board_source`)."""
+    p = board.published
+    return f"{p.title}, design {p.design}: {p.file} of {p.repo} at {p.commit[:7]}"
 
 
 def robustness_v2_ranking(
-    task_rows: Sequence[Row], board: PublishedBoard
+    task_rows: Sequence[Row], board: Any
 ) -> list[tuple[float, str, tuple[float | None, ...], str]]:
-    """``(overall, name, six category percentages, "published" | "ours")`` of the published
-    robustness_v2 entries and our rows that carry the score (``extra``'s
-    ``score_robustness_v2``, ``robustness_v2_by_category`` as fractions), best first; a
-    category a row lacks is ``None``."""
+    """``(overall, name, category percentages, "published" | "ours")`` of a robustness board's
+    published entries and our rows that carry its score (``extra``'s ``board.metric``, the row's
+    ``board.row_field`` as fractions), best first; a category a row lacks is ``None``."""
     from fuzzygym.leaderboard import realaigym_robustness as rr
 
     entries: list[tuple[float, str, tuple[float | None, ...], str]] = [
-        (float(entry["score"]), str(entry["controller"]), rr.published_percent(entry), "published")
-        for entry in board.entries
+        (
+            float(entry["score"]),
+            str(entry["controller"]),
+            rr.published_percent(entry, board.categories),
+            "published",
+        )
+        for entry in board.published.entries
     ]
     for row in task_rows:
-        score = number((row.get("extra") or {}).get(rr.METRIC))
+        score = number((row.get("extra") or {}).get(board.metric))
         if score is None:
             continue
-        by_category = row.get("robustness_v2_by_category") or {}
+        by_category = row.get(board.row_field) or {}
         percent: list[float | None] = []
-        for name in rr.CATEGORIES:
+        for name in board.categories:
             value = number(by_category.get(name))
             percent.append(None if value is None else 100.0 * value)
         entries.append(
@@ -277,8 +284,15 @@ def robustness_v2_ranking(
     return sorted(entries, key=lambda e: -e[0])
 
 
-def robustness_v2_columns() -> list[str]:
-    """The robustness_v2 board's category column titles, in :data:`CATEGORIES` order."""
+def robustness_v2_columns(board: Any = None) -> list[str]:
+    """A robustness board's category column titles, in its categories' order (robustness_v2's)."""
     from fuzzygym.leaderboard import realaigym_robustness as rr
 
-    return [rr.BOARD_COLUMNS[name] for name in rr.CATEGORIES]
+    categories = rr.CATEGORIES if board is None else board.categories
+    return [rr.BOARD_COLUMNS[name] for name in categories]
+
+
+def robustness_success_text(board: Any) -> str:
+    """What a category of the board counts, in words."""
+    where = "end within the goal" if board.protocol.final_state_only else "pass through the goal"
+    return f"each category the % of its episodes or levels that {where}, the overall their mean"

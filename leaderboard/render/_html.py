@@ -38,6 +38,7 @@ from fuzzygym.leaderboard.render._common import (
     published_boards,
     ranking,
     relative_change,
+    robustness_success_text,
     robustness_v2_board,
     robustness_v2_columns,
     robustness_v2_ranking,
@@ -518,15 +519,15 @@ def _published_html(task_rows: Sequence[Row], published: Mapping[str, Mapping[st
 
 
 def _robustness_v2_html(task_rows: Sequence[Row], board: Any) -> list[str]:
-    """The published robustness_v2 board with our rows that carry its score ranked among it."""
+    """A published robustness board with our rows that carry its score ranked among it."""
     parts = [
-        "<h3>RealAIGym Pendubot robustness_v2: the published board beside ours</h3>",
-        "<p>Higher is better; each category is the % of its episodes or levels that end within the"
-        " goal, the overall their mean; our protocol run has seed 0; our rows are shaded blue.</p>",
+        f"<h3>RealAIGym Pendubot {_e(board.name)}: the published board beside ours</h3>",
+        f"<p>Higher is better; {_e(robustness_success_text(board))}; our protocol run has seed 0;"
+        " our rows are shaded blue.</p>",
         '<div class="scroll"><table class="leaderboard sortable published">'
-        f"<caption>robustness_v2<br><small>{_e(robustness_v2_source(board))}</small></caption>",
+        f"<caption>{_e(board.name)}<br><small>{_e(robustness_v2_source(board))}</small></caption>",
         '<thead><tr><th scope="col">rank</th><th scope="col">controller</th>'
-        + "".join(f'<th scope="col">{_e(c)}</th>' for c in robustness_v2_columns())
+        + "".join(f'<th scope="col">{_e(c)}</th>' for c in robustness_v2_columns(board))
         + '<th scope="col">overall</th><th scope="col">source</th></tr></thead><tbody>',
     ]
     for rank, (score, name, percent, src) in enumerate(robustness_v2_ranking(task_rows, board), 1):

@@ -26,6 +26,7 @@ from fuzzygym.leaderboard.render._common import (
     published_boards,
     ranking,
     relative_change,
+    robustness_success_text,
     robustness_v2_board,
     robustness_v2_columns,
     robustness_v2_ranking,
@@ -74,17 +75,17 @@ def _published_section(task_rows: Sequence[Row], published: Mapping[str, Mapping
 
 
 def _robustness_v2_section(task_rows: Sequence[Row], board: Any) -> list[str]:
-    """The published robustness_v2 board and our rows that carry its score, in one ranking."""
+    """A published robustness board and our rows that carry its score, in one ranking."""
     entries = robustness_v2_ranking(task_rows, board)
     lines = [
         "",
-        "RealAIGym robustness_v2 (higher is better; each category the % of its episodes or levels that"
-        " end within the goal, the overall their mean), published and ours (our protocol run: seed 0):",
+        f"RealAIGym {board.name} (higher is better; {robustness_success_text(board)}), published and"
+        " ours (our protocol run: seed 0):",
         "",
         f"Published: {md_escape(robustness_v2_source(board))}.",
         "",
     ]
-    head = ["rank", "controller", *(md_escape(c) for c in robustness_v2_columns()), "overall", "source"]
+    head = ["rank", "controller", *(md_escape(c) for c in robustness_v2_columns(board)), "overall", "source"]
     body = [
         [str(i + 1), md_escape(name)]
         + ["-" if p is None else f"{p:.1f}" for p in percent]
