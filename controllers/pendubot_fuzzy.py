@@ -88,6 +88,14 @@ N m within the task's 6 N m.
   the default, is the seed's hard switch). ``torque_rate`` (N m/s, 0 = off) can limit
   ``|d tau/dt|`` too, the first torque excepted (the boards do not difference it); the tuned
   sets leave it off (it slows the balancing). The dither stays available, off.
+- For robustness (RealAIGym's robustness_v2), two more options, off by default as the seed has
+  them: ``release_q1`` / ``release_q2`` (rad) hand a balancing that has lost the arm (``|q1 -
+  pi|`` or ``|q2|`` beyond the window) back to the swing-up, which the seed never does ("balances
+  for good"); ``brake_speed`` (rad/s) brakes the shoulder, ``-limit tanh(q1')``, while the
+  swinging arm turns faster than that, so a missed catch does not spin the arm up for the rest
+  of the episode (the swing-up law alone keeps pumping: on robustness_v2's delay episodes the
+  tuned v2 set ends spinning at 60-200 rad/s). Their effect on the shipped trade-off set is
+  measured by switching each off (``tuned/realaigym-pendubot/tradeoff.yaml``, ``ablation``).
 - Tuned by the boards' own scores (``scripts/tune.py --objective v1`` / ``v2``; the commands and
   costs in ``tuned/realaigym-pendubot*/pendubot-fuzzy.yaml``): v1 0.898 on A.0 (the board's
   first place, MC-PILCO, has 0.891) and v2 0.625 on C.1 (evolsac 0.596, History-SAC 0.682).
@@ -169,6 +177,17 @@ def outside_release_region(q1, q2, release_q1, release_q2):
     return ((release_q1 > 0.0) & (np.abs(wrap_angle(np.asarray(q1) - HALF_PI)) > release_q1)) | (
         (release_q2 > 0.0) & (np.abs(wrap_angle(q2)) > release_q2)
     )
+
+
+def braked(swing, dq1, dq2, brake_speed, limit):
+    """The swing-up torque, or, where the arm spins (``|q1'|`` or the elbow link's absolute
+    rate ``|q1' + q2'|`` above ``brake_speed``, rad/s; 0: never), the brake ``-limit
+    tanh(q1')``: the torque's power ``tau q1'`` is then negative, so the arm's energy falls until
+    the swing-up can pump again. Arrays or scalars."""
+    spinning = (brake_speed > 0.0) & (
+        (np.abs(dq1) > brake_speed) | (np.abs(np.asarray(dq1) + dq2) > brake_speed)
+    )
+    return np.where(spinning, -limit * np.tanh(dq1), swing)
 
 
 def handover_weight(s):
@@ -325,6 +344,13 @@ def realaigym_parameters(task: TaskSpec) -> tuple[Parameter, ...]:
             math.pi,
             "back to the swing-up once balancing |q2| exceeds this (rad); 0: balance for good",
         ),
+        Parameter(
+            "brake_speed",
+            0.0,
+            0.0,
+            200.0,
+            "while swinging up, brake the shoulder once |q1'| or |q1' + q2'| exceeds this (rad/s); 0: never",
+        ),
         Parameter("dither_amplitude", 0.0, 0.0, 0.5 * limit, "dither amplitude A (N m); 0 = off"),
         Parameter("dither_frequency", 20.0, 0.0, 200.0, "dither angular frequency w (rad/s); not printed"),
         Parameter("dither_offset", 0.0, 0.0, 0.5 * limit, "dither constant offset (N m)"),
@@ -387,11 +413,13 @@ class PendubotFuzzy(Controller):
                 max(p[name], p[window]) if p[name] > 0.0 else 0.0
                 for name, window in (("release_q1", "catch_q1"), ("release_q2", "catch_q2"))
             )
+            self.brake_speed = p["brake_speed"]
         else:
             self.offset = 0.0
             self._balance = tuple(p[n] for n in BALANCE_NAMES)
             self.limit, self.handover, self.torque_rate = None, 0.0, 0.0
             self.release = (0.0, 0.0)
+            self.brake_speed = 0.0
         self.reset()
 
     def reset(self, seed: int | None = None) -> None:
@@ -429,9 +457,9 @@ class PendubotFuzzy(Controller):
                 s = (step - self._catch_step) * self.dt / self.handover
                 if s < 1.0:
                     w = handover_weight(s)
-                    tau = (1.0 - w) * float(swingup_torque(q1, q2, dq1, dq2, *self._swing)) + w * tau
+                    tau = (1.0 - w) * self._swingup(q1, q2, dq1, dq2) + w * tau
         else:
-            tau = float(swingup_torque(q1, q2, dq1, dq2, *self._swing))
+            tau = self._swingup(q1, q2, dq1, dq2)
         if self.limit is not None:
             tau = min(max(tau, -self.limit), self.limit)
             if self.torque_rate > 0.0 and step > 0:
@@ -439,6 +467,12 @@ class PendubotFuzzy(Controller):
                 tau = self._last + min(max(tau - self._last, -most), most)
             self._last = tau
         return np.array([tau])
+
+    def _swingup(self, q1: float, q2: float, dq1: float, dq2: float) -> float:
+        tau = float(swingup_torque(q1, q2, dq1, dq2, *self._swing))
+        if self.brake_speed > 0.0:
+            tau = float(braked(tau, dq1, dq2, self.brake_speed, self.limit))
+        return tau
 
 
 @njit(cache=True, error_model="numpy")
@@ -468,6 +502,7 @@ class PendubotFuzzyBatch(BatchController):
         "_handover",
         "_rate",
         "_release",
+        "_brake",
         "caught",
         "catch_time",
         "catches",
@@ -493,6 +528,8 @@ class PendubotFuzzyBatch(BatchController):
         release = np.array([cast(PendubotFuzzy, s).release for s in self.distinct], dtype=np.float64)
         self._release = (release[self.which, 0].copy(), release[self.which, 1].copy())
         self._releases = bool((release > 0.0).any())
+        self._brake = self.stacked("brake_speed")
+        self._brakes = bool((self._brake > 0.0).any())
         self.reset()
 
     def reset(self, seeds: Sequence[int | None] | None = None) -> None:
@@ -525,6 +562,8 @@ class PendubotFuzzyBatch(BatchController):
         self.catches += catch
         self._catch_step[catch] = step
         swing = swingup_torque(q1, q2, dq1, dq2, *self._swing)
+        if self._brakes:
+            swing = braked(swing, dq1, dq2, self._brake, self.limit)
         tau = np.where(self.caught, tau_bal, swing)
         dither = self.caught & self._dithers
         if dither.any():

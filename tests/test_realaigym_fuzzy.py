@@ -15,7 +15,7 @@ import yaml
 
 from fuzzygym import controllers
 from fuzzygym.controllers.batch import make_batch
-from fuzzygym.controllers.lqr import goal_state, linearize_task, lqr_gain
+from fuzzygym.controllers.lqr import PlantModel, goal_state, linearize_task, lqr_gain
 from fuzzygym.controllers.pendubot_fuzzy import derived_balance_gains, handover_weight
 from fuzzygym.controllers.rollout import run_batch
 from fuzzygym.envs.env import FuzzyGymEnv
@@ -177,6 +177,33 @@ def test_a_release_window_hands_a_lost_arm_back_to_the_swingup_and_zero_balances
     assert narrow.mode == "balance"
 
 
+def test_a_spinning_arm_is_braked_and_loses_energy_until_the_swingup_can_pump_again():
+    """With ``brake_speed``, a swing-up state whose shoulder or elbow link turns faster gets
+    ``-limit tanh(q1')``: the torque's power on the plant (``tau q1'``) is negative, so the arm's
+    energy falls; slower states get the seed's swing-up torque; 0 never brakes."""
+    common = {"G": 6.0, "catch_q1": 0.01, "catch_q2": 0.01}
+    braking = controllers.make("pendubot-fuzzy", C1, {**common, "brake_speed": 15.0})
+    free = controllers.make("pendubot-fuzzy", C1, common)
+    spinning = np.array([1.0, 2.0, 3.0, 40.0, math.pi, 0.0, 0.0, 0.0])  # |q1' + q2'| = 43 > 15
+    slow = np.array([1.0, 2.0, 3.0, 4.0, math.pi, 0.0, 0.0, 0.0])
+    assert braking.act(spinning)[0] == pytest.approx(-6.0 * math.tanh(3.0), rel=1e-12)
+    assert braking.act(spinning)[0] * spinning[2] < 0  # it takes energy out
+    assert braking.act(slow)[0] == free.act(slow)[0]
+    assert free.act(spinning)[0] != braking.act(spinning)[0]
+    spec = get_task(C1).replace(horizon=1.0)
+    energy, spun = PlantModel(spec).energy, {"state": [0.0, 0.0, 0.0, 60.0]}  # the elbow spun up
+    runs = [
+        controllers.run_episode(
+            controllers.make("pendubot-fuzzy", spec, values), FuzzyGymEnv(spec), options=spun
+        )
+        for values in ({**common, "brake_speed": 15.0}, common)
+    ]
+    rest = float(energy(np.zeros(4)))
+    braked, unbraked = (float(energy(trace.state[500])) - rest for trace in runs)  # after 1 s
+    start = float(energy(runs[0].state[0])) - rest
+    assert braked < 0.1 * start < unbraked  # measured: 6.1 J above rest against 91.6 and 60.3
+
+
 @pytest.mark.parametrize("task", TASKS)
 def test_the_batch_is_its_singles_through_catches_handovers_and_rate_limits(task):
     spec = get_task(task).replace(horizon=2.0)  # the tuned sets catch before 1 s
@@ -189,6 +216,7 @@ def test_the_batch_is_its_singles_through_catches_handovers_and_rate_limits(task
         {**base, "dither_amplitude": 0.2, "dither_offset": 0.05},
         {**base, "release_q1": 1.0, "release_q2": 1.5, "G": 0.9 * base["G"]},
         {**base, "release_q1": 1.0, "release_q2": 1.5, "lqr_q1": 0.01},
+        {**base, "release_q1": 1.0, "release_q2": 1.5, "brake_speed": 12.0, "G": 0.9 * base["G"]},
         {},
     ]
     batch = make_batch("pendubot-fuzzy", spec, sets)
