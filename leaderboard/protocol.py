@@ -36,10 +36,10 @@ from fuzzygym.tuned import SHIPPED_TUNED_DIR
 NOMINAL_SEEDS = (0, 1, 2, 3, 4)
 # A learned row's label: trained on the nominal plant, or on the robustness suite's worlds.
 LEARNED_LABELS = ("trained", "robust")
-# A tuned row's label -> its file's name after the controller's: the set a task's studies chose
+# A tuned row's label -> its file under tuned/<task>/: the set a task's studies chose
 # (``<controller>.yaml``) and, where a task ships one, the set a fast-against-robust trade-off
-# study chose (``<controller>-tradeoff.yaml``: fuzzygym.leaderboard.tradeoff).
-TUNED_LABELS = {"tuned": "", "tradeoff": "-tradeoff"}
+# study chose (``tradeoff/<controller>.yaml``, beside that study's record: fuzzygym.leaderboard.tradeoff).
+TUNED_LABELS = {"tuned": "{controller}.yaml", "tradeoff": "tradeoff/{controller}.yaml"}
 # Where tuned parameter sets are looked for, first match wins: the user's own tuning runs,
 # then the sets shipped with the repository (produced by scripts/tune.py, see tuned/README.md).
 TUNED_ROOTS = (Path("runs/tuned"), SHIPPED_TUNED_DIR)
@@ -55,7 +55,7 @@ def tuned_file(controller: str, task: str, label: str = "tuned") -> Path | None:
     if label not in TUNED_LABELS:
         raise ValueError(f"label = {label!r}: choose from {list(TUNED_LABELS)}")
     for root in TUNED_ROOTS:
-        path = root / task / f"{controller}{TUNED_LABELS[label]}.yaml"
+        path = root / task / TUNED_LABELS[label].format(controller=controller)
         if path.is_file():
             return path
     return None

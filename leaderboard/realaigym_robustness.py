@@ -612,6 +612,7 @@ class RobustnessResult:
     levels: dict[str, Any]
     episodes: int
     seconds: float
+    periods: int = 0  # the control periods its episodes simulated (a diverged one up to its end)
 
     def as_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -811,6 +812,7 @@ def _result(
         levels=levels,
         episodes=len(chosen),
         seconds=seconds,
+        periods=int(sum(end.steps if isinstance(end, EpisodeEnd) else len(end.time) - 1 for end in ends)),
     )
 
 

@@ -8,9 +8,10 @@ of a seed the study did not see (:func:`validate`, :func:`choose`) and measures 
 option of the controller adds by switching it off (:func:`ablation`).
 
 The plane is that of the task scored on both boards (:func:`default_task`: the one that
-declares the v2 board, design C.1). The shipped study, its front, its validation, its choice
-and the ablation are in ``tuned/<task>/tradeoff.yaml`` (:func:`record_path`; written by
-``scripts/realaigym_tradeoff.py``, the commands that made it in the file).
+declares the v2 board, design C.1). The shipped studies, their front, its validation, the
+choice and its ablation are in ``tuned/<task>/tradeoff/record.yaml`` (:func:`record_path`;
+written by ``scripts/realaigym_tradeoff.py``, the commands that made it in the file), the chosen
+set beside it as ``tradeoff/<controller>.yaml`` (the board's ``tradeoff`` row).
 """
 
 from __future__ import annotations
@@ -38,8 +39,8 @@ def default_task() -> str:
 
 
 def record_path(task: str | None = None) -> Path:
-    """Where a task's shipped trade-off record is: ``tuned/<task>/tradeoff.yaml``."""
-    return TUNED_DIR / (task or default_task()) / "tradeoff.yaml"
+    """Where a task's shipped trade-off record is: ``tuned/<task>/tradeoff/record.yaml``."""
+    return TUNED_DIR / (task or default_task()) / "tradeoff" / "record.yaml"
 
 
 @dataclass(frozen=True)
@@ -124,12 +125,20 @@ def validate(
     sets: Sequence[Mapping[str, Any]],
     seed: int = VALIDATION_SEED,
     task: str | TaskSpec | None = None,
+    cost: dict[str, Any] | None = None,
 ) -> list[float]:
-    """robustness_v2 of each set on ``seed``'s draws (all sets' episodes in one batch)."""
-    spec = _spec(task)
-    return realaigym_robustness.robustness_v2_scores(
-        controller, spec, list(sets), seed=seed, protocol=PROTOCOL
+    """robustness_v2 of each set on ``seed``'s draws (all sets' episodes in one batch); what
+    they simulated is added to ``cost`` (``simulated_periods``, ``cpu_seconds``) where given."""
+    import time
+
+    start = time.process_time()
+    results = realaigym_robustness.robustness_v2_results(
+        controller, _spec(task), list(sets), seed=seed, protocol=PROTOCOL
     )
+    if cost is not None:
+        cost["simulated_periods"] = cost.get("simulated_periods", 0) + sum(r.periods for r in results)
+        cost["cpu_seconds"] = cost.get("cpu_seconds", 0.0) + time.process_time() - start
+    return [r.score for r in results]
 
 
 def choose(front: Sequence[Mapping[str, Any]], min_v2: float) -> Mapping[str, Any]:
@@ -250,18 +259,36 @@ def build_record(
     kept = {p.label for p in non_dominated(points)}
     front = sorted((s for s in sets if f"{s['study']}#{s['trial']}" in kept), key=lambda s: s["v2"])
     candidates = [s["params"] for s in front]
-    board = validate(controller, candidates, seed=0)
-    valid = validate(controller, candidates)
+    choice_cost: dict[str, Any] = {}
+    board = validate(controller, candidates, seed=0)  # the board's draws: reported, not chosen on
+    valid = validate(controller, candidates, cost=choice_cost)
     for entry, on_board, on_validation in zip(front, board, valid, strict=True):
         entry["robustness_v2"], entry["validation"] = on_board, on_validation
     chosen = choose(front, min_v2)
+    search = {
+        "simulated_periods": sum(s["simulated_periods"] for s in studies),
+        "cpu_seconds": round(sum(s["cpu_seconds"] for s in studies), 1),
+    }
+    choice = {
+        "simulated_periods": int(choice_cost["simulated_periods"]),
+        "cpu_seconds": round(float(choice_cost["cpu_seconds"]), 1),
+    }
+    making_cost = {
+        "simulated_periods": search["simulated_periods"] + choice["simulated_periods"],
+        "cpu_seconds": round(search["cpu_seconds"] + choice["cpu_seconds"], 1),
+        "search": search,
+        "choice": choice,
+        "studies": studies,
+        "reproduced": False,
+        "check": "not re-run: the studies' trials as they ran once",
+    }
     return {
         "task": default_task(),
         "controller": controller,
         "objectives": ["v2", "robustness_v2"],
         "validation_seed": VALIDATION_SEED,
         "min_v2": min_v2,
-        "studies": studies,
+        "making_cost": making_cost,
         "front": front,
         "chosen": {k: chosen[k] for k in ("study", "trial", "v2", "robustness_v2", "validation")},
         "params": chosen["params"],

@@ -7,9 +7,9 @@ Reads multi-objective studies of ``tune.py --objectives v2,robustness_v2`` (thei
 in the written record), takes their joint front, scores each front set's robustness_v2 on the
 board's draws (seed 0) and on a validation seed's (1), chooses the most robust on the
 validation draws among the sets with v2 >= ``--min-v2``, switches each of its options off in
-turn (the ablation) and writes the record (``tuned/realaigym-pendubot/tradeoff.yaml``) and the
-chosen set (``tuned/realaigym-pendubot/pendubot-fuzzy-tradeoff.yaml``, the board's
-``tradeoff`` row). The logic is :mod:`fuzzygym.leaderboard.tradeoff`.
+turn (the ablation) and writes the record (``tuned/realaigym-pendubot/tradeoff/record.yaml``)
+and the chosen set beside it (``tradeoff/pendubot-fuzzy.yaml``, the board's ``tradeoff`` row).
+The logic is :mod:`fuzzygym.leaderboard.tradeoff`.
 """
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ def main(argv: list[str] | None = None) -> int:
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(yaml.safe_dump(record, sort_keys=False, width=100))
     chosen = record["chosen"]
-    target = out.parent / f"{record['controller']}-tradeoff.yaml"
+    target = out.parent / f"{record['controller']}.yaml"
     target.write_text(
         yaml.safe_dump(
             {
@@ -54,6 +54,8 @@ def main(argv: list[str] | None = None) -> int:
                 "source": f"{chosen['study']} trial {chosen['trial']}, chosen in {out.name}",
                 **{k: chosen[k] for k in ("v2", "robustness_v2", "validation")},
                 "params": record["params"],
+                "making_cost": record["making_cost"],
+                "commands": record.get("commands", []),
             },
             sort_keys=False,
         )

@@ -79,6 +79,15 @@ def test_a_real_study_gives_a_record_whose_numbers_are_rescored(tmp_path, monkey
     record = tradeoff.build_record(storage, ["tradeoff/test"], min_v2=0.0)
     sets, studies = tradeoff.study_points(storage, ["tradeoff/test"])
     assert studies[0]["trials"] == 4 and studies[0]["simulated_periods"] > 0
+    cost = record["making_cost"]
+    assert (
+        cost["studies"] == studies and cost["search"]["simulated_periods"] == studies[0]["simulated_periods"]
+    )
+    # the choice ran each front set's small protocol on the validation draws: at most 51 x 5000 periods a set
+    assert 0 < cost["choice"]["simulated_periods"] <= len(record["front"]) * 51 * 5000
+    assert (
+        cost["simulated_periods"] == cost["search"]["simulated_periods"] + cost["choice"]["simulated_periods"]
+    )
     labels = {(p["study"], p["trial"]) for p in record["front"]}
     for s in sets:
         beaten = any(

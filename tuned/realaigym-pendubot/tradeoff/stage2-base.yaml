@@ -1,0 +1,27 @@
+controller: pendubot-fuzzy
+params:
+  G: 6.191978529914299
+  catch_q1: 0.8070069799303969
+  catch_q2: 1.297723566938476
+  catch_torque: 10.25623225923115
+  dither_amplitude: 0.0
+  dither_band: 0.2
+  dither_frequency: 20.0
+  dither_offset: 0.0
+  handover: 0.15479410552829942
+  k1: 0.9054240792845064
+  k2: 0.6565503715199117
+  k3: 0.09540504041001006
+  k4: 0.009704881851400247
+  lam: 0.5978077413970502
+  lqr_dq1: 0.07419254014024054
+  lqr_dq2: 0.28373995069116453
+  lqr_q1: 0.01777623482661884
+  lqr_q2: 0.03515518543997571
+  mu1: 0.9185583271257554
+  mu2: 0.40166619904047507
+  release_q1: 3.0901554132919284
+  release_q2: 2.589408296743992
+  torque_rate: 0.0
+source: tradeoff/stage1 trial 66
+task: realaigym-pendubot

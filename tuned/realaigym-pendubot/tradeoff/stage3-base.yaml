@@ -1,0 +1,28 @@
+controller: pendubot-fuzzy
+params:
+  G: 6.311746288433234
+  brake_speed: 15.0
+  catch_q1: 0.7468685288554551
+  catch_q2: 1.054282844925079
+  catch_torque: 10.52560247378663
+  dither_amplitude: 0.0
+  dither_band: 0.2
+  dither_frequency: 20.0
+  dither_offset: 0.0
+  handover: 0.20677270905864586
+  k1: 1.0915862728998644
+  k2: 0.5541610961099899
+  k3: 0.11018600984662648
+  k4: 0.010777456018385697
+  lam: 0.6407220708706178
+  lqr_dq1: 0.34507870062948476
+  lqr_dq2: 0.2116020441079228
+  lqr_q1: 0.027615533503057565
+  lqr_q2: 0.0252481437969038
+  mu1: 0.8790366412174759
+  mu2: 0.3871240932795493
+  release_q1: 1.6740015999174087
+  release_q2: 1.9368042713956881
+  torque_rate: 0.0
+source: tradeoff/stage2 trial 131, brake_speed 15
+task: realaigym-pendubot
