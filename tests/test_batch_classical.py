@@ -131,6 +131,9 @@ def test_pendubot_fuzzy_batch_switches_per_copy(task):
     sets = parameter_sets("pendubot-fuzzy", task)
     for values in sets[1::4]:
         values["dither_amplitude"] = values["dither_offset"] = 0.0  # some copies without dither
+    for values in sets:
+        if "release_q1" in values:  # the seed's switch, for good (the release has its own tests)
+            values["release_q1"] = values["release_q2"] = 0.0
     batch, loop = pair("pendubot-fuzzy", task, sets)
     rng = np.random.default_rng(4)
     obs = around(rng, task, 1e-4, 1e-4)  # at the top: inside every copy's catch region
