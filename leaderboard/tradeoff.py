@@ -175,11 +175,17 @@ def ablation(
     switches: Mapping[str, Mapping[str, Any]],
     task: str | None = None,
 ) -> list[dict[str, Any]]:
-    """The set as it is, then with each option switched off (``switches``: option -> the values
-    that switch it off, the paper-equivalent defaults): v2, robustness_v2 (seed 0) and on the
-    validation seed, per variant."""
+    """The set as it is, then with each option it uses switched off (``switches``: option -> the
+    values that switch it off, the paper-equivalent defaults): v2, robustness_v2 (seed 0) and on
+    the validation seed, per variant."""
     variants = {"as shipped": dict(params)}
-    variants.update({f"without {name}": {**params, **off} for name, off in switches.items()})
+    variants.update(
+        {
+            f"without {name}": {**params, **off}
+            for name, off in switches.items()
+            if any(params.get(key, value) != value for key, value in off.items())  # on in the set
+        }
+    )
     sets = list(variants.values())
     v2 = v2_scores(controller, sets, task)
     robust = validate(controller, sets, seed=0, task=task)
@@ -194,6 +200,7 @@ def ablation(
 SWITCHES: dict[str, dict[str, dict[str, float]]] = {
     "pendubot-fuzzy": {
         "release": {"release_q1": 0.0, "release_q2": 0.0},
+        "brake": {"brake_speed": 0.0},
         "handover": {"handover": 0.0},
         "torque_rate": {"torque_rate": 0.0},
     }

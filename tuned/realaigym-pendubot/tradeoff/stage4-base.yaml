@@ -1,0 +1,28 @@
+controller: pendubot-fuzzy
+params:
+  G: 6.148069637963454
+  brake_speed: 14.752302477109087
+  catch_q1: 0.6225607545711443
+  catch_q2: 0.9993718402038587
+  catch_torque: 8.332982884945022
+  dither_amplitude: 0.0
+  dither_band: 0.2
+  dither_frequency: 20.0
+  dither_offset: 0.0
+  handover: 0.21658861475159502
+  k1: 1.248315888148962
+  k2: 0.47227414473766716
+  k3: 0.11707488831692514
+  k4: 0.009771902528389702
+  lam: 0.6386392338250635
+  lqr_dq1: 0.49623628158300415
+  lqr_dq2: 0.399499515936619
+  lqr_q1: 0.011627651847152864
+  lqr_q2: 0.05239482185749088
+  mu1: 0.8751154043442877
+  mu2: 0.3749035301534214
+  release_q1: 1.41120293600599
+  release_q2: 2.971090195247172
+  torque_rate: 0.0
+source: tradeoff/stage3 trial 40
+task: realaigym-pendubot
