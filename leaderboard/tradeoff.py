@@ -286,8 +286,7 @@ def build_record(
         "search": search,
         "choice": choice,
         "studies": studies,
-        "reproduced": False,
-        "check": "not re-run: the studies' trials as they ran once",
+        "measured": "the studies' own trials as they ran (their recorded periods and CPU-seconds)",
     }
     return {
         "task": default_task(),

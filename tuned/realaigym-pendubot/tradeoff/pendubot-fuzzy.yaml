@@ -55,8 +55,7 @@ making_cost:
     trials: 224
     simulated_periods: 806499476
     cpu_seconds: 498.4
-  reproduced: false
-  check: 'not re-run: the studies'' trials as they ran once'
+  measured: the studies' own trials as they ran (their recorded periods and CPU-seconds)
 commands:
 - '# stage 1: the balancing, the catch, the hand-over and the release windows, from
   the shipped v2 set (stopped by Ctrl-C after 540 finished trials of 640)'

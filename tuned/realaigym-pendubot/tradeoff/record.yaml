@@ -31,8 +31,7 @@ making_cost:
     trials: 224
     simulated_periods: 806499476
     cpu_seconds: 498.4
-  reproduced: false
-  check: 'not re-run: the studies'' trials as they ran once'
+  measured: the studies' own trials as they ran (their recorded periods and CPU-seconds)
 front:
 - study: tradeoff/stage3
   trial: 270
