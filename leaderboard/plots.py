@@ -418,9 +418,9 @@ def budget_plot(data: BudgetData, path: str | Path, title: str | None = None) ->
 
 def tradeoff_plot(points: Sequence[TradeoffPoint], path: str | Path, title: str | None = None) -> str:
     """RealAIGym's two C.1 boards on one plane: v2 score (x) against robustness_v2 (y), higher
-    is better on both. Published entries grey squares, the board's rows coloured dots, a
-    study's front a step line of crosses (its sets' validation robustness, where run, as hollow
-    circles below or above them); each point labelled."""
+    is better on both. Published entries grey squares (labelled), the board's rows coloured
+    dots, a study's front crosses (the front on the studies' own draws, re-scored on the board's)
+    and its sets' validation robustness, where run, hollow circles above or below them."""
     fig, ax = plt.subplots(figsize=(8.0, 5.6))
     front = sorted((p for p in points if p.kind == "front"), key=lambda p: p.v2)
     if front:
@@ -429,9 +429,9 @@ def tradeoff_plot(points: Sequence[TradeoffPoint], path: str | Path, title: str 
             [p.robustness for p in front],
             color=STUDY_COLOURS[0],
             marker="x",
-            lw=1.0,
+            ls="none",
             ms=6,
-            label="trade-off study's front (robustness_v2, seed 0)",
+            label="the trade-off studies' front, re-scored on the board's draws (seed 0)",
         )
         checked = [(p.v2, p.validation) for p in front if p.validation is not None]
         if checked:
