@@ -1,7 +1,10 @@
 """fuzzygym environments: plant models, the task registry, and Gymnasium environments.
 
 ``import fuzzygym.envs`` registers one Gymnasium id per task in the ``fuzzygym`` namespace, each with
-a single-environment entry point and a natively batched ``vector_entry_point``.
+a single-environment entry point, a natively batched ``vector_entry_point`` and the task's
+``max_episode_steps`` (its horizon over its control period: the step the environment truncates on
+itself, so that Gymnasium's ``TimeLimit`` ends an episode where it always ended and time-aware
+wrappers read the true length).
 """
 
 import gymnasium
@@ -21,6 +24,7 @@ for _task in TASKS.values():
             entry_point="fuzzygym.envs.env:FuzzyGymEnv",
             vector_entry_point="fuzzygym.envs.vector:FuzzyGymVectorEnv",
             kwargs={"task": _task.name},
+            max_episode_steps=_task.horizon_steps,
         )
 
 __all__ = [

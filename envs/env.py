@@ -17,7 +17,7 @@ from fuzzygym.envs import checks
 from fuzzygym.envs.core import TaskSimulator
 from fuzzygym.envs.observation import RLObservation, check_observation
 from fuzzygym.envs.render import render_links
-from fuzzygym.envs.tasks import TaskSpec, configure
+from fuzzygym.envs.tasks import TaskSpec, configure, get_task
 
 # The action dtypes of the fast path of ``step`` (other real dtypes are accepted after a check).
 _FLOATS = (np.dtype(np.float32), np.dtype(np.float64))
@@ -34,7 +34,49 @@ def _spaces(sim: TaskSimulator, rl: RLObservation | None = None) -> tuple[spaces
 def _check_render_mode(render_mode: str | None, allowed: list[str]) -> str | None:
     if render_mode is not None and render_mode not in allowed:
         raise ValueError(f"render_mode = {render_mode!r}; allowed: {allowed} or None")
+    if render_mode == "human":
+        try:
+            import pygame  # noqa: F401  (an optional extra: checked here, used in _HumanWindow)
+        except ImportError:
+            raise gym.error.DependencyNotInstalled(
+                'render_mode="human" draws through pygame: pip install "fuzzygym[human]"'
+            ) from None
     return render_mode
+
+
+# A human window shows at most this many frames per second of simulated time; the rest of the
+# control periods are stepped without drawing, so that the window keeps real time.
+HUMAN_FPS = 50
+
+
+class _HumanWindow:
+    """A pygame window that shows an environment's frames in real time: one frame every
+    ``1 / HUMAN_FPS`` s of simulated time, paced by pygame's clock."""
+
+    def __init__(self, dt: float):
+        import pygame
+
+        pygame.init()
+        self.pygame = pygame
+        self.every = max(1, round(1.0 / (HUMAN_FPS * dt)))
+        self.fps = 1.0 / (self.every * dt)
+        self.screen = None
+        self.clock = pygame.time.Clock()
+
+    def show(self, frame: np.ndarray, step: int) -> None:
+        if step % self.every:
+            return
+        pygame = self.pygame
+        if self.screen is None:
+            self.screen = pygame.display.set_mode(frame.shape[1::-1])
+        pygame.event.pump()
+        self.screen.blit(pygame.surfarray.make_surface(frame.swapaxes(0, 1)), (0, 0))
+        pygame.display.flip()
+        self.clock.tick(self.fps)
+
+    def close(self) -> None:
+        self.pygame.display.quit()
+        self.pygame.quit()
 
 
 class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
@@ -42,7 +84,10 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
 
     Args:
         task: task name or :class:`~envs.tasks.TaskSpec` (set by the registered id).
-        render_mode: ``None`` or ``"rgb_array"``.
+        render_mode: ``None``, ``"rgb_array"`` or ``"human"`` (a pygame window at real time, the
+            optional extra ``fuzzygym[human]``). ``metadata["render_fps"]`` is ``1 / control
+            period``: a recording of every step (Gymnasium's ``RecordVideo``) lasts as long as
+            the simulated episode.
         observation: ``"state"`` (default): the physical state and the reference, what the
             controllers read; ``"rl"``: what a reinforcement-learning library expects, ``cos``
             and ``sin`` of the angles, the tracking errors (wrapped as the reward wraps them),
@@ -69,7 +114,7 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
     ``diverged``, ``left_region`` and ``in_goal``; at the end of an episode also ``is_success``.
     """
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
 
     def __init__(
         self,
@@ -80,12 +125,23 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
     ):
         self.observation = check_observation(observation)
         self.task = configure(task, **overrides)
+        if {"horizon", "control_period"} & set(overrides):
+            registered = get_task(self.task.name).horizon_steps
+            if self.task.horizon_steps != registered:
+                gym.logger.warn(
+                    f"{self.task.env_id} runs {self.task.horizon_steps} steps with these overrides: made"
+                    f" by gymnasium.make without max_episode_steps={self.task.horizon_steps}, the id's"
+                    f" TimeLimit truncates it at {registered}"
+                )
         self.__doc__ = self.task.describe()  # env.unwrapped.__doc__ documents this very task
         self.render_mode = _check_render_mode(render_mode, self.metadata["render_modes"])
         self.sim = TaskSimulator(self.task, 1)
         self._rl = RLObservation(self.sim) if observation == "rl" else None
         self.observation_space, self.action_space = _spaces(self.sim, self._rl)
-        self.metadata = {**self.metadata, "render_fps": min(60, round(1 / self.task.control_period))}
+        # one frame per control period: a recording at this rate plays in real time
+        self.metadata = {**self.metadata, "render_fps": 1.0 / self.task.control_period}
+        self._window = _HumanWindow(self.task.control_period) if self.render_mode == "human" else None
+        self._steps = 0
         self._action = np.zeros((1, self.sim.plant.n_actuated))
         self._action_row = self._action[0]  # a view: row[...] = a is the quickest copy in
         self._action_shape = (self.sim.plant.n_actuated,)
@@ -105,6 +161,9 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
         else:
             state = self.sim.sample_initial_state(self.np_random)
         self.sim.set_state(0, state)
+        self._steps = 0
+        if self._window is not None:
+            self.render()
         return self._observation(), self._info()
 
     def step(self, action: np.ndarray):
@@ -122,6 +181,9 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
         truncated = bool(sim.truncated[0])
         if terminated or truncated:
             info["is_success"] = bool(sim.success[0])
+        self._steps += 1
+        if self._window is not None:
+            self.render()
         return self._observation(), float(sim.reward[0]), terminated, truncated, info
 
     def _observation(self) -> np.ndarray:
@@ -141,9 +203,17 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
         }
 
     def render(self):
-        if self.render_mode != "rgb_array":
-            return None
-        return render_copy(self.sim, 0)
+        if self.render_mode == "rgb_array":
+            return render_copy(self.sim, 0)
+        if self._window is not None:
+            self._window.show(render_copy(self.sim, 0), self._steps)
+        return None
+
+    def close(self) -> None:
+        if self._window is not None:
+            self._window.close()
+            self._window = None
+        super().close()
 
 
 def render_copy(sim: TaskSimulator, index: int) -> np.ndarray:

@@ -48,10 +48,17 @@ class FuzzyGymVectorEnv(VectorEnv):
         task: TaskSpec | str = "pendubot-swingup",
         render_mode: str | None = None,
         observation: str = "state",
+        max_episode_steps: int | None = None,
         **overrides: Any,
     ):
         self.observation = check_observation(observation)
         self.task = configure(task, **overrides)
+        # gymnasium.make_vec passes the id's max_episode_steps (or the caller's): the copies
+        # truncate there when it comes first, as a TimeLimit around a single environment would
+        if max_episode_steps is not None and max_episode_steps != -1:
+            steps = checks.integer("max_episode_steps", max_episode_steps, 1)
+            if steps < self.task.horizon_steps:
+                self.task = configure(self.task, horizon=steps * self.task.control_period)
         self.render_mode = _check_render_mode(render_mode, self.metadata["render_modes"])
         self.sim = TaskSimulator(self.task, num_envs)
         self.num_envs = num_envs = self.sim.num_envs

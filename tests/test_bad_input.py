@@ -38,7 +38,7 @@ def test_unknown_gymnasium_id_is_named():
         ({"params": {"J": -1.0}}, "J = -1.0 must be > 0"),
         ({"params": {"mass": 1.0}}, "unknown parameter(s) ['mass']"),
         ({"params": [1.0]}, "params = [1.0] must be a dict"),
-        ({"render_mode": "ansi"}, "render_mode = 'ansi'; allowed: ['rgb_array']"),
+        ({"render_mode": "ansi"}, "render_mode = 'ansi'; allowed: ['rgb_array', 'human']"),
         ({"observation": "foo"}, "observation = 'foo'; allowed: ['state', 'rl']"),
         ({"observation": "RL"}, "observation = 'RL'; allowed: ['state', 'rl']"),
         ({"observation": None}, "observation = None; allowed: ['state', 'rl']"),

@@ -1,0 +1,120 @@
+"""The tools users already run, with the environments: Gymnasium's time limits and time-aware
+wrappers, sb3-contrib's TimeFeatureWrapper, RecordVideo at real time, pygame's human window."""
+
+from __future__ import annotations
+
+import sys
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import fuzzygym.envs  # noqa: F401  (registers the ids)
+from fuzzygym.envs import TASKS
+
+
+@pytest.mark.parametrize("name", sorted(TASKS))
+def test_each_id_registers_its_episode_length_and_truncates_where_it_always_did(name):
+    """``spec.max_episode_steps`` is the horizon in control periods, and with Gymnasium's
+    TimeLimit the episode ends on the very step (and with the same flags) as without it."""
+    task = TASKS[name]
+    limited = gym.make(task.env_id)
+    bare = gym.make(task.env_id, max_episode_steps=-1)  # no TimeLimit: the env's own end
+    assert limited.spec.max_episode_steps == task.horizon_steps == round(task.horizon / task.control_period)
+    assert bare.spec.max_episode_steps is None
+    ends = []
+    for env in (limited, bare):
+        env.reset(seed=3)
+        zero = np.zeros(env.action_space.shape, dtype=np.float32)
+        steps, done = 0, (False, False)
+        while not any(done):
+            _, _, *done, _ = env.step(zero)
+            steps += 1
+        ends.append((steps, tuple(done)))
+    assert ends[0] == ends[1]
+    assert ends[0][1][1] == (ends[0][0] == task.horizon_steps)  # truncated exactly at the horizon
+
+
+def test_time_aware_wrappers_read_the_true_length():
+    """TimeAwareObservation needs spec.max_episode_steps (it raised before); sb3-contrib's
+    TimeFeatureWrapper takes it as its horizon instead of assuming 1,000 steps, so its feature
+    stays inside the observation space over the 2,000-step swing-up."""
+    from gymnasium.wrappers import TimeAwareObservation
+    from sb3_contrib.common.wrappers import TimeFeatureWrapper
+
+    aware = TimeAwareObservation(gym.make("fuzzygym/PendubotSwingup-v1"))
+    obs, _ = aware.reset(seed=0)
+    assert obs.shape == (9,) and obs[-1] == 0
+    featured = TimeFeatureWrapper(gym.make("fuzzygym/PendubotSwingup-v1"))
+    assert featured._max_steps == 2000
+    obs, _ = featured.reset(seed=0)
+    done, zero = False, np.zeros(1, dtype=np.float32)
+    while not done:
+        obs, _, terminated, truncated, _ = featured.step(zero)
+        assert featured.observation_space.contains(obs)
+        done = terminated or truncated
+    assert obs[-1] == pytest.approx(0.0, abs=1e-6)  # the feature falls from 1 to 0 at the end
+
+
+def test_a_horizon_override_warns_that_the_time_limit_must_follow():
+    with pytest.warns(UserWarning, match=r"runs 4000 steps with these overrides.*max_episode_steps=4000"):
+        gym.make("fuzzygym/PendubotSwingup-v1", horizon=20.0)
+    env = gym.make("fuzzygym/PendubotSwingup-v1", horizon=20.0, max_episode_steps=4000)
+    assert env.spec.max_episode_steps == 4000 == env.unwrapped.task.horizon_steps
+
+
+def test_a_recorded_episode_lasts_as_long_as_the_simulated_one(tmp_path):
+    """RecordVideo writes a frame per step at ``render_fps`` = 1 / control period: half a
+    second of the 500 Hz RealAIGym Pendubot is a 0.5 s video of 250 frames."""
+    from gymnasium.wrappers import RecordVideo
+    from moviepy import VideoFileClip
+
+    env = gym.make(
+        "fuzzygym/RealAIGymPendubot-v2", render_mode="rgb_array", horizon=0.5, max_episode_steps=250
+    )
+    assert env.metadata["render_fps"] == 500.0
+    env = RecordVideo(env, str(tmp_path), episode_trigger=lambda k: True, disable_logger=True)
+    env.reset(seed=0)
+    done = False
+    while not done:
+        _, _, terminated, truncated, _ = env.step(np.zeros(1, dtype=np.float32))
+        done = terminated or truncated
+    env.close()
+    (video,) = tmp_path.glob("*.mp4")
+    clip = VideoFileClip(str(video))
+    assert clip.duration == pytest.approx(0.5, abs=0.01) and clip.fps == 500.0
+    clip.close()
+
+
+def test_the_human_window_runs_at_real_time_and_says_which_extra_it_needs(monkeypatch):
+    """``render_mode="human"`` opens a pygame window (a dummy display here) showing every k-th
+    step at 50 frames per simulated second; without pygame, a one-line error names the extra."""
+    import time
+
+    monkeypatch.setenv("SDL_VIDEODRIVER", "dummy")
+    env = gym.make("fuzzygym/PendubotBalance-v1", render_mode="human", horizon=0.4, max_episode_steps=80)
+    window = env.unwrapped._window
+    assert window.every == 4 and window.fps == pytest.approx(50.0)  # 5 ms periods: every 4th shown
+    start = time.perf_counter()
+    env.reset(seed=0)
+    for _ in range(80):
+        env.step(np.zeros(1, dtype=np.float32))
+    assert time.perf_counter() - start >= 0.3  # paced to the 0.4 s simulated (the first frame free)
+    env.close()
+    monkeypatch.setitem(sys.modules, "pygame", None)
+    with pytest.raises(gym.error.DependencyNotInstalled, match=r'pip install "fuzzygym\[human\]"'):
+        gym.make("fuzzygym/PendubotBalance-v1", render_mode="human")
+
+
+def test_the_batched_ids_truncate_where_a_time_limit_would():
+    """gymnasium.make_vec passes max_episode_steps to the batched entry point: the copies end
+    there when it comes before the horizon (as TimeLimit around one environment), else at it."""
+    vec = gym.make_vec(
+        "fuzzygym/DR106Step-v1", num_envs=2, vectorization_mode="vector_entry_point", max_episode_steps=3
+    )
+    vec.reset(seed=0)
+    flags = [vec.step(np.zeros((2, 3)))[3].tolist() for _ in range(3)]
+    assert flags == [[False, False], [False, False], [True, True]]
+    assert vec.unwrapped.task.horizon_steps == 3
+    full = gym.make_vec("fuzzygym/DR106Step-v1", num_envs=2, vectorization_mode="vector_entry_point")
+    assert full.unwrapped.task.horizon_steps == TASKS["dr106-step"].horizon_steps  # the id's own
