@@ -37,14 +37,44 @@ def register(cls: type[_C]) -> type[_C]:
 
 
 def get_controller(name: str) -> type[Controller]:
+    """The controller class ``name``: a registered name, or ``"package.module:ClassName"``
+    (Gymnasium's ``module:`` convention), a :class:`Controller` subclass of the user's own,
+    imported and registered under that very string (so that a study, a leaderboard row and every
+    worker process find it by it)."""
     if not isinstance(name, str):
         raise ValueError(f"controller = {name!r}: give a controller's name, one of {names()}")
     if name not in CONTROLLERS and name in LAZY_CONTROLLERS:
         importlib.import_module(LAZY_CONTROLLERS[name])
+    if name not in CONTROLLERS and ":" in name:
+        CONTROLLERS[name] = _import_controller(name)
     try:
         return CONTROLLERS[name]
     except KeyError:
-        raise ValueError(f"unknown controller {name!r}; choose one of {names()}") from None
+        raise ValueError(
+            f"unknown controller {name!r}; choose one of {names()},"
+            " or give your own as 'package.module:ClassName'"
+        ) from None
+
+
+def _import_controller(spec: str) -> type[Controller]:
+    module_name, _, class_name = spec.partition(":")
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as error:
+        raise ValueError(f"controller {spec!r}: cannot import module {module_name!r} ({error})") from None
+    cls = getattr(module, class_name, None)
+    if not (isinstance(cls, type) and issubclass(cls, Controller)):
+        raise ValueError(
+            f"controller {spec!r}: {module_name}.{class_name} is not a"
+            " fuzzygym.controllers.Controller subclass"
+        )
+    return cls
+
+
+def file_stem(name: str) -> str:
+    """A controller's name as a file name: a user's ``package.module:ClassName`` with its colon
+    as a dot (``package.module.ClassName``), every registered name as it is."""
+    return name.replace(":", ".")
 
 
 def names() -> list[str]:

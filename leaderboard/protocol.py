@@ -55,7 +55,7 @@ def tuned_file(controller: str, task: str, label: str = "tuned") -> Path | None:
     if label not in TUNED_LABELS:
         raise ValueError(f"label = {label!r}: choose from {list(TUNED_LABELS)}")
     for root in TUNED_ROOTS:
-        path = root / task / TUNED_LABELS[label].format(controller=controller)
+        path = root / task / TUNED_LABELS[label].format(controller=controllers.registry.file_stem(controller))
         if path.is_file():
             return path
     return None

@@ -118,3 +118,57 @@ def test_the_batched_ids_truncate_where_a_time_limit_would():
     assert vec.unwrapped.task.horizon_steps == 3
     full = gym.make_vec("fuzzygym/DR106Step-v1", num_envs=2, vectorization_mode="vector_entry_point")
     assert full.unwrapped.task.horizon_steps == TASKS["dr106-step"].horizon_steps  # the id's own
+
+
+def test_a_controller_from_a_package_outside_the_project_is_tuned_and_ranked(tmp_path):
+    """docs/examples/my_controllers (the walk-through's package), copied outside the project:
+    ``tune.py --controller my_controllers.pd:MyPD`` tunes it and saves its set under a file
+    name without the colon, ``leaderboard.py evaluate`` puts its tuned set on the board and
+    ``show`` lists the row beside any other."""
+    import os
+    import shutil
+    import subprocess
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    shutil.copytree(root / "docs" / "examples" / "my_controllers", tmp_path / "pkg" / "my_controllers")
+    env = {**os.environ, "PYTHONPATH": str(tmp_path / "pkg"), "OMP_NUM_THREADS": "1"}
+    spec = "my_controllers.pd:MyPD"
+
+    def run(script, *args):
+        done = subprocess.run(
+            [sys.executable, str(root / "scripts" / script), *args],
+            cwd=tmp_path,
+            env=env,
+            capture_output=True,
+            text=True,
+        )
+        assert done.returncode == 0, done.stderr
+        return done.stdout
+
+    run(
+        "tune.py",
+        "--task",
+        "hpend-step",
+        "--controller",
+        spec,
+        "--trials",
+        "8",
+        "--no-plots",
+        "--storage",
+        "runs/my.db",
+    )
+    saved = tmp_path / "runs" / "tuned" / "hpend-step" / "my_controllers.pd.MyPD.yaml"
+    assert saved.is_file()
+    out = run("leaderboard.py", "evaluate", "--task", "hpend-step", "--controller", spec, "--params", "tuned")
+    assert "my_controllers.pd:MyPD" in out and "tuned" in out
+    assert "my_controllers.pd:MyPD" in run("leaderboard.py", "show")
+    refused = subprocess.run(
+        [sys.executable, str(root / "scripts" / "tune.py"), "--controller", "my_controllers.nope:MyPD"],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+    )
+    assert refused.returncode == 2 and "cannot import module 'my_controllers.nope'" in refused.stderr
+    assert len(refused.stderr.strip().splitlines()) == 1

@@ -40,12 +40,12 @@ MAIN_METRICS = (
 
 def tuned_path(task: str, controller: str, root: Path = TUNED_DIR) -> Path:
     """Where the best parameters of ``controller`` on ``task`` are saved (and loaded from)."""
-    return root / task / f"{controller}.yaml"
+    return root / task / f"{controllers.registry.file_stem(controller)}.yaml"
 
 
 def trials_path(task: str, controller: str, root: Path = TUNED_DIR) -> Path:
     """The study's trials table, written beside the saved set (:func:`write_trials_csv`)."""
-    return root / task / f"{controller}.trials.csv"
+    return root / task / f"{controllers.registry.file_stem(controller)}.trials.csv"
 
 
 PERIODS_COLUMN = "periods"
