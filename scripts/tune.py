@@ -17,7 +17,7 @@ runs/tuned/<task>/<controller>.yaml, where `controllers.make(..., params=<file>)
 leaderboard load them; plots go beside them.
 
 Watch a study live with optuna-dashboard on the same storage, bound to this machine only:
-    pip install optuna-dashboard && optuna-dashboard sqlite:///runs/optuna.db --host 127.0.0.1
+    pip install -e ".[dashboard]" && optuna-dashboard sqlite:///runs/optuna.db --host 127.0.0.1
 """
 
 from __future__ import annotations

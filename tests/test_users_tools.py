@@ -172,3 +172,25 @@ def test_a_controller_from_a_package_outside_the_project_is_tuned_and_ranked(tmp
     )
     assert refused.returncode == 2 and "cannot import module 'my_controllers.nope'" in refused.stderr
     assert len(refused.stderr.strip().splitlines()) == 1
+
+
+def test_a_study_names_its_values_for_optunas_plots_and_dashboard(tmp_path):
+    """Optuna's plots and the dashboard label a value by the study's metric names: the tuned
+    metric as written, a board's score as the cost told (``1 - score``)."""
+    import optuna
+
+    from fuzzygym.tuners.study import TuneConfig, metric_names, tune
+
+    study = tune(
+        TuneConfig(
+            task="hpend-step", controller="fpd", trials=3, storage=str(tmp_path / "s.db"), progress=False
+        )
+    )
+    assert study.metric_names == ["itae"]
+    again = optuna.load_study(study_name=study.study_name, storage=f"sqlite:///{tmp_path / 's.db'}")
+    assert again.metric_names == ["itae"]  # stored with the study
+    assert metric_names(["v2", "robustness_v2", "itae+0.01*effort"]) == [
+        "1 - v2",
+        "1 - robustness_v2",
+        "itae+0.01*effort",
+    ]

@@ -48,7 +48,9 @@ from fuzzygym.envs.tasks import ENV_IDS, TaskSpec, get_task
 from fuzzygym.tuners import rdb_batch
 from fuzzygym.tuners.batched import MirroredStudy, Outcome, Pending
 from fuzzygym.tuners.objective import (
+    BOARD_SCORES,
     NOMINAL,
+    SET_SCORES,
     Constraint,
     Cost,
     Objective,
@@ -733,7 +735,18 @@ def open_study(
     )
     if SETTINGS_KEY not in study.user_attrs:
         study.set_user_attr(SETTINGS_KEY, settings)
+    if study.metric_names is None:  # what Optuna's plots and the dashboard call each value
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+            study.set_metric_names(metric_names(config.cost_texts()))
     return study
+
+
+def metric_names(costs: Sequence[str]) -> list[str]:
+    """Each objective as its value is named: the metric or weighted sum as written, a board's
+    score as the cost it is told as (``1 - v2``)."""
+    boards = {*BOARD_SCORES, *SET_SCORES}
+    return [f"1 - {text}" if text in boards else text for text in costs]
 
 
 def inside(parameters: list[Parameter], values: Mapping[str, float]) -> bool:
