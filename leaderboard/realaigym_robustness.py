@@ -585,7 +585,7 @@ def category_scores(successes: Mapping[str, Any]) -> dict[str, float]:
 def overall_score(scores: Mapping[str, float], protocol: Protocol = V2) -> float:
     """``create_leaderboard.py``'s ``final_score``: ``1/6`` of each of robustness_v2's six
     categories (robustness_v1's: ``0.2`` of each of its five), summed in order."""
-    weight = 1.0 / 6.0 if len(protocol.categories) == 6 else 1.0 / len(protocol.categories)
+    weight = 1.0 / len(protocol.categories)  # 1.0 / 6 is the reference's 1.0 / 6.0, bit for bit
     total = 0.0
     for name in protocol.categories:
         total = total + weight * scores[name]

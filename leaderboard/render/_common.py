@@ -231,7 +231,7 @@ def ranking(task_rows: Sequence[Row], version: str, board: Mapping[str, float]) 
 # --- RealAIGym's robustness_v2 board -----------------------------------------------------------
 
 
-def robustness_v2_board(task: str) -> Any:
+def robustness_board(task: str) -> Any:
     """The RealAIGym robustness board ``task``'s rows are scored on
     (:func:`leaderboard.realaigym_robustness.board_for`: robustness_v2 on the v2 board's design,
     the archived robustness_v1 on the v1 board's), a
@@ -246,13 +246,13 @@ def robustness_v2_board(task: str) -> Any:
     return realaigym_robustness.board_for(spec)
 
 
-def robustness_v2_source(board: Any) -> str:
+def robustness_source(board: Any) -> str:
     """Where a robustness board comes from, as one line (as :func:`board_source`)."""
     p = board.published
     return f"{p.title}, design {p.design}: {p.file} of {p.repo} at {p.commit[:7]}"
 
 
-def robustness_v2_ranking(
+def robustness_ranking(
     task_rows: Sequence[Row], board: Any
 ) -> list[tuple[float, str, tuple[float | None, ...], str]]:
     """``(overall, name, category percentages, "published" | "ours")`` of a robustness board's
@@ -284,7 +284,7 @@ def robustness_v2_ranking(
     return sorted(entries, key=lambda e: -e[0])
 
 
-def robustness_v2_columns(board: Any = None) -> list[str]:
+def robustness_columns(board: Any = None) -> list[str]:
     """A robustness board's category column titles, in its categories' order (robustness_v2's)."""
     from fuzzygym.leaderboard import realaigym_robustness as rr
 

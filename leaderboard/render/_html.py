@@ -38,11 +38,11 @@ from fuzzygym.leaderboard.render._common import (
     published_boards,
     ranking,
     relative_change,
+    robustness_board,
+    robustness_columns,
+    robustness_ranking,
+    robustness_source,
     robustness_success_text,
-    robustness_v2_board,
-    robustness_v2_columns,
-    robustness_v2_ranking,
-    robustness_v2_source,
     rows_of_task,
     tasks_of,
 )
@@ -518,19 +518,19 @@ def _published_html(task_rows: Sequence[Row], published: Mapping[str, Mapping[st
     return parts
 
 
-def _robustness_v2_html(task_rows: Sequence[Row], board: Any) -> list[str]:
+def _robustness_html(task_rows: Sequence[Row], board: Any) -> list[str]:
     """A published robustness board with our rows that carry its score ranked among it."""
     parts = [
         f"<h3>RealAIGym Pendubot {_e(board.name)}: the published board beside ours</h3>",
         f"<p>Higher is better; {_e(robustness_success_text(board))}; our protocol run has seed 0;"
         " our rows are shaded blue.</p>",
         '<div class="scroll"><table class="leaderboard sortable published">'
-        f"<caption>{_e(board.name)}<br><small>{_e(robustness_v2_source(board))}</small></caption>",
+        f"<caption>{_e(board.name)}<br><small>{_e(robustness_source(board))}</small></caption>",
         '<thead><tr><th scope="col">rank</th><th scope="col">controller</th>'
-        + "".join(f'<th scope="col">{_e(c)}</th>' for c in robustness_v2_columns(board))
+        + "".join(f'<th scope="col">{_e(c)}</th>' for c in robustness_columns(board))
         + '<th scope="col">overall</th><th scope="col">source</th></tr></thead><tbody>',
     ]
-    for rank, (score, name, percent, src) in enumerate(robustness_v2_ranking(task_rows, board), 1):
+    for rank, (score, name, percent, src) in enumerate(robustness_ranking(task_rows, board), 1):
         cls = ' class="ours"' if src == "ours" else ""
         parts.append(
             f"<tr{cls}>"
@@ -652,9 +652,9 @@ def html(
         boards = published_boards(task, published)
         if boards:
             parts += _published_html(task_rows, boards)
-        robustness_board = robustness_v2_board(task)
-        if robustness_board is not None:
-            parts += _robustness_v2_html(task_rows, robustness_board)
+        board = robustness_board(task)
+        if board is not None:
+            parts += _robustness_html(task_rows, board)
         parts.append("</section>")
     if other_figures:
         parts.append('<section class="other-figures" id="other-figures"><h2>Other figures</h2>')

@@ -26,11 +26,11 @@ from fuzzygym.leaderboard.render._common import (
     published_boards,
     ranking,
     relative_change,
+    robustness_board,
+    robustness_columns,
+    robustness_ranking,
+    robustness_source,
     robustness_success_text,
-    robustness_v2_board,
-    robustness_v2_columns,
-    robustness_v2_ranking,
-    robustness_v2_source,
     rows_of_task,
     tasks_of,
 )
@@ -74,18 +74,18 @@ def _published_section(task_rows: Sequence[Row], published: Mapping[str, Mapping
     return lines
 
 
-def _robustness_v2_section(task_rows: Sequence[Row], board: Any) -> list[str]:
+def _robustness_section(task_rows: Sequence[Row], board: Any) -> list[str]:
     """A published robustness board and our rows that carry its score, in one ranking."""
-    entries = robustness_v2_ranking(task_rows, board)
+    entries = robustness_ranking(task_rows, board)
     lines = [
         "",
         f"RealAIGym {board.name} (higher is better; {robustness_success_text(board)}), published and"
         " ours (our protocol run: seed 0):",
         "",
-        f"Published: {md_escape(robustness_v2_source(board))}.",
+        f"Published: {md_escape(robustness_source(board))}.",
         "",
     ]
-    head = ["rank", "controller", *(md_escape(c) for c in robustness_v2_columns(board)), "overall", "source"]
+    head = ["rank", "controller", *(md_escape(c) for c in robustness_columns(board)), "overall", "source"]
     body = [
         [str(i + 1), md_escape(name)]
         + ["-" if p is None else f"{p:.1f}" for p in percent]
@@ -311,9 +311,9 @@ def markdown(
         boards = published_boards(task, published)
         if boards:
             lines += _published_section(task_rows, boards)
-        robustness_board = robustness_v2_board(task)
-        if robustness_board is not None:
-            lines += _robustness_v2_section(task_rows, robustness_board)
+        board = robustness_board(task)
+        if board is not None:
+            lines += _robustness_section(task_rows, board)
         for fig_title, src in per_task[task].items():
             lines += ["", _md_image(fig_title, src)]
         lines += _pareto_section((pareto or {}).get(task) or [])
