@@ -377,6 +377,14 @@ class PendubotFuzzy(Controller):
 
     name = "pendubot-fuzzy"
     supported_tasks = SEED_TASKS + REALAIGYM_TASKS
+    # The options beyond the seed (RealAIGym tasks), each with the parameters it sets: at their
+    # defaults the option is off (an ablation switches it off so: fuzzygym.leaderboard.tradeoff).
+    options: ClassVar[dict[str, tuple[str, ...]]] = {
+        "release": ("release_q1", "release_q2"),
+        "brake": ("brake_speed",),
+        "handover": ("handover",),
+        "torque_rate": ("torque_rate",),
+    }
     batch_class: ClassVar[type[BatchController]]  # PendubotFuzzyBatch, set below
 
     @classmethod

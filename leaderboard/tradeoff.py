@@ -169,23 +169,19 @@ def v2_scores(
     return [r["score_v2"] for r in realaigym.scores_many(traces, spec.plant_params())]
 
 
-def ablation(
-    controller: str,
-    params: Mapping[str, Any],
-    switches: Mapping[str, Mapping[str, Any]],
-    task: str | None = None,
-) -> list[dict[str, Any]]:
-    """The set as it is, then with each option it uses switched off (``switches``: option -> the
-    values that switch it off, the paper-equivalent defaults): v2, robustness_v2 (seed 0) and on
-    the validation seed, per variant."""
+def ablation(controller: str, params: Mapping[str, Any], task: str | None = None) -> list[dict[str, Any]]:
+    """The set as it is, then with each of the controller's ``options`` that it uses switched
+    off (the option's parameters back at their defaults, the seed's behaviour): v2,
+    robustness_v2 (seed 0) and on the validation seed, per variant."""
+    from fuzzygym.controllers import get_controller
+
+    cls = get_controller(controller)
+    defaults = {p.name: p.default for p in cls.parameter_space(_spec(task))}
     variants = {"as shipped": dict(params)}
-    variants.update(
-        {
-            f"without {name}": {**params, **off}
-            for name, off in switches.items()
-            if any(params.get(key, value) != value for key, value in off.items())  # on in the set
-        }
-    )
+    for option, names in getattr(cls, "options", {}).items():
+        off = {name: defaults[name] for name in names}
+        if any(params.get(name, value) != value for name, value in off.items()):  # on in the set
+            variants[f"without {option}"] = {**params, **off}
     sets = list(variants.values())
     v2 = v2_scores(controller, sets, task)
     robust = validate(controller, sets, seed=0, task=task)
@@ -196,17 +192,6 @@ def ablation(
     ]
 
 
-# What switches each of the controller's robustness options off (its paper-equivalent value).
-SWITCHES: dict[str, dict[str, dict[str, float]]] = {
-    "pendubot-fuzzy": {
-        "release": {"release_q1": 0.0, "release_q2": 0.0},
-        "brake": {"brake_speed": 0.0},
-        "handover": {"handover": 0.0},
-        "torque_rate": {"torque_rate": 0.0},
-    }
-}
-
-
 def study_points(storage: str, names: Sequence[str]) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
     """``(sets, studies)`` of multi-objective ``v2,robustness_v2`` studies in ``storage``: every
     complete trial as ``{study, trial, v2, study_robustness_v2, study_seed, params}`` (its
@@ -215,11 +200,12 @@ def study_points(storage: str, names: Sequence[str]) -> tuple[list[dict[str, Any
     import optuna
 
     from fuzzygym.tuners.report import study_cost
+    from fuzzygym.tuners.study import SETTINGS_KEY
 
     sets, studies = [], []
     for name in names:
         study = optuna.load_study(study_name=name, storage=storage)
-        settings = study.user_attrs.get("fuzzygym.settings") or {}
+        settings = study.user_attrs.get(SETTINGS_KEY) or {}
         objectives = settings.get("objectives")
         if objectives != ["v2", "robustness_v2"]:
             raise ValueError(
@@ -256,15 +242,15 @@ def build_record(
 ) -> dict[str, Any]:
     """The trade-off record: the studies' joint front (on the studies' own draws), each front
     set's robustness_v2 on the board's draws (seed 0) and on the validation seed's, the choice
-    (:func:`choose`, on the validation seed) and its ablation (:data:`SWITCHES`)."""
+    (:func:`choose`, on the validation seed) and its ablation (:func:`ablation`)."""
     sets, studies = study_points(storage, names)
     if not sets:
         raise ValueError(f"the studies {list(names)} have no complete trial")
     points = [
         TradeoffPoint(f"{s['study']}#{s['trial']}", "front", s["v2"], s["study_robustness_v2"]) for s in sets
     ]
-    kept = {p.label for p in non_dominated(points)}
-    front = sorted((s for s in sets if f"{s['study']}#{s['trial']}" in kept), key=lambda s: s["v2"])
+    kept = set(non_dominated(points))
+    front = sorted((s for s, p in zip(sets, points, strict=True) if p in kept), key=lambda s: s["v2"])
     candidates = [s["params"] for s in front]
     choice_cost: dict[str, Any] = {}
     board = validate(controller, candidates, seed=0)  # the board's draws: reported, not chosen on
@@ -298,5 +284,27 @@ def build_record(
         "front": front,
         "chosen": {k: chosen[k] for k in ("study", "trial", "v2", "robustness_v2", "validation")},
         "params": chosen["params"],
-        "ablation": ablation(controller, chosen["params"], SWITCHES.get(controller, {})),
+        "ablation": ablation(controller, chosen["params"]),
     }
+
+
+def write(record: Mapping[str, Any], path: str | Path | None = None) -> tuple[Path, Path]:
+    """Write ``record`` (default :func:`record_path`) and, beside it, its chosen set as
+    ``<controller>.yaml`` (what ``controllers.make`` and the board's ``tradeoff`` row load);
+    ``(record file, set file)``."""
+    out = record_path(record["task"]) if path is None else Path(path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(yaml.safe_dump(dict(record), sort_keys=False, width=100))
+    chosen = record["chosen"]
+    chosen_set = {
+        "task": record["task"],
+        "controller": record["controller"],
+        "source": f"{chosen['study']} trial {chosen['trial']}, chosen in {out.name}",
+        **{key: chosen[key] for key in ("v2", "robustness_v2", "validation")},
+        "params": record["params"],
+        "making_cost": record["making_cost"],
+        "commands": record.get("commands", []),
+    }
+    target = out.parent / f"{record['controller']}.yaml"
+    target.write_text(yaml.safe_dump(chosen_set, sort_keys=False))
+    return out, target

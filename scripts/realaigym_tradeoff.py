@@ -21,8 +21,6 @@ from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # before numpy loads its BLAS
 
-import yaml  # noqa: E402
-
 from fuzzygym.leaderboard import tradeoff  # noqa: E402
 
 
@@ -41,25 +39,8 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     if args.commands:
         record["commands"] = Path(args.commands).read_text().strip().splitlines()
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(yaml.safe_dump(record, sort_keys=False, width=100))
+    out, target = tradeoff.write(record, args.out)
     chosen = record["chosen"]
-    target = out.parent / f"{record['controller']}.yaml"
-    target.write_text(
-        yaml.safe_dump(
-            {
-                "task": record["task"],
-                "controller": record["controller"],
-                "source": f"{chosen['study']} trial {chosen['trial']}, chosen in {out.name}",
-                **{k: chosen[k] for k in ("v2", "robustness_v2", "validation")},
-                "params": record["params"],
-                "making_cost": record["making_cost"],
-                "commands": record.get("commands", []),
-            },
-            sort_keys=False,
-        )
-    )
     print(f"front: {len(record['front'])} sets; chosen {chosen}")
     for row in record["ablation"]:
         print(
