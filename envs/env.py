@@ -50,8 +50,9 @@ HUMAN_FPS = 50
 
 
 class _HumanWindow:
-    """A pygame window that shows an environment's frames in real time: one frame every
-    ``1 / HUMAN_FPS`` s of simulated time, paced by pygame's clock."""
+    """A pygame window that shows an environment's frames in real time: of the frames it is
+    given (one a control period, the first at a reset) one every ``1 / HUMAN_FPS`` s of
+    simulated time, paced by pygame's clock."""
 
     def __init__(self, dt: float):
         import pygame
@@ -62,9 +63,11 @@ class _HumanWindow:
         self.fps = 1.0 / (self.every * dt)
         self.screen = None
         self.clock = pygame.time.Clock()
+        self.given = 0  # frames given since the last reset
 
-    def show(self, frame: np.ndarray, step: int) -> None:
-        if step % self.every:
+    def show(self, frame: np.ndarray, reset: bool = False) -> None:
+        self.given = 0 if reset else self.given + 1
+        if self.given % self.every:
             return
         pygame = self.pygame
         if self.screen is None:
@@ -141,7 +144,6 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
         # one frame per control period: a recording at this rate plays in real time
         self.metadata = {**self.metadata, "render_fps": 1.0 / self.task.control_period}
         self._window = _HumanWindow(self.task.control_period) if self.render_mode == "human" else None
-        self._steps = 0
         self._action = np.zeros((1, self.sim.plant.n_actuated))
         self._action_row = self._action[0]  # a view: row[...] = a is the quickest copy in
         self._action_shape = (self.sim.plant.n_actuated,)
@@ -161,9 +163,8 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
         else:
             state = self.sim.sample_initial_state(self.np_random)
         self.sim.set_state(0, state)
-        self._steps = 0
         if self._window is not None:
-            self.render()
+            self._window.show(render_copy(self.sim, 0), reset=True)
         return self._observation(), self._info()
 
     def step(self, action: np.ndarray):
@@ -181,9 +182,8 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
         truncated = bool(sim.truncated[0])
         if terminated or truncated:
             info["is_success"] = bool(sim.success[0])
-        self._steps += 1
         if self._window is not None:
-            self.render()
+            self._window.show(render_copy(self.sim, 0))
         return self._observation(), float(sim.reward[0]), terminated, truncated, info
 
     def _observation(self) -> np.ndarray:
@@ -205,9 +205,7 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
     def render(self):
         if self.render_mode == "rgb_array":
             return render_copy(self.sim, 0)
-        if self._window is not None:
-            self._window.show(render_copy(self.sim, 0), self._steps)
-        return None
+        return None  # a human window draws itself at every step
 
     def close(self) -> None:
         if self._window is not None:
