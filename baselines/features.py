@@ -76,12 +76,16 @@ class PolicyFeatures(gym.ObservationWrapper):
 
 
 class ActionRepeat(gym.Wrapper):
-    """Each action held for ``frame_skip`` control periods; rewards summed, the episode's end kept."""
+    """Each action held for ``frame_skip`` control periods; rewards summed, the episode's end kept.
+    A frame per decision: ``render_fps`` falls by ``frame_skip``, so that a video stays at real time."""
 
     def __init__(self, env: gym.Env, frame_skip: int):
         super().__init__(env)
         integer("frame_skip", frame_skip, 1)
         self.frame_skip = frame_skip
+        fps = env.metadata.get("render_fps")
+        if fps:
+            self.metadata = {**env.metadata, "render_fps": fps / frame_skip}
 
     def step(self, action):
         total = 0.0

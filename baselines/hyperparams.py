@@ -1,15 +1,25 @@
-"""Hyperparameters per task and algorithm, as plain YAML in rl-baselines3-zoo's layout.
+"""Hyperparameters per task and algorithm: rl-baselines3-zoo's files, read as plain data.
 
-``baselines/hyperparams/<algo>.yml`` maps task names (and ``default``) to the algorithm's
-keyword arguments plus a few keys of the run itself (:data:`RUN_KEYS`). Everything stays plain
-data — numbers, strings, lists — so that a configuration can be written next to a model and
-read back with ``yaml.safe_load``; :func:`algorithm_kwargs` turns the names into objects
-(``activation_fn: tanh`` -> ``torch.nn.Tanh``, ``noise_type: normal`` -> an action noise) only
-when an algorithm is built.
+``baselines/hyperparams/<algo>.yml`` is a file of the zoo's own format: Gymnasium ids (and
+``default``) map to the algorithm's keyword arguments and the zoo's run keys (``n_timesteps``,
+``policy``, ``n_envs``, ``normalize``, ``frame_stack``, ``noise_type``, ``noise_std``), with
+what the policy sees and how often it acts as the zoo's ``env_wrapper`` /
+``vec_env_wrapper`` entries and ``policy_kwargs`` as the zoo's string, so that
+``python -m rl_zoo3.train --gym-packages fuzzygym.envs -conf baselines/hyperparams/ppo.yml``
+trains with the same settings. An entry ``<id>/suite`` (never an id, so the zoo never picks it)
+is the one for training on the robustness suite's worlds; it may add ``catch`` (the LQR switch
+of a caught swing-up, :mod:`fuzzygym.baselines.catch`), which has no zoo equivalent.
+
+:func:`load` translates an entry into the flat form the rest of the package and every model's
+``config.yaml`` use (:data:`RUN_KEYS`: ``features``, ``frame_skip``, ``action_rate`` instead of
+wrappers, ``activation_fn: tanh`` instead of ``nn.Tanh``), plain data that ``yaml.safe_load``
+reads back; :func:`to_zoo` is its inverse. :func:`algorithm_kwargs` turns the names into objects
+only when an algorithm is built.
 """
 
 from __future__ import annotations
 
+import ast
 import copy
 import inspect
 import math
@@ -22,6 +32,7 @@ import yaml
 
 from fuzzygym.controllers.base import parse_error
 from fuzzygym.envs.checks import integer
+from fuzzygym.envs.tasks import TASKS
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGORITHMS = ("ppo", "sac", "td3", "a2c")
@@ -40,7 +51,16 @@ RUN_KEYS = (
     "noise_std",
 )
 FEATURES = ("raw", "trig")
-ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu", "gelu")
+# activation_fn's names here -> torch.nn's (the zoo's files write nn.Tanh).
+TORCH_ACTIVATIONS = {"tanh": "Tanh", "relu": "ReLU", "elu": "ELU", "leaky_relu": "LeakyReLU", "gelu": "GELU"}
+ACTIVATIONS = tuple(TORCH_ACTIVATIONS)
+# The zoo's wrapper entries that stand for a flat key: (wrapper class, its argument, the key).
+ENV_WRAPPERS = {
+    "fuzzygym.baselines.features.PolicyFeatures": ("features", "features"),
+    "fuzzygym.baselines.features.ActionRepeat": ("frame_skip", "frame_skip"),
+}
+VEC_ENV_WRAPPERS = {"fuzzygym.baselines.shaping.ActionRatePenalty": ("weight", "action_rate")}
+FLAT_DEFAULTS = {"features": "raw", "frame_skip": 1, "action_rate": 0.0}
 
 
 def algorithm_class(algo: str):
@@ -71,12 +91,144 @@ def load(algo: str, task: str, path: str | Path | None = None, worlds: str = "no
     except (OSError, UnicodeDecodeError) as error:
         raise ValueError(f"hyperparameter file {str(path)!r} cannot be read: {error}") from None
     if not isinstance(table, Mapping):
-        raise ValueError(f"hyperparameter file {str(path)!r} must map task names to settings")
-    entry = table.get(f"{task}/{worlds}") if worlds != "nominal" else None
-    entry = entry if entry is not None else table.get(task, table.get("default"))
-    if entry is None:
-        raise ValueError(f"{str(path)!r} has no entry for task {task!r} and no 'default' entry")
-    return check(algo, entry, where=f"{path.name}[{task}]")
+        raise ValueError(f"hyperparameter file {str(path)!r} must map Gymnasium ids to settings")
+    named = sorted(str(key) for key in table if str(key).split("/")[0] in TASKS)
+    if named:
+        raise ValueError(
+            f"hyperparameter file {str(path)!r} keys entries by task name ({named[0]!r}); rl-zoo3's "
+            f"files key them by Gymnasium id: {TASKS[named[0].split('/')[0]].env_id!r}"
+        )
+    env_id = TASKS[task].env_id if task in TASKS else task
+    key = f"{env_id}/{worlds}" if worlds != "nominal" and f"{env_id}/{worlds}" in table else env_id
+    key = key if key in table else "default"
+    if key not in table:
+        raise ValueError(f"{str(path)!r} has no entry for {env_id!r} and no 'default' entry")
+    where = f"{path.name}[{key}]"
+    return check(algo, from_zoo(table[key], where), where=where)
+
+
+def from_zoo(entry: Any, where: str = "hyperparameters") -> dict[str, Any]:
+    """A zoo entry in the flat form (module docstring), or ``ValueError`` naming what has none."""
+    if not isinstance(entry, Mapping):
+        raise ValueError(f"{where} must be a mapping of names to values, got {entry!r}")
+    flat: dict[str, Any] = {}
+    for key, value in entry.items():
+        if key in FLAT_DEFAULTS:
+            wrapper = {**ENV_WRAPPERS, **VEC_ENV_WRAPPERS}
+            name = next(n for n, (_, k) in wrapper.items() if k == key)
+            which = "vec_env_wrapper" if name in VEC_ENV_WRAPPERS else "env_wrapper"
+            raise ValueError(
+                f"{where}: {key} is not a key of rl-zoo3's files; write {which}: "
+                f"[{name}: {{{wrapper[name][0]}: {value!r}}}]"
+            )
+        if key in ("env_wrapper", "vec_env_wrapper"):
+            known = ENV_WRAPPERS if key == "env_wrapper" else VEC_ENV_WRAPPERS
+            for name, arguments in _wrappers(where, key, value):
+                if name not in known:
+                    raise ValueError(f"{where}: {key} {name!r}: fuzzygym trains with {list(known)}")
+                argument, flat_key = known[name]
+                if set(arguments) != {argument}:
+                    raise ValueError(f"{where}: {name} takes {{{argument}: ...}}, got {arguments!r}")
+                flat[flat_key] = arguments[argument]
+        elif key == "policy_kwargs":
+            flat[key] = _policy_kwargs(where, value)
+        elif key == "normalize" and isinstance(value, str):
+            flat[key] = _expression(where, key, value)
+        else:
+            flat[key] = copy.deepcopy(value)
+    return flat
+
+
+def to_zoo(entry: Mapping[str, Any]) -> dict[str, Any]:
+    """The zoo entry of a flat ``entry`` (:func:`from_zoo`'s inverse; defaults left out)."""
+    zoo: dict[str, Any] = {}
+    wrappers = [
+        {name: {argument: entry[key]}}
+        for name, (argument, key) in ENV_WRAPPERS.items()
+        if entry.get(key, FLAT_DEFAULTS[key]) != FLAT_DEFAULTS[key]
+    ]
+    for key, value in entry.items():
+        if key in FLAT_DEFAULTS or (key == "frame_stack" and value == 1):
+            continue
+        zoo[key] = _zoo_text(value) if key == "policy_kwargs" else copy.deepcopy(value)
+        if key == "normalize" and wrappers:
+            zoo["env_wrapper"] = wrappers
+    if wrappers and "env_wrapper" not in zoo:
+        zoo["env_wrapper"] = wrappers
+    rate = entry.get("action_rate", 0.0)
+    if rate:
+        zoo["vec_env_wrapper"] = [
+            {name: {argument: rate}} for name, (argument, _) in VEC_ENV_WRAPPERS.items()
+        ]
+    return zoo
+
+
+def _wrappers(where: str, key: str, value: Any) -> list[tuple[str, dict[str, Any]]]:
+    """The zoo's wrapper entry (a name, a ``{name: kwargs}``, or a list of them) as pairs."""
+    pairs: list[tuple[str, dict[str, Any]]] = []
+    for item in value if isinstance(value, list) else [value]:
+        if isinstance(item, str):
+            pairs.append((item, {}))
+        elif isinstance(item, Mapping) and len(item) == 1:
+            name, arguments = next(iter(item.items()))
+            if not isinstance(arguments, Mapping):
+                raise ValueError(f"{where}: {key} {name!r} takes a mapping of arguments, got {arguments!r}")
+            pairs.append((str(name), dict(arguments)))
+        else:
+            raise ValueError(f"{where}: {key} = {value!r} must be a class name or {{name: arguments}} each")
+    return pairs
+
+
+def _policy_kwargs(where: str, value: Any) -> Any:
+    """The zoo's ``policy_kwargs`` string (``dict(net_arch=[64], activation_fn=nn.Tanh)``) as data."""
+    if isinstance(value, str):
+        return _expression(where, "policy_kwargs", value)
+    if isinstance(value, Mapping) and "activation_fn" in value:
+        raise ValueError(
+            f"{where}: policy_kwargs = {dict(value)!r}: an activation is a class, which the zoo "
+            'reads from its string form: policy_kwargs: "dict(activation_fn=nn.Tanh, ...)"'
+        )
+    return value
+
+
+def _expression(where: str, key: str, text: str) -> Any:
+    """The value of a zoo expression of literals, ``dict(...)`` and ``nn.<activation>``, never run."""
+    try:
+        tree = ast.parse(text, mode="eval").body
+    except SyntaxError as error:
+        raise ValueError(f"{where}: {key} = {text!r} is not a Python expression: {error.msg}") from None
+
+    def value(node: ast.expr) -> Any:
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "dict":
+            if node.args or any(keyword.arg is None for keyword in node.keywords):
+                raise ValueError(f"{where}: {key} = {text!r}: write dict(name=value, ...)")
+            return {keyword.arg: value(keyword.value) for keyword in node.keywords}
+        if isinstance(node, ast.Dict):
+            return {value(k): value(v) for k, v in zip(node.keys, node.values, strict=True) if k is not None}
+        if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id == "nn":
+            names = {torch_name: name for name, torch_name in TORCH_ACTIVATIONS.items()}
+            if node.attr not in names:
+                raise ValueError(
+                    f"{where}: {key}: nn.{node.attr}; choose one of {['nn.' + n for n in names]}"
+                )
+            return names[node.attr]
+        try:
+            return ast.literal_eval(node)
+        except ValueError:
+            raise ValueError(
+                f"{where}: {key} = {text!r}: {ast.unparse(node)!r} is not a number, string, list, "
+                "dict(...) or nn.<activation>"
+            ) from None
+
+    return value(tree)
+
+
+def _zoo_text(value: Any, activation: bool = False) -> str:
+    """``value`` written as the zoo's expression (:func:`_expression` reads it back)."""
+    if isinstance(value, Mapping):
+        items = (f"{key}={_zoo_text(item, key == 'activation_fn')}" for key, item in value.items())
+        return f"dict({', '.join(items)})"
+    return f"nn.{TORCH_ACTIVATIONS[value]}" if activation else repr(value)
 
 
 def check(algo: str, entry: Any, where: str = "hyperparameters") -> dict[str, Any]:
@@ -250,13 +402,7 @@ def algorithm_kwargs(entry: Mapping[str, Any], n_actions: int) -> dict[str, Any]
     kwargs = {key: copy.deepcopy(value) for key, value in entry.items() if key not in RUN_KEYS}
     policy_kwargs = kwargs.get("policy_kwargs")
     if policy_kwargs and "activation_fn" in policy_kwargs:
-        policy_kwargs["activation_fn"] = {
-            "tanh": torch.nn.Tanh,
-            "relu": torch.nn.ReLU,
-            "elu": torch.nn.ELU,
-            "leaky_relu": torch.nn.LeakyReLU,
-            "gelu": torch.nn.GELU,
-        }[policy_kwargs["activation_fn"]]
+        policy_kwargs["activation_fn"] = getattr(torch.nn, TORCH_ACTIVATIONS[policy_kwargs["activation_fn"]])
     if entry.get("noise_type"):
         from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckActionNoise
 

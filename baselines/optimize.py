@@ -28,6 +28,7 @@ from fuzzygym.baselines import hyperparams as hp
 from fuzzygym.baselines.train import TrainConfig, train
 from fuzzygym.envs.checks import integer
 from fuzzygym.envs.cli_args import option
+from fuzzygym.envs.tasks import TASKS
 from fuzzygym.tuners.storage import DEFAULT_STORAGE, open_storage
 
 NET_ARCHS = {"small": [64, 64], "medium": [128, 128], "large": [256, 256]}
@@ -203,6 +204,7 @@ def optimize(config: OptimizeConfig) -> OptimizeResult:
     root.mkdir(parents=True, exist_ok=True)
     path = root / "hyperparams.yml"
     header = f"# best of study {study.study_name!r} (trial {best.number}, mean return {best.value:.4g})\n"
-    path.write_text(header + yaml.safe_dump({task: best_entry}, sort_keys=False))
+    zoo_entry = {TASKS[task].env_id: hp.to_zoo(best_entry)}  # a file rl-zoo3 reads as it is
+    path.write_text(header + yaml.safe_dump(zoo_entry, sort_keys=False))
     assert best.value is not None  # the best trial of a single-objective study is complete
     return OptimizeResult(study.study_name, finished, float(best.value), dict(best.params), path)

@@ -21,11 +21,21 @@ from fuzzygym.envs.checks import is_real
 
 class ActionRatePenalty(VecEnvWrapper):
     """``venv``'s rewards less ``weight * dt * ||a - a_prev||^2`` per decision of ``dt`` seconds
-    (module docstring); the actions as the environment applies them, clipped to ``[-1, 1]``."""
+    (module docstring); the actions as the environment applies them, clipped to ``[-1, 1]``.
 
-    def __init__(self, venv: VecEnv, weight: float, dt: float):
+    ``dt`` by default is read off the copies, as rl-zoo3's ``vec_env_wrapper`` builds it: the
+    task's control period times the ``frame_skip`` of their
+    :class:`~fuzzygym.baselines.features.ActionRepeat` (1 without one)."""
+
+    def __init__(self, venv: VecEnv, weight: float, dt: float | None = None):
         if not is_real(weight) or not np.isfinite(weight) or weight < 0:
             raise ValueError(f"action_rate = {weight!r} must be a number >= 0 (a penalty per second)")
+        if dt is None:
+            try:
+                skip = venv.get_attr("frame_skip")[0]
+            except AttributeError:
+                skip = 1
+            dt = venv.get_attr("task")[0].control_period * skip
         super().__init__(venv)
         self.scale = float(weight) * float(dt)
         shape = venv.action_space.shape or ()

@@ -238,7 +238,7 @@ def test_hyperparameter_files_are_checked_and_name_the_bad_value(tmp_path):
     entry = hp.load("ppo", TASK)
     assert entry["features"] == "trig" and entry["policy_kwargs"]["activation_fn"] == "tanh"
     bare = tmp_path / "bare.yml"  # a file without an entry for the task: its default applies
-    bare.write_text(yaml.safe_dump({"default": hp.load("ppo", "default")}))
+    bare.write_text(yaml.safe_dump({"default": hp.to_zoo(hp.load("ppo", "default"))}))
     assert hp.load("ppo", "hpend-step", bare) == hp.load("ppo", "default")
     with pytest.raises(ValueError, match=r"unknown key\(s\) \['n_step'\]"):
         hp.check("ppo", {"n_step": 512})
@@ -251,7 +251,7 @@ def test_hyperparameter_files_are_checked_and_name_the_bad_value(tmp_path):
     with pytest.raises(ValueError, match="unknown task"):
         TrainConfig(task="pendubot-upsidedown").resolved()
     bad = tmp_path / "bad.yml"
-    bad.write_text("pendubot-balance: [1, 2]")
+    bad.write_text("fuzzygym/PendubotBalance-v1: [1, 2]")
     with pytest.raises(ValueError, match="must be a mapping"):
         hp.load("ppo", TASK, bad)
 
@@ -693,3 +693,14 @@ def test_the_leaderboard_has_a_row_for_every_shipped_model(load_script):
     assert not [
         job for job in jobs if job[0] == "ppo" and job[2] not in ("trained", "robust")
     ]  # no paper set
+
+
+@pytest.mark.parametrize("config_path", sorted((ROOT / "models").glob("*/*/config.yaml")), ids=str)
+def test_each_shipped_model_was_trained_with_its_entry_of_the_zoo_files(config_path):
+    """One source: each shipped model's recorded hyperparameters are its task's entry of
+    ``baselines/hyperparams/<algo>.yml`` (rl-zoo3's format) translated into the flat form, bit
+    for bit (models trained before ``frame_stack`` existed record none: 1)."""
+    config = yaml.safe_load(config_path.read_text())
+    kind = (config.get("worlds") or {}).get("kind", "nominal")
+    recorded = {"frame_stack": 1, **config["hyperparams"]}
+    assert hp.load(config["algo"], config["task"], worlds=kind) == recorded

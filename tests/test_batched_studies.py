@@ -13,6 +13,7 @@ from optuna.trial import TrialState
 from fuzzygym.envs.tasks import get_task
 from fuzzygym.tuners import TuneConfig, tune
 from fuzzygym.tuners.objective import CHECKPOINTS
+from fuzzygym.tuners.optuna_internals import set_study_system_attr, study_system_attrs
 from fuzzygym.tuners.study import make_sampler
 
 
@@ -161,10 +162,9 @@ def test_a_batched_study_stores_on_sqlite_what_optunas_own_calls_store_on_a_jour
     on_journal = tune(config(tmp_path / "j", "journal", trials=12, batch=4))
     assert stored(on_sqlite) == stored(on_journal)
     # the study's attributes too: the sampler's state, written with a batch's ends on SQLite
-    assert "fuzzygym.sampler.0" in on_sqlite.user_attrs
     assert on_sqlite.user_attrs == on_journal.user_attrs
-    system = [study._storage.get_study_system_attrs(study._study_id) for study in (on_sqlite, on_journal)]
-    assert system[0] == system[1]
+    system = [study_system_attrs(study) for study in (on_sqlite, on_journal)]
+    assert "fuzzygym.sampler.0" in system[0] and system[0] == system[1]
 
 
 def test_a_resume_with_another_batch_size_is_refused_naming_it(tmp_path):
@@ -518,11 +518,12 @@ def test_a_worker_saves_its_own_samplers_state_and_leaves_the_others(tmp_path, s
 
     cfg = config(tmp_path, storage, trials=8, batch=4)
     study, objective, _, _ = study_module._prepare(cfg)
-    study.set_user_attr("fuzzygym.sampler.1", "worker 1's state when worker 0 started")
+    set_study_system_attr(study, "fuzzygym.sampler.1", "worker 1's state when worker 0 started")
     mirrored = MirroredStudy(study, 0)
-    study.set_user_attr("fuzzygym.sampler.1", "worker 1's state after its next batch")
+    set_study_system_attr(study, "fuzzygym.sampler.1", "worker 1's state after its next batch")
     budget = study_module.Budget(study, cfg.trials, datetime.datetime.now())
     study_module.run_batch_of_trials(mirrored, objective, budget, 4)
-    saved = study_module.open_storage(cfg.storage).get_study_user_attrs(study._study_id)
+    saved = study_module.open_storage(cfg.storage).get_study_system_attrs(study._study_id)
     assert saved["fuzzygym.sampler.1"] == "worker 1's state after its next batch"
-    assert saved["fuzzygym.sampler.0"] == mirrored.mirror.user_attrs["fuzzygym.sampler.0"]
+    assert saved["fuzzygym.sampler.0"] == study_system_attrs(mirrored.mirror)["fuzzygym.sampler.0"]
+    assert not any(key.startswith("fuzzygym.sampler") for key in study.user_attrs)  # the dashboard's view

@@ -194,3 +194,141 @@ def test_a_study_names_its_values_for_optunas_plots_and_dashboard(tmp_path):
         "1 - robustness_v2",
         "itae+0.01*effort",
     ]
+
+
+def test_a_video_of_a_policy_that_repeats_its_action_stays_at_real_time(tmp_path):
+    """Under ActionRepeat a frame is recorded per decision: its ``render_fps`` falls by the
+    frame skip, so that 0.2 s of the Pendubot (40 periods, 10 decisions of 4) is a 0.2 s video."""
+    from gymnasium.wrappers import RecordVideo
+    from moviepy import VideoFileClip
+
+    from fuzzygym.baselines.features import ActionRepeat
+
+    env = ActionRepeat(gym.make("fuzzygym/PendubotBalance-v1", render_mode="rgb_array"), 4)
+    assert env.metadata["render_fps"] == 50.0 and env.unwrapped.metadata["render_fps"] == 200.0
+    env = RecordVideo(env, str(tmp_path), episode_trigger=lambda k: True, disable_logger=True)
+    env.reset(seed=0)
+    for _ in range(10):
+        env.step(np.zeros(1, dtype=np.float32))
+    env.close()
+    (video,) = tmp_path.glob("*.mp4")
+    clip = VideoFileClip(str(video))
+    assert clip.duration == pytest.approx(0.2, abs=0.01)
+    clip.close()
+
+
+def _zoo_entries():
+    import yaml
+
+    from fuzzygym.baselines import hyperparams as hp
+
+    for algo in hp.ALGORITHMS:
+        table = yaml.safe_load((hp.HYPERPARAMS_DIR / f"{algo}.yml").read_text())
+        yield from ((algo, key) for key in table if key in gym.registry)
+
+
+@pytest.mark.parametrize(("algo", "env_id"), list(_zoo_entries()))
+def test_rl_zoo3_builds_each_shipped_entry_as_fuzzygym_trains_it(algo, env_id, tmp_path, monkeypatch):
+    """rl-zoo3's own ExperimentManager reads each entry of the shipped files and builds the model
+    fuzzygym's training builds: the same observation (features), action repeat, normalisation,
+    algorithm settings and network."""
+    import argparse
+
+    import torch
+    from rl_zoo3.exp_manager import ExperimentManager
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from fuzzygym.baselines import hyperparams as hp
+    from fuzzygym.baselines.features import PolicyFeatures
+    from fuzzygym.envs.tasks import ENV_IDS
+
+    monkeypatch.chdir(tmp_path)
+    task = ENV_IDS[env_id]
+    entry = hp.load(algo, task)
+    manager = ExperimentManager(
+        argparse.Namespace(), algo, env_id, str(tmp_path), n_timesteps=1, seed=0, verbose=0,
+        eval_freq=-1, config=str(hp.HYPERPARAMS_DIR / f"{algo}.yml"),
+    )  # fmt: skip
+    model, _ = manager.setup_experiment()
+    venv = model.get_env()
+    assert venv.num_envs == entry["n_envs"]
+    assert isinstance(venv, VecNormalize) == bool(entry["normalize"])
+    expected = PolicyFeatures(gym.make(env_id), entry["features"]).observation_space
+    assert model.observation_space.shape == expected.shape
+    skips = venv.get_attr("frame_skip") if entry["frame_skip"] > 1 else [1] * venv.num_envs
+    assert skips == [entry["frame_skip"]] * venv.num_envs
+    for key, value in hp.algorithm_kwargs(entry, 1).items():
+        if key in ("gamma", "learning_rate", "batch_size", "n_steps", "buffer_size", "tau", "n_epochs"):
+            actual = getattr(model, key)
+            assert (actual(1.0) if callable(actual) else actual) == value, key  # the zoo's schedules
+    kwargs = entry["policy_kwargs"]
+    activation = getattr(torch.nn, hp.TORCH_ACTIVATIONS[kwargs["activation_fn"]])
+    layers = [m for m in model.policy.modules() if isinstance(m, torch.nn.Linear)]
+    assert layers[0].out_features == kwargs["net_arch"][0]
+    assert any(isinstance(m, activation) for m in model.policy.modules())
+    if "log_std_init" in kwargs:
+        assert torch.allclose(model.policy.log_std, torch.tensor(kwargs["log_std_init"]))
+    venv.close()
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (
+            "pendubot-balance:\n  gamma: 0.9\n",
+            "'pendubot-balance'.*Gymnasium id: 'fuzzygym/PendubotBalance-v1'",
+        ),
+        ("default:\n  frame_skip: 4\n", r"frame_skip is not a key .*ActionRepeat: \{frame_skip: 4\}"),
+        (
+            "default:\n  env_wrapper: [rl_zoo3.wrappers.HistoryWrapper]\n",
+            "env_wrapper 'rl_zoo3.wrappers.Hist",
+        ),
+        (
+            "default:\n  policy_kwargs: \"dict(net_arch=__import__('os').getcwd())\"\n",
+            "is not a number, string",
+        ),
+    ],
+    ids=["keyed by task name", "flat key", "unknown wrapper", "code in policy_kwargs"],
+)
+def test_a_hyperparameter_file_outside_the_zoos_format_is_refused_naming_its_spelling(
+    text, message, tmp_path
+):
+    from fuzzygym.baselines import hyperparams as hp
+
+    path = tmp_path / "hyperparams.yml"
+    path.write_text(text)
+    with pytest.raises(ValueError, match=message):
+        hp.load("ppo", "pendubot-balance", path)
+
+
+@pytest.mark.slow
+def test_rl_zoo3_trains_and_enjoys_a_policy_from_the_shipped_file(tmp_path):
+    """``python -m rl_zoo3.train`` on the shipped ppo.yml (a short budget: 2,048 decisions), then
+    ``rl_zoo3.enjoy`` on its model: the episode's success flag reaches the zoo's report. (The
+    full budget's policy holds the goal: the README's command, 100 % of 20 episodes.)"""
+    import os
+    import subprocess
+
+    import yaml
+
+    from fuzzygym.baselines import hyperparams as hp
+
+    zoo = [sys.executable, "-m"]
+    common = ["--algo", "ppo", "--env", "fuzzygym/PendubotBalance-v1", "--gym-packages", "fuzzygym.envs"]
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    train = subprocess.run(
+        [*zoo, "rl_zoo3.train", *common, "-conf", str(hp.HYPERPARAMS_DIR / "ppo.yml"), "-n", "2048",
+         "--seed", "0", "-f", str(tmp_path), "--eval-freq", "-1"],
+        cwd=tmp_path, capture_output=True, text=True, timeout=300, env=env,
+    )  # fmt: skip
+    assert train.returncode == 0, train.stderr[-3000:]
+    (saved,) = tmp_path.glob("ppo/*/fuzzygym-PendubotBalance-v1/config.yml")
+    config = dict(yaml.unsafe_load(saved.read_text()))  # the zoo writes its settings as pairs
+    assert {"fuzzygym.baselines.features.ActionRepeat": {"frame_skip": 4}} in config["env_wrapper"]
+    enjoy = subprocess.run(
+        [*zoo, "rl_zoo3.enjoy", *common, "-f", str(tmp_path), "--exp-id", "1", "--no-render",
+         "--deterministic", "-n", "600"],
+        cwd=tmp_path, capture_output=True, text=True, timeout=300, env=env,
+    )  # fmt: skip
+    assert enjoy.returncode == 0, enjoy.stderr[-3000:]
+    assert "Success rate:" in enjoy.stdout

@@ -60,6 +60,7 @@ from fuzzygym.tuners.objective import (
     evaluate,
     split_cpu,
 )
+from fuzzygym.tuners.optuna_internals import set_study_system_attr, study_system_attrs
 from fuzzygym.tuners.pruner import LatestMedianPruner
 from fuzzygym.tuners.space import select
 from fuzzygym.tuners.storage import DEFAULT_STORAGE, has_heartbeat, is_memory, open_storage
@@ -496,8 +497,10 @@ def _random_states(
 
 class ResumableSampler(optuna.samplers.BaseSampler):
     """``make_sampler``'s sampler, seeded once with ``seed + worker`` as a plain Optuna study is,
-    whose random states are saved in the study (user attribute ``fuzzygym.sampler.<worker>``,
-    plain numbers) after every trial and restored when the study is opened again.
+    whose random states are saved in the study (system attribute ``fuzzygym.sampler.<worker>``,
+    plain numbers, out of the user attributes Optuna's dashboard lists) after every trial and
+    restored when the study is opened again (from the user attribute of that name in a study
+    saved before it moved).
 
     A sampler seeded once carries its random state through the study; a study resumed in a new
     process would start it from the seed again and drift from one run straight through. With the
@@ -521,7 +524,7 @@ class ResumableSampler(optuna.samplers.BaseSampler):
         self._restored = False
 
     def _restore(self, study: optuna.Study) -> None:
-        saved = study.user_attrs.get(self._key)
+        saved = study_system_attrs(study).get(self._key, study.user_attrs.get(self._key))
         if saved is not None:
             for path, rng in _random_states(self._inner).items():
                 if path in saved:
@@ -556,7 +559,7 @@ class ResumableSampler(optuna.samplers.BaseSampler):
             state = cast(tuple[str, np.ndarray, int, int, float], rng.get_state(legacy=True))
             name, keys, position, has_gauss, gauss = state
             saved[path] = [name, keys.tolist(), int(position), int(has_gauss), float(gauss)]
-        study.set_user_attr(self._key, saved)
+        set_study_system_attr(study, self._key, saved)
 
     def reseed_rng(self) -> None:  # the random state is the study's, restored on resume
         pass

@@ -1,4 +1,5 @@
-# SAC hyperparameters per task (rl-baselines3-zoo layout, see ppo.yml for the non-SB3 keys).
+# SAC hyperparameters per task: an rl-baselines3-zoo file, keyed by Gymnasium id (see
+# ppo.yml for the keys that are not the algorithm's).
 # SAC does one gradient step per environment step: about 45 steps/s on one core here, so its
 # budgets are small.
 default:
@@ -6,7 +7,6 @@ default:
   policy: MlpPolicy
   n_envs: 1
   normalize: false
-  features: raw
   learning_rate: !!float 1e-3
   buffer_size: 100000
   learning_starts: 1000
@@ -15,18 +15,17 @@ default:
   gamma: 0.98
   train_freq: 8
   gradient_steps: 8
-  policy_kwargs:
-    net_arch: [64, 64]
-    activation_fn: relu
+  policy_kwargs: "dict(net_arch=[64, 64], activation_fn=nn.ReLU)"
 
-pendubot-balance:
+fuzzygym/PendubotBalance-v1:
   # frame_skip 4 as for PPO: 20,000 decisions are 80,000 control periods (40 episodes).
   n_timesteps: !!float 2e4
-  frame_skip: 4
   policy: MlpPolicy
   n_envs: 1
   normalize: false
-  features: trig
+  env_wrapper:
+    - fuzzygym.baselines.features.PolicyFeatures: {features: trig}
+    - fuzzygym.baselines.features.ActionRepeat: {frame_skip: 4}
   learning_rate: !!float 1e-3
   buffer_size: 100000
   learning_starts: 1000
@@ -35,20 +34,18 @@ pendubot-balance:
   gamma: 0.98
   train_freq: 8
   gradient_steps: 8
-  policy_kwargs:
-    net_arch: [64, 64]
-    activation_fn: relu
+  policy_kwargs: "dict(net_arch=[64, 64], activation_fn=nn.ReLU)"
 
-dr106-step:
+fuzzygym/DR106Step-v1:
   # frame_skip 2 as for PPO. About 100 decisions/s on one shared core (one gradient step each):
   # 140,000 decisions (280 episodes) in about 25 min. Short runs (16,000 steps) with VecNormalize
   # or 4 environments learned no faster than this plain setting; the buffer keeps every step.
   n_timesteps: !!float 1.4e5
-  frame_skip: 2
   policy: MlpPolicy
   n_envs: 1
   normalize: false
-  features: raw
+  env_wrapper:
+    - fuzzygym.baselines.features.ActionRepeat: {frame_skip: 2}
   learning_rate: !!float 1e-3
   buffer_size: 200000
   learning_starts: 1000
@@ -57,19 +54,18 @@ dr106-step:
   gamma: 0.98
   train_freq: 8
   gradient_steps: 8
-  policy_kwargs:
-    net_arch: [64, 64]
-    activation_fn: relu
+  policy_kwargs: "dict(net_arch=[64, 64], activation_fn=nn.ReLU)"
 
-pendubot-swingup:
+fuzzygym/PendubotSwingup-v1:
   # The policy of sac-lqr (fuzzygym.baselines.catch): trained on CatchEnv, whose LQR takes over
   # in the goal's basin. frame_skip 4: a decision every 20 ms, 500 per episode.
   n_timesteps: !!float 4e4
-  frame_skip: 4
   policy: MlpPolicy
   n_envs: 1
   normalize: false
-  features: trig
+  env_wrapper:
+    - fuzzygym.baselines.features.PolicyFeatures: {features: trig}
+    - fuzzygym.baselines.features.ActionRepeat: {frame_skip: 4}
   learning_rate: !!float 1e-3
   buffer_size: 300000
   learning_starts: 2000
@@ -78,18 +74,17 @@ pendubot-swingup:
   gamma: 0.99
   train_freq: 8
   gradient_steps: 8
-  policy_kwargs:
-    net_arch: [128, 128]
-    activation_fn: relu
+  policy_kwargs: "dict(net_arch=[128, 128], activation_fn=nn.ReLU)"
 
-realaigym-pendubot:
+fuzzygym/RealAIGymPendubot-v2:
   # As pendubot-swingup; frame_skip 5: a decision every 10 ms (RealAIGym's SAC dt), 1,000 per episode.
   n_timesteps: !!float 6e4
-  frame_skip: 5
   policy: MlpPolicy
   n_envs: 1
   normalize: false
-  features: trig
+  env_wrapper:
+    - fuzzygym.baselines.features.PolicyFeatures: {features: trig}
+    - fuzzygym.baselines.features.ActionRepeat: {frame_skip: 5}
   learning_rate: !!float 1e-3
   buffer_size: 300000
   learning_starts: 2000
@@ -98,18 +93,17 @@ realaigym-pendubot:
   gamma: 0.99
   train_freq: 8
   gradient_steps: 8
-  policy_kwargs:
-    net_arch: [128, 128]
-    activation_fn: relu
+  policy_kwargs: "dict(net_arch=[128, 128], activation_fn=nn.ReLU)"
 
-realaigym-pendubot-a0:
+fuzzygym/RealAIGymPendubotA0-v1:
   # As realaigym-pendubot (design A.0: the v1 board's plant).
   n_timesteps: !!float 6e4
-  frame_skip: 5
   policy: MlpPolicy
   n_envs: 1
   normalize: false
-  features: trig
+  env_wrapper:
+    - fuzzygym.baselines.features.PolicyFeatures: {features: trig}
+    - fuzzygym.baselines.features.ActionRepeat: {frame_skip: 5}
   learning_rate: !!float 1e-3
   buffer_size: 300000
   learning_starts: 2000
@@ -118,21 +112,20 @@ realaigym-pendubot-a0:
   gamma: 0.99
   train_freq: 8
   gradient_steps: 8
-  policy_kwargs:
-    net_arch: [128, 128]
-    activation_fn: relu
+  policy_kwargs: "dict(net_arch=[128, 128], activation_fn=nn.ReLU)"
 
-pendubot-swingup/suite:
+fuzzygym/PendubotSwingup-v1/suite:
   # The suite's worlds (--worlds suite), the catch's LQR gentler: with Q = I, R = 1 it holds no
   # encoder world (a caught swing-up's top is the LQR's), with the velocity weight 0.1 and R = 16
   # the robust policy held them all (tried: the default catch, 0.48 on the validation worlds
   # after 60,000 steps; this one 0.66 after 36,000).
   n_timesteps: !!float 6e4
-  frame_skip: 4
   policy: MlpPolicy
   n_envs: 1
   normalize: false
-  features: trig
+  env_wrapper:
+    - fuzzygym.baselines.features.PolicyFeatures: {features: trig}
+    - fuzzygym.baselines.features.ActionRepeat: {frame_skip: 4}
   learning_rate: !!float 1e-3
   buffer_size: 300000
   learning_starts: 2000
@@ -142,7 +135,5 @@ pendubot-swingup/suite:
   train_freq: 8
   gradient_steps: 8
   catch: {q_velocity: 0.1, r: 16.0}
-  policy_kwargs:
-    net_arch: [128, 128]
-    activation_fn: relu
+  policy_kwargs: "dict(net_arch=[128, 128], activation_fn=nn.ReLU)"
 
