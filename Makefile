@@ -39,6 +39,8 @@ test-fast: $(STAMP)
 lint: $(STAMP) typecheck
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/ruff format --check .
+	# the layers and no import cycles (pyproject.toml's [tool.importlinter]), on the same tree
+	cd $(TYPECHECK) && PYTHONPATH=. ../../$(VENV)/bin/lint-imports ../../pyproject.toml
 
 # mypy cannot follow the editable install's import hook, so it checks a tree of links that lays
 # the top-level folders out as the installed fuzzygym.* packages.
@@ -46,7 +48,7 @@ TYPECHECK := build/typecheck
 typecheck: $(STAMP)
 	mkdir -p $(TYPECHECK)/fuzzygym
 	touch $(TYPECHECK)/fuzzygym/__init__.py
-	for p in envs controllers tuners baselines leaderboard models tuned; do ln -sfn ../../../$$p $(TYPECHECK)/fuzzygym/$$p; done
+	for p in envs controllers evaluation tuners baselines leaderboard models tuned; do ln -sfn ../../../$$p $(TYPECHECK)/fuzzygym/$$p; done
 	cd $(TYPECHECK) && ../../$(VENV)/bin/mypy --config-file ../../pyproject.toml -p fuzzygym
 
 bench: $(STAMP)

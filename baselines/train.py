@@ -46,7 +46,7 @@ from fuzzygym.baselines.worlds import KINDS, RandomizedWorlds, TrainingWorlds
 from fuzzygym.envs.checks import integer
 from fuzzygym.envs.cli_args import option
 from fuzzygym.envs.tasks import get_task
-from fuzzygym.leaderboard.robustness import VALIDATION_WORLDS
+from fuzzygym.evaluation.robustness import VALIDATION_WORLDS
 
 RUNS_DIR = Path("runs/models")
 EVAL_SEED_OFFSET = 10_000  # evaluation episodes never reuse a training seed

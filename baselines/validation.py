@@ -29,9 +29,9 @@ import yaml
 from fuzzygym.controllers.batch import make_batch
 from fuzzygym.controllers.rollout import run_batch_traced
 from fuzzygym.envs.tasks import TaskSpec
-from fuzzygym.leaderboard import metrics as metric_functions
-from fuzzygym.leaderboard.protocol import NOMINAL_SEEDS, headline_metric
-from fuzzygym.leaderboard.robustness import VALIDATION_SEED, VALIDATION_WORLDS, drawn_suite, robustness_score
+from fuzzygym.evaluation import metrics as metric_functions
+from fuzzygym.evaluation.metrics import NOMINAL_SEEDS, headline_metric
+from fuzzygym.evaluation.robustness import VALIDATION_SEED, VALIDATION_WORLDS, drawn_suite, robustness_score
 
 
 @dataclass

@@ -70,7 +70,7 @@ class BatchedVecEnv(VecEnv):
         info_keywords: the info keys Monitor copies into ``episode`` (e.g. ``("is_success",)``).
         render_mode: ``None`` or ``"rgb_array"``.
         worlds: per copy, the worlds its episodes are drawn from (module docstring): suite
-            entries (``fuzzygym.leaderboard.robustness.Perturbation``) of one chain of wrappers
+            entries (``fuzzygym.evaluation.robustness.Perturbation``) of one chain of wrappers
             and no engine of their own, or ``None`` for the nominal plant; ``None``: every copy
             on the nominal plant, as a single environment.
         **overrides: the task's ``gymnasium.make`` keyword arguments (``horizon``, ``params``, ...).

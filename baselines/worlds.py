@@ -5,7 +5,7 @@ suite's kinds (the world distribution the robust fuzzy studies are tuned on).
     worlds.per_copy(task, 64)  # BatchedVecEnv(task, 64, worlds=...): one category per copy
     RandomizedWorlds(task, worlds.pool(task))  # a single environment drawing a world per episode
 
-``suite``: a pool of :func:`fuzzygym.leaderboard.robustness.drawn_suite` worlds (``pool`` of them,
+``suite``: a pool of :func:`fuzzygym.evaluation.robustness.drawn_suite` worlds (``pool`` of them,
 drawn from ``seed``, a share ``ends`` at the ends of the suite's spans: mismatch, delay, noise,
 encoder, torque noise, actuator, disturbance, initial spread, each at a level drawn within the
 suite's span of it), from which every training episode draws one; a share ``nominal_share`` of
@@ -30,7 +30,7 @@ import gymnasium as gym
 from fuzzygym.envs import checks
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import TaskSpec, get_task
-from fuzzygym.leaderboard.robustness import DRAWN_CATEGORIES, Perturbation, drawn_suite
+from fuzzygym.evaluation.robustness import DRAWN_CATEGORIES, Perturbation, drawn_suite
 
 KINDS = ("nominal", "suite")
 

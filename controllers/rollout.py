@@ -73,7 +73,7 @@ def run_batch(
             initial-spread perturbation, as ``options["state"]`` does over the wrapper).
         perturbations: per copy, the perturbed world it runs in: a
             :class:`~fuzzygym.envs.batch_perturbations.BatchPerturbations`, or one entry per
-            copy of a robustness suite (``fuzzygym.leaderboard.robustness.Perturbation``, or
+            copy of a robustness suite (``fuzzygym.evaluation.robustness.Perturbation``, or
             ``None`` for an unperturbed copy), turned into one by
             :func:`~fuzzygym.envs.batch_perturbations.batch_from_suite`. Copy ``i``'s trace is
             then ``run_episode`` in ``suite[i].make_env(task)`` with seed ``seeds[i]``. A copy

@@ -919,7 +919,7 @@ def from_chains(
 
 
 class SuiteEntry(Protocol):
-    """What :func:`batch_from_suite` reads of a ``fuzzygym.leaderboard.robustness.Perturbation``."""
+    """What :func:`batch_from_suite` reads of a ``fuzzygym.evaluation.robustness.Perturbation``."""
 
     @property
     def params(self) -> Mapping[str, Any]: ...
@@ -953,7 +953,7 @@ def suite_chains(entries: Sequence[SuiteEntry | None]) -> tuple[list[Any], list[
 
 # --- layers of RealAIGym's robustness protocol ---------------------------------------------
 #
-# The perturbations of RealAIGym's robustness leaderboard (fuzzygym.leaderboard.realaigym_robustness,
+# The perturbations of RealAIGym's robustness leaderboard (fuzzygym.evaluation.realaigym_robustness,
 # after the double_pendulum project's Simulator at 1e8544e) that no wrapper above models: its
 # measurement delay, its motor responsiveness (which may overshoot) and its perturbation pulses
 # (added after the actuator's limit). No Gymnasium wrapper of fuzzygym.envs.perturbations stands

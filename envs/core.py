@@ -194,7 +194,7 @@ def finish_step(
     """The part of a step after the physics, for every engine: with the new states ``x``
     ``(N, n_state)`` in place, advance time by the record's ``dt`` (s) and compute reward, goal,
     success, divergence, leaving the region, truncation and the observation of every active
-    copy (the reward of :meth:`fuzzygym.envs.tasks.TaskSpec.describe`, "Rewards")."""
+    copy (the reward of :func:`fuzzygym.envs.task_docs.render_task`, "Rewards")."""
     c = config[0]
     dt, horizon_steps, hold_time, bonus, penalty = c.dt, c.horizon_steps, c.hold_time, c.bonus, c.penalty
     wrap, w_pos, inv_reach, pos_bound, vel_bound = c.wrap, c.w_pos, c.inv_reach, c.pos_bound, c.vel_bound

@@ -1,8 +1,8 @@
 """The Gymnasium environment of every task (one generic class; the task supplies the physics).
 
 ``import fuzzygym.envs`` registers one id per task in the ``fuzzygym`` namespace, e.g.
-``gymnasium.make("fuzzygym/PendubotSwingup-v1")``; ``env.unwrapped.task.describe()`` (and the
-README) documents each one in the sections of Gymnasium's classic-control environments.
+``gymnasium.make("fuzzygym/PendubotSwingup-v1")``; ``env.unwrapped.__doc__`` (and docs/TASKS.md,
+:mod:`fuzzygym.envs.task_docs`) documents each one in the sections of Gymnasium's environment pages.
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ from fuzzygym.envs import checks
 from fuzzygym.envs.core import TaskSimulator
 from fuzzygym.envs.observation import RLObservation, check_observation
 from fuzzygym.envs.render import render_links
+from fuzzygym.envs.task_docs import render_task
 from fuzzygym.envs.tasks import TaskSpec, configure, get_task
 
 # The action dtypes of the fast path of ``step`` (other real dtypes are accepted after a check).
@@ -136,7 +137,7 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
                     f" by gymnasium.make without max_episode_steps={self.task.horizon_steps}, the id's"
                     f" TimeLimit truncates it at {registered}"
                 )
-        self.__doc__ = self.task.describe()  # env.unwrapped.__doc__ documents this very task
+        self.__doc__ = render_task(self.task)  # env.unwrapped.__doc__ documents this very task
         self.render_mode = _check_render_mode(render_mode, self.metadata["render_modes"])
         self.sim = TaskSimulator(self.task, 1)
         self._rl = RLObservation(self.sim) if observation == "rl" else None

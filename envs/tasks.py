@@ -19,7 +19,7 @@ import numpy as np
 
 from fuzzygym.envs import checks
 from fuzzygym.envs.plants import Plant, PlantParams, get_plant
-from fuzzygym.envs.pymunk_plants import PYMUNK_BUILDS, get_build
+from fuzzygym.envs.pymunk_plants import get_build
 
 PI = math.pi
 
@@ -38,7 +38,7 @@ PERIODS_TOLERANCE = 1e-9
 # The peer benchmarks' boards a task can declare in ``peer_scores``: each is one published
 # board whose score the leaderboard computes for the task's episodes (RealAIGym's Pendubot
 # simulation boards: ``realaigym-v1`` scores ``score_v1`` on design A.0, ``realaigym-v2``
-# ``score_v2`` on design C.1; :mod:`fuzzygym.leaderboard.realaigym`).
+# ``score_v2`` on design C.1; :mod:`fuzzygym.evaluation.realaigym`).
 PEER_SCORES = ("realaigym-v1", "realaigym-v2")
 
 # What changed between a task's id versions (every task's docstring shows it).
@@ -394,107 +394,6 @@ class TaskSpec:
         # The build may refuse parameters it cannot reproduce (e.g. a non-physical Pendubot).
         get_build(self.plant).links(self.plant_params().to_array())
 
-    def describe(self) -> str:
-        """The task's documentation, in the sections of Gymnasium's classic-control docstrings."""
-        from fuzzygym.envs.observation import rl_observation_high, rl_observation_names, velocity_scale
-
-        plant = self.plant_model
-        joints = ", ".join(plant.joint_names)
-        names = self.observation_names()
-        obs_lines = "\n".join(
-            f"    | {i} | {name} | ±{self._obs_bound(i):g} |" for i, name in enumerate(names)
-        )
-        act = ", ".join(
-            f"{plant.joint_names[j]}: ±{lim:g} {plant.torque_unit}"
-            for j, lim in zip(plant.actuated, self.torque_limit)
-        )
-        rl_high = rl_observation_high(self)
-        rl_lines = "\n".join(
-            f"    | {i} | {name} | ±{rl_high[i]:.6g} |" for i, name in enumerate(rl_observation_names(self))
-        )
-        spread = self.initial_spread or (0.0,) * plant.n_state
-        wrapped = f" (modulo 2 pi on joints marked {self.wrap})" if self.wrap and any(self.wrap) else ""
-        return f"""{self.description}
-
-## Description
-Plant `{plant.name}` (joints {joints}); source: {self.source}.
-Reference: {self.reference}.
-
-## Action Space
-`Box(-1, 1, ({plant.n_actuated},), float32)`, scaled to the torque limits ({act}).
-Actions outside [-1, 1] are clipped; NaN or infinite actions raise `ValueError` (before the
-state changes), as does anything but real numbers of exactly shape `({plant.n_actuated},)`: no broadcasting,
-and booleans, complex numbers, strings and `None` are refused (the batched environment takes
-exactly `(num_envs, {plant.n_actuated})`).
-The torque is held for the control period of {self.control_period:g} s
-({self._integration()}).
-
-## Observation Space
-`Box(float32)` of the physical state and the reference (angles in rad, velocities in rad/s;
-angles are not wrapped):
-
-    | index | name | bound |
-{obs_lines}
-
-With `observation="rl"` (for a reinforcement-learning library; `fuzzygym.envs.observation`):
-`Box(float32)` of `cos` and `sin` of each angle, the tracking errors `e = position - reference`
-(rad; modulo 2 pi into [-pi, pi) on the joints the reward wraps, as is on the others), the
-velocities and the velocity errors divided by the scale s = {velocity_scale(self).tolist()} rad/s
-(velocity_bound / 20) and, when the reference moves, its phase; Markov (the reference is a
-function of the phase), clipped into its box only once diverged. `info["state"]` stays the
-physical state:
-
-    | index | name | bound |
-{rl_lines}
-
-## Rewards
-Per step (v1; bounded in [{self._reward_bounds()}]):
-
-    r = dt * ( sum_j w_j (exp(-(e_j / g_j)^2) + 1 - min(1, (e_j / E_j)^2)) / 2
-               - sum_k w_a,k a_k^2 + bonus * held )
-
-`e = position - reference`{wrapped}; w = {self.reward_weights().round(6).tolist()} (the position
-weights, normalised to sum 1); g = {list(self.goal_position_tolerance)} the goal tolerances (a
-narrow bell that pays for precision); E = {self.reward_reach().round(6).tolist()} rad (the
-region's bound, or pi: a slope that reaches every state); `a` the normalised action, w_a =
-{self.action_weight or (0.0,) * plant.n_actuated}; `held` is 1 on the steps where the goal
-region has been held for the last {self.hold_time:g} s (what success means), never for passing
-through it; bonus = {self.success_bonus:g} per second. The step that diverges earns
-`-{self.divergence_penalty:g}` instead. Closeness is positive, so ending an episode early never
-pays.{" " + self.reward_note if self.reward_note else ""}
-
-## Starting State
-{dict(zip(plant.state_names, self.initial_state))}, each plus a uniform draw in
-±{dict(zip(plant.state_names, spread))}. `reset(options={{"state": [...]}})` sets it exactly; a
-state that is not {plant.n_state} finite real numbers inside the observation's bounds (|position| <=
-{self.position_bound}, |velocity| <= {self.velocity_bound}) raises `ValueError`, as do an
-`initial_state`/`initial_spread` whose draws could leave them or a non-finite spread.
-
-## Episode End
-Truncated at the horizon of {self.horizon:g} s ({self.horizon_steps} steps). Terminated with
-`info["diverged"] = True` if the state turns non-finite or leaves |position| <=
-{self.position_bound}, |velocity| <= {self.velocity_bound}{self._region_text()}.
-Success (`info["is_success"]` at the end) means the last {self.hold_time:g} s were spent in the
-goal region |e| <= {self.goal_position_tolerance}, |de| <= {self.goal_velocity_tolerance}.
-
-## Version History
-{self.version_history()}
-
-## Arguments
-`gymnasium.make("{self.env_id}", params={{...}}, horizon=..., control_period=..., substeps=...,
-torque_limit=..., initial_state=..., initial_spread=..., termination_error=...,
-render_mode="rgb_array", observation="rl")`. `observation` is `"state"` (default) or `"rl"`
-(see Observation Space; anything else raises `ValueError`). `termination_error` is the region
-(one number per joint, or one for all; `None`: episodes end only on divergence or at the
-horizon; default {self.termination_error}).
-Plant parameters (`params`) and their defaults: {self.plant_params().as_dict()}.
-Numbers may be Python or numpy scalars. `ValueError` refuses a horizon that is not a whole
-number of control periods (to a relative 1e-9; the message names the nearest valid ones) or
-more than {MAX_EPISODE_STEPS:,} of them, and `substeps` (or `engine_substeps`) that is not an
-integer in [1, {MAX_SUBSTEPS:,}].
-{self._engine_argument()}
-"""
-
     def version_history(self) -> str:
         """The Version History of this task's id: its own entries, then every task's."""
         return f"{self.version_note}\n{VERSION_HISTORY}" if self.version_note else VERSION_HISTORY
@@ -508,38 +407,6 @@ integer in [1, {MAX_SUBSTEPS:,}].
         """``E_j`` (rad) of the reward's slope: the region's bound where finite, else pi."""
         region = self.per_joint(self.termination_error, np.inf)
         return np.where(np.isfinite(region), region, PI)
-
-    def _reward_bounds(self) -> str:
-        low = -sum(self.action_weight or (0.0,)) * self.control_period
-        return f"{low:g}, {(1 + self.success_bonus) * self.control_period:g}"
-
-    def _region_text(self) -> str:
-        if self.termination_error is None:
-            return ""
-        return (
-            f', and with `info["left_region"] = True` when it leaves the region |e| <='
-            f" {list(self.termination_error)} rad (the error as the reward takes it)"
-        )
-
-    def _integration(self) -> str:
-        if self.engine == "pymunk":
-            return f"pymunk, {self.pymunk_substeps} engine substep(s)"
-        return f"{self.substeps} RK4 substep(s)"
-
-    def _engine_argument(self) -> str:
-        if self.plant not in PYMUNK_BUILDS:
-            return f"Physics: the analytic model only (plant `{self.plant}` has no pymunk build)."
-        default = get_build(self.plant).default_substeps
-        return (
-            f'Physics: `plant="analytic"` (default) or `plant="pymunk"`, the rigid-body build of\n'
-            f"`envs/pymunk_plants` ({default} engine substeps by default), which also takes\n"
-            "`viscous_friction=...`, `coulomb_friction=...` (per joint) and `engine_substeps=...`."
-        )
-
-    def _obs_bound(self, index: int) -> float:
-        n = self.n_dof
-        block, joint = divmod(index, n)
-        return (self.position_bound if block in (0, 2) else self.velocity_bound)[joint]
 
 
 def _task(**kwargs: Any) -> TaskSpec:

@@ -1,5 +1,2 @@
-"""The leaderboard: metrics (here), and with its issue the evaluation protocol, store and reports."""
-
-from fuzzygym.leaderboard import metrics
-
-__all__ = ["metrics"]
+"""The leaderboard: the evaluation protocol of a row, the result store, reports and their plots,
+and the studies behind the shipped sets (Pareto fronts, budgets, the RealAIGym trade-off)."""

@@ -13,8 +13,8 @@ An approach's *incumbent* after ``p`` periods is what it would ship if stopped t
 
 Every incumbent is scored by :func:`fuzzygym.baselines.validation.score`: its mean headline on
 the board's nominal seeds and its share of successes per category on the validation worlds (the
-choice's :data:`~fuzzygym.leaderboard.robustness.VALIDATION_WORLDS` worlds of seed
-:data:`~fuzzygym.leaderboard.robustness.VALIDATION_SEED`, at the task's robust plan's world ends)
+choice's :data:`~fuzzygym.evaluation.robustness.VALIDATION_WORLDS` worlds of seed
+:data:`~fuzzygym.evaluation.robustness.VALIDATION_SEED`, at the task's robust plan's world ends)
 — the same worlds for both, which neither a study nor a training saw. A training's checkpoints
 were scored so as it ran; a study's incumbents are scored here. :func:`periods_to_reach` reads
 off the periods at which an approach's incumbent first reaches a robustness (the paper set's).

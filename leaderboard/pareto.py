@@ -300,7 +300,7 @@ def read_study(tuned: str | Path, controller: str, task: TaskSpec) -> Study | No
     has no trials table beside it."""
     import yaml
 
-    from fuzzygym.leaderboard.protocol import headline_metric
+    from fuzzygym.evaluation.metrics import headline_metric
 
     tuned = Path(tuned)
     try:
@@ -389,7 +389,7 @@ def evaluate_sets(
     failed world, as in a study on the suite's worlds: the cost itself is not read); a set it
     reports failed (its nominal episode diverged) is run again episode by episode
     (:func:`_episode_by_episode`)."""
-    from fuzzygym.leaderboard.protocol import headline_metric
+    from fuzzygym.evaluation.metrics import headline_metric
     from fuzzygym.tuners.objective import Cost, evaluate_many
 
     metric = headline_metric(task)
@@ -414,8 +414,8 @@ def _episode_by_episode(
     counts as a failure; a diverged nominal episode leaves the headline NaN)."""
     from fuzzygym.controllers.batch import make_batch
     from fuzzygym.controllers.rollout import run_batch
-    from fuzzygym.leaderboard import metrics as metric_functions
-    from fuzzygym.leaderboard.protocol import headline_metric
+    from fuzzygym.evaluation import metrics as metric_functions
+    from fuzzygym.evaluation.metrics import headline_metric
     from fuzzygym.tuners.objective import robustness_share
 
     metric = headline_metric(task)
@@ -600,8 +600,7 @@ def _assemble(
     unseen_worlds: int,
     unseen_seed: int,
 ) -> ParetoData:
-    from fuzzygym.leaderboard.protocol import headline_metric
-    from fuzzygym.leaderboard.render._common import higher_is_better
+    from fuzzygym.evaluation.metrics import headline_metric, higher_is_better
 
     def outcomes(units: Mapping[_Unit, list[_Row]]) -> dict[tuple[str, str], _Outcome]:
         out: dict[tuple[str, str], _Outcome] = {}

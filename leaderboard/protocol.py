@@ -28,12 +28,12 @@ from fuzzygym.controllers.batch import make_batch
 from fuzzygym.controllers.rollout import run_batch, run_batch_traced
 from fuzzygym.envs.batch_perturbations import from_chains, suite_chains
 from fuzzygym.envs.tasks import TaskSpec, get_task
-from fuzzygym.leaderboard import metrics as metric_functions
-from fuzzygym.leaderboard import realaigym_robustness as rr
+from fuzzygym.evaluation import metrics as metric_functions
+from fuzzygym.evaluation import realaigym_robustness as rr
+from fuzzygym.evaluation.metrics import NOMINAL_SEEDS, headline_metric
 from fuzzygym.leaderboard.store import ResultRecord
 from fuzzygym.tuned import SHIPPED_TUNED_DIR
 
-NOMINAL_SEEDS = (0, 1, 2, 3, 4)
 # A learned row's label: trained on the nominal plant, or on the robustness suite's worlds.
 LEARNED_LABELS = ("trained", "robust")
 # A tuned row's label -> its file under tuned/<task>/: the set a task's studies chose
@@ -43,11 +43,6 @@ TUNED_LABELS = {"tuned": "{controller}.yaml", "tradeoff": "tradeoff/{controller}
 # Where tuned parameter sets are looked for, first match wins: the user's own tuning runs,
 # then the sets shipped with the repository (produced by scripts/tune.py, see tuned/README.md).
 TUNED_ROOTS = (Path("runs/tuned"), SHIPPED_TUNED_DIR)
-
-
-def headline_metric(task: TaskSpec) -> str:
-    """The metric a task is ranked by: its tuning metric, or the swing-up time."""
-    return task.tuning_metric if task.tuning_metric in metric_functions.METRICS else "swingup_time"
 
 
 def tuned_file(controller: str, task: str, label: str = "tuned") -> Path | None:
@@ -118,7 +113,7 @@ def extra_scores(trace, task: TaskSpec) -> dict[str, float]:
     """The score of each peer board the task declares, and of no other: ``score_v1`` for
     ``realaigym-v1``, ``score_v2`` for ``realaigym-v2`` (each board is scored on its own plant,
     so a task declares only the board of its design)."""
-    from fuzzygym.leaderboard import realaigym
+    from fuzzygym.evaluation import realaigym
 
     keys = [f"score_{realaigym.BOARDS[board]}" for board in task.peer_scores if board in realaigym.BOARDS]
     if not keys:
@@ -132,7 +127,7 @@ def robustness_metrics(
 ) -> list[dict[str, float]]:
     """Per parameter set (``values``, as :func:`resolve` gives them: a learned policy's
     ``{"model": path}``), the scores of the RealAIGym robustness board the task is scored on
-    (:func:`~fuzzygym.leaderboard.realaigym_robustness.board_for`: robustness_v2 on the v2
+    (:func:`~fuzzygym.evaluation.realaigym_robustness.board_for`: robustness_v2 on the v2
     board's design, the archived robustness_v1 on the v1 board's) as metrics (the board's
     metric and ``<prefix><category>``: ``realaigym_robustness.as_metrics``), seed 0, all sets'
     episodes batched (``realaigym_robustness.robustness_v2_results``); ``{}`` per set elsewhere.
@@ -191,10 +186,10 @@ def evaluate(
     All of them are one batched rollout (:func:`fuzzygym.controllers.rollout.run_batch`: the
     nominal copies unperturbed, the suite's copies in their perturbed worlds), each episode the
     one :func:`evaluate_episodes` runs alone, to the bit (test), and scored by
-    :func:`fuzzygym.leaderboard.metrics.compute_many`. :func:`evaluate_sets` does the same for
+    :func:`fuzzygym.evaluation.metrics.compute_many`. :func:`evaluate_sets` does the same for
     several parameter sets of one controller at once. ``robustness_v2_protocol``: the
     robustness_v2 protocol to run (``None``: the reference's,
-    :data:`~fuzzygym.leaderboard.realaigym_robustness.V2`; a smaller one for tests)."""
+    :data:`~fuzzygym.evaluation.realaigym_robustness.V2`; a smaller one for tests)."""
     return evaluate_sets(
         controller, task, [params], suite, seeds, robustness_v2_protocol=robustness_v2_protocol
     )
@@ -255,7 +250,7 @@ def _rollout(
     traces of the copies (``entries``, ``copy_values``, ``copy_seeds`` per copy: the sets' suite
     episodes), and each set's robustness board metrics (:func:`robustness_metrics`; ``{}``
     where the task is not scored on it). Where it is, its copies run in the same rollout, after
-    the suite's, on its task (:func:`~fuzzygym.leaderboard.realaigym_robustness.sweep_task`,
+    the suite's, on its task (:func:`~fuzzygym.evaluation.realaigym_robustness.sweep_task`,
     the task's own but for the model sweep's signs), keeping only how they end
     (:func:`~fuzzygym.controllers.rollout.run_batch_traced`): one loop over the steps instead of
     two, each copy as it runs in either batch alone (test)."""
@@ -299,7 +294,7 @@ def evaluate_episodes(
     the batched rollouts, one episode at a time. One controller runs every episode through
     :func:`fuzzygym.controllers.run_episode`: the nominal seeds each in a fresh environment of
     the task, each perturbation of the suite in ``perturbation.make_env(task)`` with seed 0; each
-    trace is scored alone by :func:`fuzzygym.leaderboard.metrics.compute`. Its records are
+    trace is scored alone by :func:`fuzzygym.evaluation.metrics.compute`. Its records are
     :func:`evaluate`'s (test); ``scripts/bench.py leaderboard`` times the two. A set's
     robustness_v2 scores are the same call's as :func:`evaluate`'s (the protocol is its own
     batched rollouts)."""
@@ -329,7 +324,7 @@ def _episodes(spec: TaskSpec, suite: str, seeds: Iterable[int]) -> list[tuple[An
     ``suite="robust"`` ``(perturbation, 0)`` per entry of the robustness suite."""
     episodes: list[tuple[Any, int]] = [(None, int(seed)) for seed in seeds]
     if suite == "robust":
-        from fuzzygym.leaderboard.robustness import suite as robustness_suite
+        from fuzzygym.evaluation.robustness import suite as robustness_suite
 
         episodes += [(perturbation, 0) for perturbation in robustness_suite(spec)]
     return episodes
@@ -337,7 +332,7 @@ def _episodes(spec: TaskSpec, suite: str, seeds: Iterable[int]) -> list[tuple[An
 
 def _score(traces: Sequence[Any], spec: TaskSpec) -> list[dict[str, float]]:
     """Every metric and peer score of each trace, in trace order (the metrics of all of them
-    at once, :func:`fuzzygym.leaderboard.metrics.compute_many`)."""
+    at once, :func:`fuzzygym.evaluation.metrics.compute_many`)."""
     values = metric_functions.compute_many(traces, spec)
     return [metrics | extra_scores(trace, spec) for trace, metrics in zip(traces, values)]
 

@@ -24,7 +24,7 @@ from typing import Any
 import yaml
 
 from fuzzygym.envs.tasks import TASKS, TaskSpec, get_task
-from fuzzygym.leaderboard import realaigym, realaigym_robustness
+from fuzzygym.evaluation import realaigym, realaigym_robustness
 
 TUNED_DIR = Path(__file__).resolve().parent.parent / "tuned"
 # The seed of robustness_v2's random draws (velocity noise, torque noise, perturbations) a

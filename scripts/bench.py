@@ -261,8 +261,8 @@ def bench_train_batched(steps: int) -> None:
 def bench_fuzzy(seconds: float, batch: int) -> None:
     """The 49-rule FPD: scalar calls and one batch, next to simpful and scikit-fuzzy."""
     from fuzzygym.controllers.fpd import CENTRES, RULE_TABLE
+    from fuzzygym.controllers.fpd_simpful import simpful_eval, simpful_fpd
     from fuzzygym.controllers.fuzzy import GridRuleBase
-    from fuzzygym.controllers.fuzzy.simpful_reference import simpful_eval, simpful_fpd
 
     rules = GridRuleBase([CENTRES, CENTRES], RULE_TABLE)
     rng = np.random.default_rng(0)
@@ -624,7 +624,8 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
 # right after such edits, 17.5 s warm).
 WARM_KERNELS = """
 import json, sys, dataclasses
-from fuzzygym.leaderboard import protocol, realaigym_robustness as rr
+from fuzzygym.leaderboard import protocol
+from fuzzygym.evaluation import realaigym_robustness as rr
 suite, jobs = sys.argv[1], json.loads(sys.argv[2])
 small = dataclasses.replace(rr.V2, n_var=1, repetitions=1, perturbation_repetitions=1)
 seen = set()

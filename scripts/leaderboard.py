@@ -78,7 +78,7 @@ SETUP_COST = {"analytic": 0.3, "pymunk": 0.1, "torch": 1.5}
 
 def _engine_copies(group: Group) -> int:
     from fuzzygym.envs.tasks import get_task
-    from fuzzygym.leaderboard.robustness import suite as robustness_suite
+    from fuzzygym.evaluation.robustness import suite as robustness_suite
 
     controller, task, params, suite = group
     if suite != "robust":
@@ -90,9 +90,9 @@ def group_cost(group: Group) -> float:
     """The estimated seconds of ``group``'s batch in a worker that has paid its set-up (its
     robustness_v2 too, where the task is scored on it)."""
     from fuzzygym.envs.tasks import get_task
-    from fuzzygym.leaderboard import realaigym_robustness as rr
+    from fuzzygym.evaluation import realaigym_robustness as rr
+    from fuzzygym.evaluation.robustness import suite as robustness_suite
     from fuzzygym.leaderboard.protocol import NOMINAL_SEEDS, is_learned
-    from fuzzygym.leaderboard.robustness import suite as robustness_suite
 
     controller, task, params, suite = group
     spec = get_task(task)
@@ -399,8 +399,8 @@ def write_docs(
     section also gets its robust studies' Pareto plot and the marked rows' table; ``budget`` (task
     -> :class:`~fuzzygym.leaderboard.budget.BudgetData`) its one-axis plot and table."""
     from fuzzygym.envs.tasks import get_task
+    from fuzzygym.evaluation.realaigym import PUBLISHED_SCORES
     from fuzzygym.leaderboard import report
-    from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES
     from fuzzygym.leaderboard.store import code_version
 
     folder.mkdir(parents=True, exist_ok=True)

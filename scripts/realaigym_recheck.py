@@ -7,7 +7,7 @@
 The episode is simulated twice and the two scores printed side by side:
 
 1. **fuzzygym**: the task's environment (:class:`fuzzygym.envs.env.FuzzyGymEnv`, float32
-   observations) scored by :func:`fuzzygym.leaderboard.realaigym.scores` on the board's rows;
+   observations) scored by :func:`fuzzygym.evaluation.realaigym.scores` on the board's rows;
 2. **reference**: this file's independent re-implementation of ``dfki-ric-underactuated-lab/
    double_pendulum`` (at 1e8544e), written from its sources, importing nothing of fuzzygym's
    plant, integrator or scoring:
@@ -30,7 +30,7 @@ The episode is simulated twice and the two scores printed side by side:
      weights and normalisers of the boards' ``calculate_leaderboard_score.py``).
 
    The published v1 board's CSVs pair each torque with the state *after* its step (rows
-   ``(t_{k+1}, x_{k+1}, u_k)``, see :mod:`fuzzygym.leaderboard.realaigym`), unlike the current
+   ``(t_{k+1}, x_{k+1}, u_k)``, see :mod:`fuzzygym.evaluation.realaigym`), unlike the current
    ``save_trajectory``; on the v1 task both pairings are scored ("reference, published rows").
 
 Only the controller is fuzzygym's (it is what is being checked). The two simulations differ in
@@ -280,7 +280,7 @@ def recheck(task_name: str, controller_name: str, params) -> dict:
     from fuzzygym import controllers
     from fuzzygym.envs.env import FuzzyGymEnv
     from fuzzygym.envs.tasks import get_task
-    from fuzzygym.leaderboard import realaigym
+    from fuzzygym.evaluation import realaigym
 
     if task_name not in BOARDS:
         raise ValueError(f"task {task_name!r} is not a RealAIGym board task; choose one of {sorted(BOARDS)}")

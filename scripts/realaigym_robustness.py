@@ -7,7 +7,7 @@
     python scripts/realaigym_robustness.py --controller energy-lqr --seed 3 --json
 
 Runs the protocol's 722 episodes as batched rollouts
-(:func:`fuzzygym.leaderboard.realaigym_robustness.robustness_v2`) and prints the six category
+(:func:`fuzzygym.evaluation.realaigym_robustness.robustness_v2`) and prints the six category
 scores and the overall score in the published board's columns, the controller ranked among the
 board's entries (read from real_ai_gym_leaderboard, the commit and file printed under the
 table). ``--json`` prints the whole result (per-level successes included) as JSON instead.
@@ -24,7 +24,7 @@ from typing import Any
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # before numpy loads its BLAS
 
 from fuzzygym.envs.tasks import get_task  # noqa: E402
-from fuzzygym.leaderboard import realaigym_robustness as rr  # noqa: E402
+from fuzzygym.evaluation import realaigym_robustness as rr  # noqa: E402
 
 
 def build_parser() -> argparse.ArgumentParser:

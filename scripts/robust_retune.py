@@ -215,8 +215,8 @@ def nominal_scores(entry: dict[str, Any], sets: dict[str, dict[str, float]]) -> 
     from fuzzygym.controllers.batch import make_batch
     from fuzzygym.controllers.rollout import run_batch
     from fuzzygym.envs.tasks import get_task
-    from fuzzygym.leaderboard import metrics as metric_functions
-    from fuzzygym.leaderboard.protocol import NOMINAL_SEEDS, headline_metric
+    from fuzzygym.evaluation import metrics as metric_functions
+    from fuzzygym.evaluation.metrics import NOMINAL_SEEDS, headline_metric
     from fuzzygym.tuners.objective import periods_of, spend
 
     task = get_task(entry["task"])

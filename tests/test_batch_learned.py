@@ -32,8 +32,8 @@ from fuzzygym.baselines.policy import REPO_MODELS_DIR, ROBUST_SUFFIX, PolicyBatc
 from fuzzygym.controllers.batch import LoopBatch, make_batch
 from fuzzygym.controllers.rollout import run_batch
 from fuzzygym.envs.tasks import get_task
+from fuzzygym.evaluation.robustness import suite
 from fuzzygym.leaderboard import protocol
-from fuzzygym.leaderboard.robustness import suite
 
 # (directory name, task): <controller> or <controller>-robust (trained on the suite's worlds)
 SHIPPED = sorted((p.parent.name, p.parent.parent.name) for p in REPO_MODELS_DIR.glob("*/*/config.yaml"))

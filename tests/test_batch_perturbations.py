@@ -23,7 +23,7 @@ from fuzzygym.envs.batch_perturbations import (
 )
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import get_task
-from fuzzygym.leaderboard.robustness import CATEGORIES, WRAPPERS, suite
+from fuzzygym.evaluation.robustness import CATEGORIES, WRAPPERS, suite
 
 HORIZON = 2.5  # s: a disturbance period (2 s) and its pulse, whatever the drawn phase
 

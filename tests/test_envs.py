@@ -308,4 +308,4 @@ def test_the_changed_realaigym_task_has_a_new_id_and_says_what_changed():
     c1, a0 = get_task("realaigym-pendubot"), get_task("realaigym-pendubot-a0")
     assert c1.env_id.endswith("-v2") and "- v2: the plant's parameters" in c1.version_history()
     assert a0.env_id.endswith("-v1") and "- v2" not in a0.version_history()
-    assert "## Version History\n- v2: the plant's parameters" in c1.describe()
+    assert "### Version History\n\n- v2: the plant's parameters" in gym.make(c1.env_id).unwrapped.__doc__

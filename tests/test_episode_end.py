@@ -4,6 +4,7 @@ the reward is bounded, and the leaderboard scores an early end as a failure."""
 from __future__ import annotations
 
 import math
+import re
 
 import gymnasium as gym
 import numpy as np
@@ -13,7 +14,7 @@ import fuzzygym.envs  # noqa: F401  (registers the ids)
 from fuzzygym import controllers
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import TASKS, get_task
-from fuzzygym.leaderboard import metrics
+from fuzzygym.evaluation import metrics
 
 
 def episode(env: gym.Env, actions=None, seed=0, options=None):
@@ -69,7 +70,10 @@ def test_the_reward_stays_in_its_documented_bounds(name):
     for _ in range(300):
         _, reward, terminated, *_ = vec.step(rng.uniform(-1.5, 1.5, (16, *vec.single_action_space.shape)))
         assert np.all((reward >= low - 1e-12) & (reward <= high + 1e-12)), reward
-    assert f"bounded in [{low:g}, {high:g}]" in task.describe()
+    from fuzzygym.envs.task_docs import render_task
+
+    stated = re.search(r"The reward lies in \[([^,]+), ([^\]]+)\]", render_task(task))
+    assert stated and (float(stated[1]), float(stated[2])) == pytest.approx((low, high), rel=1e-3)
 
 
 def test_a_region_must_hold_the_goal_and_is_an_argument():

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from fuzzygym.controllers.fpd import CENTRES, RULE_TABLE, TERMS
+from fuzzygym.controllers.fpd_simpful import simpful_eval, simpful_fpd
 from fuzzygym.controllers.fuzzy import (
     GridRuleBase,
     half_sine,
@@ -14,7 +15,6 @@ from fuzzygym.controllers.fuzzy import (
     triangular,
     tsukamoto_pair,
 )
-from fuzzygym.controllers.fuzzy.simpful_reference import simpful_eval, simpful_fpd
 
 FPD = GridRuleBase([CENTRES, CENTRES], RULE_TABLE)
 

@@ -7,7 +7,7 @@ import pytest
 
 from fuzzygym.controllers.adapter import EpisodeTrace
 from fuzzygym.envs import get_task
-from fuzzygym.leaderboard import metrics
+from fuzzygym.evaluation import metrics
 
 TASK = get_task("hpend-step")  # one joint, reference 1 rad, not wrapped
 

@@ -9,7 +9,7 @@ from fuzzygym import controllers
 from fuzzygym.controllers.adapter import EpisodeTrace
 from fuzzygym.envs import get_task
 from fuzzygym.envs.env import FuzzyGymEnv
-from fuzzygym.leaderboard import metrics
+from fuzzygym.evaluation import metrics
 
 HALF_PI = math.pi / 2
 

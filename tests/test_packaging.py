@@ -15,7 +15,16 @@ def _run_outside_checkout(code: str, tmp_path) -> subprocess.CompletedProcess:
 
 
 def test_bare_top_level_modules_are_not_installed(tmp_path):
-    for bare in ("envs", "controllers", "tuners", "baselines", "leaderboard", "models", "tuned"):
+    for bare in (
+        "envs",
+        "controllers",
+        "evaluation",
+        "tuners",
+        "baselines",
+        "leaderboard",
+        "models",
+        "tuned",
+    ):
         result = _run_outside_checkout(f"import {bare}", tmp_path)
         assert result.returncode != 0 and "ModuleNotFoundError" in result.stderr, bare
 
@@ -51,7 +60,7 @@ def test_no_script_or_package_module_imports_the_tests():
     from pathlib import Path
 
     root = Path(__file__).resolve().parent.parent
-    folders = ("scripts", "envs", "controllers", "tuners", "baselines", "leaderboard")
+    folders = ("scripts", "envs", "controllers", "evaluation", "tuners", "baselines", "leaderboard")
     offenders = [
         str(path.relative_to(root))
         for folder in folders

@@ -1,5 +1,5 @@
 """The robustness suite's perturbation wrappers (envs/perturbations.py) and the suite itself
-(leaderboard/robustness.py)."""
+(evaluation/robustness.py)."""
 
 import math
 
@@ -17,7 +17,7 @@ from fuzzygym.envs.perturbations import (
     TorqueNoise,
 )
 from fuzzygym.envs.tasks import TASKS, get_task
-from fuzzygym.leaderboard.robustness import CATEGORIES, Perturbation, robustness_score, suite
+from fuzzygym.evaluation.robustness import CATEGORIES, Perturbation, robustness_score, suite
 
 RES = 2 * math.pi / 1250
 

@@ -12,8 +12,8 @@ import pytest
 
 from fuzzygym import controllers
 from fuzzygym.envs.tasks import get_task
-from fuzzygym.leaderboard import realaigym_robustness as rr
-from fuzzygym.leaderboard.metrics import compute
+from fuzzygym.evaluation import realaigym_robustness as rr
+from fuzzygym.evaluation.metrics import compute
 from fuzzygym.leaderboard.protocol import NOMINAL_SEEDS, evaluate, resolve, rows
 from fuzzygym.leaderboard.store import ResultRecord, ResultStore
 
@@ -349,7 +349,7 @@ def test_command_bad_input(args, fragment, tmp_path):
 
 
 def test_the_engine_category_moves_each_pendulum_and_pendubot_task_to_pymunk():
-    from fuzzygym.leaderboard.robustness import ENGINE_FRICTION, suite
+    from fuzzygym.evaluation.robustness import ENGINE_FRICTION, suite
 
     for task in ("hpend-step", "vpend-step", "vpend-gerber", "pendubot-swingup", "pendubot-balance"):
         moved = suite(task, categories=["engine"])
@@ -364,8 +364,8 @@ def test_the_engine_category_moves_each_pendulum_and_pendubot_task_to_pymunk():
 
 
 def test_rows_and_markdown_report_what_a_controller_loses_on_the_other_engine(tmp_path):
+    from fuzzygym.evaluation.robustness import suite
     from fuzzygym.leaderboard.report import html, markdown
-    from fuzzygym.leaderboard.robustness import suite
 
     ctrl = controllers.make("lqr", "pendubot-balance")
     records = evaluate("lqr", "pendubot-balance", "paper", seeds=(0,))
@@ -604,8 +604,8 @@ def test_the_batched_protocol_scores_every_episode_as_the_episode_by_episode_one
     """The nominal seeds and the robustness suite (engines included) run as one batch; each
     record equals the one the reference path gives, each episode run alone through
     run_episode in its perturbed environment and scored alone (the RealAIGym scores too)."""
+    from fuzzygym.evaluation.robustness import suite
     from fuzzygym.leaderboard.protocol import evaluate_episodes
-    from fuzzygym.leaderboard.robustness import suite
 
     small = {"robustness_v2_protocol": SMALL_ROBUSTNESS_V2}  # on the RealAIGym v2 task
     records = evaluate(controller, task, params, "robust", **small)

@@ -21,7 +21,7 @@ from fuzzygym.controllers.rollout import run_batch
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.plants.pendubot import PendubotParams
 from fuzzygym.envs.tasks import get_task
-from fuzzygym.leaderboard import realaigym, realaigym_robustness
+from fuzzygym.evaluation import realaigym, realaigym_robustness
 from fuzzygym.tuners import TuneConfig, objective, tune
 from fuzzygym.tuners.objective import Constraint, Cost, evaluate, evaluate_many, known_metrics
 

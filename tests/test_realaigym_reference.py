@@ -1,6 +1,6 @@
 """Published RealAIGym trajectories replayed through our plant and re-scored by our board formula.
 
-The data (``leaderboard/realaigym_reference/``, its README): two whole simulated episodes of the
+The data (``evaluation/realaigym_reference/``, its README): two whole simulated episodes of the
 published boards, each the board's ``sim_swingup.csv`` byte for byte (checked by its git blob
 id): v1's DQN LQR on design A.0 and v2's evolsac on design C.1. Re-scoring needs the whole
 episode (the swing-up time reads every row, the smoothness every torque), so they are whole:
@@ -27,10 +27,10 @@ import pytest
 
 from fuzzygym.controllers.adapter import EpisodeTrace
 from fuzzygym.envs import TaskSimulator, get_task
-from fuzzygym.leaderboard import realaigym
+from fuzzygym.evaluation import realaigym
 from fuzzygym.leaderboard.protocol import extra_scores
 
-DATA = Path(__file__).resolve().parent.parent / "leaderboard" / "realaigym_reference"
+DATA = Path(__file__).resolve().parent.parent / "evaluation" / "realaigym_reference"
 CSV_HEADER = "time,pos_meas1,pos_meas2,vel_meas1,vel_meas2,tau_con1,tau_con2"
 
 # Per excerpt: its board, the task of that board's plant, the entry, the published file's git

@@ -1,4 +1,4 @@
-"""RealAIGym's robustness_v2 (fuzzygym.leaderboard.realaigym_robustness) against its reference,
+"""RealAIGym's robustness_v2 (fuzzygym.evaluation.realaigym_robustness) against its reference,
 double_pendulum@1e8544e: the grids and categories as its files give them, each perturbation
 against a re-implementation of its Simulator's step (one copy at a time), the scores as its
 get_scores computes them, and two controllers' scores."""
@@ -23,7 +23,7 @@ from fuzzygym.envs.batch_perturbations import (
     from_chains,
 )
 from fuzzygym.envs.tasks import configure, get_task
-from fuzzygym.leaderboard import realaigym_robustness as rr
+from fuzzygym.evaluation import realaigym_robustness as rr
 
 # data/system_identification/identified_parameters/design_C.1/model_1.0/model_parameters.yml,
 # then sim_parameters.py: set_motor_inertia(0.0), set_damping([0.0, 0.0]), set_cfric([0.0, 0.0]).
@@ -187,7 +187,7 @@ PUBLISHED_FILE = (
 
 
 def test_the_published_board_is_the_reference_files_one_copy():
-    from fuzzygym.leaderboard import realaigym
+    from fuzzygym.evaluation import realaigym
 
     board = rr.PUBLISHED
     assert board is realaigym.PUBLISHED_BOARDS["robustness_v2"]  # one copy, shared

@@ -10,7 +10,7 @@ import pytest
 from fuzzygym import controllers
 from fuzzygym.controllers.adapter import EpisodeTrace
 from fuzzygym.envs.tasks import get_task
-from fuzzygym.leaderboard import realaigym
+from fuzzygym.evaluation import realaigym
 
 PARAMS = {"l1": 0.2, "l2": 0.3}
 

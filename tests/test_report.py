@@ -17,8 +17,8 @@ import pytest
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 
+from fuzzygym.evaluation.realaigym import PUBLISHED_SCORES  # noqa: E402
 from fuzzygym.leaderboard import plots, report  # noqa: E402
-from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES  # noqa: E402
 
 EVIL = "<script>alert(1)</script>"
 HEADER = {"command": "fuzzygym leaderboard --tasks all", "code_version": "abc1234", "date": "2026-12-13"}

@@ -12,7 +12,8 @@ import pytest
 from fuzzygym import controllers
 from fuzzygym.controllers import EpisodeTrace
 from fuzzygym.envs.tasks import get_task
-from fuzzygym.leaderboard import metrics, reproduction
+from fuzzygym.evaluation import metrics
+from fuzzygym.leaderboard import reproduction
 from fuzzygym.leaderboard.reproduction import common, seed001
 
 

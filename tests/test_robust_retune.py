@@ -11,8 +11,8 @@ import yaml
 
 from fuzzygym import controllers
 from fuzzygym.envs.tasks import get_task
-from fuzzygym.leaderboard import metrics as metric_functions
-from fuzzygym.leaderboard.robustness import drawn_suite
+from fuzzygym.evaluation import metrics as metric_functions
+from fuzzygym.evaluation.robustness import drawn_suite
 from fuzzygym.tuners.objective import robustness_share
 
 ROOT = Path(__file__).resolve().parent.parent

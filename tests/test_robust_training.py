@@ -19,7 +19,7 @@ from fuzzygym.controllers.batch import make_batch
 from fuzzygym.controllers.rollout import run_batch
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import get_task
-from fuzzygym.leaderboard.robustness import DRAWN_CATEGORIES, suite
+from fuzzygym.evaluation.robustness import DRAWN_CATEGORIES, suite
 
 torch.set_num_threads(1)
 TASK = "pendubot-balance"

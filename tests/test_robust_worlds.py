@@ -8,8 +8,8 @@ import pytest
 
 from fuzzygym import controllers
 from fuzzygym.envs.tasks import get_task
-from fuzzygym.leaderboard import metrics as metric_functions
-from fuzzygym.leaderboard import robustness
+from fuzzygym.evaluation import metrics as metric_functions
+from fuzzygym.evaluation import robustness
 from fuzzygym.tuners import TuneConfig, tune
 from fuzzygym.tuners.objective import (
     NOMINAL_CATEGORY,

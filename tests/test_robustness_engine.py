@@ -1,5 +1,5 @@
 """The robustness suite's engine category: its friction, where the numbers come from, and what it
-tells apart (leaderboard/robustness.py's docstring has the measurements these tests keep).
+tells apart (evaluation/robustness.py's docstring has the measurements these tests keep).
 
 The finding they pin: Coulomb friction on the Pendubot's passive elbow lets link 2 rest tilted
 within a band, and the shipped balancing laws (no friction compensation) come to rest in it off
@@ -19,9 +19,9 @@ from fuzzygym import controllers
 from fuzzygym.envs import FuzzyGymEnv, get_task, simulate
 from fuzzygym.envs.plants import PLANTS, pendubot
 from fuzzygym.envs.plants.realaigym_pendubot import IDENTIFIED
-from fuzzygym.leaderboard import robustness
-from fuzzygym.leaderboard.metrics import compute
-from fuzzygym.leaderboard.robustness import ENGINE_FRICTION_LEVELS, engine_friction, suite
+from fuzzygym.evaluation import robustness
+from fuzzygym.evaluation.metrics import compute
+from fuzzygym.evaluation.robustness import ENGINE_FRICTION_LEVELS, engine_friction, suite
 
 THETA5_G = pendubot.PendubotParams().theta5 * pendubot.PendubotParams().g  # 0.618 V
 

@@ -16,7 +16,7 @@ from fuzzygym.controllers.rollout import EpisodeEnd, run_batch, run_batch_ends, 
 from fuzzygym.envs.batch_perturbations import BatchObservationNoise, from_chains
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import configure, get_task
-from fuzzygym.leaderboard.robustness import WRAPPERS, suite
+from fuzzygym.evaluation.robustness import WRAPPERS, suite
 from tests.test_batch_controllers import CASES, parameter_sets
 
 FIELDS = ("time", "state", "reference", "torque", "reward")

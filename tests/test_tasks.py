@@ -10,13 +10,14 @@ import pytest
 from fuzzygym.envs import TASKS, FuzzyGymEnv, Reference, get_task
 
 SECTIONS = (
-    "## Description",
-    "## Action Space",
-    "## Observation Space",
-    "## Rewards",
-    "## Starting State",
-    "## Episode End",
-    "## Arguments",
+    "### Description",
+    "### Action Space",
+    "### Observation Space",
+    "### Rewards",
+    "### Starting State",
+    "### Episode End",
+    "### Arguments",
+    "### Version History",
 )
 
 
@@ -44,7 +45,7 @@ def test_the_benchmark_tasks_and_their_settings():
 
 @pytest.mark.parametrize("name", sorted(TASKS))
 def test_every_task_is_documented_in_the_classic_control_sections(name):
-    doc = get_task(name).describe()
+    doc = FuzzyGymEnv(name).__doc__  # the page of docs/TASKS.md, from the same renderer
     for section in SECTIONS:
         assert section in doc, f"{name} lacks {section}"
     assert get_task(name).env_id in doc

@@ -10,7 +10,8 @@ import pytest
 import yaml
 
 from fuzzygym.envs.tasks import get_task
-from fuzzygym.leaderboard import plots, realaigym_robustness, tradeoff
+from fuzzygym.evaluation import realaigym_robustness
+from fuzzygym.leaderboard import plots, tradeoff
 from fuzzygym.leaderboard.protocol import resolve, tuned_file
 from fuzzygym.tuners import objective
 from fuzzygym.tuners.study import TuneConfig, tune

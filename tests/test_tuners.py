@@ -576,7 +576,7 @@ def test_workers_start_their_trials_together_and_a_failed_start_does_not_hold_th
 
 def test_a_robust_trial_is_one_batched_rollout_equal_to_its_scenarios_one_by_one():
     from fuzzygym import controllers
-    from fuzzygym.leaderboard import metrics
+    from fuzzygym.evaluation import metrics
     from fuzzygym.tuners.objective import Cost, TrialFailed, aggregate, evaluate
 
     task = get_task("dr106-step")
@@ -631,7 +631,7 @@ def test_an_objective_names_only_metrics_an_episode_has(task, controller):
     """A cost or constraint on a key the metrics never give (``success_1``; ``effort_2`` with one
     actuator) is refused when parsed, not a KeyError after the first rollout."""
     from fuzzygym import controllers
-    from fuzzygym.leaderboard import metrics
+    from fuzzygym.evaluation import metrics
     from fuzzygym.tuners.objective import Constraint, known_metrics
 
     spec = get_task(task)

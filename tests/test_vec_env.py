@@ -261,7 +261,7 @@ def test_domain_randomised_copies_run_each_episode_as_its_worlds_single_environm
     """Each copy draws a world of its kind and a seed at every reset; each finished episode is,
     to the bit, that world's single environment (perturbation.make_env) reset with that seed
     and given the same actions, though the copies restart at different steps."""
-    from fuzzygym.leaderboard.robustness import DRAWN_CATEGORIES, drawn_suite
+    from fuzzygym.evaluation.robustness import DRAWN_CATEGORIES, drawn_suite
 
     spec = get_task("pendubot-balance").replace(horizon=0.4)
     pool = drawn_suite(spec, 64, seed=1)
@@ -292,7 +292,7 @@ def test_domain_randomised_copies_run_each_episode_as_its_worlds_single_environm
 
 
 def test_domain_randomised_worlds_are_checked():
-    from fuzzygym.leaderboard.robustness import suite
+    from fuzzygym.evaluation.robustness import suite
 
     spec = get_task("pendubot-balance")
     entries = {p.category: p for p in suite(spec)}

@@ -1,24 +1,24 @@
 """What a trial costs: metrics of closed-loop episodes, on the nominal plant or a robust set.
 
-The cost is built from the metrics of :mod:`fuzzygym.leaderboard.metrics`: one metric (``itae``), a
+The cost is built from the metrics of :mod:`fuzzygym.evaluation.metrics`: one metric (``itae``), a
 weighted sum (``itae+0.01*effort``), or ``swingup`` — the swing-up time when the episode ends
 caught and held, otherwise the horizon plus how close it came (so failing costs more than any
 success, and nearly catching less than never getting close). Each task names its default.
 
 On a task scored on a RealAIGym board (its ``peer_scores``), ``v1`` (board ``realaigym-v1``,
 task ``realaigym-pendubot-a0``) or ``v2`` (``realaigym-v2``, ``realaigym-pendubot``) is that
-board's score as a cost: ``1 - score`` (:func:`fuzzygym.leaderboard.realaigym.scores`
+board's score as a cost: ``1 - score`` (:func:`fuzzygym.evaluation.realaigym.scores`
 of the episode on the episode's own plant parameters; a failed swing-up scores 0 and so costs 1,
 and an episode that ends before the horizon fails, as the reference's ``T[-1] < 0.99 t_final``
 test fails it). The scores are computed for a whole batch at once
-(:func:`~fuzzygym.leaderboard.realaigym.scores_many`) and recorded with the trial's metrics as
+(:func:`~fuzzygym.evaluation.realaigym.scores_many`) and recorded with the trial's metrics as
 ``score_v1`` / ``score_v2``. A board score is known only at the end of an episode (it is no
 sum that only grows), so a study on one is not pruned on partial costs; an episode that
 diverges (the arm spun past the task's velocity bound) is a failed trial, as on every cost.
 
 ``robustness_v2`` (on a task that declares the v2 board) is RealAIGym's robustness board as a
 cost: ``1 - score`` of the parameter set over that board's own 722 perturbed episodes
-(:func:`fuzzygym.leaderboard.realaigym_robustness.robustness_v2_scores`, at the study's seed),
+(:func:`fuzzygym.evaluation.realaigym_robustness.robustness_v2_scores`, at the study's seed),
 not of the trial's episode; it is recorded as ``score_robustness_v2``. A few sets share one
 batched run of the protocol (:data:`SETS_PER_ROBUSTNESS_RUN`: each set's traces take about 250
 MB), and a term may be weighted beside the others (``v2+robustness_v2``).
@@ -53,9 +53,9 @@ from fuzzygym.envs.checks import integer
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.perturbations import InputDelay, ObservationNoise
 from fuzzygym.envs.tasks import TaskSpec
-from fuzzygym.leaderboard import metrics as metric_functions
-from fuzzygym.leaderboard import realaigym, realaigym_robustness
-from fuzzygym.leaderboard import robustness as suite_module
+from fuzzygym.evaluation import metrics as metric_functions
+from fuzzygym.evaluation import realaigym, realaigym_robustness
+from fuzzygym.evaluation import robustness as suite_module
 from fuzzygym.tuners.space import suggest
 
 # Per-episode board scores as objectives: objective name -> (the board a task declares in its
@@ -94,7 +94,7 @@ def board_objectives(task: TaskSpec) -> list[str]:
 
 
 def known_metrics(task: TaskSpec) -> list[str]:
-    """The keys :func:`fuzzygym.leaderboard.metrics.compute` returns on ``task``: every metric,
+    """The keys :func:`fuzzygym.evaluation.metrics.compute` returns on ``task``: every metric,
     and per joint (``itae_1``) or per actuator (``effort_2``) where the task has more than one;
     then the special costs (``swingup``; ``v1`` or ``v2`` on a task scored on that RealAIGym
     board, and ``robustness_v2`` on the one scored on RealAIGym's robustness board)."""
@@ -260,7 +260,7 @@ NOMINAL_CATEGORY = "nominal"
 
 @dataclass(frozen=True)
 class SuiteScenario:
-    """One world of the robustness suite's kind (a :class:`fuzzygym.leaderboard.robustness.Perturbation`)
+    """One world of the robustness suite's kind (a :class:`fuzzygym.evaluation.robustness.Perturbation`)
     as a robust study's scenario; category ``nominal`` is the unperturbed task."""
 
     perturbation: suite_module.Perturbation
@@ -284,7 +284,7 @@ SUITE_NOMINAL = SuiteScenario(suite_module.Perturbation(NOMINAL_CATEGORY, "nomin
 
 def draw_suite_scenarios(task: TaskSpec, n: int, seed: int, ends: float = 0.0) -> list[SuiteScenario]:
     """The nominal task, then the ``n`` worlds of the robustness suite's kinds that
-    :func:`fuzzygym.leaderboard.robustness.drawn_suite` draws from ``seed`` (the categories in
+    :func:`fuzzygym.evaluation.robustness.drawn_suite` draws from ``seed`` (the categories in
     turn, each at a level drawn within the span of the suite's levels, or with chance ``ends``
     at an end of it), the same for every trial (common random numbers). Another ``seed`` draws
     other worlds: the check on perturbations a study never saw."""
@@ -517,7 +517,7 @@ def board_scores(
     traces: Sequence[Any], task: TaskSpec, scenarios: Sequence[Scenario], names: Sequence[str]
 ) -> list[dict[str, float]]:
     """Per episode, the board scores ``names`` as :data:`BOARD_SCORES` keys them (``score_v1``):
-    :func:`fuzzygym.leaderboard.realaigym.scores_many` on each episode's own plant (the task's
+    :func:`fuzzygym.evaluation.realaigym.scores_many` on each episode's own plant (the task's
     with its scenario's parameter overrides; ``traces[i]`` ran in ``scenarios[i]``), 0 for an
     episode that ended before the horizon (it left the task's region: the reference counts only
     a full-length run as a success)."""
@@ -589,7 +589,7 @@ def _metrics(
     scenarios: Sequence[Scenario] = (NOMINAL,),
 ) -> list[list[dict]]:
     """The metrics of each set's episodes, computed for all at once
-    (:func:`fuzzygym.leaderboard.metrics.compute_many`): every metric of a set's first scenario
+    (:func:`fuzzygym.evaluation.metrics.compute_many`): every metric of a set's first scenario
     (recorded with the trial), only what the costs read of the others; and the board scores
     the costs read (:func:`board_scores`; set ``k``'s episode ``j`` ran in ``scenarios[j]``)."""
     firsts = metric_functions.compute_many([traces[0] for traces in per_set], task)

@@ -543,7 +543,7 @@ def parameters_of(study: optuna.Study) -> set[str]:
 def response_figure(traces: dict[str, EpisodeTrace], task):
     import matplotlib.pyplot as plt
 
-    from fuzzygym.leaderboard.metrics import wrapped_error
+    from fuzzygym.evaluation.metrics import wrapped_error
 
     d = task.n_dof
     wrap = task.wrap or (False,) * d

@@ -24,7 +24,8 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from fuzzygym.envs.tasks import get_task
-from fuzzygym.leaderboard.realaigym import BOARDS, PUBLISHED_BOARDS
+from fuzzygym.evaluation.metrics import higher_is_better
+from fuzzygym.evaluation.realaigym import BOARDS, PUBLISHED_BOARDS
 
 Row = Mapping[str, Any]
 ARROW_UP, ARROW_DOWN = "\u2191", "\u2193"
@@ -123,12 +124,6 @@ def keys_of(rows: Sequence[Row], field: str) -> list[str]:
             if str(key) not in keys:
                 keys.append(str(key))
     return keys
-
-
-def higher_is_better(metric: Any) -> bool:
-    """Scores (``score_v1``, ``score_v2``, ``success``, ...) rank descending, costs (errors,
-    times, energies) ascending."""
-    return str(metric).startswith("score") or str(metric) in ("success", "robustness", "reward", "return")
 
 
 def direction(metric: Any) -> str:
@@ -235,9 +230,9 @@ def robustness_board(task: str) -> Any:
     """The RealAIGym robustness board ``task``'s rows are scored on
     (:func:`leaderboard.realaigym_robustness.board_for`: robustness_v2 on the v2 board's design,
     the archived robustness_v1 on the v1 board's), a
-    :class:`~fuzzygym.leaderboard.realaigym_robustness.RobustnessBoard`; ``None`` otherwise, and
+    :class:`~fuzzygym.evaluation.realaigym_robustness.RobustnessBoard`; ``None`` otherwise, and
     for a task the registry does not know."""
-    from fuzzygym.leaderboard import realaigym_robustness
+    from fuzzygym.evaluation import realaigym_robustness
 
     try:
         spec = get_task(task)
@@ -258,7 +253,7 @@ def robustness_ranking(
     """``(overall, name, category percentages, "published" | "ours")`` of a robustness board's
     published entries and our rows that carry its score (``extra``'s ``board.metric``, the row's
     ``board.row_field`` as fractions), best first; a category a row lacks is ``None``."""
-    from fuzzygym.leaderboard import realaigym_robustness as rr
+    from fuzzygym.evaluation import realaigym_robustness as rr
 
     entries: list[tuple[float, str, tuple[float | None, ...], str]] = [
         (
@@ -286,7 +281,7 @@ def robustness_ranking(
 
 def robustness_columns(board: Any = None) -> list[str]:
     """A robustness board's category column titles, in its categories' order (robustness_v2's)."""
-    from fuzzygym.leaderboard import realaigym_robustness as rr
+    from fuzzygym.evaluation import realaigym_robustness as rr
 
     categories = rr.CATEGORIES if board is None else board.categories
     return [rr.BOARD_COLUMNS[name] for name in categories]

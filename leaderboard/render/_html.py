@@ -15,7 +15,7 @@ from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES
+from fuzzygym.evaluation.realaigym import PUBLISHED_SCORES
 from fuzzygym.leaderboard.render._common import (
     ARROW_DOWN,
     ARROW_UP,

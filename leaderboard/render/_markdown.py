@@ -8,7 +8,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
-from fuzzygym.leaderboard.realaigym import PUBLISHED_SCORES
+from fuzzygym.evaluation.realaigym import PUBLISHED_SCORES
 from fuzzygym.leaderboard.render._common import (
     COST_COLUMNS,
     Row,

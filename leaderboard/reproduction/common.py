@@ -23,7 +23,7 @@ from fuzzygym.controllers import EpisodeTrace
 from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.perturbations import InputDelay
 from fuzzygym.envs.tasks import TaskSpec, get_task
-from fuzzygym.leaderboard import metrics
+from fuzzygym.evaluation import metrics
 
 SEED = 0
 

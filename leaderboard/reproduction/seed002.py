@@ -9,7 +9,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from fuzzygym.envs.angles import wrap_angle
-from fuzzygym.leaderboard import metrics
+from fuzzygym.evaluation import metrics
 from fuzzygym.leaderboard.reproduction.common import (
     Episode,
     figure,

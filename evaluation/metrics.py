@@ -14,6 +14,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 from collections.abc import Callable, Collection, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -468,3 +469,18 @@ METRICS = (
     "success",
     "swingup_time",
 )
+
+
+# The seeds of a board row's nominal episodes.
+NOMINAL_SEEDS = (0, 1, 2, 3, 4)
+
+
+def headline_metric(task: TaskSpec) -> str:
+    """The metric a task is ranked by: its tuning metric, or the swing-up time."""
+    return task.tuning_metric if task.tuning_metric in METRICS else "swingup_time"
+
+
+def higher_is_better(metric: Any) -> bool:
+    """Scores (``score_v1``, ``score_v2``, ``success``, ...) rank descending, costs (errors,
+    times, energies) ascending."""
+    return str(metric).startswith("score") or str(metric) in ("success", "robustness", "reward", "return")

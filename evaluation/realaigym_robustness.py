@@ -101,7 +101,7 @@ from fuzzygym.envs.batch_perturbations import from_chains
 from fuzzygym.envs.plants import Plant, get_plant
 from fuzzygym.envs.plants.base import FINITE
 from fuzzygym.envs.tasks import TaskSpec, configure, get_task
-from fuzzygym.leaderboard import realaigym
+from fuzzygym.evaluation import realaigym
 
 REFERENCE = {
     "repo": "dfki-ric-underactuated-lab/double_pendulum",
@@ -850,7 +850,7 @@ def robustness_v2_scores(
 
 PUBLISHED = realaigym.PUBLISHED_BOARDS["robustness_v2"]
 """The published Pendubot robustness_v2 board, with its source (``repo``, ``commit``, ``file``):
-:data:`fuzzygym.leaderboard.realaigym.PUBLISHED_BOARDS`'s, the one copy of it."""
+:data:`fuzzygym.evaluation.realaigym.PUBLISHED_BOARDS`'s, the one copy of it."""
 # Each of CATEGORIES -> the key of that category's percentage in a PUBLISHED entry (the board's
 # CSV column; realaigym.ROBUSTNESS_CATEGORIES, in the same order).
 BOARD_KEYS = dict(zip(CATEGORIES, realaigym.ROBUSTNESS_CATEGORIES, strict=True))

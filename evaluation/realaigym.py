@@ -46,7 +46,7 @@ strictly above ``0.9 (l1 + l2)``. Scores (``success`` in {0, 1}):
 
 Re-scored this way, the 15 published CSVs give their published scores (``scores.csv`` beside
 each, to full precision) to 8.9e-16 (``tests/test_realaigym_reference.py`` re-scores the ones
-committed under ``leaderboard/realaigym_reference/``). The way this
+committed under ``evaluation/realaigym_reference/``). The way this
 module scored before (every step paired ``(x_k -> x_{k+1}, u_k)``, all ``T`` velocities and
 torques in the sums, "up" read at every sample including the final one) gives, on the same
 episodes (the CSV rows plus the state each board leaves out), scores off by up to 9.0e-5 on
@@ -242,7 +242,7 @@ PUBLISHED_BOARDS: dict[str, PublishedBoard] = {
 }
 """The published RealAIGym Pendubot simulation boards, complete: the performance boards v1 (on
 A.0) and v2 (on C.1), the robustness_v2 board (on C.1) and the archived robustness_v1 board (on
-A.0; both protocols are :mod:`fuzzygym.leaderboard.realaigym_robustness`'s)."""
+A.0; both protocols are :mod:`fuzzygym.evaluation.realaigym_robustness`'s)."""
 
 PUBLISHED_SCORES: dict[str, dict[str, float]] = {
     version: PUBLISHED_BOARDS[version].scores() for version in VERSIONS
