@@ -1,4 +1,5 @@
-"""Every Python snippet of the README runs as written, each in a fresh interpreter."""
+"""Every Python snippet of the README and of the hand-written docs pages runs as written, each in
+a fresh interpreter (docs/TASKS.md, generated from the registry, is checked by its own test)."""
 
 import re
 import subprocess
@@ -10,12 +11,15 @@ import pytest
 # Every test here runs a command in a subprocess.
 pytestmark = pytest.mark.slow
 
-README = Path(__file__).resolve().parent.parent / "README.md"
-SNIPPETS = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
+ROOT = Path(__file__).resolve().parent.parent
+PAGES = [ROOT / "README.md", *sorted(p for p in (ROOT / "docs").glob("*.md") if p.name != "TASKS.md")]
+SNIPPETS = [
+    snippet for page in PAGES for snippet in re.findall(r"```python\n(.*?)```", page.read_text(), flags=re.S)
+]
 
 
 def test_the_readme_has_snippets():
-    assert len(SNIPPETS) >= 3
+    assert re.search(r"```python\n", (ROOT / "README.md").read_text()) and len(SNIPPETS) >= 4
 
 
 @pytest.mark.parametrize("index", range(len(SNIPPETS)))
