@@ -398,6 +398,7 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
     from fuzzygym import controllers
     from fuzzygym.envs import get_task
     from fuzzygym.tuners import TuneConfig, rdb_batch, tune
+    from fuzzygym.tuners import optuna_internals as internals
     from fuzzygym.tuners.local_postgres import local_postgres, postgres_bin
     from fuzzygym.tuners.objective import Objective, draw_scenarios
     from fuzzygym.tuners.storage import open_storage
@@ -602,7 +603,7 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
             )
             start = time.perf_counter()
             for _ in range(4):
-                ids = rdb_batch.reserve_running_trials(storage, batched._study_id, 25, True)
+                ids = rdb_batch.reserve_running_trials(storage, internals.study_id(batched), 25, True)
                 rdb_batch.fill_running_trials(storage, [i for i, _ in ids], [template] * 25)
                 rdb_batch.end_trials(
                     storage,

@@ -167,6 +167,18 @@ def test_a_batched_study_stores_on_sqlite_what_optunas_own_calls_store_on_a_jour
     assert "fuzzygym.sampler.0" in system[0] and system[0] == system[1]
 
 
+def test_without_optunas_rdb_internals_a_batched_sqlite_study_takes_the_public_calls(tmp_path, monkeypatch):
+    """An Optuna that moved its RDB internals (fuzzygym.tuners.optuna_internals finds none) still
+    runs a batched SQLite study, through the storage's public per-trial calls, to the same trials."""
+    from fuzzygym.tuners import rdb_batch
+
+    with_internals = tune(config(tmp_path / "a", "sqlite"))
+    monkeypatch.setattr(rdb_batch, "RDBStorage", None)
+    assert not rdb_batch.supports(optuna.storages.RDBStorage(f"sqlite:///{tmp_path / 'probe.db'}"))
+    public = tune(config(tmp_path / "b", "sqlite"))
+    assert trials_of(public) == trials_of(with_internals)
+
+
 def test_a_resume_with_another_batch_size_is_refused_naming_it(tmp_path):
     first = config(tmp_path, "sqlite", trials=4)
     tune(first)

@@ -32,13 +32,13 @@ import contextlib
 import threading
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
-from typing import Any, cast
+from typing import Any
 
 import optuna
 from optuna.storages import InMemoryStorage
-from optuna.storages._heartbeat import BaseHeartbeat, is_heartbeat_enabled
 from optuna.trial import FrozenTrial, TrialState
 
+from fuzzygym.tuners import optuna_internals as internals
 from fuzzygym.tuners import rdb_batch
 
 FINISHED_OR_FAILED = (TrialState.COMPLETE, TrialState.PRUNED, TrialState.FAIL)
@@ -66,7 +66,7 @@ class MirroredStudy:
 
     def __init__(self, study: optuna.Study, worker: int = 0):
         self.study, self.worker = study, worker
-        self.storage, self.study_id = study._storage, study._study_id
+        self.storage, self.study_id = internals.storage_of(study), internals.study_id(study)
         self.mirror = optuna.create_study(
             storage=InMemoryStorage(),
             sampler=study.sampler,
@@ -81,7 +81,7 @@ class MirroredStudy:
             self.mirror.set_user_attr(key, value)
         self._study_system_attrs = dict(self.storage.get_study_system_attrs(self.study_id))
         for key, value in self._study_system_attrs.items():
-            self.mirror._storage.set_study_system_attr(self.mirror._study_id, key, value)
+            internals.set_study_system_attr(self.mirror, key, value)
         self._known: set[int] = set()  # storage ids of the trials the mirror holds
         self._distributions: dict[str, Any] = {}  # the study's, as rdb_batch looked them up
         self._waiting: list[int] = []  # storage ids of enqueued trials, as of the last sync
@@ -96,15 +96,15 @@ class MirroredStudy:
             ended, waiting = rdb_batch.trials_to_take_in(self.storage, self.study_id, self._known)
             self._waiting = waiting if self.worker == 0 else []
             for trial in ended:
-                self._known.add(trial._trial_id)
+                self._known.add(internals.trial_id(trial))
                 self.mirror.add_trial(trial)
             return
         self._waiting = []
         for trial in self.storage.get_all_trials(self.study_id, deepcopy=False):
             if trial.state == TrialState.WAITING and self.worker == 0:
-                self._waiting.append(trial._trial_id)
-            elif trial.state in FINISHED_OR_FAILED and trial._trial_id not in self._known:
-                self._known.add(trial._trial_id)
+                self._waiting.append(internals.trial_id(trial))
+            elif trial.state in FINISHED_OR_FAILED and internals.trial_id(trial) not in self._known:
+                self._known.add(internals.trial_id(trial))
                 self.mirror.add_trial(trial)
 
     def _take_waiting(self) -> FrozenTrial | None:
@@ -113,8 +113,10 @@ class MirroredStudy:
         while self._waiting:
             trial_id = self._waiting.pop(0)
             if self.storage.set_trial_state_values(trial_id, state=TrialState.RUNNING):
-                if is_heartbeat_enabled(self.storage):  # from its first moment: never beaten, never stale
-                    cast(BaseHeartbeat, self.storage).record_heartbeat(trial_id)
+                if internals.heartbeat_enabled(
+                    self.storage
+                ):  # from its first moment: never beaten, never stale
+                    internals.heartbeat(self.storage).record_heartbeat(trial_id)
                 return self.storage.get_trial(trial_id)
         return None
 
@@ -150,7 +152,7 @@ class MirroredStudy:
         taken: list[FrozenTrial] = []
         while len(taken) < size and (waiting := self._take_waiting()) is not None:
             taken.append(waiting)
-        beats = is_heartbeat_enabled(self.storage)
+        beats = internals.heartbeat_enabled(self.storage)
         together = rdb_batch.supports(self.storage)
         reserved: list[tuple[int, int]] = []
         if together:
@@ -160,7 +162,7 @@ class MirroredStudy:
             size = len(taken) + len(reserved)
         trials: list[optuna.Trial] = []
         drawn: list[tuple[dict[str, Any], FrozenTrial]] = []  # per trial, its parameter set
-        held = [t._trial_id for t in taken] + [trial_id for trial_id, _ in reserved]
+        held = [internals.trial_id(t) for t in taken] + [trial_id for trial_id, _ in reserved]
         try:
             with self.heartbeats(held):  # a long draw (a long study's TPE) outlasts the grace period
                 for slot in range(size):
@@ -187,7 +189,7 @@ class MirroredStudy:
                 created = reserved
             else:
                 for waiting, template in zip(taken, templates):
-                    self._write_drawn(waiting._trial_id, template)
+                    self._write_drawn(internals.trial_id(waiting), template)
                 created = list(self._create_one_by_one(templates[len(taken) :], beats))
         except BaseException:
             self._abandon(trials, held)
@@ -196,7 +198,7 @@ class MirroredStudy:
         for slot, (trial, (params, frozen)) in enumerate(zip(trials, drawn)):
             if slot < len(taken):
                 waiting = taken[slot]
-                storage_id, number = waiting._trial_id, waiting.number
+                storage_id, number = internals.trial_id(waiting), waiting.number
                 written = _running(
                     frozen,
                     {**waiting.user_attrs, **frozen.user_attrs},
@@ -223,7 +225,7 @@ class MirroredStudy:
         for template in templates:
             storage_id = self.storage.create_new_trial(self.study_id, template_trial=template)
             if beats:
-                cast(BaseHeartbeat, self.storage).record_heartbeat(storage_id)
+                internals.heartbeat(self.storage).record_heartbeat(storage_id)
             yield storage_id, self.storage.get_trial_number_from_id(storage_id)
 
     def tell(
@@ -294,7 +296,7 @@ class MirroredStudy:
     def _changed_study_attributes(self) -> tuple[dict[str, Any], dict[str, Any]]:
         """The mirror's study user and system attributes that differ from what this process read
         from the storage or wrote to it since."""
-        mirrored = self.mirror._storage.get_study_system_attrs(self.mirror._study_id)
+        mirrored = internals.study_system_attrs(self.mirror)
         return (
             _changed(self._study_user_attrs, self.mirror.user_attrs),
             _changed(self._study_system_attrs, mirrored),
@@ -303,7 +305,7 @@ class MirroredStudy:
     def _frozen(self, trial: optuna.Trial) -> FrozenTrial:
         # Not copied: Optuna's in-memory storage replaces a trial on every change (copy on
         # write), so the object returned stays as it was.
-        return self.mirror._storage.get_trial(trial._trial_id)
+        return internals.storage_of(self.mirror).get_trial(internals.trial_id(trial))
 
     def _write_drawn(self, storage_id: int, template: FrozenTrial) -> None:
         """``template``'s parameters and attributes into the running trial ``storage_id``, through
@@ -323,10 +325,10 @@ class MirroredStudy:
         marked failed, and a live one's is not, however long its draw or its rollout takes. One
         thread beats them all (a thread per trial, as Optuna runs them, held 25 of PostgreSQL's
         pooled connections). Each trial beat once when it was created or taken."""
-        if not is_heartbeat_enabled(self.storage):
+        if not internals.heartbeat_enabled(self.storage):
             yield
             return
-        heartbeat = cast(BaseHeartbeat, self.storage)
+        heartbeat = internals.heartbeat(self.storage)
         interval = heartbeat.get_heartbeat_interval() or 1
         ids = list(trial_ids)
         stop = threading.Event()

@@ -31,12 +31,10 @@ import sqlalchemy
 from optuna import distributions
 from optuna.trial import FrozenTrial, TrialState
 
-try:  # Optuna's internals; without them (another Optuna) batches take the public calls
-    from optuna.storages._rdb import models
-    from optuna.storages._rdb.storage import RDBStorage, _create_scoped_session
-except ImportError:  # pragma: no cover - depends on the installed Optuna
-    models = None  # type: ignore[assignment]
-    RDBStorage = None  # type: ignore[assignment,misc]
+# Optuna's internals; without them (another Optuna) batches take the public calls
+from fuzzygym.tuners.optuna_internals import RDBStorage
+from fuzzygym.tuners.optuna_internals import create_scoped_session as _create_scoped_session
+from fuzzygym.tuners.optuna_internals import rdb_models as models
 
 _HELPERS = (
     "_set_trial_attr_without_commit",

@@ -17,6 +17,7 @@ from optuna.trial import TrialState
 
 from fuzzygym import controllers
 from fuzzygym.controllers.adapter import EpisodeTrace
+from fuzzygym.tuners import optuna_internals as internals
 from fuzzygym.tuners.objective import NOMINAL, Cost, evaluate
 from fuzzygym.tuners.storage import folder_problem
 from fuzzygym.tuners.study import SETTINGS_KEY, TuneConfig, inside
@@ -196,7 +197,7 @@ def nsga2_budget(config: TuneConfig, study: optuna.Study) -> dict[str, Any] | No
     population = settings.get("population") or config.population_size()
     if not population:
         return None
-    key = optuna.samplers.NSGAIISampler._get_generation_key()
+    key = internals.nsga2_generation_key()
     marks = [t.system_attrs.get(key) for t in study.get_trials(deepcopy=False)]
     reached = max((m for m in marks if isinstance(m, int)), default=None)
     return {

@@ -25,6 +25,8 @@ import optuna
 from optuna.storages import JournalStorage, RDBStorage
 from optuna.storages.journal import JournalFileBackend
 
+from fuzzygym.tuners.optuna_internals import heartbeat_enabled, rdb_models
+
 DEFAULT_STORAGE = "runs/optuna.db"
 HEARTBEAT_SECONDS = 2
 GRACE_SECONDS = 6  # a killed worker's trial is marked failed this long after its last beat
@@ -73,7 +75,7 @@ def file_of(url: str) -> Path | None:
 
 
 def _optuna_tables() -> set[str]:
-    from optuna.storages._rdb import models
+    models = rdb_models
 
     return set(models.BaseModel.metadata.tables) | {"alembic_version"}
 
@@ -247,9 +249,7 @@ def open_storage(spec: str) -> optuna.storages.BaseStorage:
 def has_heartbeat(storage: optuna.storages.BaseStorage) -> bool:
     """Whether a dead worker's running trial is eventually marked failed (RDB storages, also
     behind the cache a study puts in front of them)."""
-    from optuna.storages._heartbeat import BaseHeartbeat, is_heartbeat_enabled
-
-    return isinstance(storage, BaseHeartbeat) and is_heartbeat_enabled(storage)
+    return heartbeat_enabled(storage)
 
 
 __all__ = [

@@ -45,6 +45,7 @@ from fuzzygym.controllers.base import Parameter, load_parameter_file
 from fuzzygym.envs import checks
 from fuzzygym.envs.cli_args import comma_list, integer, option, seconds
 from fuzzygym.envs.tasks import ENV_IDS, TaskSpec, get_task
+from fuzzygym.tuners import optuna_internals as internals
 from fuzzygym.tuners import rdb_batch
 from fuzzygym.tuners.batched import MirroredStudy, Outcome, Pending
 from fuzzygym.tuners.objective import (
@@ -60,7 +61,6 @@ from fuzzygym.tuners.objective import (
     evaluate,
     split_cpu,
 )
-from fuzzygym.tuners.optuna_internals import set_study_system_attr, study_system_attrs
 from fuzzygym.tuners.pruner import LatestMedianPruner
 from fuzzygym.tuners.space import select
 from fuzzygym.tuners.storage import DEFAULT_STORAGE, has_heartbeat, is_memory, open_storage
@@ -524,7 +524,7 @@ class ResumableSampler(optuna.samplers.BaseSampler):
         self._restored = False
 
     def _restore(self, study: optuna.Study) -> None:
-        saved = study_system_attrs(study).get(self._key, study.user_attrs.get(self._key))
+        saved = internals.study_system_attrs(study).get(self._key, study.user_attrs.get(self._key))
         if saved is not None:
             for path, rng in _random_states(self._inner).items():
                 if path in saved:
@@ -559,7 +559,7 @@ class ResumableSampler(optuna.samplers.BaseSampler):
             state = cast(tuple[str, np.ndarray, int, int, float], rng.get_state(legacy=True))
             name, keys, position, has_gauss, gauss = state
             saved[path] = [name, keys.tolist(), int(position), int(has_gauss), float(gauss)]
-        set_study_system_attr(study, self._key, saved)
+        internals.set_study_system_attr(study, self._key, saved)
 
     def reseed_rng(self) -> None:  # the random state is the study's, restored on resume
         pass
@@ -623,7 +623,7 @@ class _QuietFailures(logging.Filter):
 
 
 _quiet = _QuietFailures()
-logging.getLogger("optuna.study._optimize").addFilter(_quiet)
+logging.getLogger(internals.OPTIMIZE_LOGGER).addFilter(_quiet)
 
 
 class Budget:
@@ -638,13 +638,13 @@ class Budget:
 
     def __init__(self, study: optuna.Study, trials: int, run_started: datetime.datetime):
         self.study, self.trials, self.run_started = study, trials, run_started
-        self.heartbeat = has_heartbeat(study._storage)
+        self.heartbeat = has_heartbeat(internals.storage_of(study))
 
     def _trials(self) -> Sequence[FrozenTrial | rdb_batch.TrialSummary]:
         """Every trial's number, state and start; on an RDB storage without its parameters and
         attributes (a read of the whole study would fetch each new batch of running trials)."""
-        if rdb_batch.supports(self.study._storage):
-            return rdb_batch.trial_summaries(self.study._storage, self.study._study_id)
+        if rdb_batch.supports(internals.storage_of(self.study)):
+            return rdb_batch.trial_summaries(internals.storage_of(self.study), internals.study_id(self.study))
         return self.study.get_trials(deepcopy=False)
 
     def _running(self, trial: FrozenTrial | rdb_batch.TrialSummary) -> bool:
@@ -660,8 +660,10 @@ class Budget:
             with warnings.catch_warnings():  # "experimental since v2.9": Optuna's own optimize calls it
                 warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
                 optuna.storages.fail_stale_trials(self.study)
-            if rdb_batch.supports(self.study._storage):
-                rdb_batch.fail_unbeaten_trials(self.study._storage, self.study._study_id)
+            if rdb_batch.supports(internals.storage_of(self.study)):
+                rdb_batch.fail_unbeaten_trials(
+                    internals.storage_of(self.study), internals.study_id(self.study)
+                )
         trials = self._trials()
         return (
             sum(t.state in FINISHED for t in trials),
@@ -758,8 +760,11 @@ def inside(parameters: list[Parameter], values: Mapping[str, float]) -> bool:
 
 
 def finished_trials(study: optuna.Study) -> int:
-    if rdb_batch.supports(study._storage):  # counted without fetching every trial whole
-        return sum(t.state in FINISHED for t in rdb_batch.trial_summaries(study._storage, study._study_id))
+    if rdb_batch.supports(internals.storage_of(study)):  # counted without fetching every trial whole
+        return sum(
+            t.state in FINISHED
+            for t in rdb_batch.trial_summaries(internals.storage_of(study), internals.study_id(study))
+        )
     return len(study.get_trials(deepcopy=False, states=FINISHED))
 
 
