@@ -48,7 +48,7 @@ TYPECHECK := build/typecheck
 typecheck: $(STAMP)
 	mkdir -p $(TYPECHECK)/fuzzygym
 	touch $(TYPECHECK)/fuzzygym/__init__.py
-	for p in envs controllers evaluation tuners baselines leaderboard models tuned; do ln -sfn ../../../$$p $(TYPECHECK)/fuzzygym/$$p; done
+	for p in envs controllers evaluation tuners baselines leaderboard bench models tuned; do ln -sfn ../../../$$p $(TYPECHECK)/fuzzygym/$$p; done
 	cd $(TYPECHECK) && ../../$(VENV)/bin/mypy --config-file ../../pyproject.toml -p fuzzygym
 
 bench: $(STAMP)

@@ -23,19 +23,11 @@ def postgres_url():
 
 
 @pytest.fixture
-def load_script():
-    """``load_script(name)``: ``scripts/<name>.py`` as a module named ``script_<name>`` (its own
-    name would shadow a package: ``leaderboard.py``)."""
-    import importlib.util
-    from pathlib import Path
+def command_module():
+    """``command_module(name)``: the module whose ``main`` ``scripts/<name>.py`` runs (imported, never
+    loaded by path: a script is a shim over the package)."""
+    import importlib
 
-    folder = Path(__file__).resolve().parent.parent / "scripts"
+    from tests.commands import COMMANDS
 
-    def load(name: str):
-        spec = importlib.util.spec_from_file_location(f"script_{name}", folder / f"{name}.py")
-        assert spec is not None and spec.loader is not None
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-        return module
-
-    return load
+    return lambda name: importlib.import_module(COMMANDS[name])

@@ -682,8 +682,10 @@ def test_shipped_models_reproduce_their_recorded_evaluation(task, algo):
         assert score["mean_return"] == pytest.approx(config["evaluation"]["mean_return"], rel=tolerance)
 
 
-def test_the_leaderboard_has_a_row_for_every_shipped_model(load_script):
-    jobs = load_script("leaderboard").jobs_for_all("robust")
+def test_the_leaderboard_has_a_row_for_every_shipped_model():
+    from fuzzygym.leaderboard.schedule import jobs_for_all
+
+    jobs = jobs_for_all("robust")
     shipped = [(p.parent.name, p.parent.parent.name) for p in REPO_MODELS_DIR.glob("*/*/config.yaml")]
     assert set(SHIPPED_MODELS) <= {(task, name) for name, task in shipped}
     assert ("sac-lqr", "realaigym-pendubot") in shipped  # the caught swing-ups (lazily registered) too

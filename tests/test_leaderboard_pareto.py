@@ -361,10 +361,10 @@ def test_a_garbled_trials_table_names_the_file_and_the_column(tuned_root, tmp_pa
         pareto.read_trials(tmp_path / "missing.trials.csv", "itae")
 
 
-def test_run_all_puts_the_plot_and_table_in_the_docs(data, tmp_path, load_script):
+def test_run_all_puts_the_plot_and_table_in_the_docs(data, tmp_path, command_module):
     """scripts/leaderboard.py's write_docs: the plot saved as <task>-pareto.png beside the other
     figures, and named in LEADERBOARD.md, leaderboard.html and leaderboard.json."""
-    written = load_script("leaderboard").write_docs(board_rows(), tmp_path, "test", None, {TASK: [data]})
+    written = command_module("leaderboard").write_docs(board_rows(), tmp_path, "test", None, {TASK: [data]})
     assert (tmp_path / "leaderboard" / f"{TASK}-pareto.png").is_file()
     md, page = written[0].read_text(), written[2].read_text()
     assert f"(leaderboard/{TASK}-pareto.png)" in md and f'src="leaderboard/{TASK}-pareto.png"' in page

@@ -60,7 +60,7 @@ def test_no_script_or_package_module_imports_the_tests():
     from pathlib import Path
 
     root = Path(__file__).resolve().parent.parent
-    folders = ("scripts", "envs", "controllers", "evaluation", "tuners", "baselines", "leaderboard")
+    folders = ("scripts", "envs", "controllers", "evaluation", "tuners", "baselines", "leaderboard", "bench")
     offenders = [
         str(path.relative_to(root))
         for folder in folders

@@ -486,8 +486,8 @@ def test_show_on_a_fresh_checkout_prints_the_shipped_board_and_creates_nothing(t
     assert list(tmp_path.iterdir()) == []  # no runs/leaderboard.db
 
 
-def test_show_md_fills_the_code_version_from_the_rows(tmp_path, monkeypatch, capsys, load_script):
-    cli = load_script("leaderboard")
+def test_show_md_fills_the_code_version_from_the_rows(tmp_path, monkeypatch, capsys, command_module):
+    cli = command_module("leaderboard")
     monkeypatch.chdir(tmp_path)
     assert cli.main(["show", "--format", "md"]) == 0  # the shipped board
     out, err = capsys.readouterr()
@@ -508,8 +508,8 @@ def test_show_md_fills_the_code_version_from_the_rows(tmp_path, monkeypatch, cap
     assert out.startswith("Rows from the local store lb.db") and "hpend-step" in out
 
 
-def test_show_an_empty_or_missing_store(tmp_path, monkeypatch, capsys, load_script):
-    cli = load_script("leaderboard")
+def test_show_an_empty_or_missing_store(tmp_path, monkeypatch, capsys, command_module):
+    cli = command_module("leaderboard")
     monkeypatch.chdir(tmp_path)
     ResultStore("empty.db").close()
     assert cli.main(["--store", "empty.db", "show"]) == 0
@@ -522,7 +522,7 @@ def test_show_an_empty_or_missing_store(tmp_path, monkeypatch, capsys, load_scri
 
 
 def test_show_refuses_an_optuna_database_and_writes_nothing_into_it(
-    tmp_path, monkeypatch, capsys, load_script
+    tmp_path, monkeypatch, capsys, command_module
 ):
     import optuna
 
@@ -531,7 +531,7 @@ def test_show_refuses_an_optuna_database_and_writes_nothing_into_it(
     study = optuna.create_study(storage="sqlite:///study.db")
     study.optimize(lambda t: t.suggest_float("x", 0, 1), n_trials=1)
     before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
-    assert load_script("leaderboard").main(["--store", "study.db", "show"]) == 2
+    assert command_module("leaderboard").main(["--store", "study.db", "show"]) == 2
     _, err = capsys.readouterr()
     assert "not a leaderboard store" in err and err.count("\n") == 1 and "Traceback" not in err
     assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
@@ -543,9 +543,9 @@ def one_error_line(err: str, fragment: str) -> None:
 
 
 def test_show_html_to_a_directory_or_an_unwritable_place_is_one_line(
-    tmp_path, monkeypatch, capsys, load_script
+    tmp_path, monkeypatch, capsys, command_module
 ):
-    cli = load_script("leaderboard")
+    cli = command_module("leaderboard")
     monkeypatch.chdir(tmp_path)
     (tmp_path / "out").mkdir()
     (tmp_path / "blocker").write_text("a file, not a folder")
@@ -563,13 +563,13 @@ def test_show_html_to_a_directory_or_an_unwritable_place_is_one_line(
     [("kp: [1, 2\n", "is not valid YAML/JSON"), ("1: 2.0\nkp: 3.0\n", "key 1")],
 )
 def test_evaluate_a_bad_parameter_file_is_one_line(
-    text, fragment, tmp_path, monkeypatch, capsys, load_script
+    text, fragment, tmp_path, monkeypatch, capsys, command_module
 ):
     monkeypatch.chdir(tmp_path)
     (tmp_path / "set.yaml").write_text(text)
     argv = ["--store", "lb.db", "evaluate", "--task", "hpend-step", "--controller", "fpd"]
     argv += ["--params", "set.yaml"]
-    assert load_script("leaderboard").main(argv) == 2
+    assert command_module("leaderboard").main(argv) == 2
     one_error_line(capsys.readouterr().err, fragment)
 
 
@@ -626,24 +626,25 @@ def test_several_parameter_sets_in_one_batch_are_each_sets_own_evaluation():
         evaluate_sets("fpid", "vpend-gerber", "paper")
 
 
-def test_run_all_plans_longest_first_on_whichever_worker_ends_a_group_first(load_script):
-    cli = load_script("leaderboard")
-    groups = cli.job_groups(cli.jobs_for_all("robust"))
-    assert len(groups) < len(cli.jobs_for_all("robust"))  # paper and tuned sets share a batch
+def test_run_all_plans_longest_first_on_whichever_worker_ends_a_group_first():
+    from fuzzygym.leaderboard import schedule
+
+    groups = schedule.job_groups(schedule.jobs_for_all("robust"))
+    assert len(groups) < len(schedule.jobs_for_all("robust"))  # paper and tuned sets share a batch
     assert ("fpd", "vpend-step", ("paper", "tuned"), "robust") in groups
-    costs = {group: cli.group_cost(group) for group in groups}
+    costs = {group: schedule.group_cost(group) for group in groups}
     # Two workers taking groups as they go idle, each clocked by the estimates (set-ups included).
     remaining, setups, clocks, taken = list(groups), [set(), set()], [0.0, 0.0], [[], []]
     while remaining:
         k = min((0, 1), key=lambda j: clocks[j])
         other = (setups[1 - k], max(0.0, clocks[1 - k] - clocks[k]))
-        group = cli.next_group(remaining, costs, setups[k], [other])
+        group = schedule.next_group(remaining, costs, setups[k], [other])
         if group is None:  # the other ends the rest sooner: this one waits for it
             clocks[k] = clocks[1 - k]
             continue
         remaining.remove(group)
-        clocks[k] += costs[group] + cli.setup_cost(cli.needs(group) - setups[k])
-        setups[k] |= cli.needs(group)
+        clocks[k] += costs[group] + schedule.setup_cost(schedule.needs(group) - setups[k])
+        setups[k] |= schedule.needs(group)
         taken[k].append(group)
     assert sorted(taken[0] + taken[1]) == sorted(groups)
     for mine in taken:  # the longest first, on each worker
@@ -653,33 +654,35 @@ def test_run_all_plans_longest_first_on_whichever_worker_ends_a_group_first(load
     v2 = sorted(groups, key=lambda g: -costs[g])[:3]
     assert {g for g in v2 if g in taken[0]} and {g for g in v2 if g in taken[1]}
     assert abs(clocks[0] - clocks[1]) <= max(costs[g] for g in groups if g not in v2)
-    assert max(clocks) <= 0.51 * (sum(costs.values()) + sum(cli.setup_cost(setup) for setup in setups))
+    assert max(clocks) <= 0.51 * (sum(costs.values()) + sum(schedule.setup_cost(setup) for setup in setups))
 
 
-def test_a_worker_sets_up_another_plant_only_where_that_ends_the_group_sooner(load_script):
-    cli = load_script("leaderboard")
+def test_a_worker_sets_up_another_plant_only_where_that_ends_the_group_sooner():
+    from fuzzygym.leaderboard import schedule
+
     long, short = (
         ("fpd", "vpend-step", ("paper", "tuned"), "robust"),
         ("pd", "vpend-step", ("paper",), "robust"),
     )
-    plant = cli.needs(long)
-    assert cli.needs(short) == plant and cli.setup_cost(plant) > 0.2
+    plant = schedule.needs(long)
+    assert schedule.needs(short) == plant and schedule.setup_cost(plant) > 0.2
     costs = {long: 10.0, short: 0.1}
     # the other worker has the plant and is nearly done: there the group starts sooner
-    assert cli.next_group([long], costs, set(), [(plant, 0.1)]) is None
-    assert cli.next_group([short], costs, set(), [(plant, 0.1)]) is None
+    assert schedule.next_group([long], costs, set(), [(plant, 0.1)]) is None
+    assert schedule.next_group([short], costs, set(), [(plant, 0.1)]) is None
     # ... but it will be busy with the long group: the short one ends sooner here
-    assert cli.next_group([long, short], costs, set(), [(plant, 0.1)]) == short
+    assert schedule.next_group([long, short], costs, set(), [(plant, 0.1)]) == short
     # the other is busy for a while: the long group starts here now
-    assert cli.next_group([long, short], costs, set(), [(plant, 30.0)]) == long
+    assert schedule.next_group([long, short], costs, set(), [(plant, 30.0)]) == long
     # nobody busy: the idle worker takes the longest
-    assert cli.next_group([long, short], costs, set(), [(set(), 0.0)]) == long
-    assert cli.next_group([short, long], costs, set(plant), [(set(), 0.0)]) == long
+    assert schedule.next_group([long, short], costs, set(), [(set(), 0.0)]) == long
+    assert schedule.next_group([short, long], costs, set(plant), [(set(), 0.0)]) == long
 
 
 @pytest.mark.slow
-def test_run_all_batched_and_episode_by_episode_store_the_same_rows(tmp_path, load_script):
-    cli = load_script("leaderboard")
+def test_run_all_batched_and_episode_by_episode_store_the_same_rows(tmp_path):
+    from fuzzygym.leaderboard import schedule
+
     jobs = [
         ("fpd", "hpend-step", "paper", "nominal"),
         ("fpd", "hpend-step", "tuned", "nominal"),
@@ -689,7 +692,7 @@ def test_run_all_batched_and_episode_by_episode_store_the_same_rows(tmp_path, lo
     tables = []
     for reference in (True, False):
         with ResultStore(tmp_path / f"{reference}.db") as store:
-            seconds = cli.run_jobs(jobs, store, workers=2, progress=False, reference=reference)
+            seconds = schedule.run_jobs(jobs, store, workers=2, progress=False, reference=reference)
             tables.append(rows(store.query()))
     assert json.dumps(tables[0], sort_keys=True) == json.dumps(tables[1], sort_keys=True)
     assert len(tables[1]) == 4 and len(seconds) == 3 and {w for w, _ in seconds.values()} == {0, 1}

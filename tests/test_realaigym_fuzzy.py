@@ -388,17 +388,17 @@ def test_the_tuned_sets_beat_the_targets_on_their_boards(task):
     assert score == pytest.approx(RECORDED[task], abs=5e-9)
 
 
-def test_the_recheck_refuses_a_task_without_a_board(capsys, load_script):
-    recheck = load_script("realaigym_recheck")
+def test_the_recheck_refuses_a_task_without_a_board(capsys, command_module):
+    recheck = command_module("realaigym_recheck")
     assert recheck.main(["--task", "pendubot-swingup"]) == 2
     assert "task 'pendubot-swingup' is not a RealAIGym board task" in capsys.readouterr().err
     assert recheck.main(["--task", C1, "--params", "/nonexistent.yaml"]) == 2
     assert "'/nonexistent.yaml' does not exist" in capsys.readouterr().err
 
 
-def test_the_reference_plant_is_the_tasks_plant(load_script):
+def test_the_reference_plant_is_the_tasks_plant(command_module):
     """The re-check's independent plant gives our plant's derivative to rounding."""
-    recheck = load_script("realaigym_recheck")
+    recheck = command_module("realaigym_recheck")
     rng = np.random.default_rng(3)
     for task, (design, _) in recheck.BOARDS.items():
         spec = get_task(task)
@@ -412,8 +412,8 @@ def test_the_reference_plant_is_the_tasks_plant(load_script):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("task", TASKS)
-def test_the_tuned_sets_score_the_same_in_the_reference_simulation(task, load_script):
-    result = load_script("realaigym_recheck").recheck(task, "pendubot-fuzzy", tuned(task))
+def test_the_tuned_sets_score_the_same_in_the_reference_simulation(task, command_module):
+    result = command_module("realaigym_recheck").recheck(task, "pendubot-fuzzy", tuned(task))
     assert result["steps"] == {"fuzzygym": 5000, "reference": 5000}
     published = "reference, published rows" if task == A0 else "reference"
     assert result[published]["score"] >= TARGET[task]

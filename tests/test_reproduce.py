@@ -17,8 +17,8 @@ from fuzzygym.leaderboard import reproduction
 from fuzzygym.leaderboard.reproduction import common, seed001
 
 
-def test_one_cheap_figure_writes_a_png(tmp_path, load_script):
-    reproduce = load_script("reproduce")
+def test_one_cheap_figure_writes_a_png(tmp_path, command_module):
+    reproduce = command_module("reproduce")
     assert "000-fig4.8" in reproduce.FIGURES
     results = reproduce.run_figures(["000-fig4.8"], tmp_path, progress=False)
     png = tmp_path / "000-fig4.8.png"
@@ -46,8 +46,8 @@ def test_a_figure_name_cannot_be_registered_twice():
         common.figure("000-fig4.8", "again")(lambda out: {})
 
 
-def test_the_cli_lists_the_figures_and_refuses_unknown_ones(capsys, load_script):
-    reproduce = load_script("reproduce")
+def test_the_cli_lists_the_figures_and_refuses_unknown_ones(capsys, command_module):
+    reproduce = command_module("reproduce")
     assert reproduce.main(["--list"]) == 0
     listed = [line.split()[0] for line in capsys.readouterr().out.splitlines()]
     assert listed == list(reproduction.FIGURES)

@@ -27,10 +27,10 @@ def test_the_plan_names_every_shipped_fuzzy_set_but_the_board_tuned_ones():
         assert entry["failure_cost"] > 0 and "<=" in entry["constraint"]
 
 
-def test_validation_scores_each_world_as_its_own_episode(load_script):
+def test_validation_scores_each_world_as_its_own_episode(command_module):
     """The batched validation equals every validation world run alone through its own
     environment; its worlds are none of a study's."""
-    script = load_script("robust_retune")
+    script = command_module("robust_retune")
     task = get_task("hpend-step")
     result = script.validate({"task": "hpend-step", "controller": "fpd"}, {"paper": {}})
     worlds = drawn_suite(task, script.VALIDATION_WORLDS, script.VALIDATION_SEED)
@@ -48,8 +48,8 @@ def test_validation_scores_each_world_as_its_own_episode(load_script):
     assert result["paper"]["robustness"] == robustness_share(worlds, successes)["robustness"]
 
 
-def test_the_choice_prefers_robustness_then_the_headline_among_sets_that_beat_the_paper(load_script):
-    choose = load_script("robust_retune").choose
+def test_the_choice_prefers_robustness_then_the_headline_among_sets_that_beat_the_paper(command_module):
+    choose = command_module("robust_retune").choose
     paper = {"robustness": 0.9, "headline": 5.0}
     sets = {"a": {"robustness": 0.8, "headline": 4.0}, "b": {"robustness": 0.95, "headline": 6.0}}
     assert choose(sets, paper) == "a"  # b is more robust but slower than the paper set
@@ -68,18 +68,18 @@ def test_the_choice_prefers_robustness_then_the_headline_among_sets_that_beat_th
     )
 
 
-def test_a_set_outside_the_plan_is_refused(capsys, load_script):
+def test_a_set_outside_the_plan_is_refused(capsys, command_module):
     with pytest.raises(SystemExit):
-        load_script("robust_retune").main(["--only", "hpend-step/nope"])
+        command_module("robust_retune").main(["--only", "hpend-step/nope"])
     assert "--only 'hpend-step/nope' is not in" in capsys.readouterr().err
 
 
-def test_the_candidates_are_a_studys_cheapest_and_its_most_robust_feasible_trials(tmp_path, load_script):
+def test_the_candidates_are_a_studys_cheapest_and_its_most_robust_feasible_trials(tmp_path, command_module):
     """A cost that also weighs speed can rank the most robust sets low: they are validated too;
     a trial that breaks the study's constraint is never a candidate."""
     import optuna
 
-    script = load_script("robust_retune")
+    script = command_module("robust_retune")
     storage = f"sqlite:///{tmp_path / 'study.db'}"
     study = optuna.create_study(study_name="s", storage=storage)
     x = optuna.distributions.FloatDistribution(0.0, 100.0)
@@ -137,10 +137,10 @@ def _table(path: Path, rows: list[list[str]]) -> Path:
 HEAD = ["number", "state", "value_0", "metric:itae", "metric:robustness"]
 
 
-def test_a_rerun_on_another_cpu_reproduces_the_trials_when_only_last_bits_move(tmp_path, load_script):
+def test_a_rerun_on_another_cpu_reproduces_the_trials_when_only_last_bits_move(tmp_path, command_module):
     """--record-cost: a re-run holds the shipped trials when every state and share of successes
     is the same and the values lie within the tolerance; a metric's last bits may move."""
-    script = load_script("robust_retune")
+    script = command_module("robust_retune")
     shipped = _table(tmp_path / "s.csv", [HEAD, ["0", "COMPLETE", "80.78407892334221", "0.21662", "0.5"]])
     head = [*HEAD[:3], "periods", *HEAD[3:]]
     close = ["0", "COMPLETE", "80.78407892334216", "11117", "0.21663", "0.5"]
@@ -167,8 +167,8 @@ def test_a_chosen_set_is_the_shipped_one_to_its_last_bits():
     assert not same_parameters({**shipped, "kd2": 1.0}, shipped)[0]
 
 
-def test_the_periods_column_goes_into_the_shipped_table_and_nothing_else_changes(tmp_path, load_script):
-    script = load_script("robust_retune")
+def test_the_periods_column_goes_into_the_shipped_table_and_nothing_else_changes(tmp_path, command_module):
+    script = command_module("robust_retune")
     rows = [HEAD, ["0", "COMPLETE", "1.5", "0.25", "0.5"], ["1", "PRUNED", "9.0", "", ""]]
     shipped = _table(tmp_path / "s.csv", rows)
     head = [*HEAD[:3], "periods", *HEAD[3:]]
@@ -182,7 +182,7 @@ def test_the_periods_column_goes_into_the_shipped_table_and_nothing_else_changes
     assert shipped.read_text() == rerun.read_text()
 
 
-def test_what_made_a_set_sums_its_studies_and_choices_and_a_stage_is_kept_in_its_base(load_script):
+def test_what_made_a_set_sums_its_studies_and_choices_and_a_stage_is_kept_in_its_base(command_module):
     from fuzzygym.tuners.report import merge_making_cost
 
     record = {"trials": 500, "params": {"x": 1.0}}
@@ -199,7 +199,7 @@ def test_what_made_a_set_sums_its_studies_and_choices_and_a_stage_is_kept_in_its
     assert block["choice"] == {"simulated_periods": 5, "cpu_seconds": 0.5}
     again = merge_making_cost(made, [dict(studies[0], simulated_periods=11)])  # measured again: replaced
     assert again["making_cost"]["simulated_periods"] == 36 and len(again["making_cost"]["studies"]) == 2
-    script = load_script("robust_retune")
+    script = command_module("robust_retune")
     plan = yaml.safe_load((ROOT / "tuned" / "robust_plan.yaml").read_text())
     first, second = [e for e in plan if e["task"] == "pendubot-swingup"]
     assert script.stage_target(first, plan) == ROOT / second["base"]

@@ -54,17 +54,17 @@ def option_dests(parser: argparse.ArgumentParser) -> set[str]:
     return {a.dest for a in parser._actions if not isinstance(a, skip)}
 
 
-def commands(load_script):
+def commands(command_module):
     """Each command: (name, parser, its dataclasses, arguments its required options need, the
-    fields that are deliberately not options); ``load_script``: conftest's fixture."""
+    fields that are deliberately not options); ``command_module``: conftest's fixture."""
     from fuzzygym.baselines.optimize import OptimizeConfig
     from fuzzygym.baselines.train import TrainCommand, TrainConfig
     from fuzzygym.leaderboard.cli_config import SUBCOMMANDS, BoardOptions
     from fuzzygym.tuners.study import TuneConfig, TuneOutput
 
-    tune = load_script("tune").build_parser()
+    tune = command_module("tune").build_parser()
     yield "tune.py", tune, (TuneConfig, TuneOutput), [], {"progress"}
-    train = load_script("train_baseline").build_parser()
+    train = command_module("train_baseline").build_parser()
     not_options = {"overrides", "checkpoints", "run_dir", "score", "command", "train", "evaluations"}
     yield (
         "train_baseline.py",
@@ -73,7 +73,7 @@ def commands(load_script):
         ["--task", "x"],
         not_options,
     )
-    board = load_script("leaderboard").build_parser()
+    board = command_module("leaderboard").build_parser()
     yield "leaderboard.py", board, (BoardOptions,), [], set()
     required = {"evaluate": ["--task", "x", "--controller", "y"]}
     assert set(subparsers(board)) == set(SUBCOMMANDS)
@@ -81,11 +81,11 @@ def commands(load_script):
         yield f"leaderboard.py {name}", sub, (SUBCOMMANDS[name][0],), required.get(name, []), set()
 
 
-def test_every_option_is_a_field_with_the_fields_default(load_script):
+def test_every_option_is_a_field_with_the_fields_default(command_module):
     from fuzzygym.envs.cli_args import default_of, flag_of, options, values
 
     seen = []
-    for name, parser, classes, required, not_options in commands(load_script):
+    for name, parser, classes, required, not_options in commands(command_module):
         seen.append(name)
         fields = [f for cls in classes for f in options(cls)]
         everything = {f.name for cls in classes for f in dataclasses.fields(cls)}
@@ -109,13 +109,13 @@ def test_every_option_is_a_field_with_the_fields_default(load_script):
     assert len(seen) == 6
 
 
-def test_help_shows_the_dataclass_defaults(load_script):
+def test_help_shows_the_dataclass_defaults(command_module):
     from fuzzygym.tuners.study import TuneConfig
 
     assert TuneConfig().trials == 150  # README: `make tune` runs 150 trials
-    for name, parser, _, _, _ in commands(load_script):
+    for name, parser, _, _, _ in commands(command_module):
         text = parser.format_help()
         for action in parser._actions:
             if action.help and "%(default)s" in action.help:
                 assert f"(default: {action.default})" in " ".join(text.split()), (name, action.dest)
-    assert "(default: 150)" in load_script("tune").build_parser().format_help()
+    assert "(default: 150)" in command_module("tune").build_parser().format_help()

@@ -24,11 +24,11 @@ RTOL = 1e-6
 
 
 @pytest.mark.slow
-def test_the_shipped_dr106_fpid_study_repeats_its_first_two_batches(tmp_path, load_script):
+def test_the_shipped_dr106_fpid_study_repeats_its_first_two_batches(tmp_path, command_module):
     """The base set, TPE's 24 random start-up trials and one batch it asked with a constant
     liar: 50 trials, each on the nominal plant and 48 worlds, against the shipped table."""
     shipped = SHIPPED_TUNED_DIR / "dr106-step" / "fpid.yaml"
-    result = load_script("tuned_recheck").recheck(shipped, 50, RTOL, tmp_path)
+    result = command_module("tuned_recheck").recheck(shipped, 50, RTOL, tmp_path)
     # number, state, value_0, periods, its 13 parameters and 54 metrics
     assert result["rows"] == 50 and result["cells"] == 50 * 71
     assert result["matches"], result["beyond"]
@@ -56,8 +56,8 @@ def _tampered_copy(folder: Path, line: int, column: str, factor: float) -> str:
     return original
 
 
-def test_a_cell_that_differs_is_named_and_a_tolerance_admits_it(tmp_path, capsys, load_script):
-    script = load_script("tuned_recheck")
+def test_a_cell_that_differs_is_named_and_a_tolerance_admits_it(tmp_path, capsys, command_module):
+    script = command_module("tuned_recheck")
     original = _tampered_copy(tmp_path / "tuned", 4, "metric:itae", 1 + 1e-5)
     args = ["--tuned", str(tmp_path / "tuned"), "--only", "dr106-step/fpid", "--trials", "5"]
     assert script.main([*args, "--rtol", str(RTOL)]) == 1
@@ -69,8 +69,8 @@ def test_a_cell_that_differs_is_named_and_a_tolerance_admits_it(tmp_path, capsys
     assert result["differing"] == 1 and result["worst"] == pytest.approx(1e-5, rel=1e-3)
 
 
-def test_sets_without_a_trials_table_are_skipped_and_bad_input_is_named(tmp_path, capsys, load_script):
-    script = load_script("tuned_recheck")
+def test_sets_without_a_trials_table_are_skipped_and_bad_input_is_named(tmp_path, capsys, command_module):
+    script = command_module("tuned_recheck")
     unreadable, garbled = tmp_path / "unreadable", tmp_path / "garbled"
     (_shipped_copy(unreadable) / "fpid.yaml").write_text("task: [dr106-step\n")
     (_shipped_copy(garbled) / "fpid.yaml").write_text("command: python scripts/tune.py --trials many\n")
@@ -89,11 +89,11 @@ def test_sets_without_a_trials_table_are_skipped_and_bad_input_is_named(tmp_path
         assert message in capsys.readouterr().err
 
 
-def test_a_chain_of_studies_records_what_it_cost_in_the_sets_file(tmp_path, capsys, load_script):
+def test_a_chain_of_studies_records_what_it_cost_in_the_sets_file(tmp_path, capsys, command_module):
     """--record-cost on a set without a trials table: its tune.py command is re-run in a fresh
     folder and its periods and CPU-seconds go into the file, its comments kept; the top-level
     keys only where the re-run saved the shipped parameters."""
-    script = load_script("tuned_recheck")
+    script = command_module("tuned_recheck")
     folder = tmp_path / "tuned" / "hpend-step"
     folder.mkdir(parents=True)
     path = folder / "fpd.yaml"
