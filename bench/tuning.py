@@ -39,11 +39,9 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
 
     from fuzzygym import controllers
     from fuzzygym.envs import get_task
-    from fuzzygym.tuners import TuneConfig, rdb_batch, tune
-    from fuzzygym.tuners import optuna_internals as internals
+    from fuzzygym.tuners import TuneConfig, tune
     from fuzzygym.tuners.local_postgres import local_postgres, postgres_bin
     from fuzzygym.tuners.objective import Objective, draw_scenarios
-    from fuzzygym.tuners.storage import open_storage
 
     optuna.logging.set_verbosity(optuna.logging.ERROR)
     folder = Path(tempfile.mkdtemp(prefix="fuzzygym-bench-"))
@@ -209,6 +207,19 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
     Console(width=160).print(table)
 
     # 4. what a storage costs per trial, whatever the study does
+    storage_floor(folder)
+
+
+def storage_floor(folder) -> None:
+    """Per storage, what Optuna's own writes cost per trial with a trivial objective: the floor
+    under any study on that storage (:func:`bench_tune`'s fourth table)."""
+    import optuna
+    from optuna.trial import TrialState
+
+    from fuzzygym.tuners import optuna_internals as internals
+    from fuzzygym.tuners import rdb_batch
+    from fuzzygym.tuners.storage import open_storage
+
     floor = Table(title="Optuna's own cost per trial (13 parameters, a trivial objective)")
     for column in (
         "storage",

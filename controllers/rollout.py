@@ -200,13 +200,8 @@ def _run(
     task = task or controller.task
     n = controller.n
     seeds = [0] * n if seeds is None else [int(seed) for seed in seeds]
-    if len(seeds) != n:
-        raise ValueError(f"{len(seeds)} seeds for a batch of {n} copies")
-    if plant_params is not None and len(plant_params) != n:
-        raise ValueError(f"{len(plant_params)} plant parameter sets for a batch of {n} copies")
     starts = None if initial_states is None else np.asarray(initial_states)
-    if starts is not None and starts.shape[0] != n:
-        raise ValueError(f"{starts.shape[0]} initial states for a batch of {n} copies")
+    _check_per_copy(n, seeds, plant_params, starts, groups)
     checkpoints = checks.integer("checkpoints", checkpoints, 0)
     if on_checkpoint is not None and not callable(on_checkpoint):
         raise ValueError(f"on_checkpoint = {on_checkpoint!r} must be a function (partial_traces, k)")
@@ -214,8 +209,6 @@ def _run(
     every = max(1, task.horizon_steps // max(1, checkpoints))
     codes = None
     if groups is not None:
-        if len(groups) != n:
-            raise ValueError(f"{len(groups)} group labels for a batch of {n} copies")
         labels: dict[Hashable, int] = {}
         codes = np.array([labels.setdefault(label, len(labels)) for label in groups], dtype=np.int64)
     loop = _Loop(n, hook, every, codes, traced)
@@ -226,15 +219,7 @@ def _run(
     if perturbations.n != n:
         raise ValueError(f"perturbations for {perturbations.n} copies on a batch of {n} copies")
     perturbations.check_task(task)
-    params: list[Mapping[str, Any] | None] = list(plant_params) if plant_params is not None else [None] * n
-    for i, mismatch in enumerate(perturbations.params):
-        if mismatch:
-            if params[i]:
-                raise ValueError(
-                    f"copy {i} has plant parameters both from plant_params ({dict(params[i] or {})!r})"
-                    f" and from its perturbation ({mismatch!r}); give them in one place"
-                )
-            params[i] = mismatch
+    params = _with_mismatches(n, plant_params, perturbations)
     engine_groups = perturbations.engine_groups()
     if len(engine_groups) == 1 and not engine_groups[0][0]:
         return loop.run(controller, seeds, task, params, starts, perturbations, np.arange(n))
@@ -253,6 +238,34 @@ def _run(
         for i, trace in zip(copies, group_traces):
             traces[int(i)] = trace
     return [trace for trace in traces if trace is not None]
+
+
+def _check_per_copy(n: int, seeds, plant_params, starts, groups) -> None:
+    """``ValueError`` unless every per-copy argument has one entry per copy."""
+    if len(seeds) != n:
+        raise ValueError(f"{len(seeds)} seeds for a batch of {n} copies")
+    if plant_params is not None and len(plant_params) != n:
+        raise ValueError(f"{len(plant_params)} plant parameter sets for a batch of {n} copies")
+    if starts is not None and starts.shape[0] != n:
+        raise ValueError(f"{starts.shape[0]} initial states for a batch of {n} copies")
+    if groups is not None and len(groups) != n:
+        raise ValueError(f"{len(groups)} group labels for a batch of {n} copies")
+
+
+def _with_mismatches(
+    n: int, plant_params: Sequence[Mapping[str, Any] | None] | None, perturbations: BatchPerturbations
+) -> list[Mapping[str, Any] | None]:
+    """Each copy's plant parameters: ``plant_params``' or its perturbation's mismatch, never both."""
+    params: list[Mapping[str, Any] | None] = list(plant_params) if plant_params is not None else [None] * n
+    for i, mismatch in enumerate(perturbations.params):
+        if mismatch:
+            if params[i]:
+                raise ValueError(
+                    f"copy {i} has plant parameters both from plant_params ({dict(params[i] or {})!r})"
+                    f" and from its perturbation ({mismatch!r}); give them in one place"
+                )
+            params[i] = mismatch
+    return params
 
 
 def plant_arrays(task: TaskSpec, plant_params: Sequence[Mapping[str, Any] | None]) -> np.ndarray:
@@ -327,6 +340,82 @@ def _flush(rows, first, count, buffers, logs):  # pragma: no cover - compiled
             rewards[i, step - 1] = brw[s, i]
 
 
+def _simulator(controller, seeds, task, plant_params, initial_states, perturbations) -> TaskSimulator:
+    """The simulator of ``controller``'s copies at their starts, the controller and the
+    perturbations reset (:meth:`_Loop.run`'s arguments)."""
+    n = controller.n
+    sim = TaskSimulator(task, n)
+    if plant_params is not None:
+        sim.params[:] = plant_arrays(task, plant_params)
+    if perturbations is not None:
+        perturbations.reset(seeds, task.horizon_steps)
+        sim.torque_limits[:] = perturbations.torque_limits(sim.torque_limits)
+    if initial_states is None:
+        drawn: dict[int, np.ndarray] = {}  # equal seeds draw equal starts
+        for seed in seeds:
+            if seed not in drawn:
+                drawn[seed] = sim.sample_initial_state(seeding.np_random(seed)[0])
+        starts = np.array([drawn[seed] for seed in seeds])
+        if perturbations is not None:
+            starts = perturbations.start(starts)
+            for i in perturbations.spread_rows:
+                starts[i] = sim.check_state(starts[i])  # as the environment checks options["state"]
+    else:
+        starts = np.array([sim.check_state(state) for state in initial_states])
+    controller.reset(seeds)
+    sim.set_state(np.arange(n), starts)
+    return sim
+
+
+def _logs(
+    sim: TaskSimulator, n_log: int, steps: int
+) -> tuple[tuple[np.ndarray, ...], tuple[np.ndarray, ...]]:
+    """The logs of the ``n_log`` traced copies, copy-major (a copy's trace is a contiguous slice
+    of each: times, states, references, torques, rewards), their first sample filled, and the
+    chunk buffers a step is recorded into before :func:`_flush` moves it."""
+    d, m = sim.task.n_dof, sim.task.plant_model.n_actuated
+    times = np.empty((n_log, steps + 1))
+    states = np.empty((n_log, steps + 1, sim.state.shape[1]))
+    refs = np.empty((n_log, steps + 1, d))
+    torques = np.empty((n_log, steps, m))
+    rewards = np.empty((n_log, steps))
+    times[:, 0], states[:, 0] = sim.time[:n_log], sim.state[:n_log]
+    refs[:, 0] = sim.obs[:n_log, 2 * d : 3 * d]
+    chunk = min(CHUNK, steps) if n_log > 0 else 1
+    buffers = (
+        np.empty((chunk, n_log)),
+        np.empty((chunk, n_log, states.shape[2])),
+        np.empty((chunk, n_log, d)),
+        np.empty((chunk, n_log, m)),
+        np.empty((chunk, n_log)),
+    )
+    return (times, states, refs, torques, rewards), buffers
+
+
+def _observe(sim: TaskSimulator, rows: np.ndarray, pert: BatchPerturbations | None, step: int, n: int):
+    """What the running copies ``rows`` observe (through their perturbations)."""
+    if rows.size == n:
+        return sim.obs.copy() if pert is None else pert.observe(sim.obs, sim.state, step)
+    obs = sim.obs[rows]
+    return obs if pert is None else pert.observe(obs, sim.state[rows], step)
+
+
+def _act_held(ctrl: BatchController, held: np.ndarray, obs: np.ndarray, rows: np.ndarray):
+    """A controller that acts on every copy (no ``per_copy``): the ended copies' last observations
+    held, its running rows' torques."""
+    held[rows] = obs
+    return ctrl.act(held)[rows]
+
+
+def _group_stops(sim: TaskSimulator, rows: np.ndarray, ended: np.ndarray, codes: np.ndarray, everyone: bool):
+    """The running copies of a group one of whose copies diverged this step, or ``None``."""
+    diverged = sim.diverged if everyone else sim.diverged[rows]
+    if not diverged.any():
+        return None
+    row_codes = codes[rows]
+    return np.isin(row_codes, row_codes[diverged]) & ~ended
+
+
 class _Loop:
     """The closed loop of :func:`run_batch` on one simulator, with the batch-wide settings:
     ``n`` copies in all, the checkpoint hook and its period, the group codes (or ``None``), and
@@ -353,49 +442,15 @@ class _Loop:
         copies' indices in the whole batch (what the hook sees and returns). The arguments are
         :func:`run_batch`'s, checked there."""
         n = controller.n
-        sim = TaskSimulator(task, n)
-        if plant_params is not None:
-            sim.params[:] = plant_arrays(task, plant_params)
-        if perturbations is not None:
-            perturbations.reset(seeds, task.horizon_steps)
-            sim.torque_limits[:] = perturbations.torque_limits(sim.torque_limits)
-        if initial_states is None:
-            drawn: dict[int, np.ndarray] = {}  # equal seeds draw equal starts
-            for seed in seeds:
-                if seed not in drawn:
-                    drawn[seed] = sim.sample_initial_state(seeding.np_random(seed)[0])
-            starts = np.array([drawn[seed] for seed in seeds])
-            if perturbations is not None:
-                starts = perturbations.start(starts)
-                for i in perturbations.spread_rows:
-                    starts[i] = sim.check_state(starts[i])  # as the environment checks options["state"]
-        else:
-            starts = np.array([sim.check_state(state) for state in initial_states])
-        controller.reset(seeds)
-        sim.set_state(np.arange(n), starts)
-
-        d, m, steps = task.n_dof, task.plant_model.n_actuated, task.horizon_steps
+        sim = _simulator(controller, seeds, task, plant_params, initial_states, perturbations)
+        m, steps = task.plant_model.n_actuated, task.horizon_steps
         limits = sim.torque_limits
-        # The logs of the traced copies, copy-major: a copy's trace is a contiguous slice of each.
         # ``copies`` increase, so this simulator's traced copies are its first ``n_log``.
         n_log = int(np.searchsorted(copies, self.traced))
         log = n_log > 0
-        times = np.empty((n_log, steps + 1))
-        states = np.empty((n_log, steps + 1, sim.state.shape[1]))
-        refs = np.empty((n_log, steps + 1, d))
-        torques = np.empty((n_log, steps, m))
-        rewards = np.empty((n_log, steps))
-        times[:, 0], states[:, 0] = sim.time[:n_log], sim.state[:n_log]
-        refs[:, 0] = sim.obs[:n_log, 2 * d : 3 * d]
-        logs = (times, states, refs, torques, rewards)
-        chunk = min(CHUNK, steps) if log else 1
-        buffers = (
-            np.empty((chunk, n_log)),
-            np.empty((chunk, n_log, states.shape[2])),
-            np.empty((chunk, n_log, d)),
-            np.empty((chunk, n_log, m)),
-            np.empty((chunk, n_log)),
-        )
+        logs, buffers = _logs(sim, n_log, steps)
+        times, states, refs, torques, rewards = logs
+        chunk = buffers[0].shape[0]
         first = 1  # the first step in the buffers; chunk_rows: the copies running at it
         lengths = np.full(n, steps, dtype=np.int64)
         stopped = np.zeros(n, dtype=np.bool_)
@@ -412,25 +467,19 @@ class _Loop:
         compact = type(controller).per_copy is not None  # else it acts on every row, as before
         held = sim.obs.copy() if not compact else None  # such a controller's observations
         step = 0
-        obs = sim.obs.copy() if pert is None else pert.observe(sim.obs, sim.state, step)
+        obs = _observe(sim, rows, pert, step, n)
         chunk_rows = logged
         while rows.size:
             everyone = rows.size == n
-            if held is None:
-                torque = ctrl.act(obs)
-            else:
-                held[rows] = obs
-                torque = ctrl.act(held)[rows]
-            torque = np.asarray(torque, dtype=np.float64)
+            torque = np.asarray(
+                ctrl.act(obs) if held is None else _act_held(ctrl, held, obs, rows), dtype=np.float64
+            )
             if pert is None:
                 _commands(torque, limits, rows, rows, actions)
             else:
                 _commands(torque, limits, rows, positions[: rows.size], commanded)
                 acted = pert.act(commanded[: rows.size], step)
-                if everyone:
-                    actions[:] = acted
-                else:
-                    actions[rows] = acted
+                actions[slice(None) if everyone else rows] = acted
             sim.step(actions, active)
             step += 1
             if log:
@@ -442,12 +491,7 @@ class _Loop:
             if log and (step - first + 1 == chunk or checkpoint):
                 _flush(chunk_rows, first, step - first + 1, buffers, logs)
                 first, chunk_rows = step + 1, logged
-            stop = None
-            if codes is not None:
-                diverged = sim.diverged if everyone else sim.diverged[rows]
-                if diverged.any():
-                    row_codes = codes[rows]
-                    stop = np.isin(row_codes, row_codes[diverged]) & ~ended
+            stop = _group_stops(sim, rows, ended, codes, everyone) if codes is not None else None
             if checkpoint:
                 running = ~ended if stop is None else ~(ended | stop)
                 if running.any():
@@ -470,12 +514,7 @@ class _Loop:
                     ctrl = ctrl.take(keep)
                 if pert is not None:
                     pert = pert.take(keep)
-            if rows.size == n:
-                obs = sim.obs.copy() if pert is None else pert.observe(sim.obs, sim.state, step)
-            else:
-                obs = sim.obs[rows]
-                if pert is not None:
-                    obs = pert.observe(obs, sim.state[rows], step)
+            obs = _observe(sim, rows, pert, step, n)
         if log and first <= step:
             _flush(chunk_rows, first, step - first + 1, buffers, logs)
         ends: list[EpisodeTrace | EpisodeEnd] = [

@@ -175,26 +175,12 @@ def apply_actions(config, active, actions, torque_limits, torque, action_cost):
 
 
 @njit(inline="always", cache=True, error_model="numpy")
-def finish_step(
-    config,
-    active,
-    t,
-    x,
-    steps,
-    obs,
-    reward,
-    diverged,
-    left,
-    truncated,
-    in_goal,
-    goal_since,
-    success,
-    action_cost,
-):
+def finish_step(config, active, t, x, steps, obs, reward, flags, goal_since, action_cost):
     """The part of a step after the physics, for every engine: with the new states ``x``
     ``(N, n_state)`` in place, advance time by the record's ``dt`` (s) and compute reward, goal,
     success, divergence, leaving the region, truncation and the observation of every active
     copy (the reward of :func:`fuzzygym.envs.task_docs.render_task`, "Rewards")."""
+    diverged, left, truncated, in_goal, success = flags  # the per-copy flags (N,) bool
     c = config[0]
     dt, horizon_steps, hold_time, bonus, penalty = c.dt, c.horizon_steps, c.hold_time, c.bonus, c.penalty
     wrap, w_pos, inv_reach, pos_bound, vel_bound = c.wrap, c.w_pos, c.inv_reach, c.pos_bound, c.vel_bound
@@ -247,45 +233,14 @@ _integrate = unbound("_integrate")  # RK4 for the plant: bound per plant by step
 
 
 def _step(
-    config,
-    active,
-    t,
-    x,
-    steps,
-    actions,
-    torque_limits,
-    params,
-    obs,
-    reward,
-    diverged,
-    left,
-    truncated,
-    in_goal,
-    goal_since,
-    success,
-    torque,
+    config, active, t, x, steps, actions, torque_limits, params, obs, reward, flags, goal_since, torque
 ):  # pragma: no cover - compiled
     """The analytic engine's whole step (:func:`step_kernel`), with ``_integrate`` bound."""
     action_cost = np.zeros(x.shape[0])
     if not apply_actions(config, active, actions, torque_limits, torque, action_cost):
         return False
     _integrate(active, t, x, torque, params, config[0].h, config[0].substeps)
-    finish_step(
-        config,
-        active,
-        t,
-        x,
-        steps,
-        obs,
-        reward,
-        diverged,
-        left,
-        truncated,
-        in_goal,
-        goal_since,
-        success,
-        action_cost,
-    )
+    finish_step(config, active, t, x, steps, obs, reward, flags, goal_since, action_cost)
     return True
 
 
@@ -358,6 +313,8 @@ class TaskSimulator:
         self.truncated = np.zeros(n_env, dtype=np.bool_)
         self.in_goal = np.zeros(n_env, dtype=np.bool_)
         self.success = np.zeros(n_env, dtype=np.bool_)
+        # one argument of the compiled step (its arrays, written in place, stay these)
+        self.flags = (self.diverged, self.left_region, self.truncated, self.in_goal, self.success)
         self.goal_since = np.full(n_env, np.nan)
         self.torque = np.zeros((n_env, m))
         self.torque_limits = np.tile(np.asarray(task.torque_limit, dtype=np.float64), (n_env, 1))
@@ -462,12 +419,8 @@ class TaskSimulator:
                 self.params,
                 self.obs,
                 self.reward,
-                self.diverged,
-                self.left_region,
-                self.truncated,
-                self.in_goal,
+                self.flags,
                 self.goal_since,
-                self.success,
                 self.torque,
             )
         else:
@@ -494,12 +447,8 @@ class TaskSimulator:
             self.steps,
             self.obs,
             self.reward,
-            self.diverged,
-            self.left_region,
-            self.truncated,
-            self.in_goal,
+            self.flags,
             self.goal_since,
-            self.success,
             cost,
         )
         return True

@@ -238,7 +238,32 @@ class TaskSpec:
 
     def validate(self) -> None:
         """Raise ``ValueError`` naming the first setting that is outside its meaning."""
+        self._validate_times()
+        self._validate_periods()
+        self._validate_annotations()
+        why = "RK4 substeps per control period"
+        checks.integer("substeps", self.substeps, 1, MAX_SUBSTEPS, why)
+        if not self.control_period / self.substeps > 0:
+            raise ValueError(
+                f"control_period / substeps = {self.control_period!r} / {self.substeps} underflows to"
+                " a zero RK4 step; use a longer control_period or fewer substeps"
+            )
+        self._validate_per_joint()
+        self._validate_reward()
+        if np.any(np.asarray(self.torque_limit) <= 0) or not np.all(
+            np.isfinite(np.asarray(self.torque_limit))
+        ):
+            raise ValueError(f"torque_limit = {self.torque_limit!r} must be finite and > 0")
+        self._validate_start()
         plant = self.plant_model
+        if len(self.reference.offset) != plant.n_dof:
+            raise ValueError(
+                f"reference has {len(self.reference.offset)} joints; {plant.name} has {plant.n_dof}"
+            )
+        self.plant_params()
+        self._validate_engine()
+
+    def _validate_times(self) -> None:
         for name in ("horizon", "control_period", "hold_time"):
             value = getattr(self, name)
             if not checks.is_real(value):
@@ -249,7 +274,9 @@ class TaskSpec:
             raise ValueError(
                 f"control_period = {self.control_period} is longer than horizon = {self.horizon}"
             )
-        self._validate_periods()
+
+    def _validate_annotations(self) -> None:
+        """The registry's data for the reports: figures, notes, peer scores."""
         for figure in self.figures:
             if not isinstance(figure, TaskFigure) or figure.kind not in FIGURE_KINDS or not figure.caption:
                 raise ValueError(
@@ -260,13 +287,11 @@ class TaskSpec:
                 raise ValueError(f"{name} = {getattr(self, name)!r} must be a string")
         if not isinstance(self.peer_scores, tuple) or not set(self.peer_scores) <= set(PEER_SCORES):
             raise ValueError(f"peer_scores = {self.peer_scores!r} must be a tuple of names in {PEER_SCORES}")
-        why = "RK4 substeps per control period"
-        checks.integer("substeps", self.substeps, 1, MAX_SUBSTEPS, why)
-        if not self.control_period / self.substeps > 0:
-            raise ValueError(
-                f"control_period / substeps = {self.control_period!r} / {self.substeps} underflows to"
-                " a zero RK4 step; use a longer control_period or fewer substeps"
-            )
+
+    def _validate_per_joint(self) -> None:
+        """Each per-state, per-actuator and per-joint setting has one entry each, finite or
+        non-negative as it means."""
+        plant = self.plant_model
         lengths = {
             "initial_state": plant.n_state,
             "initial_spread": plant.n_state,
@@ -295,18 +320,6 @@ class TaskSpec:
                 and (not np.all(np.isfinite(array) | (array == np.inf)) or np.any(array < 0))
             ):
                 raise ValueError(f"{name} = {value!r} must be non-negative")
-        self._validate_reward()
-        if np.any(np.asarray(self.torque_limit) <= 0) or not np.all(
-            np.isfinite(np.asarray(self.torque_limit))
-        ):
-            raise ValueError(f"torque_limit = {self.torque_limit!r} must be finite and > 0")
-        self._validate_start()
-        if len(self.reference.offset) != plant.n_dof:
-            raise ValueError(
-                f"reference has {len(self.reference.offset)} joints; {plant.name} has {plant.n_dof}"
-            )
-        self.plant_params()
-        self._validate_engine()
 
     def _validate_reward(self) -> None:
         """The reward needs a positive sum of position weights; a termination region must hold

@@ -333,41 +333,83 @@ def _stacked_metrics(
     Each step mirrors the single-trace function it stands for on ``(T+1, N, ...)`` arrays
     (samples on axis 0 as there, traces on axis 1), each metric ``(N, joints)``."""
     n, d = len(traces), traces[0].reference.shape[1]
-    time = _samples([trace.time for trace in traces])  # (T+1, N)
-    steps = len(time) - 1
-    dt = (time[1] - time[0])[:, None]
-    columns = np.arange(n)
+    clock = _Clock(_samples([trace.time for trace in traces]))  # (T+1, N)
     values: dict[str, np.ndarray] = {}
 
     goal = {"swingup_time", "closest_approach"} & wanted
     on_error = wanted & {"iae", "ise", "itae", "settling_time", "steady_state_error"} or goal
     on_step = wanted & {"overshoot", "rise_time", "settling_time"}
-    if on_error or on_step:
-        position = _samples([trace.state[:, :d] for trace in traces])
-    if on_error:  # wrapped_error
+    position = _samples([trace.state[:, :d] for trace in traces]) if on_error or on_step else None
+    absolute = None
+    if on_error:
+        assert position is not None
         reference = _samples([trace.reference for trace in traces])
         last_reference = reference[-1]
-        # into the references where neither they nor the positions are read again
-        error = np.subtract(position, reference, out=None if on_step else reference)
-        for j, wrap in enumerate(task.wrap or ()):
-            if wrap:
-                error[:, :, j] = wrap_angle(error[:, :, j])
-        if "ise" in wanted:
-            values["ise"] = _over_samples(np.sum, (error**2)[1:]) * dt
-        absolute = np.abs(error, out=error)
-        if "iae" in wanted:
-            values["iae"] = _over_samples(np.sum, absolute[1:]) * dt
-        if "itae" in wanted:
-            weighted = np.empty_like(absolute[1:])
-            for j in range(d):  # joint by joint: broadcast on the last axis makes numpy's loops short
-                np.multiply(time[1:], absolute[1:, :, j], out=weighted[:, :, j])
-            values["itae"] = _over_samples(np.sum, weighted) * dt
+        absolute = _error_metrics(position, reference, bool(on_step), task, clock, wanted, values)
     elif on_step:
         last_reference = np.stack([trace.reference[-1] for trace in traces])
+    if on_step:
+        assert position is not None
+        _step_metrics(position, last_reference, absolute, clock, wanted, values)
+    if wanted & set(PER_ACTUATOR):
+        _torque_metrics(_samples([trace.torque for trace in traces]), clock, wanted, values)
 
-    if on_step:  # _step_sizes
-        start = position[0]
-        step = last_reference - start
+    flags = {
+        "success": [t.success for t in traces],
+        "diverged": [t.diverged for t in traces],
+        "left_region": left_region,
+    }
+    scalars = {name: np.array(flags[name], dtype=np.float64) for name in flags if name in wanted}
+    if goal:
+        assert absolute is not None
+        velocity = np.abs(_samples([trace.state[:, d : 2 * d] for trace in traces]))
+        _goal_metrics(absolute, velocity, task, clock, wanted, scalars)
+    return _rows(n, values, scalars)
+
+
+@dataclasses.dataclass
+class _Clock:
+    """The sample times ``(T+1, N)`` of stacked traces, with what the metrics read of them."""
+
+    time: np.ndarray
+
+    def __post_init__(self) -> None:
+        self.steps = len(self.time) - 1
+        self.dt = (self.time[1] - self.time[0])[:, None]
+        self.columns = np.arange(self.time.shape[1])
+
+
+def _error_metrics(position, reference, keep_position, task, clock, wanted, values) -> np.ndarray:
+    """``wrapped_error``'s |e| ``(T+1, N, d)`` and the metrics of it alone (ISE, IAE, ITAE, the
+    steady-state error); into ``reference``'s memory unless the positions are read again."""
+    time, dt = clock.time, clock.dt
+    error = np.subtract(position, reference, out=None if keep_position else reference)
+    for j, wrap in enumerate(task.wrap or ()):
+        if wrap:
+            error[:, :, j] = wrap_angle(error[:, :, j])
+    if "ise" in wanted:
+        values["ise"] = _over_samples(np.sum, (error**2)[1:]) * dt
+    absolute = np.abs(error, out=error)
+    if "iae" in wanted:
+        values["iae"] = _over_samples(np.sum, absolute[1:]) * dt
+    if "itae" in wanted:
+        weighted = np.empty_like(absolute[1:])
+        for j in range(
+            absolute.shape[2]
+        ):  # joint by joint: broadcast on the last axis makes numpy's loops short
+            np.multiply(time[1:], absolute[1:, :, j], out=weighted[:, :, j])
+        values["itae"] = _over_samples(np.sum, weighted) * dt
+    if "steady_state_error" in wanted:
+        count = max(1, int(round(STEADY_STATE_FRACTION * clock.steps)))
+        values["steady_state_error"] = _over_samples(np.mean, absolute[-count:])
+    return absolute
+
+
+def _step_metrics(position, last_reference, absolute, clock, wanted, values) -> None:
+    """``_step_sizes`` and the step response's overshoot, rise and settling times."""
+    time, columns, steps = clock.time, clock.columns, clock.steps
+    start = position[0]
+    step = last_reference - start
     if wanted & {"overshoot", "rise_time"}:
         with np.errstate(divide="ignore", invalid="ignore"):
             progress = (position - start) / step
@@ -385,32 +427,28 @@ def _stacked_metrics(
         last = _last(outside)
         settled = np.where(last < steps, time[np.minimum(last + 1, steps), columns[:, None]], np.nan)
         values["settling_time"] = np.where(outside.any(axis=0), settled, 0.0)
-    if "steady_state_error" in wanted:
-        count = max(1, int(round(STEADY_STATE_FRACTION * steps)))
-        values["steady_state_error"] = _over_samples(np.mean, absolute[-count:])
 
-    if wanted & set(PER_ACTUATOR):
-        torque = _samples([trace.torque for trace in traces])  # (T, N, n_act)
-        if "effort" in wanted:
-            values["effort"] = _over_samples(np.sum, torque**2) * dt
-        if "peak_torque" in wanted:
-            values["peak_torque"] = np.abs(torque).max(axis=0)
-        if "smoothness" in wanted:
-            smooth = (
-                _over_samples(np.std, np.diff(torque, axis=0)) if steps >= 2 else np.zeros(torque.shape[1:])
-            )
-            values["smoothness"] = smooth
 
-    flags = {
-        "success": [t.success for t in traces],
-        "diverged": [t.diverged for t in traces],
-        "left_region": left_region,
-    }
-    scalars = {name: np.array(flags[name], dtype=np.float64) for name in flags if name in wanted}
-    if goal:  # joint by joint (the reductions over joints as elementwise ones, which numpy runs faster)
-        velocity = np.abs(_samples([trace.state[:, d : 2 * d] for trace in traces]))
-        tolerance = np.asarray(task.goal_position_tolerance)
-        velocity_tolerance = np.asarray(task.goal_velocity_tolerance, dtype=np.float64)
+def _torque_metrics(torque, clock, wanted, values) -> None:
+    """Effort, peak torque and smoothness of the torques ``(T, N, n_act)``."""
+    if "effort" in wanted:
+        values["effort"] = _over_samples(np.sum, torque**2) * clock.dt
+    if "peak_torque" in wanted:
+        values["peak_torque"] = np.abs(torque).max(axis=0)
+    if "smoothness" in wanted:
+        smooth = (
+            _over_samples(np.std, np.diff(torque, axis=0)) if clock.steps >= 2 else np.zeros(torque.shape[1:])
+        )
+        values["smoothness"] = smooth
+
+
+def _goal_metrics(absolute, velocity, task, clock, wanted, scalars) -> None:
+    """``in_goal``'s swing-up time and the closest approach, joint by joint (the reductions over
+    joints as elementwise ones, which numpy runs faster)."""
+    time, columns, steps = clock.time, clock.columns, clock.steps
+    d = absolute.shape[2]
+    tolerance = np.asarray(task.goal_position_tolerance)
+    velocity_tolerance = np.asarray(task.goal_velocity_tolerance, dtype=np.float64)
     if "swingup_time" in wanted:  # in_goal
         inside = np.ones(time.shape, dtype=bool)
         for j in range(d):
@@ -426,7 +464,6 @@ def _stacked_metrics(
             velocity[:, :, j] / velocity_tolerance[j] for j in range(d) if np.isfinite(velocity_tolerance[j])
         ]
         scalars["closest_approach"] = functools.reduce(np.maximum, distances).min(axis=0)
-    return _rows(n, values, scalars)
 
 
 def _rows(n: int, values: dict[str, np.ndarray], scalars: dict[str, np.ndarray]) -> list[dict[str, float]]:

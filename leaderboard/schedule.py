@@ -163,7 +163,7 @@ def run_jobs(
     jobs' order, through a spawn pool's ``imap_unordered``."""
     from tqdm import tqdm
 
-    from fuzzygym.leaderboard.protocol import evaluate_group, run_all_worker
+    from fuzzygym.leaderboard.protocol import evaluate_group
 
     bar = tqdm(total=len(jobs), desc="evaluations", disable=not progress)
     seconds: dict[Group, tuple[int, float]] = {}
@@ -187,80 +187,97 @@ def run_jobs(
             done(*evaluate_group(group))
         bar.close()
         return seconds
-    import multiprocessing
-    from multiprocessing.connection import Connection, wait
+    pool = _Workers(min(workers, len(groups)), groups, costs)
+    try:
+        pool.run(done)
+    finally:
+        pool.close()
+        bar.close()
+    return seconds
 
-    context = multiprocessing.get_context("spawn")
-    pipes, processes = [], []
-    setups: list[set[str]] = []
-    for _ in range(min(workers, len(groups))):
-        parent, child = context.Pipe()
-        process = context.Process(target=run_all_worker, args=(child,), daemon=True)
-        process.start()
-        child.close()
-        pipes.append(parent)
-        processes.append(process)
-        setups.append(set())
-    remaining = list(groups)
-    busy: dict[int, tuple[Group, float]] = {}  # worker -> its group and when it was sent
 
-    def hand_out(k: int, group: Group | None) -> bool:
+class _Workers:
+    """run-all's worker processes and the plan that hands them groups (:func:`run_jobs`)."""
+
+    def __init__(self, n: int, groups: list[Group], costs: dict[Group, float]):
+        import multiprocessing
+
+        from fuzzygym.leaderboard.protocol import run_all_worker
+
+        context = multiprocessing.get_context("spawn")
+        self.costs, self.remaining = costs, list(groups)
+        self.pipes: list[Any] = []
+        self.processes: list[Any] = []
+        self.setups: list[set[str]] = []
+        self.busy: dict[int, tuple[Group, float]] = {}  # worker -> its group and when it was sent
+        for _ in range(n):
+            parent, child = context.Pipe()
+            process = context.Process(target=run_all_worker, args=(child,), daemon=True)
+            process.start()
+            child.close()
+            self.pipes.append(parent)
+            self.processes.append(process)
+            self.setups.append(set())
+
+    def hand_out(self, k: int, group: Group | None) -> bool:
         if group is None:
             return False
-        remaining.remove(group)
-        setups[k].update(needs(group))
-        pipes[k].send(group)
-        busy[k] = (group, time.perf_counter())
+        self.remaining.remove(group)
+        self.setups[k].update(needs(group))
+        self.pipes[k].send(group)
+        self.busy[k] = (group, time.perf_counter())
         return True
 
-    def left(j: int) -> float:
+    def left(self, j: int) -> float:
         """The estimated seconds left of worker ``j``'s group (0 if it is idle)."""
-        if j not in busy:
+        if j not in self.busy:
             return 0.0
-        group, sent = busy[j]
-        return max(0.0, costs[group] - (time.perf_counter() - sent))
+        group, sent = self.busy[j]
+        return max(0.0, self.costs[group] - (time.perf_counter() - sent))
 
-    def offer() -> None:
+    def offer(self) -> None:
         """Hand the idle workers what the plan gives them, until it gives them nothing."""
         handed = True
-        while handed and remaining:
+        while handed and self.remaining:
             handed = False
-            for k in range(len(pipes)):
-                if k in busy or not remaining:
+            for k in range(len(self.pipes)):
+                if k in self.busy or not self.remaining:
                     continue
-                others = [(setups[j], left(j)) for j in range(len(pipes)) if j != k]
-                handed |= hand_out(k, next_group(remaining, costs, setups[k], others))
-        if remaining and not busy:  # the plan always gives an idle worker a group; never hang
-            hand_out(0, max(remaining, key=lambda g: costs[g]))
+                others = [(self.setups[j], self.left(j)) for j in range(len(self.pipes)) if j != k]
+                handed |= self.hand_out(k, next_group(self.remaining, self.costs, self.setups[k], others))
+        if self.remaining and not self.busy:  # the plan always gives an idle worker a group; never hang
+            self.hand_out(0, max(self.remaining, key=lambda g: self.costs[g]))
 
-    try:
-        offer()
-        while busy:
-            for ready in wait([pipes[k] for k in busy]):
+    def run(self, done) -> None:
+        """Until every group is evaluated: offer, wait for a worker, ``done(...)`` its result."""
+        from multiprocessing.connection import Connection, wait
+
+        self.offer()
+        while self.busy:
+            for ready in wait([self.pipes[k] for k in self.busy]):
                 connection = cast(Connection, ready)
-                k = pipes.index(connection)
+                k = self.pipes.index(connection)
                 try:
                     ok, result = cast(tuple[bool, Any], connection.recv())
                 except (EOFError, OSError):
-                    raise RuntimeError(f"a run-all worker died evaluating {busy[k][0]}") from None
-                del busy[k]
+                    raise RuntimeError(f"a run-all worker died evaluating {self.busy[k][0]}") from None
+                del self.busy[k]
                 if not ok:
                     raise result
                 group, records, wall, plotted = result
                 done(group, records, wall, plotted, k)
-            offer()
-    finally:
-        for connection in pipes:
+            self.offer()
+
+    def close(self) -> None:
+        for connection in self.pipes:
             try:
                 connection.send(None)
             except (BrokenPipeError, OSError):
                 pass
-        for process in processes:
+        for process in self.processes:
             process.join(timeout=10)
             if process.is_alive():
                 process.terminate()
-        bar.close()
-    return seconds
 
 
 def _run_reference(jobs, store, workers: int, bar) -> None:

@@ -330,6 +330,17 @@ class TuneConfig:
         searched = {p.name for p in parameters}
         fixed = {k: v for k, v in base.params.items() if k not in searched}
         costs = [Cost.parse(text, task) for text in self.cost_texts()]
+        self._validate_sampler(costs)
+        self._validate_run()
+        self._validate_worlds()
+        if self.workers > 1 and is_memory(self.storage):
+            raise ValueError(
+                f"storage {self.storage!r} lives in one process: workers = {self.workers} needs a file"
+                " (SQLite or journal:) or a server storage"
+            )
+        return task, parameters, fixed, costs
+
+    def _validate_sampler(self, costs: Sequence[Cost]) -> None:
         constraints = self.parsed_constraints()
         if self.sampler not in SAMPLERS:
             raise ValueError(f"sampler {self.sampler!r}; choose one of {list(SAMPLERS)}")
@@ -337,6 +348,15 @@ class TuneConfig:
             raise ValueError(f"constraints need the tpe or gp sampler, not {self.sampler!r}")
         if len(costs) > 1 and self.sampler != "tpe":
             raise ValueError("multi-objective studies use NSGA-II; leave --sampler at its default")
+        if self.population is not None:
+            checks.integer("population", self.population, 2)
+            if len(costs) < 2:
+                raise ValueError(
+                    f"population = {self.population!r} is NSGA-II's: it needs a multi-objective study"
+                    " (--objectives)"
+                )
+
+    def _validate_run(self) -> None:
         for name, value, low in (
             ("trials", self.trials, 1),
             ("workers", self.workers, 1),
@@ -349,13 +369,9 @@ class TuneConfig:
             isinstance(self.timeout, (int, float)) and math.isfinite(self.timeout) and self.timeout > 0
         ):
             raise ValueError(f"timeout = {self.timeout!r} must be a finite number of seconds > 0")
-        if self.population is not None:
-            checks.integer("population", self.population, 2)
-            if len(costs) < 2:
-                raise ValueError(
-                    f"population = {self.population!r} is NSGA-II's: it needs a multi-objective study"
-                    " (--objectives)"
-                )
+
+    def _validate_worlds(self) -> None:
+        """The robust study's settings: its aggregate, worlds, failure cost and world ends."""
         if self.aggregate not in ("mean", "cvar"):
             raise ValueError(f"aggregate = {self.aggregate!r}; choose 'mean' or 'cvar'")
         if self.worlds != "mixed" and not self.robust:
@@ -382,12 +398,6 @@ class TuneConfig:
             )
         if self.aggregate != "mean" and not self.robust:
             raise ValueError(f"aggregate = {self.aggregate!r} combines robust scores: it needs robust >= 1")
-        if self.workers > 1 and is_memory(self.storage):
-            raise ValueError(
-                f"storage {self.storage!r} lives in one process: workers = {self.workers} needs a file"
-                " (SQLite or journal:) or a server storage"
-            )
-        return task, parameters, fixed, costs
 
     def settings(self, task: TaskSpec, parameters: list[Parameter], base: Mapping[str, float]) -> dict:
         """What makes the study this study (stored with it, compared on resume)."""
