@@ -264,7 +264,7 @@ class CaughtPolicy(Controller):
                     f"no trained {self.name} model for {spec.name}: train one with "
                     f"fuzzygym.baselines.catch.train_catch (task {spec.name}, algo {self.algo})"
                 )
-        _, directory, config = model_files(model)
+        _, _directory, config = model_files(model)
         trained = {k: v for k, v in (config.get("catch") or {}).items() if k in CATCH_KEYS}
         super().__init__(task, {**trained, **params})
         if config["algo"] != self.algo:
@@ -298,7 +298,7 @@ class CaughtBatch(PolicyBatch):
     (:func:`~fuzzygym.controllers.lqr.batch_quadratic`, :func:`~fuzzygym.controllers.lqr.batch_matvec`).
     """
 
-    per_copy = PolicyBatch.per_copy + ("K", "S", "u0", "rho", "release", "lqr_active", "catches")
+    per_copy = (*PolicyBatch.per_copy, "K", "S", "u0", "rho", "release", "lqr_active", "catches")
 
     def __init__(self, singles: Sequence[Controller]):
         super().__init__(singles)

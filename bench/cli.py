@@ -36,7 +36,7 @@ import os
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core, as the targets are stated
 
 
-from fuzzygym import envs  # noqa: E402,F401
+from fuzzygym import envs  # noqa: F401
 from fuzzygym.bench.board import bench_leaderboard
 from fuzzygym.bench.envs import bench_envs, bench_pymunk
 from fuzzygym.bench.fuzzy import bench_fuzzy

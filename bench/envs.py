@@ -7,10 +7,10 @@ import os
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core, as the targets are stated
 
-from rich.console import Console  # noqa: E402
-from rich.table import Table  # noqa: E402
+from rich.console import Console
+from rich.table import Table
 
-from fuzzygym import envs  # noqa: E402,F401
+from fuzzygym import envs
 from fuzzygym.bench.timing import rate, single_env_stepper, vector_env_stepper
 
 

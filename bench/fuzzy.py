@@ -6,11 +6,11 @@ import os
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core, as the targets are stated
 
-import numpy as np  # noqa: E402
-from rich.console import Console  # noqa: E402
-from rich.table import Table  # noqa: E402
+import numpy as np
+from rich.console import Console
+from rich.table import Table
 
-from fuzzygym import envs  # noqa: E402,F401
+from fuzzygym import envs  # noqa: F401
 from fuzzygym.bench.timing import rate
 
 

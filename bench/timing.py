@@ -11,10 +11,10 @@ from typing import Any
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core, as the targets are stated
 
-import gymnasium as gym  # noqa: E402
-import numpy as np  # noqa: E402
+import gymnasium as gym
+import numpy as np
 
-from fuzzygym import envs  # noqa: E402,F401
+from fuzzygym import envs  # noqa: F401
 
 
 def rate(step: Callable[[], int], seconds: float, repeats: int = 3) -> float:

@@ -70,7 +70,7 @@ def load_parameter_file(path: str | Path) -> dict[str, float]:
             import yaml
 
             data = yaml.safe_load(text)
-    except Exception as error:  # noqa: BLE001 - any parse failure is the same user error
+    except Exception as error:  # any parse failure is the same user error
         raise ValueError(
             f"parameter file {str(path)!r} is not valid YAML/JSON: {parse_error(error)}"
         ) from None

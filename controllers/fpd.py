@@ -272,7 +272,8 @@ class FuzzyPDCapture(FuzzyPD):
     def parameter_space(cls, task: TaskSpec) -> tuple[Parameter, ...]:
         unit = task.plant_model.torque_unit
         limit = task.torque_limit[0]
-        return super().parameter_space(task) + (
+        return (
+            *super().parameter_space(task),
             Parameter("Emax_medium", 30.0, 2.0, 90.0, "medium error grid (deg)", log=True),
             Parameter("Emax_fine", 15.0, 1.0, 60.0, "fine error grid (deg)", log=True),
             Parameter(
@@ -299,7 +300,7 @@ class FuzzyPDCapture(FuzzyPD):
 class FuzzyPDCaptureBatch(FuzzyPDBatch):
     """N copies of :class:`FuzzyPDCapture` at once: each copy picks its own grid per step."""
 
-    per_copy = FuzzyPDBatch.per_copy + ("grids",)
+    per_copy = (*FuzzyPDBatch.per_copy, "grids")
 
     def __init__(self, singles: Sequence[Controller]):
         super().__init__(singles)
@@ -403,7 +404,7 @@ class FuzzyPIDBatch(FuzzyPDBatch):
     stacked matmul (per copy numpy's same matrix-vector product as the single's
     ``mass @ integral``, to the bit; an ``einsum`` sums in another order and is not)."""
 
-    per_copy = FuzzyPDBatch.per_copy + ("ki", "integral")
+    per_copy = (*FuzzyPDBatch.per_copy, "ki", "integral")
 
     def __init__(self, singles: Sequence[Controller]):
         super().__init__(singles)

@@ -115,13 +115,13 @@ class PendubotTS(Controller):
     def __init__(self, task, params=None):
         super().__init__(task, params)
         task = self.task
-        offset, amplitude, omega, phase = task.reference.arrays()
+        offset, _amplitude, omega, _phase = task.reference.arrays()
         if omega <= 0.0:
             raise ValueError(f"{task.name}: the TS tracker needs a sinusoidal reference (frequency > 0)")
         self.omega = omega
         self.ref_centre = float(offset[0])
         upright = float(offset[0] + offset[1])  # absolute angle of link 2 on the manifold
-        n_side = int(round(self.params["n_side"]))
+        n_side = round(self.params["n_side"])
         spacing = self.params["spacing"]
         self.width = spacing
         self.centres = self.ref_centre + spacing * np.arange(-n_side, n_side + 1)
@@ -188,8 +188,8 @@ class PendubotTSBatch(BatchController):
         centres = np.zeros((u, count))
         x_eq = np.zeros((u, count, 2 * self.n_dof))
         u_eq = np.zeros((u, count))
-        K = np.zeros((u, count) + ts[0].K.shape[1:])
-        L = np.zeros((u, count) + ts[0].L.shape[1:])
+        K = np.zeros((u, count, *ts[0].K.shape[1:]))
+        L = np.zeros((u, count, *ts[0].L.shape[1:]))
         for i, single in enumerate(ts):
             r = len(single.centres)
             present[i, :r] = True

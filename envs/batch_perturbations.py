@@ -603,8 +603,8 @@ class BatchDisturbancePulses(BatchLayer):
             raise ValueError(f"disturbance magnitude = {magnitude!r} must be a finite number")
         duration = perturbations._seconds("disturbance duration", self._take(values, "duration"))
         period = perturbations._seconds("disturbance period", self._take(values, "period"))
-        duration_steps = int(round(duration / self.dt))
-        period_steps = int(round(period / self.dt))
+        duration_steps = round(duration / self.dt)
+        period_steps = round(period / self.dt)
         if duration_steps < 1:
             raise ValueError(
                 f"disturbance duration = {values['duration']!r} is shorter than the control period {self.dt}"

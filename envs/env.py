@@ -118,7 +118,8 @@ class FuzzyGymEnv(gym.Env[np.ndarray, np.ndarray]):
     ``diverged``, ``left_region`` and ``in_goal``; at the end of an episode also ``is_success``.
     """
 
-    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
+    # Gymnasium declares metadata an instance attribute of Env: a ClassVar here would contradict it
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}  # noqa: RUF012
 
     def __init__(
         self,

@@ -238,8 +238,8 @@ class DisturbancePulses(_SeededWrapper):
         duration = _seconds("disturbance duration", duration)
         period = _seconds("disturbance period", period)
         dt = float(_task(env).control_period)
-        duration_steps = int(round(duration / dt))
-        period_steps = int(round(period / dt))
+        duration_steps = round(duration / dt)
+        period_steps = round(period / dt)
         if duration_steps < 1:
             raise ValueError(f"disturbance duration = {duration!r} is shorter than the control period {dt}")
         if period_steps <= duration_steps:

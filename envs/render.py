@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 from PIL import Image, ImageDraw
 
@@ -22,7 +24,7 @@ def render_links(
 ) -> np.ndarray:
     """An image ``(size, size, 3)`` uint8 of the links at ``state`` (and faintly at the goal)."""
     points = plant.link_points(state, params)
-    reach = sum(np.hypot(x1 - x0, y1 - y0) for (x0, y0), (x1, y1) in zip(points, points[1:]))
+    reach = sum(np.hypot(x1 - x0, y1 - y0) for (x0, y0), (x1, y1) in itertools.pairwise(points))
     scale = 0.45 * size / max(reach, 1e-9)
     centre = size / 2
 

@@ -81,7 +81,7 @@ class Reference:
         )
 
     def __str__(self) -> str:
-        offset, amplitude, omega, _ = self.arrays()
+        offset, amplitude, _omega, _ = self.arrays()
         if not amplitude.any():
             return f"constant {offset.tolist()} rad"
         return (
@@ -208,7 +208,7 @@ class TaskSpec:
 
     @property
     def horizon_steps(self) -> int:
-        return int(round(self.horizon / self.control_period))
+        return round(self.horizon / self.control_period)
 
     @property
     def pymunk_substeps(self) -> int:

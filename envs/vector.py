@@ -40,7 +40,8 @@ class FuzzyGymVectorEnv(VectorEnv):
     state for every copy or one row per copy; anything else is a ``ValueError`` naming it.
     """
 
-    metadata = {"render_modes": ["rgb_array"], "autoreset_mode": AutoresetMode.NEXT_STEP}
+    # Gymnasium declares metadata an instance attribute of VectorEnv: a ClassVar would contradict it
+    metadata = {"render_modes": ["rgb_array"], "autoreset_mode": AutoresetMode.NEXT_STEP}  # noqa: RUF012
 
     def __init__(
         self,

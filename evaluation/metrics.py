@@ -101,7 +101,7 @@ def settling_time(trace: EpisodeTrace, task: TaskSpec) -> np.ndarray:
 
 def steady_state_error(trace: EpisodeTrace, task: TaskSpec) -> np.ndarray:
     error = np.abs(wrapped_error(trace, task))
-    n = max(1, int(round(STEADY_STATE_FRACTION * (len(trace.time) - 1))))
+    n = max(1, round(STEADY_STATE_FRACTION * (len(trace.time) - 1)))
     return error[-n:].mean(axis=0)
 
 
@@ -400,7 +400,7 @@ def _error_metrics(position, reference, keep_position, task, clock, wanted, valu
             np.multiply(time[1:], absolute[1:, :, j], out=weighted[:, :, j])
         values["itae"] = _over_samples(np.sum, weighted) * dt
     if "steady_state_error" in wanted:
-        count = max(1, int(round(STEADY_STATE_FRACTION * clock.steps)))
+        count = max(1, round(STEADY_STATE_FRACTION * clock.steps))
         values["steady_state_error"] = _over_samples(np.mean, absolute[-count:])
     return absolute
 

@@ -31,7 +31,7 @@ def episode_frames(
     trained or a path) on ``task``, ``fps`` per simulated second for ``seconds`` (or until the
     episode ends; the last frame is then held)."""
     spec = get_task(task)
-    name, values, _ = resolve(controller, spec.name, params)
+    _name, values, _ = resolve(controller, spec.name, params)
     ctrl = controllers.make(controller, spec, values)
     env = FuzzyGymEnv(spec, render_mode="rgb_array")
     limit = np.asarray(spec.torque_limit, dtype=np.float64)

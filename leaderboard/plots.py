@@ -29,11 +29,11 @@ import matplotlib
 if os.environ.get("MPLBACKEND", "").lower() != "agg":
     matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from fuzzygym.controllers.adapter import EpisodeTrace  # noqa: E402
-from fuzzygym.envs.tasks import TaskSpec, get_task  # noqa: E402
+from fuzzygym.controllers.adapter import EpisodeTrace
+from fuzzygym.envs.tasks import TaskSpec, get_task
 
 if TYPE_CHECKING:
     from fuzzygym.leaderboard.budget import BudgetData
@@ -470,7 +470,6 @@ def tradeoff_plot(points: Sequence[TradeoffPoint], path: str | Path, title: str 
 
 __all__ = [
     "budget_plot",
-    "tradeoff_plot",
     "control_surface",
     "pareto_plot",
     "phase_portrait",
@@ -478,4 +477,5 @@ __all__ = [
     "robustness_bars",
     "step_responses",
     "torque_traces",
+    "tradeoff_plot",
 ]

@@ -49,7 +49,7 @@ def _engine_copies(group: Group) -> int:
     from fuzzygym.envs.tasks import get_task
     from fuzzygym.evaluation.robustness import suite as robustness_suite
 
-    controller, task, params, suite = group
+    _controller, task, params, suite = group
     if suite != "robust":
         return 0
     return sum(p.category == "engine" for p in robustness_suite(get_task(task))) * len(params)

@@ -148,7 +148,7 @@ def code_version() -> str:
         from importlib.metadata import version
 
         return f"fuzzygym {version('fuzzygym')}"
-    except Exception:  # noqa: BLE001  not installed
+    except Exception:  # not installed
         return "unknown"
 
 
@@ -309,7 +309,7 @@ class ResultStore:
             try:
                 return action()
             except sqlite3.OperationalError as exc:
-                if "locked" not in str(exc) and "busy" not in str(exc) or attempt == _RETRIES - 1:
+                if ("locked" not in str(exc) and "busy" not in str(exc)) or attempt == _RETRIES - 1:
                     raise
                 time.sleep(0.01 * (attempt + 1))
         return None

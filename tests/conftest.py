@@ -5,10 +5,10 @@ import os
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("MKL_NUM_THREADS", "1")
 
-import pytest  # noqa: E402
+import pytest
 
-from fuzzygym import envs  # noqa: E402,F401  registers the fuzzygym ids
-from fuzzygym.tuners.local_postgres import local_postgres, postgres_bin  # noqa: E402
+from fuzzygym import envs  # noqa: F401  registers the fuzzygym ids
+from fuzzygym.tuners.local_postgres import local_postgres, postgres_bin
 
 
 @pytest.fixture

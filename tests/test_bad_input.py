@@ -1,5 +1,7 @@
 """Bad input gets a ValueError that names the bad value and what is allowed."""
 
+import re
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -15,7 +17,7 @@ def test_unknown_task_is_named_with_the_choices():
 
 
 def test_unknown_gymnasium_id_is_named():
-    with pytest.raises(gym.error.Error, match="HorizontalPendulum-v9|HorizontalPendulum"):
+    with pytest.raises(gym.error.Error, match=r"HorizontalPendulum-v9|HorizontalPendulum"):
         gym.make("fuzzygym/HorizontalPendulum-v9")
 
 
@@ -206,7 +208,7 @@ def test_impossible_start_distributions_are_refused(kwargs, fragment):
 
 def test_a_start_on_the_bound_is_allowed():
     env = gym.make(ID, initial_state=[99.0, 0.0], initial_spread=[1.0, 0.0])
-    obs, info = env.reset(seed=0, options={"state": [-100.0, 500.0]})
+    obs, _info = env.reset(seed=0, options={"state": [-100.0, 500.0]})
     np.testing.assert_array_equal(obs[:2], [-100.0, 500.0])
 
 
@@ -239,7 +241,7 @@ def test_horizon_must_be_a_whole_number_of_control_periods():
         "horizon = 0.007 is 1.4 control periods of 0.005 s, not a whole number;"
         " use horizon = 0.005 or 0.01 (1 or 2 steps)"
     )
-    with pytest.raises(ValueError, match="use horizon = 12.3 or 12.35"):
+    with pytest.raises(ValueError, match=re.escape("use horizon = 12.3 or 12.35")):
         gym.make(ID, horizon=12.31)
 
 

@@ -7,6 +7,7 @@ import base64
 import dataclasses
 import json
 import pickle
+import re
 import shutil
 import subprocess
 import sys
@@ -182,7 +183,7 @@ def test_a_missing_corrupt_or_foreign_model_is_refused_with_a_clear_error(traine
     foreign = tmp_path / "foreign"
     foreign.mkdir()
     shutil.copy(trained.model_dir / "model.zip", foreign / "model.zip")  # an SB3 zip, no config
-    with pytest.raises(ValueError, match="not a fuzzygym model directory: config.yaml is missing"):
+    with pytest.raises(ValueError, match=re.escape("not a fuzzygym model directory: config.yaml is missing")):
         controllers.make("ppo", TASK, model=foreign / "model.zip")
     corrupt = tmp_path / "corrupt"
     shutil.copytree(trained.model_dir, corrupt)
@@ -653,14 +654,18 @@ def test_a_model_without_its_normalisation_statistics_is_refused(tmp_path):
     missing = tmp_path / "missing"
     shutil.copytree(directory, missing)
     (missing / "best_normalization.npz").unlink()
-    with pytest.raises(ValueError, match="says normalize: true but best_normalization.npz is missing"):
+    with pytest.raises(
+        ValueError, match=re.escape("says normalize: true but best_normalization.npz is missing")
+    ):
         controllers.make("ppo", TASK, model=missing)
     extra = tmp_path / "extra"  # statistics beside a model whose config says it trained without them
     shutil.copytree(directory, extra)
     config = yaml.safe_load((extra / "config.yaml").read_text())
     config["hyperparams"]["normalize"] = False
     (extra / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
-    with pytest.raises(ValueError, match="says normalize: false but best_normalization.npz is there"):
+    with pytest.raises(
+        ValueError, match=re.escape("says normalize: false but best_normalization.npz is there")
+    ):
         controllers.make("ppo", TASK, model=extra)
 
 

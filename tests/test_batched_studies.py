@@ -481,7 +481,7 @@ def test_a_batched_second_worker_runs_while_the_base_set_waits_for_worker_0(tmp_
     from fuzzygym.tuners import study as study_module
 
     cfg = config(tmp_path, "sqlite", trials=9, batch=4)
-    study, objective, parameters, base = study_module._prepare(cfg)
+    study, _objective, parameters, base = study_module._prepare(cfg)
     study_module.enqueue_base_set(cfg, study, parameters, base)
     second = threading.Thread(target=study_module.run_trials, args=(cfg, 1), daemon=True)
     second.start()

@@ -87,7 +87,7 @@ def test_same_seed_same_episode_and_different_seed_differs():
 def test_reset_state_option_sets_the_start_exactly():
     env = gym.make("fuzzygym/DR106Step-v1")
     start = [0.1, -0.2, 0.3, 0.0, 0.5, -0.5]
-    obs, info = env.reset(seed=0, options={"state": start})
+    _obs, info = env.reset(seed=0, options={"state": start})
     np.testing.assert_array_equal(info["state"], start)
     assert info["time"] == 0.0
 
@@ -107,10 +107,10 @@ def test_action_is_clipped_and_scaled_to_the_torque_limit():
 
 def test_horizon_truncates_the_episode_with_a_success_flag():
     env = gym.make("fuzzygym/HorizontalPendulumStep-v1", horizon=1.0)
-    obs, info = env.reset(seed=0)
+    _obs, info = env.reset(seed=0)
     steps = 0
     while True:
-        obs, reward, terminated, truncated, info = env.step(np.zeros(1, dtype=np.float32))
+        _obs, _reward, terminated, truncated, info = env.step(np.zeros(1, dtype=np.float32))
         steps += 1
         if terminated or truncated:
             break
@@ -122,7 +122,7 @@ def test_holding_the_goal_counts_as_success():
     env = gym.make("fuzzygym/HorizontalPendulumStep-v1", horizon=2.0)
     env.reset(options={"state": [1.0, 0.0]})  # start on the reference, at rest
     for _ in range(40):
-        _, reward, terminated, truncated, info = env.step(np.zeros(1))
+        _, reward, _terminated, truncated, info = env.step(np.zeros(1))
     assert truncated and info["is_success"] is True and info["in_goal"] is True
     assert reward == pytest.approx(env.unwrapped.task.control_period)  # closeness 1, no action
 
@@ -144,7 +144,7 @@ def test_non_finite_state_counts_as_diverged():
     env = gym.make("fuzzygym/PendubotBalance-v1")
     env.reset(seed=0)
     env.unwrapped.sim.params[0, 0] = np.nan  # a broken plant, as a robustness study might make
-    obs, reward, terminated, truncated, info = env.step(np.zeros(1))
+    obs, _reward, terminated, _truncated, info = env.step(np.zeros(1))
     assert terminated and info["diverged"] and np.all(np.isfinite(obs))
 
 
@@ -175,12 +175,12 @@ def test_batched_environment_agrees_with_single_environments(env_id):
     n, steps, seed = 4, 60, 5
     vec = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point")
     rng = np.random.default_rng(1)
-    actions = rng.uniform(-1.2, 1.2, (steps, n) + vec.single_action_space.shape)
+    actions = rng.uniform(-1.2, 1.2, (steps, n, *vec.single_action_space.shape))
     obs, _ = vec.reset(seed=seed)
     batched = [obs]
     batched_rewards = []
     for a in actions:
-        obs, reward, terminated, truncated, info = vec.step(a)
+        obs, reward, _terminated, _truncated, _info = vec.step(a)
         batched.append(obs)
         batched_rewards.append(reward)
     batched = np.array(batched)
@@ -199,9 +199,9 @@ def test_batched_environment_autoresets_on_the_next_step():
     )
     first, _ = vec.reset(seed=0)
     for _ in range(4):
-        obs, reward, terminated, truncated, info = vec.step(np.zeros((3, 1)))
+        obs, reward, _terminated, truncated, info = vec.step(np.zeros((3, 1)))
     assert truncated.all() and info["_is_success"].all()
-    obs, reward, terminated, truncated, info = vec.step(np.zeros((3, 1)))
+    obs, reward, _terminated, truncated, info = vec.step(np.zeros((3, 1)))
     assert not truncated.any() and np.all(reward == 0)
     np.testing.assert_array_equal(info["time"], 0.0)
     assert not np.array_equal(obs, first)  # fresh draws from each sub-environment's generator
@@ -236,7 +236,7 @@ def test_environment_pickles_and_the_copy_steps_to_the_last_bit(env_id, observat
     env = gym.make(env_id, observation=observation)
     env.reset(seed=2)
     rng = np.random.default_rng(0)
-    actions = rng.uniform(-1, 1, (60,) + env.action_space.shape)
+    actions = rng.uniform(-1, 1, (60, *env.action_space.shape))
     for a in actions[:20]:
         env.step(a)
     copy = pickle.loads(pickle.dumps(env))

@@ -31,7 +31,7 @@ def episode(env: gym.Env, actions=None, seed=0, options=None):
 
 
 def test_a_falling_pendubot_ends_the_balance_episode():
-    rewards, info, terminated = episode(gym.make("fuzzygym/PendubotBalance-v1"))
+    _rewards, info, terminated = episode(gym.make("fuzzygym/PendubotBalance-v1"))
     assert terminated and info["left_region"] is True and info["diverged"] is False
     assert info["is_success"] is False
     error = info["state"][:2] - np.array([math.pi / 2, 0.0])
@@ -47,7 +47,7 @@ def test_a_pass_through_the_goal_earns_no_bonus_and_holding_it_does():
     dt = task.control_period
     # Through the top at 0.8 rad/s: inside the goal (|e1| <= 0.1, |de| <= 1) for about 0.25 s.
     env = gym.make(task.env_id)
-    rewards, info, _ = episode(env, options={"state": [math.pi / 2 - 0.1, 0.0, 0.8, -0.8]})
+    rewards, _info, _ = episode(env, options={"state": [math.pi / 2 - 0.1, 0.0, 0.8, -0.8]})
     assert rewards.max() <= dt + 1e-12  # closeness at most 1 per second: no bonus
     # Held by LQR on the balance task: the bonus comes once the goal has been held for 5 s.
     balance = get_task("pendubot-balance")
@@ -68,7 +68,7 @@ def test_the_reward_stays_in_its_documented_bounds(name):
     vec = gym.make_vec(task.env_id, num_envs=16, vectorization_mode="vector_entry_point")
     vec.reset(seed=0)
     for _ in range(300):
-        _, reward, terminated, *_ = vec.step(rng.uniform(-1.5, 1.5, (16, *vec.single_action_space.shape)))
+        _, reward, _terminated, *_ = vec.step(rng.uniform(-1.5, 1.5, (16, *vec.single_action_space.shape)))
         assert np.all((reward >= low - 1e-12) & (reward <= high + 1e-12)), reward
     from fuzzygym.envs.task_docs import render_task
 

@@ -15,8 +15,8 @@ import pytest
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 
-from fuzzygym.envs.tasks import get_task  # noqa: E402
-from fuzzygym.leaderboard import pareto, plots, report  # noqa: E402
+from fuzzygym.envs.tasks import get_task
+from fuzzygym.leaderboard import pareto, plots, report
 
 ROOT = Path(__file__).resolve().parent.parent
 TASK, CONTROLLER = "hpend-step", "fpd"  # 240 control periods: the quickest step task

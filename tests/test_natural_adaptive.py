@@ -21,7 +21,7 @@ FPID_I = 0.46051702 * (0.46051702**2 + 3.14**2)  # seed 000 appendix 8.2
 
 def tail_error(trace, fraction=0.1):
     """Mean |position - reference| per joint over the last ``fraction`` of the episode."""
-    n = max(1, int(round(fraction * len(trace.error))))
+    n = max(1, round(fraction * len(trace.error)))
     return np.abs(trace.error[-n:]).mean(axis=0)
 
 

@@ -12,16 +12,16 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
-import optuna  # noqa: E402
-import pytest  # noqa: E402
-import yaml  # noqa: E402
-from optuna.trial import TrialState  # noqa: E402
+import matplotlib.pyplot as plt
+import optuna
+import pytest
+import yaml
+from optuna.trial import TrialState
 
-from fuzzygym import controllers  # noqa: E402
-from fuzzygym.envs.tasks import get_task  # noqa: E402
-from fuzzygym.tuners import TuneConfig, tune  # noqa: E402
-from fuzzygym.tuners.report import (  # noqa: E402
+from fuzzygym import controllers
+from fuzzygym.envs.tasks import get_task
+from fuzzygym.tuners import TuneConfig, tune
+from fuzzygym.tuners.report import (
     nsga2_budget,
     nsga2_text,
     pareto_figure,
@@ -29,7 +29,7 @@ from fuzzygym.tuners.report import (  # noqa: E402
     summarize,
     write_trials_csv,
 )
-from fuzzygym.tuners.study import SETTINGS_KEY  # noqa: E402
+from fuzzygym.tuners.study import SETTINGS_KEY
 
 ROOT = Path(__file__).resolve().parent.parent
 GENERATION = optuna.samplers.NSGAIISampler._get_generation_key()
@@ -54,7 +54,7 @@ def multi(tmp_path_factory):
 
 
 def test_the_population_is_sized_to_the_budget_and_the_study_leaves_the_random_generation(multi):
-    config, study, summary = multi
+    config, study, _summary = multi
     assert config.population_size() == 8  # 40 // 5
     assert study.user_attrs[SETTINGS_KEY]["population"] == 8
     assert study.sampler._inner.population_size == 8  # the NSGA-II inside the resumable sampler
@@ -225,8 +225,20 @@ def test_a_population_nsga2_cannot_use_is_refused_naming_it(fields):
 
 def test_the_command_refuses_population_1_in_one_line(tmp_path):
     result = subprocess.run(
-        [sys.executable, str(ROOT / "scripts" / "tune.py"), "--task", "dr106-step", "--controller", "fpid"]
-        + ["--objectives", "itae,effort", "--population", "1", "--storage", str(tmp_path / "s.db")],
+        [
+            sys.executable,
+            str(ROOT / "scripts" / "tune.py"),
+            "--task",
+            "dr106-step",
+            "--controller",
+            "fpid",
+            "--objectives",
+            "itae,effort",
+            "--population",
+            "1",
+            "--storage",
+            str(tmp_path / "s.db"),
+        ],
         capture_output=True,
         text=True,
         timeout=120,

@@ -23,7 +23,7 @@ RES = 2 * math.pi / 1250
 
 
 def _actions(n, seed=0, shape=(1,)):
-    return np.random.default_rng(seed).uniform(-1.0, 1.0, (n,) + shape)
+    return np.random.default_rng(seed).uniform(-1.0, 1.0, (n, *shape))
 
 
 def _torques(env, actions, seed=0):
@@ -60,14 +60,14 @@ def _encoder_run(task="vpend-gerber", steps=150):
     obs, info = env.reset(seed=0)
     records = [(obs, info)]
     for _ in range(steps):
-        obs, _, terminated, truncated, info = env.step(np.zeros(env.action_space.shape))
+        obs, _, terminated, _truncated, info = env.step(np.zeros(env.action_space.shape))
         records.append((obs, info))
         assert not terminated
     return env, n, records
 
 
 def test_encoder_angles_are_floor_multiples_of_the_resolution():
-    env, n, records = _encoder_run()
+    _env, n, records = _encoder_run()
     moved = set()
     for obs, info in records:
         measured = info["measured_state"][:n]
@@ -284,7 +284,7 @@ def test_suite_envs_reset_and_step(name):
         obs, info = env.reset(seed=0)
         assert obs.shape == env.observation_space.shape and obs.dtype == np.float32
         for _ in range(2):
-            obs, reward, terminated, truncated, info = env.step(np.zeros(env.action_space.shape))
+            obs, reward, _terminated, _truncated, info = env.step(np.zeros(env.action_space.shape))
         assert np.all(np.isfinite(obs)) and math.isfinite(reward), perturbation.name
         assert np.all(np.isfinite(info["state"]))
 

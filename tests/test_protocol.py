@@ -474,7 +474,7 @@ def test_show_on_a_fresh_checkout_prints_the_shipped_board_and_creates_nothing(t
     version = board["header"]["code_version"]
     assert version and all(r["code_version"] for r in board["rows"])
     done = subprocess.run(
-        CLI + ["show"], capture_output=True, text=True, env={**ENV, "COLUMNS": "80"}, cwd=tmp_path
+        [*CLI, "show"], capture_output=True, text=True, env={**ENV, "COLUMNS": "80"}, cwd=tmp_path
     )
     assert done.returncode == 0, done.stderr
     said = " ".join(done.stdout.split())  # the source line, folded at 80 columns, comes first

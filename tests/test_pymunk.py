@@ -48,7 +48,7 @@ def run(env: gym.Env, start, actions) -> np.ndarray:
     _, info = env.reset(seed=0, options={"state": list(start)})
     states = [info["state"]]
     for action in actions:
-        _, _, terminated, truncated, info = env.step(np.asarray(action, dtype=np.float32))
+        _, _, terminated, _truncated, info = env.step(np.asarray(action, dtype=np.float32))
         states.append(info["state"])
         assert not terminated
     return np.array(states)
@@ -56,7 +56,7 @@ def run(env: gym.Env, start, actions) -> np.ndarray:
 
 def sinusoid(task_name: str, amplitude: float, seconds: float) -> np.ndarray:
     dt = get_task(task_name).control_period
-    steps = int(round(seconds / dt))
+    steps = round(seconds / dt)
     return amplitude * np.sin(2 * math.pi * dt * np.arange(steps))[:, None]
 
 
@@ -76,7 +76,7 @@ def test_free_motion_keeps_its_energy_for_ten_seconds(name):
     start, rest = FREE_MOTIONS[name]
     task = get_task(name)
     env = gym.make(task.env_id, plant="pymunk", horizon=10.0, termination_error=None)
-    states = run(env, start, np.zeros((int(round(10.0 / task.control_period)), 1)))
+    states = run(env, start, np.zeros((round(10.0 / task.control_period), 1)))
     plant, params = task.plant_model, task.plant_params()
     energy = plant.energy(states, params)
     swing = abs(energy[0] - plant.energy(np.array(rest), params))
@@ -192,7 +192,7 @@ def test_same_seed_same_observations_even_after_another_episode():
 def test_reset_state_places_the_bodies_exactly():
     env = FuzzyGymEnv("pendubot-swingup", plant="pymunk")
     start = [0.3, -1.2, 2.0, -3.5]
-    obs, info = env.reset(options={"state": start})
+    _obs, info = env.reset(options={"state": start})
     np.testing.assert_array_equal(info["state"], start)
     chain = env.sim.pymunk.chains[0]
     read = np.zeros(4)

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -97,7 +98,7 @@ def test_balancing_is_the_lqr_written_in_the_seeds_form(task, weights):
     np.testing.assert_allclose(gain, -k[0], rtol=1e-5)
     assert (ctrl.kp1, ctrl.kd1, ctrl.kp2, ctrl.kd2) == derived_balance_gains(ctrl.K, 0.75)
     assert derived_balance_gains(ctrl.K, 0.75) == pytest.approx(derived_balance_gains(k, 0.75), rel=1e-9)
-    with pytest.raises(ValueError, match="lambda_b = 1.0 must lie strictly between 0 and 1"):
+    with pytest.raises(ValueError, match=re.escape("lambda_b = 1.0 must lie strictly between 0 and 1")):
         derived_balance_gains(k, 1.0)
 
 

@@ -5,6 +5,7 @@ get_scores computes them, and two controllers' scores."""
 
 import dataclasses
 import math
+import re
 
 import numpy as np
 import pytest
@@ -516,7 +517,7 @@ def test_bad_input_is_refused_naming_the_value(task):
         rr.robustness_v2("nope", task)
     with pytest.raises(ValueError, match="plant = 'pendubot'"):
         rr.robustness_v2("energy-lqr", "pendubot-swingup")
-    with pytest.raises(ValueError, match="horizon = 5.0"):
+    with pytest.raises(ValueError, match=re.escape("horizon = 5.0")):
         rr.robustness_v2("energy-lqr", configure(task, horizon=5.0))
     with pytest.raises(ValueError, match="seed"):
         rr.robustness_v2("energy-lqr", task, seed=-1)
@@ -630,7 +631,7 @@ def test_many_parameter_sets_in_one_batch_are_each_sets_own_evaluation(task, mon
         rr.robustness_v2_scores("energy-lqr", task, [None, 3], protocol=SMALL)
     with pytest.raises(ValueError, match="params_list = \\[\\]"):
         rr.robustness_v2_scores("energy-lqr", task, [], protocol=SMALL)
-    with pytest.raises(ValueError, match="params_list = 'paper.yaml': give a list"):
+    with pytest.raises(ValueError, match=re.escape("params_list = 'paper.yaml': give a list")):
         rr.robustness_v2_scores("energy-lqr", task, "paper.yaml", protocol=SMALL)
     with pytest.raises(ValueError, match="kp"):  # a bad value of one set fails before any episode
         rr.robustness_v2_scores("energy-lqr", task, [None, {"kp": -1.0}], protocol=SMALL)

@@ -17,8 +17,8 @@ import pytest
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 
-from fuzzygym.evaluation.realaigym import PUBLISHED_SCORES  # noqa: E402
-from fuzzygym.leaderboard import plots, report  # noqa: E402
+from fuzzygym.evaluation.realaigym import PUBLISHED_SCORES
+from fuzzygym.leaderboard import plots, report
 
 EVIL = "<script>alert(1)</script>"
 HEADER = {"command": "fuzzygym leaderboard --tasks all", "code_version": "abc1234", "date": "2026-12-13"}
@@ -84,7 +84,7 @@ def a0_row():
 
 
 def test_markdown_has_every_row_and_published_scores():
-    rows = make_rows() + [a0_row()]
+    rows = [*make_rows(), a0_row()]
     md = report.markdown(rows, HEADER)
     for task in ("hpend-step", "vpend-step", "realaigym-pendubot"):
         assert f"## {task}" in md
@@ -169,7 +169,7 @@ def test_rich_table_shows_markup_literally():
     from rich.console import Console
 
     console = Console(record=True, width=200, color_system=None)
-    rows = make_rows() + [dict(make_rows()[0], controller="[bold]x[/bold]")]
+    rows = [*make_rows(), dict(make_rows()[0], controller="[bold]x[/bold]")]
     report.table(rows, console=console)
     text = console.export_text()
     assert "[bold]x[/bold]" in text and EVIL in text
@@ -204,7 +204,7 @@ def write_figures(tmp_path: Path) -> dict[str, str]:
 
 def test_html_escapes_and_has_no_external_resources(tmp_path):
     figures = write_figures(tmp_path)
-    rows = make_rows() + [a0_row()]
+    rows = [*make_rows(), a0_row()]
     page = Path(report.html(rows, dict(HEADER, note="<b>x</b>"), figures, tmp_path / "index.html"))
     src = page.read_text(encoding="utf-8")
     assert "&lt;script&gt;alert(1)&lt;/script&gt;" in src
@@ -619,9 +619,7 @@ def robustness_v2_row():
 
 
 def test_the_v2_task_section_ranks_our_robustness_v2_among_the_published_board(tmp_path):
-    rows = [robustness_v2_row(), dict(robustness_v2_row(), params="paper", extra={"score_v2": 0.3})] + [
-        a0_row()
-    ]
+    rows = [robustness_v2_row(), dict(robustness_v2_row(), params="paper", extra={"score_v2": 0.3}), a0_row()]
     md = report.markdown(rows, HEADER)
     v2, a0 = md.split("## realaigym-pendubot-a0")
     assert "RealAIGym robustness_v2" in v2 and "robustness_v2" not in a0  # the v1 board's task: none
@@ -717,7 +715,7 @@ def test_tasks_md_reads_like_gymnasiums_environment_pages():
     for pattern in (r"\{'", r"'\}", r"\(\d[\d.e+-]*,\)", r"\[\d[\d.e+-]*(, \d[\d.e+-]*)*\]"):
         found = [ln for ln in lines if re.search(pattern, ln)]
         assert not found, (pattern, found[:3])
-    for before, line in zip([""] + lines, lines):  # a table starts after a blank line
+    for before, line in zip(["", *lines], lines):  # a table starts after a blank line
         if line.startswith("|") and not before.startswith("|"):
             assert before == "", (before, line)
     sections = re.split(r"^## `", text, flags=re.M)[1:]

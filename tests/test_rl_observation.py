@@ -81,7 +81,7 @@ def test_the_space_is_finite_float32_and_holds_every_observation(env_id):
 def test_the_rl_observation_is_a_function_of_the_state_and_time(env_id):
     env = gym.make(env_id, observation="rl")
     task = env.unwrapped.task
-    actions = np.random.default_rng(2).uniform(-1, 1, (150,) + env.action_space.shape)
+    actions = np.random.default_rng(2).uniform(-1, 1, (150, *env.action_space.shape))
     observations, infos, _ = rollout(env, actions, seed=4)
     for obs, info in zip(observations, infos):
         if info["diverged"]:
@@ -106,7 +106,7 @@ def test_batched_copy_i_is_the_single_environment_with_seed_s_plus_i(env_id):
     vec = gym.make_vec(
         env_id, num_envs=n, vectorization_mode="vector_entry_point", observation="rl", horizon=horizon
     )
-    actions = np.random.default_rng(1).uniform(-1.2, 1.2, (steps, n) + vec.single_action_space.shape)
+    actions = np.random.default_rng(1).uniform(-1.2, 1.2, (steps, n, *vec.single_action_space.shape))
     obs, _ = vec.reset(seed=seed)
     batched = [obs]
     for a in actions:
@@ -164,7 +164,7 @@ def test_a_diverged_state_is_clipped_into_the_box():
 @pytest.mark.parametrize("env_id", IDS)
 def test_the_default_observation_is_the_simulators_state_and_reference(env_id):
     # Bit for bit: omitting the option, observation="state" and the compiled core stepped directly.
-    actions = np.random.default_rng(5).uniform(-1.3, 1.3, (120,) + gym.make(env_id).action_space.shape)
+    actions = np.random.default_rng(5).uniform(-1.3, 1.3, (120, *gym.make(env_id).action_space.shape))
     default, infos, rewards = rollout(gym.make(env_id), actions, seed=9)
     explicit, _, explicit_rewards = rollout(gym.make(env_id, observation="state"), actions, seed=9)
     np.testing.assert_array_equal(default, explicit)

@@ -4,6 +4,8 @@ choice among checkpoints on validation worlds no training saw."""
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 import torch
@@ -59,7 +61,7 @@ def test_each_copy_of_a_randomised_training_keeps_one_category():
     assert [c.pop() for c in categories] == [DRAWN_CATEGORIES[k % 8] for k in range(9)]
     with pytest.raises(ValueError, match="train on at least 10 copies"):
         worlds.per_copy(get_task(TASK), 8)
-    with pytest.raises(ValueError, match="nominal share = 1.5"):
+    with pytest.raises(ValueError, match=re.escape("nominal share = 1.5")):
         TrainingWorlds("suite", nominal_share=1.5)
     with pytest.raises(ValueError, match="worlds = 'mixed'"):
         TrainingWorlds("mixed")
@@ -158,7 +160,7 @@ def test_a_robust_model_is_found_published_and_named_apart_from_the_nominal_one(
     assert policy.find_model(TASK, "ppo", robust=True) == target
     name, values, provenance = protocol.resolve("ppo", TASK, "robust")
     assert (name, values["model"]) == ("robust", str(target)) and provenance["worlds"]["kind"] == "suite"
-    with pytest.raises(ValueError, match="no trained ppo model .* --algo ppo$"):
+    with pytest.raises(ValueError, match=r"no trained ppo model .* --algo ppo$"):
         protocol.resolve("ppo", TASK, "trained")
 
 

@@ -3,6 +3,8 @@ drawn worlds, the failure cost, and the share of successes per category each tri
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 
@@ -156,7 +158,7 @@ def test_worlds_at_the_ends_of_the_spans_are_the_suites_extreme_levels():
     half = robustness.drawn_suite(task, 48, 0, 0.5)
     at_end = [w in ends or w.level in span_ends.get(w.category, ()) or w in suite_mismatch for w in half]
     assert 12 <= sum(at_end) <= 40
-    with pytest.raises(ValueError, match="ends = -0.1 must be a share"):
+    with pytest.raises(ValueError, match=re.escape("ends = -0.1 must be a share")):
         robustness.drawn_suite(task, 8, 0, -0.1)
 
 

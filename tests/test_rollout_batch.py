@@ -178,7 +178,7 @@ def test_take_of_a_loop_batch_keeps_its_singles_and_a_batch_without_per_copy_can
 class PushSome(NaturalControlBatch):
     """The natural PD, except the copies marked in ``push``: full torque, until they diverge."""
 
-    per_copy = NaturalControlBatch.per_copy + ("push",)
+    per_copy = (*NaturalControlBatch.per_copy, "push")
 
     def act(self, observations):
         return np.where(self.push[:, None], 1e9, super().act(observations))

@@ -2,6 +2,7 @@
 
 import math
 import multiprocessing
+import re
 import sqlite3
 
 import numpy as np
@@ -102,11 +103,11 @@ def test_bad_path(tmp_path):
         ResultStore(tmp_path)  # a directory
     not_a_db = tmp_path / "notes.txt"
     not_a_db.write_bytes(b"this is not a database, just some text " * 100)
-    with pytest.raises(ValueError, match="notes.txt"):
+    with pytest.raises(ValueError, match=re.escape("notes.txt")):
         ResultStore(not_a_db)
     blocker = tmp_path / "file"
     blocker.write_text("x")
-    with pytest.raises(ValueError, match="file/board.db"):
+    with pytest.raises(ValueError, match=re.escape("file/board.db")):
         ResultStore(blocker / "board.db")  # its folder cannot be created
     with pytest.raises(ValueError, match="postgresql"):
         ResultStore("postgresql://localhost/db")

@@ -111,7 +111,7 @@ def test_a_new_task_is_just_a_new_entry():
 
 def test_tracking_task_reference_moves_in_the_observation():
     env = gym.make("fuzzygym/PendubotTrack-v1")
-    obs0, _ = env.reset(seed=0)
+    _obs0, _ = env.reset(seed=0)
     for _ in range(100):  # 0.5 s: the reference reaches its peak
         obs, *_ = env.step(np.zeros(1))
     assert obs[4] == pytest.approx(math.pi / 2 + 0.3, abs=1e-5)

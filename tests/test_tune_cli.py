@@ -179,7 +179,7 @@ def test_ctrl_c_stops_cleanly_keeps_the_trials_and_the_resume_equals_a_straight_
         time.sleep(0.3)
         try:
             _, seen = finished(url)
-        except Exception:  # noqa: BLE001 - the study does not exist yet
+        except Exception:  # the study does not exist yet
             continue
         if len(seen) >= 3:
             break

@@ -366,7 +366,7 @@ def test_storages_that_are_not_optuna_s_are_refused_and_left_as_they_were(tmp_pa
         open_storage(f"journal:{tmp_path / 'garbage.log'}")
     with pytest.raises(ValueError, match="names no file"):
         open_storage("journal:")
-    with pytest.raises(ValueError, match="cannot write in '/proc'|cannot create folder"):
+    with pytest.raises(ValueError, match=r"cannot write in '/proc'|cannot create folder"):
         open_storage("/proc/x/x.db")
     assert not (tmp_path / "x").exists()
     for url in ("sqlite://", "sqlite:///:memory:"):  # no file: the in-memory storage
@@ -430,7 +430,7 @@ def test_silently_ignored_settings_are_refused():
 )
 def test_bad_input_is_one_line_and_exit_code_2(args, fragment, tmp_path):
     if "--storage" not in args:
-        args = args + ["--storage", str(tmp_path / "x.db")]
+        args = [*args, "--storage", str(tmp_path / "x.db")]
     result = run_cli(*args, timeout=60)
     assert result.returncode == 2
     assert fragment in result.stderr

@@ -208,7 +208,7 @@ def test_bad_actions_are_refused_before_anything_changes():
         with pytest.raises(ValueError):
             ours.step(bad)
     assert np.array_equal(ours.sim.state, before)
-    obs, rewards, dones, infos = ours.step([[0.5], [-0.5]])  # nested lists are checked and read
+    obs, rewards, _dones, _infos = ours.step([[0.5], [-0.5]])  # nested lists are checked and read
     assert obs.shape == (2, ours.observation_space.shape[0]) and rewards.dtype == np.float32
 
 

@@ -47,23 +47,23 @@ def local_postgres(database: str = "fuzzygym") -> Iterator[str]:
         probe.bind(("127.0.0.1", 0))
         port = probe.getsockname()[1]
     data = workdir / "data"
-    pg_ctl = as_user + [str(binaries / "pg_ctl"), "-D", str(data)]
+    pg_ctl = [*as_user, str(binaries / "pg_ctl"), "-D", str(data)]
     try:
         subprocess.run(
-            as_user + [str(binaries / "initdb"), "-D", str(data), "-U", "postgres", "--auth=trust"],
+            [*as_user, str(binaries / "initdb"), "-D", str(data), "-U", "postgres", "--auth=trust"],
             check=True,
             capture_output=True,
         )
         options = f"-c listen_addresses=127.0.0.1 -p {port} -k {workdir}"
         subprocess.run(
-            pg_ctl + ["-o", options, "-l", str(workdir / "log"), "-w", "start"],
+            [*pg_ctl, "-o", options, "-l", str(workdir / "log"), "-w", "start"],
             check=True,
             capture_output=True,
         )
         createdb = binaries / "createdb"
         subprocess.run(
-            as_user
-            + [
+            [
+                *as_user,
                 str(createdb) if createdb.exists() else "createdb",
                 "-h",
                 "127.0.0.1",
@@ -78,5 +78,5 @@ def local_postgres(database: str = "fuzzygym") -> Iterator[str]:
         )
         yield f"postgresql://postgres@127.0.0.1:{port}/{database}"
     finally:
-        subprocess.run(pg_ctl + ["-m", "fast", "stop"], capture_output=True)
+        subprocess.run([*pg_ctl, "-m", "fast", "stop"], capture_output=True)
         shutil.rmtree(workdir, ignore_errors=True)

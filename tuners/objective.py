@@ -105,7 +105,7 @@ def known_metrics(task: TaskSpec) -> list[str]:
     ):
         if count > 1:
             names += [f"{m}_{j + 1}" for m in group for j in range(count)]
-    return names + ["swingup"] + board_objectives(task)
+    return [*names, "swingup", *board_objectives(task)]
 
 
 @dataclass(frozen=True)
@@ -316,7 +316,7 @@ def aggregate(costs: Sequence[float], how: str) -> float:
     if how == "mean":
         return float(ordered.mean())
     if how == "cvar":
-        worst = max(1, int(math.ceil(0.25 * len(ordered))))
+        worst = max(1, math.ceil(0.25 * len(ordered)))
         return float(ordered[-worst:].mean())
     raise ValueError(f"aggregate = {how!r}; choose 'mean' or 'cvar'")
 

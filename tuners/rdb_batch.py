@@ -580,17 +580,17 @@ def _replace(
 
 __all__ = [
     "Ending",
+    "Room",
     "StudyAttributes",
     "TrialSummary",
     "backend",
     "beat",
+    "end_trials",
     "fail_unbeaten_trials",
+    "fill_running_trials",
     "read_trials",
+    "reserve_running_trials",
+    "supports",
     "trial_summaries",
     "trials_to_take_in",
-    "Room",
-    "fill_running_trials",
-    "reserve_running_trials",
-    "end_trials",
-    "supports",
 ]

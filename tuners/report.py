@@ -263,7 +263,7 @@ def study_evaluate(config: TuneConfig, task, params, costs):
         if config.robust:
             shown = evaluate(config.controller, task, params, costs, [NOMINAL], seed=config.seed)[1]
         return totals, values, shown
-    except Exception as failure:  # noqa: BLE001 - a failing paper set is a result, not a crash
+    except Exception as failure:  # a failing paper set is a result, not a crash
         return [float("nan")] * len(costs), {"failure": str(failure)}, {"failure": str(failure)}
 
 
@@ -445,7 +445,7 @@ def draw(
             importances: Axes | None
             try:
                 importances = optuna_plots.plot_param_importances(study)
-            except Exception:  # noqa: BLE001 - importances need variety in the trials
+            except Exception:  # importances need variety in the trials
                 importances = None
             if importances is not None:
                 fig = _figure_of(importances)

@@ -218,7 +218,7 @@ def open_storage(spec: str) -> optuna.storages.BaseStorage:
     if url.startswith("journal:"):
         try:
             return JournalStorage(JournalFileBackend(str(path)))
-        except Exception as error:  # noqa: BLE001 - a replay that fails means "not a journal"
+        except Exception as error:  # a replay that fails means "not a journal"
             raise ValueError(
                 f"cannot open storage {spec!r}: {str(path)!r} is not a readable Optuna journal"
                 f" ({_first_line(error)})"
@@ -236,7 +236,7 @@ def open_storage(spec: str) -> optuna.storages.BaseStorage:
                     heartbeat_interval=HEARTBEAT_SECONDS,
                     grace_period=GRACE_SECONDS,
                 )
-        except Exception as error:  # noqa: BLE001 - SQLAlchemy raises many kinds; all mean "cannot open"
+        except Exception as error:  # SQLAlchemy raises many kinds; all mean "cannot open"
             # Workers started together on a fresh database race to create Optuna's tables; the
             # loser's CREATE fails on PostgreSQL's catalogue, and the next attempt finds them made.
             racing = "already exists" in str(error) or "duplicate key" in str(error)

@@ -105,7 +105,7 @@ def mass_matrix(x: np.ndarray, p: DR106Params) -> np.ndarray:
     states = x.reshape(-1, x.shape[-1])  # a view where it can be (a batch's columns of observations)
     out = np.empty((states.shape[0], 3, 3))
     mass_matrices(states, _coefficients(p), 2.0, out)
-    return out.reshape(x.shape[:-1] + (3, 3))
+    return out.reshape((*x.shape[:-1], 3, 3))
 
 
 @functools.lru_cache(maxsize=64)

@@ -39,7 +39,7 @@ def energy(x: np.ndarray, p: HorizontalPendulumParams) -> np.ndarray:
 def mass_matrix(x: np.ndarray, p: HorizontalPendulumParams) -> np.ndarray:
     """``[[J]]`` (in-oz s^2), ``(..., 1, 1)``."""
     x = np.asarray(x, dtype=np.float64)
-    return np.full(x.shape[:-1] + (1, 1), p.J)
+    return np.full((*x.shape[:-1], 1, 1), p.J)
 
 
 def link_points(x: np.ndarray, p: HorizontalPendulumParams) -> list[tuple[float, float]]:

@@ -73,7 +73,7 @@ def mass_matrix(x: np.ndarray, p: VerticalPendulumParams) -> np.ndarray:
     packed = p.to_array()
     th = x[..., 0].ravel()
     values = np.array([inertia(0.0, float(angle), packed) for angle in th])
-    return values.reshape(x.shape[:-1] + (1, 1))
+    return values.reshape((*x.shape[:-1], 1, 1))
 
 
 def link_points(x: np.ndarray, p: VerticalPendulumParams) -> list[tuple[float, float]]:

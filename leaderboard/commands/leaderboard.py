@@ -27,7 +27,7 @@ from typing import Any
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-from fuzzygym.leaderboard.schedule import jobs_for_all, run_jobs  # noqa: E402
+from fuzzygym.leaderboard.schedule import jobs_for_all, run_jobs
 
 ROOT = Path(__file__).resolve().parents[2]
 SHIPPED_BOARD = ROOT / "docs" / "leaderboard.json"

@@ -314,7 +314,7 @@ def recheck(task_name: str, controller_name: str, params) -> dict:
         result[label] = c
     n = min(len(trace.time), len(T))
     result["max_state_difference"] = float(np.abs(trace.state[:n] - X[:n]).max())
-    result["steps"] = {"fuzzygym": int(len(trace.torque)), "reference": int(len(U))}
+    result["steps"] = {"fuzzygym": len(trace.torque), "reference": len(U)}
     return result
 
 

@@ -23,8 +23,8 @@ from typing import Any
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # before numpy loads its BLAS
 
-from fuzzygym.envs.tasks import get_task  # noqa: E402
-from fuzzygym.evaluation import realaigym_robustness as rr  # noqa: E402
+from fuzzygym.envs.tasks import get_task
+from fuzzygym.evaluation import realaigym_robustness as rr
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -21,7 +21,7 @@ from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # before numpy loads its BLAS
 
-from fuzzygym.leaderboard import tradeoff  # noqa: E402
+from fuzzygym.leaderboard import tradeoff
 
 
 def main(argv: list[str] | None = None) -> int:

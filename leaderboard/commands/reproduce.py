@@ -21,7 +21,7 @@ from typing import Any
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # before numpy loads its BLAS
 
-from fuzzygym.leaderboard.reproduction import FIGURES, run_figures  # noqa: E402
+from fuzzygym.leaderboard.reproduction import FIGURES, run_figures
 
 DEFAULT_OUT = Path(__file__).resolve().parents[2] / "docs" / "figures"
 

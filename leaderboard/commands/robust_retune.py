@@ -469,7 +469,7 @@ def _add_periods(shipped: Path, rerun: Path) -> None:
         k = rows[0].index(PERIODS_COLUMN)
         rows = [row[:k] + row[k + 1 :] for row in rows]
     k = max(i for i, name in enumerate(rows[0]) if name.startswith("value_")) + 1
-    rows = [row[:k] + [cell] + row[k:] for row, cell in zip(rows, [PERIODS_COLUMN, *periods])]
+    rows = [[*row[:k], cell, *row[k:]] for row, cell in zip(rows, [PERIODS_COLUMN, *periods])]
     with shipped.open("w", newline="") as handle:
         csv.writer(handle).writerows(rows)
 
@@ -488,7 +488,7 @@ def record_cost(result: dict[str, Any], plan: list[dict[str, Any]]) -> Path:
     from fuzzygym.tuners.report import MAKING_COST_KEY, insert_after, same_parameters
 
     entry = result["entry"]
-    aggregate, trial, params = result["candidates"][result["chosen"]]
+    aggregate, _trial, params = result["candidates"][result["chosen"]]
     summary = result["summaries"][aggregate]
     problem = _unrecorded(result["summaries"])
     if problem:

@@ -128,7 +128,8 @@ def _engine_section(task_rows: Sequence[Row]) -> list[str]:
         "Moved to another engine: the headline of seed 0 on the analytic plant and on its pymunk build"
         " (without and with joint friction), and the relative change.",
         "",
-    ] + _md_table(head, body)
+        *_md_table(head, body),
+    ]
 
 
 def pareto_cells(data: ParetoData) -> tuple[list[str], list[list[str]]]:

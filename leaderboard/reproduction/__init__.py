@@ -26,7 +26,7 @@ from typing import Any
 from tqdm import tqdm
 
 # Importing the seed modules registers their figures, in this order.
-from fuzzygym.leaderboard.reproduction import seed000, seed001, seed002  # noqa: F401
+from fuzzygym.leaderboard.reproduction import seed000, seed001, seed002
 from fuzzygym.leaderboard.reproduction.common import FIGURES, SeedFigure
 
 SEED_MODULES = (seed000, seed001, seed002)

@@ -143,7 +143,7 @@ def simulate(
 def steady_state_window(trace: EpisodeTrace) -> slice:
     """The samples :func:`leaderboard.metrics.steady_state_error` averages over (the last 10 %
     of the horizon), so that *final* and *sse* describe the same window."""
-    samples = max(1, int(round(metrics.STEADY_STATE_FRACTION * (len(trace.time) - 1))))
+    samples = max(1, round(metrics.STEADY_STATE_FRACTION * (len(trace.time) - 1)))
     return slice(-samples, None)
 
 
