@@ -169,7 +169,9 @@ def test_a_resume_with_other_settings_is_refused_naming_the_setting(tmp_path):
 def test_ctrl_c_stops_cleanly_keeps_the_trials_and_the_resume_equals_a_straight_run(tmp_path):
     storage = tmp_path / "i.db"
     url = f"sqlite:///{storage}"
-    args = [*FPD, "--trials", "200", "--storage", str(storage), "--out", str(tmp_path / "out")]
+    # one trial at a time: Ctrl-C lets the running trial finish (a batched study: its batch)
+    args = [*FPD, "--trials", "200", "--batch", "1", "--storage", str(storage)]
+    args += ["--out", str(tmp_path / "out")]
     process = subprocess.Popen(
         TUNE + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV, cwd=ROOT
     )
@@ -197,7 +199,12 @@ def test_ctrl_c_stops_cleanly_keeps_the_trials_and_the_resume_equals_a_straight_
     _, after = finished(url)
     straight = tune(
         TuneConfig(
-            task="vpend-step", controller="fpd", trials=budget, storage=str(tmp_path / "s.db"), progress=False
+            task="vpend-step",
+            controller="fpd",
+            trials=budget,
+            batch=1,
+            storage=str(tmp_path / "s.db"),
+            progress=False,
         )
     )
     expected = [(t.params, t.value) for t in straight.trials if t.state in FINISHED]

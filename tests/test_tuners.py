@@ -262,11 +262,15 @@ def test_a_trial_killed_before_its_first_heartbeat_is_failed_and_the_resumed_stu
 
 @pytest.mark.slow
 def test_a_study_stopped_and_resumed_equals_one_run_straight_through(tmp_path):
+    """One trial at a time (``batch=1``): stopped after any trial. A batched study resumes equal
+    when stopped between batches (tests/test_batched_studies.py)."""
+
     def config(name, trials):
         return TuneConfig(
             task="hpend-step",
             controller="fpd",
             trials=trials,
+            batch=1,
             seed=5,
             storage=str(tmp_path / name),
             progress=False,
@@ -525,6 +529,7 @@ def test_only_worker_0_takes_the_enqueued_base_trial(tmp_path):
         task="hpend-step",
         controller="fpd",
         trials=3,
+        batch=1,  # a worker asking one trial at a time (a batched one: tests/test_batched_studies.py)
         storage=str(tmp_path / "s.db"),
         progress=False,
         timeout=1.0,

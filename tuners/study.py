@@ -66,6 +66,9 @@ from fuzzygym.tuners.space import select
 from fuzzygym.tuners.storage import DEFAULT_STORAGE, has_heartbeat, is_memory, open_storage
 
 SAMPLERS = ("tpe", "cmaes", "random", "qmc", "gp")
+# A new study's batch when its command gives none (TuneConfig.auto_batch): a robust 100-trial
+# study in batches of 25 ran 3.1x faster than one trial at a time (README, docs/SPEED.md).
+AUTO_BATCH = 25
 FINISHED = (TrialState.COMPLETE, TrialState.PRUNED)
 SEED_LIMIT = 2**32  # numpy's and Optuna's samplers take seeds in [0, 2**32)
 SETTINGS_KEY = "fuzzygym.settings"
@@ -211,10 +214,11 @@ class TuneConfig:
     workers: int = option(
         1, "processes sharing the storage (default: %(default)s)", type=integer("workers", 1), group=RUN
     )
-    batch: int = option(
-        1,
+    batch: int | None = option(
+        None,
         "trials asked together and evaluated as one batched rollout (TPE with a constant liar,"
-        " CMA-ES one generation per batch; default: %(default)s)",
+        " CMA-ES one generation per batch; default: a resumed study's own, else"
+        f" {AUTO_BATCH}, NSGA-II's population, 1 for the gp sampler; 1 asks one trial at a time)",
         type=integer("batch", 1),
         group=RUN,
     )
@@ -226,6 +230,16 @@ class TuneConfig:
         group=RUN,
     )
     progress: bool = True  # a progress bar (tune.py: off with --json)
+
+    def auto_batch(self) -> int:
+        """The batch of a new study whose command gives none, whatever its budget (so that a
+        study stopped between batches and resumed is the one run straight through): NSGA-II's
+        population (a generation per batch), :data:`AUTO_BATCH` for TPE (with a constant liar),
+        CMA-ES (a generation per batch), random and QMC, one trial at a time for gp."""
+        population = self.population_size()
+        if population is not None:
+            return population
+        return 1 if self.sampler == "gp" else AUTO_BATCH
 
     def population_size(self) -> int | None:
         """NSGA-II's population of this (multi-objective) study: ``population``, or the budget's
@@ -357,6 +371,8 @@ class TuneConfig:
                 )
 
     def _validate_run(self) -> None:
+        if self.batch is not None:
+            checks.integer("batch", self.batch, 1)
         for name, value, low in (
             ("trials", self.trials, 1),
             ("workers", self.workers, 1),
@@ -413,7 +429,7 @@ class TuneConfig:
             "sampler": self.sampler,
             "seed": self.seed,
         }
-        if self.batch > 1:  # it shapes the trials (population samplers); absent means 1
+        if self.batch is not None and self.batch > 1:  # it shapes the trials; absent means 1
             value["batch"] = self.batch
         if self.worlds != "mixed":  # absent means mixed: older studies resume
             value["worlds"] = self.worlds
@@ -742,7 +758,7 @@ def open_study(
         study_name=name,
         storage=storage,
         sampler=ResumableSampler(
-            config.sampler, config.seed, n_objectives, worker, config.batch, settings.get("population")
+            config.sampler, config.seed, n_objectives, worker, config.batch or 1, settings.get("population")
         ),
         pruner=LatestMedianPruner(n_startup_trials=5, n_warmup_steps=2),
         directions=["minimize"] * n_objectives,
@@ -778,8 +794,23 @@ def finished_trials(study: optuna.Study) -> int:
     return len(study.get_trials(deepcopy=False, states=FINISHED))
 
 
+def with_batch(config: TuneConfig) -> TuneConfig:
+    """``config`` with its batch settled: the command's, else the stored study's (absent: 1),
+    else :meth:`TuneConfig.auto_batch` for a new study."""
+    if config.batch is not None:
+        return config
+    storage = open_storage(config.storage)
+    try:
+        study_id = storage.get_study_id_from_name(config.name())
+    except KeyError:
+        return dataclasses.replace(config, batch=config.auto_batch())
+    stored = storage.get_study_user_attrs(study_id).get(SETTINGS_KEY) or {}
+    return dataclasses.replace(config, batch=int(stored.get("batch", 1)))
+
+
 def _prepare(config: TuneConfig, worker: int = 0) -> tuple[optuna.Study, Objective, list[Parameter], dict]:
-    task, parameters, fixed, costs = config.validate()
+    task, parameters, fixed, costs = config.validate()  # before the storage is opened (and created)
+    config = with_batch(config)
     base = config.base_set(task)
     storage = open_storage(config.storage)
     study = open_study(config, storage, config.settings(task, parameters, base), worker)
@@ -811,6 +842,7 @@ def run_trials(
     """Run this process's share of the study until it holds ``config.trials`` finished trials
     (or the timeout passes, or Ctrl-C stops it); ``workers``: the processes sharing the study,
     which split its last batches between them (:func:`batch_size`)."""
+    config = with_batch(config)
     study, objective = prepared or _prepare(config, worker)[:2]
     budget = Budget(study, config.trials, run_started or datetime.datetime.now())
     objective.guard = budget.check
@@ -837,12 +869,12 @@ def run_trials(
             if finished + running + ahead >= config.trials:
                 time.sleep(0.2)  # the last trials are running elsewhere; one may still fail
                 continue
-            if ahead and config.batch == 1:
+            if ahead and (config.batch or 1) == 1:
                 time.sleep(0.2)
                 continue
-            if config.batch > 1:
+            if (config.batch or 1) > 1:
                 mirrored = mirrored or MirroredStudy(study, worker)
-                size = batch_size(config.batch, config.trials - finished - running - ahead, workers)
+                size = batch_size(config.batch or 1, config.trials - finished - running - ahead, workers)
                 run_batch_of_trials(mirrored, objective, budget, size)
             else:
                 study.optimize(objective, n_trials=1, catch=(OverBudget,), gc_after_trial=False)
@@ -954,6 +986,8 @@ def tune(config: TuneConfig) -> optuna.Study:
     Raises :class:`Interrupted` (a ``KeyboardInterrupt``) when Ctrl-C stops it short.
     """
     run_started = datetime.datetime.now()
+    config.validate()  # before the storage is opened (and created)
+    config = with_batch(config)
     study, objective, parameters, base = _prepare(config)
     enqueue_base_set(config, study, parameters, base)
     try:
@@ -1064,7 +1098,7 @@ def worker_main(argv: list[str]) -> int:
     workers = int(argv[3]) if len(argv) > 3 else 1
     try:
         study, objective, _, base = _prepare(config, worker)
-        objective.warm_up(base, batched=config.batch > 1)
+        objective.warm_up(base, batched=(config.batch or 1) > 1)
         wait_at_start_gate(worker)
         prepared = (study, objective)
         run_trials(config, worker=worker, run_started=run_started, prepared=prepared, workers=workers)
