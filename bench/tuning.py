@@ -70,7 +70,8 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
 
     # 1. the robust study
     new_wall, robust = study("robust", trials=robust_trials, robust=16, batch=batch)
-    seq_wall, _ = study("robust-sequential", trials=robust_trials, robust=16)
+    seq_wall, _ = study("robust-sequential", trials=robust_trials, robust=16, batch=1)
+    default_wall, _ = study("robust-default", trials=robust_trials, robust=16)  # tune.py without --batch
     scenarios = draw_scenarios(task, 16, 0)
     fixed = controllers.make("fpid", task).params
     start = time.perf_counter()
@@ -89,6 +90,13 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
         ">= 20x",
     )
     table.add_row(
+        "  the same study as tune.py runs it by default (no --batch): the episodes one by one vs it",
+        f"{one_by_one:.1f} s",
+        f"{default_wall:.1f} s",
+        f"{one_by_one / default_wall:.1f}x",
+        ">= 20x",
+    )
+    table.add_row(
         "  the same study told one trial at a time (prunes after each scenario) vs in batches",
         f"{seq_wall:.1f} s",
         f"{new_wall:.1f} s",
@@ -98,7 +106,7 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
 
     # 2. the nominal study
     for sampler in ("tpe", "cmaes"):
-        old, _ = study(f"nominal-{sampler}-1", trials=nominal_trials, sampler=sampler)
+        old, _ = study(f"nominal-{sampler}-1", trials=nominal_trials, sampler=sampler, batch=1)
         sampling_calls = ("sample_relative", "sample_independent")
         with (
             method_clock(optuna.samplers.TPESampler, sampling_calls) as sampling,
@@ -130,7 +138,7 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
                 f"{old / (new - rollouts[0]):.1f}x",
                 "",
             )
-    journal_old, _ = study("journal-1", f"journal:{folder / 'j1.log'}", trials=nominal_trials)
+    journal_old, _ = study("journal-1", f"journal:{folder / 'j1.log'}", trials=nominal_trials, batch=1)
     journal_new, _ = study("journal-b", f"journal:{folder / 'jb.log'}", trials=nominal_trials, batch=batch)
     table.add_row(
         f"  the same, tpe on Optuna's journal file: one at a time vs in batches of {batch}",
