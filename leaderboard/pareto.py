@@ -3,7 +3,7 @@ with the board's rows placed on the same axes, and every row checked on worlds n
 
 A *robust study* here is one run with ``--robust N --worlds suite``: each trial scored on the
 nominal plant and ``N`` worlds of the robustness suite's kinds at drawn levels
-(:meth:`fuzzygym.tuners.study.TuneConfig.robust_worlds`), recording the nominal episode's
+(:meth:`fuzzygym.tuners.config.TuneConfig.robust_worlds`), recording the nominal episode's
 metrics and ``robustness`` (per category the share of successful episodes, their mean). The
 shipped tuned set ``tuned/<task>/<controller>.yaml`` names the study in its ``command:`` (the
 ``scripts/tune.py`` command that made it, parsed here with the tuner's own options), and its
@@ -45,7 +45,7 @@ from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from fuzzygym.envs.tasks import TaskSpec
-    from fuzzygym.tuners.study import TuneConfig
+    from fuzzygym.tuners.config import TuneConfig
 
 # The unseen worlds: drawn from a seed no study uses (a study's seed is below 2**31; this one is
 # fixed so that every row, every board, is checked on the same worlds), 8 of each drawn category.
@@ -202,13 +202,13 @@ def _on_suite(argv: Sequence[str]) -> bool:
 def study_config(
     command: str, source: str | Path = "the tuned set", suite_only: bool = False
 ) -> TuneConfig | None:
-    """The :class:`~fuzzygym.tuners.study.TuneConfig` a tune.py ``command`` ran, parsed with
+    """The :class:`~fuzzygym.tuners.config.TuneConfig` a tune.py ``command`` ran, parsed with
     the tuner's own options; ``None`` when the command is not the tuner's, or with
     ``suite_only`` when it does not ask for ``--worlds suite`` (a set from another study, whose
     options are then not checked). ``ValueError`` naming ``source`` when its options do not
     parse."""
     from fuzzygym.envs.cli_args import add_options, values
-    from fuzzygym.tuners.study import TuneConfig, TuneOutput
+    from fuzzygym.tuners.config import TuneConfig, TuneOutput
 
     argv = _tune_argv(command)
     if argv is None or (suite_only and not _on_suite(argv)):

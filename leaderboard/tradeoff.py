@@ -199,8 +199,8 @@ def study_points(storage: str, names: Sequence[str]) -> tuple[list[dict[str, Any
     the trial's values), and per study its trials and what it simulated."""
     import optuna
 
+    from fuzzygym.tuners.config import SETTINGS_KEY
     from fuzzygym.tuners.report import study_cost
-    from fuzzygym.tuners.study import SETTINGS_KEY
 
     sets, studies = [], []
     for name in names:

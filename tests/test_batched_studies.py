@@ -12,9 +12,11 @@ from optuna.trial import TrialState
 
 from fuzzygym.envs.tasks import get_task
 from fuzzygym.tuners import TuneConfig, tune
+from fuzzygym.tuners.budget import Budget, finished_trials
 from fuzzygym.tuners.objective import CHECKPOINTS
 from fuzzygym.tuners.optuna_internals import set_study_system_attr, study_system_attrs
-from fuzzygym.tuners.study import make_sampler
+from fuzzygym.tuners.sampling import make_sampler
+from fuzzygym.tuners.storage import open_storage
 
 
 def config(tmp_path, storage: str, **changes) -> TuneConfig:
@@ -486,7 +488,7 @@ def test_a_batched_second_worker_runs_while_the_base_set_waits_for_worker_0(tmp_
     second = threading.Thread(target=study_module.run_trials, args=(cfg, 1), daemon=True)
     second.start()
     deadline = time.monotonic() + 300
-    while study_module.finished_trials(study) < 8 and time.monotonic() < deadline and second.is_alive():
+    while finished_trials(study) < 8 and time.monotonic() < deadline and second.is_alive():
         time.sleep(0.1)
     before = study.get_trials()
     assert sum(t.state in (TrialState.COMPLETE, TrialState.PRUNED) for t in before) == 8
@@ -533,9 +535,9 @@ def test_a_worker_saves_its_own_samplers_state_and_leaves_the_others(tmp_path, s
     set_study_system_attr(study, "fuzzygym.sampler.1", "worker 1's state when worker 0 started")
     mirrored = MirroredStudy(study, 0)
     set_study_system_attr(study, "fuzzygym.sampler.1", "worker 1's state after its next batch")
-    budget = study_module.Budget(study, cfg.trials, datetime.datetime.now())
+    budget = Budget(study, cfg.trials, datetime.datetime.now())
     study_module.run_batch_of_trials(mirrored, objective, budget, 4)
-    saved = study_module.open_storage(cfg.storage).get_study_system_attrs(study._study_id)
+    saved = open_storage(cfg.storage).get_study_system_attrs(study._study_id)
     assert saved["fuzzygym.sampler.1"] == "worker 1's state after its next batch"
     assert saved["fuzzygym.sampler.0"] == study_system_attrs(mirrored.mirror)["fuzzygym.sampler.0"]
     assert not any(key.startswith("fuzzygym.sampler") for key in study.user_attrs)  # the dashboard's view

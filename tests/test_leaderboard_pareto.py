@@ -34,7 +34,7 @@ def tuned_root(tmp_path_factory) -> Path:
     import optuna
 
     from fuzzygym.tuners.report import summarize, trials_path, write_trials_csv
-    from fuzzygym.tuners.study import tune
+    from fuzzygym.tuners.run import tune
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     base = tmp_path_factory.mktemp("pareto")

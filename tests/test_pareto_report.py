@@ -21,6 +21,7 @@ from optuna.trial import TrialState
 from fuzzygym import controllers
 from fuzzygym.envs.tasks import get_task
 from fuzzygym.tuners import TuneConfig, tune
+from fuzzygym.tuners.config import SETTINGS_KEY
 from fuzzygym.tuners.report import (
     nsga2_budget,
     nsga2_text,
@@ -29,7 +30,6 @@ from fuzzygym.tuners.report import (
     summarize,
     write_trials_csv,
 )
-from fuzzygym.tuners.study import SETTINGS_KEY
 
 ROOT = Path(__file__).resolve().parent.parent
 GENERATION = optuna.samplers.NSGAIISampler._get_generation_key()

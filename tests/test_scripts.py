@@ -60,7 +60,7 @@ def commands(command_module):
     from fuzzygym.baselines.optimize import OptimizeConfig
     from fuzzygym.baselines.train import TrainCommand, TrainConfig
     from fuzzygym.leaderboard.cli_config import SUBCOMMANDS, BoardOptions
-    from fuzzygym.tuners.study import TuneConfig, TuneOutput
+    from fuzzygym.tuners.config import TuneConfig, TuneOutput
 
     tune = command_module("tune").build_parser()
     yield "tune.py", tune, (TuneConfig, TuneOutput), [], {"progress"}
@@ -110,7 +110,7 @@ def test_every_option_is_a_field_with_the_fields_default(command_module):
 
 
 def test_help_shows_the_dataclass_defaults(command_module):
-    from fuzzygym.tuners.study import TuneConfig
+    from fuzzygym.tuners.config import TuneConfig
 
     assert TuneConfig().trials == 150  # README: `make tune` runs 150 trials
     for name, parser, _, _, _ in commands(command_module):

@@ -14,7 +14,8 @@ from fuzzygym.evaluation import realaigym_robustness
 from fuzzygym.leaderboard import plots, tradeoff
 from fuzzygym.leaderboard.protocol import resolve, tuned_file
 from fuzzygym.tuners import objective
-from fuzzygym.tuners.study import TuneConfig, tune
+from fuzzygym.tuners.config import TuneConfig
+from fuzzygym.tuners.run import tune
 
 ROOT = Path(__file__).resolve().parent.parent
 C1 = "realaigym-pendubot"

@@ -237,8 +237,9 @@ def test_a_trial_killed_before_its_first_heartbeat_is_failed_and_the_resumed_stu
     a few runs). Such a trial that started longer ago than the grace period is now failed."""
     import datetime
 
+    from fuzzygym.tuners.budget import Budget
     from fuzzygym.tuners.storage import GRACE_SECONDS
-    from fuzzygym.tuners.study import Budget, _prepare
+    from fuzzygym.tuners.study import _prepare
 
     config = TuneConfig(
         task="hpend-step", controller="fpd", trials=3, storage=str(tmp_path / "s.db"), progress=False
@@ -483,7 +484,7 @@ def test_two_workers_on_postgresql_share_one_study(postgres_url, tmp_path, batch
 def test_the_resumable_sampler_proposes_what_optuna_alone_would_and_resumes_where_it_stopped(
     sampler, tmp_path
 ):
-    from fuzzygym.tuners.study import ResumableSampler, make_sampler
+    from fuzzygym.tuners.sampling import ResumableSampler, make_sampler
 
     def objective(trial):
         return (trial.suggest_float("x", -5, 5) - 1) ** 2 + trial.suggest_float("y", 0.1, 10, log=True)
@@ -550,13 +551,13 @@ def test_workers_start_their_trials_together_and_a_failed_start_does_not_hold_th
 ):
     """The start gate of ``--workers N``: the main process opens it once every worker is ready
     or has exited; a worker waits at it, and without a gate (a worker started by hand) at once."""
-    from fuzzygym.tuners import study as study_module
+    from fuzzygym.tuners import run as run_module
 
     ready = f"import pathlib; pathlib.Path({str(tmp_path)!r}, 'ready-0').touch(); import time; time.sleep(30)"
     waiting = subprocess.Popen([sys.executable, "-c", ready])
     failed = subprocess.Popen([sys.executable, "-c", "raise SystemExit(3)"])  # never ready
     try:
-        study_module._open_gate_when_ready(tmp_path, [waiting, failed])
+        run_module._open_gate_when_ready(tmp_path, [waiting, failed])
         assert (tmp_path / "go").exists() and (tmp_path / "ready-0").exists()
         assert failed.returncode == 3 and waiting.poll() is None  # opened for the live worker
     finally:
@@ -565,17 +566,17 @@ def test_workers_start_their_trials_together_and_a_failed_start_does_not_hold_th
 
     gate = tmp_path / "worker-side"
     gate.mkdir()
-    monkeypatch.setenv(study_module.START_GATE_ENV, str(gate))
-    monkeypatch.setattr(study_module, "GATE_SECONDS", 0.3)
+    monkeypatch.setenv(run_module.START_GATE_ENV, str(gate))
+    monkeypatch.setattr(run_module, "GATE_SECONDS", 0.3)
     start = time.monotonic()
-    study_module.wait_at_start_gate(1)  # no go: waits the whole GATE_SECONDS
+    run_module.wait_at_start_gate(1)  # no go: waits the whole GATE_SECONDS
     assert (gate / "ready-1").exists() and time.monotonic() - start >= 0.3
     (gate / "go").touch()
     start = time.monotonic()
-    study_module.wait_at_start_gate(2)
+    run_module.wait_at_start_gate(2)
     assert time.monotonic() - start < 0.25
-    monkeypatch.delenv(study_module.START_GATE_ENV)
-    study_module.wait_at_start_gate(3)
+    monkeypatch.delenv(run_module.START_GATE_ENV)
+    run_module.wait_at_start_gate(3)
     assert not (gate / "ready-3").exists()
 
 

@@ -179,7 +179,9 @@ def test_a_study_names_its_values_for_optunas_plots_and_dashboard(tmp_path):
     metric as written, a board's score as the cost told (``1 - score``)."""
     import optuna
 
-    from fuzzygym.tuners.study import TuneConfig, metric_names, tune
+    from fuzzygym.tuners.config import TuneConfig
+    from fuzzygym.tuners.run import tune
+    from fuzzygym.tuners.study import metric_names
 
     study = tune(
         TuneConfig(

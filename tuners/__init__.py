@@ -4,10 +4,11 @@ from fuzzygym.tuners import TuneConfig, tune, summarize
 study = tune(TuneConfig(task="dr106-step", controller="fpid", trials=50))
 """
 
+from fuzzygym.tuners.config import TuneConfig
 from fuzzygym.tuners.objective import Cost, Scenario, draw_scenarios, evaluate
 from fuzzygym.tuners.report import summarize, tuned_path
+from fuzzygym.tuners.run import tune
 from fuzzygym.tuners.storage import DEFAULT_STORAGE, open_storage
-from fuzzygym.tuners.study import TuneConfig, tune
 
 __all__ = [
     "DEFAULT_STORAGE",

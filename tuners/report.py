@@ -18,9 +18,10 @@ from optuna.trial import TrialState
 from fuzzygym import controllers
 from fuzzygym.controllers.adapter import EpisodeTrace
 from fuzzygym.tuners import optuna_internals as internals
+from fuzzygym.tuners.config import SETTINGS_KEY, TuneConfig
 from fuzzygym.tuners.objective import NOMINAL, Cost, evaluate
 from fuzzygym.tuners.storage import folder_problem
-from fuzzygym.tuners.study import SETTINGS_KEY, TuneConfig, inside
+from fuzzygym.tuners.study import inside
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes

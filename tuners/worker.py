@@ -1,7 +1,7 @@
 """One worker process of a study: ``python -m fuzzygym.tuners.worker CONFIG_JSON INDEX RUN_STARTED
 WORKERS``.
 
-Started by :func:`fuzzygym.tuners.study.tune` for ``--workers N``. Each worker seeds its sampler
+Started by :func:`fuzzygym.tuners.run.tune` for ``--workers N``. Each worker seeds its sampler
 from (seed, finished trials, INDEX), so that the workers explore different points. Ctrl-C
 (SIGINT) lets its running trial finish; SIGTERM aborts it (recorded as failed); either way it
 exits without a traceback.
@@ -17,15 +17,15 @@ _early: list[int] = []  # a Ctrl-C that came while the imports (about a second) 
 
 
 def main() -> None:
-    from fuzzygym.tuners import study
+    from fuzzygym.tuners import interrupts, run
 
-    study.handle_interrupts(worker=True)
+    interrupts.handle_interrupts(worker=True)
     if _early:
-        study.STOP.set()
+        interrupts.STOP.set()
     import optuna
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    sys.exit(study.worker_main(sys.argv[1:]))
+    sys.exit(run.worker_main(sys.argv[1:]))
 
 
 if __name__ == "__main__":
