@@ -76,6 +76,8 @@ from fuzzygym.baselines.policy import (
     find_model,
     model_files,
 )
+from fuzzygym.baselines.publish import publish
+from fuzzygym.baselines.train import TrainConfig, _write_config, evaluate_returns, train, with_shaping
 from fuzzygym.baselines.worlds import RandomizedWorlds, TrainingWorlds
 from fuzzygym.controllers.base import Controller, Parameter
 from fuzzygym.controllers.batch import BatchController
@@ -92,6 +94,7 @@ from fuzzygym.controllers.lqr import (
     wrap_mask,
 )
 from fuzzygym.controllers.registry import register
+from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import TaskSpec, get_task
 
 SUPPORTED = ("pendubot-swingup", "realaigym-pendubot", "realaigym-pendubot-a0")
@@ -364,7 +367,6 @@ EnvFactory = Callable[[str], gym.Env]
 
 
 def _default_env(task: str) -> gym.Env:
-    from fuzzygym.envs.env import FuzzyGymEnv
 
     return FuzzyGymEnv(task)
 
@@ -388,7 +390,6 @@ def make_catch_vec_env(
     :class:`~fuzzygym.baselines.worlds.RandomizedWorlds`, in place of ``base_env``)."""
     from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
 
-    from fuzzygym.baselines.train import with_shaping
     from fuzzygym.baselines.vec_env import CountedPeriods
 
     spec = get_task(task)
@@ -458,8 +459,6 @@ def train_catch(
     """
     from dataclasses import replace
 
-    from fuzzygym.baselines.train import _write_config, evaluate_returns, train
-
     name = f"{config.algo}-lqr"
     if name not in CAUGHT_CONTROLLERS:
         raise ValueError(
@@ -498,7 +497,6 @@ def train_catch(
 def publish_catch(run_dir: str | Path, models_dir: Path = REPO_MODELS_DIR) -> Path:
     """Copy a finished :func:`train_catch` run to ``models_dir/<task>/<controller>/`` with its
     ``reference_actions.npz``, as :func:`fuzzygym.baselines.publish.publish` publishes any run."""
-    from fuzzygym.baselines.publish import publish
 
     _, _, config = model_files(run_dir)
     if "controller" not in config:
@@ -522,8 +520,6 @@ def main(argv: list[str] | None = None) -> int:
     import argparse
     import shlex
     import sys
-
-    from fuzzygym.baselines.train import TrainConfig
 
     parser = argparse.ArgumentParser(
         prog="python -m fuzzygym.baselines.catch", description=__doc__.split("\n")[0]

@@ -44,15 +44,17 @@ import argparse
 import os
 from pathlib import Path
 
+from fuzzygym.baselines import catch
+from fuzzygym.baselines.optimize import OptimizeConfig
+from fuzzygym.baselines.train import TrainCommand, TrainConfig
+from fuzzygym.envs.cli_args import add_options, values
+
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 
 def build_parser() -> argparse.ArgumentParser:
     """The options of :class:`TrainConfig`, :class:`TrainCommand` and :class:`OptimizeConfig`,
     whose fields hold their defaults and help."""
-    from fuzzygym.baselines.optimize import OptimizeConfig
-    from fuzzygym.baselines.train import TrainCommand, TrainConfig
-    from fuzzygym.envs.cli_args import add_options
 
     parser = argparse.ArgumentParser(
         prog="train_baseline.py", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -64,10 +66,6 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
-
-    from fuzzygym.baselines.optimize import OptimizeConfig
-    from fuzzygym.baselines.train import TrainConfig
-    from fuzzygym.envs.cli_args import values
 
     try:
         config = TrainConfig(**values(TrainConfig, args))
@@ -114,8 +112,6 @@ def main(argv: list[str] | None = None) -> int:
 def _caught(config, args) -> int:
     """``--catch``: train (or with ``--publish`` publish) the policy of ``<algo>-lqr``."""
     import yaml
-
-    from fuzzygym.baselines import catch
 
     if args.optimize:
         raise ValueError("--catch trains one run; --optimize searches the plain policy's hyperparameters")

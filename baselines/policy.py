@@ -35,10 +35,11 @@ import numpy as np
 import yaml
 
 from fuzzygym.baselines import hyperparams as hp
-from fuzzygym.baselines.features import FeatureMap
+from fuzzygym.baselines.features import FeatureMap, PolicyFeatures
 from fuzzygym.controllers.base import Controller, Parameter
 from fuzzygym.controllers.batch import BatchController
 from fuzzygym.controllers.registry import register
+from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import TASKS, TaskSpec, get_task
 from fuzzygym.models import SHIPPED_MODELS_DIR
 
@@ -519,7 +520,6 @@ PolicyController.batch_class = PolicyBatch
 
 
 def task_observation_space(task: TaskSpec):
-    from fuzzygym.envs.env import FuzzyGymEnv
 
     return FuzzyGymEnv(task).observation_space
 
@@ -534,9 +534,6 @@ def _normalizer(zip_path: Path, task: TaskSpec, features: str, config: dict[str,
     """
     from stable_baselines3.common.running_mean_std import RunningMeanStd
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
-
-    from fuzzygym.baselines.features import PolicyFeatures
-    from fuzzygym.envs.env import FuzzyGymEnv
 
     prefix = "best_" if zip_path.name.startswith("best_") else ""
     path = zip_path.parent / f"{prefix}normalization.npz"

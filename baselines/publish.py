@@ -26,6 +26,8 @@ from fuzzygym.baselines.policy import (
     load_policy_controller,
     model_files,
 )
+from fuzzygym.baselines.train import SCORE_SEED_OFFSET
+from fuzzygym.controllers import run_episode
 
 REFERENCE_FILE = "reference_actions.npz"
 
@@ -79,7 +81,6 @@ def reference_observations(
     width (states near but off the policy's path). ``sequence``: the episode's first ``sequence``
     observations in order, acted on one after another (the action repeat of ``frame_skip``).
     """
-    from fuzzygym.controllers import run_episode
 
     recorder = _Recorder(controller)
     run_episode(recorder, seed=seed)
@@ -108,7 +109,6 @@ def record_reference(model_dir: str | Path) -> Path:
     """``model_dir/reference_actions.npz``: the observations of :func:`reference_observations`
     (seeded with the model's score seed), the torques the model's controller gives for them,
     and the machine that recorded them."""
-    from fuzzygym.baselines.train import SCORE_SEED_OFFSET
 
     _, directory, config = model_files(model_dir)
 

@@ -41,10 +41,15 @@ import numpy as np
 import yaml
 
 from fuzzygym.baselines import hyperparams as hp
+from fuzzygym.baselines import validation
 from fuzzygym.baselines.features import ActionRepeat, PolicyFeatures
+from fuzzygym.baselines.policy import load_model, load_policy_controller, model_files
+from fuzzygym.baselines.validation import choose
 from fuzzygym.baselines.worlds import KINDS, RandomizedWorlds, TrainingWorlds
+from fuzzygym.controllers import run_episode
 from fuzzygym.envs.checks import integer
 from fuzzygym.envs.cli_args import option
+from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import get_task
 from fuzzygym.evaluation.robustness import VALIDATION_WORLDS
 
@@ -317,7 +322,6 @@ def base_env(task: str, worlds: TrainingWorlds | None = None) -> gym.Env:
     (:class:`~fuzzygym.baselines.vec_env.CountedPeriods`): the task's, or with randomised
     ``worlds`` a :class:`~fuzzygym.baselines.worlds.RandomizedWorlds` of their pool."""
     from fuzzygym.baselines.vec_env import CountedPeriods
-    from fuzzygym.envs.env import FuzzyGymEnv
 
     if worlds is None or not worlds.randomized:
         return CountedPeriods(FuzzyGymEnv(task))
@@ -586,8 +590,6 @@ def train(
     venv.close()
     eval_env.close()
 
-    from fuzzygym.baselines.policy import load_policy_controller
-
     if validation is not None:
         chosen = _ship_chosen(model_dir, validation.scores)
         settings["validation"] = {
@@ -635,7 +637,6 @@ def _validation(
 ):
     """The :mod:`fuzzygym.baselines.validation` callback of a training: its checkpoints are
     model directories (the model, its normalisation, a ``config.yaml`` naming them)."""
-    from fuzzygym.baselines import validation
     from fuzzygym.baselines.vec_env import simulated_periods
 
     spec = get_task(task)
@@ -677,7 +678,6 @@ def _warm_start(model, config: TrainConfig, task: str) -> dict[str, Any]:
     its VecNormalize), or ``ValueError`` where the two differ (task, algorithm, inputs); what
     that model's training cost (its ``simulated_periods`` and ``cpu_seconds``), which this run's
     cost includes."""
-    from fuzzygym.baselines.policy import load_model, model_files
     from fuzzygym.baselines.vec_env import FrozenStatistics
 
     zip_path, directory, source = model_files(config.init_from or "")
@@ -737,8 +737,6 @@ def _ship_chosen(model_dir: Path, scores) -> Any:
     ``best_model.zip`` (and its normalisation to ``best_normalization.npz``)."""
     import shutil
 
-    from fuzzygym.baselines.validation import choose
-
     chosen = choose(scores)
     directory = model_dir / "checkpoints" / str(chosen.steps)
     shutil.copyfile(directory / "model.zip", model_dir / "best_model.zip")
@@ -778,7 +776,6 @@ def plot_training_curve(model_dir: Path, title: str) -> Path | None:
 
 def evaluate_returns(controller, seed: int, episodes: int) -> dict[str, Any]:
     """Episode returns of a controller on seeds of its own (deterministic actions)."""
-    from fuzzygym.controllers import run_episode
 
     seeds = [seed + SCORE_SEED_OFFSET + k for k in range(episodes)]
     traces = [run_episode(controller, seed=s) for s in seeds]

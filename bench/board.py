@@ -13,6 +13,9 @@ from rich.console import Console
 from rich.table import Table
 
 from fuzzygym import envs  # noqa: F401
+from fuzzygym.leaderboard import schedule as board
+from fuzzygym.leaderboard.protocol import rows
+from fuzzygym.leaderboard.store import ResultStore
 
 # Before the timed runs, per task a controller that is not learned evaluated by both paths (the
 # batched one on its robust suite, the episode-by-episode one on a nominal episode, both with
@@ -48,10 +51,6 @@ def bench_leaderboard(workers: int, suite: str) -> None:
     import json
     import tempfile
     from pathlib import Path
-
-    from fuzzygym.leaderboard import schedule as board
-    from fuzzygym.leaderboard.protocol import rows
-    from fuzzygym.leaderboard.store import ResultStore
 
     jobs = board.jobs_for_all(suite)
     warm = time.perf_counter()

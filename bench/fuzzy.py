@@ -12,13 +12,13 @@ from rich.table import Table
 
 from fuzzygym import envs  # noqa: F401
 from fuzzygym.bench.timing import rate
+from fuzzygym.controllers.fpd import CENTRES, RULE_TABLE, TERMS
+from fuzzygym.controllers.fpd_simpful import simpful_eval, simpful_fpd
+from fuzzygym.controllers.fuzzy import GridRuleBase, half_sine
 
 
 def bench_fuzzy(seconds: float, batch: int) -> None:
     """The 49-rule FPD: scalar calls and one batch, next to simpful and scikit-fuzzy."""
-    from fuzzygym.controllers.fpd import CENTRES, RULE_TABLE
-    from fuzzygym.controllers.fpd_simpful import simpful_eval, simpful_fpd
-    from fuzzygym.controllers.fuzzy import GridRuleBase
 
     rules = GridRuleBase([CENTRES, CENTRES], RULE_TABLE)
     rng = np.random.default_rng(0)
@@ -76,9 +76,6 @@ def _skfuzzy_fpd():
     not a numerical match."""
     import skfuzzy as fuzz
     from skfuzzy import control as ctrl
-
-    from fuzzygym.controllers.fpd import CENTRES, RULE_TABLE, TERMS
-    from fuzzygym.controllers.fuzzy import half_sine
 
     universe = np.linspace(-6, 6, 241)
     qe, qcea = ctrl.Antecedent(universe, "QE"), ctrl.Antecedent(universe, "QCEA")

@@ -13,6 +13,7 @@ from rich.console import Console
 from rich.table import Table
 
 from fuzzygym import envs  # noqa: F401
+from fuzzygym.baselines.train import make_vec_env
 
 
 def bench_train(steps: int) -> None:
@@ -20,8 +21,6 @@ def bench_train(steps: int) -> None:
     import torch
     from stable_baselines3 import PPO, SAC
     from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
-
-    from fuzzygym.baselines.train import make_vec_env
 
     torch.set_num_threads(1)
     warm = make_vec_env("pendubot-balance", "trig", 1, 1, 0, None)  # numba compiles the step here
@@ -61,8 +60,6 @@ def bench_train_batched(steps: int) -> None:
     VecEnv's ``step`` alone (uniformly random actions, VecNormalize included where the run has it)."""
     from stable_baselines3 import PPO
     from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
-
-    from fuzzygym.baselines.train import make_vec_env
 
     rollout = MANY_ENVS * MANY_N_STEPS
     budget = max(steps, 2 * rollout) // rollout * rollout

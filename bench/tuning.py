@@ -14,6 +14,12 @@ from rich.table import Table
 
 from fuzzygym import envs  # noqa: F401
 from fuzzygym.bench.timing import method_clock
+from fuzzygym.envs import get_task
+from fuzzygym.tuners import TuneConfig, rdb_batch, tune
+from fuzzygym.tuners import optuna_internals as internals
+from fuzzygym.tuners.local_postgres import local_postgres, postgres_bin
+from fuzzygym.tuners.objective import Objective, draw_scenarios
+from fuzzygym.tuners.storage import open_storage
 
 
 def bench_tune(trials: int, batch: int, quick: bool) -> None:
@@ -38,10 +44,6 @@ def bench_tune(trials: int, batch: int, quick: bool) -> None:
     from optuna.trial import TrialState
 
     from fuzzygym import controllers
-    from fuzzygym.envs import get_task
-    from fuzzygym.tuners import TuneConfig, tune
-    from fuzzygym.tuners.local_postgres import local_postgres, postgres_bin
-    from fuzzygym.tuners.objective import Objective, draw_scenarios
 
     optuna.logging.set_verbosity(optuna.logging.ERROR)
     folder = Path(tempfile.mkdtemp(prefix="fuzzygym-bench-"))
@@ -223,10 +225,6 @@ def storage_floor(folder) -> None:
     under any study on that storage (:func:`bench_tune`'s fourth table)."""
     import optuna
     from optuna.trial import TrialState
-
-    from fuzzygym.tuners import optuna_internals as internals
-    from fuzzygym.tuners import rdb_batch
-    from fuzzygym.tuners.storage import open_storage
 
     floor = Table(title="Optuna's own cost per trial (13 parameters, a trivial objective)")
     for column in (

@@ -31,6 +31,9 @@ from typing import Any
 
 import yaml
 
+from fuzzygym.envs.tasks import get_task
+from fuzzygym.leaderboard.pareto import find_studies
+from fuzzygym.leaderboard.protocol import LEARNED_LABELS, headline_metric, is_learned
 from fuzzygym.tuners.report import PARAM_PREFIX
 
 
@@ -101,7 +104,6 @@ def study_curve(study: Any, worlds: Sequence[Any]) -> Curve | None:
     shipped set and its trials table), ``None`` where the table lacks each trial's periods or
     parameters (written before they were recorded)."""
     from fuzzygym.baselines import validation
-    from fuzzygym.envs.tasks import get_task
 
     trials = read_trials(study.trials_csv)
     if not trials or "periods" not in trials[0] or not any(k.startswith(PARAM_PREFIX) for k in trials[0]):
@@ -175,9 +177,6 @@ def budget_for_task(task_name: str, roots: Sequence[Path] | None = None) -> Budg
     model with validations, and the paper sets' validation scores; ``None`` where it has none."""
     from fuzzygym import baselines, controllers
     from fuzzygym.baselines import validation
-    from fuzzygym.envs.tasks import get_task
-    from fuzzygym.leaderboard.pareto import find_studies
-    from fuzzygym.leaderboard.protocol import LEARNED_LABELS, headline_metric, is_learned
 
     task = get_task(task_name)
     studies = find_studies(task, roots)

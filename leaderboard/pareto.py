@@ -43,6 +43,17 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from fuzzygym.controllers.batch import make_batch
+from fuzzygym.controllers.rollout import run_batch
+from fuzzygym.envs.cli_args import add_options
+from fuzzygym.envs.cli_args import values as option_values
+from fuzzygym.envs.tasks import get_task
+from fuzzygym.evaluation import metrics as metric_functions
+from fuzzygym.evaluation.metrics import headline_metric, higher_is_better
+from fuzzygym.leaderboard.protocol import LEARNED_LABELS, TUNED_ROOTS, is_learned, tuned_file
+from fuzzygym.tuners.config import TuneConfig, TuneOutput
+from fuzzygym.tuners.objective import Cost, draw_suite_scenarios, evaluate_many, robustness_share
+
 if TYPE_CHECKING:
     from fuzzygym.envs.tasks import TaskSpec
     from fuzzygym.tuners.config import TuneConfig
@@ -207,8 +218,6 @@ def study_config(
     ``suite_only`` when it does not ask for ``--worlds suite`` (a set from another study, whose
     options are then not checked). ``ValueError`` naming ``source`` when its options do not
     parse."""
-    from fuzzygym.envs.cli_args import add_options, values
-    from fuzzygym.tuners.config import TuneConfig, TuneOutput
 
     argv = _tune_argv(command)
     if argv is None or (suite_only and not _on_suite(argv)):
@@ -217,7 +226,7 @@ def study_config(
     add_options(parser, TuneConfig, TuneOutput)
     try:
         args = parser.parse_args(argv)
-        return TuneConfig(**values(TuneConfig, args), progress=False)
+        return TuneConfig(**option_values(TuneConfig, args), progress=False)
     except ValueError as error:
         raise ValueError(f"{source}: its command {command!r} does not parse as tune.py's: {error}") from None
 
@@ -281,7 +290,6 @@ def trials_path(tuned: Path, controller: str) -> Path:
 
 
 def _roots(roots: Iterable[str | Path] | None) -> list[Path]:
-    from fuzzygym.leaderboard.protocol import TUNED_ROOTS
 
     return [Path(r) for r in (TUNED_ROOTS if roots is None else roots)]
 
@@ -299,8 +307,6 @@ def read_study(tuned: str | Path, controller: str, task: TaskSpec) -> Study | No
     ``None`` when the set came from another study (nominal, mixed worlds, no ``command:``) or
     has no trials table beside it."""
     import yaml
-
-    from fuzzygym.evaluation.metrics import headline_metric
 
     tuned = Path(tuned)
     try:
@@ -330,8 +336,6 @@ def find_studies(task: TaskSpec | str, roots: Iterable[str | Path] | None = None
     of ``roots`` that has a controller's set: by default the leaderboard's, runs/tuned/ then the
     shipped tuned/), in the registry's order of controllers."""
     from fuzzygym import controllers
-    from fuzzygym.envs.tasks import get_task
-    from fuzzygym.leaderboard.protocol import is_learned
 
     spec = get_task(task) if isinstance(task, str) else task
     folders = _roots(roots)
@@ -389,8 +393,6 @@ def evaluate_sets(
     failed world, as in a study on the suite's worlds: the cost itself is not read); a set it
     reports failed (its nominal episode diverged) is run again episode by episode
     (:func:`_episode_by_episode`)."""
-    from fuzzygym.evaluation.metrics import headline_metric
-    from fuzzygym.tuners.objective import Cost, evaluate_many
 
     metric = headline_metric(task)
     cost = Cost.parse(task.tuning_metric, task)
@@ -412,11 +414,6 @@ def _episode_by_episode(
 ) -> _Outcome:
     """One set on ``scenarios``, each episode on its own (a diverged one stops only itself and
     counts as a failure; a diverged nominal episode leaves the headline NaN)."""
-    from fuzzygym.controllers.batch import make_batch
-    from fuzzygym.controllers.rollout import run_batch
-    from fuzzygym.evaluation import metrics as metric_functions
-    from fuzzygym.evaluation.metrics import headline_metric
-    from fuzzygym.tuners.objective import robustness_share
 
     metric = headline_metric(task)
     traces = run_batch(
@@ -450,7 +447,6 @@ def rows_to_mark(task: TaskSpec, studies: Sequence[Study], learned: bool = True)
     set (:func:`fuzzygym.leaderboard.protocol.tuned_file`) or study (the classical baselines);
     with ``learned``, every learned policy with a trained model (``{"model": path}``)."""
     from fuzzygym import baselines, controllers
-    from fuzzygym.leaderboard.protocol import LEARNED_LABELS, is_learned, tuned_file
 
     studied = {study.controller: study for study in studies}
     rows = []
@@ -495,15 +491,12 @@ class _Unit:
     def cost(self) -> float:
         """A guess of its seconds (control periods x (a batch's period + its copies)), for the
         longest first."""
-        from fuzzygym.envs.tasks import get_task
 
         return get_task(self.task).horizon_steps * (1.0 + 0.01 * len(self.sets) * (self.worlds + 1))
 
 
 def run_unit(unit: _Unit) -> tuple[list[_Outcome], float]:
     """The outcomes of ``unit``'s sets, and the seconds they took."""
-    from fuzzygym.envs.tasks import get_task
-    from fuzzygym.tuners.objective import draw_suite_scenarios
 
     started = time.perf_counter()
     spec = get_task(unit.task)
@@ -545,7 +538,6 @@ def unseen_scenarios(task: TaskSpec, n: int = UNSEEN_WORLDS, seed: int = UNSEEN_
     """The nominal world and ``n`` worlds of the suite's kinds drawn from ``seed``: other draws
     and levels than a study's (:func:`~fuzzygym.tuners.objective.draw_suite_scenarios`); the
     unseen check runs its episodes with the same seed."""
-    from fuzzygym.tuners.objective import draw_suite_scenarios
 
     return list(draw_suite_scenarios(task, n, seed))
 
@@ -600,7 +592,6 @@ def _assemble(
     unseen_worlds: int,
     unseen_seed: int,
 ) -> ParetoData:
-    from fuzzygym.evaluation.metrics import headline_metric, higher_is_better
 
     def outcomes(units: Mapping[_Unit, list[_Row]]) -> dict[tuple[str, str], _Outcome]:
         out: dict[tuple[str, str], _Outcome] = {}
@@ -661,7 +652,6 @@ def pareto_for_task(
     leaderboard's rows, whose ``robustness`` (the suite's) each mark carries. ``workers``: the
     processes the evaluations share (:func:`run_units`). ``ValueError`` when a study's seed is
     ``unseen_seed``."""
-    from fuzzygym.envs.tasks import get_task
 
     spec = get_task(task) if isinstance(task, str) else task
     return pareto_for_rows(
@@ -679,7 +669,6 @@ def pareto_for_rows(
 ) -> dict[str, list[ParetoData]]:
     """:func:`pareto_for_task` of every task of the board's ``rows`` that has a robust study
     (the others are left out), every task's evaluations shared among ``workers`` processes."""
-    from fuzzygym.envs.tasks import get_task
 
     tasks = [t for t in dict.fromkeys(str(r.get("task", "")) for r in rows) if t]
     plans = {task: _plans(get_task(task), roots, unseen_worlds, unseen_seed, learned) for task in tasks}

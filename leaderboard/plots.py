@@ -34,6 +34,7 @@ import numpy as np
 
 from fuzzygym.controllers.adapter import EpisodeTrace
 from fuzzygym.envs.tasks import TaskSpec, get_task
+from fuzzygym.leaderboard.pareto import study_front
 
 if TYPE_CHECKING:
     from fuzzygym.leaderboard.budget import BudgetData
@@ -284,7 +285,6 @@ def pareto_plot(data: ParetoData, path: str | Path, title: str | None = None) ->
     study's worlds, with a hollow twin at their robustness on the unseen worlds. The axes are
     named by metric; x is logarithmic where the headlines span more than two decades. A row
     without a finite headline is named in the legend, not drawn."""
-    from fuzzygym.leaderboard.pareto import study_front
 
     fig, ax = plt.subplots(figsize=(9.0, 5.6))
     colours = {s.controller: STUDY_COLOURS[i % len(STUDY_COLOURS)] for i, s in enumerate(data.studies)}

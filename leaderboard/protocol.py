@@ -27,8 +27,10 @@ from fuzzygym import controllers
 from fuzzygym.controllers.batch import make_batch
 from fuzzygym.controllers.rollout import run_batch, run_batch_traced
 from fuzzygym.envs.batch_perturbations import from_chains, suite_chains
+from fuzzygym.envs.env import FuzzyGymEnv
 from fuzzygym.envs.tasks import TaskSpec, get_task
 from fuzzygym.evaluation import metrics as metric_functions
+from fuzzygym.evaluation import realaigym
 from fuzzygym.evaluation import realaigym_robustness as rr
 from fuzzygym.evaluation.metrics import NOMINAL_SEEDS, headline_metric
 from fuzzygym.leaderboard.store import ResultRecord
@@ -113,7 +115,6 @@ def extra_scores(trace, task: TaskSpec) -> dict[str, float]:
     """The score of each peer board the task declares, and of no other: ``score_v1`` for
     ``realaigym-v1``, ``score_v2`` for ``realaigym-v2`` (each board is scored on its own plant,
     so a task declares only the board of its design)."""
-    from fuzzygym.evaluation import realaigym
 
     keys = [f"score_{realaigym.BOARDS[board]}" for board in task.peer_scores if board in realaigym.BOARDS]
     if not keys:
@@ -298,7 +299,6 @@ def evaluate_episodes(
     :func:`evaluate`'s (test); ``scripts/bench.py leaderboard`` times the two. A set's
     robustness_v2 scores are the same call's as :func:`evaluate`'s (the protocol is its own
     batched rollouts)."""
-    from fuzzygym.envs.env import FuzzyGymEnv
 
     _check_suite(suite)
     spec = get_task(task)

@@ -8,6 +8,20 @@ import time
 from collections.abc import Iterable, Sequence
 from typing import Any, cast
 
+from fuzzygym.envs.tasks import get_task
+from fuzzygym.evaluation import realaigym_robustness as rr
+from fuzzygym.evaluation.robustness import suite as robustness_suite
+from fuzzygym.leaderboard.protocol import (
+    LEARNED_LABELS,
+    NOMINAL_SEEDS,
+    TUNED_LABELS,
+    evaluate_group,
+    evaluate_job_episodes,
+    is_learned,
+    run_all_worker,
+    tuned_file,
+)
+
 Job = tuple[str, str, str, str]  # (controller, task, params, suite): one row of the board
 
 
@@ -16,7 +30,6 @@ Group = tuple[str, str, tuple[str, ...], str]  # a controller's rows on one task
 
 def jobs_for_all(suite: str) -> list[tuple[str, str, str, str]]:
     from fuzzygym import baselines, controllers
-    from fuzzygym.leaderboard.protocol import LEARNED_LABELS, TUNED_LABELS, is_learned, tuned_file
 
     jobs = []
     for name in controllers.registry.names():  # the lazily registered learned ones too
@@ -46,8 +59,6 @@ SETUP_COST = {"analytic": 0.3, "pymunk": 0.1, "torch": 1.5}
 
 
 def _engine_copies(group: Group) -> int:
-    from fuzzygym.envs.tasks import get_task
-    from fuzzygym.evaluation.robustness import suite as robustness_suite
 
     _controller, task, params, suite = group
     if suite != "robust":
@@ -70,10 +81,6 @@ V2_COPY_COST, V2_DECISION_COST = 1.0e-6, 9.0e-4  # refitted by hand to the three
 def group_cost(group: Group) -> float:
     """The estimated seconds of ``group``'s batch in a worker that has paid its set-up (its
     robustness_v2 too, where the task is scored on it)."""
-    from fuzzygym.envs.tasks import get_task
-    from fuzzygym.evaluation import realaigym_robustness as rr
-    from fuzzygym.evaluation.robustness import suite as robustness_suite
-    from fuzzygym.leaderboard.protocol import NOMINAL_SEEDS, is_learned
 
     controller, task, params, suite = group
     spec = get_task(task)
@@ -98,8 +105,6 @@ def group_cost(group: Group) -> float:
 def needs(group: Group) -> frozenset[str]:
     """What a worker sets up for ``group``: its plant's step kernels (one compilation serves
     every task on the plant), the pymunk build's where it has engine copies, torch where learned."""
-    from fuzzygym.envs.tasks import get_task
-    from fuzzygym.leaderboard.protocol import is_learned
 
     items = {_plant(group)}
     if _engine_copies(group):
@@ -141,7 +146,6 @@ def next_group(
 
 
 def _plant(group: Group) -> str:
-    from fuzzygym.envs.tasks import get_task
 
     return f"{get_task(group[1]).plant}/analytic"
 
@@ -162,8 +166,6 @@ def run_jobs(
     leaderboard`` to time against: one job at a time by the episode-by-episode protocol, in the
     jobs' order, through a spawn pool's ``imap_unordered``."""
     from tqdm import tqdm
-
-    from fuzzygym.leaderboard.protocol import evaluate_group
 
     bar = tqdm(total=len(jobs), desc="evaluations", disable=not progress)
     seconds: dict[Group, tuple[int, float]] = {}
@@ -201,8 +203,6 @@ class _Workers:
 
     def __init__(self, n: int, groups: list[Group], costs: dict[Group, float]):
         import multiprocessing
-
-        from fuzzygym.leaderboard.protocol import run_all_worker
 
         context = multiprocessing.get_context("spawn")
         self.costs, self.remaining = costs, list(groups)
@@ -281,7 +281,6 @@ class _Workers:
 
 
 def _run_reference(jobs, store, workers: int, bar) -> None:
-    from fuzzygym.leaderboard.protocol import evaluate_job_episodes
 
     results: Iterable[tuple[Any, list[Any]]]
     if workers == 1:

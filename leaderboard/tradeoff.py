@@ -23,8 +23,13 @@ from typing import Any
 
 import yaml
 
+from fuzzygym.controllers import get_controller
+from fuzzygym.controllers.batch import make_batch
+from fuzzygym.controllers.rollout import run_batch
 from fuzzygym.envs.tasks import TASKS, TaskSpec, get_task
 from fuzzygym.evaluation import realaigym, realaigym_robustness
+from fuzzygym.tuners.config import SETTINGS_KEY
+from fuzzygym.tuners.report import study_cost
 
 TUNED_DIR = Path(__file__).resolve().parent.parent / "tuned"
 # The seed of robustness_v2's random draws (velocity noise, torque noise, perturbations) a
@@ -161,8 +166,6 @@ def v2_scores(
     controller: str, sets: Sequence[Mapping[str, Any]], task: str | TaskSpec | None = None
 ) -> list[float]:
     """The v2 board's score of each set, from the board's nominal episode (seed 0)."""
-    from fuzzygym.controllers.batch import make_batch
-    from fuzzygym.controllers.rollout import run_batch
 
     spec = _spec(task)
     traces = list(run_batch(make_batch(controller, spec, list(sets)), [0] * len(sets), task=spec))
@@ -173,7 +176,6 @@ def ablation(controller: str, params: Mapping[str, Any], task: str | None = None
     """The set as it is, then with each of the controller's ``options`` that it uses switched
     off (the option's parameters back at their defaults, the seed's behaviour): v2,
     robustness_v2 (seed 0) and on the validation seed, per variant."""
-    from fuzzygym.controllers import get_controller
 
     cls = get_controller(controller)
     defaults = {p.name: p.default for p in cls.parameter_space(_spec(task))}
@@ -198,9 +200,6 @@ def study_points(storage: str, names: Sequence[str]) -> tuple[list[dict[str, Any
     robustness_v2 on the study's own seed's draws; ``params`` its whole set: the study's base with
     the trial's values), and per study its trials and what it simulated."""
     import optuna
-
-    from fuzzygym.tuners.config import SETTINGS_KEY
-    from fuzzygym.tuners.report import study_cost
 
     sets, studies = [], []
     for name in names:

@@ -151,6 +151,7 @@ def test_diverged_episodes_count_as_failures_and_never_crash(data, monkeypatch):
 
     monkeypatch.setattr(objective, "run_batch", diverging)
     monkeypatch.setattr(rollout, "run_batch", diverging)
+    monkeypatch.setattr(pareto, "run_batch", diverging)  # where the episode-by-episode path looks it up
     (outcome,) = pareto.evaluate_sets(CONTROLLER, spec, [{}], worlds, data.seed)
     assert math.isnan(outcome.headline) and outcome.note == "2 of 9 episodes diverged"
     first = worlds[1].category
@@ -167,6 +168,7 @@ def test_diverged_episodes_count_as_failures_and_never_crash(data, monkeypatch):
 
     monkeypatch.setattr(objective, "run_batch", world_diverging)
     monkeypatch.setattr(rollout, "run_batch", real)  # not run again episode by episode
+    monkeypatch.setattr(pareto, "run_batch", real)
     (outcome,) = pareto.evaluate_sets(CONTROLLER, spec, [{}], worlds, data.seed)
     assert outcome.headline == clean.headline and outcome.note == "" and outcome.by_category[first] == 0.0
     assert {c: v for c, v in outcome.by_category.items() if c != first} == others

@@ -28,14 +28,19 @@ import os
 import sys
 import time
 
+from fuzzygym.envs.cli_args import OneLineParser, add_options, values
+from fuzzygym.tuners.config import TuneConfig, TuneOutput
+from fuzzygym.tuners.interrupts import Interrupted, handle_interrupts
+from fuzzygym.tuners.report import check_out, print_summary, summarize, to_jsonable
+from fuzzygym.tuners.run import WorkerFailed, tune
+from fuzzygym.tuners.storage import check_storage
+
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 
 def build_parser() -> argparse.ArgumentParser:
     """The options of :class:`TuneConfig` and :class:`TuneOutput`, whose fields hold their
     defaults and help."""
-    from fuzzygym.envs.cli_args import OneLineParser, add_options
-    from fuzzygym.tuners.config import TuneConfig, TuneOutput
 
     parser = OneLineParser(
         prog="tune.py", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -45,7 +50,6 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from fuzzygym.tuners.interrupts import handle_interrupts
 
     handle_interrupts(note="tune.py: stopping after the running trial (Ctrl-C again to abort it)")
     args = build_parser().parse_args(argv)
@@ -56,13 +60,6 @@ def main(argv: list[str] | None = None) -> int:
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
-
-    from fuzzygym.envs.cli_args import values
-    from fuzzygym.tuners.config import TuneConfig
-    from fuzzygym.tuners.interrupts import Interrupted
-    from fuzzygym.tuners.report import check_out, print_summary, summarize, to_jsonable
-    from fuzzygym.tuners.run import WorkerFailed, tune
-    from fuzzygym.tuners.storage import check_storage
 
     started = time.perf_counter()
     try:

@@ -17,6 +17,7 @@ from optuna.trial import TrialState
 
 from fuzzygym import controllers
 from fuzzygym.controllers.adapter import EpisodeTrace
+from fuzzygym.evaluation.metrics import wrapped_error
 from fuzzygym.tuners import optuna_internals as internals
 from fuzzygym.tuners.config import SETTINGS_KEY, TuneConfig
 from fuzzygym.tuners.objective import NOMINAL, Cost, evaluate
@@ -544,8 +545,6 @@ def parameters_of(study: optuna.Study) -> set[str]:
 
 def response_figure(traces: dict[str, EpisodeTrace], task):
     import matplotlib.pyplot as plt
-
-    from fuzzygym.evaluation.metrics import wrapped_error
 
     d = task.n_dof
     wrap = task.wrap or (False,) * d

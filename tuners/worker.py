@@ -11,13 +11,14 @@ import os
 import signal
 import sys
 
+from fuzzygym.tuners import interrupts, run
+
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 _early: list[int] = []  # a Ctrl-C that came while the imports (about a second) were running
 
 
 def main() -> None:
-    from fuzzygym.tuners import interrupts, run
 
     interrupts.handle_interrupts(worker=True)
     if _early:

@@ -15,6 +15,8 @@ from __future__ import annotations
 import argparse
 import os
 
+from fuzzygym.leaderboard.animation import save_gif, side_by_side
+
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # before numpy and torch load their BLAS
 
 
@@ -37,7 +39,6 @@ def main(argv: list[str] | None = None) -> int:
         entries.append((name, params or "paper"))
     if not args.seconds > 0 or not args.fps > 0:
         parser.error(f"--seconds {args.seconds} and --fps {args.fps} must be > 0")
-    from fuzzygym.leaderboard.animation import save_gif, side_by_side
 
     try:
         images = side_by_side(entries, args.task, args.seconds, args.fps, args.seed)

@@ -27,7 +27,15 @@ from typing import Any
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
+from fuzzygym.envs.cli_args import add_options
+from fuzzygym.envs.tasks import get_task
+from fuzzygym.evaluation.realaigym import PUBLISHED_SCORES
+from fuzzygym.leaderboard import protocol, report
+from fuzzygym.leaderboard.cli_config import DEFAULT_STORE, SUBCOMMANDS, BoardOptions
+from fuzzygym.leaderboard.pareto import figure_name, pareto_for_rows, with_figure
+from fuzzygym.leaderboard.protocol import LEARNED_LABELS, TUNED_LABELS, resolve
 from fuzzygym.leaderboard.schedule import jobs_for_all, run_jobs
+from fuzzygym.leaderboard.store import ResultStore, _resolve, code_version
 
 ROOT = Path(__file__).resolve().parents[2]
 SHIPPED_BOARD = ROOT / "docs" / "leaderboard.json"
@@ -40,9 +48,7 @@ def figures_for(rows, folder: Path, traces: dict | None = None) -> dict[str, str
     seed-0 episodes already run (``run_jobs``'s), keyed ``(controller, task, params)``; the
     others are run here."""
     from fuzzygym import controllers
-    from fuzzygym.envs.tasks import get_task
     from fuzzygym.leaderboard import plots, tradeoff
-    from fuzzygym.leaderboard.protocol import LEARNED_LABELS, TUNED_LABELS, resolve
 
     run = dict(traces or {})
 
@@ -107,7 +113,6 @@ def pareto_plots(pareto: dict, folder: Path, docs: Path) -> dict:
     ``folder`` as ``<task>-pareto.png`` (``-pareto-<k>.png`` for a task's further sets of
     worlds); returns ``pareto`` with each data's ``figure`` its path relative to ``docs``."""
     from fuzzygym.leaderboard import plots
-    from fuzzygym.leaderboard.pareto import figure_name, with_figure
 
     placed: dict[str, Any] = {}
     for task, items in pareto.items():
@@ -132,10 +137,6 @@ def write_docs(
     :class:`~fuzzygym.leaderboard.pareto.ParetoData`, :func:`pareto_data`): each such task's
     section also gets its robust studies' Pareto plot and the marked rows' table; ``budget`` (task
     -> :class:`~fuzzygym.leaderboard.budget.BudgetData`) its one-axis plot and table."""
-    from fuzzygym.envs.tasks import get_task
-    from fuzzygym.evaluation.realaigym import PUBLISHED_SCORES
-    from fuzzygym.leaderboard import report
-    from fuzzygym.leaderboard.store import code_version
 
     folder.mkdir(parents=True, exist_ok=True)
     header = {
@@ -183,7 +184,6 @@ def pareto_data(rows, workers: int = 1, progress: bool = True) -> dict:
     suite's worlds (:func:`fuzzygym.leaderboard.pareto.pareto_for_rows`, its evaluations shared
     among ``workers`` processes); ``{}`` when none has. With ``progress``, a line per task on
     stderr with the seconds its marked rows took, and the wall time of it all."""
-    from fuzzygym.leaderboard.pareto import pareto_for_rows
 
     started = time.perf_counter()
     found = pareto_for_rows(rows, workers=workers)
@@ -209,9 +209,6 @@ def one_line(error: BaseException) -> str:
 def show(args, console=None) -> int:
     """Print the rows of the local store when it exists, else those of the shipped board, with
     a line saying where they come from (on stdout for the table, on stderr for md/json/html)."""
-    from fuzzygym.leaderboard import protocol, report
-    from fuzzygym.leaderboard.cli_config import DEFAULT_STORE
-    from fuzzygym.leaderboard.store import ResultStore, _resolve
 
     if args.task is not None:
         from fuzzygym.envs.tasks import get_task
@@ -290,8 +287,6 @@ def _shown(path: Path) -> str:
 def build_parser() -> argparse.ArgumentParser:
     """The options of :mod:`fuzzygym.leaderboard.cli_config`'s dataclasses (one per subcommand),
     whose fields hold their defaults and help."""
-    from fuzzygym.envs.cli_args import add_options
-    from fuzzygym.leaderboard.cli_config import SUBCOMMANDS, BoardOptions
 
     parser = argparse.ArgumentParser(
         prog="leaderboard.py", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -306,10 +301,6 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
-
-    from fuzzygym.leaderboard import protocol, report
-    from fuzzygym.leaderboard.cli_config import DEFAULT_STORE
-    from fuzzygym.leaderboard.store import ResultStore
 
     try:
         if args.command == "show":

@@ -53,6 +53,10 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np
 
+from fuzzygym.envs.env import FuzzyGymEnv
+from fuzzygym.envs.tasks import get_task
+from fuzzygym.evaluation import realaigym
+
 # The reference's data/system_identification/identified_parameters/design_*/model_*/model_parameters.yml
 # (at 1e8544e), as its simulation boards load them; sim_parameters.py then sets Ir, b, cf to zero.
 REFERENCE_PARAMETERS: dict[str, dict[str, Any]] = {
@@ -280,9 +284,6 @@ def build_parser() -> argparse.ArgumentParser:
 def recheck(task_name: str, controller_name: str, params) -> dict:
     """Both simulations' criteria and board score (module docstring)."""
     from fuzzygym import controllers
-    from fuzzygym.envs.env import FuzzyGymEnv
-    from fuzzygym.envs.tasks import get_task
-    from fuzzygym.evaluation import realaigym
 
     if task_name not in BOARDS:
         raise ValueError(f"task {task_name!r} is not a RealAIGym board task; choose one of {sorted(BOARDS)}")

@@ -50,6 +50,23 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
+from fuzzygym.controllers.batch import make_batch
+from fuzzygym.controllers.rollout import run_batch, run_batch_ends
+from fuzzygym.envs.tasks import get_task
+from fuzzygym.evaluation import metrics as metric_functions
+from fuzzygym.evaluation.metrics import NOMINAL_SEEDS, headline_metric
+from fuzzygym.leaderboard.pareto import evaluate_sets
+from fuzzygym.tuners.objective import counting, draw_suite_scenarios, periods_of, spend
+from fuzzygym.tuners.report import (
+    MAKING_COST_KEY,
+    PERIODS_COLUMN,
+    insert_after,
+    merge_making_cost,
+    same_parameters,
+    study_entry,
+)
+from fuzzygym.tuners.storage import open_storage
+
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -115,9 +132,6 @@ def validate(
     world scored as the leaderboard's Pareto check scores it
     (:func:`fuzzygym.leaderboard.pareto.evaluate_sets`: a world that diverges fails that world
     alone)."""
-    from fuzzygym.envs.tasks import get_task
-    from fuzzygym.leaderboard.pareto import evaluate_sets
-    from fuzzygym.tuners.objective import draw_suite_scenarios, spend
 
     task = get_task(entry["task"])
     names = list(candidates)
@@ -135,9 +149,6 @@ def _periods_alone(controller: str, task: Any, values: dict[str, float], worlds:
     """The control periods of one set's episodes on ``worlds`` at seed 0, as
     :func:`fuzzygym.leaderboard.pareto.evaluate_sets` runs them again one set alone (its
     ``_episode_by_episode``): the same episodes, their ends kept."""
-    from fuzzygym.controllers.batch import make_batch
-    from fuzzygym.controllers.rollout import run_batch_ends
-    from fuzzygym.tuners.objective import periods_of
 
     ends = run_batch_ends(
         make_batch(controller, task, [dict(values)] * len(worlds)),
@@ -177,8 +188,6 @@ def feasible_trials(summary: dict[str, Any], storage: str) -> dict[str, tuple[An
     import optuna
     import yaml
 
-    from fuzzygym.tuners.storage import open_storage
-
     saved = yaml.safe_load(Path(summary["saved"]).read_text())["params"]
     study = optuna.load_study(study_name=summary["study"], storage=open_storage(storage))
     done = [
@@ -212,12 +221,6 @@ def nominal_scores(entry: dict[str, Any], sets: dict[str, dict[str, float]]) -> 
     """Each set's nominal ``headline`` as its leaderboard row has it (the mean over the board's
     nominal seeds, NaN where no episode is finite) and ``success`` (the share of those seeds it
     succeeds on), all sets in one batched rollout."""
-    from fuzzygym.controllers.batch import make_batch
-    from fuzzygym.controllers.rollout import run_batch
-    from fuzzygym.envs.tasks import get_task
-    from fuzzygym.evaluation import metrics as metric_functions
-    from fuzzygym.evaluation.metrics import NOMINAL_SEEDS, headline_metric
-    from fuzzygym.tuners.objective import periods_of, spend
 
     task = get_task(entry["task"])
     headline, n = headline_metric(task), len(NOMINAL_SEEDS)
@@ -252,8 +255,6 @@ def retune(entry: dict[str, Any], storage: str, out: str, jobs: int) -> dict[str
     simulated, this process's CPU-seconds, the sets it scored). :class:`NoChoice` when no trial
     can be chosen."""
     import time
-
-    from fuzzygym.tuners.objective import counting
 
     with ThreadPoolExecutor(max_workers=jobs) as pool:
         summaries = dict(zip(AGGREGATES, pool.map(lambda a: run_study(entry, a, storage, out), AGGREGATES)))
@@ -327,7 +328,6 @@ def with_cost(record: dict[str, Any], result: dict[str, Any], base: dict[str, An
     ``robust_choice``, and ``making_cost`` holding both studies and the choice (and before them
     ``base``'s, the earlier stage whose choice this entry's studies start from, where it has
     one)."""
-    from fuzzygym.tuners.report import MAKING_COST_KEY, merge_making_cost, study_entry
 
     cost = choice_entry(result)
     if "robust_choice" in record:
@@ -417,8 +417,6 @@ def reproduces(shipped: Path, rerun: Path, rtol: float = RECORD_RTOL) -> tuple[b
     metrics and the values a little (README, "Reproduced"). With a sentence saying how close."""
     import csv
 
-    from fuzzygym.tuners.report import PERIODS_COLUMN
-
     tables = []
     for path in (shipped, rerun):
         with path.open(newline="") as handle:
@@ -459,8 +457,6 @@ def _add_periods(shipped: Path, rerun: Path) -> None:
     every other cell as it was."""
     import csv
 
-    from fuzzygym.tuners.report import PERIODS_COLUMN
-
     with rerun.open(newline="") as handle:
         periods = [row[PERIODS_COLUMN] for row in csv.DictReader(handle)]
     with shipped.open(newline="") as handle:
@@ -484,8 +480,6 @@ def record_cost(result: dict[str, Any], plan: list[dict[str, Any]]) -> Path:
     what differed, and :class:`NotReproduced` says so. ``RuntimeError`` when a study holds trials
     that recorded no cost."""
     import yaml
-
-    from fuzzygym.tuners.report import MAKING_COST_KEY, insert_after, same_parameters
 
     entry = result["entry"]
     aggregate, _trial, params = result["candidates"][result["chosen"]]
@@ -546,8 +540,6 @@ def record_attempt(entry: dict[str, Any], failure: NoChoice) -> Path:
     """A set whose studies found nothing to choose (the shipped set stays): their cost and the
     attempt's choice's, added to the shipped file's ``making_cost`` (they were spent on it)."""
     import yaml
-
-    from fuzzygym.tuners.report import MAKING_COST_KEY, merge_making_cost, study_entry
 
     problem = _unrecorded(failure.summaries)
     if problem:

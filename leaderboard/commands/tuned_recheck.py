@@ -49,6 +49,19 @@ import time
 from pathlib import Path
 from typing import Any
 
+from fuzzygym.leaderboard.pareto import study_config
+from fuzzygym.tuned import SHIPPED_TUNED_DIR
+from fuzzygym.tuners import tune
+from fuzzygym.tuners.report import (
+    MAKING_COST_KEY,
+    insert_after,
+    merge_making_cost,
+    same_parameters,
+    study_cost,
+    study_entry,
+    write_trials_csv,
+)
+
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -112,10 +125,6 @@ def recheck(path: Path, trials: int | None, rtol: float, folder: Path) -> dict[s
     ``folder`` and compare its trials table with the shipped one."""
     import yaml
 
-    from fuzzygym.leaderboard.pareto import study_config
-    from fuzzygym.tuners import tune
-    from fuzzygym.tuners.report import study_cost, write_trials_csv
-
     name = f"{path.parent.name}/{path.stem}"
     table = path.with_name(f"{path.stem}.trials.csv")
     try:
@@ -172,14 +181,6 @@ def record_chain(path: Path, folder: Path) -> dict[str, Any]:
     import subprocess
 
     import yaml
-
-    from fuzzygym.tuners.report import (
-        MAKING_COST_KEY,
-        insert_after,
-        merge_making_cost,
-        same_parameters,
-        study_entry,
-    )
 
     text = path.read_text(encoding="utf-8")
     data = yaml.safe_load(text)
@@ -255,7 +256,6 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    from fuzzygym.tuned import SHIPPED_TUNED_DIR
 
     try:
         if args.trials is not None and args.trials < 1:

@@ -24,6 +24,8 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from fuzzygym.envs.tasks import get_task
+from fuzzygym.evaluation import realaigym_robustness
+from fuzzygym.evaluation import realaigym_robustness as rr
 from fuzzygym.evaluation.metrics import higher_is_better
 from fuzzygym.evaluation.realaigym import BOARDS, PUBLISHED_BOARDS
 
@@ -232,7 +234,6 @@ def robustness_board(task: str) -> Any:
     the archived robustness_v1 on the v1 board's), a
     :class:`~fuzzygym.evaluation.realaigym_robustness.RobustnessBoard`; ``None`` otherwise, and
     for a task the registry does not know."""
-    from fuzzygym.evaluation import realaigym_robustness
 
     try:
         spec = get_task(task)
@@ -253,7 +254,6 @@ def robustness_ranking(
     """``(overall, name, category percentages, "published" | "ours")`` of a robustness board's
     published entries and our rows that carry its score (``extra``'s ``board.metric``, the row's
     ``board.row_field`` as fractions), best first; a category a row lacks is ``None``."""
-    from fuzzygym.evaluation import realaigym_robustness as rr
 
     entries: list[tuple[float, str, tuple[float | None, ...], str]] = [
         (
@@ -281,7 +281,6 @@ def robustness_ranking(
 
 def robustness_columns(board: Any = None) -> list[str]:
     """A robustness board's category column titles, in its categories' order (robustness_v2's)."""
-    from fuzzygym.evaluation import realaigym_robustness as rr
 
     categories = rr.CATEGORIES if board is None else board.categories
     return [rr.BOARD_COLUMNS[name] for name in categories]

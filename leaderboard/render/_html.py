@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from fuzzygym.evaluation.realaigym import PUBLISHED_SCORES
+from fuzzygym.leaderboard.pareto import describe
 from fuzzygym.leaderboard.render._common import (
     ARROW_DOWN,
     ARROW_UP,
@@ -46,6 +47,7 @@ from fuzzygym.leaderboard.render._common import (
     rows_of_task,
     tasks_of,
 )
+from fuzzygym.leaderboard.render._markdown import budget_cells, budget_description
 
 if TYPE_CHECKING:
     from fuzzygym.leaderboard.budget import BudgetData
@@ -397,7 +399,6 @@ def _pareto_html(sections: Sequence[ParetoData], base: Path, embed: bool) -> lis
     """Per set of worlds a task's robust studies used: what the plot shows, the marked rows'
     table (headline, robustness on the study's worlds, on unseen worlds, on the suite) beside the
     plot."""
-    from fuzzygym.leaderboard.pareto import describe
 
     parts: list[str] = []
     for data in sections:
@@ -466,7 +467,6 @@ def _budget_html(data: BudgetData | None, base: Path, embed: bool) -> list[str]:
     """The one-axis comparison of tuning and training: what it shows, its table, its plot."""
     if data is None:
         return []
-    from fuzzygym.leaderboard.render._markdown import budget_cells, budget_description
 
     head, body = budget_cells(data)
     parts = [

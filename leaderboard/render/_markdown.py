@@ -9,6 +9,8 @@ from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 from fuzzygym.evaluation.realaigym import PUBLISHED_SCORES
+from fuzzygym.leaderboard.budget import periods_to_reach
+from fuzzygym.leaderboard.pareto import describe
 from fuzzygym.leaderboard.render._common import (
     COST_COLUMNS,
     Row,
@@ -163,7 +165,6 @@ def pareto_cells(data: ParetoData) -> tuple[list[str], list[list[str]]]:
 def _pareto_section(sections: Sequence[ParetoData]) -> list[str]:
     """Per set of worlds a task's robust studies used: what the plot shows, the marked rows'
     table, the plot."""
-    from fuzzygym.leaderboard.pareto import describe
 
     lines: list[str] = []
     for data in sections:
@@ -186,7 +187,6 @@ def budget_cells(data: BudgetData) -> tuple[list[str], list[list[str]]]:
     its last incumbent's nominal headline and validation robustness, the periods it took to
     reach it and its shipped row's whole cost, and the periods it took to reach each paper
     set's validation robustness ("never" where it did not)."""
-    from fuzzygym.leaderboard.budget import periods_to_reach
 
     papers = sorted(data.paper.items())
     head = [
