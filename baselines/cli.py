@@ -41,15 +41,12 @@ entry (see baselines/policy.py) and only looks in runs/models/ and models/ unles
 from __future__ import annotations
 
 import argparse
-import os
 from pathlib import Path
 
 from fuzzygym.baselines import catch
 from fuzzygym.baselines.optimize import OptimizeConfig
 from fuzzygym.baselines.train import TrainCommand, TrainConfig
 from fuzzygym.envs.cli_args import add_options, values
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 
 def build_parser() -> argparse.ArgumentParser:

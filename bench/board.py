@@ -7,13 +7,11 @@ import subprocess
 import sys
 import time
 
-os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core, as the targets are stated
-
 from rich.console import Console
 from rich.table import Table
 
 from fuzzygym import envs  # noqa: F401
-from fuzzygym.leaderboard import schedule as board
+from fuzzygym.leaderboard import schedule
 from fuzzygym.leaderboard.protocol import rows
 from fuzzygym.leaderboard.store import ResultStore
 
@@ -52,7 +50,7 @@ def bench_leaderboard(workers: int, suite: str) -> None:
     import tempfile
     from pathlib import Path
 
-    jobs = board.jobs_for_all(suite)
+    jobs = schedule.jobs_for_all(suite)
     warm = time.perf_counter()
     subprocess.run([sys.executable, "-c", WARM_KERNELS, suite, json.dumps(jobs)], check=True)
     print(f"warm-up (both paths' compiled kernels into numba's cache): {time.perf_counter() - warm:.1f} s")
@@ -65,7 +63,7 @@ def bench_leaderboard(workers: int, suite: str) -> None:
         for label, reference in runs.items():
             with ResultStore(Path(folder) / f"{'reference' if reference else 'batched'}.db") as store:
                 start = time.perf_counter()
-                seconds = board.run_jobs(jobs, store, workers, progress=False, reference=reference)
+                seconds = schedule.run_jobs(jobs, store, workers, progress=False, reference=reference)
                 timings[label] = time.perf_counter() - start
                 tables[label] = rows(store.query())
             group_seconds.update(seconds)  # the batched run's (the reference returns none)
@@ -108,7 +106,7 @@ def bench_leaderboard(workers: int, suite: str) -> None:
     for column in ("controller", "task", "params", "worker", "seconds", "estimate"):
         profile.add_column(column, justify="right" if column in ("worker", "seconds", "estimate") else "left")
     for group, (worker, wall) in sorted(group_seconds.items(), key=lambda item: -item[1][1]):
-        estimate = board.group_cost(group)
+        estimate = schedule.group_cost(group)
         profile.add_row(
             group[0], group[1], ", ".join(group[2]), str(worker), f"{wall:.2f}", f"{estimate:.2f}"
         )

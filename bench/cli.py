@@ -31,10 +31,6 @@ collecting rollouts alone, with the batched / DummyVecEnv ratio. One thread
 from __future__ import annotations
 
 import argparse
-import os
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core, as the targets are stated
-
 
 from fuzzygym import envs  # noqa: F401
 from fuzzygym.bench.board import bench_leaderboard

@@ -3,10 +3,6 @@ Acrobot-v1, and the pymunk engine beside the analytic one."""
 
 from __future__ import annotations
 
-import os
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core, as the targets are stated
-
 from rich.console import Console
 from rich.table import Table
 

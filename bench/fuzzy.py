@@ -2,10 +2,6 @@
 
 from __future__ import annotations
 
-import os
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core, as the targets are stated
-
 import numpy as np
 from rich.console import Console
 from rich.table import Table

@@ -4,12 +4,9 @@ batched environment, a clock around a class's methods."""
 from __future__ import annotations
 
 import contextlib
-import os
 import time
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core, as the targets are stated
 
 import gymnasium as gym
 import numpy as np

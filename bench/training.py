@@ -3,10 +3,7 @@ batched VecEnv beside DummyVecEnv."""
 
 from __future__ import annotations
 
-import os
 import time
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core, as the targets are stated
 
 import numpy as np
 from rich.console import Console

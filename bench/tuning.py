@@ -2,12 +2,9 @@
 
 from __future__ import annotations
 
-import os
 import subprocess
 import sys
 import time
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core, as the targets are stated
 
 from rich.console import Console
 from rich.table import Table

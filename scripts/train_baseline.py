@@ -4,7 +4,11 @@ The command: :mod:`fuzzygym.baselines.cli`, also a console entry point
 (pyproject.toml). From a checkout: python scripts/train_baseline.py --help
 """
 
+import os
 import sys
+
+# one thread (a shared machine: README); set before numpy and torch load their thread pools
+os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 from fuzzygym.baselines.cli import main
 

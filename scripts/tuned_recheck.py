@@ -4,7 +4,11 @@ The command: :mod:`fuzzygym.leaderboard.commands.tuned_recheck`, also a console 
 (pyproject.toml). From a checkout: python scripts/tuned_recheck.py --help
 """
 
+import os
 import sys
+
+# one thread (a shared machine: README); set before numpy and torch load their thread pools
+os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 from fuzzygym.leaderboard.commands.tuned_recheck import main
 

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 import time
 
@@ -34,8 +33,6 @@ from fuzzygym.tuners.interrupts import Interrupted, handle_interrupts
 from fuzzygym.tuners.report import check_out, print_summary, summarize, to_jsonable
 from fuzzygym.tuners.run import WorkerFailed, tune
 from fuzzygym.tuners.storage import check_storage
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -19,7 +19,7 @@ import optuna
 from fuzzygym.tuners.budget import finished_trials
 from fuzzygym.tuners.config import TuneConfig
 from fuzzygym.tuners.interrupts import STOP, Interrupted
-from fuzzygym.tuners.study import _prepare, enqueue_base_set, run_trials, with_batch
+from fuzzygym.tuners.study import _prepare, batch_of, enqueue_base_set, run_trials
 
 # The progress bar of several workers reads the study every PROGRESS_POLLS x 0.2 s: on a journal
 # file a read replays the log, and on PostgreSQL a whole read of the study (every running trial
@@ -38,9 +38,8 @@ def tune(config: TuneConfig) -> optuna.Study:
     Raises :class:`Interrupted` (a ``KeyboardInterrupt``) when Ctrl-C stops it short.
     """
     run_started = datetime.datetime.now()
-    config.validate()  # before the storage is opened (and created)
-    config = with_batch(config)
     study, objective, parameters, base = _prepare(config)
+    config = batch_of(config, study)
     enqueue_base_set(config, study, parameters, base)
     try:
         if config.workers == 1:

@@ -113,12 +113,11 @@ def inside(parameters: list[Parameter], values: Mapping[str, float]) -> bool:
     return all(p.low <= values[p.name] <= p.high for p in parameters)
 
 
-def with_batch(config: TuneConfig) -> TuneConfig:
-    """``config`` with its batch settled: the command's, else the stored study's (absent: 1),
-    else :meth:`TuneConfig.auto_batch` for a new study."""
+def with_batch(config: TuneConfig, storage: optuna.storages.BaseStorage) -> TuneConfig:
+    """``config`` with its batch settled: the command's, else the stored study's on ``storage``
+    (absent: 1), else :meth:`TuneConfig.auto_batch` for a new study."""
     if config.batch is not None:
         return config
-    storage = open_storage(config.storage)
     try:
         study_id = storage.get_study_id_from_name(config.name())
     except KeyError:
@@ -127,11 +126,18 @@ def with_batch(config: TuneConfig) -> TuneConfig:
     return dataclasses.replace(config, batch=int(stored.get("batch", 1)))
 
 
+def batch_of(config: TuneConfig, study: optuna.Study) -> TuneConfig:
+    """``config`` with the batch of ``study``, opened by :func:`_prepare`, which stored it."""
+    if config.batch is not None:
+        return config
+    return dataclasses.replace(config, batch=int(study.user_attrs[SETTINGS_KEY].get("batch", 1)))
+
+
 def _prepare(config: TuneConfig, worker: int = 0) -> tuple[optuna.Study, Objective, list[Parameter], dict]:
     task, parameters, fixed, costs = config.validate()  # before the storage is opened (and created)
-    config = with_batch(config)
-    base = config.base_set(task)
     storage = open_storage(config.storage)
+    config = with_batch(config, storage)
+    base = config.base_set(task)
     study = open_study(config, storage, config.settings(task, parameters, base), worker)
     scenarios = config.robust_worlds(task)
     objective = Objective(
@@ -161,8 +167,8 @@ def run_trials(
     """Run this process's share of the study until it holds ``config.trials`` finished trials
     (or the timeout passes, or Ctrl-C stops it); ``workers``: the processes sharing the study,
     which split its last batches between them (:func:`batch_size`)."""
-    config = with_batch(config)
     study, objective = prepared or _prepare(config, worker)[:2]
+    config = batch_of(config, study)
     budget = Budget(study, config.trials, run_started or datetime.datetime.now())
     objective.guard = budget.check
     optuna.logging.set_verbosity(optuna.logging.WARNING)

@@ -11,14 +11,15 @@ import os
 import signal
 import sys
 
-from fuzzygym.tuners import interrupts, run
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")  # before numpy and torch load their BLAS
 
 _early: list[int] = []  # a Ctrl-C that came while the imports (about a second) were running
 
 
 def main() -> None:
+    # Imported here, after __main__ has caught SIGINT: the imports take about a second, and a
+    # Ctrl-C during them must stop the worker cleanly, not with a traceback.
+    from fuzzygym.tuners import interrupts, run
 
     interrupts.handle_interrupts(worker=True)
     if _early:

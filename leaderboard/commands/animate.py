@@ -13,11 +13,8 @@ task's seed-``--seed`` state (``fuzzygym.leaderboard.animation``).
 from __future__ import annotations
 
 import argparse
-import os
 
 from fuzzygym.leaderboard.animation import save_gif, side_by_side
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")  # before numpy and torch load their BLAS
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -19,13 +19,10 @@ tuned`` loads runs/tuned/<task>/<controller>.yaml, else the set shipped in tuned
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 import time
 from pathlib import Path
 from typing import Any
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 from fuzzygym.envs.cli_args import add_options
 from fuzzygym.envs.tasks import get_task
@@ -211,8 +208,6 @@ def show(args, console=None) -> int:
     a line saying where they come from (on stdout for the table, on stderr for md/json/html)."""
 
     if args.task is not None:
-        from fuzzygym.envs.tasks import get_task
-
         args.task = get_task(args.task).name
     if args.format == "html" and Path(args.out).is_dir():
         raise ValueError(f"--out {args.out!r} is a directory; name the HTML file to write")
@@ -308,7 +303,6 @@ def main(argv: list[str] | None = None) -> int:
         store = ResultStore(args.store or DEFAULT_STORE)
         if args.command == "evaluate":
             from fuzzygym import controllers
-            from fuzzygym.envs.tasks import get_task
 
             task = get_task(args.task).name
             controllers.get_controller(args.controller)

@@ -17,11 +17,8 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 from typing import Any
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")  # before numpy loads its BLAS
 
 from fuzzygym.envs.tasks import get_task
 from fuzzygym.evaluation import realaigym_robustness as rr

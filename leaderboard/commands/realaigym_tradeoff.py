@@ -15,11 +15,8 @@ The logic is :mod:`fuzzygym.leaderboard.tradeoff`.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from pathlib import Path
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")  # before numpy loads its BLAS
 
 from fuzzygym.leaderboard import tradeoff
 

@@ -14,12 +14,9 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import time
 from pathlib import Path
 from typing import Any
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")  # before numpy loads its BLAS
 
 from fuzzygym.leaderboard.reproduction import FIGURES, run_figures
 

@@ -42,7 +42,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import shutil
 import subprocess
 import sys
@@ -66,8 +65,6 @@ from fuzzygym.tuners.report import (
     study_entry,
 )
 from fuzzygym.tuners.storage import open_storage
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 ROOT = Path(__file__).resolve().parents[2]
 PLAN = ROOT / "tuned" / "robust_plan.yaml"

@@ -42,7 +42,6 @@ import csv
 import dataclasses
 import json
 import math
-import os
 import sys
 import tempfile
 import time
@@ -61,8 +60,6 @@ from fuzzygym.tuners.report import (
     study_entry,
     write_trials_csv,
 )
-
-os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 ROOT = Path(__file__).resolve().parents[2]
 SHOWN_DIFFERENCES = 5  # of a table that differs, the first cells printed
